@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.16)
+project(sign_hand)
+
+# The pipeline, one folder a stage (see README.md "Layout"):
+#   core/        ROS-free library: frame model, pre-processing, features, classifiers, models,
+#                post-processing, actuation protocol, data files, hand simulator
+#   ros/         the thin ROS glue every node shares (message <-> core conversions)
+#   *_node/      one roscpp node each, a short main over core/
+#   tools/       one executable per file: train, simulate, servo emulator, benchmarks, ...
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+
+find_package(catkin REQUIRED COMPONENTS roscpp rosbag std_msgs message_generation)
+find_package(Eigen3 REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(Threads REQUIRED)
+find_package(LibSVM REQUIRED)
+# The Leap SDK is optional: the LeapC frame source is compiled only where the SDK is installed
+# (the lab PC). Elsewhere the replay and simulator sources stand in. See README "Leap SDK".
+find_package(LeapC QUIET)
+
+add_message_files(FILES
+  FingerData.msg
+  HandFrame.msg
+  Prediction.msg
+  MotorCommand.msg
+  GroundTruth.msg
+)
+generate_messages(DEPENDENCIES std_msgs)
+
+catkin_package(
+  INCLUDE_DIRS core/include ros/include
+  LIBRARIES sign_hand_core sign_hand_ros
+  CATKIN_DEPENDS roscpp rosbag std_msgs message_runtime
+  DEPENDS EIGEN3
+)
+
+add_subdirectory(core)
+add_subdirectory(ros)
+add_subdirectory(leap_motion_node)
+add_subdirectory(classifier_node)
+add_subdirectory(hand_motor_node)
+add_subdirectory(wrist_motor_node)
+add_subdirectory(tools)
+
+if(CATKIN_ENABLE_TESTING)
+  add_subdirectory(test)
+endif()
+
+install(DIRECTORY launch config urdf datasets
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -1,0 +1,11 @@
+# Finds libsvm (Debian: libsvm-dev). Defines LibSVM::LibSVM.
+find_path(LIBSVM_INCLUDE_DIR svm.h PATH_SUFFIXES libsvm)
+find_library(LIBSVM_LIBRARY NAMES svm)
+include(FindPackageHandleStandardArgs)
+find_package_handle_standard_args(LibSVM DEFAULT_MSG LIBSVM_LIBRARY LIBSVM_INCLUDE_DIR)
+if(LibSVM_FOUND AND NOT TARGET LibSVM::LibSVM)
+  add_library(LibSVM::LibSVM UNKNOWN IMPORTED)
+  set_target_properties(LibSVM::LibSVM PROPERTIES
+    IMPORTED_LOCATION "${LIBSVM_LIBRARY}"
+    INTERFACE_INCLUDE_DIRECTORIES "${LIBSVM_INCLUDE_DIR}")
+endif()

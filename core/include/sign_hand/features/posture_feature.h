@@ -1,0 +1,49 @@
+// Posture features: what the static classifier sees of a frame.
+//
+// "thesis_distances_9d" is thesis 4.3, eq. (1)-(2): five palm->fingertip distances
+// D_p2f^i = |P_pal - P_fin^i| (thumb..pinky) followed by four adjacent-fingertip distances
+// D_f2f^{i,i+1} = |P_fin^i - P_fin^{i+1}| (thumb-index, index-middle, middle-ring, ring-pinky),
+// in metres (the thesis used millimetres; the SVM's [-1,1] scaling makes the unit immaterial).
+//
+// A model file records the feature's name and dimension, so a model is only ever fed the
+// feature it was trained on.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sign_hand/frame.h"
+
+namespace sign_hand::core {
+
+class PostureFeature {
+ public:
+  virtual ~PostureFeature() = default;
+  virtual std::string name() const = 0;
+  virtual int dimension() const = 0;
+  // Writes dimension() values to out.
+  virtual void compute(const HandFrame& frame, double* out) const = 0;
+
+  std::vector<double> compute(const HandFrame& frame) const {
+    std::vector<double> v(static_cast<std::size_t>(dimension()));
+    compute(frame, v.data());
+    return v;
+  }
+};
+
+class ThesisDistanceFeature : public PostureFeature {
+ public:
+  static constexpr const char* kName = "thesis_distances_9d";
+  static constexpr int kDimension = 9;
+  std::string name() const override { return kName; }
+  int dimension() const override { return kDimension; }
+  void compute(const HandFrame& frame, double* out) const override;
+};
+
+// Names accepted by makePostureFeature (for parameter validation and help texts).
+std::vector<std::string> postureFeatureNames();
+// Throws std::invalid_argument naming the known features if name is unknown.
+std::unique_ptr<PostureFeature> makePostureFeature(const std::string& name);
+
+}  // namespace sign_hand::core

@@ -1,0 +1,29 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>sign_hand</name>
+  <version>0.1.0</version>
+  <description>
+    Teaching a 3D-printed tendon-driven robot hand sign language by watching: a Leap Motion
+    frame source, a static-posture (SVM) and dynamic-gesture (ND-DTW) classifier, and motor
+    nodes that drive a five-finger hand and a one-axis wrist over USB serial.
+    Re-creates the system of the 2018 thesis in ../shared/seed; see README.md.
+  </description>
+  <maintainer email="lab@sign-hand.invalid">sign_hand lab</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <build_depend>message_generation</build_depend>
+  <depend>roscpp</depend>
+  <depend>rosbag</depend>
+  <depend>std_msgs</depend>
+  <depend>eigen</depend>
+  <depend>libsvm-dev</depend>
+  <depend>urdfdom</depend>
+  <depend>urdfdom_headers</depend>
+  <exec_depend>message_runtime</exec_depend>
+  <exec_depend>roslaunch</exec_depend>
+
+  <test_depend>gtest</test_depend>
+  <test_depend>rostest</test_depend>
+</package>
