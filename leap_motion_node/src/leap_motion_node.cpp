@@ -1,0 +1,105 @@
+#include "leap_motion_node.h"
+
+#include <std_msgs/Bool.h>
+
+#include "sign_hand/GroundTruth.h"
+#include "sign_hand/HandFrame.h"
+#include "sign_hand/ros/frame_conversion.h"
+#include "source_factory.h"
+
+namespace sign_hand {
+
+LeapMotionNode::LeapMotionNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : pnh_(pnh) {
+  frame_id_ = pnh.param<std::string>("frame_id", "leap_hands");
+  rate_ = pnh.param("rate", 1.0);
+  loop_ = pnh.param("loop", false);
+  publish_dynamic_ = pnh.param("publish_dynamic", false);
+  start_delay_ = pnh.param("start_delay", 0.0);
+  wait_for_subscribers_ = pnh.param("wait_for_subscribers", 0);
+  wait_timeout_ = pnh.param("wait_timeout", 10.0);
+  const int queue = pnh.param("queue_size", 200);
+
+  source_ = makeFrameSource(pnh);
+  ROS_INFO("leap_motion: source is %s", source_->describe().c_str());
+  if (source_->needsPacing()) clock_ = std::make_unique<core::ReplayClock>(rate_);
+
+  static_pub_ = nh.advertise<sign_hand::HandFrame>("hand_data_static", queue);
+  if (publish_dynamic_) dynamic_pub_ = nh.advertise<sign_hand::HandFrame>("hand_data_dynamic", queue);
+  truth_pub_ = nh.advertise<sign_hand::GroundTruth>("ground_truth", 50);
+  done_pub_ = pnh.advertise<std_msgs::Bool>("replay_done", 1, /*latch=*/true);
+}
+
+bool LeapMotionNode::waitForSubscribers() {
+  if (wait_for_subscribers_ <= 0) return true;
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(wait_timeout_);
+  while (ros::ok() && static_cast<int>(static_pub_.getNumSubscribers()) < wait_for_subscribers_) {
+    if (ros::WallTime::now() > deadline) {
+      ROS_WARN("leap_motion: only %u of %d subscribers after %.1f s; starting anyway",
+               static_pub_.getNumSubscribers(), wait_for_subscribers_, wait_timeout_);
+      return true;
+    }
+    ros::WallDuration(0.05).sleep();
+  }
+  return ros::ok();
+}
+
+void LeapMotionNode::publish(SourceEvent& ev) {
+  core::HandFrame& f = ev.frame;
+  const std::int64_t source_id = f.frame_id;
+  if (clock_) {
+    const double due = clock_->due(f.stamp, ros::Time::now().toSec());
+    const ros::Time due_time(due);
+    if (rate_ > 0.0) {
+      const ros::Duration wait = due_time - ros::Time::now();
+      if (wait > ros::Duration(0)) wait.sleep();
+    }
+    f.stamp = due;
+    f.frame_id = clock_->mapId(source_id);
+  } else {
+    f.stamp = ros::Time::now().toSec();  // live device: acquisition is now
+  }
+  if (ev.truth) {
+    const std::int64_t shift = f.frame_id - source_id;
+    ev.truth->first_frame_id += shift;
+    ev.truth->last_frame_id += shift;
+    ev.truth->header.stamp = ros::Time(f.stamp);
+    truth_pub_.publish(*ev.truth);
+  }
+  auto msg = boost::make_shared<sign_hand::HandFrame>();
+  toMsg(f, frame_id_, *msg);
+  static_pub_.publish(msg);
+  if (publish_dynamic_) dynamic_pub_.publish(msg);
+  ++published_;
+  if (!f.valid) ++invalid_;
+}
+
+void LeapMotionNode::finishRecording() {
+  ROS_INFO("leap_motion: end of recording after %lu frames (%lu invalid)",
+           static_cast<unsigned long>(published_), static_cast<unsigned long>(invalid_));
+  std_msgs::Bool done;
+  done.data = true;
+  done_pub_.publish(done);
+}
+
+int LeapMotionNode::run() {
+  if (!waitForSubscribers()) return 0;
+  if (start_delay_ > 0.0) ros::WallDuration(start_delay_).sleep();
+  bool announced_end = false;
+  while (ros::ok()) {
+    std::optional<SourceEvent> ev = source_->next(0.05);
+    if (ev) {
+      publish(*ev);
+    } else if (source_->finished()) {
+      if (loop_ && source_->rewind()) continue;
+      if (!announced_end) finishRecording();
+      announced_end = true;
+      ros::WallDuration(0.1).sleep();  // stay up (latched "done") until shut down
+    }
+    ros::spinOnce();
+    ROS_INFO_THROTTLE(30.0, "leap_motion: %lu frames published (%lu invalid)",
+                      static_cast<unsigned long>(published_), static_cast<unsigned long>(invalid_));
+  }
+  return 0;
+}
+
+}  // namespace sign_hand

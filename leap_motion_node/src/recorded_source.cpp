@@ -1,0 +1,97 @@
+#include "recorded_source.h"
+
+#include <algorithm>
+#include <map>
+#include <stdexcept>
+
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+
+#include "sign_hand/HandFrame.h"
+#include "sign_hand/data/frame_file.h"
+#include "sign_hand/ros/frame_conversion.h"
+
+namespace sign_hand {
+
+std::unique_ptr<RecordedSource> RecordedSource::fromBag(const std::string& path,
+                                                         const std::string& frame_topic,
+                                                         const std::string& truth_topic) {
+  auto src = std::make_unique<RecordedSource>();
+  rosbag::Bag bag;
+  try {
+    bag.open(path, rosbag::bagmode::Read);
+  } catch (const rosbag::BagException& e) {
+    throw std::runtime_error(path + ": cannot open bag: " + e.what());
+  }
+  // Ground truth first, keyed by the first frame of its span, so each span can ride on the
+  // frame it starts with.
+  std::map<std::int64_t, sign_hand::GroundTruth> truth_by_frame;
+  for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(truth_topic))) {
+    if (auto gt = m.instantiate<sign_hand::GroundTruth>()) truth_by_frame[gt->first_frame_id] = *gt;
+  }
+  std::size_t wrong_type = 0;
+  for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(frame_topic))) {
+    auto msg = m.instantiate<sign_hand::HandFrame>();
+    if (!msg) {
+      ++wrong_type;
+      continue;
+    }
+    SourceEvent ev;
+    fromMsg(*msg, ev.frame);
+    auto it = truth_by_frame.find(msg->leap_frame_id);
+    if (it != truth_by_frame.end()) ev.truth = it->second;
+    src->events_.push_back(std::move(ev));
+  }
+  if (src->events_.empty())
+    throw std::runtime_error(path + ": no sign_hand/HandFrame messages on topic '" + frame_topic + "'" +
+                             (wrong_type ? " (" + std::to_string(wrong_type) + " of another type)" : ""));
+  src->description_ = "bag " + path + " (" + std::to_string(src->events_.size()) + " frames on " +
+                      frame_topic + ", " + std::to_string(truth_by_frame.size()) + " ground-truth spans)";
+  return src;
+}
+
+std::unique_ptr<RecordedSource> RecordedSource::fromFrameFile(const std::string& path) {
+  auto src = std::make_unique<RecordedSource>();
+  core::FrameFileReadResult r;
+  try {
+    r = core::readFrameFile(path);
+  } catch (const core::FrameFileError& e) {
+    throw std::runtime_error(e.what());
+  }
+  src->dropped_rows_ = r.rows_dropped;
+  src->load_errors_ = r.errors;
+  // A frame file carries a label on every row: turn runs of equal labels into spans.
+  std::size_t i = 0;
+  while (i < r.frames.size()) {
+    std::size_t j = i;
+    while (j + 1 < r.frames.size() && r.frames[j + 1].label == r.frames[i].label &&
+           r.frames[j + 1].sample == r.frames[i].sample)
+      ++j;
+    for (std::size_t k = i; k <= j; ++k) {
+      SourceEvent ev;
+      ev.frame = r.frames[k].frame;
+      if (k == i) {
+        sign_hand::GroundTruth gt;
+        gt.header.stamp = ros::Time(std::max(0.0, ev.frame.stamp));
+        gt.first_frame_id = r.frames[i].frame.frame_id;
+        gt.last_frame_id = r.frames[j].frame.frame_id;
+        gt.label = r.frames[i].label;
+        gt.kind = gt.label.empty() ? sign_hand::GroundTruth::KIND_TRANSITION : sign_hand::GroundTruth::KIND_STATIC;
+        ev.truth = gt;
+      }
+      src->events_.push_back(std::move(ev));
+    }
+    i = j + 1;
+  }
+  if (src->events_.empty()) throw std::runtime_error(path + ": no readable frames");
+  src->description_ = "frame file " + path + " (" + std::to_string(src->events_.size()) + " frames, " +
+                      std::to_string(r.rows_dropped) + " rows dropped)";
+  return src;
+}
+
+std::optional<SourceEvent> RecordedSource::next(double /*timeout_s*/) {
+  if (cursor_ >= events_.size()) return std::nullopt;
+  return events_[cursor_++];
+}
+
+}  // namespace sign_hand

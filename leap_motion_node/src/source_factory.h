@@ -1,0 +1,15 @@
+// Builds the frame source named by ~source: "leapc" (the device), "replay" (~bag or
+// ~frame_file) or "simulator". Throws std::runtime_error with a message for the operator.
+#pragma once
+
+#include <memory>
+
+#include <ros/node_handle.h>
+
+#include "frame_source.h"
+
+namespace sign_hand {
+
+std::unique_ptr<FrameSource> makeFrameSource(ros::NodeHandle& pnh);
+
+}  // namespace sign_hand
