@@ -1,0 +1,70 @@
+// The interface every static-posture classifier implements (thesis 4.4: SVM now; k-NN, ANBC
+// and DTW-based classifiers later), and the one loader the nodes and tools call.
+//
+// A classifier is trained on a PostureDataset, predicts from one feature vector, and saves
+// itself to a model file (model_file.h) that records the feature it expects, so a model is
+// never fed a feature it was not trained on.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sign_hand/classify/prediction.h"
+
+namespace sign_hand::core {
+
+struct PostureDataset;
+
+// What the caller of loadPostureClassifier requires of a model; empty / 0 fields are not
+// checked. A mismatch throws ModelFileError naming the file and both values.
+struct ModelExpectation {
+  std::string feature_name;              // e.g. "thesis_distances_9d"
+  int feature_dimension = 0;             // e.g. 9
+  std::vector<std::string> class_names;  // exact names in order
+  int class_count = 0;                   // only the number of classes
+};
+
+class PostureClassifier {
+ public:
+  virtual ~PostureClassifier() = default;
+
+  // Model type as written to the model file ("svm_linear_ovo").
+  virtual std::string type() const = 0;
+  // Replaces any previous model. Throws std::invalid_argument for unusable data (empty,
+  // a class without samples, too many classes, non-finite values).
+  virtual void train(const PostureDataset& data) = 0;
+  // features: featureDimension() values of the model's feature. Does not allocate.
+  virtual Prediction predict(const double* features) const = 0;
+  // The label alone (no probabilities), for when only the class is needed; may differ from
+  // predict().label on near ties, as libsvm's vote and probability argmax do.
+  virtual int predictLabel(const double* features) const = 0;
+  // Writes the model file atomically (temporary file + rename).
+  virtual void save(const std::string& path) const = 0;
+
+  bool trained() const { return !class_names_.empty(); }
+  const std::vector<std::string>& classNames() const { return class_names_; }
+  int classCount() const { return static_cast<int>(class_names_.size()); }
+  const std::string& featureName() const { return feature_name_; }
+  int featureDimension() const { return feature_dimension_; }
+  const std::string& featureUnits() const { return feature_units_; }
+  // A prediction whose confidence is below this is flagged rejected (thesis 4.4.3: 0.8).
+  double rejectionThreshold() const { return rejection_threshold_; }
+  // Throws std::invalid_argument unless 0 <= threshold <= 1.
+  void setRejectionThreshold(double threshold);
+
+ protected:
+  std::vector<std::string> class_names_;
+  std::string feature_name_;
+  int feature_dimension_ = 0;
+  std::string feature_units_;
+  double rejection_threshold_ = 0.8;
+};
+
+// Reads any model file this package writes, dispatching on its type; checks it against
+// `expect`. Throws ModelFileError ("<file>:<line>: why") for unreadable, corrupt,
+// truncated or mismatched models.
+std::unique_ptr<PostureClassifier> loadPostureClassifier(const std::string& path,
+                                                         const ModelExpectation& expect = {});
+
+}  // namespace sign_hand::core

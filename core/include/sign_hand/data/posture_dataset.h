@@ -1,0 +1,79 @@
+// The static training pipeline of thesis 4.2-4.3: labelled frames from frame files in,
+// one feature vector per refined (averaged) frame out.
+//
+// Frames are grouped by (subject, label, position, sample), groups in order of first
+// appearance and frames in file order. Within a group, each frame
+//   1. must pass validateFrame (else dropped, counted per defect),
+//   2. must continue the stream in time (StreamOrder; else dropped as time_backwards),
+//   3. must be still: palm and fingertips under the velocity gate (thesis: 10 mm/s),
+// and the surviving frames are averaged in non-overlapping blocks (BlockAverager); each
+// block's average yields one feature vector. A group's last, incomplete block is discarded.
+//
+// Block size: the thesis averaged every 100 frames (2,000 frames -> 20 refined frames per
+// position). Our recordings hold about 240 frames per position, so the default is 10: it
+// keeps the thesis' jitter suppression at the scale the averaging needs (about 0.1 s of a
+// 100+ Hz stream) while leaving ~24 training vectors per position instead of 2.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "sign_hand/frame.h"
+#include "sign_hand/preprocess/frame_validation.h"
+
+namespace sign_hand::core {
+
+struct PostureDatasetOptions {
+  std::string feature = "thesis_distances_9d";  // makePostureFeature name
+  std::size_t block_size = 10;   // frames averaged into one training vector (thesis: 100)
+  double max_speed = 0.010;      // m/s, the static gate (thesis: 10 mm/s)
+  ValidationOptions validation;  // what validateFrame refuses
+};
+
+// A feature matrix with labels. Rows are row-major in `features` (size() * dimension).
+struct PostureDataset {
+  std::string feature_name;
+  std::string feature_units;
+  int dimension = 0;
+  std::vector<std::string> class_names;  // label index -> name
+  std::vector<double> features;
+  std::vector<int> labels;               // per row, index into class_names
+  std::vector<std::string> subjects;     // per row, who signed it
+
+  std::size_t size() const { return labels.size(); }
+  const double* row(std::size_t i) const { return features.data() + i * static_cast<std::size_t>(dimension); }
+  // Appends one row (dimension values).
+  void add(const double* feature, int label, const std::string& subject);
+  // Rows per class, indexed like class_names.
+  std::vector<std::size_t> classCounts() const;
+};
+
+// What the pipeline did with the frames it was given.
+struct PostureDatasetReport {
+  std::size_t frames_in = 0;
+  DefectCounter defects;               // invalid and out-of-order frames, per reason
+  std::size_t frames_unknown_label = 0;  // label not among the requested classes
+  std::size_t frames_moving = 0;       // failed the velocity gate
+  std::size_t frames_averaged = 0;     // went into a refined frame
+  std::size_t frames_incomplete_block = 0;  // a group's unfinished last block
+  std::size_t groups = 0;
+  std::size_t rows = 0;                // refined frames = feature vectors produced
+
+  std::string summary() const;  // one line, for tools' logs
+};
+
+// Orders class names "naturally": names that are integers first, numerically (0, 1, ..., 9,
+// 10), then the rest in byte order (A, B, C, ...). Duplicates are removed.
+std::vector<std::string> naturalClassOrder(std::vector<std::string> names);
+
+// Runs the pipeline. `class_names` fixes the classes and their order (frames of other labels
+// are dropped and counted); empty means every label present, in naturalClassOrder.
+// Unlabelled frames (label "") are always dropped as unknown. Throws std::invalid_argument
+// for an unknown feature name or a class name containing whitespace.
+PostureDataset buildPostureDataset(const std::vector<LabelledFrame>& frames,
+                                   const std::vector<std::string>& class_names = {},
+                                   const PostureDatasetOptions& options = {},
+                                   PostureDatasetReport* report = nullptr);
+
+}  // namespace sign_hand::core

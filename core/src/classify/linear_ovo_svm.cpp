@@ -1,0 +1,180 @@
+#include "sign_hand/classify/linear_ovo_svm.h"
+
+#include <svm.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "sign_hand/classify/feature_scaling.h"
+
+namespace sign_hand::core {
+namespace {
+
+constexpr int kMaxPairs = kMaxPostureClasses * (kMaxPostureClasses - 1) / 2;
+// libsvm's clamp of pairwise probabilities (svm_predict_probability).
+constexpr double kMinProb = 1e-7;
+// Beyond |A f + B| > 17 the sigmoid is below 4.2e-8 from 0 or 1, so libsvm's clamp returns
+// exactly kMinProb or 1 - kMinProb: the exp() can be skipped without changing a bit.
+constexpr double kSaturated = 17.0;
+
+// libsvm's sigmoid_predict followed by its clamp, same expression order.
+inline double pairwiseProbability(double decision, double a, double b) {
+  const double fApB = decision * a + b;
+  if (fApB >= kSaturated) return kMinProb;
+  if (fApB <= -kSaturated) return 1 - kMinProb;
+  const double s = fApB >= 0 ? std::exp(-fApB) / (1.0 + std::exp(-fApB)) : 1.0 / (1 + std::exp(fApB));
+  return std::min(std::max(s, kMinProb), 1 - kMinProb);
+}
+
+// libsvm 3.24 multiclass_probability (Wu, Lin and Weng, method 2) on flat k*k arrays; the
+// loops, their order and every expression are kept as in svm.cpp so the rounding matches.
+void multiclassProbability(int k, const double* r, double* p) {
+  double Q[kMaxPostureClasses * kMaxPostureClasses];
+  double Qp[kMaxPostureClasses];
+  const int max_iter = std::max(100, k);
+  const double eps = 0.005 / k;
+  for (int t = 0; t < k; ++t) {
+    p[t] = 1.0 / k;
+    double* Qt = Q + t * k;
+    Qt[t] = 0;
+    for (int j = 0; j < t; ++j) {
+      Qt[t] += r[j * k + t] * r[j * k + t];
+      Qt[j] = Q[j * k + t];
+    }
+    for (int j = t + 1; j < k; ++j) {
+      Qt[t] += r[j * k + t] * r[j * k + t];
+      Qt[j] = -r[j * k + t] * r[t * k + j];
+    }
+  }
+  for (int iter = 0; iter < max_iter; ++iter) {
+    // Stopping condition; Qp and pQp recomputed for numerical accuracy (as libsvm).
+    double pQp = 0;
+    for (int t = 0; t < k; ++t) {
+      const double* Qt = Q + t * k;
+      Qp[t] = 0;
+      for (int j = 0; j < k; ++j) Qp[t] += Qt[j] * p[j];
+      pQp += p[t] * Qp[t];
+    }
+    double max_error = 0;
+    for (int t = 0; t < k; ++t) {
+      const double error = std::fabs(Qp[t] - pQp);
+      if (error > max_error) max_error = error;
+    }
+    if (max_error < eps) break;
+    for (int t = 0; t < k; ++t) {
+      const double* Qt = Q + t * k;
+      const double diff = (-Qp[t] + pQp) / Qt[t];
+      p[t] += diff;
+      pQp = (pQp + diff * (diff * Qt[t] + 2 * Qp[t])) / (1 + diff) / (1 + diff);
+      for (int j = 0; j < k; ++j) {
+        Qp[j] = (Qp[j] + diff * Qt[j]) / (1 + diff);
+        p[j] /= (1 + diff);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+LinearOvoSvm::LinearOvoSvm(const svm_model& m, const FeatureScaling& scaling) {
+  if (m.param.svm_type != C_SVC || m.param.kernel_type != LINEAR)
+    throw std::invalid_argument("fast SVM: only C-SVC models with a linear kernel can be collapsed");
+  if (m.nr_class < 2 || m.nr_class > kMaxPostureClasses)
+    throw std::invalid_argument("fast SVM: " + std::to_string(m.nr_class) + " classes, supported 2.." +
+                                std::to_string(kMaxPostureClasses));
+  if (!m.probA || !m.probB) throw std::invalid_argument("fast SVM: the model has no probability information");
+  classes_ = m.nr_class;
+  dimension_ = scaling.dimension();
+  pairs_ = classes_ * (classes_ - 1) / 2;
+  class_index_.assign(m.label, m.label + classes_);
+  for (int c : class_index_)
+    if (c < 0 || c >= classes_) throw std::invalid_argument("fast SVM: libsvm labels must be class indices");
+
+  std::vector<int> start(classes_, 0);
+  for (int i = 1; i < classes_; ++i) start[i] = start[i - 1] + m.nSV[i - 1];
+
+  weight_.assign(static_cast<std::size_t>(dimension_) * pairs_, 0.0);
+  bias_.assign(pairs_, 0.0);
+  prob_a_.assign(m.probA, m.probA + pairs_);
+  prob_b_.assign(m.probB, m.probB + pairs_);
+  pair_first_.resize(pairs_);
+  pair_second_.resize(pairs_);
+
+  std::vector<double> w(dimension_);
+  auto addSupportVectors = [&](const double* coef, int first, int count) {
+    for (int s = first; s < first + count; ++s)
+      for (const svm_node* n = m.SV[s]; n->index != -1; ++n) {
+        if (n->index < 1 || n->index > dimension_)
+          throw std::invalid_argument("fast SVM: support vector index " + std::to_string(n->index) +
+                                      " outside the feature dimension");
+        w[n->index - 1] += coef[s] * n->value;
+      }
+  };
+  int p = 0;
+  for (int i = 0; i < classes_; ++i)
+    for (int j = i + 1; j < classes_; ++j, ++p) {
+      // svm_predict_values: class i's vectors weigh with sv_coef[j-1], class j's with sv_coef[i].
+      std::fill(w.begin(), w.end(), 0.0);
+      addSupportVectors(m.sv_coef[j - 1], start[i], m.nSV[i]);
+      addSupportVectors(m.sv_coef[i], start[j], m.nSV[j]);
+      double b = -m.rho[p];
+      for (int d = 0; d < dimension_; ++d) {
+        weight_[static_cast<std::size_t>(d) * pairs_ + p] = w[d] * scaling.gain(d);
+        b += w[d] * scaling.offset(d);
+      }
+      bias_[p] = b;
+      pair_first_[p] = i;
+      pair_second_[p] = j;
+    }
+}
+
+void LinearOvoSvm::decisionValues(const double* x, double* dec) const {
+  const int n = pairs_;
+  const double* b = bias_.data();
+  for (int p = 0; p < n; ++p) dec[p] = b[p];
+  for (int d = 0; d < dimension_; ++d) {
+    const double xd = x[d];
+    const double* w = weight_.data() + static_cast<std::size_t>(d) * n;
+    for (int p = 0; p < n; ++p) dec[p] += w[p] * xd;
+  }
+}
+
+int LinearOvoSvm::predictLabel(const double* x) const {
+  double dec[kMaxPairs];
+  decisionValues(x, dec);
+  int vote[kMaxPostureClasses] = {};
+  for (int p = 0; p < pairs_; ++p) ++vote[dec[p] > 0 ? pair_first_[p] : pair_second_[p]];
+  int best = 0;
+  for (int c = 1; c < classes_; ++c)
+    if (vote[c] > vote[best]) best = c;
+  return class_index_[best];
+}
+
+int LinearOvoSvm::predictProbability(const double* x, double* probability) const {
+  double dec[kMaxPairs];
+  decisionValues(x, dec);
+  const int k = classes_;
+  double p[kMaxPostureClasses];
+  if (k == 2) {
+    const double r01 = pairwiseProbability(dec[0], prob_a_[0], prob_b_[0]);
+    p[0] = r01;
+    p[1] = 1 - r01;
+  } else {
+    double r[kMaxPostureClasses * kMaxPostureClasses];
+    for (int q = 0; q < pairs_; ++q) {
+      const int i = pair_first_[q], j = pair_second_[q];
+      r[i * k + j] = pairwiseProbability(dec[q], prob_a_[q], prob_b_[q]);
+      r[j * k + i] = 1 - r[i * k + j];
+    }
+    multiclassProbability(k, r, p);
+  }
+  int best = 0;
+  for (int c = 1; c < k; ++c)
+    if (p[c] > p[best]) best = c;
+  for (int c = 0; c < k; ++c) probability[class_index_[c]] = p[c];
+  return class_index_[best];
+}
+
+}  // namespace sign_hand::core

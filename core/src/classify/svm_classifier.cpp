@@ -1,0 +1,322 @@
+#include "sign_hand/classify/svm_classifier.h"
+
+#include <svm.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <iterator>
+#include <sstream>
+#include <set>
+#include <stdexcept>
+
+#include "sign_hand/classify/model_file.h"
+#include "sign_hand/data/posture_dataset.h"
+
+namespace sign_hand::core {
+namespace {
+
+constexpr int kMaxFeatureDimension = 1024;
+
+void checkTrainingData(const PostureDataset& data) {
+  if (data.size() == 0) throw std::invalid_argument("SVM training: the dataset is empty");
+  if (data.dimension <= 0 || data.dimension > kMaxFeatureDimension)
+    throw std::invalid_argument("SVM training: feature dimension " + std::to_string(data.dimension) + " unsupported");
+  if (data.features.size() != data.size() * static_cast<std::size_t>(data.dimension))
+    throw std::invalid_argument("SVM training: feature matrix size does not match rows x dimension");
+  const int classes = static_cast<int>(data.class_names.size());
+  if (classes < 2 || classes > kMaxPostureClasses)
+    throw std::invalid_argument("SVM training: " + std::to_string(classes) + " classes; 2.." +
+                                std::to_string(kMaxPostureClasses) + " supported");
+  for (int l : data.labels)
+    if (l < 0 || l >= classes) throw std::invalid_argument("SVM training: label index " + std::to_string(l) + " out of range");
+  for (double v : data.features)
+    if (!std::isfinite(v)) throw std::invalid_argument("SVM training: non-finite feature value");
+  const std::vector<std::size_t> counts = data.classCounts();
+  std::string empty;
+  for (int c = 0; c < classes; ++c)
+    if (counts[c] == 0) empty += (empty.empty() ? "" : ", ") + data.class_names[c];
+  if (!empty.empty()) throw std::invalid_argument("SVM training: no samples for class(es) " + empty);
+}
+
+}  // namespace
+
+void PostureClassifier::setRejectionThreshold(double threshold) {
+  if (!(threshold >= 0.0 && threshold <= 1.0))
+    throw std::invalid_argument("rejection threshold must be within [0, 1]");
+  rejection_threshold_ = threshold;
+}
+
+SvmPostureClassifier::SvmPostureClassifier(SvmTrainingOptions options) : options_(options) {
+  if (!(options_.C > 0.0)) throw std::invalid_argument("SVM: C must be positive");
+  if (!(options_.tolerance > 0.0)) throw std::invalid_argument("SVM: tolerance must be positive");
+  if (!(options_.cache_mb > 0.0)) throw std::invalid_argument("SVM: cache size must be positive");
+  setRejectionThreshold(options_.rejection_threshold);
+}
+
+SvmPostureClassifier::~SvmPostureClassifier() = default;
+
+void SvmPostureClassifier::train(const PostureDataset& data) {
+  checkTrainingData(data);
+  const int dim = data.dimension;
+  const std::size_t n = data.size();
+  const FeatureScaling scaling = FeatureScaling::fit(data.features.data(), n, dim);
+
+  // libsvm's problem: scaled dense vectors (all dimensions, zeros kept).
+  std::vector<svm_node> x_space(n * static_cast<std::size_t>(dim + 1));
+  std::vector<svm_node*> x(n);
+  std::vector<double> y(n);
+  std::vector<double> scaled(dim);
+  for (std::size_t i = 0; i < n; ++i) {
+    scaling.apply(data.row(i), scaled.data());
+    x[i] = &x_space[i * (dim + 1)];
+    toLibsvmNodes(scaled.data(), dim, x[i]);
+    y[i] = data.labels[i];
+  }
+  svm_problem problem{};
+  problem.l = static_cast<int>(n);
+  problem.y = y.data();
+  problem.x = x.data();
+
+  svm_parameter param{};
+  param.svm_type = C_SVC;
+  param.kernel_type = LINEAR;
+  param.degree = 3;  // unused by the linear kernel; libsvm's defaults
+  param.gamma = 1.0 / dim;
+  param.coef0 = 0;
+  param.cache_size = options_.cache_mb;
+  param.eps = options_.tolerance;
+  param.C = options_.C;
+  param.nr_weight = 0;
+  param.shrinking = options_.shrinking ? 1 : 0;
+  param.probability = 1;
+  if (const char* error = svm_check_parameter(&problem, &param))
+    throw std::invalid_argument(std::string("SVM training: libsvm refuses the parameters: ") + error);
+
+  silenceLibsvm();
+  std::srand(options_.seed);
+  svm_model* trained = svm_train(&problem, &param);
+  if (!trained) throw std::runtime_error("SVM training: svm_train failed");
+  std::string text;
+  try {
+    text = libsvmModelText(*trained);
+  } catch (...) {
+    svm_free_and_destroy_model(&trained);
+    throw;
+  }
+  // The trained model points into x_space (free_sv = 0): free it while x_space lives.
+  svm_free_and_destroy_model(&trained);
+
+  scaling_ = scaling;
+  class_names_ = data.class_names;
+  feature_name_ = data.feature_name;
+  feature_dimension_ = dim;
+  feature_units_ = data.feature_units.empty() ? "unknown" : data.feature_units;
+  training_samples_ = n;
+  adoptLibsvmText(std::move(text), "<trained model>");
+}
+
+void SvmPostureClassifier::adoptLibsvmText(std::string text, const std::string& where) {
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    lines.push_back(text.substr(start, end - start));
+    start = end + 1;
+  }
+  LibsvmModelPtr model = parseLibsvmModel(lines, 1, where, feature_dimension_, classCount());
+  fast_ = LinearOvoSvm(*model, scaling_);
+  model_ = std::move(model);
+  libsvm_text_ = std::move(text);
+}
+
+Prediction SvmPostureClassifier::finish(int label, const double* probability) const {
+  Prediction p;
+  p.class_count = classCount();
+  for (int c = 0; c < p.class_count; ++c) p.probability[c] = probability[c];
+  p.label = label;
+  p.confidence = probability[label];
+  p.rejected = p.confidence < rejection_threshold_;
+  return p;
+}
+
+Prediction SvmPostureClassifier::predict(const double* features) const {
+  double probability[kMaxPostureClasses];
+  const int label = fast_.predictProbability(features, probability);
+  return finish(label, probability);
+}
+
+int SvmPostureClassifier::predictLabel(const double* features) const { return fast_.predictLabel(features); }
+
+Prediction SvmPostureClassifier::predictWithLibsvm(const double* features) const {
+  std::vector<double> scaled(feature_dimension_);
+  scaling_.apply(features, scaled.data());
+  std::vector<svm_node> nodes(feature_dimension_ + 1);
+  toLibsvmNodes(scaled.data(), feature_dimension_, nodes.data());
+  std::vector<double> estimates(classCount());
+  const int label = static_cast<int>(svm_predict_probability(model_.get(), nodes.data(), estimates.data()));
+  // libsvm lists probabilities in its own class order, model->label[i] naming each.
+  double probability[kMaxPostureClasses];
+  for (int i = 0; i < classCount(); ++i) probability[model_->label[i]] = estimates[i];
+  return finish(label, probability);
+}
+
+int SvmPostureClassifier::predictLabelWithLibsvm(const double* features) const {
+  std::vector<double> scaled(feature_dimension_);
+  scaling_.apply(features, scaled.data());
+  std::vector<svm_node> nodes(feature_dimension_ + 1);
+  toLibsvmNodes(scaled.data(), feature_dimension_, nodes.data());
+  return static_cast<int>(svm_predict(model_.get(), nodes.data()));
+}
+
+void SvmPostureClassifier::save(const std::string& path) const {
+  if (!trained()) throw std::logic_error("SVM: save() before train()");
+  ModelFileWriter w({"sign_hand static posture model: multi-class SVM (thesis 4.4.3)",
+                     "features are scaled to [lower, upper] with the training min/max, then fed to [libsvm]"});
+  w.beginSection("model");
+  w.add("type", kType);
+  w.beginSection("feature");
+  w.add("name", feature_name_);
+  w.addInteger("dimension", feature_dimension_);
+  w.add("units", feature_units_);
+  w.beginSection("classes");
+  w.addInteger("count", classCount());
+  w.add("names", class_names_);
+  w.beginSection("scaling");
+  w.addNumber("lower", FeatureScaling::kLower);
+  w.addNumber("upper", FeatureScaling::kUpper);
+  w.addNumbers("min", scaling_.min());
+  w.addNumbers("max", scaling_.max());
+  w.beginSection("rejection");
+  w.addNumber("threshold", rejection_threshold_);
+  w.beginSection("training");
+  w.add("svm_type", "c_svc");
+  w.add("kernel", "linear");
+  w.addNumber("C", options_.C);
+  w.addNumber("tolerance", options_.tolerance);
+  w.addNumber("cache_mb", options_.cache_mb);
+  w.addInteger("shrinking", options_.shrinking ? 1 : 0);
+  w.addInteger("probability", 1);
+  w.addInteger("seed", options_.seed);
+  w.addInteger("samples", static_cast<long long>(training_samples_));
+  w.addInteger("libsvm_version", LIBSVM_VERSION);
+  if (!provenance_.empty()) {
+    w.beginSection("provenance");
+    for (const auto& [key, value] : provenance_) {
+      std::istringstream words(value);
+      std::vector<std::string> v{std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
+      if (!v.empty()) w.add(key, v);
+    }
+  }
+  w.addRawSection("libsvm", libsvm_text_);
+  w.write(path);
+}
+
+std::unique_ptr<SvmPostureClassifier> SvmPostureClassifier::load(const std::string& path,
+                                                                 const ModelExpectation& expect) {
+  const ModelFileReader file = ModelFileReader::read(path, {"libsvm"});
+
+  const ModelSection& model = file.section("model");
+  const std::string type = model.word("type");
+  if (type != kType) model.fail(model.entry("type").line, "model type '" + type + "' is not " + kType);
+
+  const ModelSection& feature = file.section("feature");
+  const std::string feature_name = feature.word("name");
+  const int dim = static_cast<int>(feature.integer("dimension", 1, kMaxFeatureDimension));
+  const std::string units = feature.word("units");
+
+  const ModelSection& classes = file.section("classes");
+  const int count = static_cast<int>(classes.integer("count", 2, kMaxPostureClasses));
+  const std::vector<std::string> names = classes.words("names");
+  if (static_cast<int>(names.size()) != count)
+    classes.fail(classes.entry("names").line, "count is " + std::to_string(count) + " but " +
+                                                  std::to_string(names.size()) + " names are listed");
+  if (std::set<std::string>(names.begin(), names.end()).size() != names.size())
+    classes.fail(classes.entry("names").line, "a class name is listed twice");
+
+  const ModelSection& scaling = file.section("scaling");
+  if (scaling.number("lower") != FeatureScaling::kLower || scaling.number("upper") != FeatureScaling::kUpper)
+    scaling.fail(scaling.line(), "only scaling to [-1, 1] is supported");
+  std::vector<double> min = scaling.numbers("min", dim);
+  std::vector<double> max = scaling.numbers("max", dim);
+  for (int d = 0; d < dim; ++d)
+    if (min[d] > max[d]) scaling.fail(scaling.entry("max").line, "max < min for feature " + std::to_string(d + 1));
+
+  const ModelSection& rejection = file.section("rejection");
+  const double threshold = rejection.number("threshold");
+  if (threshold < 0.0 || threshold > 1.0)
+    rejection.fail(rejection.entry("threshold").line, "threshold must be within [0, 1]");
+
+  const ModelSection& training = file.section("training");
+  SvmTrainingOptions options;
+  options.C = training.number("C");
+  options.tolerance = training.number("tolerance");
+  options.cache_mb = training.number("cache_mb");
+  options.shrinking = training.integer("shrinking", 0, 1) != 0;
+  options.seed = static_cast<unsigned>(training.integer("seed", 0, 0xffffffffLL));
+  options.rejection_threshold = threshold;
+  if (!(options.C > 0.0) || !(options.tolerance > 0.0) || !(options.cache_mb > 0.0))
+    training.fail(training.line(), "C, tolerance and cache_mb must be positive");
+  const long long samples = training.integer("samples", 1, 1LL << 40);
+
+  // What the caller needs this model to be.
+  if (!expect.feature_name.empty() && expect.feature_name != feature_name)
+    feature.fail(feature.entry("name").line, "model was trained on feature '" + feature_name + "', expected '" +
+                                                 expect.feature_name + "'");
+  if (expect.feature_dimension > 0 && expect.feature_dimension != dim)
+    feature.fail(feature.entry("dimension").line, "model feature dimension " + std::to_string(dim) +
+                                                      ", expected " + std::to_string(expect.feature_dimension));
+  if (expect.class_count > 0 && expect.class_count != count)
+    classes.fail(classes.entry("count").line,
+                 "model has " + std::to_string(count) + " classes, expected " + std::to_string(expect.class_count));
+  if (!expect.class_names.empty() && expect.class_names != names) {
+    std::string want;
+    for (const std::string& n : expect.class_names) want += (want.empty() ? "" : " ") + n;
+    classes.fail(classes.entry("names").line, "model classes differ from the expected '" + want + "'");
+  }
+
+  auto out = std::make_unique<SvmPostureClassifier>(options);
+  out->class_names_ = names;
+  out->feature_name_ = feature_name;
+  out->feature_dimension_ = dim;
+  out->feature_units_ = units;
+  out->rejection_threshold_ = threshold;
+  out->training_samples_ = static_cast<std::size_t>(samples);
+  try {
+    out->scaling_ = FeatureScaling(min, max);
+  } catch (const std::invalid_argument& e) {
+    scaling.fail(scaling.line(), e.what());
+  }
+  if (file.has("provenance")) {
+    // Informational only (what it was trained from); read back in key order.
+    for (const auto& [key, entry] : file.section("provenance").entries()) {
+      std::string value;
+      for (const std::string& v : entry.values) value += (value.empty() ? "" : " ") + v;
+      if (!value.empty()) out->provenance_.emplace_back(key, value);
+    }
+  }
+
+  const ModelSection& libsvm = file.section("libsvm");
+  std::string text;
+  for (const std::string& l : libsvm.rawLines()) text += l + "\n";
+  LibsvmModelPtr parsed = parseLibsvmModel(libsvm.rawLines(), libsvm.rawFirstLine(), path, dim, count);
+  try {
+    out->fast_ = LinearOvoSvm(*parsed, out->scaling_);
+  } catch (const std::invalid_argument& e) {
+    libsvm.fail(libsvm.rawFirstLine(), e.what());
+  }
+  out->model_ = std::move(parsed);
+  out->libsvm_text_ = std::move(text);
+  return out;
+}
+
+std::unique_ptr<PostureClassifier> loadPostureClassifier(const std::string& path, const ModelExpectation& expect) {
+  const ModelFileReader file = ModelFileReader::read(path, {"libsvm"});
+  const ModelSection& model = file.section("model");
+  const std::string type = model.word("type");
+  if (type == SvmPostureClassifier::kType) return SvmPostureClassifier::load(path, expect);
+  model.fail(model.entry("type").line, "unknown model type '" + type + "' (known: " +
+                                           SvmPostureClassifier::kType + ")");
+}
+
+}  // namespace sign_hand::core

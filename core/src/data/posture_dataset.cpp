@@ -1,0 +1,144 @@
+#include "sign_hand/data/posture_dataset.h"
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <tuple>
+
+#include "sign_hand/features/posture_feature.h"
+#include "sign_hand/preprocess/frame_average.h"
+#include "sign_hand/preprocess/static_gate.h"
+
+namespace sign_hand::core {
+namespace {
+
+bool isInteger(const std::string& s) {
+  if (s.empty() || s.size() > 18) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+}
+
+bool hasSpace(const std::string& s) {
+  return s.empty() || std::any_of(s.begin(), s.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); });
+}
+
+}  // namespace
+
+void PostureDataset::add(const double* feature, int label, const std::string& subject) {
+  features.insert(features.end(), feature, feature + dimension);
+  labels.push_back(label);
+  subjects.push_back(subject);
+}
+
+std::vector<std::size_t> PostureDataset::classCounts() const {
+  std::vector<std::size_t> counts(class_names.size(), 0);
+  for (int l : labels)
+    if (l >= 0 && static_cast<std::size_t>(l) < counts.size()) ++counts[l];
+  return counts;
+}
+
+std::string PostureDatasetReport::summary() const {
+  return "frames=" + std::to_string(frames_in) + " groups=" + std::to_string(groups) +
+         " invalid(" + defects.summary() + ") unknown_label=" + std::to_string(frames_unknown_label) +
+         " moving=" + std::to_string(frames_moving) + " averaged=" + std::to_string(frames_averaged) +
+         " incomplete_block=" + std::to_string(frames_incomplete_block) + " rows=" + std::to_string(rows);
+}
+
+std::vector<std::string> naturalClassOrder(std::vector<std::string> names) {
+  std::sort(names.begin(), names.end(), [](const std::string& a, const std::string& b) {
+    const bool ia = isInteger(a), ib = isInteger(b);
+    if (ia != ib) return ia;
+    if (ia) {
+      const long long va = std::stoll(a), vb = std::stoll(b);
+      if (va != vb) return va < vb;
+    }
+    return a < b;
+  });
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  return names;
+}
+
+PostureDataset buildPostureDataset(const std::vector<LabelledFrame>& frames,
+                                   const std::vector<std::string>& class_names,
+                                   const PostureDatasetOptions& options, PostureDatasetReport* report) {
+  const std::unique_ptr<PostureFeature> feature = makePostureFeature(options.feature);
+  PostureDatasetReport local;
+  PostureDatasetReport& rep = report ? *report : local;
+  rep = PostureDatasetReport{};
+  rep.frames_in = frames.size();
+
+  PostureDataset out;
+  out.feature_name = feature->name();
+  out.feature_units = "m";  // every feature so far is a distance in metres
+  out.dimension = feature->dimension();
+  if (class_names.empty()) {
+    std::vector<std::string> present;
+    for (const LabelledFrame& f : frames)
+      if (!f.label.empty()) present.push_back(f.label);
+    out.class_names = naturalClassOrder(present);
+  } else {
+    out.class_names = class_names;
+  }
+  std::map<std::string, int> index;
+  for (std::size_t i = 0; i < out.class_names.size(); ++i) {
+    if (hasSpace(out.class_names[i]))
+      throw std::invalid_argument("class name '" + out.class_names[i] + "' is empty or contains whitespace");
+    if (!index.emplace(out.class_names[i], static_cast<int>(i)).second)
+      throw std::invalid_argument("class '" + out.class_names[i] + "' is listed twice");
+  }
+
+  // Group by (subject, label, position, sample), groups in order of first appearance.
+  using Key = std::tuple<std::string, std::string, std::string, int>;
+  std::map<Key, std::size_t> group_of;
+  std::vector<std::vector<const LabelledFrame*>> groups;
+  for (const LabelledFrame& f : frames) {
+    if (!index.count(f.label)) {
+      ++rep.frames_unknown_label;
+      continue;
+    }
+    const Key key{f.subject, f.label, f.position, f.sample};
+    auto [it, inserted] = group_of.emplace(key, groups.size());
+    if (inserted) groups.emplace_back();
+    groups[it->second].push_back(&f);
+  }
+  rep.groups = groups.size();
+
+  const StaticGate gate{options.max_speed};
+  std::vector<double> v(static_cast<std::size_t>(out.dimension));
+  for (const auto& group : groups) {
+    StreamOrder order;
+    BlockAverager averager(options.block_size);
+    std::size_t pending = 0;
+    const int label = index.at(group.front()->label);
+    const std::string& subject = group.front()->subject;
+    for (const LabelledFrame* lf : group) {
+      // Validation first: an invalid frame (a NaN stamp) must not become the stream's "last".
+      const FrameDefect defect = validateFrame(lf->frame, options.validation);
+      if (defect != FrameDefect::kNone) {
+        rep.defects.add(defect);
+        continue;
+      }
+      if (!order.accept(lf->frame)) {
+        rep.defects.add(FrameDefect::kTimeBackwards);
+        continue;
+      }
+      if (!gate.isStill(lf->frame)) {
+        ++rep.frames_moving;
+        continue;
+      }
+      ++pending;
+      if (const std::optional<HandFrame> refined = averager.add(lf->frame)) {
+        feature->compute(*refined, v.data());
+        out.add(v.data(), label, subject);
+        rep.frames_averaged += pending;
+        pending = 0;
+      }
+    }
+    rep.frames_incomplete_block += pending;
+  }
+  rep.rows = out.size();
+  return out;
+}
+
+}  // namespace sign_hand::core
