@@ -5,6 +5,11 @@
 // D_f2f^{i,i+1} = |P_fin^i - P_fin^{i+1}| (thumb-index, index-middle, middle-ring, ring-pinky),
 // in metres (the thesis used millimetres; the SVM's [-1,1] scaling makes the unit immaterial).
 //
+// "scaled_distances_9d" is the same nine distances divided by the hand's size: the skeletal
+// length of the middle finger (carpal -> MCP -> PIP -> DIP -> tip, summed bone by bone), which
+// does not change with posture. It makes the feature dimensionless, so a model trained on
+// adults still fits a child's hand (the thesis' millimetres grow with the hand).
+//
 // A model file records the feature's name and dimension, so a model is only ever fed the
 // feature it was trained on.
 #pragma once
@@ -39,6 +44,17 @@ class ThesisDistanceFeature : public PostureFeature {
   std::string name() const override { return kName; }
   int dimension() const override { return kDimension; }
   void compute(const HandFrame& frame, double* out) const override;
+};
+
+class ScaledDistanceFeature : public PostureFeature {
+ public:
+  static constexpr const char* kName = "scaled_distances_9d";
+  static constexpr int kDimension = 9;
+  std::string name() const override { return kName; }
+  int dimension() const override { return kDimension; }
+  void compute(const HandFrame& frame, double* out) const override;
+  // The hand-size measure, m (middle finger's summed bone lengths).
+  static double handSize(const HandFrame& frame);
 };
 
 // Names accepted by makePostureFeature (for parameter validation and help texts).

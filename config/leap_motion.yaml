@@ -1,0 +1,31 @@
+# leap_motion_node parameters (private namespace ~). Loaded by launch/replay.launch and
+# launch/lab.launch; launch arguments override source, bag and rate.
+
+# Where frames come from: "leapc" (the device through the Ultraleap SDK; needs a build that
+# found LeapC), "replay" (a recording: ~bag or ~frame_file) or "simulator" (the hand simulator).
+source: replay
+
+# --- replay ---
+bag: ""                       # rosbag with sign_hand/HandFrame messages (e.g. datasets/demo_hri.bag)
+frame_file: ""                # or a frame file (datasets/README.md); give exactly one of the two
+bag_topic: /hand_data_static  # topic holding the frames inside the bag
+truth_topic: /ground_truth    # topic holding sign_hand/GroundTruth spans inside the bag, if any
+rate: 1.0                     # 1 = real time, 2 = twice as fast, 0 = as fast as possible
+loop: false                   # start again at the end (ids keep increasing across loops)
+
+# --- leapc ---
+preferred_hand: any           # any, left or right: which hand to carry when several are seen
+
+# --- simulator ---
+sim_mode: hri                 # hri (human subject, HRI posture set) or rri (robot hand, RRI set)
+sim_seed: 1                   # the simulated signer and every random choice follow from it
+sim_subject: 100              # subject index (training sets use 0-9, test sets 10-19)
+sim_sequence: ""              # labels to sign in order, space separated; "" = random, forever
+
+# --- all sources ---
+frame_id: leap_hands          # header.frame_id: the Leap device frame (see msg/HandFrame.msg)
+publish_dynamic: false        # also publish every frame on /hand_data_dynamic (dynamic path)
+queue_size: 200               # publisher queue (frames)
+wait_for_subscribers: 0       # recordings: wait until this many nodes subscribe to /hand_data_static
+wait_timeout: 10.0            # s, then start anyway (with a warning)
+start_delay: 0.0              # s to wait after that, so every node has connected

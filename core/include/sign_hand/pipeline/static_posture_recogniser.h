@@ -1,0 +1,79 @@
+// The live static-posture chain of thesis 4.5, frame in, posture event out:
+//
+//   validate (4.2: drop invalid frames; NaN, zero vectors, missing fingers, time backwards)
+//   -> velocity gate (palm and fingertips below 10 mm/s)
+//   -> moving average over the last still frames (jitter of the distal phalanges)
+//   -> posture feature -> classifier (probabilities, rejection below 0.8)
+//   -> debouncer (one event per held posture)
+//
+// ROS-free: classifier_node is a thin wrapper over it, and the tests drive it directly.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sign_hand/classify/posture_classifier.h"
+#include "sign_hand/features/posture_feature.h"
+#include "sign_hand/frame.h"
+#include "sign_hand/postprocess/posture_debouncer.h"
+#include "sign_hand/preprocess/frame_average.h"
+#include "sign_hand/preprocess/frame_validation.h"
+#include "sign_hand/preprocess/static_gate.h"
+
+namespace sign_hand::core {
+
+struct StaticRecogniserOptions {
+  ValidationOptions validation;
+  StaticGate gate;              // max_speed 0.010 m/s
+  int average_window = 6;       // still frames averaged before classification (50 ms)
+  DebouncerOptions debounce;
+};
+
+struct RecognisedPosture {
+  std::string label;        // class name ("" when rejected)
+  int label_index = -1;
+  double confidence = 0.0;
+  bool rejected = false;
+  std::int64_t frame_id = 0;  // the frame that completed the recognition
+  double stamp = 0.0;         // its stamp, s
+};
+
+struct StaticRecogniserCounters {
+  std::uint64_t frames = 0;            // frames offered
+  DefectCounter defects;               // frames dropped by validation / ordering, per reason
+  std::uint64_t moving = 0;            // valid frames above the velocity gate
+  std::uint64_t classified = 0;        // averaged still frames given to the classifier
+  std::uint64_t rejected_answers = 0;  // of those, below the rejection threshold
+  std::uint64_t events = 0;            // accepted posture events
+  std::uint64_t rejected_events = 0;   // held-but-unrecognised events
+};
+
+class StaticPostureRecogniser {
+ public:
+  // Throws std::invalid_argument if the feature is not the one the classifier was trained on.
+  StaticPostureRecogniser(std::unique_ptr<PostureClassifier> classifier, const StaticRecogniserOptions& options);
+
+  std::optional<RecognisedPosture> process(const HandFrame& frame);
+  void reset();
+
+  const PostureClassifier& classifier() const { return *classifier_; }
+  const StaticRecogniserCounters& counters() const { return counters_; }
+  // The last per-frame answer (for diagnostics), if any frame has been classified.
+  const std::optional<Prediction>& lastAnswer() const { return last_answer_; }
+
+ private:
+  std::unique_ptr<PostureClassifier> classifier_;
+  std::unique_ptr<PostureFeature> feature_;
+  StaticRecogniserOptions options_;
+  StreamOrder order_;
+  SlidingAverager averager_;
+  PostureDebouncer debouncer_;
+  std::vector<double> features_;
+  std::optional<Prediction> last_answer_;
+  StaticRecogniserCounters counters_;
+};
+
+}  // namespace sign_hand::core

@@ -1,0 +1,78 @@
+#include "sign_hand/pipeline/static_posture_recogniser.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace sign_hand::core {
+
+StaticPostureRecogniser::StaticPostureRecogniser(std::unique_ptr<PostureClassifier> classifier,
+                                                 const StaticRecogniserOptions& options)
+    : classifier_(std::move(classifier)),
+      options_(options),
+      averager_(static_cast<std::size_t>(std::max(1, options.average_window))),
+      debouncer_(options.debounce) {
+  if (!classifier_ || !classifier_->trained()) throw std::invalid_argument("static recogniser needs a trained classifier");
+  feature_ = makePostureFeature(classifier_->featureName());
+  if (feature_->dimension() != classifier_->featureDimension())
+    throw std::invalid_argument("model feature '" + classifier_->featureName() + "' has dimension " +
+                                std::to_string(classifier_->featureDimension()) + ", the feature computes " +
+                                std::to_string(feature_->dimension()));
+  features_.resize(static_cast<std::size_t>(feature_->dimension()));
+}
+
+void StaticPostureRecogniser::reset() {
+  order_.reset();
+  averager_.reset();
+  debouncer_.reset();
+  last_answer_.reset();
+}
+
+std::optional<RecognisedPosture> StaticPostureRecogniser::process(const HandFrame& frame) {
+  ++counters_.frames;
+  FrameDefect defect = validateFrame(frame, options_.validation);
+  if (defect == FrameDefect::kNone && !order_.accept(frame)) defect = FrameDefect::kTimeBackwards;
+  if (defect != FrameDefect::kNone) {
+    counters_.defects.add(defect);
+    // An out-of-order frame says nothing about the hand; a missing hand breaks the hold.
+    if (defect != FrameDefect::kTimeBackwards) {
+      averager_.reset();
+      debouncer_.addGap(frame.stamp);
+    }
+    return std::nullopt;
+  }
+  if (!options_.gate.isStill(frame)) {
+    ++counters_.moving;
+    averager_.reset();
+    debouncer_.addGap(frame.stamp);
+    return std::nullopt;
+  }
+  std::optional<HandFrame> averaged = averager_.add(frame);
+  if (!averaged) return std::nullopt;
+
+  feature_->compute(*averaged, features_.data());
+  for (double v : features_) {
+    if (!std::isfinite(v)) {
+      counters_.defects.add(FrameDefect::kNonFinite);
+      return std::nullopt;
+    }
+  }
+  const Prediction p = classifier_->predict(features_.data());
+  last_answer_ = p;
+  ++counters_.classified;
+  if (p.rejected) ++counters_.rejected_answers;
+
+  std::optional<PostureEvent> ev = debouncer_.addAnswer(p.rejected ? -1 : p.label, p.confidence, frame.stamp);
+  if (!ev) return std::nullopt;
+  RecognisedPosture out;
+  out.rejected = ev->rejected;
+  out.label_index = ev->label;
+  out.label = ev->rejected ? std::string() : classifier_->classNames()[static_cast<std::size_t>(ev->label)];
+  out.confidence = ev->confidence;
+  out.frame_id = frame.frame_id;
+  out.stamp = frame.stamp;
+  if (out.rejected) ++counters_.rejected_events;
+  else ++counters_.events;
+  return out;
+}
+
+}  // namespace sign_hand::core
