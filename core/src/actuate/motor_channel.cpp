@@ -1,0 +1,176 @@
+#include "sign_hand/actuate/motor_channel.h"
+
+#include <cmath>
+#include <cstdio>
+#include <utility>
+
+#include "sign_hand/actuate/termios_serial_port.h"
+
+namespace sign_hand::core {
+namespace {
+
+std::unique_ptr<SerialPort> defaultPort(const MotorNodeConfig& config,
+                                        std::unique_ptr<SerialPort> port) {
+  if (port) return port;
+  return std::make_unique<TermiosSerialPort>(config.port, config.baud_rate);
+}
+
+std::string formatTargets(const std::vector<double>& targets) {
+  std::string out = "[";
+  char buf[16];
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    std::snprintf(buf, sizeof(buf), i ? ", %.2f" : "%.2f", targets[i]);
+    out += buf;
+  }
+  return out + "]";
+}
+
+}  // namespace
+
+MotorNodeConfig MotorNodeConfig::defaults(JointGroup group) {
+  MotorNodeConfig c;
+  c.group = group;
+  c.link.group = group;
+  c.port = group == JointGroup::kHand ? "/dev/ttyACM0" : "/dev/ttyACM1";
+  return c;
+}
+
+std::vector<MotorNodeConfig::Param> MotorNodeConfig::params() {
+  return {
+      {"port", &port},
+      {"baud_rate", &baud_rate},
+      {"ack_timeout", &link.ack_timeout},
+      {"retries", &link.retries},
+      {"write_timeout", &link.write_timeout},
+      {"reconnect_period", &link.reconnect_period},
+      {"reconnect_period_max", &link.reconnect_period_max},
+      {"heartbeat_period", &link.heartbeat_period},
+      {"enabled_on_start", &link.enabled_on_start},
+      {"status_period", &status_period},
+  };
+}
+
+std::vector<std::string> MotorNodeConfig::sanitize() {
+  const MotorNodeConfig d = defaults(group);
+  std::vector<std::string> warnings;
+  auto positive = [&](const char* name, double& value, double fallback) {
+    if (std::isfinite(value) && value > 0.0) return;
+    warnings.push_back(std::string("~") + name + " must be > 0; using " + std::to_string(fallback));
+    value = fallback;
+  };
+  positive("ack_timeout", link.ack_timeout, d.link.ack_timeout);
+  positive("write_timeout", link.write_timeout, d.link.write_timeout);
+  positive("reconnect_period", link.reconnect_period, d.link.reconnect_period);
+  if (!(link.reconnect_period_max >= link.reconnect_period)) {
+    warnings.push_back("~reconnect_period_max is below ~reconnect_period; using the latter");
+    link.reconnect_period_max = link.reconnect_period;
+  }
+  if (link.retries < 0) {
+    warnings.push_back("~retries must be >= 0; using 0");
+    link.retries = 0;
+  }
+  if (port.empty()) {
+    warnings.push_back("~port is empty; using " + d.port);
+    port = d.port;
+  }
+  link.group = group;
+  return warnings;
+}
+
+std::string predictionTopic(JointGroup group) {
+  return std::string("/position_") + jointGroupName(group);
+}
+
+std::string enableTopic(JointGroup group) {
+  return std::string("/enable_motors_") + jointGroupName(group);
+}
+
+MotorChannel::MotorChannel(MotorNodeConfig config, PoseTable poses,
+                           std::unique_ptr<SerialPort> port,
+                           MotorLink::WrittenCallback on_written, LogFn log, MotorLink::NowFn now)
+    : config_(std::move(config)),
+      poses_(std::move(poses)),
+      log_(log),
+      link_(defaultPort(config_, std::move(port)), config_.link, std::move(on_written), log,
+            std::move(now)) {}
+
+void MotorChannel::handlePrediction(const PredictionInput& p) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  ++stats_.predictions;
+  if (p.rejected) {
+    ++stats_.rejected;
+    return;
+  }
+  TargetCommand command;
+  command.source = CommandSource{p.label, p.stamp, p.source_frame_id};
+  const std::size_t expected = static_cast<std::size_t>(jointCount(config_.group));
+  if (!p.targets.empty()) {
+    if (p.targets.size() != expected) {
+      ++stats_.bad_target_count;
+      lock.unlock();
+      throttle_.log(log_, LogLevel::kError, "count",
+                    "manual command with " + std::to_string(p.targets.size()) +
+                        " targets ignored: the " + jointGroupName(config_.group) + " needs " +
+                        std::to_string(expected));
+      return;
+    }
+    command.targets = p.targets;
+    ++stats_.manual;
+    if (clampTargets(command.targets)) {
+      ++stats_.clamped;
+      lock.unlock();
+      throttle_.log(log_, LogLevel::kWarn, "clamp",
+                    "manual targets " + formatTargets(p.targets) + " clamped to " +
+                        formatTargets(command.targets));
+    }
+  } else {
+    std::optional<std::vector<double>> pose = poses_.lookup(p.label);
+    if (!pose) {
+      ++stats_.unknown_label;
+      lock.unlock();
+      throttle_.log(log_, LogLevel::kWarn, "unknown:" + p.label,
+                    "no " + std::string(jointGroupName(config_.group)) + " pose for label '" +
+                        p.label + "' (config/poses.yaml); nothing sent");
+      return;
+    }
+    command.targets = std::move(*pose);
+    ++stats_.from_pose;
+  }
+  if (lock.owns_lock()) lock.unlock();
+  link_.submit(std::move(command));
+}
+
+void MotorChannel::setEnabled(bool enabled) {
+  if (link_.enabled() != enabled && log_)
+    log_(LogLevel::kInfo, std::string(enabled ? "enabling" : "disabling") + " the " +
+                              jointGroupName(config_.group) + " motors");
+  link_.setEnabled(enabled);
+}
+
+ChannelStats MotorChannel::stats() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stats_;
+}
+
+std::string MotorChannel::statusLine() const {
+  const ChannelStats c = stats();
+  return std::string(link_.connected() ? "connected" : "NOT connected") + " to " +
+         link_.portName() + (link_.enabled() ? ", enabled" : ", disabled") + "; predictions " +
+         std::to_string(c.predictions) + " (rejected " + std::to_string(c.rejected) +
+         ", unknown label " + std::to_string(c.unknown_label) + ", manual " +
+         std::to_string(c.manual) + ", bad target count " + std::to_string(c.bad_target_count) +
+         "); link: " + formatStats(link_.stats());
+}
+
+std::string MotorChannel::summary() const {
+  const ChannelStats c = stats();
+  const MotorLinkStats l = link_.stats();
+  return std::string(jointGroupName(config_.group)) + " motor summary (" + link_.portName() +
+         "):\n  predictions " + std::to_string(c.predictions) + ": from pose " +
+         std::to_string(c.from_pose) + ", manual " + std::to_string(c.manual) + " (clamped " +
+         std::to_string(c.clamped) + "), rejected " + std::to_string(c.rejected) +
+         ", unknown label " + std::to_string(c.unknown_label) + ", bad target count " +
+         std::to_string(c.bad_target_count) + "\n  link: " + formatStats(l);
+}
+
+}  // namespace sign_hand::core
