@@ -252,6 +252,7 @@ ModelFileReader ModelFileReader::read(const std::string& path, const std::vector
     e.values.assign(w.begin() + 1, w.end());
     e.line = n;
     current->entries_.emplace(key, std::move(e));
+    current->keys_.push_back(key);
   }
   if (in.bad()) r.fail("read error");
   if (!ended) r.fail("truncated: no [end] line (the file ends at line " + std::to_string(n) + ")");

@@ -288,10 +288,11 @@ std::unique_ptr<SvmPostureClassifier> SvmPostureClassifier::load(const std::stri
     scaling.fail(scaling.line(), e.what());
   }
   if (file.has("provenance")) {
-    // Informational only (what it was trained from); read back in key order.
-    for (const auto& [key, entry] : file.section("provenance").entries()) {
+    // Informational only (what it was trained from), in the file's order.
+    const ModelSection& provenance = file.section("provenance");
+    for (const std::string& key : provenance.keys()) {
       std::string value;
-      for (const std::string& v : entry.values) value += (value.empty() ? "" : " ") + v;
+      for (const std::string& v : provenance.entry(key).values) value += (value.empty() ? "" : " ") + v;
       if (!value.empty()) out->provenance_.emplace_back(key, value);
     }
   }

@@ -45,7 +45,8 @@ class ModelSection {
   const std::string& name() const { return name_; }
   int line() const { return line_; }
   bool has(const std::string& key) const { return entries_.count(key) != 0; }
-  const std::map<std::string, Entry>& entries() const { return entries_; }
+  // Keys in the order the file lists them.
+  const std::vector<std::string>& keys() const { return keys_; }
 
   // Typed accessors; each throws ModelFileError naming file, line, section and key.
   const Entry& entry(const std::string& key) const;
@@ -69,6 +70,7 @@ class ModelSection {
   std::string name_;
   int line_;
   std::map<std::string, Entry> entries_;
+  std::vector<std::string> keys_;
   std::vector<std::string> raw_lines_;
   int raw_first_line_ = 0;
 };

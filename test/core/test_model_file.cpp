@@ -1,0 +1,236 @@
+// Model files: a saved model loads back predicting identically, and every kind of damage
+// (truncation, wrong magic or version, mismatched feature or classes, corrupted numbers, NaN,
+// empty files, random bytes) fails with a ModelFileError that names the file and the reason.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "sign_hand/classify/model_file.h"
+#include "sign_hand/classify/svm_classifier.h"
+#include "test_svm_synthetic.h"
+
+using namespace sign_hand::core;
+
+namespace {
+
+std::string tempPath(const std::string& name) { return ::testing::TempDir() + "sign_hand_" + name; }
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void writeAll(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+}
+
+// One trained model saved once, shared by the tests (training takes a moment).
+class ModelFileTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    data_ = new PostureDataset(test::syntheticDataset(4, 20, 0.5, 31));
+    svm_ = new SvmPostureClassifier();
+    svm_->setProvenance({{"train_files", "a.csv b.csv"}, {"block_size", "10"}});
+    svm_->train(*data_);
+    path_ = tempPath("good.model");
+    svm_->save(path_);
+    text_ = readAll(path_);
+  }
+  static void TearDownTestSuite() {
+    delete svm_;
+    delete data_;
+  }
+
+  // Writes `text` to a file, loads it, and returns the error message ("" if it loaded).
+  static std::string loadError(const std::string& name, const std::string& text, const ModelExpectation& expect = {}) {
+    const std::string path = tempPath(name);
+    writeAll(path, text);
+    try {
+      loadPostureClassifier(path, expect);
+    } catch (const ModelFileError& e) {
+      const std::string m = e.what();
+      EXPECT_EQ(m.rfind(path, 0), 0u) << "message does not start with the file name: " << m;
+      return m;
+    }
+    return "";
+  }
+
+  static std::string replaceLine(const std::string& text, const std::string& prefix, const std::string& line) {
+    const std::size_t at = text.find("\n" + prefix);
+    EXPECT_NE(at, std::string::npos) << prefix;
+    const std::size_t end = text.find('\n', at + 1);
+    return text.substr(0, at + 1) + line + text.substr(end);
+  }
+
+  static PostureDataset* data_;
+  static SvmPostureClassifier* svm_;
+  static std::string path_;
+  static std::string text_;
+};
+
+PostureDataset* ModelFileTest::data_ = nullptr;
+SvmPostureClassifier* ModelFileTest::svm_ = nullptr;
+std::string ModelFileTest::path_;
+std::string ModelFileTest::text_;
+
+#define EXPECT_ERROR_CONTAINS(message, fragment) \
+  EXPECT_NE((message).find(fragment), std::string::npos) << "message: " << (message)
+
+TEST_F(ModelFileTest, RoundTripPredictsIdentically) {
+  const std::unique_ptr<SvmPostureClassifier> loaded = SvmPostureClassifier::load(path_);
+  EXPECT_EQ(loaded->classNames(), svm_->classNames());
+  EXPECT_EQ(loaded->featureName(), svm_->featureName());
+  EXPECT_EQ(loaded->featureDimension(), 9);
+  EXPECT_EQ(loaded->featureUnits(), "m");
+  EXPECT_DOUBLE_EQ(loaded->rejectionThreshold(), 0.8);
+  EXPECT_EQ(loaded->trainingSamples(), data_->size());
+  EXPECT_EQ(loaded->scaling().min(), svm_->scaling().min());
+  EXPECT_EQ(loaded->scaling().max(), svm_->scaling().max());
+  ASSERT_EQ(loaded->provenance().size(), 2u);
+  for (const auto& q : test::randomQueries(*data_, 500, 32)) {
+    const Prediction a = svm_->predict(q.data()), b = loaded->predict(q.data());
+    ASSERT_EQ(a.label, b.label);
+    for (int c = 0; c < 4; ++c) ASSERT_EQ(a.probability[c], b.probability[c]);  // bit-identical
+    EXPECT_EQ(svm_->predictLabel(q.data()), loaded->predictLabel(q.data()));
+    const Prediction ref = loaded->predictWithLibsvm(q.data());
+    EXPECT_EQ(ref.label, b.label);
+  }
+  // Saving the loaded model reproduces the file byte for byte.
+  const std::string again = tempPath("again.model");
+  loaded->save(again);
+  EXPECT_EQ(readAll(again), text_);
+}
+
+TEST_F(ModelFileTest, GenericLoaderReturnsTheSvm) {
+  const std::unique_ptr<PostureClassifier> c =
+      loadPostureClassifier(path_, {"thesis_distances_9d", 9, svm_->classNames(), 4});
+  EXPECT_EQ(c->type(), "svm_linear_ovo");
+  EXPECT_EQ(c->predict(data_->row(0)).label, svm_->predict(data_->row(0)).label);
+}
+
+TEST_F(ModelFileTest, MissingAndEmptyFiles) {
+  EXPECT_THROW(loadPostureClassifier(tempPath("does_not_exist.model")), ModelFileError);
+  EXPECT_ERROR_CONTAINS(loadError("empty.model", ""), "empty");
+}
+
+TEST_F(ModelFileTest, TruncatedFilesAreDetected) {
+  // Cut anywhere: inside the header, a section, the libsvm block, or just before [end].
+  for (double fraction : {0.05, 0.3, 0.6, 0.9, 0.99}) {
+    const std::string cut = text_.substr(0, static_cast<std::size_t>(text_.size() * fraction));
+    const std::string m = loadError("truncated.model", cut);
+    EXPECT_FALSE(m.empty()) << "loaded a file cut at " << fraction;
+  }
+  const std::string no_end = text_.substr(0, text_.rfind("[end]"));
+  EXPECT_ERROR_CONTAINS(loadError("no_end.model", no_end), "truncated");
+}
+
+TEST_F(ModelFileTest, BadMagicAndVersion) {
+  EXPECT_ERROR_CONTAINS(loadError("magic.model", "grt_model 1" + text_.substr(text_.find('\n'))), "not a sign_hand model");
+  const std::string v2 = "sign_hand_model 2" + text_.substr(text_.find('\n'));
+  const std::string m = loadError("version.model", v2);
+  EXPECT_ERROR_CONTAINS(m, "unsupported model file version 2");
+  EXPECT_ERROR_CONTAINS(m, ":1:");  // line number
+  EXPECT_ERROR_CONTAINS(loadError("version_x.model", "sign_hand_model one" + text_.substr(text_.find('\n'))), "not an integer");
+}
+
+TEST_F(ModelFileTest, MissingSection) {
+  const std::size_t a = text_.find("[rejection]");
+  const std::size_t b = text_.find("[training]");
+  EXPECT_ERROR_CONTAINS(loadError("no_rejection.model", text_.substr(0, a) + text_.substr(b)), "missing section [rejection]");
+}
+
+TEST_F(ModelFileTest, FeatureAndClassMismatch) {
+  EXPECT_ERROR_CONTAINS(loadError("feat.model", text_, {"scaled_distances_9d", 0, {}, 0}), "expected 'scaled_distances_9d'");
+  EXPECT_ERROR_CONTAINS(loadError("dim.model", text_, {"", 12, {}, 0}), "expected 12");
+  EXPECT_ERROR_CONTAINS(loadError("count.model", text_, {"", 0, {}, 19}), "expected 19");
+  EXPECT_ERROR_CONTAINS(loadError("names.model", text_, {"", 0, {"c0", "c1", "c2", "x"}, 0}), "classes differ");
+  // Internally inconsistent files.
+  EXPECT_ERROR_CONTAINS(loadError("dim_inner.model", replaceLine(text_, "dimension", "dimension 8")), "needs 8 values");
+  EXPECT_ERROR_CONTAINS(loadError("count_inner.model", replaceLine(text_, "count", "count 5")), "count is 5");
+  const std::string m = loadError("names_inner.model", replaceLine(replaceLine(text_, "count", "count 3"), "names", "names c0 c1 c2"));
+  EXPECT_ERROR_CONTAINS(m, "nr_class");
+}
+
+TEST_F(ModelFileTest, CorruptedAndNonFiniteNumbers) {
+  std::string m = loadError("garbage.model", replaceLine(text_, "threshold", "threshold 0.8x"));
+  EXPECT_ERROR_CONTAINS(m, "not a finite number");
+  EXPECT_ERROR_CONTAINS(m, "[rejection]");
+  EXPECT_ERROR_CONTAINS(loadError("nan.model", replaceLine(text_, "threshold", "threshold nan")), "not a finite number");
+  EXPECT_ERROR_CONTAINS(loadError("inf.model", replaceLine(text_, "C ", "C inf")), "not a finite number");
+  EXPECT_ERROR_CONTAINS(loadError("range.model", replaceLine(text_, "threshold", "threshold 1.5")), "within [0, 1]");
+
+  // Inside the libsvm block: a rho value, a support vector coefficient, a feature index.
+  std::string rho = text_;
+  const std::size_t r = rho.find("\nrho ") + 5;
+  rho.replace(r, rho.find(' ', r) - r, "nan");
+  EXPECT_ERROR_CONTAINS(loadError("rho.model", rho), "[libsvm]");
+  const std::size_t sv = text_.find("\nSV\n") + 4;
+  std::string bad_coef = text_;
+  bad_coef.replace(sv, bad_coef.find(' ', sv) - sv, "1.0e");
+  m = loadError("coef.model", bad_coef);
+  EXPECT_ERROR_CONTAINS(m, "coefficient");
+  std::string bad_index = text_;
+  const std::size_t colon = bad_index.find("1:", sv);
+  bad_index.replace(colon, 2, "99:");
+  EXPECT_ERROR_CONTAINS(loadError("index.model", bad_index), "index 99");
+  std::string bad_scale = text_;
+  bad_scale = replaceLine(bad_scale, "min", "min 1 2 3 4 5 6 7 8 9");
+  EXPECT_ERROR_CONTAINS(loadError("minmax.model", bad_scale), "max < min");
+}
+
+TEST_F(ModelFileTest, RandomBytesNeverCrash) {
+  std::mt19937 rng(33);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::string bytes(1 + rng() % 2000, '\0');
+    for (char& c : bytes) c = static_cast<char>(rng() & 0xff);
+    if (trial % 2) bytes = text_.substr(0, rng() % text_.size()) + bytes;  // a plausible start
+    EXPECT_FALSE(loadError("random.model", bytes).empty()) << "trial " << trial;
+  }
+  // Single-byte corruptions of a good file: must either load or fail cleanly.
+  for (int trial = 0; trial < 300; ++trial) {
+    std::string t = text_;
+    t[rng() % t.size()] = static_cast<char>(rng() & 0xff);
+    loadError("flip.model", t);
+  }
+}
+
+TEST(ModelFileFormat, NumbersRoundTripExactly) {
+  for (double v : {0.1, -1.0 / 3.0, 1e-300, 6.02214076e23, 0.0, -0.0}) {
+    double back = 1.0;
+    ASSERT_TRUE(parseModelNumber(formatModelNumber(v), &back));
+    EXPECT_EQ(back, v);
+  }
+  double x = 0;
+  EXPECT_FALSE(parseModelNumber("nan", &x));
+  EXPECT_FALSE(parseModelNumber("inf", &x));
+  EXPECT_FALSE(parseModelNumber("1.5.2", &x));
+  EXPECT_FALSE(parseModelNumber("", &x));
+  EXPECT_TRUE(parseModelNumber("+2.5e+01", &x));
+  EXPECT_EQ(x, 25.0);
+}
+
+TEST(ModelFileFormat, DuplicateKeysAndStrayEntriesAreErrors) {
+  const std::string path = tempPath("dup.model");
+  writeAll(path, "sign_hand_model 1\n[a]\nk 1\nk 2\n[end]\n");
+  try {
+    ModelFileReader::read(path, {});
+    FAIL();
+  } catch (const ModelFileError& e) {
+    EXPECT_NE(std::string(e.what()).find(":4:"), std::string::npos) << e.what();
+  }
+  writeAll(path, "sign_hand_model 1\nk 1\n[end]\n");
+  EXPECT_THROW(ModelFileReader::read(path, {}), ModelFileError);
+  writeAll(path, "sign_hand_model 1\n[a]\n[a]\n[end]\n");
+  EXPECT_THROW(ModelFileReader::read(path, {}), ModelFileError);
+  writeAll(path, "sign_hand_model 1\n[raw]\nlines 3\nx\n[end]\n");
+  EXPECT_THROW(ModelFileReader::read(path, {"raw"}), ModelFileError);
+  writeAll(path, "sign_hand_model 1\n[a]\nk 1\n[end]\nmore\n");
+  EXPECT_THROW(ModelFileReader::read(path, {}), ModelFileError);
+}
+
+}  // namespace
