@@ -1,6 +1,7 @@
 // Wire protocol: CRC, encoding, and the streaming decoder under every kind of damage.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <random>
 #include <set>
