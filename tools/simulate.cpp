@@ -1,0 +1,300 @@
+// simulate: the hand simulator's command line. Writes static-posture frame files (training and
+// test sets) and session recordings (rosbags with ground truth) from the simulated Leap.
+// See --help, datasets/README.md and scripts/generate_datasets.sh.
+#include <rosbag/bag.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sign_hand/GroundTruth.h"
+#include "sign_hand/HandFrame.h"
+#include "sign_hand/data/frame_file.h"
+#include "sign_hand/ros/frame_conversion.h"
+#include "sign_hand/sim/hand_model.h"
+#include "sign_hand/sim/posture_library.h"
+#include "sign_hand/sim/random.h"
+#include "sign_hand/sim/session_simulator.h"
+#include "sign_hand/sim/static_dataset.h"
+
+namespace sim = sign_hand::core::sim;
+using sign_hand::core::LabelledFrame;
+
+namespace {
+
+const char* const kUsage = R"(usage:
+  simulate static  --out FILE.csv [--mode hri|rri] [--subjects N] [--first-subject K]
+                   [--frames-per-position F] [--recordings R] [--labels L,L,..]
+                   [--positions P,P,..] [--seed S] [--no-noise] [--urdf FILE]
+  simulate session --out FILE.bag [--csv FILE.csv] [--mode hri|rri] [--subject K]
+                   [--sequence all|shuffled|random|L,L,..] [--duration SECONDS]
+                   [--seed S] [--compression lz4|bz2|none] [--no-noise] [--urdf FILE]
+  simulate postures [--mode hri|rri]
+  simulate --help
+
+static    Every subject holds every posture at every position for F frames (120 fps) and
+          the frames go to a frame file (datasets/README.md). Defaults: --mode hri,
+          --subjects 10, --first-subject 0, --frames-per-position 240, --recordings 1,
+          all the mode's labels, positions centre up down left right (RRI: centre),
+          --seed 1. Subject K of a seed is always the same hand, so sets made with
+          disjoint subject ranges and one seed never share a signer.
+session   One subject (default 10: unseen by a s00-s09 training set) signs a sequence of
+          postures with natural transitions; written as a rosbag with /hand_data_static
+          (sign_hand/HandFrame, frame_id leap_hands) and /ground_truth (sign_hand/GroundTruth,
+          one message per span, at the span's first frame). Bag time = frame stamp, from
+          1000000000 s. --sequence all: the mode's postures once, in order (default);
+          shuffled: the same, seeded random order; random: random postures for --duration
+          seconds. --csv also writes the frames as a frame file (label = the span's
+          posture, "" in transitions; position "free"; sample = span index). Defaults:
+          --mode hri --seed 7 --compression lz4.
+postures  Lists the mode's postures and what they are.
+
+--no-noise  perfect tracking: no sensor noise, drift, jitter, dropouts or occlusion faults.
+--urdf      the hand model; default: human_hand.urdf found via $SIGN_HAND_URDF_DIR or the
+            sign_hand package on $ROS_PACKAGE_PATH (source the workspace's setup.bash).
+Exit status: 0 done, 1 failed (the message says why), 2 bad arguments.
+)";
+
+constexpr double kBagEpoch = 1.0e9;
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class Args {
+ public:
+  Args(int argc, char** argv, int first, const std::set<std::string>& valued, const std::set<std::string>& flags) {
+    for (int i = first; i < argc; ++i) {
+      const std::string a = argv[i];
+      if (flags.count(a)) {
+        values_[a] = "1";
+      } else if (valued.count(a)) {
+        if (i + 1 >= argc) throw UsageError("option " + a + " needs a value");
+        values_[a] = argv[++i];
+      } else {
+        throw UsageError("unknown argument '" + a + "'");
+      }
+    }
+  }
+  bool has(const std::string& k) const { return values_.count(k) > 0; }
+  std::string str(const std::string& k, const std::string& def = "") const {
+    auto it = values_.find(k);
+    return it == values_.end() ? def : it->second;
+  }
+  long long integer(const std::string& k, long long def, long long min) const {
+    if (!has(k)) return def;
+    const std::string v = str(k);
+    char* end = nullptr;
+    const long long n = std::strtoll(v.c_str(), &end, 10);
+    if (v.empty() || *end != '\0') throw UsageError("option " + k + ": not an integer '" + v + "'");
+    if (n < min) throw UsageError("option " + k + ": must be >= " + std::to_string(min) + ", got " + v);
+    return n;
+  }
+  double real(const std::string& k, double def) const {
+    if (!has(k)) return def;
+    const std::string v = str(k);
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    if (v.empty() || *end != '\0') throw UsageError("option " + k + ": not a number '" + v + "'");
+    return x;
+  }
+
+ private:
+  std::map<std::string, std::string> values_;
+};
+
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+sim::Mode modeArg(const Args& a, const std::string& def) {
+  try {
+    return sim::parseMode(a.str("--mode", def));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("option --mode: ") + e.what());
+  }
+}
+
+sim::HandModel loadModel(const Args& a) {
+  return sim::HandModel::load(a.has("--urdf") ? a.str("--urdf") : sim::findUrdf());
+}
+
+std::string requireOut(const Args& a) {
+  if (!a.has("--out")) throw UsageError("--out is required");
+  return a.str("--out");
+}
+
+int runStatic(int argc, char** argv) {
+  const Args a(argc, argv, 2,
+               {"--out", "--mode", "--subjects", "--first-subject", "--frames-per-position",
+                "--recordings", "--labels", "--positions", "--seed", "--urdf"},
+               {"--no-noise"});
+  sim::StaticDatasetConfig c;
+  c.mode = modeArg(a, "hri");
+  c.subjects = static_cast<int>(a.integer("--subjects", 10, 1));
+  c.first_subject = static_cast<int>(a.integer("--first-subject", 0, 0));
+  c.frames_per_position = static_cast<int>(a.integer("--frames-per-position", 240, 1));
+  c.recordings_per_position = static_cast<int>(a.integer("--recordings", 1, 1));
+  c.seed = static_cast<std::uint64_t>(a.integer("--seed", 1, 0));
+  c.labels = splitList(a.str("--labels"));
+  c.positions = splitList(a.str("--positions"));
+  c.tracking.enabled = !a.has("--no-noise");
+  const std::string out = requireOut(a);
+  try {
+    sim::datasetLabels(c);
+    sim::datasetPositions(c);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  const sim::HandModel model = loadModel(a);
+  const std::vector<LabelledFrame> frames = sim::generateStaticDataset(model, c);
+  sign_hand::core::writeFrameFile(out, frames, sim::describeDataset(c));
+  std::size_t invalid = 0;
+  for (const auto& f : frames) invalid += f.frame.valid ? 0 : 1;
+  std::printf("%s: %zu frames (%zu invalid), %d subject(s) %s..%s, mode %s, seed %llu\n", out.c_str(),
+              frames.size(), invalid, c.subjects, sim::subjectId(c.mode, c.first_subject).c_str(),
+              sim::subjectId(c.mode, c.first_subject + c.subjects - 1).c_str(), sim::modeName(c.mode),
+              static_cast<unsigned long long>(c.seed));
+  return 0;
+}
+
+sign_hand::GroundTruth toMsg(const sim::GroundTruthSpan& s) {
+  sign_hand::GroundTruth m;
+  m.header.stamp = ros::Time(s.first_stamp_s);
+  m.header.frame_id = "leap_hands";
+  m.first_frame_id = s.first_frame_id;
+  m.last_frame_id = s.last_frame_id;
+  m.label = s.label;
+  m.kind = static_cast<std::uint8_t>(s.kind);
+  return m;
+}
+
+int runSession(int argc, char** argv) {
+  const Args a(argc, argv, 2,
+               {"--out", "--csv", "--mode", "--subject", "--sequence", "--duration", "--seed",
+                "--compression", "--urdf"},
+               {"--no-noise"});
+  sim::SessionConfig c;
+  c.mode = modeArg(a, "hri");
+  c.seed = static_cast<std::uint64_t>(a.integer("--seed", 7, 0));
+  c.subject_index = static_cast<int>(a.integer("--subject", 10, 0));
+  c.tracking.enabled = !a.has("--no-noise");
+  c.start_stamp_s = kBagEpoch;
+  const std::string out = requireOut(a);
+  const std::string sequence = a.str("--sequence", "all");
+  double duration = -1.0;
+  if (sequence == "all" || sequence == "shuffled") {
+    c.sequence = sim::postureLabels(c.mode);
+    if (sequence == "shuffled") {
+      sim::Rng rng = sim::Rng::derive(c.seed, "session_order");
+      for (std::size_t i = c.sequence.size(); i > 1; --i)
+        std::swap(c.sequence[i - 1], c.sequence[static_cast<std::size_t>(rng.uniformInt(0, static_cast<int>(i) - 1))]);
+    }
+  } else if (sequence == "random") {
+    duration = a.real("--duration", -1.0);
+    if (!(duration > 0.0)) throw UsageError("--sequence random needs --duration SECONDS > 0");
+  } else {
+    c.sequence = splitList(sequence);
+    for (const auto& l : c.sequence)
+      if (!sim::hasPosture(c.mode, l))
+        throw UsageError("option --sequence: unknown " + std::string(sim::modeName(c.mode)) + " posture '" + l + "'");
+  }
+  if (a.has("--duration") && sequence != "random") throw UsageError("--duration only goes with --sequence random");
+  const std::string compression = a.str("--compression", "lz4");
+  rosbag::CompressionType ctype;
+  if (compression == "lz4") ctype = rosbag::compression::LZ4;
+  else if (compression == "bz2") ctype = rosbag::compression::BZ2;
+  else if (compression == "none") ctype = rosbag::compression::Uncompressed;
+  else throw UsageError("option --compression: expected lz4, bz2 or none, got '" + compression + "'");
+
+  const sim::HandModel model = loadModel(a);
+  sim::SessionSimulator session(model, c);
+  const std::int64_t random_frames = duration > 0.0 ? static_cast<std::int64_t>(duration * c.tracking.fps) : -1;
+
+  rosbag::Bag bag;
+  bag.open(out, rosbag::bagmode::Write);
+  bag.setCompression(ctype);
+  std::vector<LabelledFrame> rows;
+  std::int64_t frames = 0, invalid = 0, spans = 0;
+  while (random_frames < 0 ? !session.finished() : frames < random_frames) {
+    const sign_hand::core::HandFrame f = session.next();
+    const ros::Time t(f.stamp);
+    if (session.spanStarted()) {
+      bag.write("/ground_truth", t, toMsg(session.span()));
+      ++spans;
+    }
+    bag.write("/hand_data_static", t, sign_hand::toMsg(f, "leap_hands"));
+    ++frames;
+    invalid += f.valid ? 0 : 1;
+    if (a.has("--csv")) {
+      LabelledFrame lf;
+      lf.frame = f;
+      lf.subject = session.subject().id;
+      lf.label = session.span().kind == sim::GroundTruthSpan::Kind::kStatic ? session.span().label : "";
+      lf.position = "free";
+      lf.sample = static_cast<int>(spans - 1);
+      rows.push_back(std::move(lf));
+    }
+  }
+  bag.close();
+  std::string order;
+  for (const auto& l : c.sequence) order += (order.empty() ? "" : " ") + l;
+  if (a.has("--csv")) {
+    sign_hand::core::writeFrameFile(
+        a.str("--csv"), rows,
+        {"sign_hand simulated session (sign_hand::core::sim::SessionSimulator), mode " +
+             std::string(sim::modeName(c.mode)) + ", seed " + std::to_string(c.seed) + ", subject " +
+             session.subject().id,
+         "sequence: " + (order.empty() ? std::string("random") : order),
+         "label: the held posture, empty in transitions; position: free; sample: ground-truth span index",
+         "units: m, m/s, s (from 1000000000), unit vectors; Leap device frame (datasets/README.md)"});
+  }
+  std::printf("%s: %lld frames (%lld invalid), %lld spans, %.1f s, subject %s (%s hand), mode %s, seed %llu\n",
+              out.c_str(), static_cast<long long>(frames), static_cast<long long>(invalid),
+              static_cast<long long>(spans), frames / c.tracking.fps, session.subject().id.c_str(),
+              sign_hand::core::handSideName(session.subject().side), sim::modeName(c.mode),
+              static_cast<unsigned long long>(c.seed));
+  return 0;
+}
+
+int runPostures(int argc, char** argv) {
+  const Args a(argc, argv, 2, {"--mode"}, {});
+  const sim::Mode mode = modeArg(a, "hri");
+  for (const auto& label : sim::postureLabels(mode))
+    std::printf("%-2s %s\n", label.c_str(), sim::postureSpec(mode, label).description.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string cmd = argc > 1 ? argv[1] : "";
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  try {
+    if (cmd == "static") return runStatic(argc, argv);
+    if (cmd == "session") return runSession(argc, argv);
+    if (cmd == "postures") return runPostures(argc, argv);
+    throw UsageError(cmd.empty() ? "no subcommand" : "unknown subcommand '" + cmd + "'");
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "simulate: %s (simulate --help for usage)\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "simulate: %s\n", e.what());
+    return 1;
+  }
+}
