@@ -1,0 +1,51 @@
+# hand_motor_node parameters (private, ~). Loaded by launch/motors.launch; the launch file's
+# arguments (port, baud_rate, enabled_on_start) override the values here.
+#
+# Topics: subscribes /position_hand (sign_hand/Prediction) and /enable_motors_hand
+# (std_msgs/Bool); publishes ~commands_written (sign_hand/MotorCommand), one message per
+# finger-target frame written to the board. The pose table comes from config/poses.yaml
+# (~poses/hand). Protocol and timing: docs/serial_protocol.md.
+
+# Serial device of the hand's servo microcontroller. A symlink is fine and preferred on the lab
+# PC (/dev/serial/by-id/... survives re-plugging into another USB port); it is resolved again at
+# every reconnect. The servo emulator's default is /tmp/sign_hand_servo_hand.
+port: /dev/ttyACM0
+
+# Line rate, 8N1. One of 9600, 19200, 38400, 57600, 115200, 230400, 460800, 500000, 576000,
+# 921600, 1000000 ... 4000000; anything else is refused with an error at open. A native-USB
+# (CDC-ACM) board ignores it; a USB-serial bridge does not. At 115200 a 17-byte finger frame
+# plus its 9-byte ACK take ~2.3 ms on the wire.
+baud_rate: 115200
+
+# Seconds to wait for the board's ACK before retransmitting. Well above the round trip
+# (~2.3 ms on the wire plus the USB polling interval and the firmware's loop), well below
+# a posture's duration.
+ack_timeout: 0.1
+
+# Retransmissions after the first attempt when no ACK comes (or the board reports a bad CRC).
+# After the last one the frame is given up (counted, reported with acknowledged=false) and the
+# link probes the board with pings until it answers, then re-sends the current target.
+retries: 3
+
+# Seconds for one frame to leave the port. Only a board that stopped reading its USB endpoint
+# fills the output queue this long.
+write_timeout: 0.1
+
+# Seconds before the first attempt to reopen a missing or vanished port; doubles after each
+# failure up to reconnect_period_max. The node keeps running (and keeps the latest target)
+# while the port is absent.
+reconnect_period: 0.5
+reconnect_period_max: 5.0
+
+# Seconds of idle link before a ping frame; pings notice a dead or reset board between
+# postures. 0 turns them off (a vanished USB device is still noticed at once).
+heartbeat_period: 1.0
+
+# Torque state sent to the board at start-up and after every reconnect, until a message on
+# /enable_motors_hand changes it. While disabled, targets are remembered, not sent; the latest
+# goes out when the motors are enabled again.
+enabled_on_start: true
+
+# Seconds between status lines (connection, counters) in the log; 0 turns them off. A summary
+# is printed at shutdown regardless.
+status_period: 10.0

@@ -1,0 +1,64 @@
+<?xml version="1.0"?>
+<!-- The actuation end of the pipeline: hand_motor_node and wrist_motor_node, each driving one
+     servo board over USB serial (docs/serial_protocol.md), and with emulate:=true two
+     servo_emulator nodes standing in for the boards on pseudo-terminals.
+
+     Include it from a pipeline launch file, or run it alone and publish by hand:
+       roslaunch sign_hand motors.launch emulate:=true
+       rostopic pub -1 /position_hand sign_hand/Prediction '{label: "1"}'
+       rostopic pub -1 /position_wrist sign_hand/Prediction '{label: "C"}'
+       rostopic pub -1 /enable_motors_hand std_msgs/Bool false
+-->
+<launch>
+  <!-- Start two servo emulators and point the nodes at them instead of the real ports. -->
+  <arg name="emulate" default="false"/>
+  <!-- Real boards' serial devices (used unless emulate). -->
+  <arg name="hand_port" default="/dev/ttyACM0"/>
+  <arg name="wrist_port" default="/dev/ttyACM1"/>
+  <!-- Where the emulators link their pty slaves (used when emulate). Give unique paths when
+       several emulated graphs run on one machine (the rostest does). -->
+  <arg name="hand_link" default="/tmp/sign_hand_servo_hand"/>
+  <arg name="wrist_link" default="/tmp/sign_hand_servo_wrist"/>
+  <arg name="baud_rate" default="115200"/>
+  <!-- Torque on at start-up; /enable_motors_hand and /enable_motors_wrist switch it later. -->
+  <arg name="enabled_on_start" default="true"/>
+  <!-- Emulator fault injection: hang up after this many frames (0 = never), then return after
+       emulator_recreate_after seconds on a new pty (exercises the nodes' reconnect path). -->
+  <arg name="emulator_fail_after" default="0"/>
+  <arg name="emulator_recreate_after" default="1.0"/>
+  <!-- Where node output goes: screen or log. -->
+  <arg name="output" default="screen"/>
+
+  <group if="$(arg emulate)">
+    <node name="hand_servo_emulator" pkg="sign_hand" type="servo_emulator" output="$(arg output)">
+      <param name="kind" value="hand"/>
+      <param name="link" value="$(arg hand_link)"/>
+      <param name="fail_after" value="$(arg emulator_fail_after)"/>
+      <param name="recreate_after" value="$(arg emulator_recreate_after)"/>
+    </node>
+    <node name="wrist_servo_emulator" pkg="sign_hand" type="servo_emulator" output="$(arg output)">
+      <param name="kind" value="wrist"/>
+      <param name="link" value="$(arg wrist_link)"/>
+      <param name="fail_after" value="$(arg emulator_fail_after)"/>
+      <param name="recreate_after" value="$(arg emulator_recreate_after)"/>
+    </node>
+  </group>
+
+  <!-- Parameters: config/*_motor.yaml first, then the arguments above override them. -->
+  <node name="hand_motor_node" pkg="sign_hand" type="hand_motor_node" output="$(arg output)">
+    <rosparam command="load" file="$(find sign_hand)/config/hand_motor.yaml"/>
+    <rosparam command="load" file="$(find sign_hand)/config/poses.yaml" ns="poses"/>
+    <param name="port" value="$(arg hand_port)" unless="$(arg emulate)"/>
+    <param name="port" value="$(arg hand_link)" if="$(arg emulate)"/>
+    <param name="baud_rate" value="$(arg baud_rate)"/>
+    <param name="enabled_on_start" value="$(arg enabled_on_start)"/>
+  </node>
+  <node name="wrist_motor_node" pkg="sign_hand" type="wrist_motor_node" output="$(arg output)">
+    <rosparam command="load" file="$(find sign_hand)/config/wrist_motor.yaml"/>
+    <rosparam command="load" file="$(find sign_hand)/config/poses.yaml" ns="poses"/>
+    <param name="port" value="$(arg wrist_port)" unless="$(arg emulate)"/>
+    <param name="port" value="$(arg wrist_link)" if="$(arg emulate)"/>
+    <param name="baud_rate" value="$(arg baud_rate)"/>
+    <param name="enabled_on_start" value="$(arg enabled_on_start)"/>
+  </node>
+</launch>

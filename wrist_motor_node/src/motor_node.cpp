@@ -1,0 +1,1 @@
+../../hand_motor_node/src/motor_node.cpp
