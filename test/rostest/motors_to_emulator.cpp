@@ -1,0 +1,246 @@
+// Node-level test: Predictions and enable switches in, what the emulated boards accepted out.
+// The tests run in order and build on each other's state (one launch); every wait is a
+// generous deadline, never a timing assertion.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <functional>
+#include <mutex>
+#include <vector>
+
+#include <ros/ros.h>
+#include <std_msgs/Bool.h>
+
+#include "sign_hand/MotorCommand.h"
+#include "sign_hand/Prediction.h"
+
+namespace {
+
+using Targets = std::vector<float>;
+
+struct Topic {
+  std::mutex mutex;
+  std::vector<sign_hand::MotorCommand> messages;
+  void add(const sign_hand::MotorCommand& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    messages.push_back(m);
+  }
+  std::vector<sign_hand::MotorCommand> copy() {
+    std::lock_guard<std::mutex> lock(mutex);
+    return messages;
+  }
+  std::size_t size() {
+    std::lock_guard<std::mutex> lock(mutex);
+    return messages.size();
+  }
+};
+
+bool same(const Targets& a, const Targets& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (std::fabs(a[i] - b[i]) > 1e-4) return false;  // wire steps are 1e-4
+  return true;
+}
+
+std::string str(const Targets& t) {
+  std::string s = "[";
+  for (float v : t) s += std::to_string(v) + " ";
+  return s + "]";
+}
+
+bool waitFor(const std::function<bool()>& condition, double seconds = 20.0) {
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
+  while (ros::ok() && ros::WallTime::now() < end) {
+    if (condition()) return true;
+    ros::WallDuration(0.01).sleep();
+  }
+  return condition();
+}
+
+class MotorsToEmulator : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    ros::NodeHandle nh;
+    hand_pub_ = nh.advertise<sign_hand::Prediction>("/position_hand", 10);
+    wrist_pub_ = nh.advertise<sign_hand::Prediction>("/position_wrist", 10);
+    hand_enable_pub_ = nh.advertise<std_msgs::Bool>("/enable_motors_hand", 1);
+    wrist_enable_pub_ = nh.advertise<std_msgs::Bool>("/enable_motors_wrist", 1);
+    subs_.push_back(nh.subscribe("/hand_servo_emulator/received", 50, onHandReceived));
+    subs_.push_back(nh.subscribe("/wrist_servo_emulator/received", 50, onWristReceived));
+    subs_.push_back(nh.subscribe("/hand_motor_node/commands_written", 50, onHandWritten));
+    subs_.push_back(nh.subscribe("/hand_servo_emulator/enabled", 5, onHandEnabled));
+  }
+  static void TearDownTestSuite() {
+    subs_.clear();
+    hand_pub_.shutdown();
+    wrist_pub_.shutdown();
+    hand_enable_pub_.shutdown();
+    wrist_enable_pub_.shutdown();
+  }
+
+  void SetUp() override {
+    // Everyone is connected: the nodes to our publishers, the emulators to our subscribers.
+    ASSERT_TRUE(waitFor([] {
+      return hand_pub_.getNumSubscribers() > 0 && wrist_pub_.getNumSubscribers() > 0 &&
+             hand_enable_pub_.getNumSubscribers() > 0 && subs_[0].getNumPublishers() > 0 &&
+             subs_[1].getNumPublishers() > 0 && subs_[2].getNumPublishers() > 0;
+    }));
+  }
+
+  static void onHandReceived(const sign_hand::MotorCommand::ConstPtr& m) { hand_received_.add(*m); }
+  static void onWristReceived(const sign_hand::MotorCommand::ConstPtr& m) {
+    wrist_received_.add(*m);
+  }
+  static void onHandWritten(const sign_hand::MotorCommand::ConstPtr& m) { hand_written_.add(*m); }
+  static void onHandEnabled(const std_msgs::Bool::ConstPtr& m) { hand_board_enabled_ = m->data; }
+
+  static sign_hand::Prediction prediction(const std::string& label, bool rejected = false) {
+    sign_hand::Prediction p;
+    p.header.stamp = ros::Time::now();
+    p.source_frame_id = ++frame_id_;
+    p.label = label;
+    p.confidence = rejected ? 0.2f : 0.9f;
+    p.kind = sign_hand::Prediction::KIND_STATIC;
+    p.rejected = rejected;
+    return p;
+  }
+  static sign_hand::Prediction manual(const Targets& targets) {
+    sign_hand::Prediction p = prediction("");
+    p.kind = sign_hand::Prediction::KIND_MANUAL;
+    p.source_frame_id = -1;
+    p.targets = targets;
+    return p;
+  }
+
+  // Waits until `topic` has a message after index `from` with `targets`; returns its index.
+  static long waitForTargets(Topic& topic, std::size_t from, const Targets& targets) {
+    long found = -1;
+    waitFor([&] {
+      const auto msgs = topic.copy();
+      for (std::size_t i = from; i < msgs.size(); ++i)
+        if (same(msgs[i].targets, targets)) {
+          found = static_cast<long>(i);
+          return true;
+        }
+      return false;
+    });
+    return found;
+  }
+
+  static ros::Publisher hand_pub_, wrist_pub_, hand_enable_pub_, wrist_enable_pub_;
+  static std::vector<ros::Subscriber> subs_;
+  static Topic hand_received_, wrist_received_, hand_written_;
+  static std::atomic<bool> hand_board_enabled_;
+  static int frame_id_;
+};
+
+ros::Publisher MotorsToEmulator::hand_pub_, MotorsToEmulator::wrist_pub_,
+    MotorsToEmulator::hand_enable_pub_, MotorsToEmulator::wrist_enable_pub_;
+std::vector<ros::Subscriber> MotorsToEmulator::subs_;
+Topic MotorsToEmulator::hand_received_, MotorsToEmulator::wrist_received_,
+    MotorsToEmulator::hand_written_;
+std::atomic<bool> MotorsToEmulator::hand_board_enabled_{false};
+int MotorsToEmulator::frame_id_ = 100;
+
+}  // namespace
+
+TEST_F(MotorsToEmulator, DigitOneReachesBothBoardsAsInTheThesis) {
+  sign_hand::Prediction p = prediction("1");
+  p.header.stamp = ros::Time(1234.5);
+  p.source_frame_id = 42;
+  hand_pub_.publish(p);
+  wrist_pub_.publish(p);
+  const long h = waitForTargets(hand_received_, 0, {0, 1, 0, 0, 0});
+  ASSERT_GE(h, 0) << "hand board never got [0,1,0,0,0]";
+  EXPECT_TRUE(hand_received_.copy()[h].acknowledged);
+  EXPECT_TRUE(hand_received_.copy()[h].enabled);
+  ASSERT_GE(waitForTargets(wrist_received_, 0, {0.5}), 0) << "wrist board never got 0.5";
+
+  // The node's own record of the write carries the prediction's provenance.
+  const long w = waitForTargets(hand_written_, 0, {0, 1, 0, 0, 0});
+  ASSERT_GE(w, 0);
+  const sign_hand::MotorCommand written = hand_written_.copy()[w];
+  EXPECT_EQ(written.label, "1");
+  EXPECT_EQ(written.source_frame_id, 42);
+  EXPECT_DOUBLE_EQ(written.source_stamp.toSec(), 1234.5);
+  EXPECT_TRUE(written.acknowledged);
+  EXPECT_TRUE(written.enabled);
+  EXPECT_FALSE(written.header.stamp.isZero());
+  EXPECT_EQ(written.sequence, hand_received_.copy()[h].sequence);
+}
+
+TEST_F(MotorsToEmulator, LetterCTurnsTheWristToPlus45) {
+  const std::size_t hand_from = hand_received_.size();
+  const std::size_t wrist_from = wrist_received_.size();
+  hand_pub_.publish(prediction("C"));
+  wrist_pub_.publish(prediction("C"));
+  EXPECT_GE(waitForTargets(wrist_received_, wrist_from, {1.0}), 0);
+  EXPECT_GE(waitForTargets(hand_received_, hand_from, {0.5, 0.5, 0.5, 0.5, 0.5}), 0);
+}
+
+TEST_F(MotorsToEmulator, RejectedPredictionsAndUnknownLabelsMoveNothing) {
+  const std::size_t hand_from = hand_received_.size();
+  const std::size_t wrist_from = wrist_received_.size();
+  // Same-topic messages are handled in order, so once the marker after them arrives, anything
+  // they caused would have arrived first.
+  hand_pub_.publish(prediction("5", /*rejected=*/true));
+  hand_pub_.publish(prediction("no_such_posture"));
+  wrist_pub_.publish(prediction("X", /*rejected=*/true));
+  hand_pub_.publish(prediction("A"));
+  wrist_pub_.publish(prediction("L"));
+  ASSERT_GE(waitForTargets(hand_received_, hand_from, {0, 0, 0, 0, 0}), 0);
+  ASSERT_GE(waitForTargets(wrist_received_, wrist_from, {0.5}), 0);
+  const auto hand = hand_received_.copy();
+  const auto wrist = wrist_received_.copy();
+  ASSERT_EQ(hand.size(), hand_from + 1) << "something besides 'A' reached the hand board";
+  ASSERT_EQ(wrist.size(), wrist_from + 1) << "something besides 'L' reached the wrist board";
+}
+
+TEST_F(MotorsToEmulator, ManualTargetsAreClampedAndWrongCountsIgnored) {
+  std::size_t hand_from = hand_received_.size();
+  const std::size_t wrist_from = wrist_received_.size();
+  hand_pub_.publish(manual({0.2f, 0.4f, 0.6f, 0.8f, 1.3f}));
+  wrist_pub_.publish(manual({0.25f}));
+  const long h = waitForTargets(hand_received_, hand_from, {0.2f, 0.4f, 0.6f, 0.8f, 1.0f});
+  ASSERT_GE(h, 0);
+  ASSERT_GE(waitForTargets(wrist_received_, wrist_from, {0.25f}), 0);
+
+  hand_from = hand_received_.size();
+  hand_pub_.publish(manual({0.5f}));  // one value for five fingers: an operator error
+  hand_pub_.publish(prediction("Y"));
+  ASSERT_GE(waitForTargets(hand_received_, hand_from, {1, 0, 0, 0, 1}), 0);
+  EXPECT_EQ(hand_received_.size(), hand_from + 1);
+}
+
+TEST_F(MotorsToEmulator, DisabledHandHoldsThePostureUntilEnabled) {
+  ASSERT_TRUE(waitFor([] { return hand_board_enabled_.load(); }));
+  std_msgs::Bool off;
+  off.data = false;
+  hand_enable_pub_.publish(off);
+  ASSERT_TRUE(waitFor([] { return !hand_board_enabled_.load(); })) << "board never disabled";
+
+  const std::size_t hand_from = hand_received_.size();
+  hand_pub_.publish(prediction("5"));
+  // Give the node a moment to take "5" before the enable (the two topics are not ordered with
+  // respect to each other); either order must end with the hand open and enabled.
+  ros::WallDuration(0.5).sleep();
+  std_msgs::Bool on;
+  on.data = true;
+  hand_enable_pub_.publish(on);
+  const long h = waitForTargets(hand_received_, hand_from, {1, 1, 1, 1, 1});
+  ASSERT_GE(h, 0) << "the held posture was not sent after enabling";
+  EXPECT_TRUE(hand_received_.copy()[h].enabled);
+  EXPECT_TRUE(hand_board_enabled_.load());
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "motors_to_emulator_test");
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  const int result = RUN_ALL_TESTS();
+  spinner.stop();
+  ros::shutdown();
+  return result;
+}
