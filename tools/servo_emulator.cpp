@@ -11,6 +11,8 @@
 //                            board now holds, acknowledged = true, header.stamp = receive time)
 //           ~enabled         std_msgs/Bool, latched: torque state after each enable frame
 //   stdout  one line per accepted set/enable frame: "[servo_emulator hand] seq 12 fingers ..."
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <string>
 
@@ -27,6 +29,11 @@ using sign_hand::core::JointGroup;
 using sign_hand::core::LogLevel;
 using sign_hand::core::MessageType;
 
+// Our own SIGINT handler so the final statistics are logged before ros::shutdown() (after it,
+// rosconsole drops messages).
+std::atomic<bool> g_stop_requested{false};
+void requestStop(int) { g_stop_requested = true; }
+
 void rosLog(LogLevel level, const std::string& message) {
   switch (level) {
     case LogLevel::kDebug: ROS_DEBUG("%s", message.c_str()); break;
@@ -39,7 +46,9 @@ void rosLog(LogLevel level, const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "servo_emulator");
+  ros::init(argc, argv, "servo_emulator", ros::init_options::NoSigintHandler);
+  std::signal(SIGINT, requestStop);
+  std::signal(SIGTERM, requestStop);
   ros::NodeHandle pnh("~");
 
   sign_hand::core::ServoEmulatorConfig config;
@@ -95,12 +104,13 @@ int main(int argc, char** argv) {
                             : "";
   ROS_INFO("%semulating the %s board on %s%s", prefix.c_str(), kind.c_str(),
            config.link.c_str(), faults.c_str());
-  ros::spin();
+  while (ros::ok() && !g_stop_requested) ros::WallDuration(0.05).sleep();
   emulator.stop();
   const sign_hand::core::ServoBoardStats s = emulator.stats();
   ROS_INFO("%saccepted %zu, nacked %zu (bad crc %zu, bad length %zu, unknown type %zu, "
            "disabled %zu, bad value %zu), garbage bytes %zu, ptys %d",
            prefix.c_str(), s.accepted, s.nacked, s.bad_crc, s.bad_length, s.unknown_type,
            s.disabled, s.bad_value, s.garbage_bytes, emulator.generation());
+  ros::shutdown();
   return 0;
 }

@@ -7,6 +7,9 @@
 //          ~poses/<hand|wrist>/<label>  (config/poses.yaml)
 #include "motor_node.h"
 
+#include <atomic>
+#include <csignal>
+#include <cstdio>
 #include <map>
 #include <string>
 #include <variant>
@@ -21,6 +24,11 @@
 
 namespace sign_hand {
 namespace {
+
+// rosconsole drops messages once ros::shutdown() has run, which roscpp's own SIGINT handler
+// does before spin() returns; with our handler the summary is logged while ROS is still up.
+std::atomic<bool> g_stop_requested{false};
+void requestStop(int) { g_stop_requested = true; }
 
 void rosLog(core::LogLevel level, const std::string& message) {
   switch (level) {
@@ -96,7 +104,9 @@ core::PredictionInput fromMsg(const Prediction& msg) {
 }  // namespace
 
 int runMotorNode(int argc, char** argv, const char* node_name, core::JointGroup group) {
-  ros::init(argc, argv, node_name);
+  ros::init(argc, argv, node_name, ros::init_options::NoSigintHandler);
+  std::signal(SIGINT, requestStop);
+  std::signal(SIGTERM, requestStop);
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
 
@@ -131,9 +141,16 @@ int runMotorNode(int argc, char** argv, const char* node_name, core::JointGroup 
                                        });
 
   channel.start();
-  ros::spin();
+  ros::AsyncSpinner spinner(1);  // one thread: callbacks stay in order (they never block)
+  spinner.start();
+  while (ros::ok() && !g_stop_requested) ros::WallDuration(0.05).sleep();
+  spinner.stop();
   channel.stop();
-  ROS_INFO("%s", channel.summary().c_str());
+  if (ros::ok())
+    ROS_INFO("%s", channel.summary().c_str());
+  else  // shut down from outside (rosnode kill): rosconsole is gone
+    std::printf("%s\n", channel.summary().c_str());
+  ros::shutdown();
   return 0;
 }
 

@@ -154,7 +154,8 @@ ChannelStats MotorChannel::stats() const {
 
 std::string MotorChannel::statusLine() const {
   const ChannelStats c = stats();
-  return std::string(link_.connected() ? "connected" : "NOT connected") + " to " +
+  return std::string(jointGroupName(config_.group)) + ": " +
+         (link_.connected() ? "connected" : "NOT connected") + " to " +
          link_.portName() + (link_.enabled() ? ", enabled" : ", disabled") + "; predictions " +
          std::to_string(c.predictions) + " (rejected " + std::to_string(c.rejected) +
          ", unknown label " + std::to_string(c.unknown_label) + ", manual " +
