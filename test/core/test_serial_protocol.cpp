@@ -55,6 +55,24 @@ TEST(SerialProtocol, DigitOneFrameHasTheDocumentedBytes) {
   EXPECT_EQ(toHex(bytes).substr(0, 14), "A5 5A 07 01 0A");
 }
 
+TEST(SerialProtocol, ExamplesInTheSpecificationAreExact) {
+  // docs/serial_protocol.md, "Examples": keep the two in step.
+  EXPECT_EQ(toHex(fingersFrame(7)), "A5 5A 07 01 0A 00 00 10 27 00 00 00 00 00 00 A9 4A");
+  EXPECT_EQ(toHex(encodeFrame(makeSetTargets(12, JointGroup::kHand, {0.4, 0.45, 0.45, 0.45, 0.45}))),
+            "A5 5A 0C 01 0A A0 0F 94 11 94 11 94 11 94 11 EA 90");
+  EXPECT_EQ(toHex(encodeFrame(makeSetTargets(8, JointGroup::kWrist, {1.0}))),
+            "A5 5A 08 02 02 10 27 C7 DF");
+  EXPECT_EQ(toHex(encodeFrame(makeSetTargets(9, JointGroup::kWrist, {0.5}))),
+            "A5 5A 09 02 02 88 13 8A 1B");
+  EXPECT_EQ(toHex(encodeFrame(makeEnable(0, true))), "A5 5A 00 03 01 01 FE 80");
+  EXPECT_EQ(toHex(encodeFrame(makeEnable(1, false))), "A5 5A 01 03 01 00 98 15");
+  EXPECT_EQ(toHex(encodeFrame(makePing(10))), "A5 5A 0A 04 00 C7 99");
+  EXPECT_EQ(toHex(encodeFrame(makeAck(3, 7, kFlagEnabled))), "A5 5A 03 81 02 07 01 B3 84");
+  EXPECT_EQ(toHex(encodeFrame(makeNack(4, 7, NackError::kBadCrc))), "A5 5A 04 82 02 07 01 4F 8C");
+  EXPECT_EQ(toHex(encodeFrame(makeNack(5, 8, NackError::kDisabled))),
+            "A5 5A 05 82 02 08 04 A5 46");
+}
+
 TEST(SerialProtocol, WireValuesClampAndRoundTrip) {
   EXPECT_EQ(toWire(0.0), 0);
   EXPECT_EQ(toWire(1.0), kWireFullScale);
