@@ -20,8 +20,8 @@ struct TrackingParams {
   // deviation per axis at the reference distance on the device axis; it grows as
   // (distance / reference)^distance_exponent x (1 + off_axis_gain (angle / 45 deg)^2).
   double position_sd_m = 0.0012;
-  double position_noise_tau_s = 0.30;  // correlation time
-  double white_noise_sd_m = 0.00008;   // frame-to-frame, uncorrelated
+  double position_noise_tau_s = 0.60;  // correlation time
+  double white_noise_sd_m = 0.00002;   // frame-to-frame, uncorrelated
   double reference_distance_m = 0.35;
   double distance_exponent = 2.0;
   double off_axis_gain = 0.6;
@@ -31,9 +31,9 @@ struct TrackingParams {
   double joint_noise_share = 0.3;
 
   // --- The signer's own motion while "holding still" ------------------------------------
-  double drift_sd_m = 0.0025;          // slow wander of the palm
-  double drift_tau_s = 1.2;
-  double drift_rotation_sd_rad = 0.015;
+  double drift_sd_m = 0.0020;          // slow wander of the palm
+  double drift_tau_s = 2.0;
+  double drift_rotation_sd_rad = 0.010;
   double tremor_amplitude_m = 0.00005; // physiological tremor
   double tremor_frequency_hz = 9.0;
   // Now and then the signer re-positions the hand: a quick shift that breaks the velocity gate.
@@ -70,7 +70,7 @@ struct TrackingParams {
   double fault_ramp_s = 0.05;            // how fast the SDK's model jumps to the wrong finger
 
   // --- What the SDK derives ------------------------------------------------------------
-  double velocity_smoothing_s = 0.04;    // the SDK's velocity filter (exponential)
+  double velocity_smoothing_s = 0.06;    // the SDK's velocity filter (exponential)
   double extended_max_bend_deg = 60.0;   // a finger is "extended" below this total bend
   double confidence_noise_sd = 0.02;
 };
