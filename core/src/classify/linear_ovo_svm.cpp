@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <Eigen/Core>
+
 #include "sign_hand/classify/feature_scaling.h"
 
 namespace sign_hand::core {
@@ -19,24 +21,37 @@ constexpr double kMinProb = 1e-7;
 // exactly kMinProb or 1 - kMinProb: the exp() can be skipped without changing a bit.
 constexpr double kSaturated = 17.0;
 
-// libsvm's sigmoid_predict followed by its clamp, same expression order.
+// libsvm's sigmoid_predict followed by its clamp. exp() is evaluated once where libsvm's
+// expression names it twice; both calls return the same value, so the result is the same.
 inline double pairwiseProbability(double decision, double a, double b) {
   const double fApB = decision * a + b;
   if (fApB >= kSaturated) return kMinProb;
   if (fApB <= -kSaturated) return 1 - kMinProb;
-  const double s = fApB >= 0 ? std::exp(-fApB) / (1.0 + std::exp(-fApB)) : 1.0 / (1 + std::exp(fApB));
+  double s;
+  if (fApB >= 0) {
+    const double e = std::exp(-fApB);
+    s = e / (1.0 + e);
+  } else {
+    s = 1.0 / (1 + std::exp(fApB));
+  }
   return std::min(std::max(s, kMinProb), 1 - kMinProb);
 }
 
-// libsvm 3.24 multiclass_probability (Wu, Lin and Weng, method 2) on flat k*k arrays; the
-// loops, their order and every expression are kept as in svm.cpp so the rounding matches.
-void multiclassProbability(int k, const double* r, double* p) {
-  double Q[kMaxPostureClasses * kMaxPostureClasses];
-  double Qp[kMaxPostureClasses];
+// libsvm 3.24 multiclass_probability (Wu, Lin and Weng 2004, method 2) on flat k*k arrays:
+// the same initialisation, sweep order, stopping rule and iteration limit. Two deviations,
+// all at the rounding level (~1e-16 relative; the tests bound the total at 1e-9): the
+// products Q p are summed by Eigen's vectorised kernel rather than left to right, and the
+// divisions by Q[t][t] and by (1 + diff) are multiplications by reciprocals (libsvm's k^2
+// divisions per sweep dominated its cost). What remains is the sweep's serial dependency
+// (each class's step needs the previous one's result): ~k steps per sweep, 3-5 sweeps.
+void multiclassProbability(int k, const double* r, double* p_out) {
+  alignas(16) double Q[kMaxPostureClasses * kMaxPostureClasses];
+  alignas(16) double Qp_data[kMaxPostureClasses];
+  alignas(16) double p_data[kMaxPostureClasses];
   const int max_iter = std::max(100, k);
   const double eps = 0.005 / k;
   for (int t = 0; t < k; ++t) {
-    p[t] = 1.0 / k;
+    p_data[t] = 1.0 / k;
     double* Qt = Q + t * k;
     Qt[t] = 0;
     for (int j = 0; j < t; ++j) {
@@ -48,32 +63,38 @@ void multiclassProbability(int k, const double* r, double* p) {
       Qt[j] = -r[j * k + t] * r[t * k + j];
     }
   }
+  // The sweep divides by Q[t][t], which never changes: one reciprocal per class, up front,
+  // keeps a division off the sweep's serial dependency chain.
+  double inv_diag[kMaxPostureClasses];
+  for (int t = 0; t < k; ++t) inv_diag[t] = 1.0 / Q[t * k + t];
+  // Q is symmetric: row t is column t of the column-major map.
+  const Eigen::Map<const Eigen::MatrixXd> Qm(Q, k, k);
+  Eigen::Map<Eigen::VectorXd> Qp(Qp_data, k);
+  Eigen::Map<Eigen::VectorXd> p(p_data, k);
   for (int iter = 0; iter < max_iter; ++iter) {
     // Stopping condition; Qp and pQp recomputed for numerical accuracy (as libsvm).
+    Qp.noalias() = Qm * p;
     double pQp = 0;
-    for (int t = 0; t < k; ++t) {
-      const double* Qt = Q + t * k;
-      Qp[t] = 0;
-      for (int j = 0; j < k; ++j) Qp[t] += Qt[j] * p[j];
-      pQp += p[t] * Qp[t];
-    }
+    for (int t = 0; t < k; ++t) pQp += p_data[t] * Qp_data[t];
     double max_error = 0;
     for (int t = 0; t < k; ++t) {
-      const double error = std::fabs(Qp[t] - pQp);
+      const double error = std::fabs(Qp_data[t] - pQp);
       if (error > max_error) max_error = error;
     }
     if (max_error < eps) break;
     for (int t = 0; t < k; ++t) {
       const double* Qt = Q + t * k;
-      const double diff = (-Qp[t] + pQp) / Qt[t];
-      p[t] += diff;
-      pQp = (pQp + diff * (diff * Qt[t] + 2 * Qp[t])) / (1 + diff) / (1 + diff);
+      const double diff = (-Qp_data[t] + pQp) * inv_diag[t];
+      p_data[t] += diff;
+      const double inv = 1.0 / (1 + diff);
+      pQp = (pQp + diff * (diff * Qt[t] + 2 * Qp_data[t])) * inv * inv;
       for (int j = 0; j < k; ++j) {
-        Qp[j] = (Qp[j] + diff * Qt[j]) / (1 + diff);
-        p[j] /= (1 + diff);
+        Qp_data[j] = (Qp_data[j] + diff * Qt[j]) * inv;
+        p_data[j] *= inv;
       }
     }
   }
+  for (int t = 0; t < k; ++t) p_out[t] = p_data[t];
 }
 
 }  // namespace
@@ -131,21 +152,30 @@ LinearOvoSvm::LinearOvoSvm(const svm_model& m, const FeatureScaling& scaling) {
 }
 
 void LinearOvoSvm::decisionValues(const double* x, double* dec) const {
-  const int n = pairs_;
-  const double* b = bias_.data();
-  for (int p = 0; p < n; ++p) dec[p] = b[p];
-  for (int d = 0; d < dimension_; ++d) {
-    const double xd = x[d];
-    const double* w = weight_.data() + static_cast<std::size_t>(d) * n;
-    for (int p = 0; p < n; ++p) dec[p] += w[p] * xd;
-  }
+  // dec = W x + b with W pairs x dimension, column-major (= the dimension-major layout).
+  const Eigen::Map<const Eigen::MatrixXd> W(weight_.data(), pairs_, dimension_);
+  Eigen::Map<Eigen::VectorXd> out(dec, pairs_);
+  out = Eigen::Map<const Eigen::VectorXd>(bias_.data(), pairs_);
+  out.noalias() += W * Eigen::Map<const Eigen::VectorXd>(x, dimension_);
 }
 
 int LinearOvoSvm::predictLabel(const double* x) const {
-  double dec[kMaxPairs];
+  alignas(16) double dec[kMaxPairs];
   decisionValues(x, dec);
+  // svm_predict_values' vote: a positive decision votes for the pair's first class, anything
+  // else for the second. Pairs run (0,1), (0,2), ..., (1,2), ...: class i's own count stays
+  // in a register through its row instead of bouncing through memory.
   int vote[kMaxPostureClasses] = {};
-  for (int p = 0; p < pairs_; ++p) ++vote[dec[p] > 0 ? pair_first_[p] : pair_second_[p]];
+  int p = 0;
+  for (int i = 0; i < classes_; ++i) {
+    int vi = vote[i];
+    for (int j = i + 1; j < classes_; ++j, ++p) {
+      const int win = dec[p] > 0;
+      vi += win;
+      vote[j] += 1 - win;
+    }
+    vote[i] = vi;
+  }
   int best = 0;
   for (int c = 1; c < classes_; ++c)
     if (vote[c] > vote[best]) best = c;
@@ -153,7 +183,7 @@ int LinearOvoSvm::predictLabel(const double* x) const {
 }
 
 int LinearOvoSvm::predictProbability(const double* x, double* probability) const {
-  double dec[kMaxPairs];
+  alignas(16) double dec[kMaxPairs];
   decisionValues(x, dec);
   const int k = classes_;
   double p[kMaxPostureClasses];

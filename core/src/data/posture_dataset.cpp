@@ -23,6 +23,13 @@ bool hasSpace(const std::string& s) {
   return s.empty() || std::any_of(s.begin(), s.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); });
 }
 
+// PostureFeature does not carry units; the model file records them for the reader.
+std::string featureUnits(const std::string& feature) {
+  if (feature == "thesis_distances_9d") return "m";
+  if (feature == "scaled_distances_9d") return "hand_size";  // distances / middle-finger length
+  return "unknown";
+}
+
 }  // namespace
 
 void PostureDataset::add(const double* feature, int label, const std::string& subject) {
@@ -59,19 +66,15 @@ std::vector<std::string> naturalClassOrder(std::vector<std::string> names) {
   return names;
 }
 
-PostureDataset buildPostureDataset(const std::vector<LabelledFrame>& frames,
-                                   const std::vector<std::string>& class_names,
-                                   const PostureDatasetOptions& options, PostureDatasetReport* report) {
-  const std::unique_ptr<PostureFeature> feature = makePostureFeature(options.feature);
+RefinedPostureFrames refinePostureFrames(const std::vector<LabelledFrame>& frames,
+                                         const std::vector<std::string>& class_names,
+                                         const PostureDatasetOptions& options, PostureDatasetReport* report) {
   PostureDatasetReport local;
   PostureDatasetReport& rep = report ? *report : local;
   rep = PostureDatasetReport{};
   rep.frames_in = frames.size();
 
-  PostureDataset out;
-  out.feature_name = feature->name();
-  out.feature_units = "m";  // every feature so far is a distance in metres
-  out.dimension = feature->dimension();
+  RefinedPostureFrames out;
   if (class_names.empty()) {
     std::vector<std::string> present;
     for (const LabelledFrame& f : frames)
@@ -105,7 +108,6 @@ PostureDataset buildPostureDataset(const std::vector<LabelledFrame>& frames,
   rep.groups = groups.size();
 
   const StaticGate gate{options.max_speed};
-  std::vector<double> v(static_cast<std::size_t>(out.dimension));
   for (const auto& group : groups) {
     StreamOrder order;
     BlockAverager averager(options.block_size);
@@ -128,16 +130,35 @@ PostureDataset buildPostureDataset(const std::vector<LabelledFrame>& frames,
         continue;
       }
       ++pending;
-      if (const std::optional<HandFrame> refined = averager.add(lf->frame)) {
-        feature->compute(*refined, v.data());
-        out.add(v.data(), label, subject);
+      if (std::optional<HandFrame> refined = averager.add(lf->frame)) {
+        out.frames.push_back(std::move(*refined));
+        out.labels.push_back(label);
+        out.subjects.push_back(subject);
         rep.frames_averaged += pending;
         pending = 0;
       }
     }
     rep.frames_incomplete_block += pending;
   }
-  rep.rows = out.size();
+  rep.rows = out.frames.size();
+  return out;
+}
+
+PostureDataset buildPostureDataset(const std::vector<LabelledFrame>& frames,
+                                   const std::vector<std::string>& class_names,
+                                   const PostureDatasetOptions& options, PostureDatasetReport* report) {
+  const std::unique_ptr<PostureFeature> feature = makePostureFeature(options.feature);
+  const RefinedPostureFrames refined = refinePostureFrames(frames, class_names, options, report);
+  PostureDataset out;
+  out.feature_name = feature->name();
+  out.feature_units = featureUnits(feature->name());
+  out.dimension = feature->dimension();
+  out.class_names = refined.class_names;
+  out.features.resize(refined.frames.size() * static_cast<std::size_t>(out.dimension));
+  for (std::size_t i = 0; i < refined.frames.size(); ++i)
+    feature->compute(refined.frames[i], out.features.data() + i * static_cast<std::size_t>(out.dimension));
+  out.labels = refined.labels;
+  out.subjects = refined.subjects;
   return out;
 }
 

@@ -8,9 +8,10 @@
 // Probabilities then follow libsvm 3.24's svm_predict_probability step by step: Platt's
 // sigmoid per pair (sigmoid_predict, clamped to [1e-7, 1-1e-7]), the two-class shortcut,
 // and multiclass_probability (Wu, Lin and Weng 2004, method 2) with the same initialisation,
-// iteration order, stopping rule (max error < 0.005/k, at most max(100, k) iterations) and
-// arithmetic order, so results agree with libsvm to rounding (tests: within 1e-9). The label
-// path reproduces svm_predict's vote, ties going to the class libsvm lists first.
+// sweep order, stopping rule (max error < 0.005/k, at most max(100, k) iterations) and
+// expression order, divisions replaced by reciprocal multiplications, so results agree with
+// libsvm to rounding (tests: within 1e-9; measured ~1e-13). The label path reproduces
+// svm_predict's vote, ties going to the class libsvm lists first.
 // No allocation on either path: buffers are fixed-size on the stack (kMaxPostureClasses).
 #pragma once
 

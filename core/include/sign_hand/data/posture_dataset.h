@@ -67,6 +67,19 @@ struct PostureDatasetReport {
 // 10), then the rest in byte order (A, B, C, ...). Duplicates are removed.
 std::vector<std::string> naturalClassOrder(std::vector<std::string> names);
 
+// The pipeline up to the refined frames (before the feature): what the benchmark and any
+// feature experiments start from. Rows are in the order buildPostureDataset produces.
+struct RefinedPostureFrames {
+  std::vector<std::string> class_names;
+  std::vector<HandFrame> frames;      // one averaged frame per block
+  std::vector<int> labels;            // per frame, index into class_names
+  std::vector<std::string> subjects;  // per frame
+};
+RefinedPostureFrames refinePostureFrames(const std::vector<LabelledFrame>& frames,
+                                         const std::vector<std::string>& class_names = {},
+                                         const PostureDatasetOptions& options = {},
+                                         PostureDatasetReport* report = nullptr);
+
 // Runs the pipeline. `class_names` fixes the classes and their order (frames of other labels
 // are dropped and counted); empty means every label present, in naturalClassOrder.
 // Unlabelled frames (label "") are always dropped as unknown. Throws std::invalid_argument
