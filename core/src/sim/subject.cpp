@@ -47,7 +47,7 @@ SubjectParams makeHumanSubject(int index, std::uint64_t seed, double reference_h
   st.middle_coupling = rng.uniform(v.middle_coupling_min, v.middle_coupling_max);
   st.wrist_roll_offset_rad = rng.clampedNormal(0.0, v.wrist_roll_offset_sd_rad, 2.0 * v.wrist_roll_offset_sd_rad);
 
-  s.placement.distance_m = std::clamp(rng.normal(v.distance_mean_m, v.distance_sd_m), 0.28, 0.42);
+  s.placement.distance_m = std::clamp(rng.normal(v.distance_mean_m, v.distance_sd_m), v.distance_min_m, v.distance_max_m);
   return s;
 }
 

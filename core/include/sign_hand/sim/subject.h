@@ -83,7 +83,8 @@ struct SubjectVariation {
   double pinky_coupling_min = 0.05, pinky_coupling_max = 0.20;
   double middle_coupling_min = 0.03, middle_coupling_max = 0.12;
   double wrist_roll_offset_sd_rad = 0.08;
-  double distance_mean_m = 0.35, distance_sd_m = 0.025;
+  double distance_mean_m = 0.35, distance_sd_m = 0.015;  // thesis: "approximately 35 cm"
+  double distance_min_m = 0.31, distance_max_m = 0.39;
 };
 
 // "s" + two digits for humans ("s07"), "robot" + two digits for robot sessions.

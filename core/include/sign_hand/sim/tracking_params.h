@@ -53,7 +53,7 @@ struct TrackingParams {
   double dropout_mean_frames = 10.0;
   double edge_dropout_probability = 0.30;  // each of the recording's start and end
   double edge_window_s = 0.4;              // an edge run starts within this of the edge
-  double edge_dropout_mean_frames = 20.0;
+  double edge_dropout_mean_frames = 14.0;
 
   // --- Self-occlusion (thesis 3.3.2 "meaningless frames", 4.2) ---------------------------
   // A curled finger hidden behind others is, from time to time, reported at its neighbour's

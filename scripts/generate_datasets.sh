@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Regenerates the simulated datasets (datasets/README.md) with the built `simulate` tool:
+#   datasets/generated/   the full training and test sets and long sessions (git-ignored)
+#   datasets/             with --bundled: the small committed files (demo bags, sample file)
+# Every set has a fixed seed, so a run reproduces the same files byte for byte.
+#
+#   scripts/generate_datasets.sh [--bundled] [--only-bundled]
+#
+# Works standalone (builds the workspace if `simulate` is missing) or after
+# `source scripts/common.sh; sign_hand_setup`.
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+
+bundled=0
+full=1
+for arg in "$@"; do
+  case "$arg" in
+    --bundled) bundled=1 ;;
+    --only-bundled) bundled=1; full=0 ;;
+    -h|--help) sed -n '2,11p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "generate_datasets.sh: unknown argument '$arg' (try --help)" >&2; exit 2 ;;
+  esac
+done
+
+SIMULATE="$SIGN_HAND_WS/devel/lib/sign_hand/simulate"
+if [ ! -x "$SIMULATE" ]; then
+  sign_hand_setup
+else
+  set +u
+  # shellcheck disable=SC1091
+  source "$SIGN_HAND_WS/devel/setup.bash"
+  set -u
+fi
+# The tool finds urdf/human_hand.urdf here whatever ROS_PACKAGE_PATH says.
+export SIGN_HAND_URDF_DIR="$SIGN_HAND_ROOT/urdf"
+
+DATA="$SIGN_HAND_ROOT/datasets"
+OUT="$DATA/generated"
+
+if [ "$full" -eq 1 ]; then
+  mkdir -p "$OUT"
+  sign_hand_log "generating full sets into $OUT"
+  # Subjects s00-s09 train, s10-s19 test: a test signer's hand is never seen in training.
+  "$SIMULATE" static --mode hri --subjects 10 --first-subject 0  --frames-per-position 240 --seed 1 --out "$OUT/hri_train.csv"
+  "$SIMULATE" static --mode hri --subjects 10 --first-subject 10 --frames-per-position 120 --seed 1 --out "$OUT/hri_test.csv"
+  # The robot hand: sessions robot00-robot09 train, robot10-robot14 test (re-mounted between sessions).
+  "$SIMULATE" static --mode rri --subjects 10 --first-subject 0  --frames-per-position 240 --seed 1 --out "$OUT/rri_train.csv"
+  "$SIMULATE" static --mode rri --subjects 5  --first-subject 10 --frames-per-position 240 --seed 1 --out "$OUT/rri_test.csv"
+  # Long random sessions by unseen signers, for the live pipeline and the monitor.
+  "$SIMULATE" session --mode hri --subject 11 --sequence random --duration 120 --seed 21 --out "$OUT/session_hri_s11.bag" --csv "$OUT/session_hri_s11.csv"
+  "$SIMULATE" session --mode rri --subject 11 --sequence random --duration 120 --seed 21 --out "$OUT/session_rri_robot11.bag"
+fi
+
+if [ "$bundled" -eq 1 ]; then
+  sign_hand_log "regenerating the bundled files in $DATA"
+  "$SIMULATE" session --mode hri --subject 10 --sequence all --seed 7 --out "$DATA/demo_hri.bag"
+  "$SIMULATE" session --mode rri --subject 10 --sequence all --seed 7 --out "$DATA/demo_rri.bag"
+  "$SIMULATE" static --mode hri --subjects 1 --first-subject 10 --frames-per-position 8 --positions centre,up --seed 1 --out "$DATA/sample_hri.csv"
+fi
+sign_hand_log "datasets done"
