@@ -2,6 +2,8 @@
 // and the device vanishing.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -78,14 +80,30 @@ TEST_F(PtyFixture, BoardHangUpIsReportedAsDisconnect) {
   EXPECT_EQ(r.status, IoStatus::kDisconnected) << ioStatusName(r.status) << " " << r.error;
 }
 
-TEST_F(PtyFixture, ExclusiveAccessKeepsASecondDriverOut) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root ignores TIOCEXCL";
+TEST_F(PtyFixture, PortIsOpenedForExclusiveAccess) {
   TermiosSerialPort first(board_.slavePath(), 115200);
-  TermiosSerialPort second(board_.slavePath(), 115200);
   std::string error;
   ASSERT_TRUE(first.open(error)) << error;
-  EXPECT_FALSE(second.open(error));
-  EXPECT_NE(error.find("busy"), std::string::npos) << error;
+  if (::geteuid() == 0) {
+    // Root may open an exclusive tty anyway; read the flag instead (TIOCGEXCL, Linux 3.8+).
+    const int fd = ::open(board_.slavePath().c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
+    ASSERT_GE(fd, 0);
+    int exclusive = 0;
+    ASSERT_EQ(::ioctl(fd, TIOCGEXCL, &exclusive), 0);
+    EXPECT_NE(exclusive, 0);
+    ::close(fd);
+  } else {
+    TermiosSerialPort second(board_.slavePath(), 115200);
+    EXPECT_FALSE(second.open(error));
+    EXPECT_NE(error.find("busy"), std::string::npos) << error;
+  }
+  first.close();  // releases the flag for the next client
+  const int fd = ::open(board_.slavePath().c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
+  ASSERT_GE(fd, 0);
+  int exclusive = 1;
+  ASSERT_EQ(::ioctl(fd, TIOCGEXCL, &exclusive), 0);
+  EXPECT_EQ(exclusive, 0);
+  ::close(fd);
 }
 
 TEST(TermiosSerialPort, MissingDeviceFailsWithTheReason) {

@@ -70,6 +70,9 @@ class MotorsToEmulator : public ::testing::Test {
     subs_.push_back(nh.subscribe("/wrist_servo_emulator/received", 50, onWristReceived));
     subs_.push_back(nh.subscribe("/hand_motor_node/commands_written", 50, onHandWritten));
     subs_.push_back(nh.subscribe("/hand_servo_emulator/enabled", 5, onHandEnabled));
+    flaky_pub_ = nh.advertise<sign_hand::Prediction>("/flaky/position_hand", 10);
+    subs_.push_back(nh.subscribe("/flaky_servo_emulator/received", 50, onFlakyReceived));
+    subs_.push_back(nh.subscribe("/flaky_servo_emulator/enabled", 20, onFlakyEnabled));
   }
   static void TearDownTestSuite() {
     subs_.clear();
@@ -77,6 +80,7 @@ class MotorsToEmulator : public ::testing::Test {
     wrist_pub_.shutdown();
     hand_enable_pub_.shutdown();
     wrist_enable_pub_.shutdown();
+    flaky_pub_.shutdown();
   }
 
   void SetUp() override {
@@ -94,6 +98,13 @@ class MotorsToEmulator : public ::testing::Test {
   }
   static void onHandWritten(const sign_hand::MotorCommand::ConstPtr& m) { hand_written_.add(*m); }
   static void onHandEnabled(const std_msgs::Bool::ConstPtr& m) { hand_board_enabled_ = m->data; }
+  static void onFlakyReceived(const sign_hand::MotorCommand::ConstPtr& m) {
+    flaky_received_.add(*m);
+  }
+  // Each "enable on" is one (re)connection of the node to a (new) pty.
+  static void onFlakyEnabled(const std_msgs::Bool::ConstPtr& m) {
+    if (m->data) ++flaky_connections_;
+  }
 
   static sign_hand::Prediction prediction(const std::string& label, bool rejected = false) {
     sign_hand::Prediction p;
@@ -128,18 +139,21 @@ class MotorsToEmulator : public ::testing::Test {
     return found;
   }
 
-  static ros::Publisher hand_pub_, wrist_pub_, hand_enable_pub_, wrist_enable_pub_;
+  static ros::Publisher hand_pub_, wrist_pub_, hand_enable_pub_, wrist_enable_pub_, flaky_pub_;
   static std::vector<ros::Subscriber> subs_;
-  static Topic hand_received_, wrist_received_, hand_written_;
+  static Topic hand_received_, wrist_received_, hand_written_, flaky_received_;
+  static std::atomic<int> flaky_connections_;
   static std::atomic<bool> hand_board_enabled_;
   static int frame_id_;
 };
 
 ros::Publisher MotorsToEmulator::hand_pub_, MotorsToEmulator::wrist_pub_,
-    MotorsToEmulator::hand_enable_pub_, MotorsToEmulator::wrist_enable_pub_;
+    MotorsToEmulator::hand_enable_pub_, MotorsToEmulator::wrist_enable_pub_,
+    MotorsToEmulator::flaky_pub_;
 std::vector<ros::Subscriber> MotorsToEmulator::subs_;
 Topic MotorsToEmulator::hand_received_, MotorsToEmulator::wrist_received_,
-    MotorsToEmulator::hand_written_;
+    MotorsToEmulator::hand_written_, MotorsToEmulator::flaky_received_;
+std::atomic<int> MotorsToEmulator::flaky_connections_{0};
 std::atomic<bool> MotorsToEmulator::hand_board_enabled_{false};
 int MotorsToEmulator::frame_id_ = 100;
 
@@ -232,6 +246,22 @@ TEST_F(MotorsToEmulator, DisabledHandHoldsThePostureUntilEnabled) {
   ASSERT_GE(h, 0) << "the held posture was not sent after enabling";
   EXPECT_TRUE(hand_received_.copy()[h].enabled);
   EXPECT_TRUE(hand_board_enabled_.load());
+}
+
+TEST_F(MotorsToEmulator, NodeSurvivesABoardThatKeepsHangingUp) {
+  ASSERT_TRUE(waitFor([] { return flaky_pub_.getNumSubscribers() > 0; }));
+  // Each posture must get through although the board drops the line every 4 frames; the node
+  // reconnects and re-sends the current target each time.
+  const std::vector<std::pair<std::string, Targets>> postures = {
+      {"1", {0, 1, 0, 0, 0}}, {"2", {0, 1, 1, 0, 0}}, {"3", {1, 1, 1, 0, 0}},
+      {"4", {0, 1, 1, 1, 1}}, {"5", {1, 1, 1, 1, 1}}, {"Y", {1, 0, 0, 0, 1}}};
+  for (const auto& [label, targets] : postures) {
+    const std::size_t from = flaky_received_.size();
+    flaky_pub_.publish(prediction(label));
+    ASSERT_GE(waitForTargets(flaky_received_, from, targets), 0)
+        << "'" << label << "' never reached the flaky board";
+  }
+  EXPECT_GE(flaky_connections_.load(), 2) << "the board never hung up: nothing was tested";
 }
 
 int main(int argc, char** argv) {
