@@ -94,50 +94,58 @@ MotorChannel::MotorChannel(MotorNodeConfig config, PoseTable poses,
       link_(defaultPort(config_, std::move(port)), config_.link, std::move(on_written), log,
             std::move(now)) {}
 
-void MotorChannel::handlePrediction(const PredictionInput& p) {
-  std::unique_lock<std::mutex> lock(mutex_);
+std::optional<TargetCommand> MotorChannel::resolveLocked(const PredictionInput& p,
+                                                         std::optional<Problem>& problem) {
   ++stats_.predictions;
   if (p.rejected) {
     ++stats_.rejected;
-    return;
+    return std::nullopt;
   }
   TargetCommand command;
   command.source = CommandSource{p.label, p.stamp, p.source_frame_id};
-  const std::size_t expected = static_cast<std::size_t>(jointCount(config_.group));
-  if (!p.targets.empty()) {
-    if (p.targets.size() != expected) {
-      ++stats_.bad_target_count;
-      lock.unlock();
-      throttle_.log(log_, LogLevel::kError, "count",
-                    "manual command with " + std::to_string(p.targets.size()) +
-                        " targets ignored: the " + jointGroupName(config_.group) + " needs " +
-                        std::to_string(expected));
-      return;
-    }
-    command.targets = p.targets;
-    ++stats_.manual;
-    if (clampTargets(command.targets)) {
-      ++stats_.clamped;
-      lock.unlock();
-      throttle_.log(log_, LogLevel::kWarn, "clamp",
-                    "manual targets " + formatTargets(p.targets) + " clamped to " +
-                        formatTargets(command.targets));
-    }
-  } else {
+  if (p.targets.empty()) {
     std::optional<std::vector<double>> pose = poses_.lookup(p.label);
     if (!pose) {
       ++stats_.unknown_label;
-      lock.unlock();
-      throttle_.log(log_, LogLevel::kWarn, "unknown:" + p.label,
-                    "no " + std::string(jointGroupName(config_.group)) + " pose for label '" +
-                        p.label + "' (config/poses.yaml); nothing sent");
-      return;
+      problem = Problem{LogLevel::kWarn, "unknown:" + p.label,
+                        "no " + std::string(jointGroupName(config_.group)) +
+                            " pose for label '" + p.label + "' (config/poses.yaml); nothing sent"};
+      return std::nullopt;
     }
-    command.targets = std::move(*pose);
     ++stats_.from_pose;
+    command.targets = std::move(*pose);
+    return command;
   }
-  if (lock.owns_lock()) lock.unlock();
-  link_.submit(std::move(command));
+  const std::size_t expected = static_cast<std::size_t>(jointCount(config_.group));
+  if (p.targets.size() != expected) {
+    ++stats_.bad_target_count;
+    problem = Problem{LogLevel::kError, "count",
+                      "manual command with " + std::to_string(p.targets.size()) +
+                          " targets ignored: the " + jointGroupName(config_.group) + " needs " +
+                          std::to_string(expected)};
+    return std::nullopt;
+  }
+  ++stats_.manual;
+  command.targets = p.targets;
+  if (clampTargets(command.targets)) {
+    ++stats_.clamped;
+    problem = Problem{LogLevel::kWarn, "clamp",
+                      "manual targets " + formatTargets(p.targets) + " clamped to " +
+                          formatTargets(command.targets)};
+  }
+  return command;
+}
+
+void MotorChannel::handlePrediction(const PredictionInput& prediction) {
+  std::optional<Problem> problem;
+  std::optional<TargetCommand> command;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    command = resolveLocked(prediction, problem);
+  }
+  // Logging and the mailbox outside the lock: neither needs it, and the log sink may be slow.
+  if (problem) throttle_.log(log_, problem->level, problem->key, problem->message);
+  if (command) link_.submit(std::move(*command));
 }
 
 void MotorChannel::setEnabled(bool enabled) {

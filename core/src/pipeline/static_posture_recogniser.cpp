@@ -36,14 +36,14 @@ std::optional<RecognisedPosture> StaticPostureRecogniser::process(const HandFram
     // An out-of-order frame says nothing about the hand; a missing hand breaks the hold.
     if (defect != FrameDefect::kTimeBackwards) {
       averager_.reset();
-      debouncer_.addGap(frame.stamp);
+      debouncer_.addGap(frame.stamp, /*clear_break=*/true);
     }
     return std::nullopt;
   }
   if (!options_.gate.isStill(frame)) {
     ++counters_.moving;
     averager_.reset();
-    debouncer_.addGap(frame.stamp);
+    debouncer_.addGap(frame.stamp, StaticGate::maxSpeed(frame) >= options_.rearm_speed);
     return std::nullopt;
   }
   std::optional<HandFrame> averaged = averager_.add(frame);
@@ -61,7 +61,7 @@ std::optional<RecognisedPosture> StaticPostureRecogniser::process(const HandFram
   ++counters_.classified;
   if (p.rejected) ++counters_.rejected_answers;
 
-  std::optional<PostureEvent> ev = debouncer_.addAnswer(p.rejected ? -1 : p.label, p.confidence, frame.stamp);
+  std::optional<PostureEvent> ev = debouncer_.addAnswer(p.rejected ? -1 : p.label, p.confidence);
   if (!ev) return std::nullopt;
   RecognisedPosture out;
   out.rejected = ev->rejected;

@@ -8,30 +8,29 @@ void PostureDebouncer::reset() {
   window_.clear();
   have_reported_ = false;
   reported_label_ = -2;
-  in_gap_ = false;
+  in_break_ = false;
 }
 
-void PostureDebouncer::addGap(double stamp) {
-  // Any gap clears the window (the posture being held has changed or gone); only a long one
-  // re-arms the last reported posture.
+void PostureDebouncer::addGap(double stamp, bool clear_break) {
+  // Any gap clears the window (the hold is interrupted); only a clear break lasting
+  // rearm_after_s re-arms the last reported posture.
   window_.clear();
-  if (!in_gap_) {
-    in_gap_ = true;
-    gap_start_ = stamp;
-  } else if (have_reported_ && stamp - gap_start_ >= options_.rearm_after_s) {
+  if (!clear_break) {
+    in_break_ = false;
+    return;
+  }
+  if (!in_break_) {
+    in_break_ = true;
+    break_start_ = stamp;
+  }
+  if (have_reported_ && stamp - break_start_ >= options_.rearm_after_s) {
     have_reported_ = false;
     reported_label_ = -2;
   }
 }
 
-std::optional<PostureEvent> PostureDebouncer::addAnswer(int label, double confidence, double stamp) {
-  if (in_gap_) {
-    if (have_reported_ && stamp - gap_start_ >= options_.rearm_after_s) {
-      have_reported_ = false;
-      reported_label_ = -2;
-    }
-    in_gap_ = false;
-  }
+std::optional<PostureEvent> PostureDebouncer::addAnswer(int label, double confidence) {
+  in_break_ = false;
   window_.push_back({label, confidence});
   if (static_cast<int>(window_.size()) > options_.window_frames) window_.pop_front();
   if (static_cast<int>(window_.size()) < options_.window_frames) return std::nullopt;

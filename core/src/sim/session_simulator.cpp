@@ -151,7 +151,7 @@ HandFrame SessionSimulator::next() {
   if (frame_in_segment_ >= current_.frames) {
     if (pending_.empty()) startNextSegment();
     current_ = pending_.front();
-    pending_.erase(pending_.begin());
+    pending_.pop_front();
     frame_in_segment_ = 0;
     current_.span.first_frame_id = leap_->nextFrameId();
     current_.span.last_frame_id = current_.span.first_frame_id + current_.frames - 1;

@@ -86,11 +86,20 @@ class MotorChannel {
   std::string summary() const;     // the shutdown summary (several lines)
 
  private:
+  struct Problem {
+    LogLevel level;
+    std::string key;  // throttle key
+    std::string message;
+  };
+  // Counts the prediction and turns it into a command, or explains why not. mutex_ held.
+  std::optional<TargetCommand> resolveLocked(const PredictionInput& prediction,
+                                             std::optional<Problem>& problem);
+
   MotorNodeConfig config_;
   PoseTable poses_;
   LogFn log_;
   LogThrottle throttle_;
-  mutable std::mutex mutex_;  // guards stats_ (callbacks may run on several spinner threads)
+  mutable std::mutex mutex_;  // guards stats_ and poses_ (callbacks may run on several threads)
   ChannelStats stats_;
   MotorLink link_;
 };

@@ -30,6 +30,9 @@ struct StaticRecogniserOptions {
   StaticGate gate;              // max_speed 0.010 m/s
   int average_window = 6;       // still frames averaged before classification (50 ms)
   DebouncerOptions debounce;
+  // Motion at or above this speed (m/s, palm or any fingertip) is a transition, not the drift
+  // of a held hand: only such motion (or the hand leaving) lets a posture count again.
+  double rearm_speed = 0.05;
 };
 
 struct RecognisedPosture {

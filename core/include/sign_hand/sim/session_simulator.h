@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -104,7 +105,7 @@ class SessionSimulator {
   PostureSolver solver_;
   Rng rng_;
   std::unique_ptr<LeapSimulator> leap_;
-  std::vector<Segment> pending_;  // planned, not yet started (front = next)
+  std::deque<Segment> pending_;  // planned, not yet started (front = next)
   Segment current_;
   int frame_in_segment_ = 0;
   GroundTruthSpan span_;

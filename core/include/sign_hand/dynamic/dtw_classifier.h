@@ -1,0 +1,178 @@
+// The N-dimensional DTW gesture classifier (thesis 5.4.2; GRT's DTW, made exact and fast).
+//
+// Training keeps, per class, either GRT's single template (the class medoid: the training
+// sample with the least total DTW distance to the other samples of its class) or every
+// training sample. Prediction returns the class of the nearest template under banded DTW.
+//
+// Distance. The local cost is the Euclidean distance of two frames (eq. 16); a path's cost is
+// the sum of its local costs. Eq. 17 divides by the path length P, which would make the best
+// path depend on the normalisation (min of an average is not a DP). Instead the default
+// cost scale divides the optimal total by M + N, the longest possible path (eq. 14): a
+// per-pair constant, so the DP stays exact, distances stay comparable across lengths, and
+// every pruning bound is valid after the same division. "total" keeps the raw sum.
+//
+// Smoothing (thesis 5.6: factor 5). GRT's DTW smoothingFactor is block averaging: every k
+// consecutive frames become their mean (time_series.h blockAverage), applied to templates
+// and queries before matching. A 30-frame sample becomes 6 frames.
+//
+// Order of the per-sample transforms, as GRT: z-normalisation, then smoothing, then
+// offsetting by the first (smoothed) frame.
+//
+// Rejection (thesis 5.6: "rejection threshold 0.25"). GRT computes, per class, the mean mu and
+// standard deviation sigma of the training distances to the class template and rejects a
+// prediction whose distance exceeds mu + gamma * sigma, gamma being its null-rejection
+// coefficient; the thesis' 0.25 is that gamma (its GUI's only DTW rejection setting).
+// With all samples as templates, mu and sigma are taken over each training sample's distance
+// to its nearest other sample of the class (what a query of that class meets at prediction).
+// confidence = 2^(-distance / threshold): 1 for a perfect match, 0.5 at the threshold.
+//
+// Exact pruning (DtwSearch::kPruned, the default): templates are visited in the order of a
+// cheap block-averaged LB_Keogh key; each is skipped when its LB_Keogh bound already exceeds
+// the best distance so far, and its DP is abandoned as soon as a row proves it cannot win
+// (dtw_distance.h explains why this is exact in floating point). The label and the distance
+// are bit-identical to DtwSearch::kExhaustive; ties go to the lowest template index in both.
+// Per-class distances of classes that never got close are lower bounds there (flagged).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sign_hand/classify/posture_classifier.h"  // ModelExpectation
+#include "sign_hand/dynamic/dtw_band.h"
+#include "sign_hand/dynamic/dtw_distance.h"
+#include "sign_hand/dynamic/gesture_dataset.h"
+#include "sign_hand/dynamic/time_series.h"
+
+namespace sign_hand::core {
+
+enum class DtwTemplateSelection { kClassMedoid, kAllSamples };
+enum class DtwCostScale { kTotal, kTotalOverLengths };
+enum class DtwSearch { kExhaustive, kPruned };
+
+const char* dtwTemplateSelectionName(DtwTemplateSelection s);  // "class_medoid", "all_samples"
+const char* dtwCostScaleName(DtwCostScale s);                  // "total", "total_over_lengths"
+
+struct DtwOptions {
+  double radius = 0.25;      // Sakoe-Chiba radius, fraction of the length (thesis 0.25)
+  int smoothing_factor = 5;  // GRT block averaging before matching (thesis 5); 1 = off
+  SeriesNormalisation normalisation = SeriesNormalisation::kNone;
+  DtwTemplateSelection templates = DtwTemplateSelection::kClassMedoid;
+  DtwCostScale cost_scale = DtwCostScale::kTotalOverLengths;
+  bool null_rejection = true;
+  double rejection_gamma = 0.25;  // thesis "rejection threshold" = GRT null-rejection coefficient
+};
+
+struct DtwPrediction {
+  int label = -1;  // index into classNames(); set even when rejected
+  double distance = std::numeric_limits<double>::infinity();  // to the nearest template
+  double threshold = 0.0;                                     // rejection threshold of `label`
+  double confidence = 0.0;                                    // 2^(-distance / threshold)
+  bool rejected = true;  // distance > threshold (and null rejection on)
+  int class_count = 0;
+  // Per class, the distance to its nearest template; where class_distance_exact is false
+  // (pruned search only) a lower bound of it, and the class could not have won.
+  std::array<double, kMaxGestureClasses> class_distance{};
+  std::array<bool, kMaxGestureClasses> class_distance_exact{};
+  // Search statistics: templates whose DP ran to the end, skipped by LB_Keogh, abandoned.
+  int templates_computed = 0;
+  int templates_pruned = 0;
+  int templates_abandoned = 0;
+};
+
+// Scratch memory of one predicting thread: the prepared query, DP rows, and the templates'
+// envelopes and bands for the current query length (rebuilt only when the length or the
+// model changes). With one workspace per thread, predict() allocates nothing after the first
+// call at a given query length.
+class DtwWorkspace {
+ public:
+  DtwWorkspace() = default;
+
+ private:
+  friend class DtwClassifier;
+  std::uint64_t model_id_ = 0;
+  int query_length_ = -1;
+  TimeSeries normalised_, smoothed_;
+  std::vector<double> query_;       // padded prepared query
+  std::vector<double> block_means_; // padded, one per block of query rows
+  std::vector<int> block_counts_;   // query rows per block
+  std::vector<DtwBand> bands_;      // per template
+  std::vector<double> envelopes_;   // per template: rows x (lower, upper)
+  std::vector<double> block_envelopes_;  // per template: blocks x (lower, upper)
+  std::vector<double> row_bounds_, suffix_bounds_;
+  std::vector<std::pair<double, int>> order_;
+  DtwRows rows_;
+  std::vector<double> scratch_;
+};
+
+class DtwClassifier {
+ public:
+  static constexpr const char* kType = "nd_dtw";
+
+  // Throws std::invalid_argument for options out of range.
+  explicit DtwClassifier(DtwOptions options = {});
+
+  // Replaces any previous model. Throws std::invalid_argument for unusable data (see
+  // checkGestureDataset; every class needs at least 2 samples, to learn a threshold).
+  void train(const GestureDataset& data);
+
+  // query: query.dims == featureDimension(), at least one frame, finite (else
+  // std::invalid_argument). Throws std::logic_error before training.
+  DtwPrediction predict(const TimeSeries& query, DtwWorkspace* workspace, DtwSearch search = DtwSearch::kPruned) const;
+  // Convenience: a temporary workspace (allocates).
+  DtwPrediction predict(const TimeSeries& query, DtwSearch search = DtwSearch::kPruned) const;
+
+  // Writes the model file atomically (model_file.h). Throws std::logic_error before training.
+  void save(const std::string& path) const;
+  // Throws ModelFileError "<file>:<line>: why" for unreadable, corrupt, truncated or
+  // mismatched (against `expect`) files.
+  static DtwClassifier load(const std::string& path, const ModelExpectation& expect = {});
+
+  // Re-derives every class threshold from the stored training statistics.
+  void setRejectionGamma(double gamma);
+  void setNullRejection(bool on) { options_.null_rejection = on; }
+
+  bool trained() const { return !class_names_.empty(); }
+  const DtwOptions& options() const { return options_; }
+  const std::vector<std::string>& classNames() const { return class_names_; }
+  int classCount() const { return static_cast<int>(class_names_.size()); }
+  const std::string& featureName() const { return feature_name_; }
+  int featureDimension() const { return dims_; }
+  int templateCount() const { return static_cast<int>(template_labels_.size()); }
+  int templateLabel(int t) const { return template_labels_[t]; }
+  // The template as matched: normalised and smoothed, unpadded.
+  TimeSeries templateSeries(int t) const;
+  // For medoid templates, the training sample each was chosen from (dataset index).
+  int templateSource(int t) const { return template_sources_[t]; }
+  double classThreshold(int c) const { return thresholds_[c]; }
+  double classMeanDistance(int c) const { return class_mu_[c]; }
+  double classDistanceDeviation(int c) const { return class_sigma_[c]; }
+
+  // The transforms applied to every series before matching (normalise, smooth, offset).
+  TimeSeries prepare(const TimeSeries& series) const;
+
+ private:
+  void prepareInto(const TimeSeries& series, TimeSeries* normalised, TimeSeries* smoothed) const;
+  void adoptTemplates(const std::vector<TimeSeries>& prepared, std::vector<int> labels, std::vector<int> sources);
+  void recomputeThresholds();
+  void refreshWorkspace(DtwWorkspace* ws, int query_length) const;
+  double scaleFor(int query_length, int t) const;
+  void checkOptions() const;
+
+  DtwOptions options_;
+  std::uint64_t id_ = 0;  // identifies this model's templates to workspaces
+  std::vector<std::string> class_names_;
+  std::string feature_name_;
+  int dims_ = 0;
+  int stride_ = 0;
+  // All templates' padded frames back to back; template t starts at offset_[t] * stride_.
+  std::vector<double> frames_;
+  std::vector<int> offset_, length_;
+  std::vector<int> template_labels_, template_sources_;
+  std::vector<double> class_mu_, class_sigma_, thresholds_;
+};
+
+}  // namespace sign_hand::core

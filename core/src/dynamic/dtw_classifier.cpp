@@ -1,0 +1,493 @@
+#include "sign_hand/dynamic/dtw_classifier.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "sign_hand/classify/model_file.h"
+
+namespace sign_hand::core {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kMaxDimension = 1024;
+constexpr int kMaxFrames = 100000;
+// Query rows per block of the ordering key: coarse enough to be ~5x cheaper than LB_Keogh,
+// fine enough to rank the nearest templates first.
+constexpr int kOrderBlockRows = 5;
+
+std::uint64_t nextModelId() {
+  static std::atomic<std::uint64_t> counter{0};
+  return ++counter;
+}
+
+double confidenceOf(double distance, double threshold) {
+  if (threshold > 0.0) return std::exp2(-distance / threshold);
+  return distance == 0.0 ? 1.0 : 0.0;
+}
+
+}  // namespace
+
+const char* dtwTemplateSelectionName(DtwTemplateSelection s) {
+  return s == DtwTemplateSelection::kClassMedoid ? "class_medoid" : "all_samples";
+}
+
+const char* dtwCostScaleName(DtwCostScale s) { return s == DtwCostScale::kTotal ? "total" : "total_over_lengths"; }
+
+DtwClassifier::DtwClassifier(DtwOptions options) : options_(options) { checkOptions(); }
+
+void DtwClassifier::checkOptions() const {
+  if (!(options_.radius >= 0.0 && options_.radius <= 1.0)) throw std::invalid_argument("DTW: radius must be within [0, 1]");
+  if (options_.smoothing_factor < 1 || options_.smoothing_factor > 1000)
+    throw std::invalid_argument("DTW: smoothing factor must be within 1..1000");
+  if (!std::isfinite(options_.rejection_gamma)) throw std::invalid_argument("DTW: rejection gamma must be finite");
+}
+
+void DtwClassifier::prepareInto(const TimeSeries& series, TimeSeries* normalised, TimeSeries* smoothed) const {
+  normalised->dims = series.dims;
+  normalised->data.assign(series.data.begin(), series.data.end());
+  if (options_.normalisation == SeriesNormalisation::kZNormalise)
+    normaliseSeries(SeriesNormalisation::kZNormalise, normalised);
+  blockAverage(*normalised, options_.smoothing_factor, smoothed);
+  if (options_.normalisation == SeriesNormalisation::kOffsetFirstFrame)
+    normaliseSeries(SeriesNormalisation::kOffsetFirstFrame, smoothed);
+}
+
+TimeSeries DtwClassifier::prepare(const TimeSeries& series) const {
+  TimeSeries normalised, smoothed;
+  prepareInto(series, &normalised, &smoothed);
+  return smoothed;
+}
+
+double DtwClassifier::scaleFor(int query_length, int t) const {
+  return options_.cost_scale == DtwCostScale::kTotal ? 1.0 : static_cast<double>(query_length + length_[t]);
+}
+
+void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std::vector<int> labels,
+                                   std::vector<int> sources) {
+  stride_ = paddedStride(dims_);
+  frames_.clear();
+  offset_.clear();
+  length_.clear();
+  std::vector<double> padded;
+  int frames = 0;
+  for (const TimeSeries& s : prepared) {
+    padFrames(s.data.data(), s.length(), dims_, &padded);
+    frames_.insert(frames_.end(), padded.begin(), padded.end());
+    offset_.push_back(frames);
+    length_.push_back(s.length());
+    frames += s.length();
+  }
+  template_labels_ = std::move(labels);
+  template_sources_ = std::move(sources);
+  id_ = nextModelId();
+}
+
+TimeSeries DtwClassifier::templateSeries(int t) const {
+  TimeSeries s(length_[t], dims_);
+  for (int i = 0; i < length_[t]; ++i)
+    std::copy_n(frames_.data() + static_cast<std::size_t>(offset_[t] + i) * stride_, dims_, s.frame(i));
+  return s;
+}
+
+void DtwClassifier::recomputeThresholds() {
+  thresholds_.resize(class_mu_.size());
+  for (std::size_t c = 0; c < class_mu_.size(); ++c)
+    thresholds_[c] = std::max(0.0, class_mu_[c] + options_.rejection_gamma * class_sigma_[c]);
+}
+
+void DtwClassifier::setRejectionGamma(double gamma) {
+  if (!std::isfinite(gamma)) throw std::invalid_argument("DTW: rejection gamma must be finite");
+  options_.rejection_gamma = gamma;
+  recomputeThresholds();
+}
+
+void DtwClassifier::train(const GestureDataset& data) {
+  checkGestureDataset(data, "DTW", 2);
+  if (data.dimension > kMaxDimension) throw std::invalid_argument("DTW training: feature dimension too large");
+  for (const TimeSeries& s : data.samples)
+    if (s.length() > kMaxFrames) throw std::invalid_argument("DTW training: a sample is longer than 100000 frames");
+  const int dims = data.dimension;
+  const int stride = paddedStride(dims);
+  const int classes = static_cast<int>(data.class_names.size());
+
+  std::vector<TimeSeries> prepared(data.size());
+  std::vector<std::vector<double>> padded(data.size());
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    prepared[i] = prepare(data.samples[i]);
+    padFrames(prepared[i].data.data(), prepared[i].length(), dims, &padded[i]);
+  }
+  auto distance = [&](int query, int tmpl, DtwBand* band, DtwRows* rows) {
+    const int m = prepared[query].length(), n = prepared[tmpl].length();
+    makeSakoeChibaBand(m, n, options_.radius, band);
+    const double raw = dtwDistance(padded[query].data(), padded[tmpl].data(), stride, *band, rows);
+    return options_.cost_scale == DtwCostScale::kTotal ? raw : raw / static_cast<double>(m + n);
+  };
+
+  std::vector<TimeSeries> templates;
+  std::vector<int> labels, sources;
+  std::vector<double> mu(classes, 0.0), sigma(classes, 0.0);
+  DtwBand band;
+  DtwRows rows;
+  for (int c = 0; c < classes; ++c) {
+    const std::vector<int> members = data.classSamples(c);
+    const int n = static_cast<int>(members.size());
+    // d[a][b]: member a matched as a query against member b as a template.
+    std::vector<double> d(static_cast<std::size_t>(n) * n, 0.0);
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b)
+        if (a != b) d[a * n + b] = distance(members[a], members[b], &band, &rows);
+    if (options_.templates == DtwTemplateSelection::kClassMedoid) {
+      int best = 0;
+      double best_sum = kInf;
+      for (int b = 0; b < n; ++b) {
+        double sum = 0.0;
+        for (int a = 0; a < n; ++a) sum += d[a * n + b];
+        if (sum < best_sum) {
+          best_sum = sum;
+          best = b;
+        }
+      }
+      mu[c] = best_sum / (n - 1);
+      double var = 0.0;
+      for (int a = 0; a < n; ++a)
+        if (a != best) var += (d[a * n + best] - mu[c]) * (d[a * n + best] - mu[c]);
+      sigma[c] = n > 2 ? std::sqrt(var / (n - 2)) : 0.0;  // sample deviation of the n - 1 distances
+      templates.push_back(prepared[members[best]]);
+      labels.push_back(c);
+      sources.push_back(members[best]);
+    } else {
+      std::vector<double> nearest(n, kInf);
+      for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b)
+          if (a != b) nearest[a] = std::min(nearest[a], d[a * n + b]);
+      for (double v : nearest) mu[c] += v / n;
+      double var = 0.0;
+      for (double v : nearest) var += (v - mu[c]) * (v - mu[c]);
+      sigma[c] = n > 1 ? std::sqrt(var / (n - 1)) : 0.0;
+      for (int a = 0; a < n; ++a) {
+        templates.push_back(prepared[members[a]]);
+        labels.push_back(c);
+        sources.push_back(members[a]);
+      }
+    }
+  }
+
+  class_names_ = data.class_names;
+  feature_name_ = data.feature_name.empty() ? "unknown" : data.feature_name;
+  dims_ = dims;
+  class_mu_ = mu;
+  class_sigma_ = sigma;
+  recomputeThresholds();
+  adoptTemplates(templates, labels, sources);
+}
+
+void DtwClassifier::refreshWorkspace(DtwWorkspace* ws, int m) const {
+  if (ws->model_id_ == id_ && ws->query_length_ == m) return;
+  const int templates = templateCount();
+  const int blocks = (m + kOrderBlockRows - 1) / kOrderBlockRows;
+  const std::size_t env_size = static_cast<std::size_t>(m) * 2 * stride_;
+  const std::size_t block_size = static_cast<std::size_t>(blocks) * 2 * stride_;
+  ws->bands_.resize(templates);
+  ws->envelopes_.resize(env_size * templates);
+  ws->block_envelopes_.resize(block_size * templates);
+  for (int t = 0; t < templates; ++t) {
+    makeSakoeChibaBand(m, length_[t], options_.radius, &ws->bands_[t]);
+    templateEnvelope(frames_.data() + static_cast<std::size_t>(offset_[t]) * stride_, stride_, ws->bands_[t],
+                     &ws->scratch_);
+    std::copy(ws->scratch_.begin(), ws->scratch_.end(), ws->envelopes_.begin() + env_size * t);
+    // Block envelope: the union of its rows' boxes.
+    double* block = ws->block_envelopes_.data() + block_size * t;
+    for (int b = 0; b < blocks; ++b) {
+      double* lo = block + static_cast<std::size_t>(b) * 2 * stride_;
+      double* hi = lo + stride_;
+      std::fill(lo, lo + stride_, kInf);
+      std::fill(hi, hi + stride_, -kInf);
+      for (int i = b * kOrderBlockRows; i < std::min(m, (b + 1) * kOrderBlockRows); ++i) {
+        const double* rl = ws->scratch_.data() + static_cast<std::size_t>(i) * 2 * stride_;
+        const double* rh = rl + stride_;
+        for (int k = 0; k < stride_; ++k) {
+          lo[k] = std::min(lo[k], rl[k]);
+          hi[k] = std::max(hi[k], rh[k]);
+        }
+      }
+    }
+  }
+  ws->block_means_.resize(static_cast<std::size_t>(blocks) * stride_);
+  ws->block_counts_.resize(blocks);
+  for (int b = 0; b < blocks; ++b) ws->block_counts_[b] = std::min(m, (b + 1) * kOrderBlockRows) - b * kOrderBlockRows;
+  ws->row_bounds_.resize(m);
+  ws->suffix_bounds_.resize(m + 1);
+  ws->order_.resize(templates);
+  ws->model_id_ = id_;
+  ws->query_length_ = m;
+}
+
+DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwSearch search) const {
+  DtwWorkspace ws;
+  return predict(query, &ws, search);
+}
+
+DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws, DtwSearch search) const {
+  if (!trained()) throw std::logic_error("DTW: predict() before train() or load()");
+  if (query.dims != dims_)
+    throw std::invalid_argument("DTW predict: query has " + std::to_string(query.dims) + " values per frame, model " +
+                                std::to_string(dims_));
+  if (query.length() == 0) throw std::invalid_argument("DTW predict: empty query");
+  if (query.length() > kMaxFrames) throw std::invalid_argument("DTW predict: query longer than 100000 frames");
+  if (!query.finite()) throw std::invalid_argument("DTW predict: query has a non-finite value");
+
+  prepareInto(query, &ws->normalised_, &ws->smoothed_);
+  const int m = ws->smoothed_.length();
+  refreshWorkspace(ws, m);
+  // Pad the prepared query into the workspace (capacity reused).
+  ws->query_.resize(static_cast<std::size_t>(m) * stride_);
+  for (int i = 0; i < m; ++i) {
+    double* row = ws->query_.data() + static_cast<std::size_t>(i) * stride_;
+    std::copy_n(ws->smoothed_.frame(i), dims_, row);
+    std::fill(row + dims_, row + stride_, 0.0);
+  }
+  const double* q = ws->query_.data();
+  const std::size_t env_size = static_cast<std::size_t>(m) * 2 * stride_;
+
+  DtwPrediction p;
+  p.class_count = classCount();
+  for (int c = 0; c < p.class_count; ++c) {
+    p.class_distance[c] = kInf;
+    p.class_distance_exact[c] = true;
+  }
+  double best = kInf;
+  int best_t = -1;
+  auto consider_exact = [&](int t, double d) {
+    ++p.templates_computed;
+    const int c = template_labels_[t];
+    if (d < p.class_distance[c] || (d == p.class_distance[c] && !p.class_distance_exact[c])) {
+      p.class_distance[c] = d;
+      p.class_distance_exact[c] = true;
+    }
+    if (d < best || (d == best && t < best_t)) {
+      best = d;
+      best_t = t;
+    }
+  };
+  auto consider_bound = [&](int t, double bound) {
+    const int c = template_labels_[t];
+    if (bound < p.class_distance[c]) {
+      p.class_distance[c] = bound;
+      p.class_distance_exact[c] = false;
+    }
+  };
+
+  const int templates = templateCount();
+  if (search == DtwSearch::kExhaustive) {
+    for (int t = 0; t < templates; ++t) {
+      const double raw = dtwDistance(q, frames_.data() + static_cast<std::size_t>(offset_[t]) * stride_, stride_,
+                                     ws->bands_[t], &ws->rows_);
+      consider_exact(t, raw / scaleFor(m, t));
+    }
+  } else {
+    // Ordering key: per block of rows, |rows| x distance of the rows' mean to the union of
+    // their boxes. By convexity of the distance to a box it is a lower bound in exact
+    // arithmetic; it only orders the search, so rounding cannot affect any result.
+    const int blocks = (m + kOrderBlockRows - 1) / kOrderBlockRows;
+    for (int b = 0; b < blocks; ++b) {
+      double* mean = ws->block_means_.data() + static_cast<std::size_t>(b) * stride_;
+      std::fill(mean, mean + stride_, 0.0);
+      const int first = b * kOrderBlockRows, last = std::min(m, first + kOrderBlockRows);
+      for (int i = first; i < last; ++i)
+        for (int k = 0; k < stride_; ++k) mean[k] += q[static_cast<std::size_t>(i) * stride_ + k];
+      for (int k = 0; k < stride_; ++k) mean[k] /= (last - first);
+    }
+    const std::size_t block_size = static_cast<std::size_t>(blocks) * 2 * stride_;
+    for (int t = 0; t < templates; ++t) {
+      const double key = blockBoundKey(ws->block_means_.data(), ws->block_envelopes_.data() + block_size * t,
+                                       ws->block_counts_.data(), blocks, stride_);
+      ws->order_[t] = {key / scaleFor(m, t), t};
+    }
+    std::sort(ws->order_.begin(), ws->order_.end());
+
+    for (const auto& [key, t] : ws->order_) {
+      (void)key;
+      const double scale = scaleFor(m, t);
+      const double lb = lowerBoundKeogh(q, ws->envelopes_.data() + env_size * t, stride_, m, best, scale,
+                                        ws->row_bounds_.data());
+      if (provablyWorse(lb, best, scale)) {
+        ++p.templates_pruned;
+        consider_bound(t, lb / scale);
+        continue;
+      }
+      double* suffix = ws->suffix_bounds_.data();
+      suffix[m] = 0.0;
+      for (int i = m - 1; i >= 0; --i) suffix[i] = suffix[i + 1] + ws->row_bounds_[i];
+      double bound = 0.0;
+      const double raw = dtwDistanceAbandoning(q, frames_.data() + static_cast<std::size_t>(offset_[t]) * stride_,
+                                               stride_, ws->bands_[t], suffix, best, scale, &ws->rows_, &bound);
+      if (raw == kInf) {
+        ++p.templates_abandoned;
+        consider_bound(t, bound / scale);
+        continue;
+      }
+      consider_exact(t, raw / scale);
+    }
+  }
+
+  p.label = template_labels_[best_t];
+  p.distance = best;
+  p.threshold = thresholds_[p.label];
+  p.confidence = confidenceOf(best, p.threshold);
+  p.rejected = options_.null_rejection && best > p.threshold;
+  return p;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Model file
+
+void DtwClassifier::save(const std::string& path) const {
+  if (!trained()) throw std::logic_error("DTW: save() before train()");
+  ModelFileWriter w({"sign_hand dynamic gesture model: N-dimensional DTW (thesis 5.4.2)",
+                     "templates are stored as matched: normalised, then smoothed (block-averaged)"});
+  w.beginSection("model");
+  w.add("type", kType);
+  w.beginSection("feature");
+  w.add("name", feature_name_);
+  w.addInteger("dimension", dims_);
+  w.beginSection("classes");
+  w.addInteger("count", classCount());
+  w.add("names", class_names_);
+  w.beginSection("dtw");
+  w.addNumber("radius", options_.radius);
+  w.addInteger("smoothing_factor", options_.smoothing_factor);
+  w.add("normalisation", seriesNormalisationName(options_.normalisation));
+  w.add("templates", dtwTemplateSelectionName(options_.templates));
+  w.add("cost_scale", dtwCostScaleName(options_.cost_scale));
+  w.beginSection("rejection");
+  w.addInteger("enabled", options_.null_rejection ? 1 : 0);
+  w.addNumber("gamma", options_.rejection_gamma);
+  w.addNumbers("mean_distance", class_mu_);
+  w.addNumbers("distance_deviation", class_sigma_);
+  w.addNumbers("threshold", thresholds_);
+  w.beginSection("templates");
+  w.addInteger("count", templateCount());
+  for (int t = 0; t < templateCount(); ++t) {
+    w.beginSection("template_" + std::to_string(t));
+    w.add("class", class_names_[template_labels_[t]]);
+    w.addInteger("source_sample", template_sources_[t]);
+    w.addInteger("length", length_[t]);
+    w.addNumbers("frames", templateSeries(t).data);
+  }
+  w.write(path);
+}
+
+DtwClassifier DtwClassifier::load(const std::string& path, const ModelExpectation& expect) {
+  const ModelFileReader file = ModelFileReader::read(path, {});
+  const ModelSection& model = file.section("model");
+  const std::string type = model.word("type");
+  if (type != kType) model.fail(model.entry("type").line, "model type '" + type + "' is not " + kType);
+
+  const ModelSection& feature = file.section("feature");
+  const std::string feature_name = feature.word("name");
+  const int dims = static_cast<int>(feature.integer("dimension", 1, kMaxDimension));
+
+  const ModelSection& classes = file.section("classes");
+  const int count = static_cast<int>(classes.integer("count", 2, kMaxGestureClasses));
+  const std::vector<std::string> names = classes.words("names");
+  if (static_cast<int>(names.size()) != count)
+    classes.fail(classes.entry("names").line, "count is " + std::to_string(count) + " but " +
+                                                  std::to_string(names.size()) + " names are listed");
+  if (std::set<std::string>(names.begin(), names.end()).size() != names.size())
+    classes.fail(classes.entry("names").line, "a class name is listed twice");
+
+  const ModelSection& dtw = file.section("dtw");
+  DtwOptions options;
+  options.radius = dtw.number("radius");
+  if (!(options.radius >= 0.0 && options.radius <= 1.0)) dtw.fail(dtw.entry("radius").line, "radius must be within [0, 1]");
+  options.smoothing_factor = static_cast<int>(dtw.integer("smoothing_factor", 1, 1000));
+  try {
+    options.normalisation = parseSeriesNormalisation(dtw.word("normalisation"));
+  } catch (const std::invalid_argument& e) {
+    dtw.fail(dtw.entry("normalisation").line, e.what());
+  }
+  const std::string selection = dtw.word("templates");
+  if (selection == dtwTemplateSelectionName(DtwTemplateSelection::kClassMedoid))
+    options.templates = DtwTemplateSelection::kClassMedoid;
+  else if (selection == dtwTemplateSelectionName(DtwTemplateSelection::kAllSamples))
+    options.templates = DtwTemplateSelection::kAllSamples;
+  else
+    dtw.fail(dtw.entry("templates").line, "unknown template selection '" + selection + "'");
+  const std::string scale = dtw.word("cost_scale");
+  if (scale == dtwCostScaleName(DtwCostScale::kTotal))
+    options.cost_scale = DtwCostScale::kTotal;
+  else if (scale == dtwCostScaleName(DtwCostScale::kTotalOverLengths))
+    options.cost_scale = DtwCostScale::kTotalOverLengths;
+  else
+    dtw.fail(dtw.entry("cost_scale").line, "unknown cost scale '" + scale + "'");
+
+  const ModelSection& rejection = file.section("rejection");
+  options.null_rejection = rejection.integer("enabled", 0, 1) != 0;
+  options.rejection_gamma = rejection.number("gamma");
+  const std::vector<double> mu = rejection.numbers("mean_distance", count);
+  const std::vector<double> sigma = rejection.numbers("distance_deviation", count);
+  const std::vector<double> threshold = rejection.numbers("threshold", count);
+  for (int c = 0; c < count; ++c) {
+    if (mu[c] < 0.0 || sigma[c] < 0.0)
+      rejection.fail(rejection.entry("mean_distance").line, "distances and deviations must be non-negative");
+    const double expected = std::max(0.0, mu[c] + options.rejection_gamma * sigma[c]);
+    if (std::fabs(threshold[c] - expected) > 1e-9 * std::max(1.0, std::fabs(expected)))
+      rejection.fail(rejection.entry("threshold").line,
+                     "threshold of class '" + names[c] + "' is not mean + gamma * deviation");
+  }
+
+  const ModelSection& templates = file.section("templates");
+  const int template_count = static_cast<int>(templates.integer("count", count, 1000000));
+  std::vector<TimeSeries> series;
+  std::vector<int> labels, sources;
+  std::vector<int> per_class(count, 0);
+  for (int t = 0; t < template_count; ++t) {
+    const ModelSection& s = file.section("template_" + std::to_string(t));
+    const std::string cls = s.word("class");
+    const auto it = std::find(names.begin(), names.end(), cls);
+    if (it == names.end()) s.fail(s.entry("class").line, "unknown class '" + cls + "'");
+    const int label = static_cast<int>(it - names.begin());
+    const int source = static_cast<int>(s.integer("source_sample", 0, 1LL << 30));
+    const int length = static_cast<int>(s.integer("length", 1, kMaxFrames));
+    TimeSeries ts;
+    ts.dims = dims;
+    ts.data = s.numbers("frames", length * dims);
+    series.push_back(std::move(ts));
+    labels.push_back(label);
+    sources.push_back(source);
+    ++per_class[label];
+  }
+  for (int c = 0; c < count; ++c) {
+    if (per_class[c] == 0) templates.fail(templates.line(), "class '" + names[c] + "' has no template");
+    if (options.templates == DtwTemplateSelection::kClassMedoid && per_class[c] != 1)
+      templates.fail(templates.line(), "class_medoid models need exactly one template per class; '" + names[c] +
+                                           "' has " + std::to_string(per_class[c]));
+  }
+
+  if (!expect.feature_name.empty() && expect.feature_name != feature_name)
+    feature.fail(feature.entry("name").line, "model was trained on feature '" + feature_name + "', expected '" +
+                                                 expect.feature_name + "'");
+  if (expect.feature_dimension > 0 && expect.feature_dimension != dims)
+    feature.fail(feature.entry("dimension").line, "model feature dimension " + std::to_string(dims) + ", expected " +
+                                                      std::to_string(expect.feature_dimension));
+  if (expect.class_count > 0 && expect.class_count != count)
+    classes.fail(classes.entry("count").line,
+                 "model has " + std::to_string(count) + " classes, expected " + std::to_string(expect.class_count));
+  if (!expect.class_names.empty() && expect.class_names != names)
+    classes.fail(classes.entry("names").line, "model classes differ from the expected ones");
+
+  DtwClassifier out(options);
+  out.class_names_ = names;
+  out.feature_name_ = feature_name;
+  out.dims_ = dims;
+  out.class_mu_ = mu;
+  out.class_sigma_ = sigma;
+  out.thresholds_ = threshold;
+  out.adoptTemplates(series, labels, sources);
+  return out;
+}
+
+}  // namespace sign_hand::core
