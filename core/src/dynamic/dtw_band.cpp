@@ -15,6 +15,12 @@ long long ceilDiv(long long a, long long b) { return -floorDiv(-a, b); }
 
 }  // namespace
 
+long long sakoeChibaWidth(int rows, int cols, double radius) {
+  const long long m1 = rows - 1, n1 = cols - 1;
+  const double exact = 2.0 * radius * static_cast<double>(m1 * n1);
+  return std::max({static_cast<long long>(std::ceil(exact * (1.0 - 1e-12))), m1, n1});
+}
+
 int DtwBand::cells() const {
   int n = 0;
   for (int i = 0; i < rows; ++i) n += hi[i] - lo[i] + 1;
@@ -40,7 +46,7 @@ void makeSakoeChibaBand(int rows, int cols, double radius, DtwBand* band) {
   }
   const long long m1 = rows - 1;
   const long long n1 = cols - 1;
-  const long long w = std::max({static_cast<long long>(std::ceil(2.0 * radius * static_cast<double>(m1 * n1))), m1, n1});
+  const long long w = sakoeChibaWidth(rows, cols, radius);
   for (int i = 0; i < rows; ++i) {
     // 2 |i n1 - j m1| <= w  <=>  (2 i n1 - w) / (2 m1) <= j <= (2 i n1 + w) / (2 m1)
     const long long lo = ceilDiv(2 * i * n1 - w, 2 * m1);

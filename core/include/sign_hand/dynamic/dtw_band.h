@@ -28,6 +28,11 @@ struct DtwBand {
   int cells() const;
 };
 
+// W above. The product 2 radius (M-1)(N-1) is shrunk by a relative 1e-12 before rounding up,
+// so that a radius like 0.05 whose product is an integer in exact arithmetic (21 for 15 x 16)
+// does not gain a cell from a rounding error.
+long long sakoeChibaWidth(int rows, int cols, double radius);
+
 // Fills *band (reusing its capacity). Throws std::invalid_argument unless rows, cols >= 1 and
 // 0 <= radius <= 1.
 void makeSakoeChibaBand(int rows, int cols, double radius, DtwBand* band);
