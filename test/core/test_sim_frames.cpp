@@ -227,8 +227,11 @@ TEST(SimFrames, DropoutsGiveRunsOfInvalidFrames) {
   EXPECT_GE(invalid, 2);
   // The first edge run starts within edge_window_s of the start, the last ends near the end.
   int first_invalid = -1, last_invalid = -1;
-  for (int i = 0; i < static_cast<int>(frames.size()); ++i)
-    if (!frames[i].valid) (first_invalid < 0 ? first_invalid : last_invalid) = i, last_invalid = i;
+  for (int i = 0; i < static_cast<int>(frames.size()); ++i) {
+    if (frames[i].valid) continue;
+    if (first_invalid < 0) first_invalid = i;
+    last_invalid = i;
+  }
   EXPECT_LT(first_invalid, static_cast<int>(p.edge_window_s * p.fps));
   EXPECT_GT(last_invalid, static_cast<int>(frames.size() - p.edge_window_s * p.fps) - 1);
   // Frame ids and stamps advance through a dropout.
