@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# Trains the shipped static-posture models on the simulated training sets and evaluates them on
+# the unseen-subject test sets (datasets/README.md), as thesis 4.4.3 / 4.6:
+#   config/models/hri.model   all 19 HRI classes: 0-9 A B C F I L U X Y
+#   config/models/rri.model   all 16 RRI classes: 0-9 A C I L X Y
+# and reports, besides each model's overall accuracy, the digits-only and letters-only figures
+# of thesis Tables 4.5, 4.9, 4.13, 4.15 two ways:
+#   subset    the full model, scored on the test samples of the subset only
+#   separate  a model trained on the subset's classes alone (as the thesis' tables read)
+# Logs (pre-processing drops, per-class tables, confusion matrices) go to config/models/*.log.
+#
+#   scripts/train_models.sh [--block N]      (default 10: see posture_dataset.h)
+#
+# Generates the datasets first (scripts/generate_datasets.sh) if they are missing; builds the
+# workspace if `train` is missing.
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+
+block=10
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --block) block="$2"; shift 2 ;;
+    -h|--help) sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "train_models.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
+  esac
+done
+
+TRAIN="$SIGN_HAND_WS/devel/lib/sign_hand/train"
+if [ ! -x "$TRAIN" ]; then
+  sign_hand_setup
+fi
+
+# Relative paths, so the logs and the models' provenance do not name this checkout.
+cd "$SIGN_HAND_ROOT"
+DATA=datasets/generated
+MODELS=config/models
+for f in hri_train hri_test rri_train rri_test; do
+  if [ ! -s "$DATA/$f.csv" ]; then
+    sign_hand_log "$DATA/$f.csv missing: generating the datasets"
+    scripts/generate_datasets.sh
+    break
+  fi
+done
+mkdir -p "$MODELS"
+scratch="$(mktemp -d)"
+trap 'rm -rf "$scratch"' EXIT
+
+DIGITS=0,1,2,3,4,5,6,7,8,9
+HRI_LETTERS=A,B,C,F,I,L,U,X,Y
+RRI_LETTERS=A,C,I,L,X,Y
+
+# value KEY LOG: the number after "KEY: " on the log's last such line.
+value() { sed -n "s/^$1: *//p" "$2" | tail -n 1; }
+subset_value() { sed -n "s/^subset_accuracy_percent $1: *//p" "$2" | tail -n 1; }
+
+# train_one MODE NAME CLASSES OUT LOG [extra train args...]
+train_one() {
+  local mode="$1" name="$2" classes="$3" out="$4" log="$5"
+  shift 5
+  sign_hand_log "training $mode $name ($classes) -> $out"
+  "$TRAIN" --train "$DATA/${mode}_train.csv" --test "$DATA/${mode}_test.csv" --out "$out" \
+    --classes "$classes" --block "$block" "$@" > "$log"
+}
+
+results=()
+for mode in hri rri; do
+  if [ "$mode" = hri ]; then letters="$HRI_LETTERS"; else letters="$RRI_LETTERS"; fi
+  log="$MODELS/$mode.log"
+  train_one "$mode" all "$DIGITS,$letters" "$MODELS/$mode.model" "$log" \
+    --subset "digits=$DIGITS" --subset "letters=$letters"
+  results+=("$mode all classes (shipped model): $(value accuracy_percent "$log") % of $(value n_test "$log"), rejected $(value rejected "$log"), among accepted $(value accepted_accuracy_percent "$log") %")
+  results+=("$mode digits, scored on the full model: $(subset_value digits "$log") %")
+  results+=("$mode letters, scored on the full model: $(subset_value letters "$log") %")
+  for subset in digits letters; do
+    if [ "$subset" = digits ]; then classes="$DIGITS"; else classes="$letters"; fi
+    slog="$MODELS/$mode.$subset.log"
+    train_one "$mode" "$subset" "$classes" "$scratch/$mode.$subset.model" "$slog"
+    results+=("$mode $subset, separate model: $(value accuracy_percent "$slog") % of $(value n_test "$slog"), rejected $(value rejected "$slog")")
+  done
+done
+
+sign_hand_log "results (unseen test subjects; rejected samples count as wrong; block $block)"
+for r in "${results[@]}"; do echo "  $r"; done
+echo "  thesis SVM (Tables 4.5, 4.9, 4.13, 4.15): HRI digits 98.25 %, HRI letters 98.44 %, RRI digits 100 %, RRI letters 99.83 %"
