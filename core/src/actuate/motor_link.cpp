@@ -276,22 +276,26 @@ void MotorLink::sendEnable(bool enabled) {
   Reply reply;
   const Frame frame = makeEnable(next_seq_++, enabled);
   const TxResult result = transact(frame, attempts, write_time, reply);
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (result == TxResult::kAcked) {
-    board_enabled_ = enabled;
-    needs_sync_ = false;
-    suspect_ = false;
-    // After torque comes on the board should show the current posture, even an old one.
-    if (enabled && have_target_) target_dirty_ = true;
-    if (log_) log_(LogLevel::kInfo, port_name_ + (enabled ? ": motors enabled" : ": motors disabled"));
-  } else if (result == TxResult::kTimedOut) {
-    suspect_ = true;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (result == TxResult::kAcked) {
+      board_enabled_ = enabled;
+      needs_sync_ = false;
+      suspect_ = false;
+      // After torque comes on the board should show the current posture, even an old one.
+      if (enabled && have_target_) target_dirty_ = true;
+    } else if (result == TxResult::kTimedOut || result == TxResult::kNacked) {
+      // Do not hammer a silent or refusing board: the heartbeat probes it first.
+      suspect_ = true;
+    }
+  }
+  if (result == TxResult::kAcked && log_)
+    log_(LogLevel::kInfo, port_name_ + (enabled ? ": motors enabled" : ": motors disabled"));
+  else if (result == TxResult::kTimedOut)
     log(LogLevel::kWarn, "enable", "no answer to the enable frame; probing the board");
-  } else if (result == TxResult::kNacked) {
+  else if (result == TxResult::kNacked)
     log(LogLevel::kError, "enable-nack",
         std::string("board refused the enable frame: ") + nackErrorName(reply.status));
-    suspect_ = true;  // do not hammer a board that refuses; retry after a heartbeat
-  }
 }
 
 void MotorLink::sendTarget(const TargetCommand& command) {
@@ -315,6 +319,9 @@ void MotorLink::sendTarget(const TargetCommand& command) {
         break;
       case TxResult::kTimedOut:
         suspect_ = true;
+        break;
+      case TxResult::kSuperseded:
+        ++stats_.superseded;  // abandoned mid-retransmission for a newer target
         break;
       case TxResult::kNacked:
         if (reply.status == static_cast<std::uint8_t>(NackError::kDisabled)) {

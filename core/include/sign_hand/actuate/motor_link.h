@@ -69,7 +69,7 @@ struct WrittenFrame {
 
 struct MotorLinkStats {
   std::size_t submitted = 0;           // submit() calls
-  std::size_t superseded = 0;          // targets replaced before they were sent
+  std::size_t superseded = 0;          // targets replaced before sent or while retransmitted
   std::size_t held_while_disabled = 0; // targets submitted while torque was off
   std::size_t transactions = 0;        // frames sent to completion (any type)
   std::size_t frames_written = 0;      // including retransmissions
