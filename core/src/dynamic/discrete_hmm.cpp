@@ -158,14 +158,13 @@ std::vector<double> DiscreteHmm::train(const std::vector<std::vector<int>>& sequ
       if (a_den[i] > 0.0)
         for (int j = 0; j < n; ++j) setA(i, j, a_num[static_cast<std::size_t>(i) * n + j] / a_den[i]);
       if (b_den[i] > 0.0) {
-        for (int k = 0; k < m; ++k) setB(i, k, b_num[static_cast<std::size_t>(i) * m + k] / b_den[i]);
-        if (emission_floor > 0.0) {
-          for (int k = 0; k < m; ++k) setB(i, k, std::max(b(i, k), emission_floor));
-        }
+        // floor + (1 - symbols * floor) * estimate: every entry >= floor, the row sums to 1.
+        const double keep = 1.0 - m * emission_floor;
+        for (int k = 0; k < m; ++k)
+          setB(i, k, emission_floor + keep * (b_num[static_cast<std::size_t>(i) * m + k] / b_den[i]));
       }
     }
     normaliseRows(&a_, n, n);
-    normaliseRows(&b_, n, m);
     for (int i = 0; i < n; ++i) pi_[i] = pi_num[i] / static_cast<double>(sequences.size());
     normaliseRows(&pi_, 1, n);
   }
