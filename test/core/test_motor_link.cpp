@@ -36,12 +36,18 @@ struct Recorder {
   std::vector<BoardCommand> received;  // board side, accepted frames
   std::vector<WrittenFrame> written;   // PC side, finished set transactions
 
+  // Set frames the board accepted, one per seq: a retransmission (same seq, after an ACK lost
+  // to a stall of the machine) is the same command applied again, not a new one.
   std::vector<std::vector<double>> receivedTargets() {
     std::lock_guard<std::mutex> lock(mutex);
     std::vector<std::vector<double>> out;
-    for (const BoardCommand& c : received)
-      if (c.type == MessageType::kSetFingers || c.type == MessageType::kSetWrist)
-        out.push_back(c.targets);
+    int last_seq = -1;
+    for (const BoardCommand& c : received) {
+      if (c.type != MessageType::kSetFingers && c.type != MessageType::kSetWrist) continue;
+      if (c.seq == last_seq) continue;
+      last_seq = c.seq;
+      out.push_back(c.targets);
+    }
     return out;
   }
   std::vector<WrittenFrame> writtenCopy() {

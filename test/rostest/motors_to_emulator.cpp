@@ -34,6 +34,14 @@ struct Topic {
     std::lock_guard<std::mutex> lock(mutex);
     return messages.size();
   }
+  // Distinct commands from index `from` on: a retransmission repeats the sequence number.
+  std::size_t distinctSince(std::size_t from) {
+    std::lock_guard<std::mutex> lock(mutex);
+    std::size_t n = 0;
+    for (std::size_t i = from; i < messages.size(); ++i)
+      if (i == from || messages[i].sequence != messages[i - 1].sequence) ++n;
+    return n;
+  }
 };
 
 bool same(const Targets& a, const Targets& b) {
@@ -41,12 +49,6 @@ bool same(const Targets& a, const Targets& b) {
   for (std::size_t i = 0; i < a.size(); ++i)
     if (std::fabs(a[i] - b[i]) > 1e-4) return false;  // wire steps are 1e-4
   return true;
-}
-
-std::string str(const Targets& t) {
-  std::string s = "[";
-  for (float v : t) s += std::to_string(v) + " ";
-  return s + "]";
 }
 
 bool waitFor(const std::function<bool()>& condition, double seconds = 20.0) {
@@ -205,10 +207,10 @@ TEST_F(MotorsToEmulator, RejectedPredictionsAndUnknownLabelsMoveNothing) {
   wrist_pub_.publish(prediction("L"));
   ASSERT_GE(waitForTargets(hand_received_, hand_from, {0, 0, 0, 0, 0}), 0);
   ASSERT_GE(waitForTargets(wrist_received_, wrist_from, {0.5}), 0);
-  const auto hand = hand_received_.copy();
-  const auto wrist = wrist_received_.copy();
-  ASSERT_EQ(hand.size(), hand_from + 1) << "something besides 'A' reached the hand board";
-  ASSERT_EQ(wrist.size(), wrist_from + 1) << "something besides 'L' reached the wrist board";
+  EXPECT_EQ(hand_received_.distinctSince(hand_from), 1u)
+      << "something besides 'A' reached the hand board";
+  EXPECT_EQ(wrist_received_.distinctSince(wrist_from), 1u)
+      << "something besides 'L' reached the wrist board";
 }
 
 TEST_F(MotorsToEmulator, ManualTargetsAreClampedAndWrongCountsIgnored) {
@@ -224,7 +226,8 @@ TEST_F(MotorsToEmulator, ManualTargetsAreClampedAndWrongCountsIgnored) {
   hand_pub_.publish(manual({0.5f}));  // one value for five fingers: an operator error
   hand_pub_.publish(prediction("Y"));
   ASSERT_GE(waitForTargets(hand_received_, hand_from, {1, 0, 0, 0, 1}), 0);
-  EXPECT_EQ(hand_received_.size(), hand_from + 1);
+  EXPECT_EQ(hand_received_.distinctSince(hand_from), 1u)
+      << "the wrong-count command moved the hand";
 }
 
 TEST_F(MotorsToEmulator, DisabledHandHoldsThePostureUntilEnabled) {
