@@ -17,34 +17,33 @@ namespace {
 constexpr int kMaxPairs = kMaxPostureClasses * (kMaxPostureClasses - 1) / 2;
 // libsvm's clamp of pairwise probabilities (svm_predict_probability).
 constexpr double kMinProb = 1e-7;
-// Beyond |A f + B| > 17 the sigmoid is below 4.2e-8 from 0 or 1, so libsvm's clamp returns
-// exactly kMinProb or 1 - kMinProb: the exp() can be skipped without changing a bit.
-constexpr double kSaturated = 17.0;
 
-// libsvm's sigmoid_predict followed by its clamp. exp() is evaluated once where libsvm's
-// expression names it twice; both calls return the same value, so the result is the same.
+// libsvm's sigmoid_predict followed by its clamp, bit for bit, without its branch (the sign
+// of A f + B is a coin toss per pair, and mispredictions cost more than the arithmetic):
+//   fApB >= 0: exp(-fApB) / (1.0 + exp(-fApB))      fApB < 0: 1.0 / (1 + exp(fApB))
+// are both num / (1 + e) with e = exp(-|fApB|), the same exp() argument and division.
 inline double pairwiseProbability(double decision, double a, double b) {
   const double fApB = decision * a + b;
-  if (fApB >= kSaturated) return kMinProb;
-  if (fApB <= -kSaturated) return 1 - kMinProb;
-  double s;
-  if (fApB >= 0) {
-    const double e = std::exp(-fApB);
-    s = e / (1.0 + e);
-  } else {
-    s = 1.0 / (1 + std::exp(fApB));
-  }
+  const double e = std::exp(-std::fabs(fApB));
+  const double s = (fApB >= 0 ? e : 1.0) / (1.0 + e);
   return std::min(std::max(s, kMinProb), 1 - kMinProb);
 }
 
-// libsvm 3.24 multiclass_probability (Wu, Lin and Weng 2004, method 2) on flat k*k arrays:
-// the same initialisation, sweep order, stopping rule and iteration limit. Two deviations,
-// all at the rounding level (~1e-16 relative; the tests bound the total at 1e-9): the
-// products Q p are summed by Eigen's vectorised kernel rather than left to right, and the
-// divisions by Q[t][t] and by (1 + diff) are multiplications by reciprocals (libsvm's k^2
-// divisions per sweep dominated its cost). What remains is the sweep's serial dependency
-// (each class's step needs the previous one's result): ~k steps per sweep, 3-5 sweeps.
+// Two doubles per SSE2 register; element-wise arithmetic, so each lane computes exactly what
+// the scalar expression would. may_alias: the vectors are views of double arrays.
+typedef double Double2 __attribute__((vector_size(16), __may_alias__));
+
+// libsvm 3.24 multiclass_probability (Wu, Lin and Weng 2004, method 2): the same
+// initialisation, sweep order, stopping rule and iteration limit, and the same expressions,
+// with deviations at the rounding level only (~1e-16 relative; the tests bound the total at
+// 1e-9, measured ~1e-12): the products Q p are summed by Eigen's vectorised kernel rather
+// than left to right, and the divisions by Q[t][t] and by (1 + diff) are multiplications by
+// reciprocals (libsvm's k^2 divisions per sweep dominated its cost). Rows are padded with
+// zeros to an even length so the per-sweep row updates run two lanes at a time; padding
+// lanes stay exactly 0 and never reach the result.
 void multiclassProbability(int k, const double* r, double* p_out) {
+  const int kp = (k + 1) & ~1;  // row stride, even
+  const int lanes = kp / 2;
   alignas(16) double Q[kMaxPostureClasses * kMaxPostureClasses];
   alignas(16) double Qp_data[kMaxPostureClasses];
   alignas(16) double p_data[kMaxPostureClasses];
@@ -52,25 +51,36 @@ void multiclassProbability(int k, const double* r, double* p_out) {
   const double eps = 0.005 / k;
   for (int t = 0; t < k; ++t) {
     p_data[t] = 1.0 / k;
-    double* Qt = Q + t * k;
-    Qt[t] = 0;
+    double* Qt = Q + t * kp;
+    // Q[t][t] summed in a register (same order as libsvm's Q[t][t] +=): through memory, each
+    // addition would wait for the previous store.
+    double diag = 0;
     for (int j = 0; j < t; ++j) {
-      Qt[t] += r[j * k + t] * r[j * k + t];
-      Qt[j] = Q[j * k + t];
+      diag += r[j * k + t] * r[j * k + t];
+      Qt[j] = Q[j * kp + t];
     }
     for (int j = t + 1; j < k; ++j) {
-      Qt[t] += r[j * k + t] * r[j * k + t];
+      diag += r[j * k + t] * r[j * k + t];
       Qt[j] = -r[j * k + t] * r[t * k + j];
     }
+    Qt[t] = diag;
+    for (int j = k; j < kp; ++j) Qt[j] = 0.0;
+  }
+  for (int j = k; j < kp; ++j) {
+    p_data[j] = 0.0;
+    Qp_data[j] = 0.0;
+    for (int i = 0; i < kp; ++i) Q[j * kp + i] = 0.0;
   }
   // The sweep divides by Q[t][t], which never changes: one reciprocal per class, up front,
   // keeps a division off the sweep's serial dependency chain.
   double inv_diag[kMaxPostureClasses];
-  for (int t = 0; t < k; ++t) inv_diag[t] = 1.0 / Q[t * k + t];
+  for (int t = 0; t < k; ++t) inv_diag[t] = 1.0 / Q[t * kp + t];
   // Q is symmetric: row t is column t of the column-major map.
-  const Eigen::Map<const Eigen::MatrixXd> Qm(Q, k, k);
-  Eigen::Map<Eigen::VectorXd> Qp(Qp_data, k);
-  Eigen::Map<Eigen::VectorXd> p(p_data, k);
+  const Eigen::Map<const Eigen::MatrixXd, Eigen::Aligned16> Qm(Q, kp, kp);
+  Eigen::Map<Eigen::VectorXd, Eigen::Aligned16> Qp(Qp_data, kp);
+  const Eigen::Map<const Eigen::VectorXd, Eigen::Aligned16> p(p_data, kp);
+  Double2* const qp2 = reinterpret_cast<Double2*>(Qp_data);
+  Double2* const p2 = reinterpret_cast<Double2*>(p_data);
   for (int iter = 0; iter < max_iter; ++iter) {
     // Stopping condition; Qp and pQp recomputed for numerical accuracy (as libsvm).
     Qp.noalias() = Qm * p;
@@ -83,14 +93,17 @@ void multiclassProbability(int k, const double* r, double* p_out) {
     }
     if (max_error < eps) break;
     for (int t = 0; t < k; ++t) {
-      const double* Qt = Q + t * k;
+      const double* Qt = Q + t * kp;
       const double diff = (-Qp_data[t] + pQp) * inv_diag[t];
       p_data[t] += diff;
       const double inv = 1.0 / (1 + diff);
       pQp = (pQp + diff * (diff * Qt[t] + 2 * Qp_data[t])) * inv * inv;
-      for (int j = 0; j < k; ++j) {
-        Qp_data[j] = (Qp_data[j] + diff * Qt[j]) * inv;
-        p_data[j] *= inv;
+      const Double2 d2 = {diff, diff};
+      const Double2 inv2 = {inv, inv};
+      const Double2* const qt2 = reinterpret_cast<const Double2*>(Qt);
+      for (int v = 0; v < lanes; ++v) {
+        qp2[v] = (qp2[v] + d2 * qt2[v]) * inv2;
+        p2[v] *= inv2;
       }
     }
   }
