@@ -11,16 +11,17 @@
 //                            board now holds, acknowledged = true, header.stamp = receive time)
 //           ~enabled         std_msgs/Bool, latched: torque state after each enable frame
 //   stdout  one line per accepted set/enable frame: "[servo_emulator hand] seq 12 fingers ..."
+#include "sign_hand/actuate/servo_emulator.h"
+
+#include <ros/ros.h>
+#include <std_msgs/Bool.h>
+
 #include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <string>
 
-#include <ros/ros.h>
-#include <std_msgs/Bool.h>
-
 #include "sign_hand/MotorCommand.h"
-#include "sign_hand/actuate/servo_emulator.h"
 
 namespace {
 
@@ -99,18 +100,19 @@ int main(int argc, char** argv) {
     return 1;
   }
   const std::string faults =
-      config.fail_after > 0 ? " (hangs up after every " + std::to_string(config.fail_after) +
-                                  " frames)"
-                            : "";
-  ROS_INFO("%semulating the %s board on %s%s", prefix.c_str(), kind.c_str(),
-           config.link.c_str(), faults.c_str());
+      config.fail_after > 0
+          ? " (hangs up after every " + std::to_string(config.fail_after) + " frames)"
+          : "";
+  ROS_INFO("%semulating the %s board on %s%s", prefix.c_str(), kind.c_str(), config.link.c_str(),
+           faults.c_str());
   while (ros::ok() && !g_stop_requested) ros::WallDuration(0.05).sleep();
   emulator.stop();
   const sign_hand::core::ServoBoardStats s = emulator.stats();
-  ROS_INFO("%saccepted %zu, nacked %zu (bad crc %zu, bad length %zu, unknown type %zu, "
-           "disabled %zu, bad value %zu), garbage bytes %zu, ptys %d",
-           prefix.c_str(), s.accepted, s.nacked, s.bad_crc, s.bad_length, s.unknown_type,
-           s.disabled, s.bad_value, s.garbage_bytes, emulator.generation());
+  ROS_INFO(
+      "%saccepted %zu, nacked %zu (bad crc %zu, bad length %zu, unknown type %zu, "
+      "disabled %zu, bad value %zu), garbage bytes %zu, ptys %d",
+      prefix.c_str(), s.accepted, s.nacked, s.bad_crc, s.bad_length, s.unknown_type, s.disabled,
+      s.bad_value, s.garbage_bytes, emulator.generation());
   ros::shutdown();
   return 0;
 }

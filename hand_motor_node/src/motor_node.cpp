@@ -7,6 +7,9 @@
 //          ~poses/<hand|wrist>/<label>  (config/poses.yaml)
 #include "motor_node.h"
 
+#include <ros/ros.h>
+#include <std_msgs/Bool.h>
+
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -14,9 +17,6 @@
 #include <string>
 #include <variant>
 #include <vector>
-
-#include <ros/ros.h>
-#include <std_msgs/Bool.h>
 
 #include "sign_hand/MotorCommand.h"
 #include "sign_hand/Prediction.h"
@@ -40,9 +40,12 @@ void rosLog(core::LogLevel level, const std::string& message) {
 }
 
 bool toDouble(const XmlRpc::XmlRpcValue& v, double& out) {
-  if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) out = static_cast<double>(v);
-  else if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) out = static_cast<int>(v);
-  else return false;
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble)
+    out = static_cast<double>(v);
+  else if (v.getType() == XmlRpc::XmlRpcValue::TypeInt)
+    out = static_cast<int>(v);
+  else
+    return false;
   return true;
 }
 
@@ -54,8 +57,10 @@ std::map<std::string, std::vector<double>> readPoses(const ros::NodeHandle& pnh,
   const std::string key = std::string("poses/") + core::jointGroupName(group);
   XmlRpc::XmlRpcValue tree;
   if (!pnh.getParam(key, tree) || tree.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
-    ROS_WARN("no pose table at %s (load config/poses.yaml): only manual targets will move "
-             "the %s", pnh.resolveName(key).c_str(), core::jointGroupName(group));
+    ROS_WARN(
+        "no pose table at %s (load config/poses.yaml): only manual targets will move "
+        "the %s",
+        pnh.resolveName(key).c_str(), core::jointGroupName(group));
     return poses;
   }
   for (auto& [label, value] : tree) {
@@ -71,9 +76,11 @@ std::map<std::string, std::vector<double>> readPoses(const ros::NodeHandle& pnh,
       ok = toDouble(value, d);
       targets.push_back(d);
     }
-    if (ok) poses[label] = targets;
-    else ROS_ERROR("pose '%s' in %s is not a number or list of numbers; ignored", label.c_str(),
-                   pnh.resolveName(key).c_str());
+    if (ok)
+      poses[label] = targets;
+    else
+      ROS_ERROR("pose '%s' in %s is not a number or list of numbers; ignored", label.c_str(),
+                pnh.resolveName(key).c_str());
   }
   return poses;
 }
@@ -118,7 +125,8 @@ int runMotorNode(int argc, char** argv, const char* node_name, core::JointGroup 
   core::PoseTable poses(group);
   poses.load(readPoses(pnh, group), rosLog);
   ROS_INFO("%s: %zu poses, port %s at %d baud, motors %s on start", node_name, poses.size(),
-           config.port.c_str(), config.baud_rate, config.link.enabled_on_start ? "enabled" : "disabled");
+           config.port.c_str(), config.baud_rate,
+           config.link.enabled_on_start ? "enabled" : "disabled");
 
   ros::Publisher written_pub = pnh.advertise<MotorCommand>("commands_written", 50);
   core::MotorChannel channel(
@@ -135,10 +143,9 @@ int runMotorNode(int argc, char** argv, const char* node_name, core::JointGroup 
   // Wall time: the status should keep coming while a replayed bag is paused.
   ros::WallTimer status_timer;
   if (config.status_period > 0.0)
-    status_timer = pnh.createWallTimer(ros::WallDuration(config.status_period),
-                                       [&channel](const ros::WallTimerEvent&) {
-                                         ROS_INFO("%s", channel.statusLine().c_str());
-                                       });
+    status_timer = pnh.createWallTimer(
+        ros::WallDuration(config.status_period),
+        [&channel](const ros::WallTimerEvent&) { ROS_INFO("%s", channel.statusLine().c_str()); });
 
   channel.start();
   ros::AsyncSpinner spinner(1);  // one thread: callbacks stay in order (they never block)

@@ -2,7 +2,6 @@
 // the real protocol, fault injection on the board side. Waits use generous deadlines only;
 // nothing asserts on how long anything took.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <atomic>

@@ -5,8 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
-#include <thread>
 #include <set>
+#include <thread>
 
 #include "sign_hand/actuate/motor_channel.h"
 #include "sign_hand/actuate/pose_table.h"
@@ -18,9 +18,8 @@ namespace {
 struct LogCapture {
   std::vector<std::pair<LogLevel, std::string>> lines;
   LogFn fn() {
-    return [this](LogLevel level, const std::string& message) {
-      lines.emplace_back(level, message);
-    };
+    return
+        [this](LogLevel level, const std::string& message) { lines.emplace_back(level, message); };
   }
   bool contains(LogLevel level, const std::string& text) const {
     for (const auto& [l, m] : lines)

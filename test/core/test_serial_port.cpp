@@ -1,8 +1,7 @@
 // TermiosSerialPort against a pty pair: raw transfer both ways, timeouts, configuration errors
 // and the device vanishing.
-#include <gtest/gtest.h>
-
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <sys/ioctl.h>
 #include <unistd.h>
 
@@ -25,8 +24,10 @@ Bytes readAtLeast(SerialPort& port, std::size_t count) {
   std::uint8_t buf[256];
   while (out.size() < count && std::chrono::steady_clock::now() < deadline) {
     const IoResult r = port.read(buf, sizeof(buf), 100ms);
-    if (r.status == IoStatus::kOk) out.insert(out.end(), buf, buf + r.bytes);
-    else if (r.status != IoStatus::kTimeout) break;
+    if (r.status == IoStatus::kOk)
+      out.insert(out.end(), buf, buf + r.bytes);
+    else if (r.status != IoStatus::kTimeout)
+      break;
   }
   return out;
 }

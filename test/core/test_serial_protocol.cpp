@@ -45,8 +45,8 @@ TEST(Crc16, UpdateInPiecesEqualsOneShot) {
 TEST(SerialProtocol, DigitOneFrameHasTheDocumentedBytes) {
   // docs/serial_protocol.md, example 1: digit "1" -> [0, 1, 0, 0, 0], seq 7.
   const Bytes bytes = fingersFrame(7);
-  const Bytes expected_head = {0xA5, 0x5A, 0x07, 0x01, 0x0A, 0x00, 0x00, 0x10, 0x27,
-                               0x00, 0x00, 0x00, 0x00, 0x00, 0x00};
+  const Bytes expected_head = {0xA5, 0x5A, 0x07, 0x01, 0x0A, 0x00, 0x00, 0x10,
+                               0x27, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00};
   ASSERT_EQ(bytes.size(), expected_head.size() + 2);
   EXPECT_TRUE(std::equal(expected_head.begin(), expected_head.end(), bytes.begin()));
   const std::uint16_t crc = crc16Ccitt(bytes.data() + 2, bytes.size() - 4);
@@ -58,8 +58,9 @@ TEST(SerialProtocol, DigitOneFrameHasTheDocumentedBytes) {
 TEST(SerialProtocol, ExamplesInTheSpecificationAreExact) {
   // docs/serial_protocol.md, "Examples": keep the two in step.
   EXPECT_EQ(toHex(fingersFrame(7)), "A5 5A 07 01 0A 00 00 10 27 00 00 00 00 00 00 A9 4A");
-  EXPECT_EQ(toHex(encodeFrame(makeSetTargets(12, JointGroup::kHand, {0.4, 0.45, 0.45, 0.45, 0.45}))),
-            "A5 5A 0C 01 0A A0 0F 94 11 94 11 94 11 94 11 EA 90");
+  EXPECT_EQ(
+      toHex(encodeFrame(makeSetTargets(12, JointGroup::kHand, {0.4, 0.45, 0.45, 0.45, 0.45}))),
+      "A5 5A 0C 01 0A A0 0F 94 11 94 11 94 11 94 11 EA 90");
   EXPECT_EQ(toHex(encodeFrame(makeSetTargets(8, JointGroup::kWrist, {1.0}))),
             "A5 5A 08 02 02 10 27 C7 DF");
   EXPECT_EQ(toHex(encodeFrame(makeSetTargets(9, JointGroup::kWrist, {0.5}))),
@@ -69,8 +70,7 @@ TEST(SerialProtocol, ExamplesInTheSpecificationAreExact) {
   EXPECT_EQ(toHex(encodeFrame(makePing(10))), "A5 5A 0A 04 00 C7 99");
   EXPECT_EQ(toHex(encodeFrame(makeAck(3, 7, kFlagEnabled))), "A5 5A 03 81 02 07 01 B3 84");
   EXPECT_EQ(toHex(encodeFrame(makeNack(4, 7, NackError::kBadCrc))), "A5 5A 04 82 02 07 01 4F 8C");
-  EXPECT_EQ(toHex(encodeFrame(makeNack(5, 8, NackError::kDisabled))),
-            "A5 5A 05 82 02 08 04 A5 46");
+  EXPECT_EQ(toHex(encodeFrame(makeNack(5, 8, NackError::kDisabled))), "A5 5A 05 82 02 08 04 A5 46");
 }
 
 TEST(SerialProtocol, WireValuesClampAndRoundTrip) {
@@ -254,8 +254,8 @@ TEST(FrameDecoder, RandomNoiseNeverYieldsAFrameThatWasNotSent) {
   for (int round = 0; round < 200; ++round) {
     Bytes noise(static_cast<std::size_t>(byte(rng) % 40));
     for (auto& n : noise) n = static_cast<std::uint8_t>(byte(rng));
-    const Bytes frame = encodeFrame(makeSetTargets(static_cast<std::uint8_t>(round),
-                                                   JointGroup::kWrist, {round / 200.0}));
+    const Bytes frame = encodeFrame(
+        makeSetTargets(static_cast<std::uint8_t>(round), JointGroup::kWrist, {round / 200.0}));
     Bytes stream = noise;
     stream.insert(stream.end(), frame.begin(), frame.end());
     // Noise with a random length byte can swallow the frame; a retransmission follows.

@@ -2,15 +2,14 @@
 // The tests run in order and build on each other's state (one launch); every wait is a
 // generous deadline, never a timing assertion.
 #include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <std_msgs/Bool.h>
 
 #include <atomic>
 #include <cmath>
 #include <functional>
 #include <mutex>
 #include <vector>
-
-#include <ros/ros.h>
-#include <std_msgs/Bool.h>
 
 #include "sign_hand/MotorCommand.h"
 #include "sign_hand/Prediction.h"

@@ -13,8 +13,8 @@ std::vector<DecodeEvent> FrameDecoder::feed(const std::uint8_t* data, std::size_
   while (true) {
     // Hunt for the sync pair. A lone trailing 0xA5 is kept: its partner may be in the next read.
     std::size_t sync = pos;
-    while (sync < buffer_.size() &&
-           !(buffer_[sync] == kSync0 && (sync + 1 == buffer_.size() || buffer_[sync + 1] == kSync1)))
+    while (sync < buffer_.size() && !(buffer_[sync] == kSync0 &&
+                                      (sync + 1 == buffer_.size() || buffer_[sync + 1] == kSync1)))
       ++sync;
     stats_.garbage_bytes += sync - pos;
     pos = sync;

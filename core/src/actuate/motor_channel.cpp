@@ -86,8 +86,8 @@ std::string enableTopic(JointGroup group) {
 }
 
 MotorChannel::MotorChannel(MotorNodeConfig config, PoseTable poses,
-                           std::unique_ptr<SerialPort> port,
-                           MotorLink::WrittenCallback on_written, LogFn log, MotorLink::NowFn now)
+                           std::unique_ptr<SerialPort> port, MotorLink::WrittenCallback on_written,
+                           LogFn log, MotorLink::NowFn now)
     : config_(std::move(config)),
       poses_(std::move(poses)),
       log_(log),
@@ -108,8 +108,8 @@ std::optional<TargetCommand> MotorChannel::resolveLocked(const PredictionInput& 
     if (!pose) {
       ++stats_.unknown_label;
       problem = Problem{LogLevel::kWarn, "unknown:" + p.label,
-                        "no " + std::string(jointGroupName(config_.group)) +
-                            " pose for label '" + p.label + "' (config/poses.yaml); nothing sent"};
+                        "no " + std::string(jointGroupName(config_.group)) + " pose for label '" +
+                            p.label + "' (config/poses.yaml); nothing sent"};
       return std::nullopt;
     }
     ++stats_.from_pose;
@@ -163,8 +163,8 @@ ChannelStats MotorChannel::stats() const {
 std::string MotorChannel::statusLine() const {
   const ChannelStats c = stats();
   return std::string(jointGroupName(config_.group)) + ": " +
-         (link_.connected() ? "connected" : "NOT connected") + " to " +
-         link_.portName() + (link_.enabled() ? ", enabled" : ", disabled") + "; predictions " +
+         (link_.connected() ? "connected" : "NOT connected") + " to " + link_.portName() +
+         (link_.enabled() ? ", enabled" : ", disabled") + "; predictions " +
          std::to_string(c.predictions) + " (rejected " + std::to_string(c.rejected) +
          ", unknown label " + std::to_string(c.unknown_label) + ", manual " +
          std::to_string(c.manual) + ", bad target count " + std::to_string(c.bad_target_count) +

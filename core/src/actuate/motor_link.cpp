@@ -21,8 +21,7 @@ std::chrono::milliseconds millis(SteadyClock::duration d) {
 }
 
 double systemNow() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
 std::string formatSeconds(double s) {
@@ -46,8 +45,7 @@ std::string formatStats(const MotorLinkStats& s) {
          ", write errors " + std::to_string(s.write_errors) + ", disconnects " +
          std::to_string(s.disconnects) + ", reconnects " + std::to_string(s.reconnects) +
          ", open failures " + std::to_string(s.open_failures) + ", rx bad crc " +
-         std::to_string(s.rx.bad_crc) + ", rx garbage bytes " +
-         std::to_string(s.rx.garbage_bytes);
+         std::to_string(s.rx.bad_crc) + ", rx garbage bytes " + std::to_string(s.rx.garbage_bytes);
 }
 
 MotorLink::MotorLink(std::unique_ptr<SerialPort> port, MotorLinkConfig config,
@@ -146,7 +144,8 @@ bool MotorLink::ensureOpen(double& backoff) {
         error + "; retrying (every " + formatSeconds(backoff) + " s, backing off to " +
             formatSeconds(config_.reconnect_period_max) + " s)");
     sleepUnlessStopped(seconds(backoff));
-    backoff = std::min(backoff * 2.0, std::max(config_.reconnect_period, config_.reconnect_period_max));
+    backoff =
+        std::min(backoff * 2.0, std::max(config_.reconnect_period, config_.reconnect_period_max));
     return false;
   }
   throttle_.reset("open");
@@ -164,8 +163,7 @@ bool MotorLink::ensureOpen(double& backoff) {
     if (have_target_) target_dirty_ = true;
   }
   connected_ = true;
-  if (log_)
-    log_(LogLevel::kInfo, port_name_ + (reconnect ? ": reconnected" : ": connected"));
+  if (log_) log_(LogLevel::kInfo, port_name_ + (reconnect ? ": reconnected" : ": connected"));
   return true;
 }
 
@@ -314,12 +312,8 @@ void MotorLink::sendTarget(const TargetCommand& command) {
     std::lock_guard<std::mutex> lock(mutex_);
     report.enabled = board_enabled_;
     switch (result) {
-      case TxResult::kAcked:
-        suspect_ = false;
-        break;
-      case TxResult::kTimedOut:
-        suspect_ = true;
-        break;
+      case TxResult::kAcked: suspect_ = false; break;
+      case TxResult::kTimedOut: suspect_ = true; break;
       case TxResult::kSuperseded:
         ++stats_.superseded;  // abandoned mid-retransmission for a newer target
         break;
@@ -330,8 +324,7 @@ void MotorLink::sendTarget(const TargetCommand& command) {
           target_dirty_ = true;
         }
         break;
-      default:
-        break;
+      default: break;
     }
   }
   if (result == TxResult::kTimedOut)
@@ -418,9 +411,9 @@ void MotorLink::run() {
       std::lock_guard<std::mutex> lock(mutex_);
       suspect = suspect_;
     }
-    const double probe_period =
-        config_.heartbeat_period > 0.0 ? config_.heartbeat_period
-                                       : (suspect ? config_.reconnect_period : 0.0);
+    const double probe_period = config_.heartbeat_period > 0.0
+                                    ? config_.heartbeat_period
+                                    : (suspect ? config_.reconnect_period : 0.0);
     if (probe_period > 0.0 && SteadyClock::now() - last_activity >= seconds(probe_period)) {
       sendPing();
       last_activity = SteadyClock::now();

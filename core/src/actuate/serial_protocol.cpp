@@ -90,7 +90,8 @@ Frame makeSetTargets(std::uint8_t seq, JointGroup group, const std::vector<doubl
 }
 
 Frame makeEnable(std::uint8_t seq, bool enabled) {
-  return Frame{seq, static_cast<std::uint8_t>(MessageType::kEnable),
+  return Frame{seq,
+               static_cast<std::uint8_t>(MessageType::kEnable),
                {static_cast<std::uint8_t>(enabled ? 1 : 0)}};
 }
 
@@ -103,7 +104,8 @@ Frame makeAck(std::uint8_t seq, std::uint8_t acked_seq, std::uint8_t flags) {
 }
 
 Frame makeNack(std::uint8_t seq, std::uint8_t rejected_seq, NackError error) {
-  return Frame{seq, static_cast<std::uint8_t>(MessageType::kNack),
+  return Frame{seq,
+               static_cast<std::uint8_t>(MessageType::kNack),
                {rejected_seq, static_cast<std::uint8_t>(error)}};
 }
 

@@ -32,9 +32,7 @@ std::vector<std::uint8_t> ServoBoard::receive(const std::uint8_t* data, std::siz
   std::vector<std::uint8_t> reply;
   for (const DecodeEvent& event : decoder_.feed(data, size)) {
     switch (event.kind) {
-      case DecodeEvent::Kind::kFrame:
-        handleFrame(event.frame, reply, accepted);
-        break;
+      case DecodeEvent::Kind::kFrame: handleFrame(event.frame, reply, accepted); break;
       case DecodeEvent::Kind::kBadCrc:
         ++stats_.bad_crc;
         nack(event.frame, NackError::kBadCrc, reply);
@@ -64,8 +62,8 @@ void ServoBoard::handleFrame(const Frame& frame, std::vector<std::uint8_t>& repl
   const auto type = static_cast<MessageType>(frame.type);
   // The hand board has no wrist servo and vice versa: the other set message is unknown here,
   // which catches a node pointed at the wrong port on its first frame.
-  const bool known = type == setMessageType(group_) || type == MessageType::kEnable ||
-                     type == MessageType::kPing;
+  const bool known =
+      type == setMessageType(group_) || type == MessageType::kEnable || type == MessageType::kPing;
   if (!known) {
     ++stats_.unknown_type;
     return nack(frame, NackError::kUnknownType, reply);
@@ -122,14 +120,9 @@ std::string describeCommand(JointGroup group, const BoardCommand& command) {
         out += buf;
       }
       break;
-    case MessageType::kEnable:
-      out += command.enabled ? " enable on" : " enable off";
-      break;
-    case MessageType::kPing:
-      out += " ping";
-      break;
-    default:
-      out += std::string(" ") + messageTypeName(static_cast<std::uint8_t>(command.type));
+    case MessageType::kEnable: out += command.enabled ? " enable on" : " enable off"; break;
+    case MessageType::kPing: out += " ping"; break;
+    default: out += std::string(" ") + messageTypeName(static_cast<std::uint8_t>(command.type));
   }
   return out;
 }

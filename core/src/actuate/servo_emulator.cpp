@@ -52,8 +52,8 @@ bool ServoEmulator::openPty(std::string& error) {
   frames_since_open_ = 0;
   ++generation_;
   if (log_)
-    log_(LogLevel::kInfo, "pty " + port_.slavePath() +
-                              (config_.link.empty() ? "" : " linked at " + config_.link));
+    log_(LogLevel::kInfo,
+         "pty " + port_.slavePath() + (config_.link.empty() ? "" : " linked at " + config_.link));
   return true;
 }
 
@@ -146,8 +146,8 @@ void ServoEmulator::run() {
         frames_since_open_ += static_cast<int>(accepted.size());
         if (config_.fail_after > 0 && frames_since_open_ >= config_.fail_after) {
           if (log_)
-            log_(LogLevel::kWarn, "hanging up after " + std::to_string(frames_since_open_) +
-                                      " frames (fail_after)");
+            log_(LogLevel::kWarn,
+                 "hanging up after " + std::to_string(frames_since_open_) + " frames (fail_after)");
           closePty();
           reopen_at_ = std::chrono::steady_clock::now() +
                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(

@@ -92,8 +92,7 @@ bool TermiosSerialPort::open(std::string& error) {
   // blocking reader of the same settings would not wait either.
   tio.c_cc[VMIN] = 0;
   tio.c_cc[VTIME] = 0;
-  if (::cfsetispeed(&tio, speed) != 0 || ::cfsetospeed(&tio, speed) != 0)
-    return fail("cfsetspeed");
+  if (::cfsetispeed(&tio, speed) != 0 || ::cfsetospeed(&tio, speed) != 0) return fail("cfsetspeed");
   if (::tcsetattr(fd, TCSANOW, &tio) != 0) return fail("tcsetattr");
   // Bytes queued before we opened belong to nobody we know (a previous session's ACKs, the
   // board's boot banner).

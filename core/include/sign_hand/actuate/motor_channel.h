@@ -21,7 +21,7 @@ namespace sign_hand::core {
 
 struct MotorNodeConfig {
   JointGroup group = JointGroup::kHand;
-  std::string port;         // device path (a symlink is fine)
+  std::string port;  // device path (a symlink is fine)
   int baud_rate = 115200;
   double status_period = 10.0;  // s between status lines; <= 0: none
   MotorLinkConfig link;

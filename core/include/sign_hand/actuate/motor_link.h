@@ -46,9 +46,9 @@ struct MotorLinkConfig {
 
 // Where a target came from, carried through to the report (and MotorCommand).
 struct CommandSource {
-  std::string label;            // pose label, "" for manual targets
-  double stamp = 0.0;           // s, the Prediction's header stamp (0 for none)
-  std::int64_t frame_id = -1;   // the Prediction's source_frame_id
+  std::string label;           // pose label, "" for manual targets
+  double stamp = 0.0;          // s, the Prediction's header stamp (0 for none)
+  std::int64_t frame_id = -1;  // the Prediction's source_frame_id
 };
 
 struct TargetCommand {
@@ -61,29 +61,29 @@ struct WrittenFrame {
   std::uint8_t seq = 0;
   std::vector<double> targets;  // as sent (after wire quantisation: what the board will hold)
   CommandSource source;
-  double write_time = 0.0;      // s (injected clock), when the last attempt finished writing
+  double write_time = 0.0;  // s (injected clock), when the last attempt finished writing
   bool acknowledged = false;
-  bool enabled = false;         // torque flag at the time of the write
+  bool enabled = false;  // torque flag at the time of the write
   int attempts = 0;
 };
 
 struct MotorLinkStats {
-  std::size_t submitted = 0;           // submit() calls
-  std::size_t superseded = 0;          // targets replaced before sent or while retransmitted
-  std::size_t held_while_disabled = 0; // targets submitted while torque was off
-  std::size_t transactions = 0;        // frames sent to completion (any type)
-  std::size_t frames_written = 0;      // including retransmissions
+  std::size_t submitted = 0;            // submit() calls
+  std::size_t superseded = 0;           // targets replaced before sent or while retransmitted
+  std::size_t held_while_disabled = 0;  // targets submitted while torque was off
+  std::size_t transactions = 0;         // frames sent to completion (any type)
+  std::size_t frames_written = 0;       // including retransmissions
   std::size_t retransmissions = 0;
   std::size_t acks = 0;
   std::size_t nacks = 0;
-  std::size_t ack_timeouts = 0;        // attempts without an answer
-  std::size_t failed = 0;              // transactions given up after all retries
+  std::size_t ack_timeouts = 0;  // attempts without an answer
+  std::size_t failed = 0;        // transactions given up after all retries
   std::size_t write_errors = 0;
-  std::size_t disconnects = 0;         // port lost while open
-  std::size_t reconnects = 0;          // successful opens after the first
+  std::size_t disconnects = 0;  // port lost while open
+  std::size_t reconnects = 0;   // successful opens after the first
   std::size_t open_failures = 0;
-  std::size_t stale_replies = 0;       // replies to a seq we were not waiting for
-  DecoderStats rx;                     // the board's bytes as decoded
+  std::size_t stale_replies = 0;  // replies to a seq we were not waiting for
+  DecoderStats rx;                // the board's bytes as decoded
 };
 
 // "written 12 acked 12 nack 0 timeouts 0 ..." for status lines.
@@ -107,7 +107,7 @@ class MotorLink {
   void submit(TargetCommand command);
   void setEnabled(bool enabled);
 
-  bool enabled() const;       // the requested torque state
+  bool enabled() const;  // the requested torque state
   bool connected() const { return connected_; }
   MotorLinkStats stats() const;
   const MotorLinkConfig& config() const { return config_; }
@@ -135,18 +135,18 @@ class MotorLink {
   LogFn log_;
   NowFn now_;
   LogThrottle throttle_;
-  FrameDecoder decoder_;  // thread-only
+  FrameDecoder decoder_;       // thread-only
   std::uint8_t next_seq_ = 0;  // thread-only
 
   mutable std::mutex mutex_;  // guards everything below
   std::condition_variable wake_;
   bool stop_ = false;
   bool desired_enabled_;
-  bool board_enabled_ = false;   // what the board last acknowledged
-  bool needs_sync_ = true;       // send the enable state before anything else
-  bool suspect_ = false;         // the last transaction went unanswered: probe before resync
+  bool board_enabled_ = false;  // what the board last acknowledged
+  bool needs_sync_ = true;      // send the enable state before anything else
+  bool suspect_ = false;        // the last transaction went unanswered: probe before resync
   bool have_target_ = false;
-  bool target_dirty_ = false;    // current_ not yet sent (or must be re-sent)
+  bool target_dirty_ = false;  // current_ not yet sent (or must be re-sent)
   TargetCommand current_;
   bool ever_connected_ = false;
   MotorLinkStats stats_;

@@ -89,9 +89,9 @@ Frame makeNack(std::uint8_t seq, std::uint8_t rejected_seq, NackError error);
 bool parseTargets(const Frame& frame, std::vector<std::uint16_t>& wire_targets);
 bool parseEnable(const Frame& frame, std::uint8_t& value);
 struct Reply {
-  bool ack = false;  // true: ACK, false: NACK
-  std::uint8_t seq = 0;         // the seq being answered
-  std::uint8_t status = 0;      // BoardFlags for an ACK, NackError for a NACK
+  bool ack = false;         // true: ACK, false: NACK
+  std::uint8_t seq = 0;     // the seq being answered
+  std::uint8_t status = 0;  // BoardFlags for an ACK, NackError for a NACK
 };
 bool parseReply(const Frame& frame, Reply& reply);
 

@@ -23,14 +23,14 @@ struct BoardCommand {
 };
 
 struct ServoBoardStats {
-  std::size_t accepted = 0;      // frames ACKed
-  std::size_t nacked = 0;        // frames NACKed, any reason
+  std::size_t accepted = 0;  // frames ACKed
+  std::size_t nacked = 0;    // frames NACKed, any reason
   std::size_t bad_crc = 0;
   std::size_t bad_length = 0;
   std::size_t unknown_type = 0;
-  std::size_t disabled = 0;      // set frames refused while torque was off
+  std::size_t disabled = 0;  // set frames refused while torque was off
   std::size_t bad_value = 0;
-  std::size_t dropped = 0;       // frames ignored on purpose (dropNextFrames)
+  std::size_t dropped = 0;  // frames ignored on purpose (dropNextFrames)
   std::size_t garbage_bytes = 0;
 };
 
