@@ -115,7 +115,14 @@ TEST_F(ModelFileTest, GenericLoaderReturnsTheSvm) {
 
 TEST_F(ModelFileTest, MissingAndEmptyFiles) {
   EXPECT_THROW(loadPostureClassifier(tempPath("does_not_exist.model")), ModelFileError);
+  EXPECT_THROW(loadPostureClassifier(::testing::TempDir()), ModelFileError);  // a directory
   EXPECT_ERROR_CONTAINS(loadError("empty.model", ""), "empty");
+}
+
+TEST_F(ModelFileTest, UnknownModelType) {
+  const std::string m = loadError("type.model", replaceLine(text_, "type", "type knn_9d"));
+  EXPECT_ERROR_CONTAINS(m, "unknown model type 'knn_9d'");
+  EXPECT_ERROR_CONTAINS(m, "svm_linear_ovo");  // names what it knows
 }
 
 TEST_F(ModelFileTest, TruncatedFilesAreDetected) {
