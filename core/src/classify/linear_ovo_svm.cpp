@@ -36,8 +36,7 @@ typedef double Double2 __attribute__((vector_size(16), __may_alias__));
 // libsvm 3.24 multiclass_probability (Wu, Lin and Weng 2004, method 2): the same
 // initialisation, sweep order, stopping rule and iteration limit, and the same expressions,
 // with deviations at the rounding level only (~1e-16 relative; the tests bound the total at
-// 1e-9, measured ~1e-12): the products Q p are summed by Eigen's vectorised kernel rather
-// than left to right, and the divisions by Q[t][t] and by (1 + diff) are multiplications by
+// 1e-9, measured ~1e-12): the divisions by Q[t][t] and by (1 + diff) are multiplications by
 // reciprocals (libsvm's k^2 divisions per sweep dominated its cost). Rows are padded with
 // zeros to an even length so the per-sweep row updates run two lanes at a time; padding
 // lanes stay exactly 0 and never reach the result.
@@ -75,15 +74,18 @@ void multiclassProbability(int k, const double* r, double* p_out) {
   // keeps a division off the sweep's serial dependency chain.
   double inv_diag[kMaxPostureClasses];
   for (int t = 0; t < k; ++t) inv_diag[t] = 1.0 / Q[t * kp + t];
-  // Q is symmetric: row t is column t of the column-major map.
-  const Eigen::Map<const Eigen::MatrixXd, Eigen::Aligned16> Qm(Q, kp, kp);
-  Eigen::Map<Eigen::VectorXd, Eigen::Aligned16> Qp(Qp_data, kp);
-  const Eigen::Map<const Eigen::VectorXd, Eigen::Aligned16> p(p_data, kp);
   Double2* const qp2 = reinterpret_cast<Double2*>(Qp_data);
   Double2* const p2 = reinterpret_cast<Double2*>(p_data);
   for (int iter = 0; iter < max_iter; ++iter) {
     // Stopping condition; Qp and pQp recomputed for numerical accuracy (as libsvm).
-    Qp.noalias() = Qm * p;
+    // Qp[t] = sum_j Q[t][j] p[j], summed over j in libsvm's order; Q is symmetric, so row j
+    // holds column j and all t advance together, two lanes at a time.
+    for (int v = 0; v < lanes; ++v) qp2[v] = Double2{0.0, 0.0};
+    for (int j = 0; j < k; ++j) {
+      const Double2 pj = {p_data[j], p_data[j]};
+      const Double2* const qj = reinterpret_cast<const Double2*>(Q + j * kp);
+      for (int v = 0; v < lanes; ++v) qp2[v] += qj[v] * pj;
+    }
     double pQp = 0;
     for (int t = 0; t < k; ++t) pQp += p_data[t] * Qp_data[t];
     double max_error = 0;
