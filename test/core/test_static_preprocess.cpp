@@ -211,7 +211,9 @@ TEST(BlockAverager, AveragesEachFullBlockOnce) {
     f.fingers[0].tip_position.z() = -0.03 * i;
     f.palm_normal = i == 3 ? Vec3(1, 0, 0) : Vec3(0, 0, 1);
     out = avg.add(f);
-    if (i < 3) EXPECT_FALSE(out);
+    if (i < 3) {
+      EXPECT_FALSE(out);
+    }
   }
   ASSERT_TRUE(out);
   EXPECT_NEAR(out->palm_position.x(), 0.02, 1e-15);
