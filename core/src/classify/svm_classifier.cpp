@@ -51,6 +51,8 @@ SvmPostureClassifier::SvmPostureClassifier(SvmTrainingOptions options) : options
   if (!(options_.tolerance > 0.0)) throw std::invalid_argument("SVM: tolerance must be positive");
   if (!(options_.cache_mb > 0.0)) throw std::invalid_argument("SVM: cache size must be positive");
   setRejectionThreshold(options_.rejection_threshold);
+  // libsvm prints training progress, and warnings from its probability code, to stdout.
+  silenceLibsvm();
 }
 
 SvmPostureClassifier::~SvmPostureClassifier() = default;
@@ -92,7 +94,6 @@ void SvmPostureClassifier::train(const PostureDataset& data) {
   if (const char* error = svm_check_parameter(&problem, &param))
     throw std::invalid_argument(std::string("SVM training: libsvm refuses the parameters: ") + error);
 
-  silenceLibsvm();
   std::srand(options_.seed);
   svm_model* trained = svm_train(&problem, &param);
   if (!trained) throw std::runtime_error("SVM training: svm_train failed");
