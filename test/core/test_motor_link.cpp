@@ -206,6 +206,62 @@ TEST_F(MotorLinkTest, MissingAckIsRetransmitted) {
   EXPECT_EQ(emulator_->stats().dropped, 2u);
 }
 
+TEST_F(MotorLinkTest, BadCrcNackIsRetransmitted) {
+  config_.heartbeat_period = 0;
+  config_.ack_timeout = 2.0;  // replies come at once; a long timeout rules out retries from stalls
+  startEmulator();
+  startLink();
+  ASSERT_TRUE(waitUntil([&] { return emulator_->enabled() && link_->stats().acks >= 1; }));
+  emulator_->nackNextFrames(2, NackError::kBadCrc);
+  link_->submit(wrist(0.35));
+  ASSERT_TRUE(waitUntil([&] { return !rec_.writtenCopy().empty(); }));
+  const WrittenFrame w = rec_.writtenCopy().front();
+  EXPECT_TRUE(w.acknowledged);
+  EXPECT_GE(w.attempts, 3);
+  EXPECT_DOUBLE_EQ(emulator_->targets()[0], 0.35);
+  const MotorLinkStats s = link_->stats();
+  EXPECT_EQ(s.nacks, 2u);
+  EXPECT_GE(s.retransmissions, 2u);
+  EXPECT_EQ(s.failed, 0u);
+}
+
+TEST_F(MotorLinkTest, PermanentNackIsNotRetriedAndIsReported) {
+  config_.heartbeat_period = 0;
+  config_.ack_timeout = 2.0;  // replies come at once; a long timeout rules out retries from stalls
+  startEmulator();
+  startLink();
+  ASSERT_TRUE(waitUntil([&] { return emulator_->enabled() && link_->stats().acks >= 1; }));
+  emulator_->nackNextFrames(1, NackError::kUnknownType);
+  link_->submit(wrist(0.65));
+  ASSERT_TRUE(waitUntil([&] { return !rec_.writtenCopy().empty(); }));
+  const WrittenFrame w = rec_.writtenCopy().front();
+  EXPECT_FALSE(w.acknowledged);
+  EXPECT_EQ(w.attempts, 1);  // retrying would get the same answer
+  EXPECT_EQ(link_->stats().nacks, 1u);
+  EXPECT_EQ(link_->stats().retransmissions, 0u);
+  std::lock_guard<std::mutex> lock(log_mutex_);
+  bool reported = false;
+  for (const std::string& m : log_) reported |= m.find("unknown_type") != std::string::npos;
+  EXPECT_TRUE(reported);
+}
+
+TEST_F(MotorLinkTest, DisabledNackResynchronisesTheTorqueState) {
+  config_.heartbeat_period = 0;
+  config_.ack_timeout = 2.0;  // replies come at once; a long timeout rules out retries from stalls
+  startEmulator();
+  startLink();
+  ASSERT_TRUE(waitUntil([&] { return emulator_->enabled() && link_->stats().acks >= 1; }));
+  // As if the board had reset without the USB device going away: it refuses the target.
+  emulator_->nackNextFrames(1, NackError::kDisabled);
+  link_->submit(wrist(0.45));
+  // The link re-sends the enable state, then the target.
+  ASSERT_TRUE(waitUntil([&] { return emulator_->targets()[0] == 0.45; }));
+  std::lock_guard<std::mutex> lock(rec_.mutex);
+  std::size_t enables = 0;
+  for (const BoardCommand& c : rec_.received) enables += c.type == MessageType::kEnable;
+  EXPECT_GE(enables, 2u);
+}
+
 TEST_F(MotorLinkTest, GivesUpAfterRetriesAndReportsUnacknowledged) {
   config_.retries = 2;
   config_.heartbeat_period = 0;  // no pings to soak up the drops

@@ -109,6 +109,20 @@ TEST(ServoBoard, DroppedFramesGetNoReply) {
   EXPECT_EQ(board.stats().dropped, 2u);
 }
 
+TEST(ServoBoard, InjectedNacksRefuseWithTheGivenError) {
+  ServoBoard board(JointGroup::kWrist);
+  board.nackNextFrames(1, NackError::kBadCrc);
+  Exchange ex = send(board, makePing(1));
+  ASSERT_EQ(ex.replies.size(), 1u);
+  EXPECT_FALSE(ex.replies[0].ack);
+  EXPECT_EQ(ex.replies[0].seq, 1);
+  EXPECT_EQ(ex.replies[0].status, static_cast<std::uint8_t>(NackError::kBadCrc));
+  ex = send(board, makePing(2));
+  ASSERT_EQ(ex.replies.size(), 1u);
+  EXPECT_TRUE(ex.replies[0].ack);
+  EXPECT_EQ(board.stats().injected, 1u);
+}
+
 TEST(ServoBoard, ResetReturnsToPowerOnState) {
   ServoBoard board(JointGroup::kWrist);
   send(board, makeEnable(0, true));

@@ -192,6 +192,28 @@ TEST(FrameDecoder, EverySingleBitFlipIsRejectedAndTheNextFrameSurvives) {
     }
 }
 
+TEST(FrameDecoder, EveryDroppedOrDoubledByteIsRejectedAndTheNextFrameSurvives) {
+  const Bytes good = fingersFrame(3);
+  const Bytes next = encodeFrame(makePing(4));
+  for (std::size_t i = 0; i < good.size(); ++i)
+    for (int doubled = 0; doubled < 2; ++doubled) {
+      Bytes stream = good;
+      if (doubled)
+        stream.insert(stream.begin() + i, good[i]);  // a byte received twice
+      else
+        stream.erase(stream.begin() + i);   // a byte lost
+      for (int copy = 0; copy < 3; ++copy)  // the ping and its retransmissions
+        stream.insert(stream.end(), next.begin(), next.end());
+      FrameDecoder d;
+      const std::vector<Frame> out = framesOf(d.feed(stream));
+      for (const Frame& f : out)
+        EXPECT_NE(f.type, static_cast<std::uint8_t>(MessageType::kSetFingers))
+            << "damaged frame accepted: byte " << i << (doubled ? " doubled" : " dropped");
+      ASSERT_FALSE(out.empty()) << "lost sync: byte " << i;
+      EXPECT_EQ(out.back().seq, 4);
+    }
+}
+
 TEST(FrameDecoder, BadCrcIsCountedAndReported) {
   Bytes stream = fingersFrame(9);
   stream[7] ^= 0xFF;  // inside the payload

@@ -19,6 +19,7 @@ void ServoBoard::reset() {
   targets_ = restPosition(group_);
   enabled_ = false;
   drop_next_ = 0;
+  nack_next_ = 0;
 }
 
 ServoBoardStats ServoBoard::stats() const {
@@ -58,6 +59,11 @@ void ServoBoard::handleFrame(const Frame& frame, std::vector<std::uint8_t>& repl
     --drop_next_;
     ++stats_.dropped;
     return;
+  }
+  if (nack_next_ > 0) {
+    --nack_next_;
+    ++stats_.injected;
+    return nack(frame, nack_error_, reply);
   }
   const auto type = static_cast<MessageType>(frame.type);
   // The hand board has no wrist servo and vice versa: the other set message is unknown here,

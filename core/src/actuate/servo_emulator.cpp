@@ -94,6 +94,11 @@ void ServoEmulator::dropNextFrames(int count) {
   board_.dropNextFrames(count);
 }
 
+void ServoEmulator::nackNextFrames(int count, NackError error) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  board_.nackNextFrames(count, error);
+}
+
 std::string ServoEmulator::slavePath() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return port_.slavePath();

@@ -30,7 +30,8 @@ struct ServoBoardStats {
   std::size_t unknown_type = 0;
   std::size_t disabled = 0;  // set frames refused while torque was off
   std::size_t bad_value = 0;
-  std::size_t dropped = 0;  // frames ignored on purpose (dropNextFrames)
+  std::size_t dropped = 0;   // frames ignored on purpose (dropNextFrames)
+  std::size_t injected = 0;  // frames NACKed on purpose (nackNextFrames)
   std::size_t garbage_bytes = 0;
 };
 
@@ -47,6 +48,12 @@ class ServoBoard {
   // Fault injection: the next `count` well-formed frames are swallowed without a reply, as if
   // lost on the wire (exercises the PC's ACK timeout and retransmission).
   void dropNextFrames(int count) { drop_next_ = count; }
+  // Fault injection: the next `count` well-formed frames are refused with `error`, as if the
+  // board had seen them damaged (kBadCrc) or could not apply them.
+  void nackNextFrames(int count, NackError error) {
+    nack_next_ = count;
+    nack_error_ = error;
+  }
   // Power cycle: torque off, joints at rest, partial input forgotten.
   void reset();
 
@@ -66,6 +73,8 @@ class ServoBoard {
   bool enabled_ = false;
   std::uint8_t tx_seq_ = 0;
   int drop_next_ = 0;
+  int nack_next_ = 0;
+  NackError nack_error_ = NackError::kBadCrc;
   ServoBoardStats stats_;
 };
 

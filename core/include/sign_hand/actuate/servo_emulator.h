@@ -46,6 +46,7 @@ class ServoEmulator {
   // Simulates an unplug now: the pty closes and returns after `recreate_after` seconds.
   void hangUp(double recreate_after);
   void dropNextFrames(int count);
+  void nackNextFrames(int count, NackError error);
 
   std::string slavePath() const;
   std::vector<double> targets() const;
