@@ -196,7 +196,7 @@ TEST(FrameDecoder, EveryDroppedOrDoubledByteIsRejectedAndTheNextFrameSurvives) {
   const Bytes good = fingersFrame(3);
   const Bytes next = encodeFrame(makePing(4));
   for (std::size_t i = 0; i < good.size(); ++i)
-    for (int doubled = 0; doubled < 2; ++doubled) {
+    for (bool doubled : {false, true}) {
       Bytes stream = good;
       if (doubled)
         stream.insert(stream.begin() + i, good[i]);  // a byte received twice
@@ -204,13 +204,17 @@ TEST(FrameDecoder, EveryDroppedOrDoubledByteIsRejectedAndTheNextFrameSurvives) {
         stream.erase(stream.begin() + i);   // a byte lost
       for (int copy = 0; copy < 3; ++copy)  // the ping and its retransmissions
         stream.insert(stream.end(), next.begin(), next.end());
+      // Doubling the first or last byte only adds a garbage byte outside an intact frame.
+      const bool intact = doubled && (i == 0 || i + 1 == good.size());
       FrameDecoder d;
       const std::vector<Frame> out = framesOf(d.feed(stream));
+      std::size_t fingers = 0;
       for (const Frame& f : out)
-        EXPECT_NE(f.type, static_cast<std::uint8_t>(MessageType::kSetFingers))
-            << "damaged frame accepted: byte " << i << (doubled ? " doubled" : " dropped");
+        fingers += f.type == static_cast<std::uint8_t>(MessageType::kSetFingers);
+      EXPECT_EQ(fingers, intact ? 1u : 0u) << "byte " << i << (doubled ? " doubled" : " dropped");
       ASSERT_FALSE(out.empty()) << "lost sync: byte " << i;
       EXPECT_EQ(out.back().seq, 4);
+      if (intact) EXPECT_EQ(d.stats().garbage_bytes, 1u);
     }
 }
 
