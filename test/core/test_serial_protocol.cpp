@@ -214,7 +214,9 @@ TEST(FrameDecoder, EveryDroppedOrDoubledByteIsRejectedAndTheNextFrameSurvives) {
       EXPECT_EQ(fingers, intact ? 1u : 0u) << "byte " << i << (doubled ? " doubled" : " dropped");
       ASSERT_FALSE(out.empty()) << "lost sync: byte " << i;
       EXPECT_EQ(out.back().seq, 4);
-      if (intact) EXPECT_EQ(d.stats().garbage_bytes, 1u);
+      if (intact) {
+        EXPECT_EQ(d.stats().garbage_bytes, 1u);
+      }
     }
 }
 
