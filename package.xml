@@ -15,6 +15,7 @@
 
   <build_depend>message_generation</build_depend>
   <depend>roscpp</depend>
+  <depend>roslib</depend>
   <depend>rosbag</depend>
   <depend>std_msgs</depend>
   <depend>eigen</depend>

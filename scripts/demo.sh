@@ -1,9 +1,55 @@
 #!/usr/bin/env bash
-# The main job: replay the bundled recording through the whole graph
-# (leap_motion_node -> classifier_node -> hand/wrist_motor_node -> emulated servo board),
-# print every recognised posture, then the summary against the recording's ground truth.
-# Extra arguments go to roslaunch (e.g. bag:=/path/to/other.bag rate:=0).
+# The main job: the bundled recordings through the whole ROS graph
+# (leap_motion_node -> classifier_node -> hand/wrist_motor_node -> emulated servo boards).
+# For each recording: one line per recognised posture (time, label, confidence, the finger and
+# wrist commands written to the serial port, latency), then a summary against the recording's
+# ground truth; at the end a table over all of them.
+#
+#   ./scripts/demo.sh                     all four bundled recordings (HRI/RRI x digits/letters)
+#   ./scripts/demo.sh mode:=rri set:=letters [rate:=2] [bag:=...]   one run, roslaunch arguments
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 sign_hand_setup
-sign_hand_log "running the demo (roslaunch sign_hand replay.launch $*)"
-exec roslaunch --screen sign_hand replay.launch "$@"
+
+out_dir="$SIGN_HAND_WS/demo"
+mkdir -p "$out_dir"
+
+run_one() {  # run_one NAME roslaunch-args...
+  local name="$1"
+  shift
+  local log="$out_dir/$name.log" summary="$out_dir/$name.summary"
+  rm -f "$summary"
+  sign_hand_log "replay: $name ($*)"
+  # roslaunch's own chatter goes to the log; the demo's lines and any warning or error show.
+  roslaunch sign_hand replay.launch summary_file:="$summary" "$@" 2>&1 | tee "$log" |
+    grep --line-buffered -E '^\[demo\]|\[ WARN\]|\[ERROR\]|\[FATAL\]|ERROR:|RLException' || true
+  if [ ! -s "$summary" ]; then
+    sign_hand_log "replay $name did not finish (log: $log)"
+    return 1
+  fi
+}
+
+field() { sed -n "s/^$2: //p" "$1"; }
+
+if [ $# -gt 0 ]; then
+  run_one custom "$@"
+  exit 0
+fi
+
+status=0
+runs=("hri digits" "hri letters" "rri digits" "rri letters")
+for r in "${runs[@]}"; do
+  set -- $r
+  run_one "$1_$2" mode:="$1" set:="$2" || status=1
+done
+
+echo
+printf '%-6s %-8s %9s %8s %9s %10s %12s %10s\n' mode set postures correct rejected accuracy "latency p50" "p99"
+for r in "${runs[@]}"; do
+  set -- $r
+  s="$out_dir/$1_$2.summary"
+  [ -s "$s" ] || { printf '%-6s %-8s  (did not finish)\n' "$1" "$2"; continue; }
+  printf '%-6s %-8s %9s %8s %9s %9s%% %9s ms %7s ms\n' "$1" "$2" "$(field "$s" postures)" "$(field "$s" correct)" \
+    "$(field "$s" rejected)" "$(field "$s" accuracy_percent)" "$(field "$s" latency_median_ms)" "$(field "$s" latency_p99_ms)"
+done
+echo "(full logs and summaries: $out_dir)"
+exit $status

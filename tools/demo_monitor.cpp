@@ -39,9 +39,9 @@ class DemoMonitor {
     exit_when_done_ = pnh.param("exit_when_done", true);
     subs_.push_back(nh.subscribe("ground_truth", 100, &DemoMonitor::onTruth, this));
     subs_.push_back(nh.subscribe("position_hand", 100, &DemoMonitor::onPrediction, this));
-    subs_.push_back(nh.subscribe(pnh.param<std::string>("hand_commands_topic", "/hand_motor/commands_written"), 100,
+    subs_.push_back(nh.subscribe(pnh.param<std::string>("hand_commands_topic", "/hand_motor_node/commands_written"), 100,
                                  &DemoMonitor::onHandCommand, this));
-    subs_.push_back(nh.subscribe(pnh.param<std::string>("wrist_commands_topic", "/wrist_motor/commands_written"),
+    subs_.push_back(nh.subscribe(pnh.param<std::string>("wrist_commands_topic", "/wrist_motor_node/commands_written"),
                                  100, &DemoMonitor::onWristCommand, this));
     subs_.push_back(nh.subscribe(pnh.param<std::string>("done_topic", "/leap_motion/replay_done"), 1,
                                  &DemoMonitor::onDone, this));
@@ -155,14 +155,25 @@ class DemoMonitor {
                   "frame -> serial latency (hand):  median %.2f ms, p99 %.2f ms, max %.2f ms over %zu commands\n"
                   "frame -> serial latency (wrist): median %.2f ms, p99 %.2f ms, max %.2f ms over %zu commands\n"
                   "accuracy_percent: %.2f\n"
+                  "postures: %d\n"
+                  "correct: %d\n"
                   "rejected: %d\n"
                   "latency_median_ms: %.3f\n"
                   "latency_p99_ms: %.3f\n"
                   "======================================================\n",
                   expected.c_str(), recognised.c_str(), s.spans, s.correct, s.wrong, s.rejected, s.missed, s.spurious,
                   s.duplicates, hand.median, hand.p99, hand.max, hand.count, wrist.median, wrist.p99, wrist.max,
-                  wrist.count, s.accuracyPercent(), s.rejected, hand.median, hand.p99);
-    std::fputs(buf, stdout);
+                  wrist.count, s.accuracyPercent(), s.spans, s.correct, s.rejected, hand.median, hand.p99);
+    // Every line carries the [demo] prefix, so scripts/demo.sh can pick the demo's own output
+    // out of roslaunch's.
+    std::string text(buf);
+    std::string prefixed;
+    for (std::size_t start = 0; start < text.size();) {
+      const std::size_t end = text.find('\n', start);
+      prefixed += "[demo] " + text.substr(start, end - start) + "\n";
+      start = end + 1;
+    }
+    std::fputs(prefixed.c_str(), stdout);
     std::fflush(stdout);
     if (!summary_file_.empty()) {
       std::ofstream out(summary_file_);

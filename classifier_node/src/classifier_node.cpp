@@ -11,7 +11,8 @@ ClassifierNode::ClassifierNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   options_.average_window = pnh.param("average_window", 6);
   options_.debounce.window_frames = pnh.param("debounce_window", 12);
   options_.debounce.min_fraction = pnh.param("debounce_min_fraction", 0.75);
-  options_.debounce.rearm_after_s = pnh.param("rearm_after", 0.3);
+  options_.debounce.rearm_after_s = pnh.param("rearm_after", 0.2);
+  options_.rearm_speed = pnh.param("rearm_speed", 0.05);
   options_.validation.reject_multiple_hands = pnh.param("reject_multiple_hands", false);
   rejection_threshold_ = pnh.param("rejection_threshold", -1.0);
   verbose_ = pnh.param("verbose", true);

@@ -1,12 +1,68 @@
 #include "simulator_source.h"
 
+#include <sstream>
 #include <stdexcept>
 
-namespace sign_hand {
+#include <ros/package.h>
 
-// Filled in once the simulator's live API lands (core/sim).
-std::unique_ptr<FrameSource> makeSimulatorSource(ros::NodeHandle&) {
-  throw std::runtime_error("~source simulator: not available yet in this build");
+#include "sign_hand/sim/hand_model.h"
+#include "sign_hand/sim/session_simulator.h"
+
+namespace sign_hand {
+namespace {
+
+class SimulatorSource : public FrameSource {
+ public:
+  SimulatorSource(core::sim::HandModel model, const core::sim::SessionConfig& config)
+      : model_(std::move(model)), sim_(model_, config) {
+    description_ = std::string("hand simulator (") + core::sim::modeName(config.mode) + ", subject " +
+                   sim_.subject().id + ", seed " + std::to_string(config.seed) + ", " +
+                   (config.sequence.empty() ? "random postures" : std::to_string(config.sequence.size()) + " postures") + ")";
+  }
+
+  std::string describe() const override { return description_; }
+  bool needsPacing() const override { return true; }
+  bool finished() const override { return sim_.finished(); }
+
+  std::optional<SourceEvent> next(double) override {
+    if (sim_.finished()) return std::nullopt;
+    SourceEvent ev;
+    ev.frame = sim_.next();
+    if (sim_.spanStarted()) {
+      const core::sim::GroundTruthSpan& s = sim_.span();
+      sign_hand::GroundTruth gt;
+      gt.header.stamp = ros::Time(std::max(0.0, s.first_stamp_s));
+      gt.first_frame_id = s.first_frame_id;
+      gt.last_frame_id = s.last_frame_id;
+      gt.label = s.label;
+      gt.kind = static_cast<std::uint8_t>(s.kind);
+      ev.truth = gt;
+    }
+    return ev;
+  }
+
+ private:
+  core::sim::HandModel model_;  // declared before sim_, which keeps a reference to it
+  core::sim::SessionSimulator sim_;
+  std::string description_;
+};
+
+}  // namespace
+
+std::unique_ptr<FrameSource> makeSimulatorSource(ros::NodeHandle& pnh) {
+  core::sim::SessionConfig config;
+  config.mode = core::sim::parseMode(pnh.param<std::string>("sim_mode", "hri"));
+  config.seed = static_cast<std::uint64_t>(pnh.param("sim_seed", 1));
+  config.subject_index = pnh.param("sim_subject", 100);
+  std::istringstream labels(pnh.param<std::string>("sim_sequence", ""));
+  for (std::string l; labels >> l;) config.sequence.push_back(l);
+  std::string urdf = pnh.param<std::string>("sim_urdf", "");
+  if (urdf.empty()) urdf = ros::package::getPath("sign_hand") + "/urdf/human_hand.urdf";
+  try {
+    return std::make_unique<SimulatorSource>(core::sim::HandModel::load(urdf), config);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string("~source simulator: ") + e.what());
+  }
 }
 
 }  // namespace sign_hand

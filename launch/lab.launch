@@ -1,0 +1,32 @@
+<?xml version="1.0"?>
+<!-- On the lab PC: the Leap Motion through LeapC (a build that found the SDK; README "Leap SDK
+     on the lab PC"), the classifier, and the two servo boards on real serial ports.
+       roslaunch sign_hand lab.launch hand_port:=/dev/ttyACM0 wrist_port:=/dev/ttyACM1 -->
+<launch>
+  <!-- hri (a person signs) or rri (robot A signs): the posture set and model. -->
+  <arg name="mode" default="hri"/>
+  <!-- digits, letters or all: the posture set (and model) to recognise. -->
+  <arg name="set" default="digits"/>
+  <!-- The classifier's model. -->
+  <arg name="model" default="$(find sign_hand)/config/models/$(arg mode)_$(arg set).model"/>
+  <!-- Serial devices of the hand board (five linear motors) and the wrist board (servo). -->
+  <arg name="hand_port" default="/dev/ttyACM0"/>
+  <arg name="wrist_port" default="/dev/ttyACM1"/>
+  <!-- Motors start disabled unless true; /enable_motors_hand and /enable_motors_wrist switch them. -->
+  <arg name="enabled_on_start" default="false"/>
+  <!-- Stand-in boards on ptys instead of the real ports (bench testing without the hand). -->
+  <arg name="emulate" default="false"/>
+
+  <include file="$(find sign_hand)/launch/pipeline.launch">
+    <arg name="mode" value="$(arg mode)"/>
+    <arg name="set" value="$(arg set)"/>
+    <arg name="source" value="leapc"/>
+    <arg name="model" value="$(arg model)"/>
+    <arg name="emulate" value="$(arg emulate)"/>
+    <arg name="hand_port" value="$(arg hand_port)"/>
+    <arg name="wrist_port" value="$(arg wrist_port)"/>
+    <arg name="enabled_on_start" value="$(arg enabled_on_start)"/>
+    <arg name="wait_for_subscribers" value="0"/>
+    <arg name="start_delay" value="0.0"/>
+  </include>
+</launch>

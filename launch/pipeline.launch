@@ -1,0 +1,75 @@
+<?xml version="1.0"?>
+<!-- The whole graph of thesis Fig. 3.6: leap_motion -> classifier -> hand/wrist motors -> servo
+     boards. Included by replay.launch (the demo), lab.launch (the device and real boards) and
+     the rostests; each argument below is documented where it is declared. -->
+<launch>
+  <!-- Posture set and model: hri (a human signs; digits 0-9, A B C F I L U X Y) or rri (a
+       robot hand signs; digits 0-9, A C I L X Y). -->
+  <arg name="mode" default="hri"/>
+  <!-- Which postures the model knows, as the thesis trained and tested them (Tables 4.5-4.16):
+       digits, letters, or all (one model for both; ASL's B/4 and F/9 are then near-identical
+       handshapes). -->
+  <arg name="set" default="digits"/>
+  <!-- Frame source: leapc (device), replay (bag or frame_file) or simulator. -->
+  <arg name="source" default="replay"/>
+  <!-- Replay: a bag of sign_hand/HandFrame (and /ground_truth), or a frame file; one of them. -->
+  <arg name="bag" default=""/>
+  <arg name="frame_file" default=""/>
+  <!-- Replay speed: 1 real time, 2 twice as fast, 0 as fast as possible; loop at the end. -->
+  <arg name="rate" default="1.0"/>
+  <arg name="loop" default="false"/>
+  <!-- Simulator: seed of the simulated signer, and labels to sign ("" = random forever). -->
+  <arg name="sim_seed" default="1"/>
+  <arg name="sim_sequence" default=""/>
+  <!-- The classifier's model file (config/models/<mode>_<set>.model by default). -->
+  <arg name="model" default="$(find sign_hand)/config/models/$(arg mode)_$(arg set).model"/>
+  <!-- Servo boards: emulate them on ptys, or use these serial devices. -->
+  <arg name="emulate" default="true"/>
+  <arg name="hand_port" default="/dev/ttyACM0"/>
+  <arg name="wrist_port" default="/dev/ttyACM1"/>
+  <arg name="hand_link" default="/tmp/sign_hand_servo_hand"/>
+  <arg name="wrist_link" default="/tmp/sign_hand_servo_wrist"/>
+  <arg name="enabled_on_start" default="true"/>
+  <!-- The demo monitor: per-posture lines and the summary; it ends the launch when the
+       recording has been played (required). -->
+  <arg name="monitor" default="false"/>
+  <arg name="summary_file" default=""/>
+  <!-- Nodes that must subscribe before a recording starts (the classifier). -->
+  <arg name="wait_for_subscribers" default="1"/>
+  <arg name="start_delay" default="1.0"/>
+  <arg name="output" default="screen"/>
+
+  <node name="leap_motion" pkg="sign_hand" type="leap_motion_node" output="$(arg output)" required="false">
+    <rosparam command="load" file="$(find sign_hand)/config/leap_motion.yaml"/>
+    <param name="source" value="$(arg source)"/>
+    <param name="bag" value="$(arg bag)"/>
+    <param name="frame_file" value="$(arg frame_file)"/>
+    <param name="rate" value="$(arg rate)"/>
+    <param name="loop" value="$(arg loop)"/>
+    <param name="sim_mode" value="$(arg mode)"/>
+    <param name="sim_seed" value="$(arg sim_seed)"/>
+    <param name="sim_sequence" value="$(arg sim_sequence)"/>
+    <param name="wait_for_subscribers" value="$(arg wait_for_subscribers)"/>
+    <param name="start_delay" value="$(arg start_delay)"/>
+  </node>
+
+  <node name="classifier" pkg="sign_hand" type="classifier_node" output="$(arg output)">
+    <rosparam command="load" file="$(find sign_hand)/config/classifier.yaml"/>
+    <param name="model_path" value="$(arg model)"/>
+  </node>
+
+  <include file="$(find sign_hand)/launch/motors.launch">
+    <arg name="emulate" value="$(arg emulate)"/>
+    <arg name="hand_port" value="$(arg hand_port)"/>
+    <arg name="wrist_port" value="$(arg wrist_port)"/>
+    <arg name="hand_link" value="$(arg hand_link)"/>
+    <arg name="wrist_link" value="$(arg wrist_link)"/>
+    <arg name="enabled_on_start" value="$(arg enabled_on_start)"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
+
+  <node if="$(arg monitor)" name="demo_monitor" pkg="sign_hand" type="demo_monitor" output="screen" required="true">
+    <rosparam command="load" file="$(find sign_hand)/config/demo_monitor.yaml"/>
+    <param name="summary_file" value="$(arg summary_file)"/>
+  </node>
+</launch>

@@ -1,0 +1,34 @@
+<?xml version="1.0"?>
+<!-- The demo: a bundled recording through the whole graph to two emulated servo boards, one
+     line per recognised posture, a summary at the end, then the launch ends by itself.
+       roslaunch sign_hand replay.launch                  (datasets/demo_hri_digits.bag)
+       roslaunch sign_hand replay.launch mode:=rri set:=letters   (datasets/demo_rri_letters.bag)
+       roslaunch sign_hand replay.launch bag:=my.bag rate:=2
+       roslaunch sign_hand replay.launch source:=simulator   (a simulated signer, forever) -->
+<launch>
+  <!-- hri or rri, and digits or letters: pick the bundled bag and the model. -->
+  <arg name="mode" default="hri"/>
+  <arg name="set" default="digits"/>
+  <!-- replay or simulator. -->
+  <arg name="source" default="replay"/>
+  <!-- The recording to replay, and its speed (1 = real time, 0 = as fast as possible). -->
+  <arg name="bag" default="$(find sign_hand)/datasets/demo_$(arg mode)_$(arg set).bag"/>
+  <arg name="rate" default="1.0"/>
+  <!-- The classifier's model. -->
+  <arg name="model" default="$(find sign_hand)/config/models/$(arg mode)_$(arg set).model"/>
+  <!-- Also write the summary to this file. -->
+  <arg name="summary_file" default=""/>
+
+  <include file="$(find sign_hand)/launch/pipeline.launch">
+    <arg name="mode" value="$(arg mode)"/>
+    <arg name="set" value="$(arg set)"/>
+    <arg name="source" value="$(arg source)"/>
+    <arg name="bag" value="$(arg bag)" if="$(eval source == 'replay')"/>
+    <arg name="rate" value="$(arg rate)"/>
+    <arg name="model" value="$(arg model)"/>
+    <arg name="emulate" value="true"/>
+    <arg name="monitor" value="$(eval source == 'replay')"/>
+    <arg name="summary_file" value="$(arg summary_file)"/>
+    <arg name="output" value="log"/>
+  </include>
+</launch>
