@@ -105,6 +105,9 @@ TEST(SimSession, TransitionsMoveHoldsStayStill) {
   }
   ASSERT_GT(hold_frames, 0);
   ASSERT_GT(move_frames, 0);
+  // Entering and leaving the view is the signer's doing, not a tracking fault.
+  EXPECT_FALSE(r.frames.front().valid);
+  EXPECT_FALSE(r.frames.back().valid);
   EXPECT_EQ(hold_still, hold_frames);
   EXPECT_GT(static_cast<double>(move_fast) / move_frames, 0.5);
 }

@@ -24,11 +24,12 @@ void Dropouts::beginRecording(int frames, Rng& rng) {
 
 bool Dropouts::next(Rng& rng) {
   const int f = frame_++;
-  if (!p_.enabled) return false;
+  // A hand out of the field of view is not a tracking fault: it is dropped with faults off too.
   if (remaining_ > 0) {
     --remaining_;
     return true;
   }
+  if (!p_.enabled) return false;
   for (const auto& [first, last] : planned_)
     if (f >= first && f < last) return true;
   if (rng.chance(p_.dropout_rate_hz / p_.fps)) {

@@ -18,7 +18,8 @@ class Dropouts {
   void beginRecording(int frames, Rng& rng);
   // Whether the next frame is dropped; advances one frame.
   bool next(Rng& rng);
-  // Drops the next `frames` frames whatever else happens (the hand left the field of view).
+  // Drops the next `frames` frames whatever else happens, faults enabled or not (the hand is
+  // out of the field of view).
   void dropNext(int frames) { remaining_ = std::max(remaining_, frames); }
 
  private:
