@@ -4,8 +4,12 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
+#include <map>
 #include <mutex>
+#include <regex>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "sign_hand/actuate/motor_channel.h"
@@ -154,4 +158,86 @@ TEST(MotorNodeConfig, DefaultsAndSanitize) {
   for (const auto& p : hand.params()) EXPECT_TRUE(names.insert(p.name).second) << p.name;
   EXPECT_EQ(names.count("port"), 1u);
   EXPECT_EQ(names.count("enabled_on_start"), 1u);
+}
+
+// The shipped configuration files. The core never parses YAML (the nodes get these through the
+// parameter server); this reads the two simple shapes the files use, to check their content.
+namespace {
+
+std::string sourcePath(const std::string& relative) {
+  return std::string(SIGN_HAND_SOURCE_DIR) + "/" + relative;
+}
+
+// Top-level "key: value" lines.
+std::set<std::string> topLevelKeys(const std::string& path) {
+  std::ifstream in(path);
+  EXPECT_TRUE(in.good()) << path;
+  std::set<std::string> keys;
+  const std::regex key(R"(^([a-z_]+):)");
+  std::smatch m;
+  for (std::string line; std::getline(in, line);)
+    if (std::regex_search(line, m, key)) keys.insert(m[1]);
+  return keys;
+}
+
+// `section:` followed by `  "label": [a, b, ...]` or `  "label": a` lines.
+std::map<std::string, std::vector<double>> poseSection(const std::string& path,
+                                                       const std::string& section) {
+  std::ifstream in(path);
+  EXPECT_TRUE(in.good()) << path;
+  std::map<std::string, std::vector<double>> out;
+  const std::regex entry(R"regex(^\s+"([^"]+)":\s*\[?([-0-9., ]+)\]?)regex");
+  bool inside = false;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] != ' ' && line[0] != '#') inside = line == section + ":";
+    std::smatch m;
+    if (!inside || !std::regex_search(line, m, entry)) continue;
+    std::vector<double> values;
+    std::string numbers = m[2];
+    for (char& c : numbers)
+      if (c == ',') c = ' ';
+    std::istringstream ss(numbers);
+    for (double v; ss >> v;) values.push_back(v);
+    out[m[1]] = values;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(ConfigFiles, EveryNodeParameterIsInBothNodeFilesAndNothingElse) {
+  MotorNodeConfig config = MotorNodeConfig::defaults(JointGroup::kHand);
+  std::set<std::string> names;
+  for (const auto& p : config.params()) names.insert(p.name);
+  EXPECT_EQ(topLevelKeys(sourcePath("config/hand_motor.yaml")), names);
+  EXPECT_EQ(topLevelKeys(sourcePath("config/wrist_motor.yaml")), names);
+}
+
+TEST(ConfigFiles, PoseFileCoversEveryPostureWithValidValues) {
+  const std::string path = sourcePath("config/poses.yaml");
+  LogCapture log;
+  PoseTable hand(JointGroup::kHand);
+  PoseTable wrist(JointGroup::kWrist);
+  hand.load(poseSection(path, "hand"), log.fn());
+  wrist.load(poseSection(path, "wrist"), log.fn());
+  EXPECT_TRUE(log.lines.empty()) << log.lines.front().second;
+  // HRI: digits 0-9 and A B C F I L U X Y; RRI (0-9 A C I L X Y) is a subset.
+  const std::vector<std::string> hri = {"0", "1", "2", "3", "4", "5", "6", "7", "8", "9",
+                                        "A", "B", "C", "F", "I", "L", "U", "X", "Y"};
+  EXPECT_EQ(hand.labels().size(), hri.size());
+  EXPECT_EQ(wrist.labels().size(), hri.size());
+  for (const std::string& label : hri) {
+    ASSERT_TRUE(hand.lookup(label)) << label;
+    ASSERT_TRUE(wrist.lookup(label)) << label;
+  }
+  // Thesis 3.2: "1" -> [0, 1, 0, 0, 0], wrist 0.5.
+  EXPECT_EQ(*hand.lookup("1"), (std::vector<double>{0, 1, 0, 0, 0}));
+  EXPECT_EQ(*hand.lookup("5"), std::vector<double>(5, 1.0));
+  EXPECT_EQ(*hand.lookup("A"), std::vector<double>(5, 0.0));
+  // Thesis 4.1: C at +45 deg, X at -45 deg, the digit 0 at the +45 deg limit; the rest face
+  // the observer.
+  for (const std::string& label : hri) {
+    const double expected = label == "C" || label == "0" ? 1.0 : label == "X" ? 0.0 : 0.5;
+    EXPECT_DOUBLE_EQ((*wrist.lookup(label))[0], expected) << label;
+  }
 }
