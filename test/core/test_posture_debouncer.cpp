@@ -20,7 +20,7 @@ DebouncerOptions opts() {
 int feed(PostureDebouncer& d, int label, int n, double& t, PostureEvent* last = nullptr) {
   int events = 0;
   for (int i = 0; i < n; ++i, t += kDt) {
-    if (auto ev = d.addAnswer(label, 0.9, t)) {
+    if (auto ev = d.addAnswer(label, 0.9)) {
       ++events;
       if (last) *last = *ev;
     }
@@ -34,7 +34,7 @@ TEST(PostureDebouncer, HeldPostureYieldsOneEventAfterTheWindowFills) {
   PostureDebouncer d(opts());
   double t = 0;
   int events = 0;
-  for (int i = 0; i < 9; ++i, t += kDt) events += d.addAnswer(3, 0.9, t).has_value();
+  for (int i = 0; i < 9; ++i, t += kDt) events += d.addAnswer(3, 0.9).has_value();
   EXPECT_EQ(events, 0);  // window not yet full
   PostureEvent ev;
   EXPECT_EQ(feed(d, 3, 500, t, &ev), 1);
@@ -56,7 +56,7 @@ TEST(PostureDebouncer, NoisyWindowBelowFractionIsNotReported) {
   PostureDebouncer d(opts());
   double t = 0;
   int events = 0;
-  for (int i = 0; i < 200; ++i, t += kDt) events += d.addAnswer(i % 3 == 0 ? 4 : 5, 0.9, t).has_value();
+  for (int i = 0; i < 200; ++i, t += kDt) events += d.addAnswer(i % 3 == 0 ? 4 : 5, 0.9).has_value();
   EXPECT_EQ(events, 0);  // 5 holds only two thirds of any window
 }
 
@@ -64,18 +64,38 @@ TEST(PostureDebouncer, SingleOutliersDoNotBreakAHold) {
   PostureDebouncer d(opts());
   double t = 0;
   int events = 0;
-  for (int i = 0; i < 200; ++i, t += kDt) events += d.addAnswer(i % 10 == 0 ? 8 : 7, 0.9, t).has_value();
+  for (int i = 0; i < 200; ++i, t += kDt) events += d.addAnswer(i % 10 == 0 ? 8 : 7, 0.9).has_value();
   EXPECT_EQ(events, 1);
 }
 
-TEST(PostureDebouncer, ShortGapDoesNotRearmLongGapDoes) {
+TEST(PostureDebouncer, ShortBreakDoesNotRearmLongBreakDoes) {
   PostureDebouncer d(opts());
   double t = 0;
   EXPECT_EQ(feed(d, 6, 30, t), 1);
-  for (int i = 0; i < 12; ++i, t += kDt) d.addGap(t);  // 0.1 s of motion
+  for (int i = 0; i < 12; ++i, t += kDt) d.addGap(t);  // 0.1 s of clear motion
   EXPECT_EQ(feed(d, 6, 30, t), 0);
-  for (int i = 0; i < 60; ++i, t += kDt) d.addGap(t);  // 0.5 s of motion
+  for (int i = 0; i < 60; ++i, t += kDt) d.addGap(t);  // 0.5 s of clear motion
   EXPECT_EQ(feed(d, 6, 30, t), 1);
+}
+
+TEST(PostureDebouncer, DriftDoesNotRearmHowEverLong) {
+  PostureDebouncer d(opts());
+  double t = 0;
+  EXPECT_EQ(feed(d, 6, 30, t), 1);
+  for (int i = 0; i < 240; ++i, t += kDt) d.addGap(t, /*clear_break=*/false);  // 2 s of drift
+  EXPECT_EQ(feed(d, 6, 30, t), 0);
+}
+
+TEST(PostureDebouncer, BreaksMustBeContinuousToRearm) {
+  PostureDebouncer d(opts());
+  double t = 0;
+  EXPECT_EQ(feed(d, 2, 30, t), 1);
+  for (int k = 0; k < 10; ++k) {  // ten 0.1 s breaks separated by drift: never 0.3 s at once
+    for (int i = 0; i < 12; ++i, t += kDt) d.addGap(t);
+    d.addGap(t, false);
+    t += kDt;
+  }
+  EXPECT_EQ(feed(d, 2, 30, t), 0);
 }
 
 TEST(PostureDebouncer, RejectedHoldYieldsOneRejectedEvent) {

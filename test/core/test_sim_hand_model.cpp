@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 
 #include "sign_hand/sim/hand_model.h"
 
@@ -109,4 +110,19 @@ TEST(SimHandModel, BadInputNamesTheFileAndTheJoint) {
     EXPECT_NE(what.find("fingerless.urdf"), std::string::npos);
     EXPECT_NE(what.find("thumb_cmc_abduction"), std::string::npos) << what;
   }
+}
+
+TEST(SimHandModel, FindsTheBundledUrdfOrSaysWhereItLooked) {
+  const char* saved = std::getenv("SIGN_HAND_URDF_DIR");
+  const std::string restore = saved ? saved : "";
+  ::setenv("SIGN_HAND_URDF_DIR", (std::string(SIGN_HAND_SOURCE_DIR) + "/urdf").c_str(), 1);
+  EXPECT_EQ(findUrdf(), std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
+  try {
+    findUrdf("no_such_hand.urdf");
+    FAIL() << "expected HandModelError";
+  } catch (const HandModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_hand.urdf"), std::string::npos);
+  }
+  if (saved) ::setenv("SIGN_HAND_URDF_DIR", restore.c_str(), 1);
+  else ::unsetenv("SIGN_HAND_URDF_DIR");
 }

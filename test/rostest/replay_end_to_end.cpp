@@ -1,0 +1,154 @@
+// End to end on a bundled recording: bag -> leap_motion_node -> classifier_node ->
+// hand/wrist_motor_node -> serial -> servo emulators. The postures signed in the bag must come
+// out in order, and the emulated board must receive the matching finger and wrist commands.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <vector>
+
+#include <ros/ros.h>
+#include <std_msgs/Bool.h>
+
+#include "sign_hand/GroundTruth.h"
+#include "sign_hand/MotorCommand.h"
+#include "sign_hand/Prediction.h"
+#include "sign_hand/eval/session_score.h"
+
+namespace {
+
+struct Observed {
+  std::vector<sign_hand::core::TruthSpan> truth;
+  std::vector<sign_hand::Prediction> predictions;
+  std::vector<sign_hand::MotorCommand> hand_written, wrist_written;
+  std::vector<sign_hand::MotorCommand> hand_received, wrist_received;
+  bool done = false;
+};
+
+Observed g;
+
+template <typename T>
+void keep(std::vector<T>& v, const T& m) {
+  v.push_back(m);
+}
+
+bool near(const std::vector<float>& a, const std::vector<float>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (std::abs(a[i] - b[i]) > 2e-4f) return false;  // the wire carries 1/10000 steps
+  return true;
+}
+
+std::string str(const std::vector<float>& v) {
+  std::string s;
+  for (float x : v) s += std::to_string(x) + " ";
+  return s;
+}
+
+// The motor commands a board received, in order, without repeats (retransmissions and the
+// re-send after enabling repeat a target).
+std::vector<std::vector<float>> distinctTargets(const std::vector<sign_hand::MotorCommand>& cmds) {
+  std::vector<std::vector<float>> out;
+  for (const auto& c : cmds) {
+    if (c.targets.empty()) continue;
+    if (out.empty() || !near(out.back(), c.targets)) out.push_back(c.targets);
+  }
+  return out;
+}
+
+// Is `sub` a subsequence of `seq`?
+bool inOrder(const std::vector<std::vector<float>>& sub, const std::vector<std::vector<float>>& seq) {
+  std::size_t j = 0;
+  for (const auto& s : seq)
+    if (j < sub.size() && near(sub[j], s)) ++j;
+  return j == sub.size();
+}
+
+TEST(ReplayEndToEnd, PosturesComeOutInOrderAndReachTheBoard) {
+  ros::NodeHandle nh, pnh("~");
+  const double timeout = pnh.param("timeout", 240.0);
+  const double min_accuracy = pnh.param("min_accuracy_percent", 100.0);
+  std::vector<ros::Subscriber> subs;
+  subs.push_back(nh.subscribe<sign_hand::GroundTruth>("ground_truth", 100, [](const sign_hand::GroundTruth::ConstPtr& m) {
+    if (m->kind != sign_hand::GroundTruth::KIND_DYNAMIC)
+      g.truth.push_back({m->first_frame_id, m->last_frame_id,
+                         m->kind == sign_hand::GroundTruth::KIND_STATIC ? m->label : std::string()});
+  }));
+  subs.push_back(nh.subscribe<sign_hand::Prediction>("position_hand", 100, [](const sign_hand::Prediction::ConstPtr& m) { keep(g.predictions, *m); }));
+  auto cmd = [&](const std::string& topic, std::vector<sign_hand::MotorCommand>& into) {
+    subs.push_back(nh.subscribe<sign_hand::MotorCommand>(topic, 500, [&into](const sign_hand::MotorCommand::ConstPtr& m) { keep(into, *m); }));
+  };
+  cmd(pnh.param<std::string>("hand_written_topic", "/hand_motor_node/commands_written"), g.hand_written);
+  cmd(pnh.param<std::string>("wrist_written_topic", "/wrist_motor_node/commands_written"), g.wrist_written);
+  cmd(pnh.param<std::string>("hand_received_topic", "/hand_servo_emulator/received"), g.hand_received);
+  cmd(pnh.param<std::string>("wrist_received_topic", "/wrist_servo_emulator/received"), g.wrist_received);
+  subs.push_back(nh.subscribe<std_msgs::Bool>("/leap_motion/replay_done", 1, [](const std_msgs::Bool::ConstPtr& m) { g.done = g.done || m->data; }));
+
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
+  while (ros::ok() && !g.done && ros::WallTime::now() < deadline) {
+    ros::spinOnce();
+    ros::WallDuration(0.02).sleep();
+  }
+  ASSERT_TRUE(g.done) << "the replay did not finish within " << timeout << " s";
+  // Let the last commands travel through the motor nodes and the emulators.
+  const ros::WallTime drain = ros::WallTime::now() + ros::WallDuration(2.0);
+  while (ros::ok() && ros::WallTime::now() < drain) {
+    ros::spinOnce();
+    ros::WallDuration(0.02).sleep();
+  }
+
+  std::vector<sign_hand::core::RecognitionEvent> events;
+  for (const auto& p : g.predictions) events.push_back({p.source_frame_id, p.label, static_cast<bool>(p.rejected)});
+  const sign_hand::core::SessionScore s = sign_hand::core::scoreSession(g.truth, events);
+  ASSERT_GT(s.spans, 0) << "no ground truth arrived";
+  std::string expected, recognised;
+  for (const auto& l : s.expected) expected += l + " ";
+  for (const auto& l : s.recognised) recognised += l + " ";
+  EXPECT_GE(s.accuracyPercent(), min_accuracy) << "expected:   " << expected << "\nrecognised: " << recognised;
+  if (min_accuracy >= 100.0) EXPECT_EQ(s.expected, s.recognised);
+  EXPECT_EQ(s.spurious, 0);
+
+  // Every accepted posture was written for both motors, with its label...
+  std::map<std::int64_t, sign_hand::MotorCommand> hand_by_frame, wrist_by_frame;
+  for (const auto& c : g.hand_written) hand_by_frame.emplace(c.source_frame_id, c);
+  for (const auto& c : g.wrist_written) wrist_by_frame.emplace(c.source_frame_id, c);
+  std::vector<std::vector<float>> hand_expected, wrist_expected;
+  for (const auto& p : g.predictions) {
+    if (p.rejected) continue;
+    auto h = hand_by_frame.find(p.source_frame_id);
+    auto w = wrist_by_frame.find(p.source_frame_id);
+    ASSERT_NE(h, hand_by_frame.end()) << "no hand command written for posture " << p.label;
+    ASSERT_NE(w, wrist_by_frame.end()) << "no wrist command written for posture " << p.label;
+    EXPECT_EQ(h->second.label, p.label);
+    ASSERT_EQ(h->second.targets.size(), 5u);
+    ASSERT_EQ(w->second.targets.size(), 1u);
+    // ...with the thesis' own examples (3.2: digit 1 -> [0,1,0,0,0], wrist 0.5; 4.1.1: C at
+    // +45 deg, X at -45 deg).
+    if (p.label == "1") {
+      EXPECT_TRUE(near(h->second.targets, {0, 1, 0, 0, 0})) << str(h->second.targets);
+      EXPECT_TRUE(near(w->second.targets, {0.5f})) << str(w->second.targets);
+    }
+    if (p.label == "C") EXPECT_TRUE(near(w->second.targets, {1.0f})) << str(w->second.targets);
+    if (p.label == "X") EXPECT_TRUE(near(w->second.targets, {0.0f})) << str(w->second.targets);
+    hand_expected.push_back(h->second.targets);
+    wrist_expected.push_back(w->second.targets);
+  }
+  // ...and the emulated boards received those commands, in that order.
+  auto dedup = [](std::vector<std::vector<float>> v) {
+    std::vector<std::vector<float>> out;
+    for (auto& x : v)
+      if (out.empty() || !near(out.back(), x)) out.push_back(x);
+    return out;
+  };
+  EXPECT_TRUE(inOrder(dedup(hand_expected), distinctTargets(g.hand_received)))
+      << g.hand_received.size() << " hand frames received";
+  EXPECT_TRUE(inOrder(dedup(wrist_expected), distinctTargets(g.wrist_received)))
+      << g.wrist_received.size() << " wrist frames received";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "replay_end_to_end");
+  return RUN_ALL_TESTS();
+}
