@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Trains the shipped static-posture models on the simulated training sets and evaluates them on
-# the unseen-subject test sets (datasets/README.md), as thesis 4.4.3 / 4.6:
-#   config/models/hri.model   all 19 HRI classes: 0-9 A B C F I L U X Y
-#   config/models/rri.model   all 16 RRI classes: 0-9 A C I L X Y
-# and reports, besides each model's overall accuracy, the digits-only and letters-only figures
-# of thesis Tables 4.5, 4.9, 4.13, 4.15 two ways:
-#   subset    the full model, scored on the test samples of the subset only
-#   separate  a model trained on the subset's classes alone (as the thesis' tables read)
+# the unseen-subject test sets (datasets/README.md), as thesis 4.4.3 / 4.6. In config/models/:
+#   hri.model           all 19 HRI classes: 0-9 A B C F I L U X Y
+#   rri.model           all 16 RRI classes: 0-9 A C I L X Y
+#   <mode>_digits.model, <mode>_letters.model   one subset each, as the thesis' tables
+#   <mode>_all.model    links to <mode>.model    (the launch files' config/models/<mode>_<set>.model)
+# and reports the digits-only and letters-only figures of thesis Tables 4.5, 4.9, 4.13, 4.15
+# two ways: the separate subset model, and the full model scored on the subset's test samples.
 # Logs (pre-processing drops, per-class tables, confusion matrices) go to config/models/*.log.
 #
 #   scripts/train_models.sh [--block N]      (default 10: see posture_dataset.h)
@@ -19,7 +19,7 @@ block=10
 while [ $# -gt 0 ]; do
   case "$1" in
     --block) block="$2"; shift 2 ;;
-    -h|--help) sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,15p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "train_models.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
   esac
 done
@@ -41,8 +41,6 @@ for f in hri_train hri_test rri_train rri_test; do
   fi
 done
 mkdir -p "$MODELS"
-scratch="$(mktemp -d)"
-trap 'rm -rf "$scratch"' EXIT
 
 DIGITS=0,1,2,3,4,5,6,7,8,9
 HRI_LETTERS=A,B,C,F,I,L,U,X,Y
@@ -67,14 +65,15 @@ for mode in hri rri; do
   log="$MODELS/$mode.log"
   train_one "$mode" all "$DIGITS,$letters" "$MODELS/$mode.model" "$log" \
     --subset "digits=$DIGITS" --subset "letters=$letters"
-  results+=("$mode all classes (shipped model): $(value accuracy_percent "$log") % of $(value n_test "$log"), rejected $(value rejected "$log"), among accepted $(value accepted_accuracy_percent "$log") %")
+  ln -sfn "$mode.model" "$MODELS/${mode}_all.model"
+  results+=("$mode all classes ($mode.model): $(value accuracy_percent "$log") % of $(value n_test "$log"), rejected $(value rejected "$log"), among accepted $(value accepted_accuracy_percent "$log") %")
   results+=("$mode digits, scored on the full model: $(subset_value digits "$log") %")
   results+=("$mode letters, scored on the full model: $(subset_value letters "$log") %")
   for subset in digits letters; do
     if [ "$subset" = digits ]; then classes="$DIGITS"; else classes="$letters"; fi
-    slog="$MODELS/$mode.$subset.log"
-    train_one "$mode" "$subset" "$classes" "$scratch/$mode.$subset.model" "$slog"
-    results+=("$mode $subset, separate model: $(value accuracy_percent "$slog") % of $(value n_test "$slog"), rejected $(value rejected "$slog")")
+    slog="$MODELS/${mode}_$subset.log"
+    train_one "$mode" "$subset" "$classes" "$MODELS/${mode}_$subset.model" "$slog"
+    results+=("$mode $subset, separate model (${mode}_$subset.model): $(value accuracy_percent "$slog") % of $(value n_test "$slog"), rejected $(value rejected "$slog")")
   done
 done
 

@@ -3,6 +3,7 @@
 //
 //   rosrun sign_hand bench_static --model config/models/hri.model --test hri_test.csv
 //       [--block 10] [--max-speed 0.010] [--reps 21]
+//   rosrun sign_hand bench_static MODEL TEST_FRAMES        (the same, positionally)
 //
 // The test frames go through the training pre-processing (validate, gate, block average) to
 // refined frames; then, per refined frame, each path is timed over the whole set, `reps`
@@ -42,7 +43,9 @@ struct Args {
 };
 
 void usage(FILE* to) {
-  std::fprintf(to, "usage: bench_static --model M --test frames.csv [--block N] [--max-speed M_PER_S] [--reps N]\n");
+  std::fprintf(to,
+               "usage: bench_static --model M --test frames.csv [--block N] [--max-speed M_PER_S] [--reps N]\n"
+               "       bench_static M frames.csv [options]\n");
 }
 
 // Median over `reps` runs of body() (one pass over n samples), in microseconds per sample.
@@ -162,11 +165,16 @@ int run(const Args& a) {
 
 int main(int argc, char** argv) {
   Args a;
+  std::vector<std::string> positional;
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
     if (flag == "--help" || flag == "-h") {
       usage(stdout);
       return 0;
+    }
+    if (flag.rfind("--", 0) != 0) {
+      positional.push_back(flag);
+      continue;
     }
     if (i + 1 >= argc) {
       std::fprintf(stderr, "bench_static: %s needs a value\n", flag.c_str());
@@ -187,6 +195,12 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
+  if (positional.size() > 2) {
+    usage(stderr);
+    return 1;
+  }
+  if (!positional.empty()) a.model = positional[0];
+  if (positional.size() == 2) a.test = positional[1];
   if (a.test.empty()) {
     usage(stderr);
     return 1;
