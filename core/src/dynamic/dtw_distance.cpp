@@ -34,7 +34,10 @@ inline Lanes load(const double* p) {
   return v;
 }
 
+// kStride > 0: the stride known at compile time (the loop unrolls); 0: use `stride`.
+template <int kStride = 0>
 inline double squaredFrameDistance(const double* a, const double* b, int stride) {
+  if (kStride > 0) stride = kStride;
   Lanes s = {0.0, 0.0, 0.0, 0.0};
   for (int k = 0; k < stride; k += kDtwLanes) {
     const Lanes d = load(a + k) - load(b + k);
@@ -46,7 +49,9 @@ inline double squaredFrameDistance(const double* a, const double* b, int stride)
 // Same order as squaredFrameDistance(). Per lane the gap is max(q - hi, lo - q, 0): never
 // larger than |q - t| for a t in [lo, hi], also when rounded (rounded subtraction is
 // monotone), so the result never exceeds squaredFrameDistance(q, t).
+template <int kStride = 0>
 inline double squaredBoxDistance(const double* q, const double* lo, const double* hi, int stride) {
+  if (kStride > 0) stride = kStride;
   Lanes s = {0.0, 0.0, 0.0, 0.0};
   const Lanes zero = {0.0, 0.0, 0.0, 0.0};
   for (int k = 0; k < stride; k += kDtwLanes) {
@@ -59,11 +64,10 @@ inline double squaredBoxDistance(const double* q, const double* lo, const double
   return (s[0] + s[1]) + (s[2] + s[3]);
 }
 
-// Local costs of query frame q against template columns [lo, hi], into cost[lo..hi].
-__attribute__((always_inline)) inline void rowCosts(const double* q, const double* t, int stride, int lo, int hi,
-                                                    double* cost) {
-  for (int j = lo; j <= hi; ++j) cost[j] = squaredFrameDistance(q, t + static_cast<std::size_t>(j) * stride, stride);
-  for (int j = lo; j <= hi; ++j) cost[j] = __builtin_sqrt(cost[j]);
+// Local cost of query frame q against template frame j (eq. 16).
+template <int kStride>
+inline double localCost(const double* q, const double* t, int stride, int j) {
+  return __builtin_sqrt(squaredFrameDistance<kStride>(q, t + static_cast<std::size_t>(j) * stride, stride));
 }
 
 inline double min3(double a, double b, double c) {
@@ -71,11 +75,16 @@ inline double min3(double a, double b, double c) {
   return m < c ? m : c;
 }
 
-// The banded DP. Row buffers are offset by one column so that column -1 (always +inf) needs
-// no branch. Cells of a buffer outside the row's window must read +inf: windows only move
-// right, so when a buffer is reused two rows later, the stale cells left of the new window
-// are reset and the ones right of it were never written.
-template <bool kAbandon>
+// The banded DP, two rows at a time. Each cell waits for its left neighbour (an add and a
+// min, ~8 cycles), so one row is a serial chain; computing row i + 1 one column behind row i
+// runs two independent chains side by side. Every cell is still evaluated with the same
+// expression and the same inputs, so the results are bit-identical to a row-by-row DP.
+//
+// Row buffers are offset by one column so that column -1 (always +inf) needs no branch, and
+// every buffer keeps +inf left of the window of the row it holds: windows only move right,
+// so before a buffer takes a new row the stale cells left of the new window are reset, and
+// cells right of it were never written.
+template <bool kAbandon, int kStride>
 __attribute__((always_inline)) inline double bandedDtw(const double* q, const double* t, int stride,
                                                        const DtwBand& band, const double* suffix, double abandon_above,
                                                        double scale, DtwRows* rows, double* bound_at_abandon) {
@@ -83,54 +92,112 @@ __attribute__((always_inline)) inline double bandedDtw(const double* q, const do
   const int n = band.cols;
   rows->a.assign(n + 1, kInf);
   rows->b.assign(n + 1, kInf);
-  rows->cost.resize(n);
-  double* cost = rows->cost.data();
-  double* prev = rows->a.data();
-  double* cur = rows->b.data();
+  rows->c.assign(n + 1, kInf);
+  double* buf[3] = {rows->a.data(), rows->b.data(), rows->c.data()};
+  int stored_lo[3] = {0, 0, 0};
+  auto take = [&](int k, int lo) {
+    for (int j = stored_lo[k]; j < lo; ++j) buf[k][j + 1] = kInf;
+    stored_lo[k] = lo;
+  };
+  // True (and the bound recorded) when row `row`'s minimum proves the template cannot win.
+  auto hopeless = [&](int row, double row_min) {
+    if (!kAbandon) return false;
+    const double bound = suffix ? row_min + suffix[row + 1] : row_min;
+    if (!provablyWorse(bound, abandon_above, scale)) return false;
+    if (bound_at_abandon) *bound_at_abandon = bound;
+    return true;
+  };
+  // One cell from the row above and the left neighbour. The left neighbour is carried in a
+  // register (it starts as the +inf left of the window): reloading it from the row just
+  // stored would add a store-to-load forwarding delay to every step of the chain.
+  auto cell = [&](const double* qi, int j, const double* up_row, double left) {
+    return localCost<kStride>(qi, t, stride, j) + min3(up_row[j], up_row[j + 1], left);
+  };
 
   // Row 0: only left steps from (0, 0).
+  int p = 0;  // the buffer holding the last finished row
   {
-    const int hi = band.hi[0];
-    rowCosts(q, t, stride, 0, hi, cost);
-    double acc = cost[0];
-    cur[1] = acc;
-    for (int j = 1; j <= hi; ++j) {
-      acc = cost[j] + acc;
-      cur[j + 1] = acc;
+    double* r = buf[0];
+    double acc = 0.0, row_min = kInf;
+    for (int j = 0; j <= band.hi[0]; ++j) {
+      const double c = localCost<kStride>(q, t, stride, j);
+      acc = j == 0 ? c : c + acc;
+      r[j + 1] = acc;
+      row_min = acc < row_min ? acc : row_min;
     }
-    if (kAbandon) {
-      double row_min = cur[1];
-      for (int j = 1; j <= hi; ++j) row_min = std::min(row_min, cur[j + 1]);
-      const double bound = suffix ? row_min + suffix[1] : row_min;
-      if (provablyWorse(bound, abandon_above, scale)) {
-        if (bound_at_abandon) *bound_at_abandon = bound;
-        return kInf;
+    if (hopeless(0, row_min)) return kInf;
+  }
+  int i = 1;
+  while (i < m) {
+    const int ka = (p + 1) % 3, kb = (p + 2) % 3;
+    const double* up = buf[p];
+    double* ra = buf[ka];
+    const int lo_a = band.lo[i], hi_a = band.hi[i];
+    const double* qa = q + static_cast<std::size_t>(i) * stride;
+    take(ka, lo_a);
+    double min_a = kInf, left_a = kInf;
+    if (i + 1 == m) {  // a last, unpaired row
+      for (int j = lo_a; j <= hi_a; ++j) {
+        const double d = cell(qa, j, up, left_a);
+        ra[j + 1] = left_a = d;
+        min_a = d < min_a ? d : min_a;
+      }
+      if (hopeless(i, min_a)) return kInf;
+      p = ka;
+      break;
+    }
+    double* rb = buf[kb];
+    const int lo_b = band.lo[i + 1], hi_b = band.hi[i + 1];
+    const double* qb = qa + stride;
+    take(kb, lo_b);
+    double min_b = kInf, left_b = kInf;
+    for (int j = lo_a; j <= hi_b + 1; ++j) {
+      if (j <= hi_a) {
+        const double d = cell(qa, j, up, left_a);
+        ra[j + 1] = left_a = d;
+        min_a = d < min_a ? d : min_a;
+      }
+      const int jb = j - 1;  // row i + 1 needs row i up to column jb, done by now
+      if (jb >= lo_b && jb <= hi_b) {
+        const double d = cell(qb, jb, ra, left_b);
+        rb[jb + 1] = left_b = d;
+        min_b = d < min_b ? d : min_b;
       }
     }
+    if (hopeless(i, min_a) || hopeless(i + 1, min_b)) return kInf;
+    p = kb;
+    i += 2;
   }
-  int lo_two_back = 0;
-  for (int i = 1; i < m; ++i) {
-    std::swap(prev, cur);
-    const int lo = band.lo[i];
-    const int hi = band.hi[i];
-    for (int j = lo_two_back; j < lo; ++j) cur[j + 1] = kInf;
-    rowCosts(q + static_cast<std::size_t>(i) * stride, t, stride, lo, hi, cost);
-    double row_min = kInf;
-    for (int j = lo; j <= hi; ++j) {
-      const double d = cost[j] + min3(prev[j], prev[j + 1], cur[j]);
-      cur[j + 1] = d;
-      if (kAbandon) row_min = d < row_min ? d : row_min;
-    }
-    if (kAbandon) {
-      const double bound = suffix ? row_min + suffix[i + 1] : row_min;
-      if (provablyWorse(bound, abandon_above, scale)) {
-        if (bound_at_abandon) *bound_at_abandon = bound;
-        return kInf;
-      }
-    }
-    lo_two_back = band.lo[i - 1];
+  return buf[p][n];
+}
+
+// Instantiates `call` with the stride as a compile-time constant for the common feature
+// widths (the 21-D gesture feature pads to 24) so that the dimension loop unrolls, else with
+// 0 (stride read at run time). A macro, not a lambda: a lambda would be compiled outside the
+// AVX2 clone of its caller.
+#define SIGN_HAND_WITH_STRIDE(stride, call) \
+  switch (stride) {                         \
+    case 4: return call(4);                 \
+    case 8: return call(8);                 \
+    case 12: return call(12);               \
+    case 16: return call(16);               \
+    case 24: return call(24);               \
+    default: return call(0);                \
   }
-  return cur[n];
+
+template <int kStride>
+__attribute__((always_inline)) inline double boundRows(const double* query, const double* envelope, int stride,
+                                                       int rows, double best, double scale, double* row_bound) {
+  double sum = 0.0;
+  for (int i = 0; i < rows; ++i) {
+    const double* lo = envelope + static_cast<std::size_t>(i) * 2 * stride;
+    const double b = __builtin_sqrt(
+        squaredBoxDistance<kStride>(query + static_cast<std::size_t>(i) * stride, lo, lo + stride, stride));
+    row_bound[i] = b;
+    sum += b;
+    if (provablyWorse(sum, best, scale)) return sum;
+  }
+  return sum;
 }
 
 }  // namespace
@@ -153,14 +220,19 @@ double boxDistance(const double* q, const double* lo, const double* hi, int stri
 
 SIGN_HAND_DTW_CLONES
 double dtwDistance(const double* query, const double* tmpl, int stride, const DtwBand& band, DtwRows* rows) {
-  return bandedDtw<false>(query, tmpl, stride, band, nullptr, kInf, 1.0, rows, nullptr);
+#define SIGN_HAND_CALL(S) bandedDtw<false, S>(query, tmpl, stride, band, nullptr, kInf, 1.0, rows, nullptr)
+  SIGN_HAND_WITH_STRIDE(stride, SIGN_HAND_CALL)
+#undef SIGN_HAND_CALL
 }
 
 SIGN_HAND_DTW_CLONES
 double dtwDistanceAbandoning(const double* query, const double* tmpl, int stride, const DtwBand& band,
                              const double* suffix_bound, double abandon_above, double scale, DtwRows* rows,
                              double* bound_at_abandon) {
-  return bandedDtw<true>(query, tmpl, stride, band, suffix_bound, abandon_above, scale, rows, bound_at_abandon);
+#define SIGN_HAND_CALL(S) \
+  bandedDtw<true, S>(query, tmpl, stride, band, suffix_bound, abandon_above, scale, rows, bound_at_abandon)
+  SIGN_HAND_WITH_STRIDE(stride, SIGN_HAND_CALL)
+#undef SIGN_HAND_CALL
 }
 
 void templateEnvelope(const double* tmpl, int stride, const DtwBand& band, std::vector<double>* out) {
@@ -184,15 +256,9 @@ void templateEnvelope(const double* tmpl, int stride, const DtwBand& band, std::
 SIGN_HAND_DTW_CLONES
 double lowerBoundKeogh(const double* query, const double* envelope, int stride, int rows, double best, double scale,
                        double* row_bound) {
-  double sum = 0.0;
-  for (int i = 0; i < rows; ++i) {
-    const double* lo = envelope + static_cast<std::size_t>(i) * 2 * stride;
-    const double b = __builtin_sqrt(squaredBoxDistance(query + static_cast<std::size_t>(i) * stride, lo, lo + stride, stride));
-    row_bound[i] = b;
-    sum += b;
-    if (provablyWorse(sum, best, scale)) return sum;
-  }
-  return sum;
+#define SIGN_HAND_CALL(S) boundRows<S>(query, envelope, stride, rows, best, scale, row_bound)
+  SIGN_HAND_WITH_STRIDE(stride, SIGN_HAND_CALL)
+#undef SIGN_HAND_CALL
 }
 
 SIGN_HAND_DTW_CLONES

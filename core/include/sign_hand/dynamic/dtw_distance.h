@@ -51,9 +51,9 @@ inline bool provablyWorse(double bound, double best, double scale) {
   return bound * kBoundSafety > best * scale;
 }
 
-// Two DP rows, reused between calls (no allocation once they have grown to a length).
+// The DP's row buffers, reused between calls (no allocation once they have grown to a length).
 struct DtwRows {
-  std::vector<double> a, b, cost;
+  std::vector<double> a, b, c;
 };
 
 // Sum of frame distances along the cheapest warping path inside the band (steps (1,0),
