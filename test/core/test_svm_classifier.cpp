@@ -5,6 +5,7 @@
 #include <svm.h>
 
 #include <cmath>
+#include <limits>
 
 #include "sign_hand/classify/svm_classifier.h"
 #include "test_svm_synthetic.h"
@@ -72,6 +73,22 @@ TEST(SvmClassifier, RejectsBelowThreshold) {
   EXPECT_FALSE(svm.predict(q.data()).rejected);
   EXPECT_THROW(svm.setRejectionThreshold(1.5), std::invalid_argument);
   EXPECT_THROW(svm.setRejectionThreshold(std::nan("")), std::invalid_argument);
+}
+
+TEST(SvmClassifier, NonFiniteFeaturesAreRejectedNotGuessed) {
+  const PostureDataset data = test::syntheticDataset(3, 10, 0.1, 25);
+  SvmPostureClassifier svm;
+  svm.train(data);
+  std::vector<double> x(data.row(0), data.row(0) + 9);
+  for (double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
+    x[2] = bad;
+    const Prediction p = svm.predict(x.data());
+    EXPECT_TRUE(p.rejected);
+    EXPECT_EQ(p.label, -1);
+    EXPECT_EQ(p.confidence, 0.0);
+    EXPECT_EQ(p.class_count, 3);
+    EXPECT_EQ(svm.predictLabel(x.data()), -1);
+  }
 }
 
 TEST(SvmClassifier, TrainingIsReproducible) {

@@ -38,6 +38,14 @@ void checkTrainingData(const PostureDataset& data) {
   if (!empty.empty()) throw std::invalid_argument("SVM training: no samples for class(es) " + empty);
 }
 
+// An infinite feature would give a confident answer from the sigmoid's saturation, a NaN a
+// meaningless one: neither is a recognition.
+bool allFinite(const double* x, int n) {
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(x[i])) return false;
+  return true;
+}
+
 }  // namespace
 
 void PostureClassifier::setRejectionThreshold(double threshold) {
@@ -137,17 +145,24 @@ Prediction SvmPostureClassifier::finish(int label, const double* probability) co
   for (int c = 0; c < p.class_count; ++c) p.probability[c] = probability[c];
   p.label = label;
   p.confidence = probability[label];
-  p.rejected = p.confidence < rejection_threshold_;
+  p.rejected = !(p.confidence >= rejection_threshold_);
   return p;
 }
 
 Prediction SvmPostureClassifier::predict(const double* features) const {
+  if (!allFinite(features, feature_dimension_)) {
+    Prediction none;  // label -1, rejected
+    none.class_count = classCount();
+    return none;
+  }
   double probability[kMaxPostureClasses];
   const int label = fast_.predictProbability(features, probability);
   return finish(label, probability);
 }
 
-int SvmPostureClassifier::predictLabel(const double* features) const { return fast_.predictLabel(features); }
+int SvmPostureClassifier::predictLabel(const double* features) const {
+  return allFinite(features, feature_dimension_) ? fast_.predictLabel(features) : -1;
+}
 
 Prediction SvmPostureClassifier::predictWithLibsvm(const double* features) const {
   std::vector<double> scaled(feature_dimension_);

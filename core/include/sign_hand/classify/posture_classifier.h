@@ -35,9 +35,11 @@ class PostureClassifier {
   // a class without samples, too many classes, non-finite values).
   virtual void train(const PostureDataset& data) = 0;
   // features: featureDimension() values of the model's feature. Does not allocate.
+  // Non-finite features are no posture: label -1, rejected, probabilities 0.
   virtual Prediction predict(const double* features) const = 0;
   // The label alone (no probabilities), for when only the class is needed; may differ from
-  // predict().label on near ties, as libsvm's vote and probability argmax do.
+  // predict().label on near ties, as libsvm's vote and probability argmax do. -1 for
+  // non-finite features.
   virtual int predictLabel(const double* features) const = 0;
   // Writes the model file atomically (temporary file + rename).
   virtual void save(const std::string& path) const = 0;

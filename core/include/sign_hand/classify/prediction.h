@@ -14,7 +14,8 @@ constexpr int kMaxPostureClasses = 32;
 
 struct Prediction {
   int label = -1;            // index into classNames(): the most probable class, set even
-                             // when rejected so callers can log what was nearly recognised
+                             // when rejected so callers can log what was nearly recognised;
+                             // -1 only when there was nothing to classify (non-finite input)
   double confidence = 0.0;   // probability[label]
   bool rejected = true;      // confidence below the model's rejection threshold (thesis: 0.8)
   int class_count = 0;       // number of valid entries in probability
