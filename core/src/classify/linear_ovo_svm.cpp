@@ -7,14 +7,13 @@
 #include <stdexcept>
 #include <string>
 
-#include <Eigen/Core>
-
 #include "sign_hand/classify/feature_scaling.h"
 
 namespace sign_hand::core {
 namespace {
 
 constexpr int kMaxPairs = kMaxPostureClasses * (kMaxPostureClasses - 1) / 2;
+constexpr int kMaxPaddedPairs = (kMaxPairs + LinearOvoSvm::kPairBlock - 1) / LinearOvoSvm::kPairBlock * LinearOvoSvm::kPairBlock;
 // libsvm's clamp of pairwise probabilities (svm_predict_probability).
 constexpr double kMinProb = 1e-7;
 
@@ -131,8 +130,9 @@ LinearOvoSvm::LinearOvoSvm(const svm_model& m, const FeatureScaling& scaling) {
   std::vector<int> start(classes_, 0);
   for (int i = 1; i < classes_; ++i) start[i] = start[i - 1] + m.nSV[i - 1];
 
-  weight_.assign(static_cast<std::size_t>(dimension_) * pairs_, 0.0);
-  bias_.assign(pairs_, 0.0);
+  stride_ = (pairs_ + kPairBlock - 1) / kPairBlock * kPairBlock;
+  weight_.assign(static_cast<std::size_t>(dimension_) * stride_, 0.0);  // padding stays 0
+  bias_.assign(stride_, 0.0);
   prob_a_.assign(m.probA, m.probA + pairs_);
   prob_b_.assign(m.probB, m.probB + pairs_);
   pair_first_.resize(pairs_);
@@ -157,7 +157,7 @@ LinearOvoSvm::LinearOvoSvm(const svm_model& m, const FeatureScaling& scaling) {
       addSupportVectors(m.sv_coef[i], start[j], m.nSV[j]);
       double b = -m.rho[p];
       for (int d = 0; d < dimension_; ++d) {
-        weight_[static_cast<std::size_t>(d) * pairs_ + p] = w[d] * scaling.gain(d);
+        weight_[static_cast<std::size_t>(d) * stride_ + p] = w[d] * scaling.gain(d);
         b += w[d] * scaling.offset(d);
       }
       bias_[p] = b;
@@ -166,17 +166,39 @@ LinearOvoSvm::LinearOvoSvm(const svm_model& m, const FeatureScaling& scaling) {
     }
 }
 
+void LinearOvoSvm::paddedDecisionValues(const double* x, double* dec) const {
+  // dec = W x + b, eight pairs at a time held in four two-lane registers while the features
+  // stream past; the weights are dimension-major with a padded stride, so each block's
+  // weights for one feature are contiguous. Per pair: b + w_0 x_0 + w_1 x_1 + ... in order.
+  const Double2* const b2 = reinterpret_cast<const Double2*>(bias_.data());
+  Double2* const out = reinterpret_cast<Double2*>(dec);
+  const int row = stride_ / 2;  // Double2 per feature row
+  for (int blk = 0; blk < row; blk += kPairBlock / 2) {
+    Double2 a0 = b2[blk], a1 = b2[blk + 1], a2 = b2[blk + 2], a3 = b2[blk + 3];
+    const Double2* w = reinterpret_cast<const Double2*>(weight_.data()) + blk;
+    for (int d = 0; d < dimension_; ++d, w += row) {
+      const Double2 xd = {x[d], x[d]};
+      a0 += w[0] * xd;
+      a1 += w[1] * xd;
+      a2 += w[2] * xd;
+      a3 += w[3] * xd;
+    }
+    out[blk] = a0;
+    out[blk + 1] = a1;
+    out[blk + 2] = a2;
+    out[blk + 3] = a3;
+  }
+}
+
 void LinearOvoSvm::decisionValues(const double* x, double* dec) const {
-  // dec = W x + b with W pairs x dimension, column-major (= the dimension-major layout).
-  const Eigen::Map<const Eigen::MatrixXd> W(weight_.data(), pairs_, dimension_);
-  Eigen::Map<Eigen::VectorXd> out(dec, pairs_);
-  out = Eigen::Map<const Eigen::VectorXd>(bias_.data(), pairs_);
-  out.noalias() += W * Eigen::Map<const Eigen::VectorXd>(x, dimension_);
+  alignas(16) double padded[kMaxPaddedPairs];
+  paddedDecisionValues(x, padded);
+  std::copy(padded, padded + pairs_, dec);
 }
 
 int LinearOvoSvm::predictLabel(const double* x) const {
-  alignas(16) double dec[kMaxPairs];
-  decisionValues(x, dec);
+  alignas(16) double dec[kMaxPaddedPairs];
+  paddedDecisionValues(x, dec);
   // svm_predict_values' vote: a positive decision votes for the pair's first class, anything
   // else for the second. Pairs run (0,1), (0,2), ..., (1,2), ...: class i's own count stays
   // in a register through its row instead of bouncing through memory.
@@ -198,8 +220,8 @@ int LinearOvoSvm::predictLabel(const double* x) const {
 }
 
 int LinearOvoSvm::predictProbability(const double* x, double* probability) const {
-  alignas(16) double dec[kMaxPairs];
-  decisionValues(x, dec);
+  alignas(16) double dec[kMaxPaddedPairs];
+  paddedDecisionValues(x, dec);
   const int k = classes_;
   double p[kMaxPostureClasses];
   if (k == 2) {

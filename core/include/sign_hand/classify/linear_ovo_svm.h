@@ -3,7 +3,7 @@
 // With a linear kernel each pairwise decision function sum_k coef_k <sv_k, s(x)> - rho is a
 // plain w.s(x) + b; folding the [-1,1] scaling s(x) = g*x + o in as well leaves
 // w'.x + b' per pair. The weights are stored dimension-major (all pairs' weight for feature 0,
-// then feature 1, ...) so the inner loop runs over contiguous pairs and vectorises.
+// then feature 1, ...) so the inner loop runs over contiguous pairs, eight at a time.
 //
 // Probabilities then follow libsvm 3.24's svm_predict_probability step by step: Platt's
 // sigmoid per pair (sigmoid_predict, clamped to [1e-7, 1-1e-7]), the two-class shortcut,
@@ -27,6 +27,9 @@ class FeatureScaling;
 
 class LinearOvoSvm {
  public:
+  // Pairs evaluated together in the decision loop (four SSE2 registers of two).
+  static constexpr int kPairBlock = 8;
+
   LinearOvoSvm() = default;
   // `model` must be a C-SVC linear model with probability information, trained on features
   // scaled by `scaling`, whose labels are class indices 0..nr_class-1.
@@ -50,8 +53,12 @@ class LinearOvoSvm {
   int classes_ = 0;
   int dimension_ = 0;
   int pairs_ = 0;
-  std::vector<double> weight_;       // [dimension][pair]
-  std::vector<double> bias_;         // [pair]
+  // The decisions of all pairs into dec (stride_ entries, 16-byte aligned; padding is 0).
+  void paddedDecisionValues(const double* x, double* dec) const;
+
+  int stride_ = 0;                   // pairs_ rounded up to kPairBlock
+  std::vector<double> weight_;       // [dimension][stride_]
+  std::vector<double> bias_;         // [stride_]
   std::vector<double> prob_a_, prob_b_;  // [pair], Platt's sigmoid parameters
   std::vector<int> pair_first_, pair_second_;  // [pair] -> libsvm class positions
   std::vector<int> class_index_;     // libsvm class position -> class index (model->label)
