@@ -14,9 +14,10 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kMaxDimension = 1024;
 constexpr int kMaxFrames = 100000;
-// Query rows per block of the ordering key: coarse enough to be ~5x cheaper than LB_Keogh,
-// fine enough to rank the nearest templates first.
-constexpr int kOrderBlockRows = 5;
+// Query rows per block of the ordering key. Coarse blocks make the key ~15x cheaper than
+// LB_Keogh and still rank the nearest templates first; on the benchmark, 5-row blocks were
+// ~20 % slower overall (the key cost more than the better order saved), 15 and 30 equal.
+constexpr int kOrderBlockRows = 15;
 
 std::uint64_t nextModelId() {
   static std::atomic<std::uint64_t> counter{0};
