@@ -44,7 +44,8 @@ struct Args {
 
 void usage(FILE* to) {
   std::fprintf(to,
-               "usage: bench_static --model M --test frames.csv [--block N] [--max-speed M_PER_S] [--reps N]\n"
+               "usage: bench_static --model M --test frames.csv [--block N] [--max-speed M_PER_S] "
+               "[--reps N]\n"
                "       bench_static M frames.csv [options]\n");
 }
 
@@ -57,7 +58,8 @@ double medianMicros(int reps, std::size_t n, F&& body) {
     const auto t0 = Clock::now();
     body();
     const auto t1 = Clock::now();
-    us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count() / static_cast<double>(n));
+    us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count() /
+                 static_cast<double>(n));
   }
   std::nth_element(us.begin(), us.begin() + us.size() / 2, us.end());
   return us[us.size() / 2];
@@ -74,17 +76,20 @@ int run(const Args& a) {
 
   const FrameFileReadResult file = readFrameFile(a.test);
   PostureDatasetReport report;
-  const RefinedPostureFrames refined = refinePostureFrames(file.frames, svm->classNames(), a.dataset, &report);
+  const RefinedPostureFrames refined =
+      refinePostureFrames(file.frames, svm->classNames(), a.dataset, &report);
   const std::vector<HandFrame>& frames = refined.frames;
   const std::size_t n = frames.size();
   if (n == 0) {
-    std::fprintf(stderr, "bench_static: no refined frames in %s (%s)\n", a.test.c_str(), report.summary().c_str());
+    std::fprintf(stderr, "bench_static: no refined frames in %s (%s)\n", a.test.c_str(),
+                 report.summary().c_str());
     return 2;
   }
-  std::printf("model: %s (%d classes, %d pairs, feature %s/%d, %d support vectors)\n", a.model.c_str(), k,
-              svm->fast().pairCount(), svm->featureName().c_str(), dim, svm->libsvmModel().l);
-  std::printf("test: %s -> %zu refined frames (block %zu); %d repetitions, median reported\n", a.test.c_str(), n,
-              a.dataset.block_size, a.reps);
+  std::printf("model: %s (%d classes, %d pairs, feature %s/%d, %d support vectors)\n",
+              a.model.c_str(), k, svm->fast().pairCount(), svm->featureName().c_str(), dim,
+              svm->libsvmModel().l);
+  std::printf("test: %s -> %zu refined frames (block %zu); %d repetitions, median reported\n",
+              a.test.c_str(), n, a.dataset.block_size, a.reps);
 
   // ---- agreement (untimed)
   std::vector<double> f(dim), scaled(dim), libsvm_prob(k);
@@ -96,7 +101,8 @@ int run(const Args& a) {
     const Prediction fast = svm->predict(f.data());
     const Prediction ref = svm->predictWithLibsvm(f.data());
     if (fast.label != ref.label) ++label_mismatch;
-    for (int c = 0; c < k; ++c) max_dprob = std::max(max_dprob, std::fabs(fast.probability[c] - ref.probability[c]));
+    for (int c = 0; c < k; ++c)
+      max_dprob = std::max(max_dprob, std::fabs(fast.probability[c] - ref.probability[c]));
     if (svm->predictLabel(f.data()) != svm->predictLabelWithLibsvm(f.data())) ++vote_mismatch;
   }
 
@@ -155,8 +161,10 @@ int run(const Args& a) {
   std::printf("libsvm_label_us_per_sample: %.4f\n", libsvm_label_us);
   std::printf("ratio_prob_libsvm_over_fast: %.1f\n", libsvm_prob_us / fast_prob_us);
   std::printf("ratio_label_libsvm_over_fast: %.1f\n", libsvm_label_us / fast_label_us);
-  std::printf("labels_identical_prob: %s (%zu of %zu differ)\n", label_mismatch ? "no" : "yes", label_mismatch, n);
-  std::printf("labels_identical_vote: %s (%zu of %zu differ)\n", vote_mismatch ? "no" : "yes", vote_mismatch, n);
+  std::printf("labels_identical_prob: %s (%zu of %zu differ)\n", label_mismatch ? "no" : "yes",
+              label_mismatch, n);
+  std::printf("labels_identical_vote: %s (%zu of %zu differ)\n", vote_mismatch ? "no" : "yes",
+              vote_mismatch, n);
   std::printf("max_abs_prob_diff: %.3g\n", max_dprob);
   return label_mismatch || vote_mismatch || max_dprob > 1e-9 ? 3 : 0;
 }
@@ -184,11 +192,16 @@ int main(int argc, char** argv) {
     const std::string v = argv[++i];
     double x = 0.0;
     const bool numeric = parseModelNumber(v, &x);
-    if (flag == "--model") a.model = v;
-    else if (flag == "--test") a.test = v;
-    else if (flag == "--block" && numeric && x >= 1) a.dataset.block_size = static_cast<std::size_t>(x);
-    else if (flag == "--max-speed" && numeric && x > 0) a.dataset.max_speed = x;
-    else if (flag == "--reps" && numeric && x >= 1) a.reps = static_cast<int>(x);
+    if (flag == "--model")
+      a.model = v;
+    else if (flag == "--test")
+      a.test = v;
+    else if (flag == "--block" && numeric && x >= 1)
+      a.dataset.block_size = static_cast<std::size_t>(x);
+    else if (flag == "--max-speed" && numeric && x > 0)
+      a.dataset.max_speed = x;
+    else if (flag == "--reps" && numeric && x >= 1)
+      a.reps = static_cast<int>(x);
     else {
       std::fprintf(stderr, "bench_static: bad option %s %s\n", flag.c_str(), v.c_str());
       usage(stderr);

@@ -60,13 +60,14 @@ std::string joinList(const std::vector<std::string>& v, const char* sep = ",") {
 }
 
 void usage(FILE* to) {
-  std::fprintf(to,
-               "usage: train --train a.csv[,b.csv] [--test c.csv[,d.csv]] --out model\n"
-               "             [--feature NAME] [--classes 0,1,...] [--block N] [--max-speed M_PER_S]\n"
-               "             [--C X] [--reject P] [--seed N] [--subset NAME=c1,c2,...]\n"
-               "             [--max-messages N] [--reject-multiple-hands]\n"
-               "defaults: --feature thesis_distances_9d, --classes every label of the training files,\n"
-               "          --block 10, --max-speed 0.010, --C 1, --reject 0.8, --seed 1\n");
+  std::fprintf(
+      to,
+      "usage: train --train a.csv[,b.csv] [--test c.csv[,d.csv]] --out model\n"
+      "             [--feature NAME] [--classes 0,1,...] [--block N] [--max-speed M_PER_S]\n"
+      "             [--C X] [--reject P] [--seed N] [--subset NAME=c1,c2,...]\n"
+      "             [--max-messages N] [--reject-multiple-hands]\n"
+      "defaults: --feature thesis_distances_9d, --classes every label of the training files,\n"
+      "          --block 10, --max-speed 0.010, --C 1, --reject 0.8, --seed 1\n");
 }
 
 double number(const std::string& flag, const std::string& v) {
@@ -89,25 +90,38 @@ Args parseArgs(int argc, char** argv) {
     }
     if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
     const std::string v = argv[++i];
-    if (flag == "--train") a.train = splitList(v);
-    else if (flag == "--test") a.test = splitList(v);
-    else if (flag == "--out") a.out = v;
-    else if (flag == "--feature") a.dataset.feature = v;
-    else if (flag == "--classes") a.classes = splitList(v);
+    if (flag == "--train")
+      a.train = splitList(v);
+    else if (flag == "--test")
+      a.test = splitList(v);
+    else if (flag == "--out")
+      a.out = v;
+    else if (flag == "--feature")
+      a.dataset.feature = v;
+    else if (flag == "--classes")
+      a.classes = splitList(v);
     else if (flag == "--block") {
       const double n = number(flag, v);
-      if (n < 1 || n != static_cast<double>(static_cast<long>(n))) throw std::invalid_argument("--block needs a positive integer");
+      if (n < 1 || n != static_cast<double>(static_cast<long>(n)))
+        throw std::invalid_argument("--block needs a positive integer");
       a.dataset.block_size = static_cast<std::size_t>(n);
-    } else if (flag == "--max-speed") a.dataset.max_speed = number(flag, v);
-    else if (flag == "--C") a.svm.C = number(flag, v);
-    else if (flag == "--reject") a.svm.rejection_threshold = number(flag, v);
-    else if (flag == "--seed") a.svm.seed = static_cast<unsigned>(number(flag, v));
-    else if (flag == "--max-messages") a.max_messages = static_cast<std::size_t>(number(flag, v));
+    } else if (flag == "--max-speed")
+      a.dataset.max_speed = number(flag, v);
+    else if (flag == "--C")
+      a.svm.C = number(flag, v);
+    else if (flag == "--reject")
+      a.svm.rejection_threshold = number(flag, v);
+    else if (flag == "--seed")
+      a.svm.seed = static_cast<unsigned>(number(flag, v));
+    else if (flag == "--max-messages")
+      a.max_messages = static_cast<std::size_t>(number(flag, v));
     else if (flag == "--subset") {
       const std::size_t eq = v.find('=');
-      if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--subset needs NAME=c1,c2,...");
+      if (eq == std::string::npos || eq == 0)
+        throw std::invalid_argument("--subset needs NAME=c1,c2,...");
       a.subsets.emplace_back(v.substr(0, eq), splitList(v.substr(eq + 1)));
-    } else throw std::invalid_argument("unknown option " + flag);
+    } else
+      throw std::invalid_argument("unknown option " + flag);
   }
   if (a.train.empty()) throw std::invalid_argument("--train is required");
   if (a.out.empty()) throw std::invalid_argument("--out is required");
@@ -116,14 +130,15 @@ Args parseArgs(int argc, char** argv) {
 
 // Reads and concatenates frame files, reporting dropped rows (first messages, then counts).
 // Throws FrameFileError for a file that cannot be read at all.
-std::vector<LabelledFrame> readFrames(const std::vector<std::string>& paths, const char* role, std::size_t max_messages) {
+std::vector<LabelledFrame> readFrames(const std::vector<std::string>& paths, const char* role,
+                                      std::size_t max_messages) {
   std::vector<LabelledFrame> all;
   for (const std::string& path : paths) {
     FrameFileReadOptions options;
     options.max_errors = max_messages;
     const FrameFileReadResult r = readFrameFile(path, options);
-    std::printf("%s file %s: %zu rows, %zu frames, %zu rows dropped\n", role, path.c_str(), r.rows_read, r.frames.size(),
-                r.rows_dropped);
+    std::printf("%s file %s: %zu rows, %zu frames, %zu rows dropped\n", role, path.c_str(),
+                r.rows_read, r.frames.size(), r.rows_dropped);
     for (const std::string& e : r.errors) std::printf("  dropped: %s\n", e.c_str());
     if (r.rows_dropped > r.errors.size())
       std::printf("  ... and %zu more dropped rows\n", r.rows_dropped - r.errors.size());
@@ -133,13 +148,16 @@ std::vector<LabelledFrame> readFrames(const std::vector<std::string>& paths, con
 }
 
 void printReport(const char* role, const PostureDatasetReport& r) {
-  std::printf("%s pre-processing: %zu frames in %zu groups -> %zu refined rows\n", role, r.frames_in, r.groups, r.rows);
+  std::printf("%s pre-processing: %zu frames in %zu groups -> %zu refined rows\n", role,
+              r.frames_in, r.groups, r.rows);
   std::printf("  dropped invalid: %s\n", r.defects.summary().c_str());
-  std::printf("  dropped moving (velocity gate): %zu, unknown label: %zu, incomplete last block: %zu\n",
-              r.frames_moving, r.frames_unknown_label, r.frames_incomplete_block);
+  std::printf(
+      "  dropped moving (velocity gate): %zu, unknown label: %zu, incomplete last block: %zu\n",
+      r.frames_moving, r.frames_unknown_label, r.frames_incomplete_block);
 }
 
-std::vector<int> indicesOf(const std::vector<std::string>& names, const std::vector<std::string>& all) {
+std::vector<int> indicesOf(const std::vector<std::string>& names,
+                           const std::vector<std::string>& all) {
   std::vector<int> out;
   for (const std::string& n : names) {
     int found = -1;
@@ -155,13 +173,16 @@ int run(const Args& a) {
   // ---- training set
   const std::vector<LabelledFrame> train_frames = readFrames(a.train, "train", a.max_messages);
   PostureDatasetReport train_report;
-  const PostureDataset train = buildPostureDataset(train_frames, a.classes, a.dataset, &train_report);
+  const PostureDataset train =
+      buildPostureDataset(train_frames, a.classes, a.dataset, &train_report);
   printReport("train", train_report);
-  std::printf("classes (%zu): %s\n", train.class_names.size(), joinList(train.class_names, " ").c_str());
+  std::printf("classes (%zu): %s\n", train.class_names.size(),
+              joinList(train.class_names, " ").c_str());
   {
     const std::vector<std::size_t> counts = train.classCounts();
     std::printf("training rows per class:");
-    for (std::size_t c = 0; c < counts.size(); ++c) std::printf(" %s=%zu", train.class_names[c].c_str(), counts[c]);
+    for (std::size_t c = 0; c < counts.size(); ++c)
+      std::printf(" %s=%zu", train.class_names[c].c_str(), counts[c]);
     std::printf("\n");
   }
 
@@ -172,14 +193,17 @@ int run(const Args& a) {
                      {"train_rows", std::to_string(train.size())}});
   svm.train(train);
   svm.save(a.out);
-  std::printf("model: %s (%s, C=%g, reject below %.2f, %d support vectors, %zu training rows)\n", a.out.c_str(),
-              svm.type().c_str(), a.svm.C, svm.rejectionThreshold(), svm.libsvmModel().l, train.size());
+  std::printf("model: %s (%s, C=%g, reject below %.2f, %d support vectors, %zu training rows)\n",
+              a.out.c_str(), svm.type().c_str(), a.svm.C, svm.rejectionThreshold(),
+              svm.libsvmModel().l, train.size());
 
   // Training-set accuracy (the thesis' own first check, 4.4).
   {
     ConfusionMatrix m(svm.classNames());
-    for (std::size_t i = 0; i < train.size(); ++i) m.add(train.labels[i], svm.predict(train.row(i)));
-    std::printf("training-set accuracy: %.2f %% (rejected %zu)\n", m.accuracyPercent(), m.rejected());
+    for (std::size_t i = 0; i < train.size(); ++i)
+      m.add(train.labels[i], svm.predict(train.row(i)));
+    std::printf("training-set accuracy: %.2f %% (rejected %zu)\n", m.accuracyPercent(),
+                m.rejected());
   }
 
   if (a.test.empty()) {
@@ -190,7 +214,8 @@ int run(const Args& a) {
   // ---- test set, through the same pre-processing
   const std::vector<LabelledFrame> test_frames = readFrames(a.test, "test", a.max_messages);
   PostureDatasetReport test_report;
-  const PostureDataset test = buildPostureDataset(test_frames, svm.classNames(), a.dataset, &test_report);
+  const PostureDataset test =
+      buildPostureDataset(test_frames, svm.classNames(), a.dataset, &test_report);
   printReport("test", test_report);
   if (test.size() == 0) {
     std::fprintf(stderr, "train: the test files yield no usable rows\n");
@@ -201,12 +226,16 @@ int run(const Args& a) {
 
   std::printf("\n== all classes: accuracy per class (cf. thesis Tables 4.5/4.9/4.13/4.15)\n%s",
               m.formatAccuracyTable().c_str());
-  std::printf("\n== all classes: confusion matrix, rows original class, columns predicted (cf. Table 4.6)\n%s",
-              m.formatConfusion().c_str());
+  std::printf(
+      "\n== all classes: confusion matrix, rows original class, columns predicted (cf. Table "
+      "4.6)\n%s",
+      m.formatConfusion().c_str());
   for (const auto& [name, labels] : a.subsets) {
     const std::vector<int> rows = indicesOf(labels, svm.classNames());
-    std::printf("\n== subset %s: accuracy per class\n%s", name.c_str(), m.formatAccuracyTable(rows).c_str());
-    std::printf("\n== subset %s: confusion matrix\n%s", name.c_str(), m.formatConfusion(rows).c_str());
+    std::printf("\n== subset %s: accuracy per class\n%s", name.c_str(),
+                m.formatAccuracyTable(rows).c_str());
+    std::printf("\n== subset %s: confusion matrix\n%s", name.c_str(),
+                m.formatConfusion(rows).c_str());
     std::printf("subset_accuracy_percent %s: %.2f\n", name.c_str(), m.accuracyPercent(rows));
   }
   std::printf("\naccuracy_percent: %.2f\n", m.accuracyPercent());

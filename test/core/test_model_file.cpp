@@ -47,7 +47,8 @@ class ModelFileTest : public ::testing::Test {
   }
 
   // Writes `text` to a file, loads it, and returns the error message ("" if it loaded).
-  static std::string loadError(const std::string& name, const std::string& text, const ModelExpectation& expect = {}) {
+  static std::string loadError(const std::string& name, const std::string& text,
+                               const ModelExpectation& expect = {}) {
     const std::string path = tempPath(name);
     writeAll(path, text);
     try {
@@ -60,7 +61,8 @@ class ModelFileTest : public ::testing::Test {
     return "";
   }
 
-  static std::string replaceLine(const std::string& text, const std::string& prefix, const std::string& line) {
+  static std::string replaceLine(const std::string& text, const std::string& prefix,
+                                 const std::string& line) {
     const std::size_t at = text.find("\n" + prefix);
     EXPECT_NE(at, std::string::npos) << prefix;
     const std::size_t end = text.find('\n', at + 1);
@@ -137,29 +139,40 @@ TEST_F(ModelFileTest, TruncatedFilesAreDetected) {
 }
 
 TEST_F(ModelFileTest, BadMagicAndVersion) {
-  EXPECT_ERROR_CONTAINS(loadError("magic.model", "grt_model 1" + text_.substr(text_.find('\n'))), "not a sign_hand model");
+  EXPECT_ERROR_CONTAINS(loadError("magic.model", "grt_model 1" + text_.substr(text_.find('\n'))),
+                        "not a sign_hand model");
   const std::string v2 = "sign_hand_model 2" + text_.substr(text_.find('\n'));
   const std::string m = loadError("version.model", v2);
   EXPECT_ERROR_CONTAINS(m, "unsupported model file version 2");
   EXPECT_ERROR_CONTAINS(m, ":1:");  // line number
-  EXPECT_ERROR_CONTAINS(loadError("version_x.model", "sign_hand_model one" + text_.substr(text_.find('\n'))), "not an integer");
+  EXPECT_ERROR_CONTAINS(
+      loadError("version_x.model", "sign_hand_model one" + text_.substr(text_.find('\n'))),
+      "not an integer");
 }
 
 TEST_F(ModelFileTest, MissingSection) {
   const std::size_t a = text_.find("[rejection]");
   const std::size_t b = text_.find("[training]");
-  EXPECT_ERROR_CONTAINS(loadError("no_rejection.model", text_.substr(0, a) + text_.substr(b)), "missing section [rejection]");
+  EXPECT_ERROR_CONTAINS(loadError("no_rejection.model", text_.substr(0, a) + text_.substr(b)),
+                        "missing section [rejection]");
 }
 
 TEST_F(ModelFileTest, FeatureAndClassMismatch) {
-  EXPECT_ERROR_CONTAINS(loadError("feat.model", text_, {"scaled_distances_9d", 0, {}, 0}), "expected 'scaled_distances_9d'");
+  EXPECT_ERROR_CONTAINS(loadError("feat.model", text_, {"scaled_distances_9d", 0, {}, 0}),
+                        "expected 'scaled_distances_9d'");
   EXPECT_ERROR_CONTAINS(loadError("dim.model", text_, {"", 12, {}, 0}), "expected 12");
   EXPECT_ERROR_CONTAINS(loadError("count.model", text_, {"", 0, {}, 19}), "expected 19");
-  EXPECT_ERROR_CONTAINS(loadError("names.model", text_, {"", 0, {"c0", "c1", "c2", "x"}, 0}), "classes differ");
+  EXPECT_ERROR_CONTAINS(loadError("names.model", text_, {"", 0, {"c0", "c1", "c2", "x"}, 0}),
+                        "classes differ");
   // Internally inconsistent files.
-  EXPECT_ERROR_CONTAINS(loadError("dim_inner.model", replaceLine(text_, "dimension", "dimension 8")), "needs 8 values");
-  EXPECT_ERROR_CONTAINS(loadError("count_inner.model", replaceLine(text_, "count", "count 5")), "count is 5");
-  const std::string m = loadError("names_inner.model", replaceLine(replaceLine(text_, "count", "count 3"), "names", "names c0 c1 c2"));
+  EXPECT_ERROR_CONTAINS(
+      loadError("dim_inner.model", replaceLine(text_, "dimension", "dimension 8")),
+      "needs 8 values");
+  EXPECT_ERROR_CONTAINS(loadError("count_inner.model", replaceLine(text_, "count", "count 5")),
+                        "count is 5");
+  const std::string m =
+      loadError("names_inner.model",
+                replaceLine(replaceLine(text_, "count", "count 3"), "names", "names c0 c1 c2"));
   EXPECT_ERROR_CONTAINS(m, "nr_class");
 }
 
@@ -167,9 +180,12 @@ TEST_F(ModelFileTest, CorruptedAndNonFiniteNumbers) {
   std::string m = loadError("garbage.model", replaceLine(text_, "threshold", "threshold 0.8x"));
   EXPECT_ERROR_CONTAINS(m, "not a finite number");
   EXPECT_ERROR_CONTAINS(m, "[rejection]");
-  EXPECT_ERROR_CONTAINS(loadError("nan.model", replaceLine(text_, "threshold", "threshold nan")), "not a finite number");
-  EXPECT_ERROR_CONTAINS(loadError("inf.model", replaceLine(text_, "C ", "C inf")), "not a finite number");
-  EXPECT_ERROR_CONTAINS(loadError("range.model", replaceLine(text_, "threshold", "threshold 1.5")), "within [0, 1]");
+  EXPECT_ERROR_CONTAINS(loadError("nan.model", replaceLine(text_, "threshold", "threshold nan")),
+                        "not a finite number");
+  EXPECT_ERROR_CONTAINS(loadError("inf.model", replaceLine(text_, "C ", "C inf")),
+                        "not a finite number");
+  EXPECT_ERROR_CONTAINS(loadError("range.model", replaceLine(text_, "threshold", "threshold 1.5")),
+                        "within [0, 1]");
 
   // Inside the libsvm block: a rho value, a support vector coefficient, a feature index.
   std::string rho = text_;

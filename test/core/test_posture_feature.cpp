@@ -90,6 +90,7 @@ TEST(PostureFeatureFactory, KnownAndUnknownNames) {
     makePostureFeature("distances_10d");
     FAIL() << "an unknown feature name was accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("thesis_distances_9d"), std::string::npos) << "lists the known names";
+    EXPECT_NE(std::string(e.what()).find("thesis_distances_9d"), std::string::npos)
+        << "lists the known names";
   }
 }

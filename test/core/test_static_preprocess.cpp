@@ -273,11 +273,11 @@ TEST(PostureDataset, DropsCountsAndAveragesAsThesis42) {
   int id = 0;
   // Class "5": 25 good frames plus one of each defect, moving and out of order frames.
   for (int i = 0; i < 25; ++i) frames.push_back(labelled("5", ++id));
-  frames[3].frame.valid = false;                          // not_valid
-  frames[4].frame.palm_position.x() = kNaN;               // non_finite
-  frames[5].frame.fingers[1].direction = Vec3::Zero();    // zero_vector
-  frames[6].frame.palm_velocity = Vec3(0.02, 0, 0);       // moving (20 mm/s)
-  frames[7].frame.frame_id = 1;                           // time backwards
+  frames[3].frame.valid = false;                        // not_valid
+  frames[4].frame.palm_position.x() = kNaN;             // non_finite
+  frames[5].frame.fingers[1].direction = Vec3::Zero();  // zero_vector
+  frames[6].frame.palm_velocity = Vec3(0.02, 0, 0);     // moving (20 mm/s)
+  frames[7].frame.frame_id = 1;                         // time backwards
   // Class "A": 20 good frames, from another subject.
   for (int i = 0; i < 20; ++i) frames.push_back(labelled("A", ++id, "s02"));
   // An unlabelled frame and one of a class not asked for.

@@ -1,7 +1,6 @@
 // Training the thesis' SVM on small synthetic datasets: it recognises separable classes,
 // its probabilities are a distribution, and it flags answers below the rejection threshold.
 #include <gtest/gtest.h>
-
 #include <svm.h>
 
 #include <cmath>
@@ -135,7 +134,8 @@ TEST(SvmClassifier, ConstantFeatureScalesToZero) {
   svm.train(data);
   EXPECT_EQ(svm.scaling().scale(4, 0.05), 0.0);
   EXPECT_EQ(svm.scaling().scale(4, 0.50), 0.0);
-  for (std::size_t i = 0; i < data.size(); ++i) EXPECT_EQ(svm.predict(data.row(i)).label, data.labels[i]);
+  for (std::size_t i = 0; i < data.size(); ++i)
+    EXPECT_EQ(svm.predict(data.row(i)).label, data.labels[i]);
 }
 
 TEST(SvmClassifier, UnusableTrainingDataIsRefused) {

@@ -44,7 +44,8 @@ TEST(ConfusionMatrix, FormatsRowsAsFractionsWithThreeDecimals) {
   EXPECT_NE(table.find("0.940"), std::string::npos) << table;  // 188 / 200 for "6"
   EXPECT_NE(table.find("0.060"), std::string::npos) << table;  // its rejections
   EXPECT_NE(table.find("rejected"), std::string::npos) << table;
-  EXPECT_EQ(table.find("0.000"), std::string::npos) << "zeros are left blank, as in the thesis\n" << table;
+  EXPECT_EQ(table.find("0.000"), std::string::npos) << "zeros are left blank, as in the thesis\n"
+                                                    << table;
   // Restricted to {7}: what went to 8 is "other".
   const std::string sub = m.formatConfusion({1});
   EXPECT_NE(sub.find("other"), std::string::npos) << sub;

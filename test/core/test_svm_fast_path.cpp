@@ -1,7 +1,6 @@
 // The fast linear one-vs-one path must give libsvm's own answers: the same labels as
 // svm_predict and svm_predict_probability, and the same probabilities to 1e-9.
 #include <gtest/gtest.h>
-
 #include <svm.h>
 
 #include <cmath>
@@ -50,7 +49,8 @@ TEST_P(FastPathMatchesLibsvm, LabelsIdenticalProbabilitiesWithin1e9) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ClassCounts, FastPathMatchesLibsvm,
-                         ::testing::Values(Case{2, 0.6}, Case{3, 0.5}, Case{10, 0.4}, Case{19, 0.35}),
+                         ::testing::Values(Case{2, 0.6}, Case{3, 0.5}, Case{10, 0.4},
+                                           Case{19, 0.35}),
                          [](const ::testing::TestParamInfo<Case>& info) {
                            return std::to_string(info.param.classes) + "_classes";
                          });
@@ -70,7 +70,8 @@ TEST(FastPath, DecisionValuesMatchLibsvm) {
     toLibsvmNodes(scaled.data(), data.dimension, nodes.data());
     std::vector<double> ref(fast.size());
     svm_predict_values(&svm.libsvmModel(), nodes.data(), ref.data());
-    for (std::size_t p = 0; p < ref.size(); ++p) EXPECT_NEAR(fast[p], ref[p], 1e-12 * (1 + std::fabs(ref[p])));
+    for (std::size_t p = 0; p < ref.size(); ++p)
+      EXPECT_NEAR(fast[p], ref[p], 1e-12 * (1 + std::fabs(ref[p])));
   }
 }
 

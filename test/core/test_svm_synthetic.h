@@ -15,7 +15,8 @@ namespace sign_hand::core::test {
 inline PostureDataset syntheticDataset(int classes, int per_class, double spread, unsigned seed,
                                        int dimension = 9) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> centre(0.02, 0.12);  // 2..12 cm, like palm-fingertip distances
+  std::uniform_real_distribution<double> centre(0.02,
+                                                0.12);  // 2..12 cm, like palm-fingertip distances
   PostureDataset d;
   d.feature_name = "thesis_distances_9d";
   d.feature_units = "m";
@@ -38,7 +39,8 @@ inline PostureDataset syntheticDataset(int classes, int per_class, double spread
 
 // Random query points spanning the data's range and a little beyond (both confident and
 // ambiguous regions of the model).
-inline std::vector<std::vector<double>> randomQueries(const PostureDataset& d, int count, unsigned seed) {
+inline std::vector<std::vector<double>> randomQueries(const PostureDataset& d, int count,
+                                                      unsigned seed) {
   std::mt19937 rng(seed);
   std::vector<double> lo(d.dimension, 1e9), hi(d.dimension, -1e9);
   for (std::size_t i = 0; i < d.size(); ++i)

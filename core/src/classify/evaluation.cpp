@@ -22,7 +22,9 @@ double percent(std::size_t num, std::size_t den) { return den ? 100.0 * num / de
 }  // namespace
 
 ConfusionMatrix::ConfusionMatrix(std::vector<std::string> class_names)
-    : names_(std::move(class_names)), counts_(names_.size() * names_.size(), 0), rejected_(names_.size(), 0) {}
+    : names_(std::move(class_names)),
+      counts_(names_.size() * names_.size(), 0),
+      rejected_(names_.size(), 0) {}
 
 void ConfusionMatrix::add(int truth, const Prediction& p) { add(truth, p.label, p.rejected); }
 
@@ -33,7 +35,8 @@ void ConfusionMatrix::add(int truth, int predicted, bool rejected) {
     ++rejected_[truth];
     return;
   }
-  if (predicted < 0 || predicted >= n) throw std::out_of_range("confusion matrix: predicted class out of range");
+  if (predicted < 0 || predicted >= n)
+    throw std::out_of_range("confusion matrix: predicted class out of range");
   ++counts_[static_cast<std::size_t>(truth) * n + predicted];
 }
 
@@ -94,13 +97,13 @@ std::string ConfusionMatrix::formatAccuracyTable(const std::vector<int>& rows_in
       sum += acc;
       ++counted;
     }
-    out += "  " + pad(names_[r], 5) + pad(std::to_string(n), 10) + pad(n ? format("%.2f", acc) : "-", 12) +
-           pad(std::to_string(rejected_[r]), 10) + "\n";
+    out += "  " + pad(names_[r], 5) + pad(std::to_string(n), 10) +
+           pad(n ? format("%.2f", acc) : "-", 12) + pad(std::to_string(rejected_[r]), 10) + "\n";
   }
   out += "  average of classes: " + format("%.2f", counted ? sum / counted : 0.0) + " %\n";
-  out += "  overall: " + format("%.2f", accuracyPercent(rows)) + " % of " + std::to_string(total(rows)) +
-         " (rejected " + std::to_string(rejected(rows)) + "; among accepted " +
-         format("%.2f", acceptedAccuracyPercent(rows)) + " %)\n";
+  out += "  overall: " + format("%.2f", accuracyPercent(rows)) + " % of " +
+         std::to_string(total(rows)) + " (rejected " + std::to_string(rejected(rows)) +
+         "; among accepted " + format("%.2f", acceptedAccuracyPercent(rows)) + " %)\n";
   return out;
 }
 
@@ -112,7 +115,8 @@ std::string ConfusionMatrix::formatConfusion(const std::vector<int>& rows_in) co
   bool other_used = false;
   for (int r : rows)
     for (std::size_t p = 0; p < names_.size(); ++p)
-      if (std::find(rows.begin(), rows.end(), static_cast<int>(p)) == rows.end() && count(r, static_cast<int>(p)))
+      if (std::find(rows.begin(), rows.end(), static_cast<int>(p)) == rows.end() &&
+          count(r, static_cast<int>(p)))
         other_used = true;
   bool rejected_used = rejected(rows) > 0;
 
@@ -129,7 +133,8 @@ std::string ConfusionMatrix::formatConfusion(const std::vector<int>& rows_in) co
     };
     std::size_t other = 0;
     for (std::size_t p = 0; p < names_.size(); ++p)
-      if (std::find(rows.begin(), rows.end(), static_cast<int>(p)) == rows.end()) other += count(r, static_cast<int>(p));
+      if (std::find(rows.begin(), rows.end(), static_cast<int>(p)) == rows.end())
+        other += count(r, static_cast<int>(p));
     for (int c : rows) cell(count(r, c), width);
     if (other_used) cell(other, width + 1);
     if (rejected_used) cell(rejected_[r], width + 3);

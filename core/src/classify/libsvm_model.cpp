@@ -76,7 +76,9 @@ std::string libsvmModelText(const svm_model& model) {
   std::vector<char> name(pattern.begin(), pattern.end());
   name.push_back('\0');
   const int fd = ::mkstemp(name.data());
-  if (fd < 0) throw std::runtime_error("cannot create a temporary file for the libsvm model: " + std::string(std::strerror(errno)));
+  if (fd < 0)
+    throw std::runtime_error("cannot create a temporary file for the libsvm model: " +
+                             std::string(std::strerror(errno)));
   ::close(fd);
   const std::string path(name.data());
   const int rc = svm_save_model(path.c_str(), &model);
@@ -85,18 +87,20 @@ std::string libsvmModelText(const svm_model& model) {
   text << in.rdbuf();
   in.close();
   std::remove(path.c_str());
-  if (rc != 0 || text.str().empty()) throw std::runtime_error("svm_save_model failed writing " + path);
+  if (rc != 0 || text.str().empty())
+    throw std::runtime_error("svm_save_model failed writing " + path);
   return text.str();
 }
 
 LibsvmModelPtr parseLibsvmModel(const std::vector<std::string>& lines, int first_line,
                                 const std::string& path, int dimension, int class_count) {
   auto fail = [&](std::size_t i, const std::string& m) -> void {
-    throw ModelFileError(path + ":" + std::to_string(first_line + static_cast<int>(i)) + ": [libsvm] " + m);
+    throw ModelFileError(path + ":" + std::to_string(first_line + static_cast<int>(i)) +
+                         ": [libsvm] " + m);
   };
   if (class_count < 2 || class_count > kMaxPostureClasses)
-    throw ModelFileError(path + ": [libsvm] class count " + std::to_string(class_count) + " outside [2, " +
-                         std::to_string(kMaxPostureClasses) + "]");
+    throw ModelFileError(path + ": [libsvm] class count " + std::to_string(class_count) +
+                         " outside [2, " + std::to_string(kMaxPostureClasses) + "]");
   const int pairs = class_count * (class_count - 1) / 2;
 
   // Header: "key values..." lines up to "SV".
@@ -116,7 +120,9 @@ LibsvmModelPtr parseLibsvmModel(const std::vector<std::string>& lines, int first
                                          "label",    "probA",       "probB",    "nr_sv"};
     bool known = false;
     for (const char* k : kKnown) known = known || w[0] == k;
-    if (!known) fail(i, "unexpected libsvm header entry " + echo(w[0]) + " (only C-SVC linear models are supported)");
+    if (!known)
+      fail(i, "unexpected libsvm header entry " + echo(w[0]) +
+                  " (only C-SVC linear models are supported)");
     if (header.count(w[0])) fail(i, "'" + w[0] + "' appears twice");
     header[w[0]] = {std::vector<std::string>(w.begin() + 1, w.end()), i};
   }
@@ -126,8 +132,8 @@ LibsvmModelPtr parseLibsvmModel(const std::vector<std::string>& lines, int first
     const auto it = header.find(key);
     if (it == header.end()) fail(i - 1, std::string("missing '") + key + "'");
     if (it->second.first.size() != count)
-      fail(it->second.second, std::string("'") + key + "' needs " + std::to_string(count) + " values, has " +
-                                  std::to_string(it->second.first.size()));
+      fail(it->second.second, std::string("'") + key + "' needs " + std::to_string(count) +
+                                  " values, has " + std::to_string(it->second.first.size()));
     return it->second.first;
   };
   auto numbers = [&](const char* key, std::size_t count) {
@@ -135,7 +141,8 @@ LibsvmModelPtr parseLibsvmModel(const std::vector<std::string>& lines, int first
     std::vector<double> out(count);
     for (std::size_t k = 0; k < count; ++k)
       if (!parseModelNumber(w[k], &out[k]))
-        fail(header[key].second, std::string("'") + key + "' value " + echo(w[k]) + " is not a finite number");
+        fail(header[key].second,
+             std::string("'") + key + "' value " + echo(w[k]) + " is not a finite number");
     return out;
   };
   auto integers = [&](const char* key, std::size_t count, long long min, long long max) {
@@ -143,15 +150,19 @@ LibsvmModelPtr parseLibsvmModel(const std::vector<std::string>& lines, int first
     std::vector<long long> out(count);
     for (std::size_t k = 0; k < count; ++k)
       if (!parseInt(w[k], &out[k]) || out[k] < min || out[k] > max)
-        fail(header[key].second, std::string("'") + key + "' value " + echo(w[k]) + " is not an integer in [" +
-                                     std::to_string(min) + ", " + std::to_string(max) + "]");
+        fail(header[key].second, std::string("'") + key + "' value " + echo(w[k]) +
+                                     " is not an integer in [" + std::to_string(min) + ", " +
+                                     std::to_string(max) + "]");
     return out;
   };
 
-  if (values("svm_type", 1)[0] != "c_svc") fail(header["svm_type"].second, "svm_type must be c_svc");
-  if (values("kernel_type", 1)[0] != "linear") fail(header["kernel_type"].second, "kernel_type must be linear");
+  if (values("svm_type", 1)[0] != "c_svc")
+    fail(header["svm_type"].second, "svm_type must be c_svc");
+  if (values("kernel_type", 1)[0] != "linear")
+    fail(header["kernel_type"].second, "kernel_type must be linear");
   if (integers("nr_class", 1, 2, kMaxPostureClasses)[0] != class_count)
-    fail(header["nr_class"].second, "nr_class " + values("nr_class", 1)[0] + " does not match the model's " +
+    fail(header["nr_class"].second, "nr_class " + values("nr_class", 1)[0] +
+                                        " does not match the model's " +
                                         std::to_string(class_count) + " classes");
   const long long total_sv = integers("total_sv", 1, 1, 10'000'000)[0];
   const std::vector<double> rho = numbers("rho", pairs);
@@ -171,10 +182,12 @@ LibsvmModelPtr parseLibsvmModel(const std::vector<std::string>& lines, int first
   long long sum = 0;
   for (long long n : nr_sv) sum += n;
   if (sum != total_sv)
-    fail(header["nr_sv"].second, "nr_sv adds up to " + std::to_string(sum) + ", total_sv is " + std::to_string(total_sv));
+    fail(header["nr_sv"].second,
+         "nr_sv adds up to " + std::to_string(sum) + ", total_sv is " + std::to_string(total_sv));
   if (lines.size() - i != static_cast<std::size_t>(total_sv))
     fail(lines.size() - 1 < i ? i - 1 : lines.size() - 1,
-         "expected " + std::to_string(total_sv) + " support vectors, found " + std::to_string(lines.size() - i) +
+         "expected " + std::to_string(total_sv) + " support vectors, found " +
+             std::to_string(lines.size() - i) +
              (lines.size() - i < static_cast<std::size_t>(total_sv) ? " (truncated)" : ""));
 
   // Support vectors: K-1 coefficients, then index:value pairs with increasing indices.
@@ -185,7 +198,8 @@ LibsvmModelPtr parseLibsvmModel(const std::vector<std::string>& lines, int first
   for (long long s = 0; s < total_sv; ++s, ++i) {
     const std::vector<std::string> w = splitWords(lines[i]);
     if (w.size() < static_cast<std::size_t>(ncoef))
-      fail(i, "support vector needs " + std::to_string(ncoef) + " coefficients, has " + std::to_string(w.size()));
+      fail(i, "support vector needs " + std::to_string(ncoef) + " coefficients, has " +
+                  std::to_string(w.size()));
     for (int c = 0; c < ncoef; ++c)
       if (!parseModelNumber(w[c], &coef[static_cast<std::size_t>(c) * total_sv + s]))
         fail(i, "coefficient " + echo(w[c]) + " is not a finite number");
@@ -232,7 +246,8 @@ LibsvmModelPtr parseLibsvmModel(const std::vector<std::string>& lines, int first
   m->sv_coef = allocate<double*>(ncoef);
   for (int c = 0; c < ncoef; ++c) {
     m->sv_coef[c] = allocate<double>(total_sv);
-    for (long long s = 0; s < total_sv; ++s) m->sv_coef[c][s] = coef[static_cast<std::size_t>(c) * total_sv + s];
+    for (long long s = 0; s < total_sv; ++s)
+      m->sv_coef[c][s] = coef[static_cast<std::size_t>(c) * total_sv + s];
   }
   m->SV = allocate<svm_node*>(total_sv);
   svm_node* x_space = allocate<svm_node>(elements);

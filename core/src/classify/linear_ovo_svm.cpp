@@ -13,7 +13,8 @@ namespace sign_hand::core {
 namespace {
 
 constexpr int kMaxPairs = kMaxPostureClasses * (kMaxPostureClasses - 1) / 2;
-constexpr int kMaxPaddedPairs = (kMaxPairs + LinearOvoSvm::kPairBlock - 1) / LinearOvoSvm::kPairBlock * LinearOvoSvm::kPairBlock;
+constexpr int kMaxPaddedPairs = (kMaxPairs + LinearOvoSvm::kPairBlock - 1) /
+                                LinearOvoSvm::kPairBlock * LinearOvoSvm::kPairBlock;
 // libsvm's clamp of pairwise probabilities (svm_predict_probability).
 constexpr double kMinProb = 1e-7;
 
@@ -115,17 +116,20 @@ void multiclassProbability(int k, const double* r, double* p_out) {
 
 LinearOvoSvm::LinearOvoSvm(const svm_model& m, const FeatureScaling& scaling) {
   if (m.param.svm_type != C_SVC || m.param.kernel_type != LINEAR)
-    throw std::invalid_argument("fast SVM: only C-SVC models with a linear kernel can be collapsed");
+    throw std::invalid_argument(
+        "fast SVM: only C-SVC models with a linear kernel can be collapsed");
   if (m.nr_class < 2 || m.nr_class > kMaxPostureClasses)
-    throw std::invalid_argument("fast SVM: " + std::to_string(m.nr_class) + " classes, supported 2.." +
-                                std::to_string(kMaxPostureClasses));
-  if (!m.probA || !m.probB) throw std::invalid_argument("fast SVM: the model has no probability information");
+    throw std::invalid_argument("fast SVM: " + std::to_string(m.nr_class) +
+                                " classes, supported 2.." + std::to_string(kMaxPostureClasses));
+  if (!m.probA || !m.probB)
+    throw std::invalid_argument("fast SVM: the model has no probability information");
   classes_ = m.nr_class;
   dimension_ = scaling.dimension();
   pairs_ = classes_ * (classes_ - 1) / 2;
   class_index_.assign(m.label, m.label + classes_);
   for (int c : class_index_)
-    if (c < 0 || c >= classes_) throw std::invalid_argument("fast SVM: libsvm labels must be class indices");
+    if (c < 0 || c >= classes_)
+      throw std::invalid_argument("fast SVM: libsvm labels must be class indices");
 
   std::vector<int> start(classes_, 0);
   for (int i = 1; i < classes_; ++i) start[i] = start[i - 1] + m.nSV[i - 1];

@@ -113,9 +113,7 @@ std::vector<std::string> ModelSection::words(const std::string& key) const {
   return e.values;
 }
 
-double ModelSection::number(const std::string& key) const {
-  return numbers(key, 1)[0];
-}
+double ModelSection::number(const std::string& key) const { return numbers(key, 1)[0]; }
 
 long long ModelSection::integer(const std::string& key, long long min, long long max) const {
   const Entry& e = entry(key);
@@ -149,7 +147,9 @@ std::vector<double> ModelSection::numbers(const std::string& key, int count) con
 // ---------------------------------------------------------------------------------------------
 // ModelFileReader
 
-void ModelFileReader::fail(const std::string& message) const { throw ModelFileError(path_ + ": " + message); }
+void ModelFileReader::fail(const std::string& message) const {
+  throw ModelFileError(path_ + ": " + message);
+}
 
 bool ModelFileReader::has(const std::string& name) const {
   for (const ModelSection& s : sections_)
@@ -163,7 +163,8 @@ const ModelSection& ModelFileReader::section(const std::string& name) const {
   fail("missing section [" + name + "]");
 }
 
-ModelFileReader ModelFileReader::read(const std::string& path, const std::vector<std::string>& raw_sections) {
+ModelFileReader ModelFileReader::read(const std::string& path,
+                                      const std::vector<std::string>& raw_sections) {
   ModelFileReader r;
   r.path_ = path;
   std::ifstream in(path, std::ios::binary);
@@ -172,11 +173,14 @@ ModelFileReader ModelFileReader::read(const std::string& path, const std::vector
   const std::streamoff size = in.tellg();
   if (size < 0) r.fail("cannot read model file");
   if (size == 0) r.fail("empty file (not a model)");
-  if (size > kMaxModelFileBytes) r.fail("file of " + std::to_string(size) + " bytes is too large for a model");
+  if (size > kMaxModelFileBytes)
+    r.fail("file of " + std::to_string(size) + " bytes is too large for a model");
   in.seekg(0);
 
   const std::set<std::string> raw(raw_sections.begin(), raw_sections.end());
-  auto at = [&path](int line, const std::string& m) { throw ModelFileError(path + ":" + std::to_string(line) + ": " + m); };
+  auto at = [&path](int line, const std::string& m) {
+    throw ModelFileError(path + ":" + std::to_string(line) + ": " + m);
+  };
 
   std::string line;
   int n = 0;
@@ -187,15 +191,16 @@ ModelFileReader ModelFileReader::read(const std::string& path, const std::vector
   {
     const std::vector<std::string> w = splitWords(line);
     if (w.empty() || w[0] != kModelFileMagic)
-      at(1, std::string("not a sign_hand model (expected '") + kModelFileMagic + " <version>', found " +
-                echo(line) + ")");
+      at(1, std::string("not a sign_hand model (expected '") + kModelFileMagic +
+                " <version>', found " + echo(line) + ")");
     int version = 0;
     if (w.size() != 2) at(1, "header needs exactly a magic and a version");
     const auto res = std::from_chars(w[1].data(), w[1].data() + w[1].size(), version);
-    if (res.ec != std::errc() || res.ptr != w[1].data() + w[1].size()) at(1, "version " + echo(w[1]) + " is not an integer");
+    if (res.ec != std::errc() || res.ptr != w[1].data() + w[1].size())
+      at(1, "version " + echo(w[1]) + " is not an integer");
     if (version != kModelFileVersion)
-      at(1, "unsupported model file version " + std::to_string(version) + " (this build reads version " +
-                std::to_string(kModelFileVersion) + ")");
+      at(1, "unsupported model file version " + std::to_string(version) +
+                " (this build reads version " + std::to_string(kModelFileVersion) + ")");
     r.version_ = version;
   }
 
@@ -230,12 +235,13 @@ ModelFileReader ModelFileReader::read(const std::string& path, const std::vector
           const auto res = std::from_chars(w[1].data(), w[1].data() + w[1].size(), count);
           if (res.ec != std::errc() || res.ptr != w[1].data() + w[1].size()) count = -1;
         }
-        if (count < 0 || count > 10'000'000) at(n, "[" + name + "] must start with 'lines <count>', found " + echo(line));
+        if (count < 0 || count > 10'000'000)
+          at(n, "[" + name + "] must start with 'lines <count>', found " + echo(line));
         current->raw_first_line_ = n + 1;
         for (long long i = 0; i < count; ++i) {
           if (!std::getline(in, line))
-            at(n, "truncated: [" + name + "] announces " + std::to_string(count) + " lines, file ends after " +
-                      std::to_string(i));
+            at(n, "truncated: [" + name + "] announces " + std::to_string(count) +
+                      " lines, file ends after " + std::to_string(i));
           ++n;
           if (!line.empty() && line.back() == '\r') line.pop_back();
           current->raw_lines_.push_back(line);
@@ -247,7 +253,8 @@ ModelFileReader ModelFileReader::read(const std::string& path, const std::vector
     if (!current) at(n, "entry outside a section: " + echo(line));
     std::vector<std::string> w = splitWords(line);
     const std::string key = w[0];
-    if (current->entries_.count(key)) at(n, "[" + current->name() + "] key '" + key + "' appears twice");
+    if (current->entries_.count(key))
+      at(n, "[" + current->name() + "] key '" + key + "' appears twice");
     ModelSection::Entry e;
     e.values.assign(w.begin() + 1, w.end());
     e.line = n;
@@ -278,7 +285,9 @@ void ModelFileWriter::add(const std::string& key, const std::vector<std::string>
     throw std::invalid_argument("invalid model key '" + key + "'");
   body_ += key;
   for (const std::string& v : values) {
-    if (!validWord(v)) throw std::invalid_argument("model value for '" + key + "' must be a non-empty word without spaces");
+    if (!validWord(v))
+      throw std::invalid_argument("model value for '" + key +
+                                  "' must be a non-empty word without spaces");
     body_ += ' ';
     body_ += v;
   }
@@ -291,13 +300,16 @@ void ModelFileWriter::addNumbers(const std::string& key, const std::vector<doubl
   std::vector<std::string> words;
   words.reserve(values.size());
   for (double v : values) {
-    if (!std::isfinite(v)) throw std::invalid_argument("model value for '" + key + "' is not finite");
+    if (!std::isfinite(v))
+      throw std::invalid_argument("model value for '" + key + "' is not finite");
     words.push_back(formatModelNumber(v));
   }
   add(key, words);
 }
 
-void ModelFileWriter::addInteger(const std::string& key, long long value) { add(key, std::to_string(value)); }
+void ModelFileWriter::addInteger(const std::string& key, long long value) {
+  add(key, std::to_string(value));
+}
 
 void ModelFileWriter::addRawSection(const std::string& name, const std::string& text) {
   std::vector<std::string> lines;

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <iterator>
-#include <sstream>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "sign_hand/classify/model_file.h"
@@ -20,22 +20,27 @@ constexpr int kMaxFeatureDimension = 1024;
 void checkTrainingData(const PostureDataset& data) {
   if (data.size() == 0) throw std::invalid_argument("SVM training: the dataset is empty");
   if (data.dimension <= 0 || data.dimension > kMaxFeatureDimension)
-    throw std::invalid_argument("SVM training: feature dimension " + std::to_string(data.dimension) + " unsupported");
+    throw std::invalid_argument("SVM training: feature dimension " +
+                                std::to_string(data.dimension) + " unsupported");
   if (data.features.size() != data.size() * static_cast<std::size_t>(data.dimension))
-    throw std::invalid_argument("SVM training: feature matrix size does not match rows x dimension");
+    throw std::invalid_argument(
+        "SVM training: feature matrix size does not match rows x dimension");
   const int classes = static_cast<int>(data.class_names.size());
   if (classes < 2 || classes > kMaxPostureClasses)
     throw std::invalid_argument("SVM training: " + std::to_string(classes) + " classes; 2.." +
                                 std::to_string(kMaxPostureClasses) + " supported");
   for (int l : data.labels)
-    if (l < 0 || l >= classes) throw std::invalid_argument("SVM training: label index " + std::to_string(l) + " out of range");
+    if (l < 0 || l >= classes)
+      throw std::invalid_argument("SVM training: label index " + std::to_string(l) +
+                                  " out of range");
   for (double v : data.features)
     if (!std::isfinite(v)) throw std::invalid_argument("SVM training: non-finite feature value");
   const std::vector<std::size_t> counts = data.classCounts();
   std::string empty;
   for (int c = 0; c < classes; ++c)
     if (counts[c] == 0) empty += (empty.empty() ? "" : ", ") + data.class_names[c];
-  if (!empty.empty()) throw std::invalid_argument("SVM training: no samples for class(es) " + empty);
+  if (!empty.empty())
+    throw std::invalid_argument("SVM training: no samples for class(es) " + empty);
 }
 
 // An infinite feature would give a confident answer from the sigmoid's saturation, a NaN a
@@ -100,7 +105,8 @@ void SvmPostureClassifier::train(const PostureDataset& data) {
   param.shrinking = options_.shrinking ? 1 : 0;
   param.probability = 1;
   if (const char* error = svm_check_parameter(&problem, &param))
-    throw std::invalid_argument(std::string("SVM training: libsvm refuses the parameters: ") + error);
+    throw std::invalid_argument(std::string("SVM training: libsvm refuses the parameters: ") +
+                                error);
 
   std::srand(options_.seed);
   svm_model* trained = svm_train(&problem, &param);
@@ -170,7 +176,8 @@ Prediction SvmPostureClassifier::predictWithLibsvm(const double* features) const
   std::vector<svm_node> nodes(feature_dimension_ + 1);
   toLibsvmNodes(scaled.data(), feature_dimension_, nodes.data());
   std::vector<double> estimates(classCount());
-  const int label = static_cast<int>(svm_predict_probability(model_.get(), nodes.data(), estimates.data()));
+  const int label =
+      static_cast<int>(svm_predict_probability(model_.get(), nodes.data(), estimates.data()));
   // libsvm lists probabilities in its own class order, model->label[i] naming each.
   double probability[kMaxPostureClasses];
   for (int i = 0; i < classCount(); ++i) probability[model_->label[i]] = estimates[i];
@@ -187,8 +194,9 @@ int SvmPostureClassifier::predictLabelWithLibsvm(const double* features) const {
 
 void SvmPostureClassifier::save(const std::string& path) const {
   if (!trained()) throw std::logic_error("SVM: save() before train()");
-  ModelFileWriter w({"sign_hand static posture model: multi-class SVM (thesis 4.4.3)",
-                     "features are scaled to [lower, upper] with the training min/max, then fed to [libsvm]"});
+  ModelFileWriter w(
+      {"sign_hand static posture model: multi-class SVM (thesis 4.4.3)",
+       "features are scaled to [lower, upper] with the training min/max, then fed to [libsvm]"});
   w.beginSection("model");
   w.add("type", kType);
   w.beginSection("feature");
@@ -220,7 +228,8 @@ void SvmPostureClassifier::save(const std::string& path) const {
     w.beginSection("provenance");
     for (const auto& [key, value] : provenance_) {
       std::istringstream words(value);
-      std::vector<std::string> v{std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
+      std::vector<std::string> v{std::istream_iterator<std::string>(words),
+                                 std::istream_iterator<std::string>()};
       if (!v.empty()) w.add(key, v);
     }
   }
@@ -234,7 +243,8 @@ std::unique_ptr<SvmPostureClassifier> SvmPostureClassifier::load(const std::stri
 
   const ModelSection& model = file.section("model");
   const std::string type = model.word("type");
-  if (type != kType) model.fail(model.entry("type").line, "model type '" + type + "' is not " + kType);
+  if (type != kType)
+    model.fail(model.entry("type").line, "model type '" + type + "' is not " + kType);
 
   const ModelSection& feature = file.section("feature");
   const std::string feature_name = feature.word("name");
@@ -246,17 +256,20 @@ std::unique_ptr<SvmPostureClassifier> SvmPostureClassifier::load(const std::stri
   const std::vector<std::string> names = classes.words("names");
   if (static_cast<int>(names.size()) != count)
     classes.fail(classes.entry("names").line, "count is " + std::to_string(count) + " but " +
-                                                  std::to_string(names.size()) + " names are listed");
+                                                  std::to_string(names.size()) +
+                                                  " names are listed");
   if (std::set<std::string>(names.begin(), names.end()).size() != names.size())
     classes.fail(classes.entry("names").line, "a class name is listed twice");
 
   const ModelSection& scaling = file.section("scaling");
-  if (scaling.number("lower") != FeatureScaling::kLower || scaling.number("upper") != FeatureScaling::kUpper)
+  if (scaling.number("lower") != FeatureScaling::kLower ||
+      scaling.number("upper") != FeatureScaling::kUpper)
     scaling.fail(scaling.line(), "only scaling to [-1, 1] is supported");
   std::vector<double> min = scaling.numbers("min", dim);
   std::vector<double> max = scaling.numbers("max", dim);
   for (int d = 0; d < dim; ++d)
-    if (min[d] > max[d]) scaling.fail(scaling.entry("max").line, "max < min for feature " + std::to_string(d + 1));
+    if (min[d] > max[d])
+      scaling.fail(scaling.entry("max").line, "max < min for feature " + std::to_string(d + 1));
 
   const ModelSection& rejection = file.section("rejection");
   const double threshold = rejection.number("threshold");
@@ -277,18 +290,21 @@ std::unique_ptr<SvmPostureClassifier> SvmPostureClassifier::load(const std::stri
 
   // What the caller needs this model to be.
   if (!expect.feature_name.empty() && expect.feature_name != feature_name)
-    feature.fail(feature.entry("name").line, "model was trained on feature '" + feature_name + "', expected '" +
-                                                 expect.feature_name + "'");
+    feature.fail(feature.entry("name").line, "model was trained on feature '" + feature_name +
+                                                 "', expected '" + expect.feature_name + "'");
   if (expect.feature_dimension > 0 && expect.feature_dimension != dim)
     feature.fail(feature.entry("dimension").line, "model feature dimension " + std::to_string(dim) +
-                                                      ", expected " + std::to_string(expect.feature_dimension));
+                                                      ", expected " +
+                                                      std::to_string(expect.feature_dimension));
   if (expect.class_count > 0 && expect.class_count != count)
-    classes.fail(classes.entry("count").line,
-                 "model has " + std::to_string(count) + " classes, expected " + std::to_string(expect.class_count));
+    classes.fail(classes.entry("count").line, "model has " + std::to_string(count) +
+                                                  " classes, expected " +
+                                                  std::to_string(expect.class_count));
   if (!expect.class_names.empty() && expect.class_names != names) {
     std::string want;
     for (const std::string& n : expect.class_names) want += (want.empty() ? "" : " ") + n;
-    classes.fail(classes.entry("names").line, "model classes differ from the expected '" + want + "'");
+    classes.fail(classes.entry("names").line,
+                 "model classes differ from the expected '" + want + "'");
   }
 
   auto out = std::make_unique<SvmPostureClassifier>(options);
@@ -308,7 +324,8 @@ std::unique_ptr<SvmPostureClassifier> SvmPostureClassifier::load(const std::stri
     const ModelSection& provenance = file.section("provenance");
     for (const std::string& key : provenance.keys()) {
       std::string value;
-      for (const std::string& v : provenance.entry(key).values) value += (value.empty() ? "" : " ") + v;
+      for (const std::string& v : provenance.entry(key).values)
+        value += (value.empty() ? "" : " ") + v;
       if (!value.empty()) out->provenance_.emplace_back(key, value);
     }
   }
@@ -316,7 +333,8 @@ std::unique_ptr<SvmPostureClassifier> SvmPostureClassifier::load(const std::stri
   const ModelSection& libsvm = file.section("libsvm");
   std::string text;
   for (const std::string& l : libsvm.rawLines()) text += l + "\n";
-  LibsvmModelPtr parsed = parseLibsvmModel(libsvm.rawLines(), libsvm.rawFirstLine(), path, dim, count);
+  LibsvmModelPtr parsed =
+      parseLibsvmModel(libsvm.rawLines(), libsvm.rawFirstLine(), path, dim, count);
   try {
     out->fast_ = LinearOvoSvm(*parsed, out->scaling_);
   } catch (const std::invalid_argument& e) {
@@ -327,13 +345,14 @@ std::unique_ptr<SvmPostureClassifier> SvmPostureClassifier::load(const std::stri
   return out;
 }
 
-std::unique_ptr<PostureClassifier> loadPostureClassifier(const std::string& path, const ModelExpectation& expect) {
+std::unique_ptr<PostureClassifier> loadPostureClassifier(const std::string& path,
+                                                         const ModelExpectation& expect) {
   const ModelFileReader file = ModelFileReader::read(path, {"libsvm"});
   const ModelSection& model = file.section("model");
   const std::string type = model.word("type");
   if (type == SvmPostureClassifier::kType) return SvmPostureClassifier::load(path, expect);
-  model.fail(model.entry("type").line, "unknown model type '" + type + "' (known: " +
-                                           SvmPostureClassifier::kType + ")");
+  model.fail(model.entry("type").line,
+             "unknown model type '" + type + "' (known: " + SvmPostureClassifier::kType + ")");
 }
 
 }  // namespace sign_hand::core

@@ -16,11 +16,14 @@ namespace {
 
 bool isInteger(const std::string& s) {
   if (s.empty() || s.size() > 18) return false;
-  return std::all_of(s.begin(), s.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
 }
 
 bool hasSpace(const std::string& s) {
-  return s.empty() || std::any_of(s.begin(), s.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); });
+  return s.empty() || std::any_of(s.begin(), s.end(), [](char c) {
+           return std::isspace(static_cast<unsigned char>(c));
+         });
 }
 
 // PostureFeature does not carry units; the model file records them for the reader.
@@ -46,10 +49,12 @@ std::vector<std::size_t> PostureDataset::classCounts() const {
 }
 
 std::string PostureDatasetReport::summary() const {
-  return "frames=" + std::to_string(frames_in) + " groups=" + std::to_string(groups) +
-         " invalid(" + defects.summary() + ") unknown_label=" + std::to_string(frames_unknown_label) +
-         " moving=" + std::to_string(frames_moving) + " averaged=" + std::to_string(frames_averaged) +
-         " incomplete_block=" + std::to_string(frames_incomplete_block) + " rows=" + std::to_string(rows);
+  return "frames=" + std::to_string(frames_in) + " groups=" + std::to_string(groups) + " invalid(" +
+         defects.summary() + ") unknown_label=" + std::to_string(frames_unknown_label) +
+         " moving=" + std::to_string(frames_moving) +
+         " averaged=" + std::to_string(frames_averaged) +
+         " incomplete_block=" + std::to_string(frames_incomplete_block) +
+         " rows=" + std::to_string(rows);
 }
 
 std::vector<std::string> naturalClassOrder(std::vector<std::string> names) {
@@ -68,7 +73,8 @@ std::vector<std::string> naturalClassOrder(std::vector<std::string> names) {
 
 RefinedPostureFrames refinePostureFrames(const std::vector<LabelledFrame>& frames,
                                          const std::vector<std::string>& class_names,
-                                         const PostureDatasetOptions& options, PostureDatasetReport* report) {
+                                         const PostureDatasetOptions& options,
+                                         PostureDatasetReport* report) {
   PostureDatasetReport local;
   PostureDatasetReport& rep = report ? *report : local;
   rep = PostureDatasetReport{};
@@ -86,7 +92,8 @@ RefinedPostureFrames refinePostureFrames(const std::vector<LabelledFrame>& frame
   std::map<std::string, int> index;
   for (std::size_t i = 0; i < out.class_names.size(); ++i) {
     if (hasSpace(out.class_names[i]))
-      throw std::invalid_argument("class name '" + out.class_names[i] + "' is empty or contains whitespace");
+      throw std::invalid_argument("class name '" + out.class_names[i] +
+                                  "' is empty or contains whitespace");
     if (!index.emplace(out.class_names[i], static_cast<int>(i)).second)
       throw std::invalid_argument("class '" + out.class_names[i] + "' is listed twice");
   }
@@ -146,7 +153,8 @@ RefinedPostureFrames refinePostureFrames(const std::vector<LabelledFrame>& frame
 
 PostureDataset buildPostureDataset(const std::vector<LabelledFrame>& frames,
                                    const std::vector<std::string>& class_names,
-                                   const PostureDatasetOptions& options, PostureDatasetReport* report) {
+                                   const PostureDatasetOptions& options,
+                                   PostureDatasetReport* report) {
   const std::unique_ptr<PostureFeature> feature = makePostureFeature(options.feature);
   const RefinedPostureFrames refined = refinePostureFrames(frames, class_names, options, report);
   PostureDataset out;
@@ -156,7 +164,8 @@ PostureDataset buildPostureDataset(const std::vector<LabelledFrame>& frames,
   out.class_names = refined.class_names;
   out.features.resize(refined.frames.size() * static_cast<std::size_t>(out.dimension));
   for (std::size_t i = 0; i < refined.frames.size(); ++i)
-    feature->compute(refined.frames[i], out.features.data() + i * static_cast<std::size_t>(out.dimension));
+    feature->compute(refined.frames[i],
+                     out.features.data() + i * static_cast<std::size_t>(out.dimension));
   out.labels = refined.labels;
   out.subjects = refined.subjects;
   return out;

@@ -25,7 +25,7 @@ class ConfusionMatrix {
   // Over the rows in `rows` (class indices); empty = all classes.
   std::size_t total(const std::vector<int>& rows = {}) const;
   std::size_t rejected(const std::vector<int>& rows = {}) const;
-  std::size_t correct(const std::vector<int>& rows = {}) const;  // accepted and right
+  std::size_t correct(const std::vector<int>& rows = {}) const;             // accepted and right
   double accuracyPercent(const std::vector<int>& rows = {}) const;          // correct / total
   double acceptedAccuracyPercent(const std::vector<int>& rows = {}) const;  // correct / accepted
 

@@ -56,12 +56,12 @@ class LinearOvoSvm {
   // The decisions of all pairs into dec (stride_ entries, 16-byte aligned; padding is 0).
   void paddedDecisionValues(const double* x, double* dec) const;
 
-  int stride_ = 0;                   // pairs_ rounded up to kPairBlock
-  std::vector<double> weight_;       // [dimension][stride_]
-  std::vector<double> bias_;         // [stride_]
-  std::vector<double> prob_a_, prob_b_;  // [pair], Platt's sigmoid parameters
+  int stride_ = 0;                             // pairs_ rounded up to kPairBlock
+  std::vector<double> weight_;                 // [dimension][stride_]
+  std::vector<double> bias_;                   // [stride_]
+  std::vector<double> prob_a_, prob_b_;        // [pair], Platt's sigmoid parameters
   std::vector<int> pair_first_, pair_second_;  // [pair] -> libsvm class positions
-  std::vector<int> class_index_;     // libsvm class position -> class index (model->label)
+  std::vector<int> class_index_;  // libsvm class position -> class index (model->label)
 };
 
 }  // namespace sign_hand::core

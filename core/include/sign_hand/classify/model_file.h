@@ -50,9 +50,9 @@ class ModelSection {
 
   // Typed accessors; each throws ModelFileError naming file, line, section and key.
   const Entry& entry(const std::string& key) const;
-  std::string word(const std::string& key) const;                  // exactly one word
-  std::vector<std::string> words(const std::string& key) const;    // one or more words
-  double number(const std::string& key) const;                     // one finite number
+  std::string word(const std::string& key) const;                // exactly one word
+  std::vector<std::string> words(const std::string& key) const;  // one or more words
+  double number(const std::string& key) const;                   // one finite number
   long long integer(const std::string& key, long long min, long long max) const;
   // Exactly `count` finite numbers (count < 0: any number, at least one).
   std::vector<double> numbers(const std::string& key, int count = -1) const;
@@ -79,7 +79,8 @@ class ModelFileReader {
  public:
   // Reads and structurally validates a whole file. `raw_sections` names the sections whose
   // body is a raw block ("lines N" + N lines).
-  static ModelFileReader read(const std::string& path, const std::vector<std::string>& raw_sections);
+  static ModelFileReader read(const std::string& path,
+                              const std::vector<std::string>& raw_sections);
 
   const std::string& path() const { return path_; }
   int version() const { return version_; }
@@ -100,7 +101,9 @@ class ModelFileWriter {
   void beginSection(const std::string& name);
   // Words must be non-empty and free of whitespace (checked: std::invalid_argument).
   void add(const std::string& key, const std::vector<std::string>& values);
-  void add(const std::string& key, const std::string& value) { add(key, std::vector<std::string>{value}); }
+  void add(const std::string& key, const std::string& value) {
+    add(key, std::vector<std::string>{value});
+  }
   void addNumber(const std::string& key, double value);
   void addNumbers(const std::string& key, const std::vector<double>& values);
   void addInteger(const std::string& key, long long value);

@@ -13,12 +13,12 @@ namespace sign_hand::core {
 constexpr int kMaxPostureClasses = 32;
 
 struct Prediction {
-  int label = -1;            // index into classNames(): the most probable class, set even
-                             // when rejected so callers can log what was nearly recognised;
-                             // -1 only when there was nothing to classify (non-finite input)
-  double confidence = 0.0;   // probability[label]
-  bool rejected = true;      // confidence below the model's rejection threshold (thesis: 0.8)
-  int class_count = 0;       // number of valid entries in probability
+  int label = -1;           // index into classNames(): the most probable class, set even
+                            // when rejected so callers can log what was nearly recognised;
+                            // -1 only when there was nothing to classify (non-finite input)
+  double confidence = 0.0;  // probability[label]
+  bool rejected = true;     // confidence below the model's rejection threshold (thesis: 0.8)
+  int class_count = 0;      // number of valid entries in probability
   std::array<double, kMaxPostureClasses> probability{};  // per class, sums to 1
 };
 

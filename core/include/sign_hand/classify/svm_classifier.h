@@ -45,11 +45,14 @@ class SvmPostureClassifier : public PostureClassifier {
 
   // Reads a model file written by save(); checks it against `expect`.
   // Throws ModelFileError "<file>:<line>: why".
-  static std::unique_ptr<SvmPostureClassifier> load(const std::string& path, const ModelExpectation& expect = {});
+  static std::unique_ptr<SvmPostureClassifier> load(const std::string& path,
+                                                    const ModelExpectation& expect = {});
 
   // Free-form provenance saved with the model ([provenance] key value lines: training
   // files, pre-processing options, ...). Keys are single words; values are split into words.
-  void setProvenance(std::vector<std::pair<std::string, std::string>> entries) { provenance_ = std::move(entries); }
+  void setProvenance(std::vector<std::pair<std::string, std::string>> entries) {
+    provenance_ = std::move(entries);
+  }
   const std::vector<std::pair<std::string, std::string>>& provenance() const { return provenance_; }
 
   const SvmTrainingOptions& options() const { return options_; }

@@ -38,11 +38,13 @@ struct PostureDataset {
   int dimension = 0;
   std::vector<std::string> class_names;  // label index -> name
   std::vector<double> features;
-  std::vector<int> labels;               // per row, index into class_names
-  std::vector<std::string> subjects;     // per row, who signed it
+  std::vector<int> labels;            // per row, index into class_names
+  std::vector<std::string> subjects;  // per row, who signed it
 
   std::size_t size() const { return labels.size(); }
-  const double* row(std::size_t i) const { return features.data() + i * static_cast<std::size_t>(dimension); }
+  const double* row(std::size_t i) const {
+    return features.data() + i * static_cast<std::size_t>(dimension);
+  }
   // Appends one row (dimension values).
   void add(const double* feature, int label, const std::string& subject);
   // Rows per class, indexed like class_names.
@@ -52,13 +54,13 @@ struct PostureDataset {
 // What the pipeline did with the frames it was given.
 struct PostureDatasetReport {
   std::size_t frames_in = 0;
-  DefectCounter defects;               // invalid and out-of-order frames, per reason
-  std::size_t frames_unknown_label = 0;  // label not among the requested classes
-  std::size_t frames_moving = 0;       // failed the velocity gate
-  std::size_t frames_averaged = 0;     // went into a refined frame
+  DefectCounter defects;                    // invalid and out-of-order frames, per reason
+  std::size_t frames_unknown_label = 0;     // label not among the requested classes
+  std::size_t frames_moving = 0;            // failed the velocity gate
+  std::size_t frames_averaged = 0;          // went into a refined frame
   std::size_t frames_incomplete_block = 0;  // a group's unfinished last block
   std::size_t groups = 0;
-  std::size_t rows = 0;                // refined frames = feature vectors produced
+  std::size_t rows = 0;  // refined frames = feature vectors produced
 
   std::string summary() const;  // one line, for tools' logs
 };
