@@ -1,14 +1,10 @@
-// This whole file is compiled without errno for sqrt: the arguments are sums of squares,
-// never negative, and without errno the sqrt loops vectorise. The pragma precedes the
-// includes so that every inline function used here carries the same flags (GCC does not
-// inline across differing optimisation attributes). The kernels live in this file, not the
-// header, for the same reason.
-#pragma GCC optimize("no-math-errno")
-
 #include "sign_hand/dynamic/dtw_distance.h"
 
 #include <algorithm>
 #include <cstring>
+
+// The kernels live here, not in the header, so that they are compiled once, inside the
+// target clones below, with one summation order.
 
 // The DP and bound entry points are cloned for AVX2 on x86-64 (ifunc dispatch at load time).
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)

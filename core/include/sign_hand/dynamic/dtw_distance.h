@@ -5,7 +5,9 @@
 // cost is a fixed-shape loop over four-lane vectors with four running sums, vectorised
 // without -ffast-math. The padding contributes exactly zero to every distance and bound. On
 // x86-64 the kernels are also compiled for AVX2 and picked at load time; the summation order
-// is fixed by the code, so every target computes bit-identical results.
+// is fixed by the code (and neither target has FMA to contract with), so both compute
+// bit-identical results. The DP runs two rows at a time, one column apart, to overlap the
+// two rows' add-min chains; every cell is still evaluated with the same expression.
 //
 // Exactness contract (what lets the classifier prune without changing any result):
 //  * The frame distance and the frame-to-box distance sum in the same order, and every box
