@@ -6,7 +6,7 @@
 source: replay
 
 # --- replay ---
-bag: ""                       # rosbag with sign_hand/HandFrame messages (e.g. datasets/demo_hri.bag)
+bag: ""                       # rosbag with sign_hand/HandFrame messages (e.g. datasets/demo_hri_digits.bag)
 frame_file: ""                # or a frame file (datasets/README.md); give exactly one of the two
 bag_topic: /hand_data_static  # topic holding the frames inside the bag
 truth_topic: /ground_truth    # topic holding sign_hand/GroundTruth spans inside the bag, if any

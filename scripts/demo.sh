@@ -19,9 +19,12 @@ run_one() {  # run_one NAME roslaunch-args...
   local log="$out_dir/$name.log" summary="$out_dir/$name.summary"
   rm -f "$summary"
   sign_hand_log "replay: $name ($*)"
-  # roslaunch's own chatter goes to the log; the demo's lines and any warning or error show.
+  # roslaunch's own chatter goes to the log; the demo's lines and any warning or error show,
+  # up to the end of the summary (after it, the graph shuts down and the motor nodes report
+  # their boards' ptys vanishing, which is expected then and only noise here).
   roslaunch sign_hand replay.launch summary_file:="$summary" "$@" 2>&1 | tee "$log" |
-    grep --line-buffered -E '^\[demo\]|\[ WARN\]|\[ERROR\]|\[FATAL\]|ERROR:|RLException' || true
+    awk '!done && /^\[demo\]|\[ WARN\]|\[ERROR\]|\[FATAL\]|ERROR:|RLException/ { print; fflush() }
+         /^\[demo\] =+$/ { done = 1 }' || true
   if [ ! -s "$summary" ]; then
     sign_hand_log "replay $name did not finish (log: $log)"
     return 1

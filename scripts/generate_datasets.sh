@@ -52,8 +52,12 @@ fi
 
 if [ "$bundled" -eq 1 ]; then
   sign_hand_log "regenerating the bundled files in $DATA"
-  "$SIMULATE" session --mode hri --subject 10 --sequence all --seed 7 --out "$DATA/demo_hri.bag"
-  "$SIMULATE" session --mode rri --subject 10 --sequence all --seed 7 --out "$DATA/demo_rri.bag"
+  # The demo and rostest recordings: one per posture set, as the thesis trained and tested
+  # digits and letters separately (Tables 4.5-4.16); each signer is unseen in training.
+  "$SIMULATE" session --mode hri --subject 10 --sequence 0,1,2,3,4,5,6,7,8,9 --seed 7 --out "$DATA/demo_hri_digits.bag"
+  "$SIMULATE" session --mode hri --subject 12 --sequence A,B,C,F,I,L,U,X,Y --seed 8 --out "$DATA/demo_hri_letters.bag"
+  "$SIMULATE" session --mode rri --subject 10 --sequence 0,1,2,3,4,5,6,7,8,9 --seed 9 --out "$DATA/demo_rri_digits.bag"
+  "$SIMULATE" session --mode rri --subject 11 --sequence A,C,I,L,X,Y --seed 10 --out "$DATA/demo_rri_letters.bag"
   "$SIMULATE" static --mode hri --subjects 1 --first-subject 10 --frames-per-position 8 --positions centre,up --seed 1 --out "$DATA/sample_hri.csv"
 fi
 sign_hand_log "datasets done"

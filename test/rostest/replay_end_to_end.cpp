@@ -26,10 +26,17 @@ struct Observed {
 
 Observed g;
 
-template <typename T>
-void keep(std::vector<T>& v, const T& m) {
-  v.push_back(m);
+void onTruth(const sign_hand::GroundTruth& m) {
+  if (m.kind != sign_hand::GroundTruth::KIND_DYNAMIC)
+    g.truth.push_back({m.first_frame_id, m.last_frame_id,
+                       m.kind == sign_hand::GroundTruth::KIND_STATIC ? m.label : std::string()});
 }
+void onPrediction(const sign_hand::Prediction& m) { g.predictions.push_back(m); }
+void onHandWritten(const sign_hand::MotorCommand& m) { g.hand_written.push_back(m); }
+void onWristWritten(const sign_hand::MotorCommand& m) { g.wrist_written.push_back(m); }
+void onHandReceived(const sign_hand::MotorCommand& m) { g.hand_received.push_back(m); }
+void onWristReceived(const sign_hand::MotorCommand& m) { g.wrist_received.push_back(m); }
+void onDone(const std_msgs::Bool& m) { g.done = g.done || m.data; }
 
 bool near(const std::vector<float>& a, const std::vector<float>& b) {
   if (a.size() != b.size()) return false;
@@ -68,20 +75,13 @@ TEST(ReplayEndToEnd, PosturesComeOutInOrderAndReachTheBoard) {
   const double timeout = pnh.param("timeout", 240.0);
   const double min_accuracy = pnh.param("min_accuracy_percent", 100.0);
   std::vector<ros::Subscriber> subs;
-  subs.push_back(nh.subscribe<sign_hand::GroundTruth>("ground_truth", 100, [](const sign_hand::GroundTruth::ConstPtr& m) {
-    if (m->kind != sign_hand::GroundTruth::KIND_DYNAMIC)
-      g.truth.push_back({m->first_frame_id, m->last_frame_id,
-                         m->kind == sign_hand::GroundTruth::KIND_STATIC ? m->label : std::string()});
-  }));
-  subs.push_back(nh.subscribe<sign_hand::Prediction>("position_hand", 100, [](const sign_hand::Prediction::ConstPtr& m) { keep(g.predictions, *m); }));
-  auto cmd = [&](const std::string& topic, std::vector<sign_hand::MotorCommand>& into) {
-    subs.push_back(nh.subscribe<sign_hand::MotorCommand>(topic, 500, [&into](const sign_hand::MotorCommand::ConstPtr& m) { keep(into, *m); }));
-  };
-  cmd(pnh.param<std::string>("hand_written_topic", "/hand_motor_node/commands_written"), g.hand_written);
-  cmd(pnh.param<std::string>("wrist_written_topic", "/wrist_motor_node/commands_written"), g.wrist_written);
-  cmd(pnh.param<std::string>("hand_received_topic", "/hand_servo_emulator/received"), g.hand_received);
-  cmd(pnh.param<std::string>("wrist_received_topic", "/wrist_servo_emulator/received"), g.wrist_received);
-  subs.push_back(nh.subscribe<std_msgs::Bool>("/leap_motion/replay_done", 1, [](const std_msgs::Bool::ConstPtr& m) { g.done = g.done || m->data; }));
+  subs.push_back(nh.subscribe("ground_truth", 100, onTruth));
+  subs.push_back(nh.subscribe("position_hand", 100, onPrediction));
+  subs.push_back(nh.subscribe(pnh.param<std::string>("hand_written_topic", "/hand_motor_node/commands_written"), 500, onHandWritten));
+  subs.push_back(nh.subscribe(pnh.param<std::string>("wrist_written_topic", "/wrist_motor_node/commands_written"), 500, onWristWritten));
+  subs.push_back(nh.subscribe(pnh.param<std::string>("hand_received_topic", "/hand_servo_emulator/received"), 500, onHandReceived));
+  subs.push_back(nh.subscribe(pnh.param<std::string>("wrist_received_topic", "/wrist_servo_emulator/received"), 500, onWristReceived));
+  subs.push_back(nh.subscribe("/leap_motion/replay_done", 1, onDone));
 
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
   while (ros::ok() && !g.done && ros::WallTime::now() < deadline) {

@@ -31,7 +31,9 @@ struct Finger {
   Vec3 tip_velocity = Vec3::Zero();  // m/s
   Vec3 direction = Vec3::Zero();     // unit, distal phalanx DIP -> tip
   bool is_extended = false;
-  std::array<Vec3, kJointCount> joints{};  // m; the thumb's carpal and MCP coincide
+  // m; the thumb's carpal and MCP coincide. Spelled out: Eigen's default constructor leaves a
+  // vector uninitialised, and a "missing finger" must read as all zeros.
+  std::array<Vec3, kJointCount> joints{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
 };
 
 struct HandFrame {

@@ -39,6 +39,7 @@ class PostureFeature {
 
 class ThesisDistanceFeature : public PostureFeature {
  public:
+  using PostureFeature::compute;  // keep the vector-returning overload visible
   static constexpr const char* kName = "thesis_distances_9d";
   static constexpr int kDimension = 9;
   std::string name() const override { return kName; }
@@ -48,6 +49,7 @@ class ThesisDistanceFeature : public PostureFeature {
 
 class ScaledDistanceFeature : public PostureFeature {
  public:
+  using PostureFeature::compute;
   static constexpr const char* kName = "scaled_distances_9d";
   static constexpr int kDimension = 9;
   std::string name() const override { return kName; }
