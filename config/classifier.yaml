@@ -14,8 +14,10 @@ reject_multiple_hands: false # true: drop frames in which the device sees more t
 # Post-processing: one event per held posture
 debounce_window: 12          # classified frames considered (12 = 0.1 s at 120 frames/s)
 debounce_min_fraction: 0.75  # share of the window one label must hold to be reported
-rearm_after: 0.2             # s of transition-like motion or absence after which the same posture counts again
-rearm_speed: 0.05            # m/s: motion this fast is a transition; slower is the drift of a held hand
+rearm_after: 0.2             # s of transition-like motion after which the same posture counts again
+rearm_after_absence: 0.5     # s without a usable hand that does the same (shorter: a dropout mid-hold)
+rearm_speed: 0.05            # m/s: a part moving this fast is moving like a transition ...
+rearm_moving_parts: 2        # ... when at least this many of palm + 5 fingertips do (one alone is a glitch)
 
 queue_size: 500              # frames buffered on /hand_data_static
 status_period: 30.0          # s between status lines (counts of frames, drops, postures)

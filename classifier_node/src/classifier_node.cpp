@@ -12,7 +12,9 @@ ClassifierNode::ClassifierNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   options_.debounce.window_frames = pnh.param("debounce_window", 12);
   options_.debounce.min_fraction = pnh.param("debounce_min_fraction", 0.75);
   options_.debounce.rearm_after_s = pnh.param("rearm_after", 0.2);
+  options_.debounce.rearm_after_absence_s = pnh.param("rearm_after_absence", 0.5);
   options_.rearm_speed = pnh.param("rearm_speed", 0.05);
+  options_.rearm_moving_parts = pnh.param("rearm_moving_parts", 2);
   options_.validation.reject_multiple_hands = pnh.param("reject_multiple_hands", false);
   rejection_threshold_ = pnh.param("rejection_threshold", -1.0);
   verbose_ = pnh.param("verbose", true);

@@ -72,9 +72,9 @@ TEST(PostureDebouncer, ShortBreakDoesNotRearmLongBreakDoes) {
   PostureDebouncer d(opts());
   double t = 0;
   EXPECT_EQ(feed(d, 6, 30, t), 1);
-  for (int i = 0; i < 12; ++i, t += kDt) d.addGap(t);  // 0.1 s of clear motion
+  for (int i = 0; i < 12; ++i, t += kDt) d.addGap(t, PostureDebouncer::Gap::kMotion);  // 0.1 s of clear motion
   EXPECT_EQ(feed(d, 6, 30, t), 0);
-  for (int i = 0; i < 60; ++i, t += kDt) d.addGap(t);  // 0.5 s of clear motion
+  for (int i = 0; i < 60; ++i, t += kDt) d.addGap(t, PostureDebouncer::Gap::kMotion);  // 0.5 s of clear motion
   EXPECT_EQ(feed(d, 6, 30, t), 1);
 }
 
@@ -82,8 +82,18 @@ TEST(PostureDebouncer, DriftDoesNotRearmHowEverLong) {
   PostureDebouncer d(opts());
   double t = 0;
   EXPECT_EQ(feed(d, 6, 30, t), 1);
-  for (int i = 0; i < 240; ++i, t += kDt) d.addGap(t, /*clear_break=*/false);  // 2 s of drift
+  for (int i = 0; i < 240; ++i, t += kDt) d.addGap(t, PostureDebouncer::Gap::kDrift);  // 2 s of drift
   EXPECT_EQ(feed(d, 6, 30, t), 0);
+}
+
+TEST(PostureDebouncer, AbsenceAloneNeedsLongerToRearm) {
+  PostureDebouncer d(opts());  // rearm_after_absence_s: 0.5 (the default)
+  double t = 0;
+  EXPECT_EQ(feed(d, 4, 30, t), 1);
+  for (int i = 0; i < 36; ++i, t += kDt) d.addGap(t, PostureDebouncer::Gap::kAbsence);  // 0.3 s dropout
+  EXPECT_EQ(feed(d, 4, 30, t), 0);
+  for (int i = 0; i < 72; ++i, t += kDt) d.addGap(t, PostureDebouncer::Gap::kAbsence);  // 0.6 s away
+  EXPECT_EQ(feed(d, 4, 30, t), 1);
 }
 
 TEST(PostureDebouncer, BreaksMustBeContinuousToRearm) {
@@ -91,8 +101,8 @@ TEST(PostureDebouncer, BreaksMustBeContinuousToRearm) {
   double t = 0;
   EXPECT_EQ(feed(d, 2, 30, t), 1);
   for (int k = 0; k < 10; ++k) {  // ten 0.1 s breaks separated by drift: never 0.3 s at once
-    for (int i = 0; i < 12; ++i, t += kDt) d.addGap(t);
-    d.addGap(t, false);
+    for (int i = 0; i < 12; ++i, t += kDt) d.addGap(t, PostureDebouncer::Gap::kMotion);
+    d.addGap(t, PostureDebouncer::Gap::kDrift);
     t += kDt;
   }
   EXPECT_EQ(feed(d, 2, 30, t), 0);

@@ -20,6 +20,13 @@ StaticPostureRecogniser::StaticPostureRecogniser(std::unique_ptr<PostureClassifi
   features_.resize(static_cast<std::size_t>(feature_->dimension()));
 }
 
+bool StaticPostureRecogniser::movesLikeATransition(const HandFrame& f) const {
+  const double limit = options_.rearm_speed * options_.rearm_speed;
+  int moving = f.palm_velocity.squaredNorm() >= limit ? 1 : 0;
+  for (const Finger& fi : f.fingers) moving += fi.tip_velocity.squaredNorm() >= limit ? 1 : 0;
+  return moving >= options_.rearm_moving_parts;
+}
+
 void StaticPostureRecogniser::reset() {
   order_.reset();
   averager_.reset();
@@ -36,14 +43,15 @@ std::optional<RecognisedPosture> StaticPostureRecogniser::process(const HandFram
     // An out-of-order frame says nothing about the hand; a missing hand breaks the hold.
     if (defect != FrameDefect::kTimeBackwards) {
       averager_.reset();
-      debouncer_.addGap(frame.stamp, /*clear_break=*/true);
+      debouncer_.addGap(frame.stamp, PostureDebouncer::Gap::kAbsence);
     }
     return std::nullopt;
   }
   if (!options_.gate.isStill(frame)) {
     ++counters_.moving;
     averager_.reset();
-    debouncer_.addGap(frame.stamp, StaticGate::maxSpeed(frame) >= options_.rearm_speed);
+    debouncer_.addGap(frame.stamp, movesLikeATransition(frame) ? PostureDebouncer::Gap::kMotion
+                                                               : PostureDebouncer::Gap::kDrift);
     return std::nullopt;
   }
   std::optional<HandFrame> averaged = averager_.add(frame);

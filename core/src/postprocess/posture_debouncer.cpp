@@ -11,19 +11,21 @@ void PostureDebouncer::reset() {
   in_break_ = false;
 }
 
-void PostureDebouncer::addGap(double stamp, bool clear_break) {
-  // Any gap clears the window (the hold is interrupted); only a clear break lasting
-  // rearm_after_s re-arms the last reported posture.
+void PostureDebouncer::addGap(double stamp, Gap gap) {
   window_.clear();
-  if (!clear_break) {
+  if (gap == Gap::kDrift) {
     in_break_ = false;
     return;
   }
   if (!in_break_) {
     in_break_ = true;
+    break_has_motion_ = false;
     break_start_ = stamp;
   }
-  if (have_reported_ && stamp - break_start_ >= options_.rearm_after_s) {
+  break_has_motion_ = break_has_motion_ || gap == Gap::kMotion;
+  const double lasted = stamp - break_start_;
+  const double needed = break_has_motion_ ? options_.rearm_after_s : options_.rearm_after_absence_s;
+  if (have_reported_ && lasted >= needed) {
     have_reported_ = false;
     reported_label_ = -2;
   }

@@ -30,9 +30,12 @@ struct StaticRecogniserOptions {
   StaticGate gate;              // max_speed 0.010 m/s
   int average_window = 6;       // still frames averaged before classification (50 ms)
   DebouncerOptions debounce;
-  // Motion at or above this speed (m/s, palm or any fingertip) is a transition, not the drift
-  // of a held hand: only such motion (or the hand leaving) lets a posture count again.
+  // A frame moves "like a transition" when at least rearm_moving_parts of the six tracked
+  // parts (palm, five fingertips) move at rearm_speed (m/s) or faster. Slower motion is the
+  // drift of a held hand; one fast part alone is a tracking glitch (a finger swapped with its
+  // neighbour jumps). Only transitions (or the hand leaving) let a posture count again.
   double rearm_speed = 0.05;
+  int rearm_moving_parts = 2;
 };
 
 struct RecognisedPosture {
@@ -68,6 +71,8 @@ class StaticPostureRecogniser {
   const std::optional<Prediction>& lastAnswer() const { return last_answer_; }
 
  private:
+  bool movesLikeATransition(const HandFrame& frame) const;
+
   std::unique_ptr<PostureClassifier> classifier_;
   std::unique_ptr<PostureFeature> feature_;
   StaticRecogniserOptions options_;

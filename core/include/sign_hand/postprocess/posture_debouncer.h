@@ -19,7 +19,8 @@ namespace sign_hand::core {
 struct DebouncerOptions {
   int window_frames = 12;      // answers considered (12 frames = 0.1 s at 120 fps)
   double min_fraction = 0.75;  // share of the window one label must hold
-  double rearm_after_s = 0.2;  // clear motion/absence that lets the same posture count again
+  double rearm_after_s = 0.2;          // transition-like motion that lets a posture count again
+  double rearm_after_absence_s = 0.5;  // the hand out of view (or unusable) that does the same
 };
 
 struct PostureEvent {
@@ -34,10 +35,17 @@ class PostureDebouncer {
 
   // A classified still frame: label -1 means rejected (below the confidence threshold).
   std::optional<PostureEvent> addAnswer(int label, double confidence);
-  // A frame that was not classified (moving, invalid, no hand): breaks the current hold.
-  // clear_break: the hand left or moved like a transition (not just drifted), which is what
-  // re-arms the last reported posture.
-  void addGap(double stamp, bool clear_break = true);
+  // Why a frame was not classified.
+  enum class Gap {
+    kDrift,    // above the static gate, but only the slow drift of a held hand or one finger
+    kMotion,   // moving like a transition between postures
+    kAbsence,  // no usable hand in the frame
+  };
+  // A frame that was not classified: breaks the current hold. A continuous run of kMotion /
+  // kAbsence frames re-arms the last reported posture once it lasts rearm_after_s (if it
+  // contains motion) or rearm_after_absence_s (absence alone: a dropout while the hand holds
+  // still should not repeat the posture).
+  void addGap(double stamp, Gap gap);
   void reset();
 
  private:
@@ -49,7 +57,8 @@ class PostureDebouncer {
   std::deque<Answer> window_;
   bool have_reported_ = false;
   int reported_label_ = -2;  // -2: none; -1: a rejected event was the last report
-  bool in_break_ = false;     // inside a run of clear-break gap frames
+  bool in_break_ = false;        // inside a run of kMotion / kAbsence frames
+  bool break_has_motion_ = false;
   double break_start_ = 0.0;
 };
 

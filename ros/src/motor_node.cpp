@@ -5,7 +5,7 @@
 //   params ~port ~baud_rate ~ack_timeout ~retries ~write_timeout ~reconnect_period
 //          ~reconnect_period_max ~heartbeat_period ~enabled_on_start ~status_period
 //          ~poses/<hand|wrist>/<label>  (config/poses.yaml)
-#include "motor_node.h"
+#include "sign_hand/ros/motor_node.h"
 
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>

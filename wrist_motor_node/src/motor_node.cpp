@@ -1,1 +1,0 @@
-../../hand_motor_node/src/motor_node.cpp
