@@ -1,11 +1,12 @@
 #include "sign_hand/classify/svm_classifier.h"
 
+#include "sign_hand/classify/model_header.h"
+
 #include <svm.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <iterator>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -197,15 +198,7 @@ void SvmPostureClassifier::save(const std::string& path) const {
   ModelFileWriter w(
       {"sign_hand static posture model: multi-class SVM (thesis 4.4.3)",
        "features are scaled to [lower, upper] with the training min/max, then fed to [libsvm]"});
-  w.beginSection("model");
-  w.add("type", kType);
-  w.beginSection("feature");
-  w.add("name", feature_name_);
-  w.addInteger("dimension", feature_dimension_);
-  w.add("units", feature_units_);
-  w.beginSection("classes");
-  w.addInteger("count", classCount());
-  w.add("names", class_names_);
+  writeModelHeader(w, {kType, feature_name_, feature_dimension_, feature_units_, class_names_});
   w.beginSection("scaling");
   w.addNumber("lower", FeatureScaling::kLower);
   w.addNumber("upper", FeatureScaling::kUpper);
@@ -241,25 +234,16 @@ std::unique_ptr<SvmPostureClassifier> SvmPostureClassifier::load(const std::stri
                                                                  const ModelExpectation& expect) {
   const ModelFileReader file = ModelFileReader::read(path, {"libsvm"});
 
-  const ModelSection& model = file.section("model");
-  const std::string type = model.word("type");
-  if (type != kType)
-    model.fail(model.entry("type").line, "model type '" + type + "' is not " + kType);
-
-  const ModelSection& feature = file.section("feature");
-  const std::string feature_name = feature.word("name");
-  const int dim = static_cast<int>(feature.integer("dimension", 1, kMaxFeatureDimension));
-  const std::string units = feature.word("units");
-
-  const ModelSection& classes = file.section("classes");
-  const int count = static_cast<int>(classes.integer("count", 2, kMaxPostureClasses));
-  const std::vector<std::string> names = classes.words("names");
-  if (static_cast<int>(names.size()) != count)
-    classes.fail(classes.entry("names").line, "count is " + std::to_string(count) + " but " +
-                                                  std::to_string(names.size()) +
-                                                  " names are listed");
-  if (std::set<std::string>(names.begin(), names.end()).size() != names.size())
-    classes.fail(classes.entry("names").line, "a class name is listed twice");
+  ModelHeaderLimits limits;
+  limits.max_dimension = kMaxFeatureDimension;
+  limits.max_classes = kMaxPostureClasses;
+  limits.units_required = true;
+  const ModelHeader header = readModelHeader(file, kType, limits, expect);
+  const std::string& feature_name = header.feature_name;
+  const int dim = header.feature_dimension;
+  const std::string& units = header.feature_units;
+  const std::vector<std::string>& names = header.class_names;
+  const int count = static_cast<int>(names.size());
 
   const ModelSection& scaling = file.section("scaling");
   if (scaling.number("lower") != FeatureScaling::kLower ||
@@ -287,25 +271,6 @@ std::unique_ptr<SvmPostureClassifier> SvmPostureClassifier::load(const std::stri
   if (!(options.C > 0.0) || !(options.tolerance > 0.0) || !(options.cache_mb > 0.0))
     training.fail(training.line(), "C, tolerance and cache_mb must be positive");
   const long long samples = training.integer("samples", 1, 1LL << 40);
-
-  // What the caller needs this model to be.
-  if (!expect.feature_name.empty() && expect.feature_name != feature_name)
-    feature.fail(feature.entry("name").line, "model was trained on feature '" + feature_name +
-                                                 "', expected '" + expect.feature_name + "'");
-  if (expect.feature_dimension > 0 && expect.feature_dimension != dim)
-    feature.fail(feature.entry("dimension").line, "model feature dimension " + std::to_string(dim) +
-                                                      ", expected " +
-                                                      std::to_string(expect.feature_dimension));
-  if (expect.class_count > 0 && expect.class_count != count)
-    classes.fail(classes.entry("count").line, "model has " + std::to_string(count) +
-                                                  " classes, expected " +
-                                                  std::to_string(expect.class_count));
-  if (!expect.class_names.empty() && expect.class_names != names) {
-    std::string want;
-    for (const std::string& n : expect.class_names) want += (want.empty() ? "" : " ") + n;
-    classes.fail(classes.entry("names").line,
-                 "model classes differ from the expected '" + want + "'");
-  }
 
   auto out = std::make_unique<SvmPostureClassifier>(options);
   out->class_names_ = names;

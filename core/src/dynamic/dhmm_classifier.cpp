@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
-#include <set>
 #include <stdexcept>
 
 #include "sign_hand/classify/model_file.h"
+#include "sign_hand/classify/model_header.h"
 
 namespace sign_hand::core {
 namespace {
@@ -140,14 +140,7 @@ void DhmmClassifier::save(const std::string& path) const {
   if (!trained()) throw std::logic_error("DHMM: save() before train()");
   ModelFileWriter w({"sign_hand dynamic gesture model: discrete HMMs, one per class (thesis 5.4.1)",
                      "frames are block-averaged, quantised to the nearest [quantiser] centroid, then scored"});
-  w.beginSection("model");
-  w.add("type", kType);
-  w.beginSection("feature");
-  w.add("name", feature_name_);
-  w.addInteger("dimension", dims_);
-  w.beginSection("classes");
-  w.addInteger("count", classCount());
-  w.add("names", class_names_);
+  writeModelHeader(w, {kType, feature_name_, dims_, "", class_names_});
   w.beginSection("hmm");
   w.addInteger("states", options_.states);
   w.addInteger("symbols", options_.symbols);
@@ -186,20 +179,14 @@ void DhmmClassifier::save(const std::string& path) const {
 
 DhmmClassifier DhmmClassifier::load(const std::string& path, const ModelExpectation& expect) {
   const ModelFileReader file = ModelFileReader::read(path, {});
-  const ModelSection& model = file.section("model");
-  const std::string type = model.word("type");
-  if (type != kType) model.fail(model.entry("type").line, "model type '" + type + "' is not " + kType);
-  const ModelSection& feature = file.section("feature");
-  const std::string feature_name = feature.word("name");
-  const int dims = static_cast<int>(feature.integer("dimension", 1, kMaxDimension));
-  const ModelSection& classes = file.section("classes");
-  const int count = static_cast<int>(classes.integer("count", 2, kMaxGestureClasses));
-  const std::vector<std::string> names = classes.words("names");
-  if (static_cast<int>(names.size()) != count)
-    classes.fail(classes.entry("names").line, "count is " + std::to_string(count) + " but " +
-                                                  std::to_string(names.size()) + " names are listed");
-  if (std::set<std::string>(names.begin(), names.end()).size() != names.size())
-    classes.fail(classes.entry("names").line, "a class name is listed twice");
+  ModelHeaderLimits limits;
+  limits.max_dimension = kMaxDimension;
+  limits.max_classes = kMaxGestureClasses;
+  const ModelHeader header = readModelHeader(file, kType, limits, expect);
+  const std::string& feature_name = header.feature_name;
+  const int dims = header.feature_dimension;
+  const std::vector<std::string>& names = header.class_names;
+  const int count = static_cast<int>(names.size());
 
   DhmmOptions o;
   const ModelSection& hmm = file.section("hmm");
@@ -269,17 +256,6 @@ DhmmClassifier DhmmClassifier::load(const std::string& path, const ModelExpectat
     models.push_back(std::move(h));
   }
 
-  if (!expect.feature_name.empty() && expect.feature_name != feature_name)
-    feature.fail(feature.entry("name").line, "model was trained on feature '" + feature_name + "', expected '" +
-                                                 expect.feature_name + "'");
-  if (expect.feature_dimension > 0 && expect.feature_dimension != dims)
-    feature.fail(feature.entry("dimension").line, "model feature dimension " + std::to_string(dims) + ", expected " +
-                                                      std::to_string(expect.feature_dimension));
-  if (expect.class_count > 0 && expect.class_count != count)
-    classes.fail(classes.entry("count").line,
-                 "model has " + std::to_string(count) + " classes, expected " + std::to_string(expect.class_count));
-  if (!expect.class_names.empty() && expect.class_names != names)
-    classes.fail(classes.entry("names").line, "model classes differ from the expected ones");
 
   out.class_names_ = names;
   out.feature_name_ = feature_name;

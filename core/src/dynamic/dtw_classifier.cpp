@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <set>
 #include <stdexcept>
 
 #include "sign_hand/classify/model_file.h"
+#include "sign_hand/classify/model_header.h"
 
 namespace sign_hand::core {
 namespace {
@@ -349,14 +349,7 @@ void DtwClassifier::save(const std::string& path) const {
   if (!trained()) throw std::logic_error("DTW: save() before train()");
   ModelFileWriter w({"sign_hand dynamic gesture model: N-dimensional DTW (thesis 5.4.2)",
                      "templates are stored as matched: normalised, then smoothed (block-averaged)"});
-  w.beginSection("model");
-  w.add("type", kType);
-  w.beginSection("feature");
-  w.add("name", feature_name_);
-  w.addInteger("dimension", dims_);
-  w.beginSection("classes");
-  w.addInteger("count", classCount());
-  w.add("names", class_names_);
+  writeModelHeader(w, {kType, feature_name_, dims_, "", class_names_});
   w.beginSection("dtw");
   w.addNumber("radius", options_.radius);
   w.addInteger("smoothing_factor", options_.smoothing_factor);
@@ -383,22 +376,14 @@ void DtwClassifier::save(const std::string& path) const {
 
 DtwClassifier DtwClassifier::load(const std::string& path, const ModelExpectation& expect) {
   const ModelFileReader file = ModelFileReader::read(path, {});
-  const ModelSection& model = file.section("model");
-  const std::string type = model.word("type");
-  if (type != kType) model.fail(model.entry("type").line, "model type '" + type + "' is not " + kType);
-
-  const ModelSection& feature = file.section("feature");
-  const std::string feature_name = feature.word("name");
-  const int dims = static_cast<int>(feature.integer("dimension", 1, kMaxDimension));
-
-  const ModelSection& classes = file.section("classes");
-  const int count = static_cast<int>(classes.integer("count", 2, kMaxGestureClasses));
-  const std::vector<std::string> names = classes.words("names");
-  if (static_cast<int>(names.size()) != count)
-    classes.fail(classes.entry("names").line, "count is " + std::to_string(count) + " but " +
-                                                  std::to_string(names.size()) + " names are listed");
-  if (std::set<std::string>(names.begin(), names.end()).size() != names.size())
-    classes.fail(classes.entry("names").line, "a class name is listed twice");
+  ModelHeaderLimits limits;
+  limits.max_dimension = kMaxDimension;
+  limits.max_classes = kMaxGestureClasses;
+  const ModelHeader header = readModelHeader(file, kType, limits, expect);
+  const std::string& feature_name = header.feature_name;
+  const int dims = header.feature_dimension;
+  const std::vector<std::string>& names = header.class_names;
+  const int count = static_cast<int>(names.size());
 
   const ModelSection& dtw = file.section("dtw");
   DtwOptions options;
@@ -468,17 +453,6 @@ DtwClassifier DtwClassifier::load(const std::string& path, const ModelExpectatio
                                            "' has " + std::to_string(per_class[c]));
   }
 
-  if (!expect.feature_name.empty() && expect.feature_name != feature_name)
-    feature.fail(feature.entry("name").line, "model was trained on feature '" + feature_name + "', expected '" +
-                                                 expect.feature_name + "'");
-  if (expect.feature_dimension > 0 && expect.feature_dimension != dims)
-    feature.fail(feature.entry("dimension").line, "model feature dimension " + std::to_string(dims) + ", expected " +
-                                                      std::to_string(expect.feature_dimension));
-  if (expect.class_count > 0 && expect.class_count != count)
-    classes.fail(classes.entry("count").line,
-                 "model has " + std::to_string(count) + " classes, expected " + std::to_string(expect.class_count));
-  if (!expect.class_names.empty() && expect.class_names != names)
-    classes.fail(classes.entry("names").line, "model classes differ from the expected ones");
 
   DtwClassifier out(options);
   out.class_names_ = names;

@@ -10,20 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "sign_hand/classify/model_header.h"  // ModelExpectation
 #include "sign_hand/classify/prediction.h"
 
 namespace sign_hand::core {
 
 struct PostureDataset;
-
-// What the caller of loadPostureClassifier requires of a model; empty / 0 fields are not
-// checked. A mismatch throws ModelFileError naming the file and both values.
-struct ModelExpectation {
-  std::string feature_name;              // e.g. "thesis_distances_9d"
-  int feature_dimension = 0;             // e.g. 9
-  std::vector<std::string> class_names;  // exact names in order
-  int class_count = 0;                   // only the number of classes
-};
 
 class PostureClassifier {
  public:

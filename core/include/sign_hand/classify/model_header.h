@@ -1,0 +1,49 @@
+// The sections every classifier's model file opens with, written and checked in one place:
+//
+//   [model]    type <classifier type>
+//   [feature]  name <feature>  dimension <N>  (units <unit>)
+//   [classes]  count <K>  names <name> ...
+//
+// and the check of a loaded model against what its caller needs (ModelExpectation), so the
+// SVM, the DTW and the HMM refuse a mismatched model with the same file:line messages.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sign_hand/classify/model_file.h"
+
+namespace sign_hand::core {
+
+// What the caller of a loader requires of a model; empty / 0 fields are not checked. A
+// mismatch throws ModelFileError naming the file, the line and both values.
+struct ModelExpectation {
+  std::string feature_name;              // e.g. "thesis_distances_9d"
+  int feature_dimension = 0;             // e.g. 9
+  std::vector<std::string> class_names;  // exact names in order
+  int class_count = 0;                   // only the number of classes
+};
+
+struct ModelHeader {
+  std::string type;
+  std::string feature_name;
+  int feature_dimension = 0;
+  std::string feature_units;  // "" = not recorded (written only when set)
+  std::vector<std::string> class_names;
+};
+
+struct ModelHeaderLimits {
+  int max_dimension = 1 << 16;
+  int max_classes = 32;
+  bool units_required = false;
+};
+
+void writeModelHeader(ModelFileWriter& writer, const ModelHeader& header);
+
+// Reads [model], [feature] and [classes], checks that the type is `expected_type`, the
+// dimension and class count are within `limits`, the names match the count without repeats,
+// and the model meets `expect`. Throws ModelFileError ("<file>:<line>: why").
+ModelHeader readModelHeader(const ModelFileReader& file, const std::string& expected_type,
+                            const ModelHeaderLimits& limits, const ModelExpectation& expect);
+
+}  // namespace sign_hand::core
