@@ -40,6 +40,16 @@ catkin_package(
   DEPENDS EIGEN3
 )
 
+# A node: every .cpp in <dir>/src (main.cpp plus the node's own glue) makes one executable
+# named after the folder, over the shared ROS glue.
+function(sign_hand_add_node name)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+  add_executable(${name} ${sources})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(${name} sign_hand_ros)
+  install(TARGETS ${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endfunction()
+
 add_subdirectory(core)
 add_subdirectory(ros)
 add_subdirectory(leap_motion_node)

@@ -1,8 +1,1 @@
-# hand_motor_node: every .cpp in src/ (main.cpp plus the node's own glue) makes one executable.
-file(GLOB NODE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-if(NODE_SOURCES)
-  add_executable(hand_motor_node ${NODE_SOURCES})
-  target_include_directories(hand_motor_node PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  target_link_libraries(hand_motor_node sign_hand_ros)
-  install(TARGETS hand_motor_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-endif()
+sign_hand_add_node(hand_motor_node)

@@ -1,12 +1,6 @@
-# leap_motion_node: every .cpp in src/ (main.cpp plus the node's own glue) makes one executable.
-file(GLOB NODE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-if(NODE_SOURCES)
-  add_executable(leap_motion_node ${NODE_SOURCES})
-  target_include_directories(leap_motion_node PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  target_link_libraries(leap_motion_node sign_hand_ros)
-  install(TARGETS leap_motion_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-endif()
-if(NODE_SOURCES AND LeapC_FOUND)
+sign_hand_add_node(leap_motion_node)
+# The LeapC source is real code only where the SDK was found (cmake/FindLeapC.cmake).
+if(LeapC_FOUND)
   target_compile_definitions(leap_motion_node PRIVATE SIGN_HAND_HAVE_LEAPC=1)
   target_link_libraries(leap_motion_node LeapC::LeapC)
 endif()
