@@ -1,5 +1,6 @@
 #include "sign_hand/actuate/motor_channel.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <utility>
@@ -25,6 +26,17 @@ std::string formatTargets(const std::vector<double>& targets) {
   return out + "]";
 }
 
+double steadySeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+std::string formatPlayer(const PlayerStats& p) {
+  return "trajectories " + std::to_string(p.started) + " (completed " +
+         std::to_string(p.completed) + ", interrupted " + std::to_string(p.interrupted) +
+         ", samples " + std::to_string(p.samples) + ", skipped " + std::to_string(p.skipped) + ")";
+}
+
 }  // namespace
 
 MotorNodeConfig MotorNodeConfig::defaults(JointGroup group) {
@@ -47,6 +59,7 @@ std::vector<MotorNodeConfig::Param> MotorNodeConfig::params() {
       {"heartbeat_period", &link.heartbeat_period},
       {"enabled_on_start", &link.enabled_on_start},
       {"status_period", &status_period},
+      {"trajectory_rate", &trajectory_rate},
   };
 }
 
@@ -61,6 +74,7 @@ std::vector<std::string> MotorNodeConfig::sanitize() {
   positive("ack_timeout", link.ack_timeout, d.link.ack_timeout);
   positive("write_timeout", link.write_timeout, d.link.write_timeout);
   positive("reconnect_period", link.reconnect_period, d.link.reconnect_period);
+  positive("trajectory_rate", trajectory_rate, d.trajectory_rate);
   if (!(link.reconnect_period_max >= link.reconnect_period)) {
     warnings.push_back("~reconnect_period_max is below ~reconnect_period; using the latter");
     link.reconnect_period_max = link.reconnect_period;
@@ -91,16 +105,44 @@ MotorChannel::MotorChannel(MotorNodeConfig config, PoseTable poses,
     : config_(std::move(config)),
       poses_(std::move(poses)),
       log_(log),
+      trajectories_(config_.group),
+      clock_(steadySeconds),
       link_(defaultPort(config_, std::move(port)), config_.link, std::move(on_written), log,
-            std::move(now)) {}
+            std::move(now)),
+      player_(config_.trajectory_rate, [this](TargetCommand c) { link_.submit(std::move(c)); }) {}
 
-std::optional<TargetCommand> MotorChannel::resolveLocked(const PredictionInput& p,
-                                                         std::optional<Problem>& problem) {
+void MotorChannel::setTrajectories(TrajectoryTable trajectories, MotorLink::NowFn clock) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  player_.interrupt();  // it may hold a copy of a gesture the new table changes
+  trajectories_ = std::move(trajectories);
+  clock_ = clock ? std::move(clock) : MotorLink::NowFn(steadySeconds);
+}
+
+MotorChannel::Resolution MotorChannel::resolveLocked(const PredictionInput& p,
+                                                     std::optional<Problem>& problem) {
   ++stats_.predictions;
   if (p.rejected) {
     ++stats_.rejected;
-    return std::nullopt;
+    return {};
   }
+  if (p.kind == PredictionKind::kDynamic && p.targets.empty()) {
+    if (const Trajectory* t = trajectories_.find(p.label)) return {std::nullopt, t};
+    // A gesture without a trajectory still shows its handshape when the pose table has one.
+    if (!poses_.lookup(p.label)) {
+      ++stats_.unknown_gesture;
+      problem = Problem{LogLevel::kWarn, "gesture:" + p.label,
+                        "no " + std::string(jointGroupName(config_.group)) +
+                            " trajectory (config/trajectories.yaml) or pose for gesture '" +
+                            p.label + "'; nothing sent"};
+      return {};
+    }
+    ++stats_.gesture_as_pose;
+  }
+  return {commandLocked(p, problem), nullptr};
+}
+
+std::optional<TargetCommand> MotorChannel::commandLocked(const PredictionInput& p,
+                                                         std::optional<Problem>& problem) {
   TargetCommand command;
   command.source = CommandSource{p.label, p.stamp, p.source_frame_id};
   if (p.targets.empty()) {
@@ -138,26 +180,45 @@ std::optional<TargetCommand> MotorChannel::resolveLocked(const PredictionInput& 
 
 void MotorChannel::handlePrediction(const PredictionInput& prediction) {
   std::optional<Problem> problem;
-  std::optional<TargetCommand> command;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    command = resolveLocked(prediction, problem);
+    Resolution r = resolveLocked(prediction, problem);
+    // Predictions that send nothing (rejected, unknown, malformed) leave a gesture playing.
+    if (r.trajectory) {
+      player_.start(*r.trajectory,
+                    CommandSource{prediction.label, prediction.stamp, prediction.source_frame_id},
+                    clock_());
+    } else if (r.command) {
+      player_.interrupt();
+      link_.submit(std::move(*r.command));  // never blocks: a mailbox
+    }
   }
-  // Logging and the mailbox outside the lock: neither needs it, and the log sink may be slow.
+  // Logging outside the lock: the log sink may be slow.
   if (problem) throttle_.log(log_, problem->level, problem->key, problem->message);
-  if (command) link_.submit(std::move(*command));
 }
 
 void MotorChannel::setEnabled(bool enabled) {
   if (link_.enabled() != enabled && log_)
     log_(LogLevel::kInfo, std::string(enabled ? "enabling" : "disabling") + " the " +
                               jointGroupName(config_.group) + " motors");
+  if (!enabled) {
+    // The gesture stops where it is; enabling again sends that last sample, not the rest.
+    std::lock_guard<std::mutex> lock(mutex_);
+    player_.interrupt();
+  }
   link_.setEnabled(enabled);
+}
+
+bool MotorChannel::tick() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return player_.tick(clock_());
 }
 
 ChannelStats MotorChannel::stats() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return stats_;
+  ChannelStats s = stats_;
+  s.trajectories = player_.stats();
+  return s;
 }
 
 std::string MotorChannel::statusLine() const {
@@ -166,9 +227,10 @@ std::string MotorChannel::statusLine() const {
          (link_.connected() ? "connected" : "NOT connected") + " to " + link_.portName() +
          (link_.enabled() ? ", enabled" : ", disabled") + "; predictions " +
          std::to_string(c.predictions) + " (rejected " + std::to_string(c.rejected) +
-         ", unknown label " + std::to_string(c.unknown_label) + ", manual " +
-         std::to_string(c.manual) + ", bad target count " + std::to_string(c.bad_target_count) +
-         "); link: " + formatStats(link_.stats());
+         ", unknown label " + std::to_string(c.unknown_label) + ", unknown gesture " +
+         std::to_string(c.unknown_gesture) + ", manual " + std::to_string(c.manual) +
+         ", bad target count " + std::to_string(c.bad_target_count) + "); " +
+         formatPlayer(c.trajectories) + "; link: " + formatStats(link_.stats());
 }
 
 std::string MotorChannel::summary() const {
@@ -179,7 +241,11 @@ std::string MotorChannel::summary() const {
          std::to_string(c.from_pose) + ", manual " + std::to_string(c.manual) + " (clamped " +
          std::to_string(c.clamped) + "), rejected " + std::to_string(c.rejected) +
          ", unknown label " + std::to_string(c.unknown_label) + ", bad target count " +
-         std::to_string(c.bad_target_count) + "\n  link: " + formatStats(l);
+         std::to_string(c.bad_target_count) + "\n  gestures: " + formatPlayer(c.trajectories) +
+         ", as a pose " + std::to_string(c.gesture_as_pose) + ", unknown " +
+         std::to_string(c.unknown_gesture) +
+         " (samples the link replaced before sending count as superseded below)\n  link: " +
+         formatStats(l);
 }
 
 }  // namespace sign_hand::core

@@ -1,6 +1,6 @@
 // Everything hand_motor_node and wrist_motor_node do, minus ROS: turning predictions into
-// targets (pose table or manual targets), the enable switch, counters, status text, and the
-// MotorLink that owns the serial port. The two nodes differ only in their JointGroup, so both
+// targets (pose table, gesture trajectories or manual targets), the enable switch, counters,
+// status text, and the MotorLink that owns the serial port. The two nodes differ only in their JointGroup, so both
 // mains are thin wiring over this class.
 #pragma once
 
@@ -16,6 +16,8 @@
 #include "sign_hand/actuate/motor_link.h"
 #include "sign_hand/actuate/pose_table.h"
 #include "sign_hand/actuate/serial_port.h"
+#include "sign_hand/actuate/trajectory_player.h"
+#include "sign_hand/actuate/trajectory_table.h"
 
 namespace sign_hand::core {
 
@@ -24,6 +26,7 @@ struct MotorNodeConfig {
   std::string port;  // device path (a symlink is fine)
   int baud_rate = 115200;
   double status_period = 10.0;  // s between status lines; <= 0: none
+  double trajectory_rate = 50.0;  // Hz, samples of a gesture trajectory sent to the link
   MotorLinkConfig link;
 
   // The defaults of a node driving `group` (hand: /dev/ttyACM0, wrist: /dev/ttyACM1).
@@ -41,9 +44,13 @@ struct MotorNodeConfig {
   std::vector<std::string> sanitize();
 };
 
+// sign_hand/Prediction's kind (KIND_STATIC, KIND_DYNAMIC, KIND_MANUAL).
+enum class PredictionKind { kStatic, kDynamic, kManual };
+
 // The ROS-free view of a sign_hand/Prediction.
 struct PredictionInput {
   std::string label;
+  PredictionKind kind = PredictionKind::kStatic;
   bool rejected = false;
   std::vector<double> targets;  // manual targets; empty: use the label's pose
   double stamp = 0.0;           // s
@@ -58,6 +65,9 @@ struct ChannelStats {
   std::size_t unknown_label = 0;     // no pose for the label: nothing sent
   std::size_t bad_target_count = 0;  // manual targets of the wrong length: nothing sent
   std::size_t clamped = 0;           // manual targets clamped into [0,1]
+  std::size_t gesture_as_pose = 0;   // dynamic labels without a trajectory, sent as a pose
+  std::size_t unknown_gesture = 0;   // dynamic labels with neither trajectory nor pose
+  PlayerStats trajectories;          // gesture playback (started, interrupted, samples, ...)
 };
 
 // Topics, shared with the classifier and documented in msg/Prediction.msg.
@@ -70,17 +80,28 @@ class MotorChannel {
   MotorChannel(MotorNodeConfig config, PoseTable poses, std::unique_ptr<SerialPort> port,
                MotorLink::WrittenCallback on_written, LogFn log, MotorLink::NowFn now = {});
 
+  // Installs the gesture trajectories (config/trajectories.yaml) and the clock that paces
+  // them (s, monotonic; defaults to std::chrono::steady_clock). Call before start().
+  void setTrajectories(TrajectoryTable trajectories, MotorLink::NowFn clock = {});
+
   void start() { link_.start(); }
   void stop() { link_.stop(); }
 
-  // Never blocks; call from the subscriber callbacks.
+  // Never blocks; call from the subscriber callbacks. A KIND_DYNAMIC label with a trajectory
+  // starts playing it; any other prediction that yields a command (and disabling the motors)
+  // interrupts a running trajectory, and its command is the next one the link gets.
   void handlePrediction(const PredictionInput& prediction);
   void setEnabled(bool enabled);
+
+  // Submits the trajectory sample now due, if any; call at config().trajectory_rate (a timer).
+  // Returns whether a trajectory is playing. Never blocks.
+  bool tick();
 
   ChannelStats stats() const;
   MotorLinkStats linkStats() const { return link_.stats(); }
   const MotorNodeConfig& config() const { return config_; }
   const PoseTable& poses() const { return poses_; }
+  const TrajectoryTable& trajectories() const { return trajectories_; }
 
   std::string statusLine() const;  // one line of counters, for the periodic status
   std::string summary() const;     // the shutdown summary (several lines)
@@ -91,17 +112,29 @@ class MotorChannel {
     std::string key;  // throttle key
     std::string message;
   };
-  // Counts the prediction and turns it into a command, or explains why not. mutex_ held.
-  std::optional<TargetCommand> resolveLocked(const PredictionInput& prediction,
+  // What a prediction asks for: a command, a trajectory to play, or neither.
+  struct Resolution {
+    std::optional<TargetCommand> command;
+    const Trajectory* trajectory = nullptr;
+  };
+  // Counts the prediction and resolves it, or explains why nothing. mutex_ held.
+  Resolution resolveLocked(const PredictionInput& prediction, std::optional<Problem>& problem);
+  std::optional<TargetCommand> commandLocked(const PredictionInput& prediction,
                                              std::optional<Problem>& problem);
 
   MotorNodeConfig config_;
   PoseTable poses_;
   LogFn log_;
   LogThrottle throttle_;
-  mutable std::mutex mutex_;  // guards stats_ and poses_ (callbacks may run on several threads)
+  // Guards stats_, poses_, trajectories_ and player_ (callbacks may run on several threads),
+  // and is held across every link_.submit(): a trajectory sample and the command interrupting
+  // it are submitted in one order, so no sample of the old gesture can follow the new command.
+  mutable std::mutex mutex_;
   ChannelStats stats_;
+  TrajectoryTable trajectories_;
+  MotorLink::NowFn clock_;  // paces trajectories
   MotorLink link_;
+  TrajectoryPlayer player_;  // submits into link_
 };
 
 }  // namespace sign_hand::core
