@@ -4,7 +4,8 @@
 # Topics: subscribes /position_hand (sign_hand/Prediction) and /enable_motors_hand
 # (std_msgs/Bool); publishes ~commands_written (sign_hand/MotorCommand), one message per
 # finger-target frame written to the board. The pose table comes from config/poses.yaml
-# (~poses/hand). Protocol and timing: docs/serial_protocol.md.
+# (~poses/hand), gesture trajectories from config/trajectories.yaml
+# (~trajectories). Protocol and timing: docs/serial_protocol.md.
 
 # Serial device of the hand's servo microcontroller. A symlink is fine and preferred on the lab
 # PC (/dev/serial/by-id/... survives re-plugging into another USB port); it is resolved again at
@@ -49,3 +50,9 @@ enabled_on_start: true
 # Seconds between status lines (connection, counters) in the log; 0 turns them off. A summary
 # is printed at shutdown regardless.
 status_period: 10.0
+
+# Samples per second of a dynamic gesture's trajectory (config/trajectories.yaml,
+# ~trajectories): each is one target command to the link, whose latest-wins mailbox drops a
+# sample the board has not taken yet (counted as superseded). At 115200 baud one round trip is
+# a few ms, so 50 Hz leaves the link mostly idle; must be > 0. See docs/motor_trajectories.md.
+trajectory_rate: 50.0

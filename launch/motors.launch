@@ -7,6 +7,7 @@
        roslaunch sign_hand motors.launch emulate:=true
        rostopic pub -1 /position_hand sign_hand/Prediction '{label: "1"}'
        rostopic pub -1 /position_wrist sign_hand/Prediction '{label: "C"}'
+       rostopic pub -1 /position_wrist sign_hand/Prediction '{label: "no", kind: 1}'
        rostopic pub -1 /enable_motors_hand std_msgs/Bool false
 -->
 <launch>
@@ -48,6 +49,7 @@
   <node name="hand_motor_node" pkg="sign_hand" type="hand_motor_node" output="$(arg output)">
     <rosparam command="load" file="$(find sign_hand)/config/hand_motor.yaml"/>
     <rosparam command="load" file="$(find sign_hand)/config/poses.yaml" ns="poses"/>
+    <rosparam command="load" file="$(find sign_hand)/config/trajectories.yaml" ns="trajectories"/>
     <param name="port" value="$(arg hand_port)" unless="$(arg emulate)"/>
     <param name="port" value="$(arg hand_link)" if="$(arg emulate)"/>
     <param name="baud_rate" value="$(arg baud_rate)"/>
@@ -56,6 +58,7 @@
   <node name="wrist_motor_node" pkg="sign_hand" type="wrist_motor_node" output="$(arg output)">
     <rosparam command="load" file="$(find sign_hand)/config/wrist_motor.yaml"/>
     <rosparam command="load" file="$(find sign_hand)/config/poses.yaml" ns="poses"/>
+    <rosparam command="load" file="$(find sign_hand)/config/trajectories.yaml" ns="trajectories"/>
     <param name="port" value="$(arg wrist_port)" unless="$(arg emulate)"/>
     <param name="port" value="$(arg wrist_link)" if="$(arg emulate)"/>
     <param name="baud_rate" value="$(arg baud_rate)"/>

@@ -5,6 +5,7 @@
 //   params ~port ~baud_rate ~ack_timeout ~retries ~write_timeout ~reconnect_period
 //          ~reconnect_period_max ~heartbeat_period ~enabled_on_start ~status_period
 //          ~poses/<hand|wrist>/<label>  (config/poses.yaml)
+//          ~trajectory_rate ~trajectories/<gesture>/<hand|wrist>  (config/trajectories.yaml)
 #include "sign_hand/ros/motor_node.h"
 
 #include <ros/ros.h>
@@ -47,6 +48,90 @@ bool toDouble(const XmlRpc::XmlRpcValue& v, double& out) {
   else
     return false;
   return true;
+}
+
+// A number or a list of numbers (a wrist target may be written either way).
+bool toTargets(const XmlRpc::XmlRpcValue& value, std::vector<double>& targets) {
+  targets.clear();
+  double d = 0.0;
+  if (value.getType() != XmlRpc::XmlRpcValue::TypeArray) {
+    if (!toDouble(value, d)) return false;
+    targets.push_back(d);
+    return true;
+  }
+  for (int i = 0; i < value.size(); ++i) {
+    if (!toDouble(value[i], d)) return false;
+    targets.push_back(d);
+  }
+  return true;
+}
+
+// One keyframe: a struct {time: s, pose: "label"} or {time: s, targets: [..]}.
+bool readKeyframe(XmlRpc::XmlRpcValue& value, core::KeyframeSpec& spec, std::string& why) {
+  if (value.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
+    why = "is not a {time, pose | targets} map";
+    return false;
+  }
+  if (!value.hasMember("time") || !toDouble(value["time"], spec.time)) {
+    why = "has no numeric 'time'";
+    return false;
+  }
+  if (value.hasMember("pose")) {
+    if (value["pose"].getType() != XmlRpc::XmlRpcValue::TypeString) {
+      why = "has a 'pose' that is not a string (quote labels: \"5\")";
+      return false;
+    }
+    spec.pose = static_cast<std::string>(value["pose"]);
+  }
+  if (value.hasMember("targets") && !toTargets(value["targets"], spec.targets)) {
+    why = "has 'targets' that are not numbers";
+    return false;
+  }
+  if (spec.pose.empty() && spec.targets.empty()) {
+    why = "has neither 'pose' nor 'targets'";
+    return false;
+  }
+  return true;
+}
+
+// ~trajectories/<gesture>/<group>: a list of keyframes per gesture. Shape errors drop the
+// gesture here; value checks (times, poses, counts, range) are buildTrajectory()'s.
+core::TrajectorySpecs readTrajectories(const ros::NodeHandle& pnh, core::JointGroup group) {
+  core::TrajectorySpecs specs;
+  XmlRpc::XmlRpcValue tree;
+  if (!pnh.getParam("trajectories", tree) || tree.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
+    ROS_WARN(
+        "no gesture trajectories at %s (load config/trajectories.yaml): dynamic gestures will "
+        "show their pose, if the pose table has one",
+        pnh.resolveName("trajectories").c_str());
+    return specs;
+  }
+  const char* group_name = core::jointGroupName(group);
+  for (auto& [gesture, entry] : tree) {
+    const std::string where = pnh.resolveName("trajectories/" + gesture + "/" + group_name);
+    if (entry.getType() != XmlRpc::XmlRpcValue::TypeStruct || !entry.hasMember(group_name)) {
+      ROS_WARN("gesture '%s' has no %s; its %s will not move for it", gesture.c_str(),
+               where.c_str(), group_name);
+      continue;
+    }
+    XmlRpc::XmlRpcValue& list = entry[group_name];
+    if (list.getType() != XmlRpc::XmlRpcValue::TypeArray) {
+      ROS_ERROR("%s is not a list of keyframes; gesture ignored", where.c_str());
+      continue;
+    }
+    std::vector<core::KeyframeSpec> keyframes;
+    std::string why;
+    for (int k = 0; k < list.size(); ++k) {
+      core::KeyframeSpec spec;
+      if (!readKeyframe(list[k], spec, why)) {
+        ROS_ERROR("%s keyframe %d %s; gesture ignored", where.c_str(), k, why.c_str());
+        break;
+      }
+      keyframes.push_back(std::move(spec));
+    }
+    if (why.empty()) specs[gesture] = std::move(keyframes);
+  }
+  return specs;
 }
 
 // ~poses/<group>: a struct of label -> number (wrist) or list of numbers (hand). Shape errors
@@ -101,6 +186,11 @@ MotorCommand toMsg(const core::WrittenFrame& w) {
 core::PredictionInput fromMsg(const Prediction& msg) {
   core::PredictionInput p;
   p.label = msg.label;
+  switch (msg.kind) {
+    case Prediction::KIND_DYNAMIC: p.kind = core::PredictionKind::kDynamic; break;
+    case Prediction::KIND_MANUAL: p.kind = core::PredictionKind::kManual; break;
+    default: p.kind = core::PredictionKind::kStatic; break;
+  }
   p.rejected = msg.rejected;
   p.targets.assign(msg.targets.begin(), msg.targets.end());
   p.stamp = msg.header.stamp.toSec();
@@ -124,7 +214,11 @@ int runMotorNode(int argc, char** argv, const char* node_name, core::JointGroup 
 
   core::PoseTable poses(group);
   poses.load(readPoses(pnh, group), rosLog);
-  ROS_INFO("%s: %zu poses, port %s at %d baud, motors %s on start", node_name, poses.size(),
+  core::TrajectoryTable trajectories(group);
+  trajectories.load(readTrajectories(pnh, group), poses, rosLog);
+  ROS_INFO("%s: %zu poses, %zu gesture trajectories at %g Hz, port %s at %d baud, motors %s on "
+           "start",
+           node_name, poses.size(), trajectories.size(), config.trajectory_rate,
            config.port.c_str(), config.baud_rate,
            config.link.enabled_on_start ? "enabled" : "disabled");
 
@@ -133,6 +227,9 @@ int runMotorNode(int argc, char** argv, const char* node_name, core::JointGroup 
       config, std::move(poses), nullptr,
       [&written_pub](const core::WrittenFrame& w) { written_pub.publish(toMsg(w)); }, rosLog,
       [] { return ros::Time::now().toSec(); });
+  // Gestures are paced by the wall clock: a replayed bag's clock may pause or jump, the servos'
+  // motion does not.
+  channel.setTrajectories(std::move(trajectories), [] { return ros::WallTime::now().toSec(); });
 
   ros::Subscriber prediction_sub = nh.subscribe<Prediction>(
       core::predictionTopic(group), 20,
@@ -146,6 +243,12 @@ int runMotorNode(int argc, char** argv, const char* node_name, core::JointGroup 
     status_timer = pnh.createWallTimer(
         ros::WallDuration(config.status_period),
         [&channel](const ros::WallTimerEvent&) { ROS_INFO("%s", channel.statusLine().c_str()); });
+
+  // Playback: one short, non-blocking tick per sample period, on the same spinner thread as the
+  // callbacks (the channel's mutex orders samples against new commands either way).
+  ros::WallTimer trajectory_timer = pnh.createWallTimer(
+      ros::WallDuration(1.0 / config.trajectory_rate),
+      [&channel](const ros::WallTimerEvent&) { channel.tick(); });
 
   channel.start();
   ros::AsyncSpinner spinner(1);  // one thread: callbacks stay in order (they never block)
