@@ -18,6 +18,8 @@
 #include "sign_hand/HandFrame.h"
 #include "sign_hand/data/frame_file.h"
 #include "sign_hand/ros/frame_conversion.h"
+#include "sign_hand/sim/gesture_library.h"
+#include "sign_hand/sim/gesture_recording.h"
 #include "sign_hand/sim/hand_model.h"
 #include "sign_hand/sim/posture_library.h"
 #include "sign_hand/sim/random.h"
@@ -36,7 +38,11 @@ const char* const kUsage = R"(usage:
   simulate session --out FILE.bag [--csv FILE.csv] [--mode hri|rri] [--subject K]
                    [--sequence all|shuffled|random|L,L,..] [--duration SECONDS]
                    [--seed S] [--compression lz4|bz2|none] [--no-noise] [--urdf FILE]
+  simulate gestures --out FILE.csv [--subjects N] [--first-subject K]
+                   [--samples-per-subject S] [--gestures G,G,..] [--seed S] [--no-noise]
+                   [--urdf FILE]
   simulate postures [--mode hri|rri]
+  simulate gesture-list
   simulate --help
 
 static    Every subject holds every posture at every position for F frames (120 fps) and
@@ -54,7 +60,14 @@ session   One subject (default 10: unseen by a s00-s09 training set) signs a seq
           seconds. --csv also writes the frames as a frame file (label = the span's
           posture, "" in transitions; position "free"; sample = span index). Defaults:
           --mode hri --seed 7 --compression lz4.
+gestures  Every subject performs every dynamic gesture of thesis 5.1 S times, recorded as
+          the thesis did: 30 frames a sample, one every 0.2 s (every 24th device frame),
+          starting a little before the gesture, with the device's faults. Frame file rows:
+          label = gesture, position free, sample = sample index (a sample's 30 rows share
+          it). Defaults: --subjects 10 --first-subject 0 --samples-per-subject 1, all ten
+          gestures, --seed 1.
 postures  Lists the mode's postures and what they are.
+gesture-list  Lists the dynamic gestures and what they are.
 
 --no-noise  perfect tracking: no sensor noise, drift, jitter, dropouts or occlusion faults.
 --urdf      the hand model; default: human_hand.urdf found via $SIGN_HAND_URDF_DIR or the
@@ -269,6 +282,43 @@ int runSession(int argc, char** argv) {
   return 0;
 }
 
+int runGestures(int argc, char** argv) {
+  const Args a(argc, argv, 2,
+               {"--out", "--subjects", "--first-subject", "--samples-per-subject", "--gestures", "--seed", "--urdf"},
+               {"--no-noise"});
+  sim::GestureRecordingConfig c;
+  c.subjects = static_cast<int>(a.integer("--subjects", 10, 1));
+  c.first_subject = static_cast<int>(a.integer("--first-subject", 0, 0));
+  c.samples_per_subject = static_cast<int>(a.integer("--samples-per-subject", 1, 1));
+  c.seed = static_cast<std::uint64_t>(a.integer("--seed", 1, 0));
+  c.gestures = splitList(a.str("--gestures"));
+  c.tracking.enabled = !a.has("--no-noise");
+  const std::string out = requireOut(a);
+  try {
+    sim::recordingGestures(c);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  const sim::HandModel model = loadModel(a);
+  const std::vector<LabelledFrame> frames = sim::generateGestureRecordings(model, c);
+  sign_hand::core::writeFrameFile(out, frames, sim::describeGestureRecordings(c));
+  std::size_t invalid = 0;
+  for (const auto& f : frames) invalid += f.frame.valid ? 0 : 1;
+  std::printf("%s: %zu frames (%zu invalid), %zu samples, subject(s) %s..%s, seed %llu\n", out.c_str(),
+              frames.size(), invalid, frames.size() / static_cast<std::size_t>(c.frames_per_sample),
+              sim::subjectId(sim::Mode::kHri, c.first_subject).c_str(),
+              sim::subjectId(sim::Mode::kHri, c.first_subject + c.subjects - 1).c_str(),
+              static_cast<unsigned long long>(c.seed));
+  return 0;
+}
+
+int runGestureList(int argc, char** argv) {
+  const Args a(argc, argv, 2, {}, {});
+  for (const auto& name : sim::gestureNames())
+    std::printf("%-5s %s\n", name.c_str(), sim::gestureSpec(name).description.c_str());
+  return 0;
+}
+
 int runPostures(int argc, char** argv) {
   const Args a(argc, argv, 2, {"--mode"}, {});
   const sim::Mode mode = modeArg(a, "hri");
@@ -289,6 +339,8 @@ int main(int argc, char** argv) {
     if (cmd == "static") return runStatic(argc, argv);
     if (cmd == "session") return runSession(argc, argv);
     if (cmd == "postures") return runPostures(argc, argv);
+    if (cmd == "gestures") return runGestures(argc, argv);
+    if (cmd == "gesture-list") return runGestureList(argc, argv);
     throw UsageError(cmd.empty() ? "no subcommand" : "unknown subcommand '" + cmd + "'");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "simulate: %s (simulate --help for usage)\n", e.what());
