@@ -32,9 +32,28 @@ sign_hand_install_debs() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}"
 }
 
+# The workspace's src/sign_hand mirrors the repository entry by entry (symlinks), not as one
+# link to the root: the root holds the workspace itself, and a package directory that contains
+# its own workspace sends rosrun's and rospack's directory walks round in a loop.
+sign_hand_link_sources() {
+  local pkg="$SIGN_HAND_WS/src/sign_hand" entry name
+  [ -L "$pkg" ] && rm -f "$pkg"  # the single-link layout of earlier checkouts
+  mkdir -p "$pkg"
+  for entry in "$SIGN_HAND_ROOT"/* "$SIGN_HAND_ROOT"/.ci; do
+    name=$(basename "$entry")
+    [ -e "$entry" ] || continue
+    [ "$entry" = "$SIGN_HAND_WS" ] && continue
+    ln -sfn "$entry" "$pkg/$name"
+  done
+  for link in "$pkg"/*; do  # entries removed from the repository
+    [ -L "$link" ] && [ ! -e "$link" ] && rm -f "$link"
+  done
+  return 0
+}
+
 sign_hand_build() {
   mkdir -p "$SIGN_HAND_WS/src" "$ROS_HOME"
-  [ -e "$SIGN_HAND_WS/src/sign_hand" ] || ln -s "$SIGN_HAND_ROOT" "$SIGN_HAND_WS/src/sign_hand"
+  sign_hand_link_sources
   sign_hand_log "building in $SIGN_HAND_WS"
   (cd "$SIGN_HAND_WS" && catkin_make -DCMAKE_BUILD_TYPE=Release \
       -DPYTHON_EXECUTABLE=/usr/bin/python3 -j"$(nproc)" "$@" > "$SIGN_HAND_WS/build.log" 2>&1) || {
