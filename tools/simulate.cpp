@@ -38,6 +38,7 @@ const char* const kUsage = R"(usage:
   simulate session --out FILE.bag [--csv FILE.csv] [--mode hri|rri] [--subject K]
                    [--sequence all|shuffled|random|L,L,..] [--duration SECONDS]
                    [--seed S] [--compression lz4|bz2|none] [--no-noise] [--urdf FILE]
+                   [--mixed [--gestures G,G,..]]
   simulate gestures --out FILE.csv [--subjects N] [--first-subject K]
                    [--samples-per-subject S] [--gestures G,G,..] [--seed S] [--no-noise]
                    [--urdf FILE]
@@ -60,6 +61,10 @@ session   One subject (default 10: unseen by a s00-s09 training set) signs a seq
           seconds. --csv also writes the frames as a frame file (label = the span's
           posture, "" in transitions; position "free"; sample = span index). Defaults:
           --mode hri --seed 7 --compression lz4.
+          --mixed: the signer also performs the dynamic gestures (all ten, or --gestures),
+          pauses and moves without meaning (wandering, scratching); ground truth
+          KIND_DYNAMIC for gestures, KIND_STATIC for postures, KIND_TRANSITION for the rest;
+          --sequence may then name gestures too, and the --csv label is the gesture's.
 gestures  Every subject performs every dynamic gesture of thesis 5.1 S times, recorded as
           the thesis did: 30 frames a sample, one every 0.2 s (every 24th device frame),
           starting a little before the gesture, with the device's faults. Frame file rows:
@@ -197,9 +202,16 @@ sign_hand::GroundTruth toMsg(const sim::GroundTruthSpan& s) {
 int runSession(int argc, char** argv) {
   const Args a(argc, argv, 2,
                {"--out", "--csv", "--mode", "--subject", "--sequence", "--duration", "--seed",
-                "--compression", "--urdf"},
-               {"--no-noise"});
+                "--compression", "--urdf", "--gestures"},
+               {"--no-noise", "--mixed"});
   sim::SessionConfig c;
+  if (a.has("--mixed")) {
+    c.gestures = a.has("--gestures") ? splitList(a.str("--gestures")) : sim::gestureNames();
+    for (const auto& g : c.gestures)
+      if (!sim::isGesture(g)) throw UsageError("option --gestures: unknown gesture '" + g + "'");
+  } else if (a.has("--gestures")) {
+    throw UsageError("--gestures only goes with --mixed");
+  }
   c.mode = modeArg(a, "hri");
   c.seed = static_cast<std::uint64_t>(a.integer("--seed", 7, 0));
   c.subject_index = static_cast<int>(a.integer("--subject", 10, 0));
@@ -221,7 +233,7 @@ int runSession(int argc, char** argv) {
   } else {
     c.sequence = splitList(sequence);
     for (const auto& l : c.sequence)
-      if (!sim::hasPosture(c.mode, l))
+      if (!sim::hasPosture(c.mode, l) && !(a.has("--mixed") && sim::isGesture(l)))
         throw UsageError("option --sequence: unknown " + std::string(sim::modeName(c.mode)) + " posture '" + l + "'");
   }
   if (a.has("--duration") && sequence != "random") throw UsageError("--duration only goes with --sequence random");
@@ -255,7 +267,8 @@ int runSession(int argc, char** argv) {
       LabelledFrame lf;
       lf.frame = f;
       lf.subject = session.subject().id;
-      lf.label = session.span().kind == sim::GroundTruthSpan::Kind::kStatic ? session.span().label : "";
+      // Postures, and in mixed sessions gestures; "" in transitions.
+      lf.label = session.span().kind != sim::GroundTruthSpan::Kind::kTransition ? session.span().label : "";
       lf.position = "free";
       lf.sample = static_cast<int>(spans - 1);
       rows.push_back(std::move(lf));
@@ -270,7 +283,8 @@ int runSession(int argc, char** argv) {
         {"sign_hand simulated session (sign_hand::core::sim::SessionSimulator), mode " +
              std::string(sim::modeName(c.mode)) + ", seed " + std::to_string(c.seed) + ", subject " +
              session.subject().id,
-         "sequence: " + (order.empty() ? std::string("random") : order),
+         "sequence: " + (order.empty() ? std::string("random") : order) +
+             (c.gestures.empty() ? std::string() : std::string(" (mixed: postures, gestures, pauses, fidgeting)")),
          "label: the held posture, empty in transitions; position: free; sample: ground-truth span index",
          "units: m, m/s, s (from 1000000000), unit vectors; Leap device frame (datasets/README.md)"});
   }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 namespace sign_hand::core::sim {
 namespace {
 
@@ -21,6 +23,13 @@ HandPose blend(const HandPose& a, const HandPose& b, double s) {
 }
 
 }  // namespace
+
+HandPlacement rolledPlacement(const HandPlacement& base, double roll_rad, HandSide side) {
+  HandPlacement p = base;
+  const double r = side == HandSide::kLeft ? -roll_rad : roll_rad;
+  p.orientation = base.orientation * Eigen::AngleAxisd(r, Vec3::UnitX()).toRotationMatrix();
+  return p;
+}
 
 GestureStyle makeGestureStyle(const SubjectParams& subject, std::uint64_t seed) {
   Rng rng = Rng::derive(seed, "gesture_style:" + subject.id);

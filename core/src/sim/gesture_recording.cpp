@@ -1,6 +1,5 @@
 #include "sign_hand/sim/gesture_recording.h"
 
-#include <Eigen/Geometry>
 #include <stdexcept>
 
 #include "sign_hand/sim/gesture_library.h"
@@ -12,15 +11,6 @@
 
 namespace sign_hand::core::sim {
 namespace {
-
-// The forearm rolled about the hand direction, as facingPlacement applies a roll (mirrored
-// for a left hand, so + is always the little-finger edge toward the camera).
-HandPlacement rolled(const HandPlacement& base, double roll_rad, HandSide side) {
-  HandPlacement p = base;
-  const double r = side == HandSide::kLeft ? -roll_rad : roll_rad;
-  p.orientation = base.orientation * Eigen::AngleAxisd(r, Vec3::UnitX()).toRotationMatrix();
-  return p;
-}
 
 void check(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("gesture recordings: " + what);
@@ -67,7 +57,7 @@ std::vector<LabelledFrame> generateGestureRecordings(const HandModel& model, con
           if (k == dropout_at) leap.dropNext(dropout_frames);
           const double t = k / c.tracking.fps - lead_in;
           const double roll = performance.roll(t);
-          const HandFrame frame = leap.step(performance.pose(t), rolled(base, roll, subject.side), roll);
+          const HandFrame frame = leap.step(performance.pose(t), rolledPlacement(base, roll, subject.side), roll);
           if (k % c.frame_step != 0) continue;  // the recorder keeps one frame in frame_step
           LabelledFrame lf;
           lf.frame = frame;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sign_hand/sim/gesture_library.h"
 #include "sign_hand/sim/posture_library.h"
 
 namespace sign_hand::core::sim {
@@ -34,7 +35,12 @@ void checkRange(const char* name, double lo, double hi) {
 
 SessionSimulator::SessionSimulator(const HandModel& model, const SessionConfig& config)
     : model_(model), config_(config), solver_(model) {
-  for (const auto& label : config_.sequence) postureSpec(config_.mode, label);  // throws if unknown
+  for (const auto& label : config_.sequence)  // throws if unknown
+    if (config_.gestures.empty() || !isGesture(label)) postureSpec(config_.mode, label);
+  for (const auto& name : config_.gestures) gestureSpec(name);
+  if (!(config_.gesture_share >= 0.0 && config_.idle_share >= 0.0 &&
+        config_.gesture_share + config_.idle_share <= 1.0))
+    throw std::invalid_argument("session gesture_share and idle_share: need >= 0 and a sum <= 1");
   checkRange("hold duration", config_.hold_min_s, config_.hold_max_s);
   checkRange("transition duration", config_.transition_min_s, config_.transition_max_s);
   if (config_.lead_in_s < 0.0 || config_.lead_out_s < 0.0)
@@ -44,6 +50,7 @@ SessionSimulator::SessionSimulator(const HandModel& model, const SessionConfig& 
                                     : makeSubject(config_.mode, config_.subject_index, config_.seed,
                                                   model.handLength());
   rng_ = Rng::derive(config_.seed, "session:" + subject.id);
+  gesture_style_ = makeGestureStyle(subject, config_.seed);  // its own stream: rng_ is untouched
   leap_ = std::make_unique<LeapSimulator>(model, subject, config_.tracking, config_.seed,
                                           config_.start_stamp_s, config_.first_frame_id);
   leap_->beginRecording(0);
@@ -121,7 +128,9 @@ SessionSimulator::Segment& SessionSimulator::pushSegment(GroundTruthSpan::Kind k
 void SessionSimulator::startNextSegment() {
   using Kind = GroundTruthSpan::Kind;
   const bool more_postures = config_.sequence.empty() || sequence_pos_ < config_.sequence.size();
-  if (more_postures) {
+  if (more_postures && !config_.gestures.empty()) {
+    startMixedSegment();
+  } else if (more_postures) {
     const bool first = previous_label_.empty();
     const std::string label = nextLabel();
     const Target to = holdTarget(label);
@@ -146,6 +155,101 @@ void SessionSimulator::startNextSegment() {
   }
 }
 
+int SessionSimulator::enteringFrames() {
+  const int lead_in = entered_ ? 0 : framesFor(config_.lead_in_s);
+  entered_ = true;
+  return lead_in;
+}
+
+HandPlacement SessionSimulator::randomPlacement(double half_angle_rad, double roll_rad) {
+  const SubjectParams& s = subject();
+  const double theta = half_angle_rad * std::sqrt(rng_.uniform());
+  const double phi = rng_.uniform(0.0, 2.0 * M_PI);
+  const Vec3 dir(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+  const double distance = s.placement.distance_m + rng_.uniform(-config_.distance_spread_m, config_.distance_spread_m);
+  return facingPlacement(dir, distance, roll_rad, s.side);
+}
+
+void SessionSimulator::startMixedSegment() {
+  std::string label;
+  if (!config_.sequence.empty()) {
+    label = config_.sequence[sequence_pos_++];
+  } else {
+    const double u = rng_.uniform();
+    if (u < config_.gesture_share) {
+      label = config_.gestures[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(config_.gestures.size()) - 1))];
+    } else if (u < config_.gesture_share + config_.idle_share) {
+      pushIdle();
+      return;
+    } else {
+      label = nextLabel();
+    }
+  }
+  if (isGesture(label)) {
+    pushGesture(label);
+    return;
+  }
+  const Target to = holdTarget(label);
+  const int move = framesFor(rng_.uniform(config_.transition_min_s, config_.transition_max_s));
+  const int lead_in = enteringFrames();
+  Segment& enter = pushSegment(GroundTruthSpan::Kind::kTransition, "", last_target_, to, move + lead_in);
+  enter.hidden_first = static_cast<int>(0.4 * lead_in);
+  pushSegment(GroundTruthSpan::Kind::kStatic, label, to, to,
+              framesFor(rng_.uniform(config_.hold_min_s, config_.hold_max_s)));
+  previous_label_ = label;
+  last_target_ = to;
+}
+
+void SessionSimulator::pushGesture(const std::string& name) {
+  using Kind = GroundTruthSpan::Kind;
+  const auto performance =
+      std::make_shared<const GesturePerformance>(gestureSpec(name), solver_, subject(), gesture_style_, rng_);
+  // In front of the device with the fingers up (thesis 5.3): the inner half of the workspace.
+  const HandPlacement base = randomPlacement(0.5 * config_.workspace_half_angle_rad, 0.0);
+  auto target = [&](double t) {
+    Target x;
+    x.pose = performance->pose(t);
+    x.roll = performance->roll(t);
+    x.placement = rolledPlacement(base, x.roll, subject().side);
+    return x;
+  };
+  const Target start = target(0.0), end = target(performance->duration());
+  const int move = framesFor(rng_.uniform(config_.transition_min_s, config_.transition_max_s));
+  const int lead_in = enteringFrames();
+  Segment& enter = pushSegment(Kind::kTransition, "", last_target_, start, move + lead_in);
+  enter.hidden_first = static_cast<int>(0.4 * lead_in);
+  Segment& g = pushSegment(Kind::kDynamic, name, start, end, framesFor(performance->duration()));
+  g.gesture = performance;
+  g.gesture_base = base;
+  previous_label_ = name;
+  last_target_ = end;
+}
+
+void SessionSimulator::pushIdle() {
+  using Kind = GroundTruthSpan::Kind;
+  const int lead_in = enteringFrames();
+  if (rng_.chance(0.5)) {
+    // A pause: the hand drops to rest and stays there a while.
+    const Target rest = restTarget();
+    Segment& drop = pushSegment(Kind::kTransition, "", last_target_, rest,
+                                framesFor(rng_.uniform(config_.transition_min_s, config_.transition_max_s)) + lead_in);
+    drop.hidden_first = static_cast<int>(0.4 * lead_in);
+    pushSegment(Kind::kTransition, "", rest, rest, framesFor(rng_.uniform(1.0, 2.5)));
+    last_target_ = rest;
+  } else {
+    // Movement that means nothing: the relaxed hand wanders across the workspace while the
+    // fingers scratch.
+    Target to = restTarget();
+    to.roll = rng_.uniform(-0.4, 0.4);
+    to.placement = randomPlacement(config_.workspace_half_angle_rad, to.roll);
+    Segment& f = pushSegment(Kind::kTransition, "", last_target_, to, framesFor(rng_.uniform(1.5, 3.0)) + lead_in);
+    f.hidden_first = static_cast<int>(0.4 * lead_in);
+    f.fidget_hz = rng_.uniform(2.0, 4.0);
+    f.fidget_amplitude_rad = rng_.uniform(15.0, 35.0) * kDeg;
+    last_target_ = to;
+  }
+}
+
 HandFrame SessionSimulator::next() {
   span_started_ = false;
   if (frame_in_segment_ >= current_.frames) {
@@ -167,9 +271,24 @@ HandFrame SessionSimulator::next() {
   const double s = current_.span.kind == GroundTruthSpan::Kind::kStatic
                        ? 1.0
                        : minimumJerk((k + 1.0) / static_cast<double>(current_.frames));
-  const HandPose pose = blend(current_.from_pose, current_.to_pose, s);
-  const HandPlacement place = interpolate(current_.from_place, current_.to_place, s);
-  const double roll = (1.0 - s) * current_.from_roll + s * current_.to_roll;
+  HandPose pose = blend(current_.from_pose, current_.to_pose, s);
+  HandPlacement place = interpolate(current_.from_place, current_.to_place, s);
+  double roll = (1.0 - s) * current_.from_roll + s * current_.to_roll;
+  if (current_.gesture) {
+    const double t = k / config_.tracking.fps;
+    pose = current_.gesture->pose(t);
+    roll = current_.gesture->roll(t);
+    place = rolledPlacement(current_.gesture_base, roll, subject().side);
+  } else if (current_.fidget_amplitude_rad > 0.0) {
+    // Scratching: the four fingers flex and extend together, a few times a second.
+    const double t = k / config_.tracking.fps;
+    const double bend = current_.fidget_amplitude_rad * 0.5 * (1.0 - std::cos(2.0 * M_PI * current_.fidget_hz * t));
+    for (int f = 1; f < kFingerCount; ++f) {
+      pose.fingers[f][kBase] += 0.6 * bend;
+      pose.fingers[f][kMid] += bend;
+      pose.fingers[f][kEnd] += 0.6 * bend;
+    }
+  }
   return leap_->step(pose, place, roll);
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sign_hand/sim/gesture_library.h"
+#include "sign_hand/sim/placement.h"
 #include "sign_hand/sim/posture_solver.h"
 #include "sign_hand/sim/random.h"
 #include "sign_hand/sim/subject.h"
@@ -30,6 +31,11 @@ struct GestureStyle {
 
 // Deterministic in (seed, subject id).
 GestureStyle makeGestureStyle(const SubjectParams& subject, std::uint64_t seed);
+
+// `base` with the forearm rolled by roll_rad about the hand direction, as facingPlacement
+// applies a roll (mirrored for a left hand: + is always the little-finger edge toward the
+// camera).
+HandPlacement rolledPlacement(const HandPlacement& base, double roll_rad, HandSide side);
 
 class GesturePerformance {
  public:

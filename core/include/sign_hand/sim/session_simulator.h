@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sign_hand/frame.h"
+#include "sign_hand/sim/gesture_performance.h"
 #include "sign_hand/sim/hand_model.h"
 #include "sign_hand/sim/leap_simulator.h"
 #include "sign_hand/sim/posture_solver.h"
@@ -52,6 +53,14 @@ struct SessionConfig {
   double start_stamp_s = 0.0;
   std::int64_t first_frame_id = 1;
   TrackingParams tracking;
+  // Mixed sessions: the signer also performs these dynamic gestures (gesture_library.h;
+  // KIND_DYNAMIC spans), pauses with the hand lowered, and moves without meaning (the hand
+  // wanders while the fingers scratch or fidget) - both KIND_TRANSITION. `sequence` may then
+  // name gestures too; a random session picks a gesture with gesture_share, a pause or
+  // fidget with idle_share, else a posture. Empty (the default): postures only, as before.
+  std::vector<std::string> gestures;
+  double gesture_share = 0.4;
+  double idle_share = 0.2;
 };
 
 class SessionSimulator {
@@ -86,6 +95,11 @@ class SessionSimulator {
     int hidden_first = 0;       // frames at the start with the hand not yet in view
     int hidden_last = 0;        // frames at the end with the hand gone
     bool ends_session = false;  // the lead-out: finished() after its last frame
+    // Mixed sessions. A gesture span follows its performance (shared: segments are copied)
+    // at `gesture_base`; a fidget adds a finger flexion oscillation to the blended pose.
+    std::shared_ptr<const GesturePerformance> gesture;
+    HandPlacement gesture_base;
+    double fidget_hz = 0.0, fidget_amplitude_rad = 0.0;
   };
   struct Target {
     HandPose pose;
@@ -93,6 +107,11 @@ class SessionSimulator {
     double roll = 0.0;
   };
   void startNextSegment();
+  void startMixedSegment();
+  void pushGesture(const std::string& name);
+  void pushIdle();
+  int enteringFrames();  // lead-in frames for the first segment of a mixed session, else 0
+  HandPlacement randomPlacement(double half_angle_rad, double roll_rad);
   Segment& pushSegment(GroundTruthSpan::Kind kind, const std::string& label, const Target& from,
                        const Target& to, int frames);
   Target holdTarget(const std::string& label);
@@ -116,6 +135,8 @@ class SessionSimulator {
   std::string previous_label_;
   Target last_target_;
   std::int64_t planned_frames_ = -1;
+  GestureStyle gesture_style_;  // mixed sessions: how this subject gestures
+  bool entered_ = false;        // mixed sessions: the hand has entered the view
 };
 
 }  // namespace sign_hand::core::sim
