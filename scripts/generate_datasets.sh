@@ -48,6 +48,12 @@ if [ "$full" -eq 1 ]; then
   # Long random sessions by unseen signers, for the live pipeline and the monitor.
   "$SIMULATE" session --mode hri --subject 11 --sequence random --duration 120 --seed 21 --out "$OUT/session_hri_s11.bag" --csv "$OUT/session_hri_s11.csv"
   "$SIMULATE" session --mode rri --subject 11 --sequence random --duration 120 --seed 21 --out "$OUT/session_rri_robot11.bag"
+  # Dynamic gestures (thesis 5.1-5.2: 10 training and 20 test samples per gesture), recorded
+  # at 0.2 s x 30 frames; s00-s09 one sample each train, s10-s19 two each test.
+  "$SIMULATE" gestures --subjects 10 --first-subject 0  --samples-per-subject 1 --seed 1 --out "$OUT/gestures_train.csv"
+  "$SIMULATE" gestures --subjects 10 --first-subject 10 --samples-per-subject 2 --seed 1 --out "$OUT/gestures_test.csv"
+  # A mixed session (postures, gestures, pauses, fidgeting) by an unseen signer, full rate.
+  "$SIMULATE" session --mixed --mode hri --subject 13 --sequence random --duration 180 --seed 31 --out "$OUT/session_mixed_s13.bag" --csv "$OUT/session_mixed_s13.csv"
 fi
 
 if [ "$bundled" -eq 1 ]; then
