@@ -121,7 +121,9 @@ TEST(MotorChannel, DynamicLabelsPlayATrajectoryFallBackToAPoseOrAreCounted) {
   config.port = "/nonexistent/sign_hand_trajectory_hand";
   config.trajectory_rate = 10.0;
   PoseTable poses(JointGroup::kHand);
-  poses.load({{"5", {1, 1, 1, 1, 1}}, {"A", {0, 0, 0, 0, 0}}, {"1", {0, 1, 0, 0, 0}},
+  poses.load({{"5", {1, 1, 1, 1, 1}},
+              {"A", {0, 0, 0, 0, 0}},
+              {"1", {0, 1, 0, 0, 0}},
               {"L", {1, 1, 0, 0, 0}}},
              {});
   TrajectoryTable trajectories(JointGroup::kHand);
@@ -174,7 +176,6 @@ TEST(MotorChannel, DynamicLabelsPlayATrajectoryFallBackToAPoseOrAreCounted) {
   EXPECT_EQ(channel.linkStats().submitted, 9u);
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("gesture 'wave'"), std::string::npos) << warnings[0];
-  EXPECT_NE(channel.summary().find("trajectories 2 (completed 0, interrupted 2"),
-            std::string::npos)
+  EXPECT_NE(channel.summary().find("trajectories 2 (completed 0, interrupted 2"), std::string::npos)
       << channel.summary();
 }

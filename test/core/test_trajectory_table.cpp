@@ -99,7 +99,8 @@ TEST(TrajectoryTable, InvalidGesturesAreDroppedWithAnErrorNamingThem) {
   EXPECT_TRUE(log.contains(LogLevel::kError, "'late_start' (hand) keyframe 0: the first"));
   EXPECT_TRUE(log.contains(LogLevel::kError, "'backwards' (hand) keyframe 2: time 1.0"));
   EXPECT_TRUE(log.contains(LogLevel::kError, "'unknown_pose' (hand) keyframe 1: unknown pose 'Z'"));
-  EXPECT_TRUE(log.contains(LogLevel::kError, "'short' (hand) keyframe 1: 2 targets, the hand needs 5"));
+  EXPECT_TRUE(
+      log.contains(LogLevel::kError, "'short' (hand) keyframe 1: 2 targets, the hand needs 5"));
   EXPECT_TRUE(log.contains(LogLevel::kError, "'both' (hand) keyframe 0: give either"));
   EXPECT_TRUE(log.contains(LogLevel::kError, "'nan_time' (hand) keyframe 1: time must be"));
 }

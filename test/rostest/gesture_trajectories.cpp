@@ -107,9 +107,8 @@ class GestureTrajectories : public ::testing::Test {
                      const Targets& targets) {
     const std::size_t from = topic.size();
     pub.publish(prediction(label, sign_hand::Prediction::KIND_STATIC));
-    ASSERT_TRUE(waitFor([&] { return find(topic.copy(), from, [&](const Targets& t) {
-                                        return same(t, targets);
-                                      }) >= 0; }))
+    const auto reached = [&](const Targets& t) { return same(t, targets); };
+    ASSERT_TRUE(waitFor([&] { return find(topic.copy(), from, reached) >= 0; }))
         << "the board never reached '" << label << "'";
   }
 

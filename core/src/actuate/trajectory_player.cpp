@@ -32,7 +32,8 @@ void TrajectoryPlayer::start(const Trajectory& trajectory, CommandSource source,
 bool TrajectoryPlayer::tick(double now) {
   if (!playing_) return false;
   const double elapsed = std::max(0.0, now - start_time_);
-  const long due = std::min(last_index_, static_cast<long>(std::floor(elapsed * rate_ + kIndexEpsilon)));
+  const long due =
+      std::min(last_index_, static_cast<long>(std::floor(elapsed * rate_ + kIndexEpsilon)));
   if (due >= next_index_) {
     stats_.skipped += static_cast<std::size_t>(due - next_index_);
     submitSample(due);

@@ -43,7 +43,8 @@ std::optional<Trajectory> buildTrajectory(const std::string& gesture,
       return std::nullopt;
     }
     if (!spec.pose.empty() && !spec.targets.empty()) {
-      report(log, LogLevel::kError, at + ": give either a pose or targets, not both; gesture ignored");
+      report(log, LogLevel::kError,
+             at + ": give either a pose or targets, not both; gesture ignored");
       return std::nullopt;
     }
     Keyframe frame;
@@ -69,10 +70,9 @@ std::optional<Trajectory> buildTrajectory(const std::string& gesture,
         std::vector<double> one{frame.targets[j]};
         if (clampTargets(one)) {
           char buf[64];
-          std::snprintf(buf, sizeof(buf), " = %g is outside [0,1]; clamped to %g",
-                        frame.targets[j], one[0]);
-          report(log, LogLevel::kWarn,
-                 at + ": " + PoseTable::jointName(poses.group(), j) + buf);
+          std::snprintf(buf, sizeof(buf), " = %g is outside [0,1]; clamped to %g", frame.targets[j],
+                        one[0]);
+          report(log, LogLevel::kWarn, at + ": " + PoseTable::jointName(poses.group(), j) + buf);
         }
         frame.targets[j] = one[0];
       }
