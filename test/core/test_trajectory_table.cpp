@@ -104,3 +104,13 @@ TEST(TrajectoryTable, InvalidGesturesAreDroppedWithAnErrorNamingThem) {
   EXPECT_TRUE(log.contains(LogLevel::kError, "'both' (hand) keyframe 0: give either"));
   EXPECT_TRUE(log.contains(LogLevel::kError, "'nan_time' (hand) keyframe 1: time must be"));
 }
+
+TEST(TrajectoryTable, RefusesThePoseTableOfTheOtherJointGroup) {
+  TrajectorySpecs specs;
+  specs["grab"] = {{0.0, "5", {}}, {1.0, "5", {}}};
+  TrajectoryTable table(JointGroup::kHand);
+  LogCapture log;
+  EXPECT_EQ(table.load(specs, wristPoses(), log.fn()), 0u);
+  EXPECT_EQ(table.find("grab"), nullptr);
+  EXPECT_TRUE(log.contains(LogLevel::kError, "hand trajectory table was given the wrist pose"));
+}

@@ -85,6 +85,13 @@ std::optional<Trajectory> buildTrajectory(const std::string& gesture,
 std::size_t TrajectoryTable::load(const TrajectorySpecs& specs, const PoseTable& poses,
                                   const LogFn& log) {
   trajectories_.clear();
+  if (poses.group() != group_) {
+    // Pose labels would resolve to the other node's joints.
+    report(log, LogLevel::kError,
+           std::string("the ") + jointGroupName(group_) + " trajectory table was given the " +
+               jointGroupName(poses.group()) + " pose table; no trajectories loaded");
+    return 0;
+  }
   for (const auto& [gesture, keyframes] : specs) {
     std::optional<Trajectory> t = buildTrajectory(gesture, keyframes, poses, log);
     if (t) trajectories_[gesture] = std::move(*t);

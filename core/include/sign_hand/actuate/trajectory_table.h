@@ -37,7 +37,8 @@ class TrajectoryTable {
  public:
   explicit TrajectoryTable(JointGroup group) : group_(group) {}
 
-  // Builds the table with buildTrajectory(); returns the number of gestures accepted.
+  // Builds the table with buildTrajectory(); returns the number of gestures accepted. `poses`
+  // must be of this table's joint group (else an error, and nothing is loaded).
   std::size_t load(const TrajectorySpecs& specs, const PoseTable& poses, const LogFn& log);
 
   // The gesture's trajectory, or null when the table lacks it.
