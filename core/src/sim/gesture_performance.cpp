@@ -5,22 +5,12 @@
 
 #include <Eigen/Geometry>
 
+#include "sign_hand/sim/pose_interpolation.h"
+
 namespace sign_hand::core::sim {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-
-double minimumJerk(double u) {
-  u = std::clamp(u, 0.0, 1.0);
-  return u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
-}
-
-HandPose blend(const HandPose& a, const HandPose& b, double s) {
-  HandPose out;
-  for (int f = 0; f < kFingerCount; ++f)
-    for (int d = 0; d < kDofCount; ++d) out.fingers[f][d] = (1.0 - s) * a.fingers[f][d] + s * b.fingers[f][d];
-  return out;
-}
 
 }  // namespace
 
@@ -64,7 +54,7 @@ GesturePerformance::GesturePerformance(const GestureSpec& spec, const PostureSol
     times_.push_back(at[k] * duration_s_);
     HandPose p = k == 0 ? start : solver.solve(gestureHandshape(spec.keys[k].shape), subject, &rng);
     // Shape changes stop short of the target by the performance's amplitude.
-    if (!spec.rotation && k > 0 && k + 1 < n) p = blend(start, p, amplitude);
+    if (!spec.rotation && k > 0 && k + 1 < n) p = blendPoses(start, p, amplitude);
     poses_.push_back(p);
     rolls_.push_back(spec.keys[k].roll_deg * kDeg * roll_scale);
   }
@@ -92,7 +82,7 @@ HandPose GesturePerformance::pose(double t) const {
   int k = 0;
   double s = 0.0;
   locate(t, &k, &s);
-  return blend(poses_[k], poses_[k + 1], s);
+  return blendPoses(poses_[k], poses_[k + 1], s);
 }
 
 double GesturePerformance::roll(double t) const {

@@ -3,16 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sign_hand/sim/pose_interpolation.h"
+
 namespace sign_hand::core::sim {
-namespace {
-
-// Minimum-jerk profile 0 -> 1 over u in [0, 1]: how people move between two still points.
-double minimumJerk(double u) {
-  u = std::clamp(u, 0.0, 1.0);
-  return u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
-}
-
-}  // namespace
 
 HandMotion::HandMotion(const TrackingParams& params, Rng& rng)
     : p_(params),

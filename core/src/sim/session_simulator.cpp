@@ -7,23 +7,12 @@
 #include "sign_hand/sim/gesture_library.h"
 #include "sign_hand/sim/posture_library.h"
 
+#include "sign_hand/sim/pose_interpolation.h"
+
 namespace sign_hand::core::sim {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-
-double minimumJerk(double u) {
-  u = std::clamp(u, 0.0, 1.0);
-  return u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
-}
-
-HandPose blend(const HandPose& a, const HandPose& b, double s) {
-  HandPose out;
-  for (int f = 0; f < kFingerCount; ++f)
-    for (int d = 0; d < kDofCount; ++d)
-      out.fingers[f][d] = (1.0 - s) * a.fingers[f][d] + s * b.fingers[f][d];
-  return out;
-}
 
 void checkRange(const char* name, double lo, double hi) {
   if (!(lo > 0.0) || !(hi >= lo))
@@ -271,7 +260,7 @@ HandFrame SessionSimulator::next() {
   const double s = current_.span.kind == GroundTruthSpan::Kind::kStatic
                        ? 1.0
                        : minimumJerk((k + 1.0) / static_cast<double>(current_.frames));
-  HandPose pose = blend(current_.from_pose, current_.to_pose, s);
+  HandPose pose = blendPoses(current_.from_pose, current_.to_pose, s);
   HandPlacement place = interpolate(current_.from_place, current_.to_place, s);
   double roll = (1.0 - s) * current_.from_roll + s * current_.to_roll;
   if (current_.gesture) {
