@@ -13,6 +13,7 @@
 #include "sign_hand/MotorCommand.h"
 #include "sign_hand/Prediction.h"
 #include "sign_hand/eval/session_score.h"
+#include "command_topics.h"
 
 namespace {
 
@@ -38,13 +39,6 @@ void onHandReceived(const sign_hand::MotorCommand& m) { g.hand_received.push_bac
 void onWristReceived(const sign_hand::MotorCommand& m) { g.wrist_received.push_back(m); }
 void onDone(const std_msgs::Bool& m) { g.done = g.done || m.data; }
 
-bool near(const std::vector<float>& a, const std::vector<float>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (std::abs(a[i] - b[i]) > 2e-4f) return false;  // the wire carries 1/10000 steps
-  return true;
-}
-
 std::string str(const std::vector<float>& v) {
   std::string s;
   for (float x : v) s += std::to_string(x) + " ";
@@ -57,7 +51,7 @@ std::vector<std::vector<float>> distinctTargets(const std::vector<sign_hand::Mot
   std::vector<std::vector<float>> out;
   for (const auto& c : cmds) {
     if (c.targets.empty()) continue;
-    if (out.empty() || !near(out.back(), c.targets)) out.push_back(c.targets);
+    if (out.empty() || !sign_hand_test::same(out.back(), c.targets)) out.push_back(c.targets);
   }
   return out;
 }
@@ -66,7 +60,7 @@ std::vector<std::vector<float>> distinctTargets(const std::vector<sign_hand::Mot
 bool inOrder(const std::vector<std::vector<float>>& sub, const std::vector<std::vector<float>>& seq) {
   std::size_t j = 0;
   for (const auto& s : seq)
-    if (j < sub.size() && near(sub[j], s)) ++j;
+    if (j < sub.size() && sign_hand_test::same(sub[j], s)) ++j;
   return j == sub.size();
 }
 
@@ -104,7 +98,9 @@ TEST(ReplayEndToEnd, PosturesComeOutInOrderAndReachTheBoard) {
   for (const auto& l : s.expected) expected += l + " ";
   for (const auto& l : s.recognised) recognised += l + " ";
   EXPECT_GE(s.accuracyPercent(), min_accuracy) << "expected:   " << expected << "\nrecognised: " << recognised;
-  if (min_accuracy >= 100.0) EXPECT_EQ(s.expected, s.recognised);
+  if (min_accuracy >= 100.0) {
+    EXPECT_EQ(s.expected, s.recognised);
+  }
   EXPECT_EQ(s.spurious, 0);
 
   // Every accepted posture was written for both motors, with its label...
@@ -124,11 +120,15 @@ TEST(ReplayEndToEnd, PosturesComeOutInOrderAndReachTheBoard) {
     // ...with the thesis' own examples (3.2: digit 1 -> [0,1,0,0,0], wrist 0.5; 4.1.1: C at
     // +45 deg, X at -45 deg).
     if (p.label == "1") {
-      EXPECT_TRUE(near(h->second.targets, {0, 1, 0, 0, 0})) << str(h->second.targets);
-      EXPECT_TRUE(near(w->second.targets, {0.5f})) << str(w->second.targets);
+      EXPECT_TRUE(sign_hand_test::same(h->second.targets, {0, 1, 0, 0, 0})) << str(h->second.targets);
+      EXPECT_TRUE(sign_hand_test::same(w->second.targets, {0.5f})) << str(w->second.targets);
     }
-    if (p.label == "C") EXPECT_TRUE(near(w->second.targets, {1.0f})) << str(w->second.targets);
-    if (p.label == "X") EXPECT_TRUE(near(w->second.targets, {0.0f})) << str(w->second.targets);
+    if (p.label == "C") {
+      EXPECT_TRUE(sign_hand_test::same(w->second.targets, {1.0f})) << str(w->second.targets);
+    }
+    if (p.label == "X") {
+      EXPECT_TRUE(sign_hand_test::same(w->second.targets, {0.0f})) << str(w->second.targets);
+    }
     hand_expected.push_back(h->second.targets);
     wrist_expected.push_back(w->second.targets);
   }
@@ -136,7 +136,7 @@ TEST(ReplayEndToEnd, PosturesComeOutInOrderAndReachTheBoard) {
   auto dedup = [](std::vector<std::vector<float>> v) {
     std::vector<std::vector<float>> out;
     for (auto& x : v)
-      if (out.empty() || !near(out.back(), x)) out.push_back(x);
+      if (out.empty() || !sign_hand_test::same(out.back(), x)) out.push_back(x);
     return out;
   };
   EXPECT_TRUE(inOrder(dedup(hand_expected), distinctTargets(g.hand_received)))
