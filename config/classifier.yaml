@@ -22,3 +22,23 @@ rearm_moving_parts: 2        # ... when at least this many of palm + 5 fingertip
 queue_size: 500              # frames buffered on /hand_data_static
 status_period: 30.0          # s between status lines (counts of frames, drops, postures)
 verbose: true                # log each recognised posture
+
+# Dynamic gestures (thesis ch. 5; core/pipeline/gesture_spotter.h). Off unless a model is given:
+# then /hand_data_dynamic is spotted continuously with the ND-DTW model and gestures are
+# published with kind DYNAMIC on the same topics. The velocity routing uses static_max_speed:
+# frames at or above it are moving (dynamic), below it still (static).
+gesture_model_path: ""            # set by the launch files (arg gestures:=true): config/models/gestures.model
+gesture_rejection_gamma: -1.0     # < 0: the model's own (calibrated on validation signers, see README)
+gesture_sample_period: 0.2        # s between the frames a window is resampled to (thesis: 0.2 s, 30 frames)
+gesture_min_duration: 2.6         # s, shortest window tried (gestures take 4-6 s, still ends trimmed)
+gesture_max_duration: 6.6         # s, longest window tried (30 x 0.2 s plus margin)
+gesture_duration_step: 0.4        # s between the window lengths tried
+gesture_evaluate_period: 0.05     # s between evaluations (every 6th frame at 120 frames/s)
+gesture_min_moving_fraction: 0.5  # share of a window's frames that must move, else it is a static hold
+gesture_confirm_after: 0.8        # s a candidate must stay unbeaten before it is reported
+gesture_refractory_overlap: 0.4   # s a later gesture may overlap a reported one
+# A gesture such as "one" (5 -> 1 -> 5) holds a handshape for most of a second, which the static
+# path would report as a posture. With gestures on, each posture waits this long for a gesture
+# that contains it (then it is dropped as superseded) before it is published; 0 publishes at once.
+static_holdoff: 3.0
+source_done_topic: /leap_motion/replay_done  # latched true at the end of a recording: flush what waits

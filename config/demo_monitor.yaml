@@ -4,5 +4,6 @@ wrist_commands_topic: /wrist_motor_node/commands_written  # what wrist_motor_nod
 done_topic: /leap_motion/replay_done                 # latched true when the recording has been played
 drain_time: 1.5       # s to wait after the end of the recording before the summary
 line_timeout: 0.5     # s to wait for both motor commands before printing a posture's line anyway
+gesture_line_delay: 6.0  # s after a gesture report before its line, so the trajectory has played
 summary_file: ""      # also write the summary here (tests read it)
 exit_when_done: true  # shut the launch down after the summary

@@ -24,7 +24,7 @@ sim_sequence: ""              # labels to sign in order, space separated; "" = r
 
 # --- all sources ---
 frame_id: leap_hands          # header.frame_id: the Leap device frame (see msg/HandFrame.msg)
-publish_dynamic: false        # also publish every frame on /hand_data_dynamic (dynamic path)
+publish_dynamic: true         # also publish every frame on /hand_data_dynamic (the dynamic path, thesis Fig. 3.6)
 queue_size: 200               # publisher queue (frames)
 wait_for_subscribers: 0       # recordings: wait until this many nodes subscribe to /hand_data_static
 wait_timeout: 10.0            # s, then start anyway (with a warning)

@@ -9,6 +9,8 @@
   <arg name="set" default="digits"/>
   <!-- The classifier's model. -->
   <arg name="model" default="$(find sign_hand)/config/models/$(arg mode)_$(arg set).model"/>
+  <!-- Spot the dynamic gestures too (config/models/gestures.model). -->
+  <arg name="gestures" default="false"/>
   <!-- Serial devices of the hand board (five linear motors) and the wrist board (servo). -->
   <arg name="hand_port" default="/dev/ttyACM0"/>
   <arg name="wrist_port" default="/dev/ttyACM1"/>
@@ -22,6 +24,7 @@
     <arg name="set" value="$(arg set)"/>
     <arg name="source" value="leapc"/>
     <arg name="model" value="$(arg model)"/>
+    <arg name="gestures" value="$(arg gestures)"/>
     <arg name="emulate" value="$(arg emulate)"/>
     <arg name="hand_port" value="$(arg hand_port)"/>
     <arg name="wrist_port" value="$(arg wrist_port)"/>

@@ -23,6 +23,10 @@
   <arg name="sim_sequence" default=""/>
   <!-- The classifier's model file (config/models/<mode>_<set>.model by default). -->
   <arg name="model" default="$(find sign_hand)/config/models/$(arg mode)_$(arg set).model"/>
+  <!-- Dynamic gestures: spot them on /hand_data_dynamic with this ND-DTW model (postures then
+       wait config/classifier.yaml's static_holdoff for a gesture that contains them). -->
+  <arg name="gestures" default="false"/>
+  <arg name="gesture_model" default="$(find sign_hand)/config/models/gestures.model"/>
   <!-- Servo boards: emulate them on ptys, or use these serial devices. -->
   <arg name="emulate" default="true"/>
   <arg name="hand_port" default="/dev/ttyACM0"/>
@@ -56,6 +60,7 @@
   <node name="classifier" pkg="sign_hand" type="classifier_node" output="$(arg output)">
     <rosparam command="load" file="$(find sign_hand)/config/classifier.yaml"/>
     <param name="model_path" value="$(arg model)"/>
+    <param if="$(arg gestures)" name="gesture_model_path" value="$(arg gesture_model)"/>
   </node>
 
   <include file="$(find sign_hand)/launch/motors.launch">

@@ -3,16 +3,20 @@
      line per recognised posture, a summary at the end, then the launch ends by itself.
        roslaunch sign_hand replay.launch                  (datasets/demo_hri_digits.bag)
        roslaunch sign_hand replay.launch mode:=rri set:=letters   (datasets/demo_rri_letters.bag)
+       roslaunch sign_hand replay.launch gestures:=true   (datasets/demo_hri_mixed.bag: postures and gestures)
        roslaunch sign_hand replay.launch bag:=my.bag rate:=2
        roslaunch sign_hand replay.launch source:=simulator   (a simulated signer, forever) -->
 <launch>
   <!-- hri or rri, and digits or letters: pick the bundled bag and the model. -->
   <arg name="mode" default="hri"/>
   <arg name="set" default="digits"/>
+  <!-- Spot the dynamic gestures too (config/models/gestures.model); the default recording is
+       then the mixed one: digits and the ten gestures, pauses and meaningless movement. -->
+  <arg name="gestures" default="false"/>
   <!-- replay or simulator. -->
   <arg name="source" default="replay"/>
   <!-- The recording to replay, and its speed (1 = real time, 0 = as fast as possible). -->
-  <arg name="bag" default="$(find sign_hand)/datasets/demo_$(arg mode)_$(arg set).bag"/>
+  <arg name="bag" default="$(eval find('sign_hand') + '/datasets/demo_' + arg('mode') + '_' + ('mixed' if arg('gestures') else arg('set')) + '.bag')"/>
   <arg name="rate" default="1.0"/>
   <!-- The classifier's model. -->
   <arg name="model" default="$(find sign_hand)/config/models/$(arg mode)_$(arg set).model"/>
@@ -26,6 +30,7 @@
     <arg name="bag" value="$(arg bag)" if="$(eval source == 'replay')"/>
     <arg name="rate" value="$(arg rate)"/>
     <arg name="model" value="$(arg model)"/>
+    <arg name="gestures" value="$(arg gestures)"/>
     <arg name="emulate" value="true"/>
     <arg name="monitor" value="$(eval source == 'replay')"/>
     <arg name="summary_file" value="$(arg summary_file)"/>

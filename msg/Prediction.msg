@@ -2,6 +2,10 @@
 # /position_wrist, and consumed by hand_motor_node and wrist_motor_node.
 Header header             # stamp: the stamp of the HandFrame that completed the recognition
 int64 source_frame_id     # leap_frame_id of that frame (-1 for manual commands)
+# Dynamic gestures: the frames the gesture was matched over (as trimmed), first to last;
+# a gesture is reported after its last frame (0 for postures and manual commands).
+int64 first_frame_id
+int64 last_frame_id
 
 string label              # class name, e.g. "1", "A", "grab"; looked up in config/poses.yaml
 float32 confidence        # classifier probability (SVM) or similarity (DTW), 0..1

@@ -2,10 +2,12 @@
 # The main job: the bundled recordings through the whole ROS graph
 # (leap_motion_node -> classifier_node -> hand/wrist_motor_node -> emulated servo boards).
 # For each recording: one line per recognised posture (time, label, confidence, the finger and
-# wrist commands written to the serial port, latency), then a summary against the recording's
-# ground truth; at the end a table over all of them.
+# wrist commands written to the serial port, latency) and per spotted gesture (its frames and
+# the trajectory the motors played), then a summary against the recording's ground truth; at the
+# end a table over all of them.
 #
-#   ./scripts/demo.sh                     all four bundled recordings (HRI/RRI x digits/letters)
+#   ./scripts/demo.sh                     all five bundled recordings (HRI/RRI x digits/letters,
+#                                         and HRI digits mixed with the ten dynamic gestures)
 #   ./scripts/demo.sh mode:=rri set:=letters [rate:=2] [bag:=...]   one run, roslaunch arguments
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 sign_hand_setup
@@ -39,20 +41,33 @@ if [ $# -gt 0 ]; then
 fi
 
 status=0
-runs=("hri digits" "hri letters" "rri digits" "rri letters")
+runs=("hri digits" "hri letters" "rri digits" "rri letters" "hri mixed")
 for r in "${runs[@]}"; do
   set -- $r
-  run_one "$1_$2" mode:="$1" set:="$2" || status=1
+  if [ "$2" = mixed ]; then
+    run_one "$1_$2" mode:="$1" set:=digits gestures:=true || status=1
+  else
+    run_one "$1_$2" mode:="$1" set:="$2" || status=1
+  fi
 done
 
 echo
-printf '%-6s %-8s %9s %8s %9s %10s %12s %10s\n' mode set postures correct rejected accuracy "latency p50" "p99"
+printf '%-6s %-8s %9s %8s %9s %10s %12s %10s %9s %10s %8s\n' mode set postures correct rejected accuracy "latency p50" "p99" \
+  gestures precision recall
 for r in "${runs[@]}"; do
   set -- $r
   s="$out_dir/$1_$2.summary"
   [ -s "$s" ] || { printf '%-6s %-8s  (did not finish)\n' "$1" "$2"; continue; }
-  printf '%-6s %-8s %9s %8s %9s %9s%% %9s ms %7s ms\n' "$1" "$2" "$(field "$s" postures)" "$(field "$s" correct)" \
-    "$(field "$s" rejected)" "$(field "$s" accuracy_percent)" "$(field "$s" latency_median_ms)" "$(field "$s" latency_p99_ms)"
+  g="-" p="-" rc="-"
+  if [ -n "$(field "$s" gestures)" ]; then
+    g="$(field "$s" gestures_correct)/$(field "$s" gestures)"
+    p="$(field "$s" spotting_precision_percent)%"
+    rc="$(field "$s" spotting_recall_percent)%"
+  fi
+  printf '%-6s %-8s %9s %8s %9s %9s%% %9s ms %7s ms %9s %10s %8s\n' "$1" "$2" "$(field "$s" postures)" "$(field "$s" correct)" \
+    "$(field "$s" rejected)" "$(field "$s" accuracy_percent)" "$(field "$s" latency_median_ms)" "$(field "$s" latency_p99_ms)" \
+    "$g" "$p" "$rc"
 done
-echo "(full logs and summaries: $out_dir)"
+echo "(mixed: postures wait config/classifier.yaml's static_holdoff, 3 s, for a gesture that contains them;"
+echo " their latency includes it. Full logs and summaries: $out_dir)"
 exit $status

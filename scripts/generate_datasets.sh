@@ -64,6 +64,9 @@ if [ "$bundled" -eq 1 ]; then
   "$SIMULATE" session --mode hri --subject 12 --sequence A,B,C,F,I,L,U,X,Y --seed 8 --out "$DATA/demo_hri_letters.bag"
   "$SIMULATE" session --mode rri --subject 10 --sequence 0,1,2,3,4,5,6,7,8,9 --seed 9 --out "$DATA/demo_rri_digits.bag"
   "$SIMULATE" session --mode rri --subject 11 --sequence A,C,I,L,X,Y --seed 10 --out "$DATA/demo_rri_letters.bag"
+  # The mixed demo: digits and the ten dynamic gestures, with a pause and a meaningless
+  # movement, by an unseen signer (thesis ch. 5; launch with gestures:=true).
+  "$SIMULATE" session --mixed --mode hri --subject 14 --sequence 0,grab,1,click,2,one,3,four,idle,4,come,5,no,6,good,7,ok,idle,8,L,9,love,0 --seed 11 --out "$DATA/demo_hri_mixed.bag"
   "$SIMULATE" static --mode hri --subjects 1 --first-subject 10 --frames-per-position 8 --positions centre,up --seed 1 --out "$DATA/sample_hri.csv"
 fi
 sign_hand_log "datasets done"

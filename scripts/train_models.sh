@@ -5,6 +5,7 @@
 #   rri.model           all 16 RRI classes: 0-9 A C I L X Y
 #   <mode>_digits.model, <mode>_letters.model   one subset each, as the thesis' tables
 #   <mode>_all.model    links to <mode>.model    (the launch files' config/models/<mode>_<set>.model)
+#   gestures.model      the ten dynamic gestures (ND-DTW), for classifier_node's spotter
 # and reports the digits-only and letters-only figures of thesis Tables 4.5, 4.9, 4.13, 4.15
 # two ways: the separate subset model, and the full model scored on the subset's test samples.
 # Logs (pre-processing drops, per-class tables, confusion matrices) go to config/models/*.log.
@@ -80,3 +81,12 @@ done
 sign_hand_log "results (unseen test subjects; rejected samples count as wrong; block $block)"
 for r in "${results[@]}"; do echo "  $r"; done
 echo "  thesis SVM (Tables 4.5, 4.9, 4.13, 4.15): HRI digits 98.25 %, HRI letters 98.44 %, RRI digits 100 %, RRI letters 99.83 %"
+
+# The dynamic gestures (thesis 5.4.2): ND-DTW keeping every training sample as a template, the
+# rejection coefficient calibrated for live spotting on validation signers s20-s29 (README,
+# "Dynamic gestures"), tested on the unseen s10-s19 (Table 5.2's layout in the log).
+GTRAIN="$SIGN_HAND_WS/devel/lib/sign_hand/train_gestures"
+sign_hand_log "training the gesture model -> $MODELS/gestures.model"
+"$GTRAIN" --train "$DATA/gestures_train.csv" --test "$DATA/gestures_test.csv" --classifier dtw --templates all \
+  --gamma 1.5 --out "$MODELS/gestures.model" > "$MODELS/gestures.log"
+echo "  gestures (gestures.model, ND-DTW): $(value accuracy_percent "$MODELS/gestures.log") % of $(value n_test "$MODELS/gestures.log"), rejected $(value rejected "$MODELS/gestures.log"); thesis Table 5.2: ND-DTW 95 %, DHMM 97 %"

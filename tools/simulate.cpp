@@ -64,7 +64,8 @@ session   One subject (default 10: unseen by a s00-s09 training set) signs a seq
           --mixed: the signer also performs the dynamic gestures (all ten, or --gestures),
           pauses and moves without meaning (wandering, scratching); ground truth
           KIND_DYNAMIC for gestures, KIND_STATIC for postures, KIND_TRANSITION for the rest;
-          --sequence may then name gestures too, and the --csv label is the gesture's.
+          --sequence may then name gestures too, and the --csv label is the gesture's;
+          "idle" in it is a pause or a meaningless movement.
 gestures  Every subject performs every dynamic gesture of thesis 5.1 S times, recorded as
           the thesis did: 30 frames a sample, one every 0.2 s (every 24th device frame),
           starting a little before the gesture, with the device's faults. Frame file rows:
@@ -233,7 +234,7 @@ int runSession(int argc, char** argv) {
   } else {
     c.sequence = splitList(sequence);
     for (const auto& l : c.sequence)
-      if (!sim::hasPosture(c.mode, l) && !(a.has("--mixed") && sim::isGesture(l)))
+      if (!sim::hasPosture(c.mode, l) && !(a.has("--mixed") && (sim::isGesture(l) || l == sim::kIdleToken)))
         throw UsageError("option --sequence: unknown " + std::string(sim::modeName(c.mode)) + " posture '" + l + "'");
   }
   if (a.has("--duration") && sequence != "random") throw UsageError("--duration only goes with --sequence random");

@@ -19,17 +19,44 @@ ClassifierNode::ClassifierNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   rejection_threshold_ = pnh.param("rejection_threshold", -1.0);
   verbose_ = pnh.param("verbose", true);
 
+  gesture_model_path_ = pnh.param<std::string>("gesture_model_path", "");
+  spot_options_.validation = options_.validation;
+  spot_options_.moving_speed = options_.gate.max_speed;  // one threshold routes both ways
+  spot_options_.min_moving_fraction = pnh.param("gesture_min_moving_fraction", 0.5);
+  spot_options_.sample_period_s = pnh.param("gesture_sample_period", 0.2);
+  spot_options_.min_duration_s = pnh.param("gesture_min_duration", 2.6);
+  spot_options_.max_duration_s = pnh.param("gesture_max_duration", 6.6);
+  spot_options_.duration_step_s = pnh.param("gesture_duration_step", 0.4);
+  spot_options_.evaluate_period_s = pnh.param("gesture_evaluate_period", 0.05);
+  spot_options_.confirm_after_s = pnh.param("gesture_confirm_after", 0.8);
+  spot_options_.refractory_overlap_s = pnh.param("gesture_refractory_overlap", 0.4);
+  gesture_rejection_gamma_ = pnh.param("gesture_rejection_gamma", -1.0);
+  arbiter_options_.static_holdoff_s = pnh.param("static_holdoff", 3.0);
+
   hand_pub_ = nh.advertise<sign_hand::Prediction>("position_hand", 20);
   wrist_pub_ = nh.advertise<sign_hand::Prediction>("position_wrist", 20);
-  if (!loadModel()) {
+  const bool ok = loadModel();
+  const bool gesture_ok = loadGestureModel();
+  if (!ok || !gesture_ok) {
     retry_timer_ = nh.createWallTimer(ros::WallDuration(pnh.param("model_retry_period", 5.0)),
                                       [this](const ros::WallTimerEvent&) {
-                                        if (loadModel()) retry_timer_.stop();
+                                        const bool s = recogniser_ || loadModel();
+                                        const bool g = gesture_model_path_.empty() || spotter_ || loadGestureModel();
+                                        if (s && g) retry_timer_.stop();
                                       });
   }
-  // A deep queue: a burst of frames (replay at full speed) must not be dropped silently.
-  frames_sub_ = nh.subscribe("hand_data_static", pnh.param("queue_size", 500), &ClassifierNode::onFrame, this,
+  // Deep queues: a burst of frames (replay at full speed) must not be dropped silently. The
+  // dynamic subscription comes first, so a recording that waits for its static subscriber
+  // finds the dynamic one connected too.
+  const int queue = pnh.param("queue_size", 500);
+  if (!gesture_model_path_.empty())
+    dynamic_sub_ = nh.subscribe("hand_data_dynamic", queue, &ClassifierNode::onDynamicFrame, this,
+                                ros::TransportHints().tcpNoDelay());
+  frames_sub_ = nh.subscribe("hand_data_static", queue, &ClassifierNode::onFrame, this,
                              ros::TransportHints().tcpNoDelay());
+  if (!gesture_model_path_.empty())
+    done_sub_ = nh.subscribe(pnh.param<std::string>("source_done_topic", "/leap_motion/replay_done"), 1,
+                             &ClassifierNode::onSourceDone, this);
   status_timer_ = nh.createWallTimer(ros::WallDuration(pnh.param("status_period", 30.0)), &ClassifierNode::onStatusTimer, this);
 }
 
@@ -59,6 +86,31 @@ bool ClassifierNode::loadModel() {
   return true;
 }
 
+bool ClassifierNode::loadGestureModel() {
+  if (gesture_model_path_.empty()) {
+    ROS_INFO("classifier: no ~gesture_model_path: static postures only");
+    return true;
+  }
+  try {
+    auto model = std::make_shared<core::DtwClassifier>(
+        core::DtwClassifier::load(gesture_model_path_, core::ModelExpectation{core::kGestureFeatureName, core::kGestureFeatureDimension, {}, 0}));
+    if (gesture_rejection_gamma_ >= 0.0) model->setRejectionGamma(gesture_rejection_gamma_);
+    spotter_ = std::make_unique<core::GestureSpotter>(model, spot_options_);
+    arbiter_ = std::make_unique<core::RecognitionArbiter>(arbiter_options_);
+  } catch (const std::exception& e) {
+    ROS_ERROR("classifier: cannot use gesture model: %s (dynamic frames are dropped; retrying)", e.what());
+    return false;
+  }
+  const auto& m = spotter_->model();
+  std::string classes;
+  for (const auto& n : m.classNames()) classes += (classes.empty() ? "" : " ") + n;
+  ROS_INFO("classifier: gesture model %s (%s, %d templates, %d classes: %s); postures wait %.1f s for a gesture "
+           "that contains them",
+           gesture_model_path_.c_str(), core::DtwClassifier::kType, m.templateCount(), m.classCount(), classes.c_str(),
+           arbiter_options_.static_holdoff_s);
+  return true;
+}
+
 void ClassifierNode::onFrame(const sign_hand::HandFrame::ConstPtr& msg) {
   if (!recogniser_) {
     ++dropped_without_model_;
@@ -66,39 +118,109 @@ void ClassifierNode::onFrame(const sign_hand::HandFrame::ConstPtr& msg) {
                        static_cast<unsigned long>(dropped_without_model_));
     return;
   }
+  frame_id_ = msg->header.frame_id;
   fromMsg(*msg, frame_);
   const std::uint64_t defects_before = recogniser_->counters().defects.total();
   std::optional<core::RecognisedPosture> posture = recogniser_->process(frame_);
   if (recogniser_->counters().defects.total() != defects_before)
     ROS_WARN_THROTTLE(5.0, "classifier: dropping unusable frames (%s)", recogniser_->counters().defects.summary().c_str());
-  if (!posture) return;
+  if (arbiter_) {
+    if (posture) arbiter_->addPosture(*posture);
+    releasePostures(frame_.stamp);
+  } else if (posture) {
+    publishPosture(*posture);
+  }
+}
 
+void ClassifierNode::onDynamicFrame(const sign_hand::HandFrame::ConstPtr& msg) {
+  if (!spotter_) {
+    ++dynamic_dropped_without_model_;
+    return;
+  }
+  fromMsg(*msg, dynamic_frame_);
+  if (std::optional<core::SpottedGesture> g = spotter_->process(dynamic_frame_)) {
+    arbiter_->addGesture(*g);
+    publishGesture(*g);
+  }
+  releasePostures(dynamic_frame_.stamp);
+}
+
+void ClassifierNode::releasePostures(double now) {
+  for (const auto& p : arbiter_->release(now, spotter_->pending())) publishPosture(p);
+}
+
+void ClassifierNode::onSourceDone(const std_msgs::Bool::ConstPtr& done) {
+  if (!done->data || !spotter_) return;
+  if (std::optional<core::SpottedGesture> g = spotter_->flush()) {
+    arbiter_->addGesture(*g);
+    publishGesture(*g);
+  }
+  for (const auto& p : arbiter_->flush()) publishPosture(p);
+}
+
+void ClassifierNode::publishPosture(const core::RecognisedPosture& posture) {
   sign_hand::Prediction out;
-  out.header.stamp = msg->header.stamp;
-  out.header.frame_id = msg->header.frame_id;
-  out.source_frame_id = posture->frame_id;
-  out.label = posture->label;
-  out.confidence = static_cast<float>(posture->confidence);
+  out.header.stamp = ros::Time(posture.stamp);
+  out.header.frame_id = frame_id_;
+  out.source_frame_id = posture.frame_id;
+  out.label = posture.label;
+  out.confidence = static_cast<float>(posture.confidence);
   out.kind = sign_hand::Prediction::KIND_STATIC;
-  out.rejected = posture->rejected;
+  out.rejected = posture.rejected;
   hand_pub_.publish(out);
   wrist_pub_.publish(out);
   if (verbose_) {
-    if (posture->rejected) ROS_INFO("classifier: held posture rejected (confidence %.2f)", posture->confidence);
-    else ROS_INFO("classifier: posture %s (confidence %.2f)", posture->label.c_str(), posture->confidence);
+    if (posture.rejected) ROS_INFO("classifier: held posture rejected (confidence %.2f)", posture.confidence);
+    else ROS_INFO("classifier: posture %s (confidence %.2f)", posture.label.c_str(), posture.confidence);
   }
+}
+
+void ClassifierNode::publishGesture(const core::SpottedGesture& g) {
+  sign_hand::Prediction out;
+  out.header.stamp = ros::Time(g.reported_stamp);
+  out.header.frame_id = frame_id_;
+  out.source_frame_id = g.reported_frame_id;
+  out.first_frame_id = g.first_frame_id;
+  out.last_frame_id = g.last_frame_id;
+  out.label = g.label;
+  out.confidence = static_cast<float>(g.confidence);
+  out.kind = sign_hand::Prediction::KIND_DYNAMIC;
+  out.rejected = false;
+  hand_pub_.publish(out);
+  wrist_pub_.publish(out);
+  if (verbose_)
+    ROS_INFO("classifier: gesture %s (confidence %.2f, DTW distance %.3f of threshold %.3f, %.1f s)", g.label.c_str(),
+             g.confidence, g.distance, g.threshold, g.last_stamp - g.first_stamp);
 }
 
 std::string ClassifierNode::statusLine() const {
   if (!recogniser_) return "no model, " + std::to_string(dropped_without_model_) + " frames dropped";
   const auto& c = recogniser_->counters();
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "frames %lu, moving %lu, classified %lu (%lu below threshold), postures %lu, rejected %lu; dropped: %s",
-                static_cast<unsigned long>(c.frames), static_cast<unsigned long>(c.moving),
-                static_cast<unsigned long>(c.classified), static_cast<unsigned long>(c.rejected_answers),
-                static_cast<unsigned long>(c.events), static_cast<unsigned long>(c.rejected_events),
-                c.defects.summary().c_str());
-  return buf;
+  char buf[512];
+  int n = std::snprintf(buf, sizeof buf,
+                        "frames %lu, moving %lu, classified %lu (%lu below threshold), postures %lu, rejected %lu; "
+                        "dropped: %s",
+                        static_cast<unsigned long>(c.frames), static_cast<unsigned long>(c.moving),
+                        static_cast<unsigned long>(c.classified), static_cast<unsigned long>(c.rejected_answers),
+                        static_cast<unsigned long>(c.events), static_cast<unsigned long>(c.rejected_events),
+                        c.defects.summary().c_str());
+  std::string line(buf, static_cast<std::size_t>(std::max(0, std::min<int>(n, sizeof buf - 1))));
+  if (spotter_) {
+    const auto& d = spotter_->counters();
+    const auto& a = arbiter_->counters();
+    std::snprintf(buf, sizeof buf,
+                  "; dynamic: frames %lu, windows %lu (still %lu, dropped %lu, classified %lu, rejected %lu), "
+                  "gestures %lu, postures superseded by gestures %lu; dropped: %s",
+                  static_cast<unsigned long>(d.frames), static_cast<unsigned long>(d.windows),
+                  static_cast<unsigned long>(d.windows_still), static_cast<unsigned long>(d.windows_dropped),
+                  static_cast<unsigned long>(d.windows_classified), static_cast<unsigned long>(d.windows_rejected),
+                  static_cast<unsigned long>(d.gestures), static_cast<unsigned long>(a.postures_superseded),
+                  d.defects.summary().c_str());
+    line += buf;
+  } else if (dynamic_dropped_without_model_) {
+    line += "; dynamic frames dropped without a gesture model: " + std::to_string(dynamic_dropped_without_model_);
+  }
+  return line;
 }
 
 void ClassifierNode::onStatusTimer(const ros::WallTimerEvent&) { ROS_INFO("classifier: %s", statusLine().c_str()); }

@@ -1,15 +1,22 @@
-// classifier_node: /hand_data_static frames -> StaticPostureRecogniser -> one
-// sign_hand/Prediction per recognised (or held-but-rejected) posture on /position_hand and
-// /position_wrist. Parameters: config/classifier.yaml.
+// classifier_node: the recognition stage of thesis Fig. 3.6.
+//   /hand_data_static  -> StaticPostureRecogniser (SVM)  -> postures
+//   /hand_data_dynamic -> GestureSpotter (ND-DTW)         -> gestures   (when ~gesture_model_path is set)
+// Both paths feed RecognitionArbiter, which holds a posture back until no gesture contains it,
+// and the results go out as sign_hand/Prediction on /position_hand and /position_wrist
+// (kind STATIC or DYNAMIC). Parameters: config/classifier.yaml.
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <ros/ros.h>
+#include <std_msgs/Bool.h>
 
 #include "sign_hand/HandFrame.h"
+#include "sign_hand/pipeline/gesture_spotter.h"
 #include "sign_hand/pipeline/static_posture_recogniser.h"
+#include "sign_hand/postprocess/recognition_arbiter.h"
 
 namespace sign_hand {
 
@@ -19,10 +26,17 @@ class ClassifierNode {
   ~ClassifierNode();
 
  private:
-  // Loads (or re-loads) the model; on failure the node stays up, drops frames (counted) and
+  // Loads (or re-loads) the models; on failure the node stays up, drops frames (counted) and
   // retries every ~model_retry_period, so fixing the file on disk is enough.
   bool loadModel();
+  bool loadGestureModel();
   void onFrame(const sign_hand::HandFrame::ConstPtr& msg);
+  void onDynamicFrame(const sign_hand::HandFrame::ConstPtr& msg);
+  void publishPosture(const core::RecognisedPosture& posture);
+  void publishGesture(const core::SpottedGesture& gesture);
+  void releasePostures(double now);
+  // The recording has been played: report what still waits (a pending gesture, held postures).
+  void onSourceDone(const std_msgs::Bool::ConstPtr& done);
   void onStatusTimer(const ros::WallTimerEvent&);
   std::string statusLine() const;
 
@@ -32,12 +46,25 @@ class ClassifierNode {
   std::unique_ptr<core::StaticPostureRecogniser> recogniser_;
   core::HandFrame frame_;  // reused: the callback does not allocate per frame
 
+  // Dynamic path (off when gesture_model_path_ is empty).
+  std::string gesture_model_path_;
+  core::GestureSpotterOptions spot_options_;
+  double gesture_rejection_gamma_ = -1.0;  // < 0: the model's own
+  std::unique_ptr<core::GestureSpotter> spotter_;
+  core::HandFrame dynamic_frame_;
+  std::unique_ptr<core::RecognitionArbiter> arbiter_;
+  core::ArbiterOptions arbiter_options_;
+  std::string frame_id_;  // header.frame_id of the frames (for released postures)
+
   ros::Subscriber frames_sub_;
+  ros::Subscriber dynamic_sub_;
+  ros::Subscriber done_sub_;
   ros::Publisher hand_pub_;
   ros::Publisher wrist_pub_;
   ros::WallTimer status_timer_;
   ros::WallTimer retry_timer_;
   std::uint64_t dropped_without_model_ = 0;
+  std::uint64_t dynamic_dropped_without_model_ = 0;
   bool verbose_ = true;
 };
 

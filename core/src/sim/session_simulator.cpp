@@ -25,7 +25,7 @@ void checkRange(const char* name, double lo, double hi) {
 SessionSimulator::SessionSimulator(const HandModel& model, const SessionConfig& config)
     : model_(model), config_(config), solver_(model) {
   for (const auto& label : config_.sequence)  // throws if unknown
-    if (config_.gestures.empty() || !isGesture(label)) postureSpec(config_.mode, label);
+    if (config_.gestures.empty() || !(isGesture(label) || label == kIdleToken)) postureSpec(config_.mode, label);
   for (const auto& name : config_.gestures) gestureSpec(name);
   if (!(config_.gesture_share >= 0.0 && config_.idle_share >= 0.0 &&
         config_.gesture_share + config_.idle_share <= 1.0))
@@ -163,6 +163,10 @@ void SessionSimulator::startMixedSegment() {
   std::string label;
   if (!config_.sequence.empty()) {
     label = config_.sequence[sequence_pos_++];
+    if (label == kIdleToken) {
+      pushIdle();
+      return;
+    }
   } else {
     const double u = rng_.uniform();
     if (u < config_.gesture_share) {

@@ -34,6 +34,9 @@ struct GroundTruthSpan {
   double first_stamp_s = 0.0;       // stamp of first_frame_id's frame
 };
 
+// A mixed session's sequence entry meaning "pause or move without meaning" (KIND_TRANSITION).
+constexpr const char* kIdleToken = "idle";
+
 struct SessionConfig {
   Mode mode = Mode::kHri;
   std::uint64_t seed = 7;
@@ -58,6 +61,7 @@ struct SessionConfig {
   // wanders while the fingers scratch or fidget) - both KIND_TRANSITION. `sequence` may then
   // name gestures too; a random session picks a gesture with gesture_share, a pause or
   // fidget with idle_share, else a posture. Empty (the default): postures only, as before.
+  // In a mixed session's sequence, kIdleToken ("idle") stands for a pause or a fidget.
   std::vector<std::string> gestures;
   double gesture_share = 0.4;
   double idle_share = 0.2;

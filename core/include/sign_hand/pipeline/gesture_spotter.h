@@ -1,0 +1,140 @@
+// Continuous dynamic-gesture spotting on the live stream (thesis 5.5, then beyond it).
+//
+// The thesis buffers 30 frames, classifies the block if every frame is valid and moving, and
+// throws it away otherwise: a gesture is found only if it happens to line up with a block.
+// Here a gesture is found wherever it starts:
+//
+//   every frame      validate, 21-D feature (gesture_feature.h), moving? (velocity routing:
+//                    some part at or above 10 mm/s, the complement of the static gate),
+//                    into a history of the last max_duration_s
+//   every evaluate_period_s (default 0.05 s, i.e. every 6th frame at 120 frames/s):
+//                    for every window length D in [min_duration_s, max_duration_s] ending
+//                    now, resample the history the thesis' way (one frame every
+//                    sample_period_s = 0.2 s), require a share of moving frames, apply the
+//                    thesis 5.2 pre-processing (invalid ends, interpolation, trimming of
+//                    still ends, > 30 % trimmed drops, hand up), and ask the ND-DTW model
+//   candidates       a window whose DTW distance is within its class threshold; its score is
+//                    distance / threshold (< 1)
+//   post-processing  overlapping candidates compete; the best (lowest score) is reported once
+//                    no better overlapping candidate has come for confirm_after_s and every
+//                    window starting with it, up to max_duration_s, has been tried; windows
+//                    that start before the end of a reported gesture are ignored afterwards:
+//                    one report per gesture, wherever it began.
+//
+// Idle hands (held postures, a lowered hand) never reach the classifier (not moving); movement
+// that means nothing (fidgeting, wandering) is rejected by the DTW's per-class thresholds.
+//
+// Work per frame: one history push (allocation-free once the ring is full) and, on an
+// evaluation frame, a few dozen DTW matches of ~6 x 21 smoothed frames (a few µs each):
+// well within one frame period (tools/bench_spotter measures it).
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sign_hand/dynamic/dtw_classifier.h"
+#include "sign_hand/dynamic/gesture_preprocess.h"
+#include "sign_hand/frame.h"
+#include "sign_hand/preprocess/frame_validation.h"
+
+namespace sign_hand::core {
+
+struct GestureSpotterOptions {
+  ValidationOptions validation;
+  double moving_speed = 0.010;        // m/s: a frame moves when a part is this fast (thesis 10 mm/s)
+  double min_moving_fraction = 0.5;   // of a window's resampled usable frames, after trimming
+  double sample_period_s = 0.2;       // the thesis' recording step (5 frames per second)
+  double min_duration_s = 2.6;        // shortest window tried (gestures take 4-6 s; trimmed ~3+)
+  double max_duration_s = 6.6;        // longest window tried (30 frames x 0.2 s plus margin)
+  double duration_step_s = 0.4;       // window lengths tried: min, min + step, ..., max
+  double evaluate_period_s = 0.05;    // how often windows ending at the newest frame are tried
+  double confirm_after_s = 0.8;       // a candidate is reported after this long unbeaten
+  double max_gap_s = 0.1;             // a resampled instant with no frame this close is invalid
+  double refractory_overlap_s = 0.4;  // a later window may overlap a reported one by this much
+  GesturePreprocessOptions preprocess;
+};
+
+struct SpottedGesture {
+  std::string label;
+  int label_index = -1;
+  double distance = 0.0;
+  double threshold = 0.0;
+  double confidence = 0.0;     // DtwPrediction::confidence: 1 perfect, 0.5 at the threshold
+  double score = 0.0;          // distance / threshold (lower is better; < 1)
+  std::int64_t first_frame_id = 0;  // the gesture as trimmed
+  std::int64_t last_frame_id = 0;
+  double first_stamp = 0.0, last_stamp = 0.0;
+  std::int64_t reported_frame_id = 0;  // the frame whose arrival completed the report
+  double reported_stamp = 0.0;
+};
+
+struct GestureSpotterCounters {
+  std::uint64_t frames = 0;              // offered
+  DefectCounter defects;                 // unusable frames (kept in the history as gaps)
+  std::uint64_t moving = 0;              // usable frames at or above moving_speed
+  std::uint64_t evaluations = 0;         // evaluation instants
+  std::uint64_t windows = 0;             // windows built
+  std::uint64_t windows_still = 0;       // refused: too few moving frames (static side's)
+  std::uint64_t windows_dropped = 0;     // refused by the 5.2 pre-processing
+  std::uint64_t windows_classified = 0;  // given to the DTW
+  std::uint64_t windows_rejected = 0;    // of those, beyond every class threshold
+  std::uint64_t candidates = 0;          // within a class threshold
+  std::uint64_t gestures = 0;            // reported
+  std::uint64_t pending_at_end = 0;      // a candidate still unconfirmed when flush() was called
+};
+
+class GestureSpotter {
+ public:
+  // Throws std::invalid_argument for an untrained model, a model of another feature than
+  // the 21-D gesture feature, or options out of range.
+  GestureSpotter(std::shared_ptr<const DtwClassifier> model, const GestureSpotterOptions& options);
+
+  // One frame of the stream, in order. Returns the gesture this frame's arrival confirmed, if
+  // any. A frame that goes back in time restarts the history (counted as time_backwards).
+  std::optional<SpottedGesture> process(const HandFrame& frame);
+  // The stream has ended: reports the candidate still waiting for confirmation, if any
+  // (a gesture in progress that never completed is not a candidate and is not reported).
+  std::optional<SpottedGesture> flush();
+  void reset();
+
+  const DtwClassifier& model() const { return *model_; }
+  const GestureSpotterOptions& options() const { return options_; }
+  const GestureSpotterCounters& counters() const { return counters_; }
+  // The pending (best unconfirmed) candidate, for diagnostics.
+  const std::optional<SpottedGesture>& pending() const { return pending_; }
+
+ private:
+  struct Entry {
+    std::int64_t frame_id = 0;
+    double stamp = 0.0;
+    bool usable = false;
+    bool moving = false;
+    std::array<double, kGestureFeatureDimension> feature{};
+  };
+  void evaluate(const Entry& newest);
+  // Builds the resampled window [t_end - duration, t_end]; false if it has no usable frame.
+  bool buildWindow(double t_end, double duration);
+  std::optional<SpottedGesture> classifyWindow();
+  std::optional<SpottedGesture> confirm(const Entry& newest);
+
+  std::shared_ptr<const DtwClassifier> model_;
+  GestureSpotterOptions options_;
+  StreamOrder order_;
+  std::deque<Entry> history_;
+  double last_evaluation_ = -1e300;
+  double reported_until_ = -1e300;  // stamp of the end of the last reported gesture
+  std::optional<SpottedGesture> pending_;
+  double pending_since_ = 0.0;  // stamp at which pending_ was last improved
+  // Scratch, reused across evaluations.
+  std::vector<const Entry*> window_entries_;
+  RawGesture raw_;
+  TimeSeries series_;
+  DtwWorkspace workspace_;
+  GestureSpotterCounters counters_;
+};
+
+}  // namespace sign_hand::core

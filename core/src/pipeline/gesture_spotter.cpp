@@ -1,0 +1,240 @@
+#include "sign_hand/pipeline/gesture_spotter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "sign_hand/dynamic/gesture_feature.h"
+#include "sign_hand/preprocess/static_gate.h"
+
+namespace sign_hand::core {
+
+namespace {
+
+void require(bool ok, const char* what) {
+  if (!ok) throw std::invalid_argument(std::string("GestureSpotter: ") + what);
+}
+
+// Two windows overlap by more than `slack` seconds.
+bool overlaps(const SpottedGesture& a, const SpottedGesture& b, double slack) {
+  return std::min(a.last_stamp, b.last_stamp) - std::max(a.first_stamp, b.first_stamp) > slack;
+}
+
+}  // namespace
+
+GestureSpotter::GestureSpotter(std::shared_ptr<const DtwClassifier> model, const GestureSpotterOptions& options)
+    : model_(std::move(model)), options_(options) {
+  require(model_ && model_->trained(), "the DTW model is not trained");
+  require(model_->featureName() == kGestureFeatureName && model_->featureDimension() == kGestureFeatureDimension,
+          ("the model's feature is '" + (model_ ? model_->featureName() : std::string()) + "', expected " +
+           kGestureFeatureName)
+              .c_str());
+  const auto& o = options_;
+  require(o.moving_speed >= 0.0, "moving_speed < 0");
+  require(o.min_moving_fraction >= 0.0 && o.min_moving_fraction <= 1.0, "min_moving_fraction outside 0..1");
+  require(o.sample_period_s > 0.0, "sample_period_s <= 0");
+  require(o.min_duration_s >= 2.0 * o.sample_period_s, "min_duration_s shorter than two samples");
+  require(o.max_duration_s >= o.min_duration_s, "max_duration_s < min_duration_s");
+  require(o.duration_step_s > 0.0, "duration_step_s <= 0");
+  require(o.evaluate_period_s >= 0.0, "evaluate_period_s < 0");
+  require(o.confirm_after_s >= 0.0, "confirm_after_s < 0");
+  require(o.max_gap_s > 0.0, "max_gap_s <= 0");
+  const int max_samples = static_cast<int>(std::floor(o.max_duration_s / o.sample_period_s + 1e-9)) + 1;
+  window_entries_.reserve(max_samples);
+  raw_.features = TimeSeries(0, kGestureFeatureDimension);
+  raw_.features.data.reserve(static_cast<std::size_t>(max_samples) * kGestureFeatureDimension);
+  raw_.defects.reserve(max_samples);
+}
+
+void GestureSpotter::reset() {
+  history_.clear();
+  order_.reset();
+  last_evaluation_ = -1e300;
+  reported_until_ = -1e300;
+  pending_.reset();
+}
+
+std::optional<SpottedGesture> GestureSpotter::process(const HandFrame& frame) {
+  ++counters_.frames;
+  if (!order_.accept(frame)) {
+    // Time went backwards (a replay restarted): what came before cannot form a gesture with
+    // what follows. A pending candidate was complete, so it is still worth reporting.
+    counters_.defects.add(FrameDefect::kTimeBackwards);
+    std::optional<SpottedGesture> out = flush();
+    history_.clear();
+    last_evaluation_ = -1e300;
+    reported_until_ = -1e300;
+    return out;
+  }
+  Entry e;
+  e.frame_id = frame.frame_id;
+  e.stamp = frame.stamp;
+  const FrameDefect defect = validateFrame(frame, options_.validation);
+  if (defect != FrameDefect::kNone) {
+    counters_.defects.add(defect);
+  } else {
+    e.usable = true;
+    gestureFeature(frame, e.feature.data());
+    e.moving = StaticGate::maxSpeed(frame) >= options_.moving_speed;
+    if (e.moving) ++counters_.moving;
+  }
+  // The oldest window needs max_duration_s plus the gap tolerance of its first instant.
+  while (!history_.empty() && history_.front().stamp < e.stamp - options_.max_duration_s - options_.max_gap_s)
+    history_.pop_front();
+  history_.push_back(e);
+
+  if (e.stamp - last_evaluation_ >= options_.evaluate_period_s) {
+    last_evaluation_ = e.stamp;
+    evaluate(history_.back());
+  }
+  return confirm(history_.back());
+}
+
+std::optional<SpottedGesture> GestureSpotter::flush() {
+  if (!pending_) return std::nullopt;
+  ++counters_.pending_at_end;
+  SpottedGesture out = *pending_;
+  pending_.reset();
+  if (!history_.empty()) {
+    out.reported_frame_id = history_.back().frame_id;
+    out.reported_stamp = history_.back().stamp;
+  }
+  reported_until_ = out.last_stamp;
+  ++counters_.gestures;
+  return out;
+}
+
+void GestureSpotter::evaluate(const Entry& newest) {
+  ++counters_.evaluations;
+  const double span = newest.stamp - history_.front().stamp;
+  for (double d = options_.min_duration_s; d <= options_.max_duration_s + 1e-9; d += options_.duration_step_s) {
+    if (d > span + options_.max_gap_s) break;  // not enough history yet
+    if (!buildWindow(newest.stamp, d)) continue;
+    std::optional<SpottedGesture> c = classifyWindow();
+    if (!c) continue;
+    ++counters_.candidates;
+    // Windows reaching back into a reported gesture would report it (or its tail) again.
+    if (c->first_stamp < reported_until_ - options_.refractory_overlap_s) continue;
+    if (pending_ && !overlaps(*pending_, *c, 0.0)) {
+      // A separate gesture while another waits: the waiting one is complete (c lies after it).
+      continue;  // confirm() reports pending_ first; c is found again at the next evaluation
+    }
+    if (!pending_ || c->score < pending_->score) {
+      pending_ = *c;
+      pending_since_ = newest.stamp;
+    }
+  }
+}
+
+bool GestureSpotter::buildWindow(double t_end, double duration) {
+  ++counters_.windows;
+  const double dt = options_.sample_period_s;
+  const int n = static_cast<int>(std::floor(duration / dt + 1e-9)) + 1;
+  const double t0 = t_end - (n - 1) * dt;
+  window_entries_.clear();
+  // History is in time order: walk it once, keeping for each instant the nearest frame.
+  std::size_t i = 0;
+  for (int k = 0; k < n; ++k) {
+    const double t = t0 + k * dt;
+    while (i + 1 < history_.size() && history_[i + 1].stamp <= t) ++i;
+    const Entry* best = &history_[i];
+    if (i + 1 < history_.size() && std::abs(history_[i + 1].stamp - t) < std::abs(best->stamp - t))
+      best = &history_[i + 1];
+    window_entries_.push_back(std::abs(best->stamp - t) <= options_.max_gap_s ? best : nullptr);
+  }
+  raw_.features.data.clear();
+  raw_.defects.clear();
+  bool any = false;
+  for (const Entry* e : window_entries_) {
+    if (e && e->usable) {
+      raw_.features.append(e->feature.data());
+      raw_.defects.push_back(FrameDefect::kNone);
+      any = true;
+    } else {
+      static const std::array<double, kGestureFeatureDimension> kZero{};
+      raw_.features.append(kZero.data());
+      raw_.defects.push_back(FrameDefect::kNotValid);  // no frame near the instant, or unusable
+    }
+  }
+  return any;
+}
+
+std::optional<SpottedGesture> GestureSpotter::classifyWindow() {
+  const auto& o = options_.preprocess;
+  // The thesis 5.2 rules one by one (as preprocessGesture), keeping track of which resampled
+  // instants survive, so the reported gesture can say which frames it spans.
+  int first = 0, last = raw_.length() - 1;
+  while (first <= last && !raw_.usable(first)) ++first;
+  while (last >= first && !raw_.usable(last)) --last;
+  GestureCheck c = dropInvalidEnds(&raw_);
+  if (c.ok()) c = interpolateInvalidRuns(&raw_, o.max_interior_invalid_run);
+  if (!c.ok()) {
+    ++counters_.windows_dropped;
+    return std::nullopt;
+  }
+  series_ = raw_.features;  // copy into reused capacity
+  int trimmed_front = 0, trimmed_back = 0;
+  c = trimMotionless(&series_, o.trim, &trimmed_front, &trimmed_back);
+  if (c.ok()) c = checkMinLength(series_, o.min_length);
+  if (c.ok() && o.check_hand_up) c = checkHandUp(series_, o.hand_up);
+  if (!c.ok()) {
+    ++counters_.windows_dropped;
+    return std::nullopt;
+  }
+  first += trimmed_front;
+  last -= trimmed_back;
+  // Velocity routing: a window of mostly still frames belongs to the static side.
+  int usable = 0, moving = 0;
+  for (int k = first; k <= last; ++k) {
+    const Entry* e = window_entries_[k];
+    if (!e || !e->usable) continue;
+    ++usable;
+    if (e->moving) ++moving;
+  }
+  if (usable == 0 || moving < options_.min_moving_fraction * usable) {
+    ++counters_.windows_still;
+    return std::nullopt;
+  }
+  ++counters_.windows_classified;
+  const DtwPrediction p = model_->predict(series_, &workspace_);
+  if (p.rejected || p.label < 0) {
+    ++counters_.windows_rejected;
+    return std::nullopt;
+  }
+  // The nearest real frames to the first and last kept instants.
+  const Entry* a = nullptr;
+  const Entry* b = nullptr;
+  for (int k = first; k <= last && !a; ++k) a = window_entries_[k];
+  for (int k = last; k >= first && !b; --k) b = window_entries_[k];
+  if (!a || !b) return std::nullopt;
+  SpottedGesture g;
+  g.label_index = p.label;
+  g.label = model_->classNames()[p.label];
+  g.distance = p.distance;
+  g.threshold = p.threshold;
+  g.confidence = p.confidence;
+  g.score = p.threshold > 0.0 ? p.distance / p.threshold : 0.0;
+  g.first_frame_id = a->frame_id;
+  g.first_stamp = a->stamp;
+  g.last_frame_id = b->frame_id;
+  g.last_stamp = b->stamp;
+  return g;
+}
+
+std::optional<SpottedGesture> GestureSpotter::confirm(const Entry& newest) {
+  if (!pending_) return std::nullopt;
+  if (newest.stamp - pending_since_ < options_.confirm_after_s) return std::nullopt;
+  // Every window that could start where the candidate starts, up to the longest gesture,
+  // must have had its chance: a good match of the first part of a gesture is otherwise
+  // reported before the whole of it has been seen (and the rest reported again).
+  if (newest.stamp - pending_->first_stamp < options_.max_duration_s) return std::nullopt;
+  SpottedGesture out = *pending_;
+  pending_.reset();
+  out.reported_frame_id = newest.frame_id;
+  out.reported_stamp = newest.stamp;
+  reported_until_ = out.last_stamp;
+  ++counters_.gestures;
+  return out;
+}
+
+}  // namespace sign_hand::core
