@@ -162,16 +162,16 @@ int main(int argc, char** argv) {
           spot_max_us = std::max(spot_max_us, us);
           ++spot_frames;
           if (g) {
-            arbiter.addGesture(*g);
+            for (const auto& p : arbiter.addGesture(*g)) events.push_back({p.frame_id, p.label, p.rejected});
             report(*g);
           }
-          for (const auto& p : arbiter.release(f.stamp, spotter->pending()))
+          for (const auto& p : arbiter.release(f.stamp, spotter->pending(), spotter->matchingFrom()))
             events.push_back({p.frame_id, p.label, p.rejected});
         }
       }
       if (spotter) {
         if (auto g = spotter->flush()) {
-          arbiter.addGesture(*g);
+          for (const auto& p : arbiter.addGesture(*g)) events.push_back({p.frame_id, p.label, p.rejected});
           report(*g);
         }
         for (const auto& p : arbiter.flush()) events.push_back({p.frame_id, p.label, p.rejected});

@@ -139,20 +139,20 @@ void ClassifierNode::onDynamicFrame(const sign_hand::HandFrame::ConstPtr& msg) {
   }
   fromMsg(*msg, dynamic_frame_);
   if (std::optional<core::SpottedGesture> g = spotter_->process(dynamic_frame_)) {
-    arbiter_->addGesture(*g);
+    for (const auto& p : arbiter_->addGesture(*g)) publishPosture(p);
     publishGesture(*g);
   }
   releasePostures(dynamic_frame_.stamp);
 }
 
 void ClassifierNode::releasePostures(double now) {
-  for (const auto& p : arbiter_->release(now, spotter_->pending())) publishPosture(p);
+  for (const auto& p : arbiter_->release(now, spotter_->pending(), spotter_->matchingFrom())) publishPosture(p);
 }
 
 void ClassifierNode::onSourceDone(const std_msgs::Bool::ConstPtr& done) {
   if (!done->data || !spotter_) return;
   if (std::optional<core::SpottedGesture> g = spotter_->flush()) {
-    arbiter_->addGesture(*g);
+    for (const auto& p : arbiter_->addGesture(*g)) publishPosture(p);
     publishGesture(*g);
   }
   for (const auto& p : arbiter_->flush()) publishPosture(p);

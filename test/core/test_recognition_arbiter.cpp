@@ -48,12 +48,23 @@ TEST(RecognitionArbiter, APostureWaitsForTheHoldoffThenPasses) {
 
 TEST(RecognitionArbiter, AGestureSupersedesThePosturesInsideIt) {
   RecognitionArbiter a(ArbiterOptions{3.0, 0.3});
-  a.addPosture(posture("5", 9.0, 1));    // before the gesture (slack 0.3 s): kept
+  a.addPosture(posture("5", 9.0, 1));    // before the gesture (slack 0.3 s): goes out first
   a.addPosture(posture("1", 11.5, 2));   // the handshape "one" passes through: dropped
   a.addPosture(posture("5", 14.1, 3));   // within the slack after its end: dropped
-  a.addGesture(gesture("one", 10.0, 14.0));
+  a.addPosture(posture("7", 15.0, 4));   // after it: waits on
+  EXPECT_EQ(labels(a.addGesture(gesture("one", 10.0, 14.0))), (std::vector<std::string>{"5"}));
   EXPECT_EQ(a.counters().postures_superseded, 2u);
-  EXPECT_EQ(labels(a.release(20.0, std::nullopt)), (std::vector<std::string>{"5"}));
+  EXPECT_EQ(labels(a.release(20.0, std::nullopt)), (std::vector<std::string>{"7"}));
+}
+
+TEST(RecognitionArbiter, MovementStillBeingMatchedKeepsThePosturesInsideItWaiting) {
+  RecognitionArbiter a(ArbiterOptions{3.0, 0.3});
+  a.addPosture(posture("9", 12.0, 1));
+  // The spotter is matching windows that start at 11.0 s: "9" may be a gesture's handshape.
+  EXPECT_TRUE(a.release(16.0, std::nullopt, 11.0).empty());
+  // Its windows now start after the posture (plus slack): the posture was not in a gesture.
+  EXPECT_TRUE(a.release(16.1, std::nullopt, 12.2).empty());
+  EXPECT_EQ(labels(a.release(16.2, std::nullopt, 12.4)), (std::vector<std::string>{"9"}));
 }
 
 TEST(RecognitionArbiter, APendingGestureCandidateKeepsPosturesInsideItWaiting) {

@@ -52,6 +52,7 @@ void GestureSpotter::reset() {
   last_evaluation_ = -1e300;
   reported_until_ = -1e300;
   pending_.reset();
+  matching_from_ = std::numeric_limits<double>::infinity();
 }
 
 std::optional<SpottedGesture> GestureSpotter::process(const HandFrame& frame) {
@@ -64,6 +65,7 @@ std::optional<SpottedGesture> GestureSpotter::process(const HandFrame& frame) {
     history_.clear();
     last_evaluation_ = -1e300;
     reported_until_ = -1e300;
+    matching_from_ = std::numeric_limits<double>::infinity();
     return out;
   }
   Entry e;
@@ -106,6 +108,7 @@ std::optional<SpottedGesture> GestureSpotter::flush() {
 
 void GestureSpotter::evaluate(const Entry& newest) {
   ++counters_.evaluations;
+  matching_from_ = std::numeric_limits<double>::infinity();
   const double span = newest.stamp - history_.front().stamp;
   for (double d = options_.min_duration_s; d <= options_.max_duration_s + 1e-9; d += options_.duration_step_s) {
     if (d > span + options_.max_gap_s) break;  // not enough history yet
@@ -196,6 +199,7 @@ std::optional<SpottedGesture> GestureSpotter::classifyWindow() {
     return std::nullopt;
   }
   ++counters_.windows_classified;
+  if (const Entry* start = window_entries_[first]) matching_from_ = std::min(matching_from_, start->stamp);
   const DtwPrediction p = model_->predict(series_, &workspace_);
   if (p.rejected || p.label < 0) {
     ++counters_.windows_rejected;

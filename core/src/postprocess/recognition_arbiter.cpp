@@ -18,23 +18,31 @@ void RecognitionArbiter::addPosture(const RecognisedPosture& posture) {
   queue_.push_back(posture);
 }
 
-void RecognitionArbiter::addGesture(const SpottedGesture& gesture) {
+std::vector<RecognisedPosture> RecognitionArbiter::addGesture(const SpottedGesture& gesture) {
+  std::vector<RecognisedPosture> before;
   for (auto it = queue_.begin(); it != queue_.end();) {
     if (covers(gesture, *it)) {
       ++counters_.postures_superseded;
+      it = queue_.erase(it);
+    } else if (it->stamp < gesture.first_stamp) {
+      before.push_back(*it);
       it = queue_.erase(it);
     } else {
       ++it;
     }
   }
+  counters_.postures_released += before.size();
+  return before;
 }
 
-std::vector<RecognisedPosture> RecognitionArbiter::release(double now, const std::optional<SpottedGesture>& pending) {
+std::vector<RecognisedPosture> RecognitionArbiter::release(double now, const std::optional<SpottedGesture>& pending,
+                                                           double matching_from) {
   std::vector<RecognisedPosture> out;
   while (!queue_.empty()) {
     const RecognisedPosture& p = queue_.front();
     if (now - p.stamp < options_.static_holdoff_s) break;
     if (pending && covers(*pending, p)) break;  // keep the order: later ones wait too
+    if (p.stamp + options_.slack_s >= matching_from) break;
     out.push_back(p);
     queue_.pop_front();
   }

@@ -31,6 +31,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -104,8 +105,12 @@ class GestureSpotter {
   const DtwClassifier& model() const { return *model_; }
   const GestureSpotterOptions& options() const { return options_; }
   const GestureSpotterCounters& counters() const { return counters_; }
-  // The pending (best unconfirmed) candidate, for diagnostics.
+  // The pending (best unconfirmed) candidate.
   const std::optional<SpottedGesture>& pending() const { return pending_; }
+  // The earliest start (stamp) of the windows the latest evaluation gave to the DTW (moving
+  // enough, passing pre-processing), accepted or not; +inf if none. Anything after it lies in
+  // movement that is still being matched against the gestures.
+  double matchingFrom() const { return matching_from_; }
 
  private:
   struct Entry {
@@ -129,6 +134,7 @@ class GestureSpotter {
   double reported_until_ = -1e300;  // stamp of the end of the last reported gesture
   std::optional<SpottedGesture> pending_;
   double pending_since_ = 0.0;  // stamp at which pending_ was last improved
+  double matching_from_ = std::numeric_limits<double>::infinity();
   // Scratch, reused across evaluations.
   std::vector<const Entry*> window_entries_;
   RawGesture raw_;
