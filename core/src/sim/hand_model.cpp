@@ -94,18 +94,25 @@ HandModel HandModel::fromXml(const std::string& xml, const std::string& source_n
       parent = carpal->child_link_name;
     }
     for (int d = 0; d < kDofCount; ++d) {
-      const std::string jn = f == static_cast<int>(FingerType::kThumb)
-                                 ? std::string(kThumbJoints[d])
-                                 : name + "_" + kLongFingerJoints[d];
-      auto j = reader.joint(jn, urdf::Joint::REVOLUTE);
+      const std::string jn = dofJointName(f, d);
+      // A hand that lacks a degree of freedom (the robot hand's finger abduction and thumb
+      // opposition) has a fixed joint there: it keeps its origin and its angle stays 0.
+      urdf::JointConstSharedPtr j = model->getJoint(jn);
+      const bool fixed = j && j->type == urdf::Joint::FIXED;
+      if (!fixed) j = reader.joint(jn, urdf::Joint::REVOLUTE);
       reader.expectParent(j, parent);
+      c.origin[d] = toIsometry(j->parent_to_joint_origin_transform);
+      parent = j->child_link_name;
+      if (fixed) {
+        c.axis[d] = Vec3::UnitZ();
+        c.limits[d] = {0.0, 0.0};
+        continue;
+      }
       if (!j->limits) throw HandModelError(source_name + ": joint '" + jn + "' has no <limit>");
       Vec3 axis(j->axis.x, j->axis.y, j->axis.z);
       if (axis.norm() < 1e-9) throw HandModelError(source_name + ": joint '" + jn + "' has a zero axis");
-      c.origin[d] = toIsometry(j->parent_to_joint_origin_transform);
       c.axis[d] = axis.normalized();
       c.limits[d] = {j->limits->lower, j->limits->upper};
-      parent = j->child_link_name;
     }
     auto tip = reader.joint(name + "_tip", urdf::Joint::FIXED);
     reader.expectParent(tip, parent);
@@ -168,6 +175,12 @@ FingerAngles HandModel::clamp(int finger, const FingerAngles& q) const {
   for (int d = 0; d < kDofCount; ++d)
     out[d] = std::clamp(q[d], chains_[finger].limits[d].lower, chains_[finger].limits[d].upper);
   return out;
+}
+
+std::string dofJointName(int finger, int dof) {
+  return finger == static_cast<int>(FingerType::kThumb)
+             ? std::string(kThumbJoints[dof])
+             : std::string(fingerName(finger)) + "_" + kLongFingerJoints[dof];
 }
 
 std::string findUrdf(const std::string& file_name) {

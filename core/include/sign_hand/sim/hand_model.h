@@ -73,8 +73,8 @@ class HandModel {
   const std::string& source() const { return source_; }
 
  private:
-  // One finger as the URDF gives it: a fixed base transform, then four revolute joints
-  // (origin + axis each), then the fixed tip offset.
+  // One finger as the URDF gives it: a fixed base transform, then four revolute (or fixed,
+  // limits [0, 0]) joints (origin + axis each), then the fixed tip offset.
   struct Chain {
     Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
     std::array<Eigen::Isometry3d, kDofCount> origin{};
@@ -86,6 +86,9 @@ class HandModel {
   Vec3 wrist_ = Vec3::Zero();
   std::string source_;
 };
+
+// The URDF joint name of a finger's degree of freedom ("index_pip", "thumb_cmc_flexion").
+std::string dofJointName(int finger, int dof);
 
 // Where the bundled hand URDF is: $SIGN_HAND_URDF_DIR/<file>, else <pkg>/urdf/<file> for a
 // sign_hand package found on $ROS_PACKAGE_PATH. Throws HandModelError listing where it looked.
