@@ -30,8 +30,10 @@ else
   source "$SIGN_HAND_WS/devel/setup.bash"
   set -u
 fi
-# The tool finds urdf/human_hand.urdf here whatever ROS_PACKAGE_PATH says.
+# The tool finds urdf/*.urdf and (RRI's robot A) config/poses.yaml here whatever
+# ROS_PACKAGE_PATH says.
 export SIGN_HAND_URDF_DIR="$SIGN_HAND_ROOT/urdf"
+export SIGN_HAND_CONFIG_DIR="$SIGN_HAND_ROOT/config"
 
 DATA="$SIGN_HAND_ROOT/datasets"
 OUT="$DATA/generated"

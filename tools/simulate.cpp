@@ -23,6 +23,7 @@
 #include "sign_hand/sim/hand_model.h"
 #include "sign_hand/sim/posture_library.h"
 #include "sign_hand/sim/random.h"
+#include "sign_hand/sim/robot_performer.h"
 #include "sign_hand/sim/session_simulator.h"
 #include "sign_hand/sim/static_dataset.h"
 
@@ -35,10 +36,11 @@ const char* const kUsage = R"(usage:
   simulate static  --out FILE.csv [--mode hri|rri] [--subjects N] [--first-subject K]
                    [--frames-per-position F] [--recordings R] [--labels L,L,..]
                    [--positions P,P,..] [--seed S] [--no-noise] [--urdf FILE]
+                   [--robot-urdf FILE] [--poses FILE]
   simulate session --out FILE.bag [--csv FILE.csv] [--mode hri|rri] [--subject K]
                    [--sequence all|shuffled|random|L,L,..] [--duration SECONDS]
                    [--seed S] [--compression lz4|bz2|none] [--no-noise] [--urdf FILE]
-                   [--mixed [--gestures G,G,..]]
+                   [--robot-urdf FILE] [--poses FILE] [--mixed [--gestures G,G,..]]
   simulate gestures --out FILE.csv [--subjects N] [--first-subject K]
                    [--samples-per-subject S] [--gestures G,G,..] [--seed S] [--no-noise]
                    [--urdf FILE]
@@ -78,6 +80,9 @@ gesture-list  Lists the dynamic gestures and what they are.
 --no-noise  perfect tracking: no sensor noise, drift, jitter, dropouts or occlusion faults.
 --urdf      the hand model; default: human_hand.urdf found via $SIGN_HAND_URDF_DIR or the
             sign_hand package on $ROS_PACKAGE_PATH (source the workspace's setup.bash).
+--robot-urdf, --poses  RRI: robot A, rendered from this URDF (default robot_hand.urdf, found
+            as --urdf) at this pose table's commands (default config/poses.yaml of the
+            package, or $SIGN_HAND_CONFIG_DIR/poses.yaml): what robot B is sent for a label.
 Exit status: 0 done, 1 failed (the message says why), 2 bad arguments.
 )";
 
@@ -150,6 +155,17 @@ sim::HandModel loadModel(const Args& a) {
   return sim::HandModel::load(a.has("--urdf") ? a.str("--urdf") : sim::findUrdf());
 }
 
+// RRI's robot A; null for HRI.
+std::shared_ptr<const sim::RobotPerformer> loadRobot(const Args& a, sim::Mode mode) {
+  if (mode != sim::Mode::kRri) {
+    if (a.has("--robot-urdf") || a.has("--poses")) throw UsageError("--robot-urdf and --poses go with --mode rri");
+    return nullptr;
+  }
+  return sim::RobotPerformer::load(
+      a.has("--robot-urdf") ? a.str("--robot-urdf") : sim::findUrdf("robot_hand.urdf"),
+      a.has("--poses") ? a.str("--poses") : sim::findConfigFile("poses.yaml"));
+}
+
 std::string requireOut(const Args& a) {
   if (!a.has("--out")) throw UsageError("--out is required");
   return a.str("--out");
@@ -158,7 +174,8 @@ std::string requireOut(const Args& a) {
 int runStatic(int argc, char** argv) {
   const Args a(argc, argv, 2,
                {"--out", "--mode", "--subjects", "--first-subject", "--frames-per-position",
-                "--recordings", "--labels", "--positions", "--seed", "--urdf"},
+                "--recordings", "--labels", "--positions", "--seed", "--urdf", "--robot-urdf",
+                "--poses"},
                {"--no-noise"});
   sim::StaticDatasetConfig c;
   c.mode = modeArg(a, "hri");
@@ -177,6 +194,7 @@ int runStatic(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
+  c.robot = loadRobot(a, c.mode);
   const sim::HandModel model = loadModel(a);
   const std::vector<LabelledFrame> frames = sim::generateStaticDataset(model, c);
   sign_hand::core::writeFrameFile(out, frames, sim::describeDataset(c));
@@ -203,7 +221,7 @@ sign_hand::GroundTruth toMsg(const sim::GroundTruthSpan& s) {
 int runSession(int argc, char** argv) {
   const Args a(argc, argv, 2,
                {"--out", "--csv", "--mode", "--subject", "--sequence", "--duration", "--seed",
-                "--compression", "--urdf", "--gestures"},
+                "--compression", "--urdf", "--gestures", "--robot-urdf", "--poses"},
                {"--no-noise", "--mixed"});
   sim::SessionConfig c;
   if (a.has("--mixed")) {
@@ -245,6 +263,7 @@ int runSession(int argc, char** argv) {
   else if (compression == "none") ctype = rosbag::compression::Uncompressed;
   else throw UsageError("option --compression: expected lz4, bz2 or none, got '" + compression + "'");
 
+  c.robot = loadRobot(a, c.mode);
   const sim::HandModel model = loadModel(a);
   sim::SessionSimulator session(model, c);
   const std::int64_t random_frames = duration > 0.0 ? static_cast<std::int64_t>(duration * c.tracking.fps) : -1;

@@ -12,6 +12,7 @@
 #include "sign_hand/sim/placement.h"
 #include "sign_hand/sim/posture_library.h"
 #include "sign_hand/sim/posture_solver.h"
+#include "sign_hand/sim/robot_performer.h"
 #include "sign_hand/sim/static_dataset.h"
 
 using namespace sign_hand::core;
@@ -288,12 +289,28 @@ TEST(SimFrames, ThumbTouchesTheFingerItShould) {
   }
 }
 
+// Robot A (RRI) is rendered from urdf/robot_hand.urdf at config/poses.yaml's commands.
+std::vector<LabelledFrame> robotHolds(const std::vector<std::string>& labels) {
+  StaticDatasetConfig c;
+  c.mode = Mode::kRri;
+  c.subjects = 1;
+  c.frames_per_position = 1;
+  c.labels = labels;
+  c.tracking.enabled = false;
+  c.robot = RobotPerformer::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/robot_hand.urdf",
+                                 std::string(SIGN_HAND_SOURCE_DIR) + "/config/poses.yaml");
+  return generateStaticDataset(model(), c);
+}
+
 TEST(SimFrames, RobotThumbCannotReachThePinkyInSix) {
-  const SubjectParams robot = makeRobotSubject(0, 1, model().handLength());
-  EXPECT_EQ(robot.side, HandSide::kLeft);
-  const HandFrame f = hold(robot, "6", perfect(), 1, "centre", 5, Mode::kRri)[0];
-  EXPECT_GT(thumbTo(f, kPinkyF), 0.025);  // thesis 4.1: thumb and pinky fail to meet
-  EXPECT_LT(thumbTo(hold(robot, "9", perfect(), 1, "centre", 5, Mode::kRri)[0], 1), 0.016);
+  const auto frames = robotHolds({"6", "Y"});
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_EQ(frames[0].frame.side, HandSide::kLeft);
+  // thesis 4.1: thumb and pinky fail to meet; the pinky is curled, the thumb across the fingers.
+  EXPECT_GT(thumbTo(frames[0].frame, kPinkyF), 0.04);
+  EXPECT_FALSE(frames[0].frame.fingers[kPinkyF].is_extended);
+  EXPECT_TRUE(frames[1].frame.fingers[kPinkyF].is_extended);  // Y: thumb and pinky out
+  EXPECT_TRUE(frames[1].frame.fingers[kThumbF].is_extended);
 }
 
 TEST(SimFrames, HumanRingFingerIsDraggedForwardInSixAndEightButNotTheRobots) {
@@ -306,8 +323,12 @@ TEST(SimFrames, HumanRingFingerIsDraggedForwardInSixAndEightButNotTheRobots) {
   const SubjectParams human = rightHanded();
   EXPECT_GT(ring_flexion(human, Mode::kHri, "6"), ring_flexion(human, Mode::kHri, "5") + 0.2);
   EXPECT_GT(ring_flexion(human, Mode::kHri, "8"), ring_flexion(human, Mode::kHri, "5") + 0.2);
-  const SubjectParams robot = makeRobotSubject(0, 1, model().handLength());
-  EXPECT_NEAR(ring_flexion(robot, Mode::kRri, "6"), ring_flexion(robot, Mode::kRri, "5"), 1e-9);
+  // The robot's ring finger has its own tendon: open in 6 exactly as in 5.
+  const auto robot = robotHolds({"5", "6"});
+  const auto& ring5 = robot[0].frame.fingers[kRingF];
+  const auto& ring6 = robot[1].frame.fingers[kRingF];
+  EXPECT_NEAR((ring5.tip_position - ring5.joints[kMcp]).norm(),
+              (ring6.tip_position - ring6.joints[kMcp]).norm(), 0.002);  // servo repeatability
 }
 
 TEST(SimFrames, NineDFeatureSeparatesOneFromFive) {

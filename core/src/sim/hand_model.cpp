@@ -183,10 +183,14 @@ std::string dofJointName(int finger, int dof) {
              : std::string(fingerName(finger)) + "_" + kLongFingerJoints[dof];
 }
 
-std::string findUrdf(const std::string& file_name) {
+namespace {
+
+// $<env_dir>/<file>, else <pkg>/<sub_dir>/<file> for a sign_hand package on $ROS_PACKAGE_PATH.
+std::string findPackageFile(const std::string& file_name, const char* env_dir, const char* sub_dir,
+                            const char* what) {
   std::vector<std::string> tried;
   auto exists = [](const std::string& p) { return std::ifstream(p).good(); };
-  if (const char* dir = std::getenv("SIGN_HAND_URDF_DIR")) {
+  if (const char* dir = std::getenv(env_dir)) {
     const std::string p = std::string(dir) + "/" + file_name;
     if (exists(p)) return p;
     tried.push_back(p);
@@ -203,7 +207,7 @@ std::string findUrdf(const std::string& file_name) {
         std::stringstream m;
         m << manifest.rdbuf();
         if (m.str().find("<name>sign_hand</name>") == std::string::npos) continue;
-        const std::string p = pkg + "/urdf/" + file_name;
+        const std::string p = pkg + "/" + sub_dir + "/" + file_name;
         if (exists(p)) return p;
         tried.push_back(p);
       }
@@ -211,9 +215,19 @@ std::string findUrdf(const std::string& file_name) {
   }
   std::string where;
   for (const auto& t : tried) where += " " + t;
-  throw HandModelError("hand URDF '" + file_name +
-                       "' not found (set SIGN_HAND_URDF_DIR or source the workspace's setup.bash;"
-                       " tried:" + (where.empty() ? std::string(" nothing") : where) + ")");
+  throw HandModelError(std::string(what) + " '" + file_name + "' not found (set " + env_dir +
+                       " or source the workspace's setup.bash; tried:" +
+                       (where.empty() ? std::string(" nothing") : where) + ")");
+}
+
+}  // namespace
+
+std::string findUrdf(const std::string& file_name) {
+  return findPackageFile(file_name, "SIGN_HAND_URDF_DIR", "urdf", "hand URDF");
+}
+
+std::string findConfigFile(const std::string& file_name) {
+  return findPackageFile(file_name, "SIGN_HAND_CONFIG_DIR", "config", "config file");
 }
 
 }  // namespace sign_hand::core::sim

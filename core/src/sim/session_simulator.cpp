@@ -23,9 +23,17 @@ void checkRange(const char* name, double lo, double hi) {
 }  // namespace
 
 SessionSimulator::SessionSimulator(const HandModel& model, const SessionConfig& config)
-    : model_(model), config_(config), solver_(model) {
+    : robot_(config.mode != Mode::kRri ? nullptr
+             : config.robot              ? config.robot
+                                         : RobotPerformer::loadDefault()),
+      model_(robot_ ? robot_->model() : model),
+      config_(config),
+      solver_(model_) {
   for (const auto& label : config_.sequence)  // throws if unknown
-    if (config_.gestures.empty() || !(isGesture(label) || label == kIdleToken)) postureSpec(config_.mode, label);
+    if (config_.gestures.empty() || !(isGesture(label) || label == kIdleToken)) {
+      postureSpec(config_.mode, label);
+      if (robot_) robot_->command(label);
+    }
   for (const auto& name : config_.gestures) gestureSpec(name);
   if (!(config_.gesture_share >= 0.0 && config_.idle_share >= 0.0 &&
         config_.gesture_share + config_.idle_share <= 1.0))
@@ -37,10 +45,10 @@ SessionSimulator::SessionSimulator(const HandModel& model, const SessionConfig& 
   const SubjectParams subject = config_.subject
                                     ? *config_.subject
                                     : makeSubject(config_.mode, config_.subject_index, config_.seed,
-                                                  model.handLength());
+                                                  model_.handLength());
   rng_ = Rng::derive(config_.seed, "session:" + subject.id);
   gesture_style_ = makeGestureStyle(subject, config_.seed);  // its own stream: rng_ is untouched
-  leap_ = std::make_unique<LeapSimulator>(model, subject, config_.tracking, config_.seed,
+  leap_ = std::make_unique<LeapSimulator>(model_, subject, config_.tracking, config_.seed,
                                           config_.start_stamp_s, config_.first_frame_id);
   leap_->beginRecording(0);
   last_target_ = restTarget();
@@ -64,6 +72,7 @@ SessionSimulator::Target SessionSimulator::restTarget() {
   Target t;
   for (int f = 1; f < kFingerCount; ++f) t.pose.fingers[f] = {0.0, 20 * kDeg, 25 * kDeg, 15 * kDeg};
   t.pose.fingers[0] = {20 * kDeg, 0.0, 10 * kDeg, 10 * kDeg};
+  if (robot_) t.pose = robot_->hand().pose({0.8, 0.8, 0.8, 0.8, 0.8});  // tendons slack
   t.placement = facingPlacement(Vec3(0.0, std::cos(40 * kDeg), std::sin(40 * kDeg)), 0.45, 0.0,
                                 subject().side);
   return t;
@@ -73,8 +82,14 @@ SessionSimulator::Target SessionSimulator::holdTarget(const std::string& label) 
   const SubjectParams& s = subject();
   const PostureSpec& spec = postureSpec(config_.mode, label);
   Target t;
-  t.pose = solver_.solve(spec, s, &rng_);
-  t.roll = solver_.wristRoll(spec, s, &rng_);
+  if (robot_) {  // robot A moves to the pose table's command for the label
+    const RobotCommand& command = robot_->command(label);
+    t.pose = robot_->pose(command, s, &rng_);
+    t.roll = robot_->wristRoll(command, s, &rng_);
+  } else {
+    t.pose = solver_.solve(spec, s, &rng_);
+    t.roll = solver_.wristRoll(spec, s, &rng_);
+  }
   // Anywhere in a cone about the device axis (uniform over its cross-section).
   const double theta = config_.workspace_half_angle_rad * std::sqrt(rng_.uniform());
   const double phi = rng_.uniform(0.0, 2.0 * M_PI);

@@ -30,15 +30,20 @@ std::vector<LabelledFrame> generateStaticDataset(const HandModel& model, const S
   if (c.recordings_per_position < 1) throw std::invalid_argument("recordings_per_position must be >= 1");
   const auto labels = datasetLabels(c);
   const auto positions = datasetPositions(c);
-  const PostureSolver solver(model);
-  const double reference_length = model.handLength();
+  std::shared_ptr<const RobotPerformer> robot;
+  if (c.mode == Mode::kRri) robot = c.robot ? c.robot : RobotPerformer::loadDefault();
+  for (const auto& l : labels)
+    if (robot) robot->command(l);  // throws naming the pose file
+  const HandModel& hand = robot ? robot->model() : model;
+  const PostureSolver solver(hand);
+  const double reference_length = hand.handLength();
 
   std::vector<LabelledFrame> out;
   out.reserve(static_cast<std::size_t>(c.subjects) * labels.size() * positions.size() *
               c.recordings_per_position * c.frames_per_position);
   for (int s = c.first_subject; s < c.first_subject + c.subjects; ++s) {
     const SubjectParams subject = makeSubject(c.mode, s, c.seed, reference_length);
-    LeapSimulator leap(model, subject, c.tracking, c.seed);
+    LeapSimulator leap(hand, subject, c.tracking, c.seed);
     for (std::size_t li = 0; li < labels.size(); ++li) {
       const PostureSpec& spec = postureSpec(c.mode, labels[li]);
       for (std::size_t pi = 0; pi < positions.size(); ++pi) {
@@ -47,8 +52,16 @@ std::vector<LabelledFrame> generateStaticDataset(const HandModel& model, const S
           // other recordings' postures where they were.
           Rng rng = Rng::derive(c.seed, "recording:" + subject.id + ":" + labels[li] + ":" + positions[pi],
                                 static_cast<std::uint64_t>(sample));
-          const HandPose pose = solver.solve(spec, subject, &rng);
-          const double roll = solver.wristRoll(spec, subject, &rng);
+          HandPose pose;
+          double roll = 0.0;
+          if (robot) {  // robot A moves to the pose table's command for the label
+            const RobotCommand& command = robot->command(labels[li]);
+            pose = robot->pose(command, subject, &rng);
+            roll = robot->wristRoll(command, subject, &rng);
+          } else {
+            pose = solver.solve(spec, subject, &rng);
+            roll = solver.wristRoll(spec, subject, &rng);
+          }
           const HandPlacement placement = recordingPlacement(positions[pi], subject, roll, rng);
           leap.beginRecording(c.frames_per_position);
           for (int k = 0; k < c.frames_per_position; ++k) {
@@ -74,7 +87,10 @@ std::vector<std::string> describeDataset(const StaticDatasetConfig& c) {
   for (const auto& p : datasetPositions(c)) positions += (positions.empty() ? "" : " ") + p;
   const int last = c.first_subject + c.subjects - 1;
   return {
-      "sign_hand simulated static postures (sign_hand::core::sim, urdf/human_hand.urdf)",
+      c.mode == Mode::kRri
+          ? "sign_hand simulated static postures (sign_hand::core::sim, robot A: urdf/robot_hand.urdf "
+            "at config/poses.yaml's commands)"
+          : "sign_hand simulated static postures (sign_hand::core::sim, urdf/human_hand.urdf)",
       "mode " + std::string(modeName(c.mode)) + ", seed " + std::to_string(c.seed) + ", subjects " +
           subjectId(c.mode, c.first_subject) + ".." + subjectId(c.mode, last),
       "labels: " + labels,

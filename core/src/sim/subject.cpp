@@ -57,8 +57,9 @@ SubjectParams makeRobotSubject(int index, std::uint64_t seed, double reference_h
   s.id = subjectId(Mode::kRri, index);
   s.robot = true;
   s.side = HandSide::kLeft;
-  // A 3D-printed hand is somewhat larger than an average adult's.
-  s.shape.scale = 0.205 / reference_hand_length_m;
+  // Rendered from its own URDF (urdf/robot_hand.urdf), which is the printed hand at its size.
+  (void)reference_hand_length_m;
+  s.shape.scale = 1.0;
   PostureStyle& st = s.style;
   st.curl_gain = 0.85;  // the printed fingers stop short of a tight fist
   st.spread_gain = 0.0;

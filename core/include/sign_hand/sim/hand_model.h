@@ -93,5 +93,7 @@ std::string dofJointName(int finger, int dof);
 // Where the bundled hand URDF is: $SIGN_HAND_URDF_DIR/<file>, else <pkg>/urdf/<file> for a
 // sign_hand package found on $ROS_PACKAGE_PATH. Throws HandModelError listing where it looked.
 std::string findUrdf(const std::string& file_name = "human_hand.urdf");
+// The same for config/<file> ($SIGN_HAND_CONFIG_DIR/<file> first), e.g. "poses.yaml".
+std::string findConfigFile(const std::string& file_name);
 
 }  // namespace sign_hand::core::sim

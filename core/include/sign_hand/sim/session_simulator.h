@@ -18,6 +18,7 @@
 #include "sign_hand/sim/hand_model.h"
 #include "sign_hand/sim/leap_simulator.h"
 #include "sign_hand/sim/posture_solver.h"
+#include "sign_hand/sim/robot_performer.h"
 #include "sign_hand/sim/subject.h"
 #include "sign_hand/sim/tracking_params.h"
 
@@ -63,13 +64,17 @@ struct SessionConfig {
   // fidget with idle_share, else a posture. Empty (the default): postures only, as before.
   // In a mixed session's sequence, kIdleToken ("idle") stands for a pause or a fidget.
   std::vector<std::string> gestures;
+  // RRI: robot A, whose URDF the frames are rendered from and whose pose-table commands it
+  // holds (robot_performer.h); null loads RobotPerformer::loadDefault(). HRI ignores it.
+  std::shared_ptr<const RobotPerformer> robot;
   double gesture_share = 0.4;
   double idle_share = 0.2;
 };
 
 class SessionSimulator {
  public:
-  // `model` must outlive the simulator. Throws std::invalid_argument for an unknown posture in
+  // `model` (the human hand; RRI renders config.robot's instead) must outlive the simulator.
+  // Throws std::invalid_argument for an unknown posture in
   // the sequence or bad durations.
   SessionSimulator(const HandModel& model, const SessionConfig& config);
 
@@ -123,6 +128,7 @@ class SessionSimulator {
   std::string nextLabel();
   int framesFor(double seconds) const;
 
+  std::shared_ptr<const RobotPerformer> robot_;  // RRI only
   const HandModel& model_;
   SessionConfig config_;
   PostureSolver solver_;

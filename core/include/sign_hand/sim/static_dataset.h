@@ -10,6 +10,7 @@
 
 #include "sign_hand/frame.h"
 #include "sign_hand/sim/hand_model.h"
+#include "sign_hand/sim/robot_performer.h"
 #include "sign_hand/sim/subject.h"
 #include "sign_hand/sim/tracking_params.h"
 
@@ -26,6 +27,9 @@ struct StaticDatasetConfig {
   std::uint64_t seed = 1;
   TrackingParams tracking;
   double gap_between_recordings_s = 2.0;  // stamps and frame ids jump by this between recordings
+  // RRI: robot A (robot_performer.h), rendered from its own URDF at the pose table's commands;
+  // null loads RobotPerformer::loadDefault(). HRI ignores it.
+  std::shared_ptr<const RobotPerformer> robot;
 };
 
 // The labels and positions a config stands for (defaults filled in, names checked); throws
@@ -33,6 +37,7 @@ struct StaticDatasetConfig {
 std::vector<std::string> datasetLabels(const StaticDatasetConfig& config);
 std::vector<std::string> datasetPositions(const StaticDatasetConfig& config);
 
+// `model`: the human hand (HRI); RRI renders config.robot's hand instead.
 std::vector<LabelledFrame> generateStaticDataset(const HandModel& model, const StaticDatasetConfig& config);
 
 // Provenance lines for the frame file's '#' header: generator, seed, subjects, units.

@@ -96,7 +96,9 @@ SubjectParams makeHumanSubject(int index, std::uint64_t seed, double reference_h
                                const SubjectVariation& variation = {});
 
 // The thesis' robot hand: one fixed hand (a left hand, as in the thesis' RRI figures) whose
-// sessions differ only in where it was mounted; index and seed vary that mounting.
+// sessions differ only in where it was mounted; index and seed vary that mounting. Its frames
+// are rendered from urdf/robot_hand.urdf at its own size (scale 1; the reference length is
+// not used) by RobotPerformer.
 SubjectParams makeRobotSubject(int index, std::uint64_t seed, double reference_hand_length_m);
 
 // HRI -> human subjects, RRI -> the robot.
