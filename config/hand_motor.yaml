@@ -56,3 +56,10 @@ status_period: 10.0
 # sample the board has not taken yet (counted as superseded). At 115200 baud one round trip is
 # a few ms, so 50 Hz leaves the link mostly idle; must be > 0. See docs/motor_trajectories.md.
 trajectory_rate: 50.0
+
+# The robot hand's URDF, whose joint limits bound the commands (urdf/robot_hand.urdf; set to
+# $(find sign_hand)/urdf/robot_hand.urdf by launch/motors.launch). The fingers''s 0..1 command
+# spans its joint's <limit>; a <safety_controller> soft limit narrows what may be sent, and
+# commands outside it are clamped (counted in the summary). "" reads the URDF from the
+# robot_description parameter instead; with neither, commands are kept in [0,1] only.
+robot_description_file: ""

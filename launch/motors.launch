@@ -27,6 +27,8 @@
        emulator_recreate_after seconds on a new pty (exercises the nodes' reconnect path). -->
   <arg name="emulator_fail_after" default="0"/>
   <arg name="emulator_recreate_after" default="1.0"/>
+  <!-- The robot hand's URDF: the motor nodes clamp commands into its joint limits. -->
+  <arg name="robot_description_file" default="$(find sign_hand)/urdf/robot_hand.urdf"/>
   <!-- Where node output goes: screen or log. -->
   <arg name="output" default="screen"/>
 
@@ -54,6 +56,7 @@
     <param name="port" value="$(arg hand_link)" if="$(arg emulate)"/>
     <param name="baud_rate" value="$(arg baud_rate)"/>
     <param name="enabled_on_start" value="$(arg enabled_on_start)"/>
+    <param name="robot_description_file" value="$(arg robot_description_file)"/>
   </node>
   <node name="wrist_motor_node" pkg="sign_hand" type="wrist_motor_node" output="$(arg output)">
     <rosparam command="load" file="$(find sign_hand)/config/wrist_motor.yaml"/>
@@ -63,5 +66,6 @@
     <param name="port" value="$(arg wrist_link)" if="$(arg emulate)"/>
     <param name="baud_rate" value="$(arg baud_rate)"/>
     <param name="enabled_on_start" value="$(arg enabled_on_start)"/>
+    <param name="robot_description_file" value="$(arg robot_description_file)"/>
   </node>
 </launch>

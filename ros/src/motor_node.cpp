@@ -6,6 +6,7 @@
 //          ~reconnect_period_max ~heartbeat_period ~enabled_on_start ~status_period
 //          ~poses/<hand|wrist>/<label>  (config/poses.yaml)
 //          ~trajectory_rate ~trajectories/<gesture>/<hand|wrist>  (config/trajectories.yaml)
+//          ~robot_description_file, else robot_description  (urdf/robot_hand.urdf: joint limits)
 #include "sign_hand/ros/motor_node.h"
 
 #include <ros/ros.h>
@@ -22,6 +23,7 @@
 #include "sign_hand/MotorCommand.h"
 #include "sign_hand/Prediction.h"
 #include "sign_hand/actuate/motor_channel.h"
+#include "sign_hand/sim/robot_hand.h"
 
 namespace sign_hand {
 namespace {
@@ -170,6 +172,48 @@ std::map<std::string, std::vector<double>> readPoses(const ros::NodeHandle& pnh,
   return poses;
 }
 
+// The robot's joint limits from its URDF (~robot_description_file, else the robot_description
+// parameter): each joint's soft limits become the command interval the channel clamps into.
+// Without a URDF, or with a bad one (reported), commands are kept in [0,1] only.
+void applyJointLimits(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, core::JointGroup group,
+                      core::MotorChannel& channel) {
+  const std::string& file = channel.config().robot_description_file;
+  std::string xml;
+  try {
+    core::sim::RobotHand robot;
+    if (!file.empty()) {
+      robot = core::sim::RobotHand::load(file);
+    } else if (nh.getParam("robot_description", xml)) {
+      robot = core::sim::RobotHand::fromXml(xml, nh.resolveName("robot_description"));
+    } else {
+      ROS_WARN("no robot URDF (%s or %s): %s commands are kept in [0,1] only",
+               pnh.resolveName("robot_description_file").c_str(),
+               nh.resolveName("robot_description").c_str(), core::jointGroupName(group));
+      return;
+    }
+    std::vector<const core::sim::ActuatedJoint*> joints;
+    if (group == core::JointGroup::kWrist)
+      joints.push_back(&robot.wrist());
+    else
+      for (int f = 0; f < core::kFingerCount; ++f) joints.push_back(&robot.finger(f));
+    std::vector<std::pair<double, double>> ranges;
+    std::string text;
+    for (const auto* j : joints) {
+      ranges.push_back(robot.commandRange(*j));
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%s%s %.3f..%.3f rad -> commands %.2f..%.2f",
+                    text.empty() ? "" : ", ", j->name.c_str(), j->limit.lower, j->limit.upper,
+                    ranges.back().first, ranges.back().second);
+      text += buf;
+    }
+    channel.setCommandRanges(ranges);
+    ROS_INFO("%s joint limits from %s: %s", core::jointGroupName(group), robot.source().c_str(),
+             text.c_str());
+  } catch (const core::sim::HandModelError& e) {
+    ROS_ERROR("%s; %s commands are kept in [0,1] only", e.what(), core::jointGroupName(group));
+  }
+}
+
 MotorCommand toMsg(const core::WrittenFrame& w) {
   MotorCommand msg;
   msg.header.stamp.fromSec(w.write_time);
@@ -230,6 +274,7 @@ int runMotorNode(int argc, char** argv, const char* node_name, core::JointGroup 
   // Gestures are paced by the wall clock: a replayed bag's clock may pause or jump, the servos'
   // motion does not.
   channel.setTrajectories(std::move(trajectories), [] { return ros::WallTime::now().toSec(); });
+  applyJointLimits(nh, pnh, group, channel);
 
   ros::Subscriber prediction_sub = nh.subscribe<Prediction>(
       core::predictionTopic(group), 20,

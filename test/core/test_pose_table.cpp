@@ -241,3 +241,23 @@ TEST(ConfigFiles, PoseFileCoversEveryPostureWithValidValues) {
     EXPECT_DOUBLE_EQ((*wrist.lookup(label))[0], expected) << label;
   }
 }
+
+TEST(MotorChannel, NarrowsCommandsIntoTheRobotsJointLimits) {
+  MotorNodeConfig config = MotorNodeConfig::defaults(JointGroup::kWrist);
+  config.port = "/nonexistent/sign_hand_wrist";
+  PoseTable poses(JointGroup::kWrist);
+  poses.load({{"C", {1.0}}, {"1", {0.5}}}, {});
+  MotorChannel channel(config, poses, nullptr, {}, {});
+  EXPECT_FALSE(channel.setCommandRanges({{0.0, 0.9}, {0.0, 1.0}}));  // the wrist has one joint
+  EXPECT_FALSE(channel.setCommandRanges({{0.6, 0.4}}));
+  EXPECT_FALSE(channel.setCommandRanges({{-0.1, 0.9}}));
+  ASSERT_TRUE(channel.setCommandRanges({{0.2, 0.9}}));  // e.g. soft limits at -27..+36 deg
+  PredictionInput p;
+  p.label = "C";
+  channel.handlePrediction(p);  // 1.0 -> 0.9
+  p.label = "1";
+  channel.handlePrediction(p);  // 0.5 stays
+  EXPECT_EQ(channel.stats().joint_limited, 1u);
+  EXPECT_EQ(channel.linkStats().submitted, 2u);
+  EXPECT_NE(channel.summary().find("narrowed into the joint limits 1"), std::string::npos);
+}

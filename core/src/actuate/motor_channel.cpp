@@ -1,5 +1,6 @@
 #include "sign_hand/actuate/motor_channel.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -60,6 +61,7 @@ std::vector<MotorNodeConfig::Param> MotorNodeConfig::params() {
       {"enabled_on_start", &link.enabled_on_start},
       {"status_period", &status_period},
       {"trajectory_rate", &trajectory_rate},
+      {"robot_description_file", &robot_description_file},
   };
 }
 
@@ -109,7 +111,28 @@ MotorChannel::MotorChannel(MotorNodeConfig config, PoseTable poses,
       clock_(steadySeconds),
       link_(defaultPort(config_, std::move(port)), config_.link, std::move(on_written), log,
             std::move(now)),
-      player_(config_.trajectory_rate, [this](TargetCommand c) { link_.submit(std::move(c)); }) {}
+      player_(config_.trajectory_rate, [this](TargetCommand c) { submitLocked(std::move(c)); }) {}
+
+bool MotorChannel::setCommandRanges(std::vector<std::pair<double, double>> ranges) {
+  if (!ranges.empty() && ranges.size() != static_cast<std::size_t>(jointCount(config_.group)))
+    return false;
+  for (const auto& [lo, hi] : ranges)
+    if (!(lo >= 0.0 && lo <= hi && hi <= 1.0)) return false;
+  std::lock_guard<std::mutex> lock(mutex_);
+  ranges_ = std::move(ranges);
+  return true;
+}
+
+void MotorChannel::submitLocked(TargetCommand command) {
+  bool limited = false;
+  for (std::size_t j = 0; j < ranges_.size() && j < command.targets.size(); ++j) {
+    const double t = std::clamp(command.targets[j], ranges_[j].first, ranges_[j].second);
+    limited = limited || t != command.targets[j];
+    command.targets[j] = t;
+  }
+  if (limited) ++stats_.joint_limited;
+  link_.submit(std::move(command));  // never blocks: a mailbox
+}
 
 void MotorChannel::setTrajectories(TrajectoryTable trajectories, MotorLink::NowFn clock) {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -190,7 +213,7 @@ void MotorChannel::handlePrediction(const PredictionInput& prediction) {
                     clock_());
     } else if (r.command) {
       player_.interrupt();
-      link_.submit(std::move(*r.command));  // never blocks: a mailbox
+      submitLocked(std::move(*r.command));
     }
   }
   // Logging outside the lock: the log sink may be slow.
@@ -240,6 +263,7 @@ std::string MotorChannel::summary() const {
          "):\n  predictions " + std::to_string(c.predictions) + ": from pose " +
          std::to_string(c.from_pose) + ", manual " + std::to_string(c.manual) + " (clamped " +
          std::to_string(c.clamped) + "), rejected " + std::to_string(c.rejected) +
+         ", narrowed into the joint limits " + std::to_string(c.joint_limited) +
          ", unknown label " + std::to_string(c.unknown_label) + ", bad target count " +
          std::to_string(c.bad_target_count) + "\n  gestures: " + formatPlayer(c.trajectories) +
          ", as a pose " + std::to_string(c.gesture_as_pose) + ", unknown " +

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -27,6 +28,8 @@ struct MotorNodeConfig {
   int baud_rate = 115200;
   double status_period = 10.0;  // s between status lines; <= 0: none
   double trajectory_rate = 50.0;  // Hz, samples of a gesture trajectory sent to the link
+  // The robot's URDF (joint limits, setCommandRanges()); "": the robot_description parameter.
+  std::string robot_description_file;
   MotorLinkConfig link;
 
   // The defaults of a node driving `group` (hand: /dev/ttyACM0, wrist: /dev/ttyACM1).
@@ -67,6 +70,7 @@ struct ChannelStats {
   std::size_t clamped = 0;           // manual targets clamped into [0,1]
   std::size_t gesture_as_pose = 0;   // dynamic labels without a trajectory, sent as a pose
   std::size_t unknown_gesture = 0;   // dynamic labels with neither trajectory nor pose
+  std::size_t joint_limited = 0;     // commands narrowed into the robot's joint limits
   PlayerStats trajectories;          // gesture playback (started, interrupted, samples, ...)
 };
 
@@ -83,6 +87,11 @@ class MotorChannel {
   // Installs the gesture trajectories (config/trajectories.yaml) and the clock that paces
   // them (s, monotonic; defaults to std::chrono::steady_clock). Call before start().
   void setTrajectories(TrajectoryTable trajectories, MotorLink::NowFn clock = {});
+  // The robot's joint limits as command intervals, one [lo, hi] per joint (within [0,1]; the
+  // URDF's soft limits, sim::RobotHand::commandRange): every command and trajectory sample is
+  // clamped into them before it reaches the link. Empty (the default): [0,1] only. Returns
+  // false (and changes nothing) for the wrong number of joints or an interval outside [0,1].
+  bool setCommandRanges(std::vector<std::pair<double, double>> ranges);
 
   void start() { link_.start(); }
   void stop() { link_.stop(); }
@@ -121,6 +130,8 @@ class MotorChannel {
   Resolution resolveLocked(const PredictionInput& prediction, std::optional<Problem>& problem);
   std::optional<TargetCommand> commandLocked(const PredictionInput& prediction,
                                              std::optional<Problem>& problem);
+  // Clamps into ranges_ and submits. mutex_ held (the player's submit runs under it too).
+  void submitLocked(TargetCommand command);
 
   MotorNodeConfig config_;
   PoseTable poses_;
@@ -131,6 +142,7 @@ class MotorChannel {
   // it are submitted in one order, so no sample of the old gesture can follow the new command.
   mutable std::mutex mutex_;
   ChannelStats stats_;
+  std::vector<std::pair<double, double>> ranges_;
   TrajectoryTable trajectories_;
   MotorLink::NowFn clock_;  // paces trajectories
   MotorLink link_;
