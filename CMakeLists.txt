@@ -15,7 +15,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
-find_package(catkin REQUIRED COMPONENTS roscpp roslib rosbag std_msgs message_generation)
+find_package(catkin REQUIRED COMPONENTS roscpp roslib rosbag std_msgs sensor_msgs message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
@@ -36,7 +36,7 @@ generate_messages(DEPENDENCIES std_msgs)
 catkin_package(
   INCLUDE_DIRS core/include ros/include
   LIBRARIES sign_hand_core sign_hand_ros
-  CATKIN_DEPENDS roscpp roslib rosbag std_msgs message_runtime
+  CATKIN_DEPENDS roscpp roslib rosbag std_msgs sensor_msgs message_runtime
   DEPENDS EIGEN3
 )
 

@@ -18,13 +18,16 @@
   <depend>roslib</depend>
   <depend>rosbag</depend>
   <depend>std_msgs</depend>
+  <depend>sensor_msgs</depend>
   <depend>eigen</depend>
   <depend>libsvm-dev</depend>
   <depend>urdfdom</depend>
   <depend>urdfdom_headers</depend>
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>roslaunch</exec_depend>
+  <exec_depend>robot_state_publisher</exec_depend>
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>tf2_msgs</test_depend>
 </package>
