@@ -21,6 +21,9 @@ sim_mode: hri                 # hri (human subject, HRI posture set) or rri (rob
 sim_seed: 1                   # the simulated signer and every random choice follow from it
 sim_subject: 100              # subject index (training sets use 0-9, test sets 10-19)
 sim_sequence: ""              # labels to sign in order, space separated; "" = random, forever
+sim_urdf: ""                  # HRI: the human hand; "" = urdf/human_hand.urdf of the package
+sim_robot_urdf: ""            # RRI: robot A's hand; "" = urdf/robot_hand.urdf of the package
+sim_poses: ""                 # RRI: the pose table robot A performs; "" = config/poses.yaml
 
 # --- all sources ---
 frame_id: leap_hands          # header.frame_id: the Leap device frame (see msg/HandFrame.msg)

@@ -6,6 +6,7 @@
 #include <ros/package.h>
 
 #include "sign_hand/sim/hand_model.h"
+#include "sign_hand/sim/robot_performer.h"
 #include "sign_hand/sim/session_simulator.h"
 
 namespace sign_hand {
@@ -59,6 +60,15 @@ std::unique_ptr<FrameSource> makeSimulatorSource(ros::NodeHandle& pnh) {
   std::string urdf = pnh.param<std::string>("sim_urdf", "");
   if (urdf.empty()) urdf = ros::package::getPath("sign_hand") + "/urdf/human_hand.urdf";
   try {
+    if (config.mode == core::sim::Mode::kRri) {
+      // Robot A: its URDF and the pose table whose commands it performs (the closed loop
+      // compares robot B's commands with these).
+      std::string robot_urdf = pnh.param<std::string>("sim_robot_urdf", "");
+      std::string poses = pnh.param<std::string>("sim_poses", "");
+      if (robot_urdf.empty()) robot_urdf = ros::package::getPath("sign_hand") + "/urdf/robot_hand.urdf";
+      if (poses.empty()) poses = ros::package::getPath("sign_hand") + "/config/poses.yaml";
+      config.robot = core::sim::RobotPerformer::load(robot_urdf, poses);
+    }
     return std::make_unique<SimulatorSource>(core::sim::HandModel::load(urdf), config);
   } catch (const std::exception& e) {
     throw std::runtime_error(std::string("~source simulator: ") + e.what());
