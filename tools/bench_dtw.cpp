@@ -7,23 +7,37 @@
 // thesis' smoothing factor 5 shrinks it to 6 x 6, reported separately). Models: 10 templates
 // (one medoid per class) and 100 templates (every training sample).
 //
-// For each model it times 1000 queries 21 times and prints the median microseconds per
+// The 100 templates are realistic in the sense that matters for pruning: 10 distinct
+// training samples per class (the model's all-samples mode), not copies, so a query meets
+// ten close candidates of its own class, which the bounds cannot separate (each needs its
+// DP), and ninety of other classes. With --train/--test, the same is measured on simulated
+// Leap gestures (`simulate gestures` frame files, pre-processed and turned into 21-D
+// features as train_gestures does: 10 subjects x 10 gestures = 100 templates of 25..30
+// frames, queries from unseen subjects), the thesis' data.
+//
+// For each model it times the queries `runs` times and prints the median microseconds per
 // prediction, for the exhaustive banded DTW and for the pruned search (LB_Keogh ordering and
 // pruning, early abandoning), and checks that both give the identical label and distance for
-// every query.
+// every query. Within one run of the tool, the ratio of the two is what to compare across
+// builds on a shared machine.
 //
-// Usage: bench_dtw [--runs N] [--queries N]
+// Usage: bench_dtw [--runs N] [--queries N] [--train FILE.csv --test FILE.csv]
+//                  [--isa avx512|avx2|sse2|best]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "sign_hand/data/frame_file.h"
 #include "sign_hand/dynamic/dhmm_classifier.h"
 #include "sign_hand/dynamic/dtw_classifier.h"
+#include "sign_hand/dynamic/dtw_distance.h"
 #include "sign_hand/dynamic/synthetic_gestures.h"
+#include "sign_hand/sim/gesture_samples.h"
 
 namespace core = sign_hand::core;
 
@@ -58,6 +72,24 @@ Split makeData(int train_per_class, int queries_per_class) {
     else
       s.queries.push_back(all.samples[i]);
   }
+  return s;
+}
+
+// Simulated gestures from frame files, pre-processed as train_gestures does. Throws
+// std::runtime_error naming the file when it is unusable.
+core::GestureDataset loadGestures(const std::string& path, const std::vector<std::string>& classes) {
+  const core::FrameFileReadResult r = core::readFrameFile(path);
+  if (r.frames.empty()) throw std::runtime_error(path + ": no frames");
+  core::PreparedGestures p = core::prepareGestures(core::groupGestureRecordings(r.frames), classes);
+  if (p.data.size() == 0) throw std::runtime_error(path + ": no usable gesture samples");
+  return p.data;
+}
+
+Split loadSimulated(const std::string& train, const std::string& test) {
+  Split s;
+  s.train = loadGestures(train, {});
+  const core::GestureDataset q = loadGestures(test, s.train.class_names);
+  s.queries = q.samples;
   return s;
 }
 
@@ -129,17 +161,34 @@ void benchDhmm(const Split& data, int runs, int queries) {
 
 int main(int argc, char** argv) {
   int runs = 21, queries = 1000;
+  std::string train, test, isa = "best";
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--runs") && i + 1 < argc)
       runs = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--queries") && i + 1 < argc)
       queries = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--train") && i + 1 < argc)
+      train = argv[++i];
+    else if (!std::strcmp(argv[i], "--test") && i + 1 < argc)
+      test = argv[++i];
+    else if (!std::strcmp(argv[i], "--isa") && i + 1 < argc)
+      isa = argv[++i];
     else {
-      std::fprintf(stderr, "usage: bench_dtw [--runs N] [--queries N]\n");
+      std::fprintf(stderr,
+                   "usage: bench_dtw [--runs N] [--queries N] [--train FILE.csv --test FILE.csv] "
+                   "[--isa avx512|avx2|sse2|best]\n");
       return 2;
     }
   }
-  if (runs < 1 || queries < 1) return 2;
+  if (runs < 1 || queries < 1 || train.empty() != test.empty()) {
+    std::fprintf(stderr, "bench_dtw: --runs and --queries must be >= 1; --train and --test go together\n");
+    return 2;
+  }
+  if (!core::useDtwInstructionSet(isa)) {
+    std::fprintf(stderr, "bench_dtw: --isa %s: unknown or not supported by this machine\n", isa.c_str());
+    return 2;
+  }
+  std::printf("# dtw kernels: %s\n", core::dtwInstructionSet());
   const Split data = makeData(10, 100);
   std::printf("# 30 frames x 21 dims, 10 classes, %zu distinct queries, median of %d runs of %d predictions\n",
               data.queries.size(), runs, queries);
@@ -157,5 +206,22 @@ int main(int argc, char** argv) {
   benchDtw(data, options, "_smoothing_5", runs, queries);
 
   benchDhmm(data, runs, queries);
+
+  if (!train.empty()) {
+    Split sim;
+    try {
+      sim = loadSimulated(train, test);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "bench_dtw: %s\n", e.what());
+      return 2;
+    }
+    std::printf("# simulated gestures: %zu training samples, %zu queries (%s, %s), %d-D\n", sim.train.size(),
+                sim.queries.size(), train.c_str(), test.c_str(), sim.train.dimension);
+    options.smoothing_factor = 1;
+    options.templates = core::DtwTemplateSelection::kClassMedoid;
+    benchDtw(sim, options, "_simulated", runs, queries);
+    options.templates = core::DtwTemplateSelection::kAllSamples;
+    benchDtw(sim, options, "_simulated", runs, queries);
+  }
   return 0;
 }

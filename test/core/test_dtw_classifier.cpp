@@ -149,6 +149,46 @@ TEST(DtwClassifier, ManyRandomQueriesAgainstTenAndHundredTemplates) {
   }
 }
 
+// Pruned and exhaustive search agree on every instruction set the machine has, and all
+// instruction sets agree with each other, on 10 and 100 templates of unequal lengths (25..30
+// frames) and queries of other lengths.
+TEST(DtwClassifier, EveryInstructionSetGivesTheSamePredictions) {
+  std::vector<std::string> isas;
+  for (const char* isa : {"sse2", "avx2", "avx512", "portable"})
+    if (core::useDtwInstructionSet(isa)) isas.push_back(isa);
+  ASSERT_FALSE(isas.empty());
+  const core::GestureDataset train = dataset(10, 10, 77);
+  const std::vector<core::TimeSeries> qs = queries(10, 10, 77);
+  for (auto selection : {core::DtwTemplateSelection::kClassMedoid, core::DtwTemplateSelection::kAllSamples}) {
+    core::DtwOptions o;
+    o.templates = selection;
+    o.smoothing_factor = 1;
+    std::vector<double> first;
+    for (std::size_t s = 0; s < isas.size(); ++s) {
+      ASSERT_TRUE(core::useDtwInstructionSet(isas[s]));
+      core::DtwClassifier dtw(o);
+      dtw.train(train);
+      core::DtwWorkspace ws;
+      std::vector<double> got;
+      for (const core::TimeSeries& q : qs) {
+        const core::DtwPrediction a = dtw.predict(q, &ws, core::DtwSearch::kExhaustive);
+        const core::DtwPrediction b = dtw.predict(q, &ws, core::DtwSearch::kPruned);
+        ASSERT_EQ(a.label, b.label) << isas[s];
+        ASSERT_EQ(a.distance, b.distance) << isas[s];
+        got.push_back(a.label);
+        got.push_back(a.distance);
+        for (int c = 0; c < a.class_count; ++c) got.push_back(a.class_distance[c]);
+      }
+      for (int c = 0; c < dtw.classCount(); ++c) got.push_back(dtw.classThreshold(c));
+      if (s == 0)
+        first = got;
+      else
+        ASSERT_EQ(got, first) << isas[s] << " vs " << isas[0];
+    }
+  }
+  core::useDtwInstructionSet("best");
+}
+
 TEST(DtwClassifier, RecognisesUnseenSamplesOfItsClasses) {
   core::DtwClassifier dtw;  // thesis settings: radius 0.25, smoothing 5, medoid templates
   dtw.train(dataset(10, 10, 5));

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "sign_hand/dynamic/dtw_band.h"
@@ -239,4 +240,183 @@ TEST(DtwAbandoning, EitherExactOrProvablyAboveTheLimit) {
   }
   EXPECT_GT(abandoned, 100);
   EXPECT_GT(finished, 100);
+}
+
+namespace {
+
+struct Pair {
+  int m, n, dims;
+  double radius;
+  Series a, b;
+};
+
+// Random pairs covering unequal lengths, single frames, band edges (radius 0 and 1), the
+// 21-D gesture width and widths the kernels handle at run time.
+std::vector<Pair> randomPairs(std::uint32_t seed, int count) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> len(1, 37);
+  std::uniform_real_distribution<double> rad(0.0, 1.0);
+  const int widths[] = {1, 3, 4, 5, 21, 24, 30};
+  std::vector<Pair> out;
+  for (int i = 0; i < count; ++i) {
+    Pair p;
+    p.m = len(rng);
+    p.n = i % 5 == 0 ? p.m : len(rng);
+    p.dims = widths[i % 7];
+    p.radius = i % 6 == 0 ? 0.0 : i % 6 == 1 ? 1.0 : i % 6 == 2 ? 0.25 : rad(rng);
+    p.a = randomSeries(rng, p.m, p.dims, i % 2 == 0);
+    p.b = i % 9 == 0 && p.m == p.n ? p.a : randomSeries(rng, p.n, p.dims, i % 2 == 0);
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+// Everything the kernels compute for one pair, in every layout.
+struct KernelResults {
+  std::vector<double> values;
+};
+
+KernelResults runKernels(const Pair& p) {
+  KernelResults r;
+  const int stride = core::paddedStride(p.dims);
+  std::vector<double> pa, pb, env, cols, qg, eg;
+  core::padFrames(p.a.data(), p.m, p.dims, &pa);
+  core::padFrames(p.b.data(), p.n, p.dims, &pb);
+  core::columnFrames(pb.data(), p.n, stride, p.dims, &cols);
+  const core::DtwBand band = core::sakoeChibaBand(p.m, p.n, p.radius);
+  core::templateEnvelope(pb.data(), stride, band, &env);
+  core::groupRows(pa.data(), p.m, stride, p.dims, &qg);
+  core::groupEnvelope(env.data(), p.m, stride, p.dims, &eg);
+  core::DtwRows dp;
+  const int ld = core::columnStride(p.n);
+  const double d = core::dtwDistance(pa.data(), pb.data(), stride, band, &dp);
+  r.values.push_back(d);
+  r.values.push_back(core::dtwDistanceColumns(pa.data(), stride, cols.data(), ld, p.dims, band, &dp));
+  std::vector<double> rows(p.m), group_rows(p.m), suffix(p.m + 1, 0.0);
+  r.values.push_back(core::lowerBoundKeogh(pa.data(), env.data(), stride, p.m, kInf, 1.0, rows.data()));
+  r.values.push_back(core::lowerBoundKeoghGroups(qg.data(), eg.data(), p.dims, p.m, kInf, 1.0, group_rows.data()));
+  r.values.insert(r.values.end(), rows.begin(), rows.end());
+  r.values.insert(r.values.end(), group_rows.begin(), group_rows.end());
+  for (int i = p.m - 1; i >= 0; --i) suffix[i] = suffix[i + 1] + rows[i];
+  for (double limit : {d * 0.7, d * 0.95, d, d * 1.2}) {
+    double bound = -1.0;
+    r.values.push_back(
+        core::dtwDistanceAbandoning(pa.data(), pb.data(), stride, band, suffix.data(), limit, 1.0, &dp, &bound));
+    r.values.push_back(bound);
+    bound = -1.0;
+    r.values.push_back(core::dtwDistanceColumnsAbandoning(pa.data(), stride, cols.data(), ld, p.dims, band,
+                                                          suffix.data(), limit, 1.0, &dp, &bound));
+    r.values.push_back(bound);
+  }
+  for (int i = 0; i < p.m; ++i)
+    r.values.push_back(core::frameDistance(pa.data() + i * stride, pb.data() + (i % p.n) * stride, stride));
+  return r;
+}
+
+std::vector<std::string> supportedInstructionSets() {
+  std::vector<std::string> out;
+  for (const char* isa : {"sse2", "avx2", "avx512", "portable"})
+    if (core::useDtwInstructionSet(isa)) out.push_back(isa);
+  core::useDtwInstructionSet("best");
+  return out;
+}
+
+}  // namespace
+
+// The layouts of the kernels (columns for the DP, row groups for LB_Keogh) change nothing:
+// the same sums in the same order.
+TEST(DtwKernels, ColumnAndGroupLayoutsAreBitIdenticalToTheRowLayout) {
+  int abandoned = 0;
+  for (const Pair& p : randomPairs(21, 600)) {
+    SCOPED_TRACE(testing::Message() << p.m << "x" << p.n << " dims " << p.dims << " radius " << p.radius);
+    const std::vector<double> v = runKernels(p).values;
+    ASSERT_EQ(v[0], v[1]);  // DP: row layout (transposed inside) == column layout
+    ASSERT_EQ(v[2], v[3]);  // LB_Keogh: rows == row groups, sum and every row
+    for (int i = 0; i < p.m; ++i) ASSERT_EQ(v[4 + i], v[4 + p.m + i]);
+    expectClose(referenceDtw(p.a, p.m, p.b, p.n, p.dims, p.radius), v[0]);
+    ASSERT_LE(v[2], v[0]);
+    for (int k = 0; k < 4; ++k) {
+      const std::size_t at = 4 + 2 * p.m + 4 * k;
+      ASSERT_EQ(v[at], v[at + 2]);      // abandoning, both layouts
+      ASSERT_EQ(v[at + 1], v[at + 3]);  // and the bound they report
+      if (v[at] == kInf)
+        ++abandoned;
+      else
+        ASSERT_EQ(v[at], v[0]);
+    }
+  }
+  EXPECT_GT(abandoned, 100);
+}
+
+// Every instruction set the machine has (SSE2, AVX2, AVX-512 on x86-64) gives the same bits,
+// so a model behaves the same wherever it runs, and exhaustive and pruned search agree
+// whichever kernels each uses.
+TEST(DtwKernels, EveryInstructionSetGivesTheSameBits) {
+  const std::vector<std::string> isas = supportedInstructionSets();
+  ASSERT_FALSE(isas.empty());
+  const std::vector<Pair> pairs = randomPairs(22, 300);
+  std::vector<KernelResults> first;
+  ASSERT_TRUE(core::useDtwInstructionSet(isas[0]));
+  for (const Pair& p : pairs) first.push_back(runKernels(p));
+  for (std::size_t s = 1; s < isas.size(); ++s) {
+    ASSERT_TRUE(core::useDtwInstructionSet(isas[s]));
+    EXPECT_EQ(core::dtwInstructionSet(), isas[s]);
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const std::vector<double> v = runKernels(pairs[i]).values;
+      ASSERT_EQ(v.size(), first[i].values.size());
+      for (std::size_t k = 0; k < v.size(); ++k)
+        ASSERT_EQ(v[k], first[i].values[k]) << isas[s] << " vs " << isas[0] << ", pair " << i << ", value " << k;
+    }
+  }
+  core::useDtwInstructionSet("best");
+  EXPECT_FALSE(core::useDtwInstructionSet("mmx"));
+}
+
+TEST(DtwKernels, GroupLayoutsPadWithZerosThatAddNothing) {
+  // 5 rows: the second group holds one row and three padding rows.
+  std::mt19937 rng(8);
+  const Series a = randomSeries(rng, 5, 21, true), b = randomSeries(rng, 9, 21, true);
+  std::vector<double> pa, pb, env, qg, eg, cols;
+  core::padFrames(a.data(), 5, 21, &pa);
+  core::padFrames(b.data(), 9, 21, &pb);
+  core::groupRows(pa.data(), 5, 24, 21, &qg);
+  ASSERT_EQ(qg.size(), 2u * 21 * 4);
+  for (int k = 0; k < 21; ++k) {
+    EXPECT_EQ(qg[k * 4 + 2], a[2 * 21 + k]);  // row 2, value k
+    EXPECT_EQ(qg[(21 + k) * 4 + 0], a[4 * 21 + k]);
+    for (int r = 1; r < 4; ++r) EXPECT_EQ(qg[(21 + k) * 4 + r], 0.0);
+  }
+  core::columnFrames(pb.data(), 9, 24, 21, &cols);
+  for (int n = 1; n <= 40; ++n) {  // room for a group of eight starting at the last frame
+    EXPECT_GE(core::columnStride(n), n + 7);
+    EXPECT_EQ(core::columnStride(n) % 4, 0);
+  }
+  const int ld = core::columnStride(9);
+  ASSERT_EQ(cols.size(), 21u * ld);
+  EXPECT_EQ(cols[5 * ld + 7], b[7 * 21 + 5]);
+  for (int j = 9; j < ld; ++j) EXPECT_EQ(cols[5 * ld + j], 0.0);
+  const core::DtwBand band = core::sakoeChibaBand(5, 9, 0.25);
+  core::templateEnvelope(pb.data(), 24, band, &env);
+  core::groupEnvelope(env.data(), 5, 24, 21, &eg);
+  std::vector<double> rows(5), group_rows(5);
+  EXPECT_EQ(core::lowerBoundKeogh(pa.data(), env.data(), 24, 5, kInf, 1.0, rows.data()),
+            core::lowerBoundKeoghGroups(qg.data(), eg.data(), 21, 5, kInf, 1.0, group_rows.data()));
+  EXPECT_EQ(rows, group_rows);
+}
+
+TEST(DtwKernels, GroupBoundStopsAfterTheGroupThatBeatsTheBest) {
+  std::mt19937 rng(6);
+  const Series a = randomSeries(rng, 30, 21, false), b = randomSeries(rng, 30, 21, false);
+  std::vector<double> pa, pb, env, qg, eg, rows(30);
+  core::padFrames(a.data(), 30, 21, &pa);
+  core::padFrames(b.data(), 30, 21, &pb);
+  const core::DtwBand band = core::sakoeChibaBand(30, 30, 0.25);
+  core::templateEnvelope(pb.data(), 24, band, &env);
+  core::groupRows(pa.data(), 30, 24, 21, &qg);
+  core::groupEnvelope(env.data(), 30, 24, 21, &eg);
+  const double full = core::lowerBoundKeoghGroups(qg.data(), eg.data(), 21, 30, kInf, 1.0, rows.data());
+  const double first_group = ((rows[0] + rows[1]) + rows[2]) + rows[3];
+  const double partial = core::lowerBoundKeoghGroups(qg.data(), eg.data(), 21, 30, rows[0] * 0.5, 1.0, rows.data());
+  EXPECT_EQ(partial, first_group);
+  EXPECT_LT(partial, full);
 }

@@ -18,6 +18,8 @@ constexpr int kMaxFrames = 100000;
 // LB_Keogh and still rank the nearest templates first; on the benchmark, 5-row blocks were
 // ~20 % slower overall (the key cost more than the better order saved), 15 and 30 equal.
 constexpr int kOrderBlockRows = 15;
+// Templates visited in key order; the others follow in any order.
+constexpr std::size_t kOrderedHead = 16;
 
 std::uint64_t nextModelId() {
   static std::atomic<std::uint64_t> counter{0};
@@ -72,7 +74,9 @@ void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std:
   frames_.clear();
   offset_.clear();
   length_.clear();
-  std::vector<double> padded;
+  columns_.clear();
+  column_offset_.clear();
+  std::vector<double> padded, columns;
   int frames = 0;
   for (const TimeSeries& s : prepared) {
     padFrames(s.data.data(), s.length(), dims_, &padded);
@@ -80,6 +84,9 @@ void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std:
     offset_.push_back(frames);
     length_.push_back(s.length());
     frames += s.length();
+    columnFrames(padded.data(), s.length(), stride_, dims_, &columns);
+    column_offset_.push_back(columns_.size());
+    columns_.insert(columns_.end(), columns.begin(), columns.end());
   }
   template_labels_ = std::move(labels);
   template_sources_ = std::move(sources);
@@ -189,16 +196,18 @@ void DtwClassifier::refreshWorkspace(DtwWorkspace* ws, int m) const {
   if (ws->model_id_ == id_ && ws->query_length_ == m) return;
   const int templates = templateCount();
   const int blocks = (m + kOrderBlockRows - 1) / kOrderBlockRows;
-  const std::size_t env_size = static_cast<std::size_t>(m) * 2 * stride_;
+  const std::size_t env_size = static_cast<std::size_t>(rowGroups(m)) * dims_ * 2 * kDtwGroupRows;
   const std::size_t block_size = static_cast<std::size_t>(blocks) * 2 * stride_;
   ws->bands_.resize(templates);
   ws->envelopes_.resize(env_size * templates);
   ws->block_envelopes_.resize(block_size * templates);
+  std::vector<double> grouped;
   for (int t = 0; t < templates; ++t) {
     makeSakoeChibaBand(m, length_[t], options_.radius, &ws->bands_[t]);
     templateEnvelope(frames_.data() + static_cast<std::size_t>(offset_[t]) * stride_, stride_, ws->bands_[t],
                      &ws->scratch_);
-    std::copy(ws->scratch_.begin(), ws->scratch_.end(), ws->envelopes_.begin() + env_size * t);
+    groupEnvelope(ws->scratch_.data(), m, stride_, dims_, &grouped);
+    std::copy(grouped.begin(), grouped.end(), ws->envelopes_.begin() + env_size * t);
     // Block envelope: the union of its rows' boxes.
     double* block = ws->block_envelopes_.data() + block_size * t;
     for (int b = 0; b < blocks; ++b) {
@@ -251,7 +260,8 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws, 
     std::fill(row + dims_, row + stride_, 0.0);
   }
   const double* q = ws->query_.data();
-  const std::size_t env_size = static_cast<std::size_t>(m) * 2 * stride_;
+  const std::size_t env_size = static_cast<std::size_t>(rowGroups(m)) * dims_ * 2 * kDtwGroupRows;
+  auto columns = [&](int t) { return columns_.data() + column_offset_[t]; };
 
   DtwPrediction p;
   p.class_count = classCount();
@@ -284,8 +294,8 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws, 
   const int templates = templateCount();
   if (search == DtwSearch::kExhaustive) {
     for (int t = 0; t < templates; ++t) {
-      const double raw = dtwDistance(q, frames_.data() + static_cast<std::size_t>(offset_[t]) * stride_, stride_,
-                                     ws->bands_[t], &ws->rows_);
+      const double raw =
+          dtwDistanceColumns(q, stride_, columns(t), columnStride(length_[t]), dims_, ws->bands_[t], &ws->rows_);
       consider_exact(t, raw / scaleFor(m, t));
     }
   } else {
@@ -307,24 +317,31 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws, 
                                        ws->block_counts_.data(), blocks, stride_);
       ws->order_[t] = {key / scaleFor(m, t), t};
     }
-    std::sort(ws->order_.begin(), ws->order_.end());
+    // Only the head of the order matters: once the nearest templates have set `best`, the
+    // rest are pruned by their bounds in any order. Sorting all of them cost more (branch
+    // mispredictions on random keys) than the bound computations it could save.
+    const auto head = ws->order_.begin() + std::min<std::size_t>(ws->order_.size(), kOrderedHead);
+    std::nth_element(ws->order_.begin(), head, ws->order_.end());
+    std::sort(ws->order_.begin(), head);
 
+    groupRows(q, m, stride_, dims_, &ws->query_groups_);
     for (const auto& [key, t] : ws->order_) {
       (void)key;
       const double scale = scaleFor(m, t);
-      const double lb = lowerBoundKeogh(q, ws->envelopes_.data() + env_size * t, stride_, m, best, scale,
-                                        ws->row_bounds_.data());
+      const double lb = lowerBoundKeoghGroups(ws->query_groups_.data(), ws->envelopes_.data() + env_size * t, dims_,
+                                              m, best, scale, ws->row_bounds_.data());
       if (provablyWorse(lb, best, scale)) {
         ++p.templates_pruned;
         consider_bound(t, lb / scale);
         continue;
       }
+      const int ld = columnStride(length_[t]);
       double* suffix = ws->suffix_bounds_.data();
       suffix[m] = 0.0;
       for (int i = m - 1; i >= 0; --i) suffix[i] = suffix[i + 1] + ws->row_bounds_[i];
       double bound = 0.0;
-      const double raw = dtwDistanceAbandoning(q, frames_.data() + static_cast<std::size_t>(offset_[t]) * stride_,
-                                               stride_, ws->bands_[t], suffix, best, scale, &ws->rows_, &bound);
+      const double raw = dtwDistanceColumnsAbandoning(q, stride_, columns(t), ld, dims_, ws->bands_[t], suffix, best,
+                                                      scale, &ws->rows_, &bound);
       if (raw == kInf) {
         ++p.templates_abandoned;
         consider_bound(t, bound / scale);

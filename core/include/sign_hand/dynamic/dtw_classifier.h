@@ -26,10 +26,11 @@
 // to its nearest other sample of the class (what a query of that class meets at prediction).
 // confidence = 2^(-distance / threshold): 1 for a perfect match, 0.5 at the threshold.
 //
-// Exact pruning (DtwSearch::kPruned, the default): templates are visited in the order of a
-// cheap block-averaged LB_Keogh key; each is skipped when its LB_Keogh bound already exceeds
-// the best distance so far, and its DP is abandoned as soon as a row proves it cannot win
-// (dtw_distance.h explains why this is exact in floating point). The label and the distance
+// Exact pruning (DtwSearch::kPruned, the default): the templates with the lowest cheap
+// block-averaged LB_Keogh keys are visited first, in key order, the rest after them; each is
+// skipped when its LB_Keogh bound already exceeds the best distance so far, and its DP is
+// abandoned as soon as a row proves it cannot win (dtw_distance.h explains why this is exact
+// in floating point). The label and the distance
 // are bit-identical to DtwSearch::kExhaustive; ties go to the lowest template index in both.
 // Per-class distances of classes that never got close are lower bounds there (flagged).
 #pragma once
@@ -99,8 +100,9 @@ class DtwWorkspace {
   std::vector<double> query_;       // padded prepared query
   std::vector<double> block_means_; // padded, one per block of query rows
   std::vector<int> block_counts_;   // query rows per block
+  std::vector<double> query_groups_;  // the padded query in row groups (dtw_distance.h)
   std::vector<DtwBand> bands_;      // per template
-  std::vector<double> envelopes_;   // per template: rows x (lower, upper)
+  std::vector<double> envelopes_;   // per template: its envelope in row groups
   std::vector<double> block_envelopes_;  // per template: blocks x (lower, upper)
   std::vector<double> row_bounds_, suffix_bounds_;
   std::vector<std::pair<double, int>> order_;
@@ -171,6 +173,10 @@ class DtwClassifier {
   // All templates' padded frames back to back; template t starts at offset_[t] * stride_.
   std::vector<double> frames_;
   std::vector<int> offset_, length_;
+  // The same in the column layout (dtw_distance.h), what the DP reads; template t starts at
+  // column_offset_[t], leading dimension columnStride(length_[t]).
+  std::vector<double> columns_;
+  std::vector<std::size_t> column_offset_;
   std::vector<int> template_labels_, template_sources_;
   std::vector<double> class_mu_, class_sigma_, thresholds_;
 };

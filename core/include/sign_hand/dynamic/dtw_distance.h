@@ -1,28 +1,39 @@
-// N-dimensional DTW (thesis 5.4.2, eq. 16-17) and its LB_Keogh lower bound, on frames laid
+// N-dimensional DTW (thesis 5.4.2, eq. 16-17) and its LB_Keogh lower bounds, on frames laid
 // out for speed.
 //
-// Layout: frames are padded with zeros to a multiple of four doubles ("stride"), so the local
-// cost is a fixed-shape loop over four-lane vectors with four running sums, vectorised
-// without -ffast-math. The padding contributes exactly zero to every distance and bound. On
-// x86-64 the kernels are also compiled for AVX2 and picked at load time; the summation order
-// is fixed by the code (and neither target has FMA to contract with), so both compute
-// bit-identical results. The DP runs two rows at a time, one column apart, to overlap the
-// two rows' add-min chains; every cell is still evaluated with the same expression.
+// Layouts. The row layout pads every frame with zeros to a multiple of four doubles
+// ("stride"); it is the API's exchange format. The kernels work four cells (or four rows, or
+// four template frames) side by side, one per vector lane, so their inputs are transposed:
+//  * columns (columnFrames()): a template's value k of frame j at [k * ld + j], ld =
+//    columnStride(length), for the DP's local costs of four consecutive columns at once;
+//  * row groups (groupRows(), groupEnvelope()): query rows and their LB_Keogh boxes four rows
+//    at a time, value k of row 4 g + r at [(g * dims + k) * 4 + r] (boxes: lower corners,
+//    then upper corners, of the same four rows).
+// On x86-64 the kernels are compiled for SSE2, AVX2 and AVX-512F and picked at run time
+// (dtwInstructionSet()); the summation order is fixed by the code, and no target has FMA to
+// contract with, so all compute bit-identical results. The DP runs two rows at a
+// time, one column apart, to overlap the two rows' add-min chains; every cell is still
+// evaluated with the same expression.
 //
 // Exactness contract (what lets the classifier prune without changing any result):
-//  * The frame distance and the frame-to-box distance sum in the same order, and every box
-//    coordinate gap is <= the corresponding |q - t| in floating point, so for any frame t
-//    inside a box, boxDistance(q, box) <= frameDistance(q, t) holds bit-for-bit (rounded
-//    subtraction, multiplication, addition and sqrt are all monotone), not just in exact
-//    arithmetic.
-//  * Rounded addition of non-negative numbers is monotone, so the DTW total (a left fold of
-//    local costs along the path, rows in order) is >= the left fold of one bound per row:
-//    lowerBoundKeogh() <= dtwDistance() exactly.
+//  * Every squared distance, in every layout, sums the values in one order: value k into
+//    accumulator k % 4, in increasing k, then (s0 + s1) + (s2 + s3). Padding values add +0,
+//    which is exact. So a local cost is bit-identical in every layout (frameDistance() is
+//    the DP's local cost), and the frame-to-box distance, whose every coordinate gap is <=
+//    the corresponding |q - t| in floating point, satisfies boxDistance(q, box) <=
+//    frameDistance(q, t) bit-for-bit for any t inside the box (rounded subtraction,
+//    multiplication, addition and sqrt are all monotone), not just in exact arithmetic.
+//  * The DP's total is a left fold of local costs along one warping path, in path order.
+//    Rounded addition of non-negative numbers is monotone, so it is >= the left fold, in the
+//    same order, of one lower bound per path step of any subsequence of the path. LB_Keogh
+//    takes one cell per query row (every row is visited, inside its window, so inside its
+//    envelope box): lowerBoundKeogh() <= dtwDistance() exactly.
 //  * Early abandoning compares a bound re-associated from row minima and suffix sums; those
 //    comparisons use kBoundSafety (see provablyWorse()) to absorb the rounding.
 #pragma once
 
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "sign_hand/dynamic/dtw_band.h"
@@ -30,10 +41,30 @@
 namespace sign_hand::core {
 
 constexpr int kDtwLanes = 4;
+constexpr int kDtwGroupRows = 4;  // query rows per LB_Keogh row group
 inline int paddedStride(int dims) { return (dims + kDtwLanes - 1) / kDtwLanes * kDtwLanes; }
+// Leading dimension of the column layout: >= length + 7, so that a group of eight columns
+// starting at any frame stays inside the (zero-padded) buffer.
+inline int columnStride(int length) { return (length + 3 * kDtwLanes - 1) / kDtwLanes * kDtwLanes; }
+inline int rowGroups(int rows) { return (rows + kDtwGroupRows - 1) / kDtwGroupRows; }
 
 // Copies `length` frames of `dims` values into `stride`-padded rows (out resized).
 void padFrames(const double* frames, int length, int dims, std::vector<double>* out);
+// The first `dims` values of `length` row-layout frames (stride apart) in the column layout
+// (out resized, zero padding).
+void columnFrames(const double* frames, int length, int stride, int dims, std::vector<double>* out);
+// The first `dims` values of `rows` row-layout frames in row groups (zero padding).
+void groupRows(const double* frames, int rows, int stride, int dims, std::vector<double>* out);
+// A templateEnvelope() (row layout, stride) in row groups; padding rows get the box [0, 0],
+// which the zero padding rows of groupRows() lie in.
+void groupEnvelope(const double* envelope, int rows, int stride, int dims, std::vector<double>* out);
+
+// "avx512", "avx2", "sse2" or "portable": the kernels in use (by default the best the
+// machine has).
+const char* dtwInstructionSet();
+// Switches every thread to the kernels of `name` (one of the above, or "best"), for tests and
+// benchmarks that compare them; false, and nothing changed, if the machine lacks them.
+bool useDtwInstructionSet(const std::string& name);
 
 // Euclidean distance of two padded frames (eq. 16), and from a frame to the axis-aligned box
 // [lo, hi] (0 inside it).
@@ -56,6 +87,8 @@ inline bool provablyWorse(double bound, double best, double scale) {
 // The DP's row buffers, reused between calls (no allocation once they have grown to a length).
 struct DtwRows {
   std::vector<double> a, b, c;
+  std::vector<double> cost_a, cost_b;  // local costs of the two rows in progress
+  std::vector<double> columns;         // the template, transposed by the row-layout forms
 };
 
 // Sum of frame distances along the cheapest warping path inside the band (steps (1,0),
@@ -72,6 +105,15 @@ double dtwDistanceAbandoning(const double* query, const double* tmpl, int stride
                              const double* suffix_bound, double abandon_above, double scale, DtwRows* rows,
                              double* bound_at_abandon = nullptr);
 
+// The same on a template in the column layout (ld = columnStride(band.cols)), of which the
+// first `dims` values are used (the query's padding beyond them is ignored): the classifier's
+// form, without the transposition. Bit-identical to the row-layout forms.
+double dtwDistanceColumns(const double* query, int stride, const double* columns, int ld, int dims,
+                          const DtwBand& band, DtwRows* rows);
+double dtwDistanceColumnsAbandoning(const double* query, int stride, const double* columns, int ld, int dims,
+                                    const DtwBand& band, const double* suffix_bound, double abandon_above,
+                                    double scale, DtwRows* rows, double* bound_at_abandon = nullptr);
+
 // The per-row envelope of a template under a band: for query row i, the per-dimension min
 // and max of the template frames in columns [lo_i, hi_i]. Layout: row i at
 // out[i * 2 * stride], lower corner then upper corner.
@@ -84,6 +126,12 @@ void templateEnvelope(const double* tmpl, int stride, const DtwBand& band, std::
 // bound) once provablyWorse(partial, best, scale).
 double lowerBoundKeogh(const double* query, const double* envelope, int stride, int rows, double best, double scale,
                        double* row_bound);
+
+// lowerBoundKeogh() on row groups (groupRows() of the query, groupEnvelope() of the
+// envelope): the same per-row bounds, bit-identical, written to row_bound; the partial sum is
+// tested against `best` after every group of four rows instead of every row.
+double lowerBoundKeoghGroups(const double* query_groups, const double* envelope_groups, int dims, int rows,
+                             double best, double scale, double* row_bound);
 
 // Sum over blocks of count[b] * boxDistance(means[b], box[b]): a coarse LB_Keogh on
 // block-averaged query rows (valid in exact arithmetic by convexity of the distance to a
