@@ -37,15 +37,16 @@ inline Lanes load(const double* p) {
   std::memcpy(&v, p, sizeof v);
   return v;
 }
-inline void store(double* p, Lanes v) { std::memcpy(p, &v, sizeof v); }
+inline void store(double* p, const Lanes& v) { std::memcpy(p, &v, sizeof v); }
 
 // Correctly rounded square root of every lane (IEEE sqrt: monotone, and identical on every
 // instruction set).
 struct BaseIsa {
   static constexpr bool kWide = false;
   typedef Lanes Wide;
-  static inline Lanes sqrtWide(Lanes x) { return sqrt4(x); }
-  static inline Lanes sqrt4(Lanes x) {
+  static inline void sqrtWide(Lanes* x) { sqrt4(x); }
+  static inline void sqrt4(Lanes* v) {
+    Lanes& x = *v;
 #ifdef SIGN_HAND_DTW_X86
     __m128d lo, hi;
     std::memcpy(&lo, &x, sizeof lo);
@@ -57,7 +58,6 @@ struct BaseIsa {
 #else
     for (int l = 0; l < kDtwLanes; ++l) x[l] = __builtin_sqrt(x[l]);
 #endif
-    return x;
   }
 };
 
@@ -78,9 +78,10 @@ inline double squaredFrameDistance(const double* a, const double* b, int stride)
 
 // The gap of one value to [lo, hi], per lane: max(x - hi, lo - x, 0). Never larger than
 // |x - t| for a t in [lo, hi], also when rounded (rounded subtraction is monotone).
-inline Lanes boxGap(Lanes x, Lanes lo, Lanes hi) {
+inline Lanes boxGap(const double* x, const double* lo, const double* hi) {
   const Lanes zero = {0.0, 0.0, 0.0, 0.0};
-  const Lanes above = x - hi, below = lo - x;
+  const Lanes v = load(x);
+  const Lanes above = v - load(hi), below = load(lo) - v;
   const Lanes g = above > below ? above : below;
   return g > zero ? g : zero;
 }
@@ -92,7 +93,7 @@ inline double squaredBoxDistance(const double* q, const double* lo, const double
   if (kStride > 0) stride = kStride;
   Lanes s = {0.0, 0.0, 0.0, 0.0};
   for (int k = 0; k < stride; k += kDtwLanes) {
-    const Lanes g = boxGap(load(q + k), load(lo + k), load(hi + k));
+    const Lanes g = boxGap(q + k, lo + k, hi + k);
     s += g * g;
   }
   return (s[0] + s[1]) + (s[2] + s[3]);
@@ -139,32 +140,25 @@ __attribute__((always_inline)) inline void squaredDistances(int dims, A&& at, B&
   for (int g = 0; g < G; ++g) out[g] = (s[g][0] + s[g][1]) + (s[g][2] + s[g][3]);
 }
 
-// Squared box distances of four points at once; gap(k): the four lanes' boxGap of value k.
-template <int kDims, class G>
-__attribute__((always_inline)) inline Lanes squaredGap4(int dims, G&& gap) {
+// Squared box distances of four points at once: value k of the four points at x[4 k], of
+// their boxes' lower and upper corners at e[8 k] and e[8 k + 4] (the row-group layout).
+template <int kDims>
+__attribute__((always_inline)) inline Lanes squaredGap4(int dims, const double* x, const double* e) {
   if (kDims > 0) dims = kDims;
-  Lanes s0 = {0.0, 0.0, 0.0, 0.0}, s1 = s0, s2 = s0, s3 = s0;
+  Lanes s[4];
+  s[0] = s[1] = s[2] = s[3] = Lanes{0.0, 0.0, 0.0, 0.0};
+  // Compile-time indices into s once the fixed-count loops unroll (see squaredDistances()).
+  auto step = [&](int k, int r) {
+    const double* b = e + (k + r) * 2 * kDtwLanes;
+    const Lanes g = boxGap(x + (k + r) * kDtwLanes, b, b + kDtwLanes);
+    s[r] += g * g;
+  };
   int k = 0;
-  for (; k + 4 <= dims; k += 4) {
-    const Lanes g0 = gap(k), g1 = gap(k + 1), g2 = gap(k + 2), g3 = gap(k + 3);
-    s0 += g0 * g0;
-    s1 += g1 * g1;
-    s2 += g2 * g2;
-    s3 += g3 * g3;
-  }
-  if (k < dims) {
-    const Lanes g = gap(k);
-    s0 += g * g;
-  }
-  if (k + 1 < dims) {
-    const Lanes g = gap(k + 1);
-    s1 += g * g;
-  }
-  if (k + 2 < dims) {
-    const Lanes g = gap(k + 2);
-    s2 += g * g;
-  }
-  return (s0 + s1) + (s2 + s3);
+  for (; k + 4 <= dims; k += 4)
+    for (int r = 0; r < 4; ++r) step(k, r);
+  for (int r = 0; r < 3; ++r)
+    if (k + r < dims) step(k, r);
+  return (s[0] + s[1]) + (s[2] + s[3]);
 }
 
 template <class Isa, int kDims>
@@ -187,15 +181,15 @@ struct Kernels {
       for (; j + kW <= hi; j += 2 * kW) {
         W s[2];
         squaredDistances<kDims, 2>(dims, at, other, s);
-        s[0] = Isa::sqrtWide(s[0]);
-        s[1] = Isa::sqrtWide(s[1]);
+        Isa::sqrtWide(&s[0]);
+        Isa::sqrtWide(&s[1]);
         std::memcpy(out + j, &s[0], sizeof(W));
         std::memcpy(out + j + kW, &s[1], sizeof(W));
       }
       if (j + kDtwLanes <= hi) {
         W s[1];
         squaredDistances<kDims, 1>(dims, at, other, s);
-        s[0] = Isa::sqrtWide(s[0]);
+        Isa::sqrtWide(&s[0]);
         std::memcpy(out + j, &s[0], sizeof(W));
         return;
       }
@@ -205,15 +199,18 @@ struct Kernels {
         squaredDistances<kDims, 2>(
             dims, [&](int g, int k) { return load(cols + static_cast<std::size_t>(k) * ld + j + g * kDtwLanes); },
             other, s);
-        store(out + j, Isa::sqrt4(s[0]));
-        store(out + j + kDtwLanes, Isa::sqrt4(s[1]));
+        Isa::sqrt4(&s[0]);
+        Isa::sqrt4(&s[1]);
+        store(out + j, s[0]);
+        store(out + j + kDtwLanes, s[1]);
       }
     }
     if (j <= hi) {
       Lanes s[1];
       squaredDistances<kDims, 1>(
           dims, [&](int, int k) { return load(cols + static_cast<std::size_t>(k) * ld + j); }, other, s);
-      store(out + j, Isa::sqrt4(s[0]));
+      Isa::sqrt4(&s[0]);
+      store(out + j, s[0]);
     }
   }
 
@@ -333,9 +330,8 @@ struct Kernels {
     for (int g = 0; g < groups; ++g) {
       const double* x = qg + static_cast<std::size_t>(g) * dims * kDtwLanes;
       const double* e = eg + static_cast<std::size_t>(g) * dims * 2 * kDtwLanes;
-      const Lanes b = Isa::sqrt4(squaredGap4<kDims>(dims, [&](int k) {
-        return boxGap(load(x + k * kDtwLanes), load(e + k * 2 * kDtwLanes), load(e + k * 2 * kDtwLanes + kDtwLanes));
-      }));
+      Lanes b = squaredGap4<kDims>(dims, x, e);
+      Isa::sqrt4(&b);
       const int first = g * kDtwGroupRows, last = std::min(rows, first + kDtwGroupRows);
       for (int r = first; r < last; ++r) {
         row_bound[r] = b[r - first];
@@ -408,8 +404,8 @@ SIGN_HAND_DTW_ENTRY_POINTS
 struct Avx2Isa {
   static constexpr bool kWide = false;
   typedef Lanes Wide;
-  static inline Lanes sqrt4(Lanes x) { return reinterpret_cast<Lanes>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(x))); }
-  static inline Lanes sqrtWide(Lanes x) { return sqrt4(x); }
+  static inline void sqrt4(Lanes* x) { *x = reinterpret_cast<Lanes>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(*x))); }
+  static inline void sqrtWide(Lanes* x) { sqrt4(x); }
 };
 namespace avx2 {
 using Isa = Avx2Isa;
@@ -432,9 +428,9 @@ typedef double Lanes8 __attribute__((vector_size(64)));
 struct Avx512Isa {
   static constexpr bool kWide = true;
   typedef Lanes8 Wide;
-  static inline Lanes sqrt4(Lanes x) { return reinterpret_cast<Lanes>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(x))); }
-  static inline Lanes8 sqrtWide(Lanes8 x) {
-    return reinterpret_cast<Lanes8>(_mm512_sqrt_pd(reinterpret_cast<__m512d>(x)));
+  static inline void sqrt4(Lanes* x) { *x = reinterpret_cast<Lanes>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(*x))); }
+  static inline void sqrtWide(Lanes8* x) {
+    *x = reinterpret_cast<Lanes8>(_mm512_sqrt_pd(reinterpret_cast<__m512d>(*x)));
   }
 };
 namespace avx512 {
