@@ -377,6 +377,29 @@ TEST(DtwClassifier, WorkspaceFollowsModelAndQueryLength) {
   }
 }
 
+TEST(DtwClassifier, WorkspaceKeepsSeveralQueryLengths) {
+  // More lengths than the workspace keeps, revisited out of order: evicted and kept lengths
+  // give what a fresh workspace gives, pruned and exhaustive alike.
+  core::DtwOptions o;
+  o.smoothing_factor = 1;
+  o.templates = core::DtwTemplateSelection::kAllSamples;
+  core::DtwClassifier dtw(o);
+  dtw.train(dataset(4, 5, 63));
+  std::mt19937 rng(64);
+  std::normal_distribution<double> g(0.0, 0.5);
+  std::uniform_int_distribution<int> len(5, 24);
+  core::DtwWorkspace shared;
+  for (int i = 0; i < 120; ++i) {
+    core::TimeSeries q(i < 40 ? 5 + i % 20 : len(rng), 21);
+    for (double& v : q.data) v = g(rng);
+    for (auto search : {core::DtwSearch::kPruned, core::DtwSearch::kExhaustive}) {
+      const core::DtwPrediction a = dtw.predict(q, &shared, search), b = dtw.predict(q, search);
+      ASSERT_EQ(a.label, b.label) << "length " << q.length();
+      ASSERT_EQ(a.distance, b.distance) << "length " << q.length();
+    }
+  }
+}
+
 TEST(DtwModelFile, RoundTripGivesIdenticalPredictions) {
   for (auto selection : {core::DtwTemplateSelection::kClassMedoid, core::DtwTemplateSelection::kAllSamples})
     for (auto norm : {core::SeriesNormalisation::kNone, core::SeriesNormalisation::kOffsetFirstFrame,

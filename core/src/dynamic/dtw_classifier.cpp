@@ -193,23 +193,50 @@ void DtwClassifier::train(const GestureDataset& data) {
 }
 
 void DtwClassifier::refreshWorkspace(DtwWorkspace* ws, int m) const {
-  if (ws->model_id_ == id_ && ws->query_length_ == m) return;
+  if (ws->model_id_ != id_) {
+    ws->lengths_.clear();
+    ws->model_id_ = id_;
+  }
   const int templates = templateCount();
   const int blocks = (m + kOrderBlockRows - 1) / kOrderBlockRows;
+  ws->block_means_.resize(static_cast<std::size_t>(blocks) * stride_);
+  ws->row_bounds_.resize(m);
+  ws->suffix_bounds_.resize(m + 1);
+  ws->order_.resize(templates);
+  ++ws->uses_;
+  for (std::size_t i = 0; i < ws->lengths_.size(); ++i)
+    if (ws->lengths_[i].query_length == m) {
+      ws->current_ = i;
+      ws->lengths_[i].last_use = ws->uses_;
+      return;
+    }
+  // A new length: a free slot, else the least recently used one.
+  std::size_t slot = ws->lengths_.size();
+  if (slot < DtwWorkspace::kCachedLengths) {
+    ws->lengths_.emplace_back();
+  } else {
+    slot = 0;
+    for (std::size_t i = 1; i < ws->lengths_.size(); ++i)
+      if (ws->lengths_[i].last_use < ws->lengths_[slot].last_use) slot = i;
+  }
+  DtwWorkspace::LengthData& l = ws->lengths_[slot];
+  l.query_length = m;
+  l.last_use = ws->uses_;
+  ws->current_ = slot;
   const std::size_t env_size = static_cast<std::size_t>(rowGroups(m)) * dims_ * 2 * kDtwGroupRows;
   const std::size_t block_size = static_cast<std::size_t>(blocks) * 2 * stride_;
-  ws->bands_.resize(templates);
-  ws->envelopes_.resize(env_size * templates);
-  ws->block_envelopes_.resize(block_size * templates);
+  l.bands.resize(templates);
+  l.envelopes.resize(env_size * templates);
+  l.block_envelopes.resize(block_size * templates);
   std::vector<double> grouped;
   for (int t = 0; t < templates; ++t) {
-    makeSakoeChibaBand(m, length_[t], options_.radius, &ws->bands_[t]);
-    templateEnvelope(frames_.data() + static_cast<std::size_t>(offset_[t]) * stride_, stride_, ws->bands_[t],
+    makeSakoeChibaBand(m, length_[t], options_.radius, &l.bands[t]);
+    templateEnvelope(frames_.data() + static_cast<std::size_t>(offset_[t]) * stride_, stride_, l.bands[t],
                      &ws->scratch_);
     groupEnvelope(ws->scratch_.data(), m, stride_, dims_, &grouped);
-    std::copy(grouped.begin(), grouped.end(), ws->envelopes_.begin() + env_size * t);
+    std::copy(grouped.begin(), grouped.end(), l.envelopes.begin() + env_size * t);
     // Block envelope: the union of its rows' boxes.
-    double* block = ws->block_envelopes_.data() + block_size * t;
+    double* block = l.block_envelopes.data() + block_size * t;
     for (int b = 0; b < blocks; ++b) {
       double* lo = block + static_cast<std::size_t>(b) * 2 * stride_;
       double* hi = lo + stride_;
@@ -225,14 +252,8 @@ void DtwClassifier::refreshWorkspace(DtwWorkspace* ws, int m) const {
       }
     }
   }
-  ws->block_means_.resize(static_cast<std::size_t>(blocks) * stride_);
-  ws->block_counts_.resize(blocks);
-  for (int b = 0; b < blocks; ++b) ws->block_counts_[b] = std::min(m, (b + 1) * kOrderBlockRows) - b * kOrderBlockRows;
-  ws->row_bounds_.resize(m);
-  ws->suffix_bounds_.resize(m + 1);
-  ws->order_.resize(templates);
-  ws->model_id_ = id_;
-  ws->query_length_ = m;
+  l.block_counts.resize(blocks);
+  for (int b = 0; b < blocks; ++b) l.block_counts[b] = std::min(m, (b + 1) * kOrderBlockRows) - b * kOrderBlockRows;
 }
 
 DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwSearch search) const {
@@ -260,6 +281,7 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws, 
     std::fill(row + dims_, row + stride_, 0.0);
   }
   const double* q = ws->query_.data();
+  const DtwWorkspace::LengthData& l = ws->lengths_[ws->current_];
   const std::size_t env_size = static_cast<std::size_t>(rowGroups(m)) * dims_ * 2 * kDtwGroupRows;
   auto columns = [&](int t) { return columns_.data() + column_offset_[t]; };
 
@@ -295,7 +317,7 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws, 
   if (search == DtwSearch::kExhaustive) {
     for (int t = 0; t < templates; ++t) {
       const double raw =
-          dtwDistanceColumns(q, stride_, columns(t), columnStride(length_[t]), dims_, ws->bands_[t], &ws->rows_);
+          dtwDistanceColumns(q, stride_, columns(t), columnStride(length_[t]), dims_, l.bands[t], &ws->rows_);
       consider_exact(t, raw / scaleFor(m, t));
     }
   } else {
@@ -313,8 +335,8 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws, 
     }
     const std::size_t block_size = static_cast<std::size_t>(blocks) * 2 * stride_;
     for (int t = 0; t < templates; ++t) {
-      const double key = blockBoundKey(ws->block_means_.data(), ws->block_envelopes_.data() + block_size * t,
-                                       ws->block_counts_.data(), blocks, stride_);
+      const double key = blockBoundKey(ws->block_means_.data(), l.block_envelopes.data() + block_size * t,
+                                       l.block_counts.data(), blocks, stride_);
       ws->order_[t] = {key / scaleFor(m, t), t};
     }
     // Only the head of the order matters: once the nearest templates have set `best`, the
@@ -328,7 +350,7 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws, 
     for (const auto& [key, t] : ws->order_) {
       (void)key;
       const double scale = scaleFor(m, t);
-      const double lb = lowerBoundKeoghGroups(ws->query_groups_.data(), ws->envelopes_.data() + env_size * t, dims_,
+      const double lb = lowerBoundKeoghGroups(ws->query_groups_.data(), l.envelopes.data() + env_size * t, dims_,
                                               m, best, scale, ws->row_bounds_.data());
       if (provablyWorse(lb, best, scale)) {
         ++p.templates_pruned;
@@ -340,7 +362,7 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws, 
       suffix[m] = 0.0;
       for (int i = m - 1; i >= 0; --i) suffix[i] = suffix[i + 1] + ws->row_bounds_[i];
       double bound = 0.0;
-      const double raw = dtwDistanceColumnsAbandoning(q, stride_, columns(t), ld, dims_, ws->bands_[t], suffix, best,
+      const double raw = dtwDistanceColumnsAbandoning(q, stride_, columns(t), ld, dims_, l.bands[t], suffix, best,
                                                       scale, &ws->rows_, &bound);
       if (raw == kInf) {
         ++p.templates_abandoned;

@@ -85,7 +85,7 @@ struct DtwPrediction {
 };
 
 // Scratch memory of one predicting thread: the prepared query, DP rows, and the templates'
-// envelopes and bands for the current query length (rebuilt only when the length or the
+// envelopes and bands per query length (kept for the last few lengths seen, rebuilt when the
 // model changes). With one workspace per thread, predict() allocates nothing after the first
 // call at a given query length.
 class DtwWorkspace {
@@ -94,16 +94,27 @@ class DtwWorkspace {
 
  private:
   friend class DtwClassifier;
+  // What depends on the query length: bands and envelopes of every template.
+  struct LengthData {
+    int query_length = -1;
+    std::uint64_t last_use = 0;
+    std::vector<int> block_counts;        // query rows per block
+    std::vector<DtwBand> bands;           // per template
+    std::vector<double> envelopes;        // per template: its envelope in row groups
+    std::vector<double> block_envelopes;  // per template: blocks x (lower, upper)
+  };
+  // Queries of real data vary in length (25..30 frames after pre-processing; any length on a
+  // spotting stream), and rebuilding cost more than the search: the most recently used
+  // lengths are kept.
+  static constexpr std::size_t kCachedLengths = 8;
   std::uint64_t model_id_ = 0;
-  int query_length_ = -1;
+  std::uint64_t uses_ = 0;
+  std::vector<LengthData> lengths_;
+  std::size_t current_ = 0;  // index into lengths_ of the current query's length
   TimeSeries normalised_, smoothed_;
   std::vector<double> query_;       // padded prepared query
   std::vector<double> block_means_; // padded, one per block of query rows
-  std::vector<int> block_counts_;   // query rows per block
   std::vector<double> query_groups_;  // the padded query in row groups (dtw_distance.h)
-  std::vector<DtwBand> bands_;      // per template
-  std::vector<double> envelopes_;   // per template: its envelope in row groups
-  std::vector<double> block_envelopes_;  // per template: blocks x (lower, upper)
   std::vector<double> row_bounds_, suffix_bounds_;
   std::vector<std::pair<double, int>> order_;
   DtwRows rows_;
