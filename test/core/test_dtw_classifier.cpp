@@ -378,7 +378,7 @@ TEST(DtwClassifier, WorkspaceFollowsModelAndQueryLength) {
 }
 
 TEST(DtwClassifier, WorkspaceKeepsSeveralQueryLengths) {
-  // More lengths than the workspace keeps, revisited out of order: evicted and kept lengths
+  // More lengths (20, then random ones) than the workspace keeps (16), revisited out of order: evicted and kept lengths
   // give what a fresh workspace gives, pruned and exhaustive alike.
   core::DtwOptions o;
   o.smoothing_factor = 1;
@@ -390,7 +390,7 @@ TEST(DtwClassifier, WorkspaceKeepsSeveralQueryLengths) {
   std::uniform_int_distribution<int> len(5, 24);
   core::DtwWorkspace shared;
   for (int i = 0; i < 120; ++i) {
-    core::TimeSeries q(i < 40 ? 5 + i % 20 : len(rng), 21);
+    core::TimeSeries q(i < 40 ? 5 + i % 20 : len(rng), 21);  // 20 lengths
     for (double& v : q.data) v = g(rng);
     for (auto search : {core::DtwSearch::kPruned, core::DtwSearch::kExhaustive}) {
       const core::DtwPrediction a = dtw.predict(q, &shared, search), b = dtw.predict(q, search);

@@ -103,10 +103,11 @@ class DtwWorkspace {
     std::vector<double> envelopes;        // per template: its envelope in row groups
     std::vector<double> block_envelopes;  // per template: blocks x (lower, upper)
   };
-  // Queries of real data vary in length (25..30 frames after pre-processing; any length on a
-  // spotting stream), and rebuilding cost more than the search: the most recently used
-  // lengths are kept.
-  static constexpr std::size_t kCachedLengths = 8;
+  // Queries of real data vary in length (21..30 frames after pre-processing trims up to 30 %
+  // of 30; any length on a spotting stream), and rebuilding cost more than the search: the
+  // most recently used lengths are kept, enough for all of those lengths (a length costs
+  // ~12 KB per 30-frame 21-D template: ~1.2 MB for 100 templates).
+  static constexpr std::size_t kCachedLengths = 16;
   std::uint64_t model_id_ = 0;
   std::uint64_t uses_ = 0;
   std::vector<LengthData> lengths_;
