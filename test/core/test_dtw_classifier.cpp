@@ -378,8 +378,9 @@ TEST(DtwClassifier, WorkspaceFollowsModelAndQueryLength) {
 }
 
 TEST(DtwClassifier, WorkspaceKeepsSeveralQueryLengths) {
-  // More lengths (20, then random ones) than the workspace keeps (16), revisited out of order: evicted and kept lengths
-  // give what a fresh workspace gives, pruned and exhaustive alike.
+  // More lengths (20, then random ones) than the workspace keeps (16), revisited out of
+  // order: evicted and kept lengths give what a fresh workspace gives, pruned and exhaustive
+  // alike.
   core::DtwOptions o;
   o.smoothing_factor = 1;
   o.templates = core::DtwTemplateSelection::kAllSamples;
