@@ -2,18 +2,19 @@
 // out for speed.
 //
 // Layouts. The row layout pads every frame with zeros to a multiple of four doubles
-// ("stride"); it is the API's exchange format. The kernels work four cells (or four rows, or
-// four template frames) side by side, one per vector lane, so their inputs are transposed:
+// ("stride"); it is the API's exchange format. The kernels work several cells (or four rows)
+// side by side, one per vector lane, so their inputs are transposed:
 //  * columns (columnFrames()): a template's value k of frame j at [k * ld + j], ld =
-//    columnStride(length), for the DP's local costs of four consecutive columns at once;
+//    columnStride(length), for the DP's local costs of four (AVX-512: eight) consecutive
+//    columns at once;
 //  * row groups (groupRows(), groupEnvelope()): query rows and their LB_Keogh boxes four rows
 //    at a time, value k of row 4 g + r at [(g * dims + k) * 4 + r] (boxes: lower corners,
 //    then upper corners, of the same four rows).
 // On x86-64 the kernels are compiled for SSE2, AVX2 and AVX-512F and picked at run time
 // (dtwInstructionSet()); the summation order is fixed by the code, and no target has FMA to
-// contract with, so all compute bit-identical results. The DP runs two rows at a
-// time, one column apart, to overlap the two rows' add-min chains; every cell is still
-// evaluated with the same expression.
+// contract with, so all compute bit-identical results. The DP runs two rows at a time, one
+// column apart, to overlap the two rows' add-min chains; every cell is still evaluated with
+// the same expression.
 //
 // Exactness contract (what lets the classifier prune without changing any result):
 //  * Every squared distance, in every layout, sums the values in one order: value k into
