@@ -56,6 +56,7 @@ add_subdirectory(leap_motion_node)
 add_subdirectory(classifier_node)
 add_subdirectory(hand_motor_node)
 add_subdirectory(wrist_motor_node)
+add_subdirectory(recorder_node)
 add_subdirectory(tools)
 
 if(CATKIN_ENABLE_TESTING)

@@ -1,5 +1,7 @@
 #include "sign_hand/data/frame_file.h"
 
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -12,10 +14,14 @@
 #include <map>
 #include <sstream>
 
+#include "sign_hand/data/crc32.h"
+
 namespace sign_hand::core {
 namespace {
 
 const char* const kAxes[3] = {"x", "y", "z"};
+const char* const kBlockBegin = "#@block-begin";
+const char* const kBlockEnd = "#@block-end";
 
 std::vector<std::string> buildColumns() {
   std::vector<std::string> c = {"subject", "label", "position", "sample", "frame_id", "stamp_s",
@@ -68,6 +74,11 @@ bool parseInt(std::string_view s, long long& v) {
 void checkName(const std::string& what, const std::string& s) {
   if (s.find_first_of(",\n\r") != std::string::npos)
     throw FrameFileError(what + " '" + s + "' contains a comma or newline");
+}
+
+// Comment and block-marker text: anything but a line break.
+void checkLine(const std::string& what, const std::string& s) {
+  if (s.find_first_of("\n\r") != std::string::npos) throw FrameFileError(what + " '" + s + "' contains a newline");
 }
 
 void appendNum(std::string& out, double v) {
@@ -149,9 +160,61 @@ FrameFileReadResult readFrameFile(const std::string& path, const FrameFileReadOp
       result.errors.push_back(path + ":" + std::to_string(line_no) + ": " + msg);
   };
 
+  // An appended block (see frame_file.h): its rows wait in `pending` until the end line
+  // proves the whole block reached the disk.
+  bool in_block = false;
+  std::size_t block_line = 0, block_lines = 0, block_rows = 0;
+  std::uint32_t block_crc = 0;
+  std::vector<LabelledFrame> pending;
+  auto abandonBlock = [&](const std::string& why) {
+    result.rows_uncommitted += block_rows;
+    result.errors.push_back(path + ":" + std::to_string(block_line) + ": block of " + std::to_string(block_rows) +
+                            " rows " + why + ": its rows are ignored");
+    pending.clear();
+    in_block = false;
+  };
+
   while (std::getline(in, line)) {
     ++line_no;
+    if (in.eof()) {  // no newline: the write of this line never finished
+      result.torn_last_line = true;
+      result.errors.push_back(path + ":" + std::to_string(line_no) +
+                              ": incomplete last line (no newline; an interrupted write): ignored");
+      break;
+    }
+    if (line.rfind(kBlockBegin, 0) == 0) {
+      if (in_block) abandonBlock("begun here was never ended (an interrupted append)");
+      in_block = true;
+      block_line = line_no;
+      block_lines = block_rows = 0;
+      block_crc = 0;
+      continue;
+    }
+    if (line.rfind(kBlockEnd, 0) == 0) {
+      if (!in_block) {
+        result.errors.push_back(path + ":" + std::to_string(line_no) + ": block end without a begin: ignored");
+        continue;
+      }
+      unsigned long rows = 0, crc = 0;
+      const bool parsed =
+          std::sscanf(line.c_str() + std::strlen(kBlockEnd), " rows=%lu crc32=%lx", &rows, &crc) == 2;
+      if (!parsed || rows != block_lines || crc != block_crc) {
+        abandonBlock(std::string("begun here fails its end line at line ") + std::to_string(line_no) +
+                     (parsed ? " (row count or crc32 mismatch: corrupt)" : " (unreadable end line)"));
+        continue;
+      }
+      for (auto& f : pending) result.frames.push_back(std::move(f));
+      pending.clear();
+      in_block = false;
+      continue;
+    }
+    if (in_block) {
+      block_crc = crc32Update(block_crc, line);
+      block_crc = crc32Update(block_crc, "\n");
+      ++block_lines;
+    }
     if (line.empty() || line[0] == '#' || line == "\r") continue;
+    if (in_block && have_header) ++block_rows;
     splitRow(line, fields);
     if (!have_header) {
       std::map<std::string, int> pos;
@@ -242,8 +305,9 @@ FrameFileReadResult readFrameFile(const std::string& path, const FrameFileReadOp
       report("column 'label': unknown label '" + lf.label + "'");
       continue;
     }
-    result.frames.push_back(std::move(lf));
+    (in_block ? pending : result.frames).push_back(std::move(lf));
   }
+  if (in_block) abandonBlock("begun here was never ended (an interrupted append)");
   if (!have_header) throw FrameFileError(path + ": no header row (empty file?)");
   return result;
 }
@@ -292,24 +356,132 @@ void writeFrameFile(const std::string& path, const std::vector<LabelledFrame>& f
     throw FrameFileError(path + ": cannot rename from " + tmp + ": " + std::strerror(errno));
 }
 
-void appendFrameFile(const std::string& path, const std::vector<LabelledFrame>& frames) {
-  int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+namespace {
+
+std::string parentDirectory(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+// A new file's directory entry is durable only once the directory itself is synced.
+void syncDirectory(const std::string& path) {
+  const std::string dir = parentDirectory(path);
+  int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+  if (fd < 0) throw FrameFileError(dir + ": cannot open directory to sync it: " + std::strerror(errno));
+  const int rc = ::fsync(fd);
+  const int e = errno;
+  ::close(fd);
+  if (rc != 0) throw FrameFileError(dir + ": fsync of the directory failed: " + std::strerror(e));
+}
+
+}  // namespace
+
+void appendFrameFile(const std::string& path, const std::vector<LabelledFrame>& frames,
+                     const FrameAppendOptions& options) {
+  checkLine("block note", options.note);
+  for (const auto& c : options.comments_if_new) checkLine("comment", c);
+  // Build the whole block first: a row that cannot be written (a bad name) throws before
+  // anything reaches the file.
+  std::string rows;
+  for (const auto& f : frames) rows += formatFrameRow(f) + "\n";
+  char end[64];
+  std::snprintf(end, sizeof end, "%s rows=%zu crc32=%08x\n", kBlockEnd, frames.size(),
+                static_cast<unsigned>(crc32Update(0, rows)));
+
+  int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_APPEND, 0644);
   if (fd < 0) throw FrameFileError(path + ": cannot open for append: " + std::strerror(errno));
+  auto fail = [&](const std::string& what) {
+    const int e = errno;
+    ::close(fd);
+    throw FrameFileError(path + ": " + what + (e ? std::string(": ") + std::strerror(e) : std::string()));
+  };
+  // One appender at a time (two recorders on one file would interleave their blocks' bytes).
+  if (::flock(fd, LOCK_EX) != 0) fail("cannot lock");
+  const off_t size = ::lseek(fd, 0, SEEK_END);
+  if (size < 0) fail("cannot seek");
+  if (size > 0) {
+    char last = 0;
+    if (::pread(fd, &last, 1, size - 1) != 1) fail("cannot read its last byte");
+    if (last != '\n') {
+      errno = 0;
+      fail("ends in an incomplete line (an interrupted write); recoverFrameFile() or the recorder repairs it");
+    }
+  }
   std::string data;
-  if (::lseek(fd, 0, SEEK_END) == 0) data += headerLine() + "\n";
-  for (const auto& f : frames) data += formatFrameRow(f) + "\n";
+  if (size == 0) {
+    for (const auto& c : options.comments_if_new) data += "# " + c + "\n";
+    data += headerLine() + "\n";
+  }
+  data += kBlockBegin;
+  if (!options.note.empty()) data += " " + options.note;
+  data += "\n";
+  data += rows;
+  data += end;
   try {
     writeAll(fd, data, path);
   } catch (...) {
+    // A short write (disk full) must not leave half a block behind: cut back to where it began.
+    if (::ftruncate(fd, size) == 0) ::fsync(fd);
     ::close(fd);
     throw;
   }
-  if (::fsync(fd) != 0) {
-    int e = errno;
-    ::close(fd);
-    throw FrameFileError(path + ": fsync failed: " + std::strerror(e));
-  }
+  if (::fsync(fd) != 0) fail("fsync failed");
   ::close(fd);
+  if (size == 0) syncDirectory(path);
+}
+
+FrameFileRecovery recoverFrameFile(const std::string& path) {
+  FrameFileRecovery r;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    if (errno == ENOENT) return r;
+    throw FrameFileError(path + ": cannot open: " + std::strerror(errno));
+  }
+  r.existed = true;
+  // Walk the lines; `safe` is the end of the last complete line that is not inside an open
+  // block: everything up to it is either committed or readable as before.
+  std::size_t offset = 0, safe = 0, safe_line = 0, line_no = 0, block_line = 0;
+  bool in_block = false, torn = false;
+  std::string line;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (in.eof()) {
+      torn = true;
+      offset += line.size();
+      break;
+    }
+    offset += line.size() + 1;
+    if (line.rfind(kBlockBegin, 0) == 0) {
+      in_block = true;
+      block_line = line_no;
+    } else if (line.rfind(kBlockEnd, 0) == 0) {
+      in_block = false;
+    }
+    if (!in_block) {
+      safe = offset;
+      safe_line = line_no;
+    }
+  }
+  if (offset == safe) return r;
+  r.bytes_removed = offset - safe;
+  r.first_line_removed = safe_line + 1;
+  r.lines_removed = line_no - safe_line - (torn ? 1 : 0);
+  r.message = path + ": removed " + std::to_string(r.bytes_removed) + " bytes from line " +
+              std::to_string(r.first_line_removed) + " on (";
+  if (in_block)
+    r.message += "a block begun at line " + std::to_string(block_line) + " was never ended";
+  if (torn) r.message += std::string(in_block ? ", and " : "") + "the last line was incomplete";
+  r.message += "): the tail of an interrupted append, never acknowledged";
+  in.close();
+  if (::truncate(path.c_str(), static_cast<off_t>(safe)) != 0)
+    throw FrameFileError(path + ": cannot truncate the interrupted tail: " + std::strerror(errno));
+  int fd = ::open(path.c_str(), O_WRONLY);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+  return r;
 }
 
 }  // namespace sign_hand::core

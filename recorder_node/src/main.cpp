@@ -1,0 +1,21 @@
+// recorder: records labelled training samples from the live frame topics, the thesis' way
+// (static postures §4.1, dynamic gestures §5.1-5.2), prompting the operator and appending each
+// accepted sample to a frame file the training tools read. See config/recorder.yaml for every
+// parameter and launch/record.launch to start it with a frame source.
+#include <ros/ros.h>
+
+#include "recorder_node.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "recorder");
+  ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
+  try {
+    sign_hand::RecorderNode node(nh, pnh);
+    if (!node.finished()) ros::spin();
+    return node.exitCode();
+  } catch (const std::exception& e) {
+    ROS_FATAL("recorder: %s", e.what());
+    return 1;
+  }
+}
