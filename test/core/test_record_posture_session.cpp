@@ -93,7 +93,7 @@ TEST(PostureSession, ReportsProgressAndWaitsThePrepareTimeForAUsableHand) {
   ev = s.onFrame(test::stillFrame(id++));
   ASSERT_EQ(ev.size(), 1u);
   EXPECT_EQ(ev[0].kind, RecordEventKind::kProgress);
-  EXPECT_EQ(ev[0].text, "Sign '1' at position 'centre' \u2014 hold still; 5/10 frames");
+  EXPECT_EQ(ev[0].text, "Sign '1' at position 'centre' - hold still; 5/10 frames");
 }
 
 TEST(PostureSession, RefusesABlockWithTooManyUnusableFramesAndAsksAgain) {

@@ -166,7 +166,7 @@ TEST(RecorderFromBag, RecordsEveryDigitOnceAndRefusesTheEntry) {
   for (std::size_t c = 0; c < counts.size(); ++c) EXPECT_GE(counts[c], 3u) << "class " << data.class_names[c];
   std::printf("recorder_from_bag: %zu frames in %zu blocks -> %zu training vectors (%s)\n", r.frames.size(),
               per_label.size(), data.size(), report.summary().c_str());
-  std::remove(path.c_str());
+  if (!pnh.param("keep_file", false)) std::remove(path.c_str());
 }
 
 int main(int argc, char** argv) {

@@ -124,7 +124,7 @@ RecordEvents GestureCapture::onFrame(const HandFrame& frame) {
     finishCapture(out);
   else if (n % config_.progress_every == 0)
     out.push_back({RecordEventKind::kProgress,
-                   "Perform '" + it.label + "' \u2014 " + std::to_string(n) + "/" +
+                   "Perform '" + it.label + "' - " + std::to_string(n) + "/" +
                        std::to_string(config_.frames_per_sample) + " frames",
                    {},
                    {}});

@@ -159,7 +159,7 @@ RecordEvents PostureSession::onFrame(const HandFrame& frame) {
     finishCapture(out);
   } else if (n % config_.progress_every == 0) {
     out.push_back({RecordEventKind::kProgress,
-                   "Sign '" + it.label + "' at position '" + it.position + "' \u2014 hold still; " + std::to_string(n) +
+                   "Sign '" + it.label + "' at position '" + it.position + "' - hold still; " + std::to_string(n) +
                        "/" + std::to_string(it.frames) + " frames",
                    {},
                    {}});
