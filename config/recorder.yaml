@@ -18,7 +18,8 @@ reject_multiple_hands: false  # count frames with two hands in view as unusable 
 # Postures to record, in prompt order; a space-separated string (or a YAML list of strings).
 # HRI: "0 1 2 3 4 5 6 7 8 9 A B C F I L U X Y"; RRI: "0 1 2 3 4 5 6 7 8 9 A C I L X Y".
 labels: "0 1 2 3 4 5 6 7 8 9"
-positions: "centre up down left right"  # the thesis' five recording positions (4.1.2), each prompted in turn
+positions: "centre up down left right"  # the thesis' five recording positions (4.1.2), each prompted in turn;
+                                        # the robot hand (RRI) was recorded at "centre" only
 frames_per_position: 240     # raw frames kept per posture and position (2 s at 120 fps; the thesis took 2,000)
 operator_start: false        # true: each block starts on ~start; false: prepare_time after its prompt
 prepare_time: 3.0            # s between a prompt and the automatic start (at the first usable frame)
