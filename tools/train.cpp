@@ -2,20 +2,27 @@
 // then the test-set evaluation of 4.6.
 //
 //   rosrun sign_hand train --train a.csv[,b.csv] --test c.csv --out hri.model
+//       [--classifier svm|knn|anbc] [--params key=value,...]
 //       [--feature thesis_distances_9d] [--classes 0,1,...,9,A,B] [--block 10]
-//       [--max-speed 0.010] [--C 1] [--reject 0.8] [--seed 1]
+//       [--max-speed 0.010] [--C 1] [--k 10] [--reject 0.8] [--seed 1]
 //       [--subset digits=0,1,2,3,4,5,6,7,8,9 ...] [--max-messages 10] [--reject-multiple-hands]
+//
+// --classifier picks the model (thesis 4.4: the multi-class SVM, k-NN or ANBC; default svm);
+// --params passes any classifier parameter of classifier_factory.h (k=5,scaling=1 ...);
+// --C, --k, --reject and --seed are shorthands for C=, k=, reject=, seed=.
 //
 // Prints what the pre-processing dropped and why, the per-class accuracy and the confusion
 // matrix in the layout of thesis Tables 4.5/4.6 (rows original class, columns predicted),
 // and ends with machine-readable lines:
 //   accuracy_percent: X     (rejected test samples count as wrong)
 //   accepted_accuracy_percent: Y
+//   predict_us_per_sample: T   (mean wall time of predict() over the test set)
 //   rejected: N
 //   n_test: M
 // Exit status: 0 success, 1 bad usage, 2 unreadable input or unusable data.
 #include <svm.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -24,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "sign_hand/classify/classifier_factory.h"
 #include "sign_hand/classify/evaluation.h"
 #include "sign_hand/classify/model_file.h"
 #include "sign_hand/classify/svm_classifier.h"
@@ -39,7 +47,8 @@ struct Args {
   std::string out;
   std::vector<std::string> classes;
   PostureDatasetOptions dataset;
-  SvmTrainingOptions svm;
+  std::string classifier = "svm";
+  ClassifierParams params;
   std::vector<std::pair<std::string, std::vector<std::string>>> subsets;
   std::size_t max_messages = 10;
 };
@@ -63,11 +72,15 @@ void usage(FILE* to) {
   std::fprintf(
       to,
       "usage: train --train a.csv[,b.csv] [--test c.csv[,d.csv]] --out model\n"
+      "             [--classifier svm|knn|anbc] [--params key=value,...]\n"
       "             [--feature NAME] [--classes 0,1,...] [--block N] [--max-speed M_PER_S]\n"
-      "             [--C X] [--reject P] [--seed N] [--subset NAME=c1,c2,...]\n"
+      "             [--C X] [--k N] [--reject P] [--seed N] [--subset NAME=c1,c2,...]\n"
       "             [--max-messages N] [--reject-multiple-hands]\n"
-      "defaults: --feature thesis_distances_9d, --classes every label of the training files,\n"
-      "          --block 10, --max-speed 0.010, --C 1, --reject 0.8, --seed 1\n");
+      "defaults: --classifier svm, --feature thesis_distances_9d, --classes every label of\n"
+      "          the training files, --block 10, --max-speed 0.010, --reject 0.8; classifier\n"
+      "          parameters as the thesis/GRT (svm: C=1 seed=1; knn: k=10; anbc: gamma=10)\n"
+      "parameters: svm: C kernel(linear) seed; knn: k scaling null_rejection null_coeff;\n"
+      "            anbc: gamma null_rejection scaling buffer adapt_every; all: reject\n");
 }
 
 double number(const std::string& flag, const std::string& v) {
@@ -107,12 +120,12 @@ Args parseArgs(int argc, char** argv) {
       a.dataset.block_size = static_cast<std::size_t>(n);
     } else if (flag == "--max-speed")
       a.dataset.max_speed = number(flag, v);
-    else if (flag == "--C")
-      a.svm.C = number(flag, v);
-    else if (flag == "--reject")
-      a.svm.rejection_threshold = number(flag, v);
-    else if (flag == "--seed")
-      a.svm.seed = static_cast<unsigned>(number(flag, v));
+    else if (flag == "--classifier")
+      a.classifier = v;
+    else if (flag == "--params") {
+      for (const auto& [key, value] : ClassifierParams::parse(v).values) a.params.set(key, value);
+    } else if (flag == "--C" || flag == "--k" || flag == "--reject" || flag == "--seed")
+      a.params.set(flag.substr(2), v);
     else if (flag == "--max-messages")
       a.max_messages = static_cast<std::size_t>(number(flag, v));
     else if (flag == "--subset") {
@@ -125,6 +138,7 @@ Args parseArgs(int argc, char** argv) {
   }
   if (a.train.empty()) throw std::invalid_argument("--train is required");
   if (a.out.empty()) throw std::invalid_argument("--out is required");
+  makePostureClassifier(a.classifier, a.params);  // unknown names, keys and values: usage error
   return a;
 }
 
@@ -186,22 +200,26 @@ int run(const Args& a) {
     std::printf("\n");
   }
 
-  SvmPostureClassifier svm(a.svm);
-  svm.setProvenance({{"train_files", joinList(a.train, " ")},
-                     {"block_size", std::to_string(a.dataset.block_size)},
-                     {"max_speed", formatModelNumber(a.dataset.max_speed)},
-                     {"train_rows", std::to_string(train.size())}});
-  svm.train(train);
-  svm.save(a.out);
-  std::printf("model: %s (%s, C=%g, reject below %.2f, %d support vectors, %zu training rows)\n",
-              a.out.c_str(), svm.type().c_str(), a.svm.C, svm.rejectionThreshold(),
-              svm.libsvmModel().l, train.size());
+  const std::unique_ptr<PostureClassifier> model = makePostureClassifier(a.classifier, a.params);
+  if (auto* svm = dynamic_cast<SvmPostureClassifier*>(model.get()))
+    svm->setProvenance({{"train_files", joinList(a.train, " ")},
+                        {"block_size", std::to_string(a.dataset.block_size)},
+                        {"max_speed", formatModelNumber(a.dataset.max_speed)},
+                        {"train_rows", std::to_string(train.size())}});
+  const PostureClassifier& classifier = *model;
+  model->train(train);
+  model->save(a.out);
+  std::printf("model: %s (%s, parameters '%s', reject below %.2f, %zu training rows)\n",
+              a.out.c_str(), classifier.type().c_str(), a.params.str().c_str(),
+              classifier.rejectionThreshold(), train.size());
+  if (auto* svm = dynamic_cast<const SvmPostureClassifier*>(model.get()))
+    std::printf("  %d support vectors\n", svm->libsvmModel().l);
 
   // Training-set accuracy (the thesis' own first check, 4.4).
   {
-    ConfusionMatrix m(svm.classNames());
+    ConfusionMatrix m(classifier.classNames());
     for (std::size_t i = 0; i < train.size(); ++i)
-      m.add(train.labels[i], svm.predict(train.row(i)));
+      m.add(train.labels[i], classifier.predict(train.row(i)));
     std::printf("training-set accuracy: %.2f %% (rejected %zu)\n", m.accuracyPercent(),
                 m.rejected());
   }
@@ -215,14 +233,20 @@ int run(const Args& a) {
   const std::vector<LabelledFrame> test_frames = readFrames(a.test, "test", a.max_messages);
   PostureDatasetReport test_report;
   const PostureDataset test =
-      buildPostureDataset(test_frames, svm.classNames(), a.dataset, &test_report);
+      buildPostureDataset(test_frames, classifier.classNames(), a.dataset, &test_report);
   printReport("test", test_report);
   if (test.size() == 0) {
     std::fprintf(stderr, "train: the test files yield no usable rows\n");
     return 2;
   }
-  ConfusionMatrix m(svm.classNames());
-  for (std::size_t i = 0; i < test.size(); ++i) m.add(test.labels[i], svm.predict(test.row(i)));
+  ConfusionMatrix m(classifier.classNames());
+  std::vector<Prediction> predictions(test.size());
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t i = 0; i < test.size(); ++i) predictions[i] = classifier.predict(test.row(i));
+  const double predict_us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() /
+      static_cast<double>(test.size());
+  for (std::size_t i = 0; i < test.size(); ++i) m.add(test.labels[i], predictions[i]);
 
   std::printf("\n== all classes: accuracy per class (cf. thesis Tables 4.5/4.9/4.13/4.15)\n%s",
               m.formatAccuracyTable().c_str());
@@ -231,7 +255,7 @@ int run(const Args& a) {
       "4.6)\n%s",
       m.formatConfusion().c_str());
   for (const auto& [name, labels] : a.subsets) {
-    const std::vector<int> rows = indicesOf(labels, svm.classNames());
+    const std::vector<int> rows = indicesOf(labels, classifier.classNames());
     std::printf("\n== subset %s: accuracy per class\n%s", name.c_str(),
                 m.formatAccuracyTable(rows).c_str());
     std::printf("\n== subset %s: confusion matrix\n%s", name.c_str(),
@@ -240,6 +264,7 @@ int run(const Args& a) {
   }
   std::printf("\naccuracy_percent: %.2f\n", m.accuracyPercent());
   std::printf("accepted_accuracy_percent: %.2f\n", m.acceptedAccuracyPercent());
+  std::printf("predict_us_per_sample: %.3f\n", predict_us);
   std::printf("rejected: %zu\n", m.rejected());
   std::printf("n_test: %zu\n", m.total());
   return 0;

@@ -54,12 +54,6 @@ bool allFinite(const double* x, int n) {
 
 }  // namespace
 
-void PostureClassifier::setRejectionThreshold(double threshold) {
-  if (!(threshold >= 0.0 && threshold <= 1.0))
-    throw std::invalid_argument("rejection threshold must be within [0, 1]");
-  rejection_threshold_ = threshold;
-}
-
 SvmPostureClassifier::SvmPostureClassifier(SvmTrainingOptions options) : options_(options) {
   if (!(options_.C > 0.0)) throw std::invalid_argument("SVM: C must be positive");
   if (!(options_.tolerance > 0.0)) throw std::invalid_argument("SVM: tolerance must be positive");
@@ -308,16 +302,6 @@ std::unique_ptr<SvmPostureClassifier> SvmPostureClassifier::load(const std::stri
   out->model_ = std::move(parsed);
   out->libsvm_text_ = std::move(text);
   return out;
-}
-
-std::unique_ptr<PostureClassifier> loadPostureClassifier(const std::string& path,
-                                                         const ModelExpectation& expect) {
-  const ModelFileReader file = ModelFileReader::read(path, {"libsvm"});
-  const ModelSection& model = file.section("model");
-  const std::string type = model.word("type");
-  if (type == SvmPostureClassifier::kType) return SvmPostureClassifier::load(path, expect);
-  model.fail(model.entry("type").line,
-             "unknown model type '" + type + "' (known: " + SvmPostureClassifier::kType + ")");
 }
 
 }  // namespace sign_hand::core

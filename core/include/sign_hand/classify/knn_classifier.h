@@ -63,8 +63,8 @@ class KnnClassifier : public PostureClassifier {
   std::size_t trainingSamples() const { return labels_.size(); }
   // Per class: the null-rejection distance threshold (0 when null rejection is off).
   const std::vector<double>& nullThresholds() const { return null_thresholds_; }
-  // The mean distance of the winner's neighbours for the last query of predictWithDistance.
-  // For tests and calibration: the prediction plus that distance (scaled units if scaling).
+  // For tests and calibration: the prediction plus the mean distance of the winner's
+  // neighbours (in scaled units when scaling), the quantity the null rejection tests.
   Prediction predictWithDistance(const double* features, double* winner_distance) const;
 
  private:
@@ -74,10 +74,15 @@ class KnnClassifier : public PostureClassifier {
   void computeNullThresholds();
   Prediction classify(const double* features, double* winner_distance) const;
 
+  const std::vector<double>& searchRows() const {
+    return options_.scaling ? scaled_rows_ : rows_;
+  }
+
   KnnOptions options_;
-  FeatureScaling scaling_;       // identity-free: used only when options_.scaling
-  std::vector<double> rows_;     // training rows, row-major, scaled when options_.scaling
-  std::vector<int> labels_;      // per row, class index
+  FeatureScaling scaling_;            // used only when options_.scaling
+  std::vector<double> rows_;          // training rows as given, row-major (saved)
+  std::vector<double> scaled_rows_;   // the same, scaled (only when options_.scaling)
+  std::vector<int> labels_;           // per row, class index
   std::vector<double> null_thresholds_;
 };
 

@@ -6,6 +6,7 @@
 // never fed a feature it was not trained on.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -55,7 +56,14 @@ class PostureClassifier {
   double rejection_threshold_ = 0.8;
 };
 
-// Reads any model file this package writes, dispatching on its type; checks it against
+// Checks a training set for `who` ("k-NN training"): rows, 2..kMaxPostureClasses classes,
+// labels in range, a finite row-major matrix of the stated dimension (1..1024), and at least
+// `min_per_class` rows in every class. Throws std::invalid_argument naming the problem.
+void checkPostureTrainingData(const PostureDataset& data, const std::string& who,
+                              std::size_t min_per_class = 1);
+
+// Reads any model file this package writes, dispatching on its type (svm_linear_ovo, knn,
+// anbc); checks it against
 // `expect`. Throws ModelFileError ("<file>:<line>: why") for unreadable, corrupt,
 // truncated or mismatched models.
 std::unique_ptr<PostureClassifier> loadPostureClassifier(const std::string& path,

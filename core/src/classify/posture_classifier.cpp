@@ -1,0 +1,65 @@
+// The classifier interface's shared pieces and the one model loader, dispatching on the
+// model file's [model] type to the classifier that wrote it.
+#include "sign_hand/classify/posture_classifier.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "sign_hand/classify/anbc_classifier.h"
+#include "sign_hand/classify/knn_classifier.h"
+#include "sign_hand/classify/model_file.h"
+#include "sign_hand/classify/svm_classifier.h"
+#include "sign_hand/data/posture_dataset.h"
+
+namespace sign_hand::core {
+
+void PostureClassifier::setRejectionThreshold(double threshold) {
+  if (!(threshold >= 0.0 && threshold <= 1.0))
+    throw std::invalid_argument("rejection threshold must be within [0, 1]");
+  rejection_threshold_ = threshold;
+}
+
+void checkPostureTrainingData(const PostureDataset& data, const std::string& who,
+                              std::size_t min_per_class) {
+  constexpr int kMaxDimension = 1024;
+  if (data.size() == 0) throw std::invalid_argument(who + ": the dataset is empty");
+  if (data.dimension <= 0 || data.dimension > kMaxDimension)
+    throw std::invalid_argument(who + ": feature dimension " + std::to_string(data.dimension) +
+                                " unsupported");
+  if (data.features.size() != data.size() * static_cast<std::size_t>(data.dimension))
+    throw std::invalid_argument(who + ": feature matrix size does not match rows x dimension");
+  const int classes = static_cast<int>(data.class_names.size());
+  if (classes < 2 || classes > kMaxPostureClasses)
+    throw std::invalid_argument(who + ": " + std::to_string(classes) + " classes; 2.." +
+                                std::to_string(kMaxPostureClasses) + " supported");
+  for (int l : data.labels)
+    if (l < 0 || l >= classes)
+      throw std::invalid_argument(who + ": label index " + std::to_string(l) + " out of range");
+  for (double v : data.features)
+    if (!std::isfinite(v)) throw std::invalid_argument(who + ": non-finite feature value");
+  const std::vector<std::size_t> counts = data.classCounts();
+  std::string few;
+  for (int c = 0; c < classes; ++c)
+    if (counts[c] < min_per_class) few += (few.empty() ? "" : ", ") + data.class_names[c];
+  if (!few.empty())
+    throw std::invalid_argument(who + ": fewer than " + std::to_string(min_per_class) +
+                                " rows for class(es) " + few);
+}
+
+std::unique_ptr<PostureClassifier> loadPostureClassifier(const std::string& path,
+                                                         const ModelExpectation& expect) {
+  // Read once with every raw section any classifier writes, only to learn the type; the
+  // classifier's own load() then validates the file completely.
+  const ModelFileReader file = ModelFileReader::read(path, {"libsvm", "rows"});
+  const ModelSection& model = file.section("model");
+  const std::string type = model.word("type");
+  if (type == SvmPostureClassifier::kType) return SvmPostureClassifier::load(path, expect);
+  if (type == KnnClassifier::kType) return KnnClassifier::load(path, expect);
+  if (type == AnbcClassifier::kType) return AnbcClassifier::load(path, expect);
+  model.fail(model.entry("type").line, "unknown model type '" + type + "' (known: " +
+                                           SvmPostureClassifier::kType + ", " +
+                                           KnnClassifier::kType + ", " + AnbcClassifier::kType +
+                                           ")");
+}
+
+}  // namespace sign_hand::core

@@ -1,0 +1,174 @@
+// export_grt: writes the project's data sets as GRT data files (data/grt_file.h), for GRT
+// itself or any tool that reads its formats.
+//
+//   rosrun sign_hand export_grt --postures a.csv[,b.csv] --out hri.grt
+//       [--feature thesis_distances_9d] [--classes 0,1,...] [--block 10] [--max-speed 0.010]
+//   rosrun sign_hand export_grt --gestures g.csv[,h.csv] --out gestures.grt [--classes yes,no]
+//       [--name DatasetName] [--info "free text"]
+//
+// --postures: frame files through the static pipeline (validation, velocity gate, block
+// averaging, the selected feature: buildPostureDataset), one GRT classification sample per
+// refined frame. --gestures: gesture frame files through the gesture pre-processing
+// (prepareGestures), one GRT time series per recording. An --out name ending in .csv writes
+// GRT's CSV form instead (without class names). Class i gets GRT label i + 1; the names go
+// into the file's class table (time series: into InfoText).
+// Exit status: 0 success, 1 bad usage, 2 unreadable input or no usable data.
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sign_hand/classify/model_file.h"
+#include "sign_hand/data/frame_file.h"
+#include "sign_hand/data/grt_file.h"
+#include "sign_hand/data/posture_dataset.h"
+#include "sign_hand/dynamic/gesture_dataset.h"
+#include "sign_hand/sim/gesture_samples.h"
+
+using namespace sign_hand::core;
+
+namespace {
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Args {
+  std::vector<std::string> postures, gestures, classes;
+  std::string out, name = kGrtNotSet, info;
+  PostureDatasetOptions dataset;
+};
+
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+void usage(FILE* to) {
+  std::fprintf(to,
+               "usage: export_grt (--postures a.csv[,b.csv] | --gestures g.csv[,h.csv]) --out FILE\n"
+               "                  [--classes c1,c2,...] [--feature NAME] [--block N]\n"
+               "                  [--max-speed M_PER_S] [--name DatasetName] [--info TEXT]\n"
+               "FILE ending in .csv: GRT's CSV form; otherwise GRT's own format\n");
+}
+
+double number(const std::string& flag, const std::string& v) {
+  double x = 0.0;
+  if (!parseModelNumber(v, &x)) throw UsageError(flag + ": '" + v + "' is not a number");
+  return x;
+}
+
+Args parseArgs(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "--help" || flag == "-h") {
+      usage(stdout);
+      std::exit(0);
+    }
+    if (i + 1 >= argc) throw UsageError(flag + " needs a value");
+    const std::string v = argv[++i];
+    if (flag == "--postures")
+      a.postures = splitList(v);
+    else if (flag == "--gestures")
+      a.gestures = splitList(v);
+    else if (flag == "--classes")
+      a.classes = splitList(v);
+    else if (flag == "--out")
+      a.out = v;
+    else if (flag == "--name")
+      a.name = v;
+    else if (flag == "--info")
+      a.info = v;
+    else if (flag == "--feature")
+      a.dataset.feature = v;
+    else if (flag == "--block") {
+      const double n = number(flag, v);
+      if (n < 1 || n != static_cast<double>(static_cast<long>(n)))
+        throw UsageError("--block needs a positive integer");
+      a.dataset.block_size = static_cast<std::size_t>(n);
+    } else if (flag == "--max-speed")
+      a.dataset.max_speed = number(flag, v);
+    else
+      throw UsageError("unknown option " + flag);
+  }
+  if (a.postures.empty() == a.gestures.empty())
+    throw UsageError("give exactly one of --postures and --gestures");
+  if (a.out.empty()) throw UsageError("--out is required");
+  return a;
+}
+
+std::vector<LabelledFrame> readFrames(const std::vector<std::string>& paths) {
+  std::vector<LabelledFrame> all;
+  for (const std::string& path : paths) {
+    FrameFileReadOptions options;
+    options.max_errors = 10;
+    FrameFileReadResult r = readFrameFile(path, options);
+    std::printf("%s: %zu rows, %zu frames, %zu rows dropped\n", path.c_str(), r.rows_read,
+                r.frames.size(), r.rows_dropped);
+    for (const std::string& e : r.errors) std::printf("  dropped: %s\n", e.c_str());
+    all.insert(all.end(), std::make_move_iterator(r.frames.begin()),
+               std::make_move_iterator(r.frames.end()));
+  }
+  return all;
+}
+
+int run(const Args& a) {
+  const std::vector<LabelledFrame> frames = readFrames(a.postures.empty() ? a.gestures : a.postures);
+  if (!a.postures.empty()) {
+    PostureDatasetReport report;
+    const PostureDataset data = buildPostureDataset(frames, a.classes, a.dataset, &report);
+    std::printf("pre-processing: %s\n", report.summary().c_str());
+    if (data.size() == 0) {
+      std::fprintf(stderr, "export_grt: the frame files yield no usable rows\n");
+      return 2;
+    }
+    const std::string info = a.info.empty() ? "sign_hand postures, feature " + data.feature_name +
+                                                  " (" + data.feature_units + ")"
+                                            : a.info;
+    saveGrtClassification(a.out, fromPostureDataset(data, a.name, info));
+    std::printf("wrote %s: %zu samples, %d dimensions, %zu classes\n", a.out.c_str(), data.size(),
+                data.dimension, data.class_names.size());
+    return 0;
+  }
+  const PreparedGestures p = prepareGestures(groupGestureRecordings(frames), a.classes, {}, 10);
+  std::printf("pre-processing: %zu recordings -> %zu samples, %zu dropped\n", p.recordings,
+              p.data.size(), p.droppedTotal());
+  for (const std::string& m : p.messages) std::printf("  dropped: %s\n", m.c_str());
+  if (p.data.size() == 0) {
+    std::fprintf(stderr, "export_grt: the gesture files yield no usable samples\n");
+    return 2;
+  }
+  const std::string info =
+      a.info.empty() ? "sign_hand gestures, feature " + p.data.feature_name : a.info;
+  saveGrtTimeSeries(a.out, fromGestureDataset(p.data, a.name, info));
+  std::printf("wrote %s: %zu time series, %d dimensions, %zu classes\n", a.out.c_str(),
+              p.data.size(), p.data.dimension, p.data.class_names.size());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args args;
+  try {
+    args = parseArgs(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "export_grt: %s\n", e.what());
+    usage(stderr);
+    return 1;
+  }
+  try {
+    return run(args);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "export_grt: %s\n", e.what());
+  }
+  return 2;
+}
