@@ -16,7 +16,7 @@
 // and ends with machine-readable lines:
 //   accuracy_percent: X     (rejected test samples count as wrong)
 //   accepted_accuracy_percent: Y
-//   predict_us_per_sample: T   (mean wall time of predict() over the test set)
+//   predict_us_per_sample: T   (mean wall time of one predict(), over >= 0.2 s of passes)
 //   rejected: N
 //   n_test: M
 // Exit status: 0 success, 1 bad usage, 2 unreadable input or unusable data.
@@ -241,11 +241,18 @@ int run(const Args& a) {
   }
   ConfusionMatrix m(classifier.classNames());
   std::vector<Prediction> predictions(test.size());
+  // Whole passes over the test set until at least 0.2 s have gone by, so that the per-sample
+  // time of a fast classifier is not one noisy sub-millisecond reading.
+  std::size_t passes = 0;
+  double elapsed_us = 0.0;
   const auto start = std::chrono::steady_clock::now();
-  for (std::size_t i = 0; i < test.size(); ++i) predictions[i] = classifier.predict(test.row(i));
-  const double predict_us =
-      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() /
-      static_cast<double>(test.size());
+  do {
+    for (std::size_t i = 0; i < test.size(); ++i) predictions[i] = classifier.predict(test.row(i));
+    ++passes;
+    elapsed_us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+  } while (elapsed_us < 2e5);
+  const double predict_us = elapsed_us / static_cast<double>(passes * test.size());
   for (std::size_t i = 0; i < test.size(); ++i) m.add(test.labels[i], predictions[i]);
 
   std::printf("\n== all classes: accuracy per class (cf. thesis Tables 4.5/4.9/4.13/4.15)\n%s",
