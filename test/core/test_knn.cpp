@@ -147,6 +147,19 @@ TEST(KnnClassifier, NullRejectionByLeaveOneOutDistance) {
   EXPECT_TRUE(p.rejected);
   EXPECT_EQ(p.label, 0);
   EXPECT_DOUBLE_EQ(p.confidence, 1.0);
+  // Coefficient 0: the threshold is mu = 4/3 and 1.9 is rejected too.
+  knn.setNullRejection(true, 0.0);
+  EXPECT_NEAR(knn.nullThresholds()[0], 4.0 / 3.0, 1e-12);
+  EXPECT_TRUE(knn.predict(near).rejected);
+  knn.setNullRejection(false, 0.0);
+  EXPECT_FALSE(knn.predict(far).rejected);
+  // Switched on after training without it: the statistics are computed then.
+  o.null_rejection = false;
+  KnnClassifier later(o);
+  later.train(twoLines());
+  later.setNullRejection(true, 1.0);
+  EXPECT_NEAR(later.nullThresholds()[1], expected, 1e-12);
+  EXPECT_THROW(later.setNullRejection(true, -1.0), std::invalid_argument);
 }
 
 TEST(KnnClassifier, ScalingEqualisesDimensions) {

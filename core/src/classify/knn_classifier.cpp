@@ -54,7 +54,10 @@ void KnnClassifier::train(const PostureDataset& data) {
       scaling_.apply(rows_.data() + i * feature_dimension_,
                      scaled_rows_.data() + i * feature_dimension_);
   }
-  computeNullThresholds();
+  null_mu_.clear();
+  null_sigma_.clear();
+  if (options_.null_rejection) computeNullStatistics();
+  updateNullThresholds();
 }
 
 int KnnClassifier::vote(const double* query, long skip, double* votes,
@@ -101,16 +104,13 @@ int KnnClassifier::vote(const double* query, long skip, double* votes,
   return winner;
 }
 
-void KnnClassifier::computeNullThresholds() {
+void KnnClassifier::computeNullStatistics() {
   const int classes = classCount();
-  null_thresholds_.assign(classes, 0.0);
-  if (!options_.null_rejection) return;
   // Leave-one-out over the training rows: the mean distance of the winner's neighbours,
   // collected per winning class (as GRT collects it per predicted class).
   std::vector<double> sum(classes, 0.0), sum2(classes, 0.0), count(classes, 0.0);
-  double all_sum = 0.0, all_sum2 = 0.0;
+  double all_sum = 0.0, all_sum2 = 0.0, all_n = 0.0;
   double votes[kMaxPostureClasses], dsum[kMaxPostureClasses];
-  std::vector<double> scaled(feature_dimension_);
   const std::vector<double>& rows = searchRows();
   for (std::size_t i = 0; i < labels_.size(); ++i) {
     const int w = vote(rows.data() + i * feature_dimension_, static_cast<long>(i), votes, dsum);
@@ -121,20 +121,35 @@ void KnnClassifier::computeNullThresholds() {
     count[w] += 1.0;
     all_sum += d;
     all_sum2 += d * d;
+    all_n += 1.0;
   }
   auto stats = [](double s, double s2, double n, double* mu, double* sigma) {
     *mu = n > 0 ? s / n : 0.0;
     *sigma = n > 1 ? std::sqrt(std::max(0.0, (s2 - n * *mu * *mu) / (n - 1.0))) : 0.0;
   };
-  double all_n = 0.0;
-  for (double c : count) all_n += c;
   double all_mu = 0.0, all_sigma = 0.0;
   stats(all_sum, all_sum2, all_n, &all_mu, &all_sigma);
-  for (int c = 0; c < classes; ++c) {
-    double mu = all_mu, sigma = all_sigma;  // a class never predicted: the overall statistics
-    if (count[c] >= 2) stats(sum[c], sum2[c], count[c], &mu, &sigma);
-    null_thresholds_[c] = mu + options_.null_coeff * sigma;
-  }
+  null_mu_.assign(classes, all_mu);  // a class never predicted: the overall statistics
+  null_sigma_.assign(classes, all_sigma);
+  for (int c = 0; c < classes; ++c)
+    if (count[c] >= 2) stats(sum[c], sum2[c], count[c], &null_mu_[c], &null_sigma_[c]);
+}
+
+void KnnClassifier::updateNullThresholds() {
+  null_thresholds_.assign(classCount(), 0.0);
+  if (!options_.null_rejection) return;
+  for (int c = 0; c < classCount(); ++c)
+    null_thresholds_[c] = null_mu_[c] + options_.null_coeff * null_sigma_[c];
+}
+
+void KnnClassifier::setNullRejection(bool on, double coeff) {
+  if (!(coeff >= 0.0) || !std::isfinite(coeff))
+    throw std::invalid_argument("k-NN: null_coeff must be finite and >= 0");
+  options_.null_rejection = on;
+  options_.null_coeff = coeff;
+  if (!trained()) return;
+  if (on && static_cast<int>(null_mu_.size()) != classCount()) computeNullStatistics();
+  updateNullThresholds();
 }
 
 Prediction KnnClassifier::classify(const double* features, double* winner_distance) const {
@@ -203,7 +218,10 @@ void KnnClassifier::save(const std::string& path) const {
   }
   w.beginSection("rejection");
   w.addNumber("threshold", rejection_threshold_);
-  if (options_.null_rejection) w.addNumbers("null_thresholds", null_thresholds_);
+  if (options_.null_rejection) {
+    w.addNumbers("null_mu", null_mu_);
+    w.addNumbers("null_sigma", null_sigma_);
+  }
   w.beginSection("training");
   w.addInteger("samples", static_cast<long long>(labels_.size()));
   w.addRawSection("rows", formatModelRows(rows_, labels_, feature_dimension_));
@@ -253,13 +271,14 @@ std::unique_ptr<KnnClassifier> KnnClassifier::load(const std::string& path,
     }
   }
   if (options.null_rejection) {
-    out->null_thresholds_ = rejection.numbers("null_thresholds", classes);
-    for (double t : out->null_thresholds_)
-      if (t < 0.0)
-        rejection.fail(rejection.entry("null_thresholds").line, "a threshold is negative");
-  } else {
-    out->null_thresholds_.assign(classes, 0.0);
+    out->null_mu_ = rejection.numbers("null_mu", classes);
+    out->null_sigma_ = rejection.numbers("null_sigma", classes);
+    for (int c = 0; c < classes; ++c)
+      if (out->null_mu_[c] < 0.0 || out->null_sigma_[c] < 0.0)
+        rejection.fail(rejection.entry("null_sigma").line,
+                       "null_mu and null_sigma must be >= 0");
   }
+  out->updateNullThresholds();
 
   const ModelSection& training = file.section("training");
   const long long samples = training.integer("samples", options.k, 1LL << 31);

@@ -63,6 +63,10 @@ class KnnClassifier : public PostureClassifier {
   std::size_t trainingSamples() const { return labels_.size(); }
   // Per class: the null-rejection distance threshold (0 when null rejection is off).
   const std::vector<double>& nullThresholds() const { return null_thresholds_; }
+  // Turns the distance test on or off and sets its coefficient, e.g. to calibrate it on
+  // held-out data; the leave-one-out statistics are computed on first use (O(rows^2)).
+  // Throws std::invalid_argument for a negative or non-finite coefficient.
+  void setNullRejection(bool on, double coeff);
   // For tests and calibration: the prediction plus the mean distance of the winner's
   // neighbours (in scaled units when scaling), the quantity the null rejection tests.
   Prediction predictWithDistance(const double* features, double* winner_distance) const;
@@ -71,7 +75,8 @@ class KnnClassifier : public PostureClassifier {
   // The vote over the k nearest rows of `query` (already scaled), skipping row `skip`
   // (-1: none). Writes per-class votes and summed distances; returns the winner.
   int vote(const double* query, long skip, double* votes, double* distance_sum) const;
-  void computeNullThresholds();
+  void computeNullStatistics();
+  void updateNullThresholds();
   Prediction classify(const double* features, double* winner_distance) const;
 
   const std::vector<double>& searchRows() const {
@@ -83,7 +88,8 @@ class KnnClassifier : public PostureClassifier {
   std::vector<double> rows_;          // training rows as given, row-major (saved)
   std::vector<double> scaled_rows_;   // the same, scaled (only when options_.scaling)
   std::vector<int> labels_;           // per row, class index
-  std::vector<double> null_thresholds_;
+  std::vector<double> null_mu_, null_sigma_;  // per class, leave-one-out statistics
+  std::vector<double> null_thresholds_;       // null_mu_ + null_coeff * null_sigma_
 };
 
 }  // namespace sign_hand::core
