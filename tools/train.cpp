@@ -6,10 +6,14 @@
 //       [--feature thesis_distances_9d] [--classes 0,1,...,9,A,B] [--block 10]
 //       [--max-speed 0.010] [--C 1] [--k 10] [--reject 0.8] [--seed 1]
 //       [--subset digits=0,1,2,3,4,5,6,7,8,9 ...] [--max-messages 10] [--reject-multiple-hands]
+//       [--adaptive]
 //
 // --classifier picks the model (thesis 4.4: the multi-class SVM, k-NN or ANBC; default svm);
 // --params passes any classifier parameter of classifier_factory.h (k=5,scaling=1 ...);
 // --C, --k, --reject and --seed are shorthands for C=, k=, reject=, seed=.
+// --adaptive (anbc with buffer=N): the test set is predicted in file order with the ANBC's
+// adaptive mode (predictAndAdapt), as the live system would meet the new signer; the model
+// file is the one trained, before adaptation.
 //
 // Prints what the pre-processing dropped and why, the per-class accuracy and the confusion
 // matrix in the layout of thesis Tables 4.5/4.6 (rows original class, columns predicted),
@@ -31,6 +35,7 @@
 #include <string>
 #include <vector>
 
+#include "sign_hand/classify/anbc_classifier.h"
 #include "sign_hand/classify/classifier_factory.h"
 #include "sign_hand/classify/evaluation.h"
 #include "sign_hand/classify/model_file.h"
@@ -51,6 +56,7 @@ struct Args {
   ClassifierParams params;
   std::vector<std::pair<std::string, std::vector<std::string>>> subsets;
   std::size_t max_messages = 10;
+  bool adaptive = false;
 };
 
 std::vector<std::string> splitList(const std::string& s) {
@@ -75,7 +81,7 @@ void usage(FILE* to) {
       "             [--classifier svm|knn|anbc] [--params key=value,...]\n"
       "             [--feature NAME] [--classes 0,1,...] [--block N] [--max-speed M_PER_S]\n"
       "             [--C X] [--k N] [--reject P] [--seed N] [--subset NAME=c1,c2,...]\n"
-      "             [--max-messages N] [--reject-multiple-hands]\n"
+      "             [--max-messages N] [--reject-multiple-hands] [--adaptive]\n"
       "defaults: --classifier svm, --feature thesis_distances_9d, --classes every label of\n"
       "          the training files, --block 10, --max-speed 0.010, --reject 0.8; classifier\n"
       "          parameters as the thesis/GRT (svm: C=1 seed=1; knn: k=10; anbc: gamma=10)\n"
@@ -96,6 +102,10 @@ Args parseArgs(int argc, char** argv) {
     if (flag == "--help" || flag == "-h") {
       usage(stdout);
       std::exit(0);
+    }
+    if (flag == "--adaptive") {
+      a.adaptive = true;
+      continue;
     }
     if (flag == "--reject-multiple-hands") {
       a.dataset.validation.reject_multiple_hands = true;
@@ -139,6 +149,8 @@ Args parseArgs(int argc, char** argv) {
   if (a.train.empty()) throw std::invalid_argument("--train is required");
   if (a.out.empty()) throw std::invalid_argument("--out is required");
   makePostureClassifier(a.classifier, a.params);  // unknown names, keys and values: usage error
+  if (a.adaptive && (a.classifier != "anbc" || a.params.integer("buffer", 0) <= 0))
+    throw std::invalid_argument("--adaptive needs --classifier anbc with a buffer (--params buffer=N)");
   return a;
 }
 
@@ -247,11 +259,17 @@ int run(const Args& a) {
   double elapsed_us = 0.0;
   const auto start = std::chrono::steady_clock::now();
   do {
-    for (std::size_t i = 0; i < test.size(); ++i) predictions[i] = classifier.predict(test.row(i));
+    if (a.adaptive) {
+      // One pass only: adaptation changes the model, a second pass would not be the same test.
+      auto& anbc = dynamic_cast<AnbcClassifier&>(*model);
+      for (std::size_t i = 0; i < test.size(); ++i) predictions[i] = anbc.predictAndAdapt(test.row(i));
+    } else {
+      for (std::size_t i = 0; i < test.size(); ++i) predictions[i] = classifier.predict(test.row(i));
+    }
     ++passes;
     elapsed_us =
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
-  } while (elapsed_us < 2e5);
+  } while (elapsed_us < 2e5 && !a.adaptive);
   const double predict_us = elapsed_us / static_cast<double>(passes * test.size());
   for (std::size_t i = 0; i < test.size(); ++i) m.add(test.labels[i], predictions[i]);
 
