@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "sign_hand/features/flexion_angle_feature.h"
+
 namespace sign_hand::core {
 
 void ThesisDistanceFeature::compute(const HandFrame& f, double* out) const {
@@ -26,11 +28,14 @@ void ScaledDistanceFeature::compute(const HandFrame& f, double* out) const {
   for (int i = 0; i < kDimension; ++i) out[i] *= inv;
 }
 
-std::vector<std::string> postureFeatureNames() { return {ThesisDistanceFeature::kName, ScaledDistanceFeature::kName}; }
+std::vector<std::string> postureFeatureNames() {
+  return {ThesisDistanceFeature::kName, ScaledDistanceFeature::kName, FlexionAngleFeature::kName};
+}
 
 std::unique_ptr<PostureFeature> makePostureFeature(const std::string& name) {
   if (name == ThesisDistanceFeature::kName) return std::make_unique<ThesisDistanceFeature>();
   if (name == ScaledDistanceFeature::kName) return std::make_unique<ScaledDistanceFeature>();
+  if (name == FlexionAngleFeature::kName) return std::make_unique<FlexionAngleFeature>();
   std::string known;
   for (const auto& n : postureFeatureNames()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown posture feature '" + name + "' (known: " + known + ")");

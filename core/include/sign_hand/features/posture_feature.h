@@ -10,6 +10,9 @@
 // does not change with posture. It makes the feature dimensionless, so a model trained on
 // adults still fits a child's hand (the thesis' millimetres grow with the hand).
 //
+// "flexion_angles_20d" (flexion_angle_feature.h): joint flexion and abduction angles in the
+// palm's frame, radians; also independent of hand size.
+//
 // A model file records the feature's name and dimension, so a model is only ever fed the
 // feature it was trained on.
 #pragma once
