@@ -20,28 +20,100 @@ std::uint32_t be32(const std::vector<std::uint8_t>& b, std::size_t at) {
          (std::uint32_t{b[at + 2]} << 8) | b[at + 3];
 }
 
-// Inflates a zlib stream of stored blocks (what zlibStored writes); fails the test on
-// anything else. Returns the payload.
-std::vector<std::uint8_t> inflateStored(const std::vector<std::uint8_t>& z) {
-  std::vector<std::uint8_t> out;
-  EXPECT_GE(z.size(), 2u + 5u + 4u);
-  EXPECT_EQ(z[0], 0x78);
-  EXPECT_EQ((z[0] * 256 + z[1]) % 31, 0);  // FCHECK
-  std::size_t at = 2;
-  for (;;) {
-    const std::uint8_t header = z.at(at);
-    EXPECT_EQ(header & 0x06, 0) << "not a stored block";
-    const unsigned len = z.at(at + 1) | (z.at(at + 2) << 8);
-    const unsigned nlen = z.at(at + 3) | (z.at(at + 4) << 8);
-    EXPECT_EQ(len ^ 0xFFFFu, nlen);
-    out.insert(out.end(), z.begin() + at + 5, z.begin() + at + 5 + len);
-    at += 5 + len;
-    if (header & 1) break;
+// A small inflater for what a PNG reader meets in our files: a zlib stream of stored or
+// fixed-Huffman deflate blocks (RFC 1950/1951), written independently of the encoder so
+// that the test checks the format, not the encoder against itself. Fails the test (and
+// returns what it has) on anything else.
+class Inflater {
+ public:
+  explicit Inflater(const std::vector<std::uint8_t>& z) : z_(z) {}
+  std::vector<std::uint8_t> run() {
+    std::vector<std::uint8_t> out;
+    EXPECT_GE(z_.size(), 6u);
+    EXPECT_EQ(z_[0], 0x78);
+    EXPECT_EQ((z_[0] * 256 + z_[1]) % 31, 0);  // FCHECK
+    pos_ = 16;
+    bool final = false;
+    while (!final && ok_) {
+      final = bit();
+      const int type = bit() | (bit() << 1);
+      if (type == 0) {
+        pos_ = (pos_ + 7) / 8 * 8;
+        const unsigned len = bits(16), nlen = bits(16);
+        EXPECT_EQ(len ^ 0xFFFFu, nlen);
+        for (unsigned k = 0; k < len && ok_; ++k) out.push_back(static_cast<std::uint8_t>(bits(8)));
+      } else if (type == 1) {
+        for (;;) {
+          const int sym = literalLength();
+          if (!ok_ || sym == 256) break;
+          if (sym < 256) {
+            out.push_back(static_cast<std::uint8_t>(sym));
+            continue;
+          }
+          static const int lbase[] = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
+                                      31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
+          static const int lextra[] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
+                                       2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
+          const int li = sym - 257;
+          const int length = lbase[li] + static_cast<int>(bits(lextra[li]));
+          int dcode = 0;
+          for (int k = 0; k < 5; ++k) dcode = (dcode << 1) | bit();
+          const int dextra = dcode < 4 ? 0 : dcode / 2 - 1;
+          int dbase = 1;
+          for (int c = 0; c < dcode; ++c) dbase += 1 << (c < 4 ? 0 : c / 2 - 1);
+          const std::size_t distance = dbase + bits(dextra);
+          EXPECT_LE(distance, out.size());
+          if (distance > out.size()) return out;
+          for (int k = 0; k < length; ++k) out.push_back(out[out.size() - distance]);
+        }
+      } else {
+        ADD_FAILURE() << "unexpected block type " << type;
+        return out;
+      }
+    }
+    const std::size_t at = (pos_ + 7) / 8;
+    EXPECT_EQ(at + 4, z_.size());
+    if (at + 4 <= z_.size()) {
+      EXPECT_EQ(be32(z_, at), adler32(out.data(), out.size()));
+    }
+    return out;
   }
-  EXPECT_EQ(be32(z, at), adler32(out.data(), out.size()));
-  EXPECT_EQ(at + 4, z.size());
-  return out;
-}
+
+ private:
+  int bit() {
+    if (pos_ / 8 >= z_.size()) {
+      if (ok_) ADD_FAILURE() << "truncated stream";
+      ok_ = false;
+      return 0;
+    }
+    const int b = (z_[pos_ / 8] >> (pos_ % 8)) & 1;
+    ++pos_;
+    return b;
+  }
+  unsigned bits(int n) {
+    unsigned v = 0;
+    for (int k = 0; k < n; ++k) v |= static_cast<unsigned>(bit()) << k;
+    return v;
+  }
+  int literalLength() {
+    int code = 0;
+    for (int k = 0; k < 7; ++k) code = (code << 1) | bit();
+    if (code <= 0x17) return 256 + code;
+    code = (code << 1) | bit();
+    if (code >= 0x30 && code <= 0xBF) return code - 0x30;
+    if (code >= 0xC0 && code <= 0xC7) return 280 + code - 0xC0;
+    code = (code << 1) | bit();
+    if (code >= 0x190 && code <= 0x1FF) return 144 + code - 0x190;
+    ADD_FAILURE() << "bad literal/length code";
+    ok_ = false;
+    return 256;
+  }
+  const std::vector<std::uint8_t>& z_;
+  std::size_t pos_ = 0;
+  bool ok_ = true;
+};
+
+std::vector<std::uint8_t> inflate(const std::vector<std::uint8_t>& z) { return Inflater(z).run(); }
 
 }  // namespace
 
@@ -69,14 +141,23 @@ TEST(PngChecksums, Adler32KnownValues) {
   EXPECT_EQ(adler32(ff.data(), ff.size()), (b << 16) | a);
 }
 
-TEST(PngZlib, StoredBlocksRoundTripAcrossTheBlockLimit) {
-  for (std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{65535}, std::size_t{65536},
-                        std::size_t{200000}}) {
+TEST(PngZlib, FixedHuffmanStreamInflatesToTheInput) {
+  // Lengths around the match limits (3, 258) and distances across the code table.
+  for (std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{2}, std::size_t{1000},
+                        std::size_t{70000}}) {
     std::vector<std::uint8_t> data(n);
-    for (std::size_t i = 0; i < n; ++i) data[i] = static_cast<std::uint8_t>(i * 7 + i / 300);
-    const std::vector<std::uint8_t> z = zlibStored(data.data(), data.size());
-    EXPECT_EQ(inflateStored(z), data) << n;
+    for (std::size_t i = 0; i < n; ++i)
+      data[i] = static_cast<std::uint8_t>((i / 37) % 3 == 0 ? 200 : i * 7 + i / 300);
+    for (const std::vector<std::size_t>& d :
+         {std::vector<std::size_t>{}, std::vector<std::size_t>{1}, std::vector<std::size_t>{3, 1201},
+          std::vector<std::size_t>{37, 111, 30000, 40000}}) {
+      const std::vector<std::uint8_t> z = zlibCompress(data.data(), data.size(), d);
+      EXPECT_EQ(inflate(z), data) << n << " bytes, " << d.size() << " distances";
+    }
   }
+  // A flat run compresses to a few bytes per 258.
+  const std::vector<std::uint8_t> flat(100000, 42);
+  EXPECT_LT(zlibCompress(flat.data(), flat.size(), {1}).size(), 1000u);
 }
 
 TEST(PngEncoder, FileParsesSignatureIhdrIdatIend) {
@@ -114,7 +195,7 @@ TEST(PngEncoder, FileParsesSignatureIhdrIdatIend) {
   EXPECT_EQ(types, (std::vector<std::string>{"IHDR", "IDAT", "IEND"}));
 
   // Scanlines: filter byte 0, then RGB.
-  const std::vector<std::uint8_t> raw = inflateStored(idat);
+  const std::vector<std::uint8_t> raw = inflate(idat);
   const std::vector<std::uint8_t> expect = {0, 255, 0, 0,  10, 20, 30, 10, 20, 30,
                                             0, 10,  20, 30, 10, 20, 30, 0,  0,  255};
   EXPECT_EQ(raw, expect);

@@ -13,8 +13,6 @@ namespace sign_hand::core {
 namespace {
 
 constexpr int kMaxSide = 16384;
-// Largest payload of one stored deflate block (LEN is 16 bits).
-constexpr std::size_t kMaxStoredBlock = 65535;
 
 const std::array<std::uint32_t, 256>& crcTable() {
   static const std::array<std::uint32_t, 256> table = [] {
@@ -125,24 +123,105 @@ std::uint32_t adler32(const std::uint8_t* data, std::size_t n, std::uint32_t adl
   return (b << 16) | a;
 }
 
-std::vector<std::uint8_t> zlibStored(const std::uint8_t* data, std::size_t n) {
+namespace {
+
+// Bits are packed least significant first; Huffman codes go most significant bit first.
+class BitWriter {
+ public:
+  explicit BitWriter(std::vector<std::uint8_t>* out) : out_(out) {}
+  void bits(std::uint32_t value, int count) {
+    acc_ |= static_cast<std::uint64_t>(value) << n_;
+    n_ += count;
+    while (n_ >= 8) {
+      out_->push_back(static_cast<std::uint8_t>(acc_ & 0xFF));
+      acc_ >>= 8;
+      n_ -= 8;
+    }
+  }
+  void code(std::uint32_t code, int length) {
+    std::uint32_t reversed = 0;
+    for (int i = 0; i < length; ++i) reversed |= ((code >> i) & 1u) << (length - 1 - i);
+    bits(reversed, length);
+  }
+  void flush() {
+    if (n_ > 0) out_->push_back(static_cast<std::uint8_t>(acc_ & 0xFF));
+    acc_ = 0;
+    n_ = 0;
+  }
+
+ private:
+  std::vector<std::uint8_t>* out_;
+  std::uint64_t acc_ = 0;
+  int n_ = 0;
+};
+
+// The fixed literal/length code (RFC 1951 3.2.6).
+void literalLength(BitWriter* w, int symbol) {
+  if (symbol < 144)
+    w->code(0x30 + symbol, 8);
+  else if (symbol < 256)
+    w->code(0x190 + symbol - 144, 9);
+  else if (symbol < 280)
+    w->code(symbol - 256, 7);
+  else
+    w->code(0xC0 + symbol - 280, 8);
+}
+
+constexpr int kLengthBase[29] = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
+                                 31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
+constexpr int kLengthExtra[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
+                                  2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
+constexpr int kDistBase[30] = {1,    2,    3,    4,    5,    7,     9,     13,    17,  25,
+                               33,   49,   65,   97,   129,  193,   257,   385,   513, 769,
+                               1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
+constexpr int kDistExtra[30] = {0, 0, 0, 0, 1, 1, 2, 2,  3,  3,  4,  4,  5,  5,  6,
+                                6, 7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
+
+void match(BitWriter* w, int length, int distance) {
+  int l = 28;
+  while (kLengthBase[l] > length) --l;
+  literalLength(w, 257 + l);
+  w->bits(length - kLengthBase[l], kLengthExtra[l]);
+  int d = 29;
+  while (kDistBase[d] > distance) --d;
+  w->code(d, 5);
+  w->bits(distance - kDistBase[d], kDistExtra[d]);
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> zlibCompress(const std::uint8_t* data, std::size_t n,
+                                       const std::vector<std::size_t>& distances) {
+  constexpr std::size_t kMaxMatch = 258, kMinMatch = 3, kWindow = 32768;
   std::vector<std::uint8_t> out;
-  out.reserve(n + n / kMaxStoredBlock * 5 + 11);
   // CMF 0x78: deflate, 32 KiB window; FLG 0x01 makes (CMF*256 + FLG) a multiple of 31.
   out.push_back(0x78);
   out.push_back(0x01);
-  std::size_t at = 0;
-  do {
-    const std::size_t len = std::min(kMaxStoredBlock, n - at);
-    const bool final = at + len == n;
-    out.push_back(final ? 1 : 0);  // BFINAL, BTYPE 00 (stored)
-    out.push_back(static_cast<std::uint8_t>(len & 0xFF));
-    out.push_back(static_cast<std::uint8_t>(len >> 8));
-    out.push_back(static_cast<std::uint8_t>(~len & 0xFF));
-    out.push_back(static_cast<std::uint8_t>((~len >> 8) & 0xFF));
-    out.insert(out.end(), data + at, data + at + len);
-    at += len;
-  } while (at < n);
+  BitWriter w(&out);
+  w.bits(1, 1);  // BFINAL
+  w.bits(1, 2);  // BTYPE 01: fixed Huffman codes
+  std::size_t i = 0;
+  while (i < n) {
+    std::size_t best = 0, best_distance = 0;
+    for (std::size_t d : distances) {
+      if (d == 0 || d > kWindow || d > i) continue;
+      std::size_t len = 0;
+      while (len < kMaxMatch && i + len < n && data[i + len] == data[i + len - d]) ++len;
+      if (len > best) {
+        best = len;
+        best_distance = d;
+      }
+    }
+    if (best >= kMinMatch) {
+      match(&w, static_cast<int>(best), static_cast<int>(best_distance));
+      i += best;
+    } else {
+      literalLength(&w, data[i]);
+      ++i;
+    }
+  }
+  literalLength(&w, 256);  // end of block
+  w.flush();
   putU32(&out, adler32(data, n));
   return out;
 }
@@ -167,7 +246,8 @@ std::vector<std::uint8_t> encodePng(const RgbImage& image) {
   ihdr.push_back(0);  // filter method 0
   ihdr.push_back(0);  // no interlace
   putChunk(&png, "IHDR", ihdr);
-  putChunk(&png, "IDAT", zlibStored(raw.data(), raw.size()));
+  // Candidates: the previous pixel, and the same pixel one scanline up.
+  putChunk(&png, "IDAT", zlibCompress(raw.data(), raw.size(), {3, static_cast<std::size_t>(w) * 3 + 1}));
   putChunk(&png, "IEND", {});
   return png;
 }

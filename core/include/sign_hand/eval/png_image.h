@@ -1,10 +1,11 @@
 // A minimal PNG writer for the evaluation figures, so plots need no new dependency (the
 // package links neither libpng nor zlib).
 //
-// The image is 8-bit RGB. The IDAT stream is a zlib stream of *stored* (uncompressed) deflate
-// blocks, which every PNG reader accepts: the files are larger than compressed ones, but the
-// figures are small (a few hundred pixels square; ~0.5 MB at most) and flat colours would not
-// be the bottleneck of anything here.
+// The image is 8-bit RGB, scanlines unfiltered. The IDAT stream is a zlib stream with one
+// deflate block of fixed Huffman codes (RFC 1951 BTYPE 01) whose LZ77 matches are looked for
+// only one pixel back and one scanline up: the figures are flat colours and straight lines,
+// which those two candidates capture (a 600 x 400 plot is some 10-20 KB instead of 700 KB
+// stored), at a fraction of a real deflater's code.
 #pragma once
 
 #include <cstddef>
@@ -43,8 +44,10 @@ std::uint32_t crc32(const std::uint8_t* data, std::size_t n, std::uint32_t crc =
 // Adler-32 (zlib's checksum), continuing from `adler` (1 to start).
 std::uint32_t adler32(const std::uint8_t* data, std::size_t n, std::uint32_t adler = 1);
 
-// A zlib stream (RFC 1950) of stored deflate blocks (RFC 1951 BTYPE 00) holding `data`.
-std::vector<std::uint8_t> zlibStored(const std::uint8_t* data, std::size_t n);
+// A zlib stream (RFC 1950) holding `data` in one fixed-Huffman deflate block; LZ77 matches
+// (3..258 bytes) are tried at each of `distances` (each 1..32768; others are ignored).
+std::vector<std::uint8_t> zlibCompress(const std::uint8_t* data, std::size_t n,
+                                       const std::vector<std::size_t>& distances);
 
 // The whole PNG file: signature, IHDR (8-bit RGB, no interlace), one IDAT, IEND.
 std::vector<std::uint8_t> encodePng(const RgbImage& image);
