@@ -50,7 +50,6 @@ class PostureModel : public EvalModel {
     params_ = params;
     factory_params_ = params;
     factory_params_.values.erase("kernel");  // "linear" is the factory's only kernel
-    if (name == "knn") factory_params_.set("null_rejection", "1");
     makePostureClassifier(name, factory_params_);  // validates the keys now
   }
   void train(const EvalData& data) override {
