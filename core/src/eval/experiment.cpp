@@ -33,6 +33,12 @@ double TestResult::usPerSample() const {
   return n ? us / n : 0.0;
 }
 
+double TestResult::labelAccuracyPercent() const {
+  std::size_t right = 0;
+  for (std::size_t i = 0; i < outcomes.size(); ++i) right += outcomes[i].label == truth[i];
+  return outcomes.empty() ? 0.0 : 100.0 * right / outcomes.size();
+}
+
 void TestResult::pool(const TestResult& o) {
   if (o.matrix.classNames() != matrix.classNames())
     throw std::invalid_argument("cannot pool results over different classes");
@@ -48,6 +54,7 @@ void TestResult::pool(const TestResult& o) {
     class_timed[t] = total;
   }
   outcomes.insert(outcomes.end(), o.outcomes.begin(), o.outcomes.end());
+  truth.insert(truth.end(), o.truth.begin(), o.truth.end());
 }
 
 TestResult testModel(EvalModel& model, const EvalData& test, int passes) {
@@ -61,6 +68,7 @@ TestResult testModel(EvalModel& model, const EvalData& test, int passes) {
   r.class_us.assign(names.size(), 0.0);
   r.class_timed.assign(names.size(), 0);
   r.outcomes.resize(test.size());
+  r.truth = test.labels();
   std::vector<std::vector<std::size_t>> by_class(names.size());
   for (std::size_t i = 0; i < test.size(); ++i) by_class[test.labels()[i]].push_back(i);
   for (std::size_t c = 0; c < names.size(); ++c) {

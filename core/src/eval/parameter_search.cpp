@@ -115,14 +115,19 @@ SearchResult searchParameters(const std::string& classifier, const ClassifierPar
         m->train(fold_train);
         return m;
       };
-      const TestResult r = runProtocol(make, train, EvalData{train.dynamic, {}, {}, {}},
-                                       protocol);
+      EvalData no_test;
+      no_test.dynamic = train.dynamic;
+      const TestResult r = runProtocol(make, train, no_test, protocol);
+      row.label_accuracy_percent = r.labelAccuracyPercent();
       row.accuracy_percent = r.matrix.accuracyPercent();
       row.us_per_sample = r.usPerSample();
       row.rejected = r.matrix.rejected();
       row.tested = r.matrix.total();
-      if (row.accuracy_percent > best + 1e-9) {
-        best = row.accuracy_percent;
+      constexpr double kTie = 1e-9;
+      if (!any || row.label_accuracy_percent > best + kTie ||
+          (row.label_accuracy_percent > best - kTie &&
+           row.accuracy_percent > result.rows[result.best].accuracy_percent + kTie)) {
+        best = row.label_accuracy_percent;
         result.best = result.rows.size();
       }
       any = true;
@@ -142,7 +147,7 @@ SearchResult searchParameters(const std::string& classifier, const ClassifierPar
 std::string formatSearchTable(const SearchResult& r) {
   std::string out = "  ";
   for (const std::string& k : r.keys) out += pad(k, 11);
-  out += pad("cv_acc_%", 11) + pad("us", 9) + pad("rejected", 10) + "\n";
+  out += pad("label_%", 10) + pad("acc_%", 9) + pad("us", 9) + pad("rejected", 10) + "\n";
   for (std::size_t i = 0; i < r.rows.size(); ++i) {
     const SearchRow& row = r.rows[i];
     out += i == r.best ? "* " : "  ";
@@ -151,10 +156,12 @@ std::string formatSearchTable(const SearchResult& r) {
       out += "  failed: " + row.error + "\n";
       continue;
     }
-    out += pad(fmt("%.2f", row.accuracy_percent), 11) + pad(fmt("%.2f", row.us_per_sample), 9) +
+    out += pad(fmt("%.2f", row.label_accuracy_percent), 10) +
+           pad(fmt("%.2f", row.accuracy_percent), 9) + pad(fmt("%.2f", row.us_per_sample), 9) +
            pad(std::to_string(row.rejected), 10) + "\n";
   }
-  out += "  (" + r.validation + "; * chosen: " + r.bestParams().str() + ")\n";
+  out += "  (" + r.validation + "; label_%: predicted label right, rejected or not (the "
+         "score); acc_%: rejected counted wrong; * chosen: " + r.bestParams().str() + ")\n";
   return out;
 }
 

@@ -28,6 +28,11 @@ struct TestResult {
   std::vector<double> class_us;           // per class: microseconds per sample
   std::vector<std::size_t> class_timed;   // per class: samples timed
   std::vector<EvalOutcome> outcomes;      // per test sample, in order
+  std::vector<int> truth;                 // per test sample, its class
+
+  // Samples whose predicted label is their class, rejected or not, in percent: what the
+  // classifier knows apart from whether its rejection (calibrated separately) fires.
+  double labelAccuracyPercent() const;
 
   double usPerSample() const;             // over all timed samples
   // Adds another result over the same classes (a further fold).

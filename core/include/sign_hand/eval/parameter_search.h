@@ -6,9 +6,12 @@
 // combination of them is one grid point (the SVM's RBF gamma exists only in the rbf product).
 // Every point is scored by the same cross-validation of the training set: leave-subjects-out
 // in `folds` subject groups when the set has at least 3 subjects, else stratified k-fold.
-// The score is the pooled accuracy with rejected samples counting as wrong (the thesis'
-// measure); the best point wins, ties going to the earlier point (grids list the simpler or
-// cheaper values first).
+// The score is the pooled label accuracy: the fraction of samples given their own class,
+// whether or not the rejection fired, because the rejection threshold is a separate choice
+// (calibrated on held-out unknowns, rejection_calibration.h) and would otherwise dominate the
+// search (a DTW template of 8 training samples sits behind a tight threshold). Ties go to
+// the higher accuracy with rejected samples counting as wrong (the thesis' measure), then to
+// the earlier point (grids list the simpler or cheaper values first).
 #pragma once
 
 #include <string>
@@ -35,7 +38,8 @@ std::vector<ClassifierParams> expandGrid(const ClassifierParams& base, const Par
 
 struct SearchRow {
   ClassifierParams params;     // the grid point (base included)
-  double accuracy_percent = 0;
+  double label_accuracy_percent = 0;  // the score
+  double accuracy_percent = 0;        // rejected samples count as wrong
   double us_per_sample = 0;
   std::size_t rejected = 0;
   std::size_t tested = 0;
@@ -56,8 +60,8 @@ SearchResult searchParameters(const std::string& classifier, const ClassifierPar
                               const ParamGrid& grid, const EvalData& train, int folds = 5,
                               unsigned seed = 1, int timing_passes = 1);
 
-// Plain-text table: one row per grid point, the varied keys, accuracy, us, rejected; the
-// chosen row marked with '*'.
+// Plain-text table: one row per grid point, the varied keys, label accuracy, accuracy, us,
+// rejected; the chosen row marked with '*'.
 std::string formatSearchTable(const SearchResult& result);
 
 }  // namespace sign_hand::core
