@@ -54,13 +54,20 @@ rm -f "$FIGURES"/*.png
 sections=()
 started=$(date +%s)
 
-# run NAME [evaluate args...]: one experiment; its section goes to $WORK/NAME.md, its log
-# to $WORK/NAME.log (kept on failure).
+# run [--no-figures] NAME [evaluate args...]: one experiment; its section goes to
+# $WORK/NAME.md, its log to $WORK/NAME.log (kept on failure), its figures (unless
+# --no-figures: the cross-validation runs, whose matrices repeat the hold-out ones) to
+# docs/figures.
 run() {
+  local figures=(--figures "$FIGURES")
+  if [ "$1" = --no-figures ]; then
+    figures=()
+    shift
+  fi
   local name="$1"
   shift
   sign_hand_log "$name: evaluate $*"
-  if ! "$EVALUATE" --name "$name" --report "$WORK/$name.md" --figures "$FIGURES" \
+  if ! "$EVALUATE" --name "$name" --report "$WORK/$name.md" "${figures[@]}" \
       --summary "$SUMMARY" "$@" > "$WORK/$name.log" 2>&1; then
     tail -n 30 "$WORK/$name.log"
     cp "$WORK/$name.log" "${TMPDIR:-/tmp}/sign_hand_$name.log"
@@ -73,7 +80,9 @@ run() {
   grep -E "^(accuracy_percent|classifier):" "$WORK/$name.log" | paste -sd' ' | sed 's/^/    /'
 }
 
-STATIC=(--classifier svm,knn,anbc)
+# k-NN and ANBC as GRT runs them: no posterior threshold (GRT has none for them; the
+# thesis' 0.8 is its SVM setting); ANBC keeps GRT's null rejection (gamma 10).
+STATIC=(--classifier svm,knn,anbc --params knn:reject=0 --params anbc:reject=0)
 run hri_digits  --train $DATA/hri_train.csv --test $DATA/hri_test.csv --set digits  "${STATIC[@]}"
 run hri_letters --train $DATA/hri_train.csv --test $DATA/hri_test.csv --set letters "${STATIC[@]}"
 run rri_digits  --train $DATA/rri_train.csv --test $DATA/rri_test.csv --set digits  "${STATIC[@]}"
@@ -82,18 +91,18 @@ run gestures    --train $DATA/gestures_train.csv --test $DATA/gestures_test.csv 
 
 for feature in thesis_distances_9d scaled_distances_9d flexion_angles_20d; do
   for set in digits letters; do
-    run "loso_${feature}_hri_$set" --train $DATA/hri_train.csv,$DATA/hri_test.csv --set "$set" \
-      --feature "$feature" --classifier svm,knn --protocol loso --folds 5 --thesis none --passes 1
+    run --no-figures "loso_${feature}_hri_$set" --train $DATA/hri_train.csv,$DATA/hri_test.csv --set "$set" \
+      --feature "$feature" "${STATIC[@]}" --protocol loso --folds 5 --thesis none --passes 1
   done
 done
 
 if [ "$quick" -eq 0 ]; then
-  run search_hri_digits --train $DATA/hri_train.csv --test $DATA/hri_test.csv --set digits \
-    --classifier svm,knn --search --search-folds 5 --passes 1
-  run search_gestures --train $DATA/gestures_train.csv --test $DATA/gestures_test.csv \
+  run --no-figures search_hri_digits --train $DATA/hri_train.csv --test $DATA/hri_test.csv \
+    --set digits --classifier svm,knn --params knn:reject=0 --search --search-folds 5 --passes 1
+  run --no-figures search_gestures --train $DATA/gestures_train.csv --test $DATA/gestures_test.csv \
     --classifier dtw,hmm --search --search-folds 5 --passes 1
   run calibrate_hri_digits --train $DATA/hri_train.csv --test $DATA/hri_test.csv --set digits \
-    --classifier svm,knn,anbc --calibrate --passes 1
+    "${STATIC[@]}" --calibrate --passes 1
   run calibrate_gestures --train $DATA/gestures_train.csv --test $DATA/gestures_test.csv \
     --classifier dtw,hmm --calibrate --unknown good,love --passes 1
 fi
@@ -132,12 +141,13 @@ elapsed=$(( $(date +%s) - started ))
   echo
   echo "## Feature sets, leave-subjects-out (HRI, 20 signers in 5 groups)"
   echo
-  echo "| feature | set | SVM % | k-NN % |"
-  echo "|---|---|--:|--:|"
+  echo "| feature | set | SVM % | k-NN % | ANBC % |"
+  echo "|---|---|--:|--:|--:|"
   awk -F'\t' '$1 ~ /^loso_/ { split($1, p, "_hri_"); f = substr(p[1], 6); key = f "\t" p[2];
       if (!(key in seen)) { order[++n] = key; seen[key] = 1 } acc[key, $2] = $6 }
     END { for (i = 1; i <= n; i++) { split(order[i], k, "\t");
-      printf "| `%s` | %s | %s | %s |\n", k[1], k[2], acc[order[i], "svm"], acc[order[i], "knn"] } }' "$SUMMARY"
+      printf "| `%s` | %s | %s | %s | %s |\n", k[1], k[2], acc[order[i], "svm"], acc[order[i], "knn"],
+        acc[order[i], "anbc"] } }' "$SUMMARY"
   echo
   for s in "${sections[@]}"; do
     cat "$WORK/$s.md"

@@ -238,7 +238,7 @@ class DtwModel : public EvalModel {
   std::vector<std::string> classNames() const override { return model_.classNames(); }
   RejectionKnob rejectionKnob() const override {
     return {"gamma", "DTW null-rejection coefficient (mu + g sigma)", false,
-            {0.0, 0.25, 0.5, 1.0, 2.0, 3.0, 5.0, 10.0}};
+            {0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 10.0}};
   }
   void setRejection(double value) override {
     params_.set("gamma", value);
