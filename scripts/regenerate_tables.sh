@@ -119,6 +119,19 @@ elapsed=$(( $(date +%s) - started ))
   echo "robot00-09 train, robot10-14 test). Accuracy counts rejected samples as wrong, as the"
   echo "thesis' tables do."
   echo
+  echo "Classifiers as the thesis ran them: the SVM as 4.4.3 (linear C-SVC, C = 1, [-1, 1]"
+  echo "scaling, rejected below probability 0.8); k-NN and ANBC with GRT's defaults (k = 10;"
+  echo "ANBC null rejection gamma 10; no posterior threshold, which GRT does not have for them);"
+  echo "ND-DTW and DHMM with the parameters of 5.6. The thesis' confusion matrices survive in its"
+  echo "text only as each row's values, so beside ours the page lists the thesis' off-diagonal"
+  echo "values per row (with the class it names in its discussion)."
+  echo
+  echo "The parameter search scores each grid point by cross-validation over the *training*"
+  echo "subjects only (5 subject groups); the rejection calibration fits on two thirds of the"
+  echo "training subjects, sweeps the threshold on the other third with postures or gestures the"
+  echo "model never saw as unknowns (letters for a digit model; two held-out gestures), and then"
+  echo "reports false-accept and false-reject rates on the test subjects at the chosen point."
+  echo
   echo "## Rerun"
   echo
   echo '```bash'

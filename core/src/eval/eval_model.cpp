@@ -69,7 +69,7 @@ class PostureModel : public EvalModel {
               {0.0, 0.3, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 0.99}};
     if (classifier_ == "knn")
       return {"null_coeff", "k-NN null-rejection coefficient (mu + g sigma)", false,
-              {0.0, 0.5, 1.0, 2.0, 3.0, 5.0, 10.0, 20.0}};
+              {0.0, 1.0, 2.0, 3.0, 5.0, 10.0, 20.0, 30.0, 50.0, 100.0}};
     return {"gamma", "ANBC null-rejection coefficient (mu - g sigma)", false,
             {0.0, 1.0, 2.0, 3.0, 5.0, 10.0, 20.0, 50.0}};
   }
