@@ -11,6 +11,7 @@
 
 #include "sign_hand/classify/anbc_classifier.h"
 #include "sign_hand/classify/feature_scaling.h"
+#include "sign_hand/classify/knn_classifier.h"
 #include "sign_hand/classify/libsvm_model.h"
 #include "sign_hand/dynamic/dhmm_classifier.h"
 #include "sign_hand/dynamic/dtw_classifier.h"
@@ -56,7 +57,6 @@ class PostureModel : public EvalModel {
     requireKind(data, false, classifier_);
     model_ = makePostureClassifier(classifier_, factory_params_);
     model_->train(data.postures);
-    if (classifier_ == "knn") training_ = data.postures;  // knn refits thresholds
   }
   EvalOutcome predict(const EvalData& data, std::size_t i) override {
     const Prediction p = model_->predict(data.postures.row(i));
@@ -82,8 +82,7 @@ class PostureModel : public EvalModel {
     } else if (classifier_ == "anbc") {
       static_cast<AnbcClassifier&>(*model_).setGamma(value);
     } else {
-      model_ = makePostureClassifier(classifier_, factory_params_);
-      model_->train(training_);
+      static_cast<KnnClassifier&>(*model_).setNullRejection(true, value);
     }
   }
   std::string describe() const override {
@@ -93,7 +92,6 @@ class PostureModel : public EvalModel {
  private:
   ClassifierParams factory_params_;
   std::unique_ptr<PostureClassifier> model_;
-  PostureDataset training_;
 };
 
 // ---- libsvm with an RBF kernel: the search's alternative to the thesis' linear kernel.

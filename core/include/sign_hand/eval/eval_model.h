@@ -53,7 +53,7 @@ class EvalModel {
   virtual EvalOutcome predict(const EvalData& data, std::size_t i) = 0;
   virtual std::vector<std::string> classNames() const = 0;
   virtual RejectionKnob rejectionKnob() const = 0;
-  // Sets the knob's value on the trained model (knn retrains: its thresholds are fitted).
+  // Sets the knob's value on the trained model (k-NN: switches its null rejection on).
   virtual void setRejection(double value) = 0;
   // One line: classifier and every parameter in effect.
   virtual std::string describe() const = 0;
