@@ -70,7 +70,12 @@ RgbImage plotConfusionHeatMap(const ConfusionMatrix& m, const std::string& title
       const int x0 = left + c * cell, y0 = top + r * cell;
       img.fillRect(x0, y0, x0 + cell - 1, y0 + cell - 1, heat(f));
       if (k > 0) {
-        const std::string v = f >= 0.9995 ? "1.00" : fmt("%.2f", f).substr(1);  // ".95"
+        // ".95"; "1.00"; "<.01" for a few samples (never a misleading ".00").
+        std::string v = fmt("%.2f", f);
+        if (v == "0.00")
+          v = "<.01";
+        else if (v[0] == '0')
+          v = v.substr(1);
         drawCentred(&img, x0 + cell / 2, y0 + cell / 2 - 3, v, f > 0.5 ? kWhite : kBlack);
       }
     }
