@@ -6,7 +6,8 @@
      the demo:
        roslaunch sign_hand view_robot.launch replay:=true mode:=rri set:=letters
        roslaunch sign_hand view_robot.launch rviz:=false      (headless: tf only)
-     rviz is the Debian package `rviz` (not installed by scripts/common.sh: tests need no GUI). -->
+     rviz is the Debian package `rviz` (not installed by scripts/common.sh: tests need no GUI);
+     scripts/view_robot.sh installs it when first asked for the view. -->
 <launch>
   <!-- Start rviz with config/robot_hand.rviz; false for a headless run (tf only). -->
   <arg name="rviz" default="true"/>
