@@ -1,21 +1,36 @@
 cmake_minimum_required(VERSION 3.16)
 project(sign_hand)
 
-# The pipeline, one folder a stage (see README.md "Layout"):
-#   core/        ROS-free library: frame model, pre-processing, features, classifiers, models,
-#                post-processing, actuation protocol, data files, hand simulator
-#   ros/         the thin ROS glue every node shares (message <-> core conversions)
-#   *_node/      one roscpp node each, a short main over core/
-#   tools/       one executable per file: train, simulate, servo emulator, benchmarks, ...
+# One library a folder, each with its own include root (see README.md "Layout"); a library
+# includes and links only the ones below it (scripts/check_includes.sh checks the includes):
+#   core/      sign_hand_core     ROS-free: frame, util, pre-processing, features, classifiers,
+#                                 dynamic, pipeline (+ post-processing), data files, record, source
+#   actuate/   sign_hand_actuate  serial protocol, ports, motor link and channel, pose and
+#                                 trajectory tables, URDF joint limits, servo emulator  -> core
+#   sim/       sign_hand_sim      the hand and Leap simulator                  -> core, actuate
+#   eval/      sign_hand_eval     protocols, search, calibration, reports, figures  -> core
+#   ros/       sign_hand_ros      message <-> core conversions (roscpp-free)  -> core
+#              sign_hand_ros_motors  the motor nodes' ROS wiring          -> ros, actuate, roscpp
+#   *_node/    one roscpp node each, a short main over the libraries
+#   tools/     offline tools (no roscpp); tools/ros/ the ROS helpers
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
-add_compile_options(-Wall -Wextra)
+# The project's own targets warn; -Werror makes warnings fail the build (scripts/test.sh and CI
+# turn it on; a lab PC with another compiler may build without it).
+option(SIGN_HAND_WERROR "Treat compiler warnings in sign_hand's own targets as errors" OFF)
+function(sign_hand_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra)
+  if(SIGN_HAND_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
-find_package(catkin REQUIRED COMPONENTS roscpp roslib rosbag std_msgs sensor_msgs message_generation)
+find_package(catkin REQUIRED COMPONENTS roscpp roslib rosbag rosbag_storage roscpp_serialization rostime
+  std_msgs sensor_msgs message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
@@ -33,24 +48,44 @@ add_message_files(FILES
 )
 generate_messages(DEPENDENCIES std_msgs)
 
+set(SIGN_HAND_LIBRARIES sign_hand_core sign_hand_actuate sign_hand_sim sign_hand_eval sign_hand_ros
+  sign_hand_ros_motors)
 catkin_package(
-  INCLUDE_DIRS core/include ros/include
-  LIBRARIES sign_hand_core sign_hand_ros
+  INCLUDE_DIRS core/include actuate/include sim/include eval/include ros/include
+  LIBRARIES ${SIGN_HAND_LIBRARIES}
   CATKIN_DEPENDS roscpp roslib rosbag std_msgs sensor_msgs message_runtime
   DEPENDS EIGEN3
 )
 
+# A library: every .cpp under <dir>/src, headers under <dir>/include/sign_hand/<dir>/.
+function(sign_hand_add_library name)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+  add_library(${name} ${sources})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  sign_hand_warnings(${name})
+  install(TARGETS ${name}
+    ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/sign_hand/
+    DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION}/sign_hand)
+endfunction()
+
 # A node: every .cpp in <dir>/src (main.cpp plus the node's own glue) makes one executable
-# named after the folder, over the shared ROS glue.
+# named after the folder, over roscpp and the libraries given.
 function(sign_hand_add_node name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
   add_executable(${name} ${sources})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  target_link_libraries(${name} sign_hand_ros)
+  target_link_libraries(${name} ${ARGN} ${catkin_LIBRARIES})
+  sign_hand_warnings(${name})
   install(TARGETS ${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(actuate)
+add_subdirectory(sim)
+add_subdirectory(eval)
 add_subdirectory(ros)
 add_subdirectory(leap_motion_node)
 add_subdirectory(classifier_node)

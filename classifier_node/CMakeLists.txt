@@ -1,1 +1,1 @@
-sign_hand_add_node(classifier_node)
+sign_hand_add_node(classifier_node sign_hand_ros)

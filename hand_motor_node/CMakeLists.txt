@@ -1,1 +1,1 @@
-sign_hand_add_node(hand_motor_node)
+sign_hand_add_node(hand_motor_node sign_hand_ros_motors)

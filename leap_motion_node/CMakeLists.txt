@@ -1,4 +1,4 @@
-sign_hand_add_node(leap_motion_node)
+sign_hand_add_node(leap_motion_node sign_hand_ros sign_hand_sim)
 # The LeapC source is real code only where the SDK was found (cmake/FindLeapC.cmake).
 if(LeapC_FOUND)
   target_compile_definitions(leap_motion_node PRIVATE SIGN_HAND_HAVE_LEAPC=1)

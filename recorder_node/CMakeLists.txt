@@ -1,4 +1,4 @@
-sign_hand_add_node(recorder_node)
+sign_hand_add_node(recorder_node sign_hand_ros)
 # The issue and README call it `rosrun sign_hand recorder`: the same executable under the
 # shorter name, as a symlink beside it (devel space) and in the install space.
 add_custom_command(TARGET recorder_node POST_BUILD

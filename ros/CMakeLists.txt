@@ -1,10 +1,21 @@
-# sign_hand_ros: conversions between the messages and the core's types, shared by every node.
-file(GLOB SIGN_HAND_ROS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(sign_hand_ros ${SIGN_HAND_ROS_SOURCES})
+# sign_hand_ros: conversions between the messages and the core's types. It needs the message
+# headers and ros::Time, not roscpp, so offline tools that write bags (simulate) link it
+# without linking roscpp.
+add_library(sign_hand_ros src/frame_conversion.cpp)
 target_include_directories(sign_hand_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(sign_hand_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
-target_link_libraries(sign_hand_ros PUBLIC sign_hand_core ${catkin_LIBRARIES})
+target_link_libraries(sign_hand_ros PUBLIC sign_hand_core ${roscpp_serialization_LIBRARIES}
+  ${rostime_LIBRARIES})
 add_dependencies(sign_hand_ros ${PROJECT_NAME}_generate_messages_cpp)
-install(TARGETS sign_hand_ros
+sign_hand_warnings(sign_hand_ros)
+
+# sign_hand_ros_motors: the ROS wiring both motor nodes share (runMotorNode).
+add_library(sign_hand_ros_motors src/motor_node.cpp)
+target_link_libraries(sign_hand_ros_motors PUBLIC sign_hand_ros sign_hand_actuate ${catkin_LIBRARIES})
+sign_hand_warnings(sign_hand_ros_motors)
+
+install(TARGETS sign_hand_ros sign_hand_ros_motors
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/sign_hand/
+  DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION}/sign_hand)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds and runs every test (core gtests and rostests); fails if any test fails or none ran.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
-sign_hand_setup
+sign_hand_setup -DSIGN_HAND_WERROR=ON
 cd "$SIGN_HAND_WS"
 rm -rf build/test_results
 sign_hand_log "running tests"

@@ -1,14 +1,34 @@
-# Core unit tests: one gtest executable per test/core/test_*.cpp.
-file(GLOB CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/test_*.cpp)
-foreach(src ${CORE_TESTS})
-  get_filename_component(name ${src} NAME_WE)
-  catkin_add_gtest(${name} ${src} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  if(TARGET ${name})
-    target_compile_definitions(${name} PRIVATE SIGN_HAND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    # Core tests use gtest_main; they need no ROS.
-    target_link_libraries(${name} sign_hand_core gtest_main)
-  endif()
+# Unit tests, one folder per library: one gtest executable per test/<library>/test_*.cpp,
+# linked with that library (and nothing above it, so a test cannot lean on a higher layer).
+# test/support/ holds the helpers the tests share (test_util.h).
+set(SIGN_HAND_TEST_LIBS_core sign_hand_core)
+set(SIGN_HAND_TEST_LIBS_actuate sign_hand_actuate)
+set(SIGN_HAND_TEST_LIBS_sim sign_hand_sim)
+set(SIGN_HAND_TEST_LIBS_eval sign_hand_eval sign_hand_sim)
+set(SIGN_HAND_TEST_LIBS_ros sign_hand_core)
+# The dynamic classifiers' tests train on the simulator's synthetic gestures (a test fixture).
+set(SIGN_HAND_TEST_EXTRA_test_dhmm sign_hand_sim)
+set(SIGN_HAND_TEST_EXTRA_test_dtw_classifier sign_hand_sim)
+foreach(library core actuate sim eval ros)
+  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${library}/test_*.cpp)
+  foreach(src ${tests})
+    get_filename_component(name ${src} NAME_WE)
+    catkin_add_gtest(${name} ${src} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    if(TARGET ${name})
+      target_compile_definitions(${name} PRIVATE SIGN_HAND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+      target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+      # Unit tests use gtest_main; they need no ROS.
+      target_link_libraries(${name} ${SIGN_HAND_TEST_LIBS_${library}} ${SIGN_HAND_TEST_EXTRA_${name}}
+        gtest_main)
+      sign_hand_warnings(${name})
+    endif()
+  endforeach()
 endforeach()
+
+# No library includes a header of a library above it (scripts/check_includes.sh).
+catkin_run_tests_target(include_layers check check_includes.xml
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_includes.sh --xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/check_includes.xml
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # Node tests: test/rostest/<name>.test; when <name>.cpp sits beside it, it is the gtest node.
 find_package(rostest REQUIRED)
@@ -17,7 +37,9 @@ foreach(launch ${ROS_TESTS})
   get_filename_component(name ${launch} NAME_WE)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/rostest/${name}.cpp)
     add_rostest_gtest(${name}_node ${launch} ${CMAKE_CURRENT_SOURCE_DIR}/rostest/${name}.cpp)
-    target_link_libraries(${name}_node sign_hand_ros ${GTEST_LIBRARIES})
+    target_link_libraries(${name}_node sign_hand_ros sign_hand_actuate sign_hand_sim sign_hand_eval
+      ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+    sign_hand_warnings(${name}_node)
   else()
     add_rostest(${launch})
   endif()

@@ -1,8 +1,30 @@
-# One executable per tools/<name>.cpp, named <name> (rosrun sign_hand <name>).
+# Offline tools: one executable per tools/<name>.cpp, named <name> (rosrun sign_hand <name>),
+# over the libraries it needs and never roscpp. The ROS helpers are in ros/.
+function(sign_hand_add_tool name)
+  add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
+  target_link_libraries(${name} ${ARGN})
+  sign_hand_warnings(${name})
+  install(TARGETS ${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endfunction()
+
+sign_hand_add_tool(bench_dtw sign_hand_sim)
+sign_hand_add_tool(bench_spotter sign_hand_sim)
+sign_hand_add_tool(bench_static sign_hand_core)
+sign_hand_add_tool(evaluate sign_hand_eval)
+sign_hand_add_tool(export_grt sign_hand_core)
+sign_hand_add_tool(score_sessions sign_hand_eval sign_hand_sim)
+# Writes bags: rosbag_storage and the message conversions, no roscpp.
+sign_hand_add_tool(simulate sign_hand_sim sign_hand_ros ${rosbag_storage_LIBRARIES})
+sign_hand_add_tool(train sign_hand_eval)
+sign_hand_add_tool(train_gestures sign_hand_eval)
+
+# Every tools/*.cpp must be listed above: a new tool states what it links.
 file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src ${TOOL_SOURCES})
   get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} sign_hand_ros)
-  install(TARGETS ${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  if(NOT TARGET ${name})
+    message(FATAL_ERROR "tools/${name}.cpp: add sign_hand_add_tool(${name} <libraries>) to tools/CMakeLists.txt")
+  endif()
 endforeach()
+
+add_subdirectory(ros)

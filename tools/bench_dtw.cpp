@@ -36,8 +36,8 @@
 #include "sign_hand/dynamic/dhmm_classifier.h"
 #include "sign_hand/dynamic/dtw_classifier.h"
 #include "sign_hand/dynamic/dtw_distance.h"
-#include "sign_hand/dynamic/synthetic_gestures.h"
-#include "sign_hand/sim/gesture_samples.h"
+#include "sign_hand/sim/synthetic_gestures.h"
+#include "sign_hand/data/gesture_samples.h"
 
 namespace core = sign_hand::core;
 
@@ -52,14 +52,14 @@ struct Split {
 
 // Same prototypes for training and queries: one generated set, split per class.
 Split makeData(int train_per_class, int queries_per_class) {
-  core::SyntheticGestureOptions o;
+  sign_hand::sim::SyntheticGestureOptions o;
   o.classes = 10;
   o.samples_per_class = train_per_class + queries_per_class;
   o.dims = 21;
   o.min_length = 30;
   o.max_length = 30;
   o.seed = 2018;
-  const core::GestureDataset all = core::makeSyntheticGestures(o);
+  const core::GestureDataset all = sign_hand::sim::makeSyntheticGestures(o);
   Split s;
   s.train.feature_name = all.feature_name;
   s.train.dimension = all.dimension;

@@ -27,6 +27,7 @@
 #include "sign_hand/sim/session_simulator.h"
 
 namespace core = sign_hand::core;
+namespace sim = sign_hand::sim;
 
 namespace {
 
@@ -97,18 +98,18 @@ int main(int argc, char** argv) {
   }
   try {
     auto model = std::make_shared<core::DtwClassifier>(core::DtwClassifier::load(model_path));
-    const auto hand = core::sim::HandModel::load(urdf.empty() ? core::sim::findUrdf() : urdf);
-    core::sim::SessionConfig config;
+    const auto hand = sim::HandModel::load(urdf.empty() ? sim::findUrdf() : urdf);
+    sim::SessionConfig config;
     config.seed = seed;
     config.subject_index = subject;
-    config.gestures = core::sim::gestureNames();
+    config.gestures = sim::gestureNames();
     for (int r = 0; r < repeats; ++r)
       for (const auto& g : config.gestures) {
         config.sequence.push_back(std::to_string(r % 10));
         config.sequence.push_back(g);
-        if (g == "come") config.sequence.push_back(core::sim::kIdleToken);
+        if (g == "come") config.sequence.push_back(sim::kIdleToken);
       }
-    core::sim::SessionSimulator sim(hand, config);
+    sim::SessionSimulator sim(hand, config);
     std::vector<core::HandFrame> frames;
     while (!sim.finished()) frames.push_back(sim.next());
 

@@ -33,6 +33,7 @@
 #include "sign_hand/eval/evaluate_command.h"
 
 using namespace sign_hand::core;
+using namespace sign_hand::eval;
 
 namespace {
 

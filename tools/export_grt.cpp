@@ -26,7 +26,7 @@
 #include "sign_hand/data/grt_file.h"
 #include "sign_hand/data/posture_dataset.h"
 #include "sign_hand/dynamic/gesture_dataset.h"
-#include "sign_hand/sim/gesture_samples.h"
+#include "sign_hand/data/gesture_samples.h"
 
 using namespace sign_hand::core;
 

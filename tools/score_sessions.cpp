@@ -23,13 +23,15 @@
 #include "sign_hand/eval/gesture_spotting_score.h"
 #include "sign_hand/eval/session_score.h"
 #include "sign_hand/pipeline/gesture_spotter.h"
-#include "sign_hand/postprocess/recognition_arbiter.h"
+#include "sign_hand/pipeline/recognition_arbiter.h"
 #include "sign_hand/pipeline/static_posture_recogniser.h"
 #include "sign_hand/sim/hand_model.h"
 #include "sign_hand/sim/random.h"
 #include "sign_hand/sim/session_simulator.h"
 
 using namespace sign_hand::core;
+namespace sim = sign_hand::sim;
+using namespace sign_hand::eval;
 
 namespace {
 

@@ -27,7 +27,7 @@
 #include "sign_hand/sim/session_simulator.h"
 #include "sign_hand/sim/static_dataset.h"
 
-namespace sim = sign_hand::core::sim;
+namespace sim = sign_hand::sim;
 using sign_hand::core::LabelledFrame;
 
 namespace {
@@ -300,7 +300,7 @@ int runSession(int argc, char** argv) {
   if (a.has("--csv")) {
     sign_hand::core::writeFrameFile(
         a.str("--csv"), rows,
-        {"sign_hand simulated session (sign_hand::core::sim::SessionSimulator), mode " +
+        {"sign_hand simulated session (sign_hand::sim::SessionSimulator), mode " +
              std::string(sim::modeName(c.mode)) + ", seed " + std::to_string(c.seed) + ", subject " +
              session.subject().id,
          "sequence: " + (order.empty() ? std::string("random") : order) +

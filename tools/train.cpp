@@ -37,13 +37,14 @@
 
 #include "sign_hand/classify/anbc_classifier.h"
 #include "sign_hand/classify/classifier_factory.h"
-#include "sign_hand/classify/evaluation.h"
+#include "sign_hand/eval/evaluation.h"
 #include "sign_hand/classify/model_file.h"
 #include "sign_hand/classify/svm_classifier.h"
 #include "sign_hand/data/frame_file.h"
 #include "sign_hand/data/posture_dataset.h"
 
 using namespace sign_hand::core;
+using namespace sign_hand::eval;
 
 namespace {
 

@@ -26,13 +26,14 @@
 #include <string>
 #include <vector>
 
-#include "sign_hand/classify/evaluation.h"
+#include "sign_hand/eval/evaluation.h"
 #include "sign_hand/data/frame_file.h"
 #include "sign_hand/dynamic/dhmm_classifier.h"
 #include "sign_hand/dynamic/dtw_classifier.h"
-#include "sign_hand/sim/gesture_samples.h"
+#include "sign_hand/data/gesture_samples.h"
 
 using namespace sign_hand::core;
+using namespace sign_hand::eval;
 
 namespace {
 

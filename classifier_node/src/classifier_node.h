@@ -16,7 +16,7 @@
 #include "sign_hand/HandFrame.h"
 #include "sign_hand/pipeline/gesture_spotter.h"
 #include "sign_hand/pipeline/static_posture_recogniser.h"
-#include "sign_hand/postprocess/recognition_arbiter.h"
+#include "sign_hand/pipeline/recognition_arbiter.h"
 
 namespace sign_hand {
 

@@ -14,9 +14,9 @@ namespace {
 
 class SimulatorSource : public FrameSource {
  public:
-  SimulatorSource(core::sim::HandModel model, const core::sim::SessionConfig& config)
+  SimulatorSource(sim::HandModel model, const sim::SessionConfig& config)
       : model_(std::move(model)), sim_(model_, config) {
-    description_ = std::string("hand simulator (") + core::sim::modeName(config.mode) + ", subject " +
+    description_ = std::string("hand simulator (") + sim::modeName(config.mode) + ", subject " +
                    sim_.subject().id + ", seed " + std::to_string(config.seed) + ", " +
                    (config.sequence.empty() ? "random postures" : std::to_string(config.sequence.size()) + " postures") + ")";
   }
@@ -30,7 +30,7 @@ class SimulatorSource : public FrameSource {
     SourceEvent ev;
     ev.frame = sim_.next();
     if (sim_.spanStarted()) {
-      const core::sim::GroundTruthSpan& s = sim_.span();
+      const sim::GroundTruthSpan& s = sim_.span();
       sign_hand::GroundTruth gt;
       gt.header.stamp = ros::Time(std::max(0.0, s.first_stamp_s));
       gt.first_frame_id = s.first_frame_id;
@@ -43,16 +43,16 @@ class SimulatorSource : public FrameSource {
   }
 
  private:
-  core::sim::HandModel model_;  // declared before sim_, which keeps a reference to it
-  core::sim::SessionSimulator sim_;
+  sim::HandModel model_;  // declared before sim_, which keeps a reference to it
+  sim::SessionSimulator sim_;
   std::string description_;
 };
 
 }  // namespace
 
 std::unique_ptr<FrameSource> makeSimulatorSource(ros::NodeHandle& pnh) {
-  core::sim::SessionConfig config;
-  config.mode = core::sim::parseMode(pnh.param<std::string>("sim_mode", "hri"));
+  sim::SessionConfig config;
+  config.mode = sim::parseMode(pnh.param<std::string>("sim_mode", "hri"));
   config.seed = static_cast<std::uint64_t>(pnh.param("sim_seed", 1));
   config.subject_index = pnh.param("sim_subject", 100);
   std::istringstream labels(pnh.param<std::string>("sim_sequence", ""));
@@ -60,16 +60,16 @@ std::unique_ptr<FrameSource> makeSimulatorSource(ros::NodeHandle& pnh) {
   std::string urdf = pnh.param<std::string>("sim_urdf", "");
   if (urdf.empty()) urdf = ros::package::getPath("sign_hand") + "/urdf/human_hand.urdf";
   try {
-    if (config.mode == core::sim::Mode::kRri) {
+    if (config.mode == sim::Mode::kRri) {
       // Robot A: its URDF and the pose table whose commands it performs (the closed loop
       // compares robot B's commands with these).
       std::string robot_urdf = pnh.param<std::string>("sim_robot_urdf", "");
       std::string poses = pnh.param<std::string>("sim_poses", "");
       if (robot_urdf.empty()) robot_urdf = ros::package::getPath("sign_hand") + "/urdf/robot_hand.urdf";
       if (poses.empty()) poses = ros::package::getPath("sign_hand") + "/config/poses.yaml";
-      config.robot = core::sim::RobotPerformer::load(robot_urdf, poses);
+      config.robot = sim::RobotPerformer::load(robot_urdf, poses);
     }
-    return std::make_unique<SimulatorSource>(core::sim::HandModel::load(urdf), config);
+    return std::make_unique<SimulatorSource>(sim::HandModel::load(urdf), config);
   } catch (const std::exception& e) {
     throw std::runtime_error(std::string("~source simulator: ") + e.what());
   }

@@ -15,7 +15,7 @@
 namespace sign_hand {
 namespace {
 
-using core::record::RecordEventKind;
+using core::RecordEventKind;
 
 // A list parameter: a YAML list of strings, or one space-separated string ("0 1 2", which
 // keeps YAML from reading digits as numbers).
@@ -57,10 +57,10 @@ RecorderNode::RecorderNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   validation.reject_multiple_hands = pnh.param("reject_multiple_hands", false);
 
   if (mode_ == "static") {
-    core::record::PostureSessionConfig c;
+    core::PostureSessionConfig c;
     c.subject = subject;
     c.labels = listParam(pnh, "labels", {});
-    c.positions = listParam(pnh, "positions", core::record::thesisPositions());
+    c.positions = listParam(pnh, "positions", core::thesisPositions());
     c.frames_per_position = pnh.param("frames_per_position", c.frames_per_position);
     c.operator_start = pnh.param("operator_start", c.operator_start);
     c.prepare_s = pnh.param("prepare_time", c.prepare_s);
@@ -68,15 +68,15 @@ RecorderNode::RecorderNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     c.max_speed = pnh.param("static_max_speed", c.max_speed);
     c.progress_every = pnh.param("progress_every", c.progress_every);
     c.validation = validation;
-    core::record::checkPostureSessionConfig(c);  // before touching the file
-    file_ = std::make_unique<core::record::RecordingFile>(
+    core::checkPostureSessionConfig(c);  // before touching the file
+    file_ = std::make_unique<core::RecordingFile>(
         path, subject,
         std::vector<std::string>{"recorded by sign_hand recorder (static postures, thesis 4.1), started " + utcNow(),
                                  "raw Leap frames, SI units, columns in datasets/README.md; one #@block per accepted "
                                  "(label, position)"});
-    session_ = std::make_unique<core::record::PostureSession>(c, file_->counts());
+    session_ = std::make_unique<core::PostureSession>(c, file_->counts());
   } else {
-    core::record::GestureCaptureConfig c;
+    core::GestureCaptureConfig c;
     c.subject = subject;
     c.gestures = listParam(pnh, "gestures", {});
     c.samples_per_gesture = pnh.param("samples_per_gesture", c.samples_per_gesture);
@@ -90,13 +90,13 @@ RecorderNode::RecorderNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     c.preprocess.check_hand_up = pnh.param("check_hand_up", c.preprocess.check_hand_up);
     c.progress_every = pnh.param("gesture_progress_every", c.progress_every);
     c.validation = validation;
-    core::record::checkGestureCaptureConfig(c);
-    file_ = std::make_unique<core::record::RecordingFile>(
+    core::checkGestureCaptureConfig(c);
+    file_ = std::make_unique<core::RecordingFile>(
         path, subject,
         std::vector<std::string>{"recorded by sign_hand recorder (dynamic gestures, thesis 5.1), started " + utcNow(),
                                  "raw Leap frames, SI units, columns in datasets/README.md; one #@block per accepted "
                                  "sample"});
-    session_ = std::make_unique<core::record::GestureCapture>(c, file_->counts());
+    session_ = std::make_unique<core::GestureCapture>(c, file_->counts());
   }
 
   if (!file_->recovery().message.empty()) ROS_WARN("recorder: %s", file_->recovery().message.c_str());
@@ -138,8 +138,8 @@ void RecorderNode::onStop(const std_msgs::Empty::ConstPtr&) {
   if (!failed_) handle(session_->onStop());
 }
 
-void RecorderNode::handle(core::record::RecordEvents events) {
-  for (core::record::RecordEvent& ev : events) {
+void RecorderNode::handle(core::RecordEvents events) {
+  for (core::RecordEvent& ev : events) {
     if (ev.kind == RecordEventKind::kAccepted) {
       try {
         file_->append(ev);
@@ -160,7 +160,7 @@ void RecorderNode::handle(core::record::RecordEvents events) {
       default: ROS_INFO("recorder: %s", ev.text.c_str()); break;
     }
     std_msgs::String status;
-    status.data = std::string(core::record::recordEventKindName(ev.kind)) + ": " + ev.text;
+    status.data = std::string(core::recordEventKindName(ev.kind)) + ": " + ev.text;
     status_pub_.publish(status);
     if (ev.kind == RecordEventKind::kFinished) {
       std_msgs::Bool done;

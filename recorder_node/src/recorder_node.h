@@ -30,12 +30,12 @@ class RecorderNode {
   void onFrame(const sign_hand::HandFrame::ConstPtr& msg);
   void onStart(const std_msgs::Empty::ConstPtr&);
   void onStop(const std_msgs::Empty::ConstPtr&);
-  void handle(core::record::RecordEvents events);
+  void handle(core::RecordEvents events);
 
   std::string mode_;
   bool exit_when_done_ = true;
-  std::unique_ptr<core::record::RecordingFile> file_;
-  std::unique_ptr<core::record::RecordingSession> session_;
+  std::unique_ptr<core::RecordingFile> file_;
+  std::unique_ptr<core::RecordingSession> session_;
   ros::Subscriber frames_sub_, start_sub_, stop_sub_;
   ros::Publisher status_pub_, done_pub_;
   int exit_code_ = 0;

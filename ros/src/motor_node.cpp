@@ -23,7 +23,7 @@
 #include "sign_hand/MotorCommand.h"
 #include "sign_hand/Prediction.h"
 #include "sign_hand/actuate/motor_channel.h"
-#include "sign_hand/sim/robot_hand.h"
+#include "sign_hand/actuate/robot_joints.h"
 
 namespace sign_hand {
 namespace {
@@ -33,12 +33,12 @@ namespace {
 std::atomic<bool> g_stop_requested{false};
 void requestStop(int) { g_stop_requested = true; }
 
-void rosLog(core::LogLevel level, const std::string& message) {
+void rosLog(actuate::LogLevel level, const std::string& message) {
   switch (level) {
-    case core::LogLevel::kDebug: ROS_DEBUG("%s", message.c_str()); break;
-    case core::LogLevel::kInfo: ROS_INFO("%s", message.c_str()); break;
-    case core::LogLevel::kWarn: ROS_WARN("%s", message.c_str()); break;
-    case core::LogLevel::kError: ROS_ERROR("%s", message.c_str()); break;
+    case actuate::LogLevel::kDebug: ROS_DEBUG("%s", message.c_str()); break;
+    case actuate::LogLevel::kInfo: ROS_INFO("%s", message.c_str()); break;
+    case actuate::LogLevel::kWarn: ROS_WARN("%s", message.c_str()); break;
+    case actuate::LogLevel::kError: ROS_ERROR("%s", message.c_str()); break;
   }
 }
 
@@ -69,7 +69,7 @@ bool toTargets(const XmlRpc::XmlRpcValue& value, std::vector<double>& targets) {
 }
 
 // One keyframe: a struct {time: s, pose: "label"} or {time: s, targets: [..]}.
-bool readKeyframe(XmlRpc::XmlRpcValue& value, core::KeyframeSpec& spec, std::string& why) {
+bool readKeyframe(XmlRpc::XmlRpcValue& value, actuate::KeyframeSpec& spec, std::string& why) {
   if (value.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
     why = "is not a {time, pose | targets} map";
     return false;
@@ -98,8 +98,8 @@ bool readKeyframe(XmlRpc::XmlRpcValue& value, core::KeyframeSpec& spec, std::str
 
 // ~trajectories/<gesture>/<group>: a list of keyframes per gesture. Shape errors drop the
 // gesture here; value checks (times, poses, counts, range) are buildTrajectory()'s.
-core::TrajectorySpecs readTrajectories(const ros::NodeHandle& pnh, core::JointGroup group) {
-  core::TrajectorySpecs specs;
+actuate::TrajectorySpecs readTrajectories(const ros::NodeHandle& pnh, actuate::JointGroup group) {
+  actuate::TrajectorySpecs specs;
   XmlRpc::XmlRpcValue tree;
   if (!pnh.getParam("trajectories", tree) || tree.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
     ROS_WARN(
@@ -121,10 +121,10 @@ core::TrajectorySpecs readTrajectories(const ros::NodeHandle& pnh, core::JointGr
       ROS_ERROR("%s is not a list of keyframes; gesture ignored", where.c_str());
       continue;
     }
-    std::vector<core::KeyframeSpec> keyframes;
+    std::vector<actuate::KeyframeSpec> keyframes;
     std::string why;
     for (int k = 0; k < list.size(); ++k) {
-      core::KeyframeSpec spec;
+      actuate::KeyframeSpec spec;
       if (!readKeyframe(list[k], spec, why)) {
         ROS_ERROR("%s keyframe %d %s; gesture ignored", where.c_str(), k, why.c_str());
         break;
@@ -139,7 +139,7 @@ core::TrajectorySpecs readTrajectories(const ros::NodeHandle& pnh, core::JointGr
 // ~poses/<group>: a struct of label -> number (wrist) or list of numbers (hand). Shape errors
 // are reported here; value checks (count, range) are the PoseTable's.
 std::map<std::string, std::vector<double>> readPoses(const ros::NodeHandle& pnh,
-                                                     core::JointGroup group) {
+                                                     actuate::JointGroup group) {
   std::map<std::string, std::vector<double>> poses;
   const std::string key = std::string("poses/") + core::jointGroupName(group);
   XmlRpc::XmlRpcValue tree;
@@ -175,24 +175,24 @@ std::map<std::string, std::vector<double>> readPoses(const ros::NodeHandle& pnh,
 // The robot's joint limits from its URDF (~robot_description_file, else the robot_description
 // parameter): each joint's soft limits become the command interval the channel clamps into.
 // Without a URDF, or with a bad one (reported), commands are kept in [0,1] only.
-void applyJointLimits(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, core::JointGroup group,
-                      core::MotorChannel& channel) {
+void applyJointLimits(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, actuate::JointGroup group,
+                      actuate::MotorChannel& channel) {
   const std::string& file = channel.config().robot_description_file;
   std::string xml;
   try {
-    core::sim::RobotHand robot;
+    actuate::RobotJoints robot;
     if (!file.empty()) {
-      robot = core::sim::RobotHand::load(file);
+      robot = actuate::RobotJoints::load(file);
     } else if (nh.getParam("robot_description", xml)) {
-      robot = core::sim::RobotHand::fromXml(xml, nh.resolveName("robot_description"));
+      robot = actuate::RobotJoints::fromXml(xml, nh.resolveName("robot_description"));
     } else {
       ROS_WARN("no robot URDF (%s or %s): %s commands are kept in [0,1] only",
                pnh.resolveName("robot_description_file").c_str(),
                nh.resolveName("robot_description").c_str(), core::jointGroupName(group));
       return;
     }
-    std::vector<const core::sim::ActuatedJoint*> joints;
-    if (group == core::JointGroup::kWrist)
+    std::vector<const actuate::ActuatedJoint*> joints;
+    if (group == actuate::JointGroup::kWrist)
       joints.push_back(&robot.wrist());
     else
       for (int f = 0; f < core::kFingerCount; ++f) joints.push_back(&robot.finger(f));
@@ -209,12 +209,12 @@ void applyJointLimits(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, cor
     channel.setCommandRanges(ranges);
     ROS_INFO("%s joint limits from %s: %s", core::jointGroupName(group), robot.source().c_str(),
              text.c_str());
-  } catch (const core::sim::HandModelError& e) {
+  } catch (const actuate::RobotJointsError& e) {
     ROS_ERROR("%s; %s commands are kept in [0,1] only", e.what(), core::jointGroupName(group));
   }
 }
 
-MotorCommand toMsg(const core::WrittenFrame& w) {
+MotorCommand toMsg(const actuate::WrittenFrame& w) {
   MotorCommand msg;
   msg.header.stamp.fromSec(w.write_time);
   msg.source_stamp.fromSec(w.source.stamp);
@@ -227,13 +227,13 @@ MotorCommand toMsg(const core::WrittenFrame& w) {
   return msg;
 }
 
-core::PredictionInput fromMsg(const Prediction& msg) {
-  core::PredictionInput p;
+actuate::PredictionInput fromMsg(const Prediction& msg) {
+  actuate::PredictionInput p;
   p.label = msg.label;
   switch (msg.kind) {
-    case Prediction::KIND_DYNAMIC: p.kind = core::PredictionKind::kDynamic; break;
-    case Prediction::KIND_MANUAL: p.kind = core::PredictionKind::kManual; break;
-    default: p.kind = core::PredictionKind::kStatic; break;
+    case Prediction::KIND_DYNAMIC: p.kind = actuate::PredictionKind::kDynamic; break;
+    case Prediction::KIND_MANUAL: p.kind = actuate::PredictionKind::kManual; break;
+    default: p.kind = actuate::PredictionKind::kStatic; break;
   }
   p.rejected = msg.rejected;
   p.targets.assign(msg.targets.begin(), msg.targets.end());
@@ -244,21 +244,21 @@ core::PredictionInput fromMsg(const Prediction& msg) {
 
 }  // namespace
 
-int runMotorNode(int argc, char** argv, const char* node_name, core::JointGroup group) {
+int runMotorNode(int argc, char** argv, const char* node_name, actuate::JointGroup group) {
   ros::init(argc, argv, node_name, ros::init_options::NoSigintHandler);
   std::signal(SIGINT, requestStop);
   std::signal(SIGTERM, requestStop);
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
 
-  core::MotorNodeConfig config = core::MotorNodeConfig::defaults(group);
+  actuate::MotorNodeConfig config = actuate::MotorNodeConfig::defaults(group);
   for (const auto& p : config.params())
     std::visit([&](auto* value) { pnh.param(p.name, *value, *value); }, p.value);
   for (const std::string& warning : config.sanitize()) ROS_WARN("%s", warning.c_str());
 
-  core::PoseTable poses(group);
+  actuate::PoseTable poses(group);
   poses.load(readPoses(pnh, group), rosLog);
-  core::TrajectoryTable trajectories(group);
+  actuate::TrajectoryTable trajectories(group);
   trajectories.load(readTrajectories(pnh, group), poses, rosLog);
   ROS_INFO("%s: %zu poses, %zu gesture trajectories at %g Hz, port %s at %d baud, motors %s on "
            "start",
@@ -267,9 +267,9 @@ int runMotorNode(int argc, char** argv, const char* node_name, core::JointGroup 
            config.link.enabled_on_start ? "enabled" : "disabled");
 
   ros::Publisher written_pub = pnh.advertise<MotorCommand>("commands_written", 50);
-  core::MotorChannel channel(
+  actuate::MotorChannel channel(
       config, std::move(poses), nullptr,
-      [&written_pub](const core::WrittenFrame& w) { written_pub.publish(toMsg(w)); }, rosLog,
+      [&written_pub](const actuate::WrittenFrame& w) { written_pub.publish(toMsg(w)); }, rosLog,
       [] { return ros::Time::now().toSec(); });
   // Gestures are paced by the wall clock: a replayed bag's clock may pause or jump, the servos'
   // motion does not.

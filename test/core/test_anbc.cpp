@@ -12,32 +12,15 @@
 #include "sign_hand/classify/model_file.h"
 #include "sign_hand/data/posture_dataset.h"
 #include "test_svm_synthetic.h"
+#include "test_util.h"
 
 using namespace sign_hand::core;
+using sign_hand::test::lineOf;
+using sign_hand::test::readAll;
+using sign_hand::test::tempPath;
+using sign_hand::test::writeAll;
 
 namespace {
-
-std::string tempPath(const std::string& name) { return ::testing::TempDir() + "sign_hand_anbc_" + name; }
-
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void writeAll(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-}
-
-int lineOf(const std::string& text, const std::string& prefix) {
-  std::istringstream in(text);
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n)
-    if (line.rfind(prefix, 0) == 0) return n;
-  return -1;
-}
 
 // Class A: (0,0) (2,0) (1,3) (1,1); class B: the same shifted by (10, 10).
 //   A dim 0: 0 2 1 1 -> mean 1, sample variance (1 + 1 + 0 + 0) / 3 = 2/3, sigma 0.816497

@@ -13,9 +13,12 @@
 #include "sign_hand/dynamic/dhmm_classifier.h"
 #include "sign_hand/dynamic/discrete_hmm.h"
 #include "sign_hand/dynamic/kmeans_quantiser.h"
-#include "sign_hand/dynamic/synthetic_gestures.h"
+#include "sign_hand/sim/synthetic_gestures.h"
+#include "test_util.h"
 
 namespace core = sign_hand::core;
+
+using sign_hand::test::tempPath;
 
 namespace {
 
@@ -25,10 +28,6 @@ core::DiscreteHmm twoStateModel() {
   h.setA(0, 0, 0.7), h.setA(0, 1, 0.3), h.setA(1, 0, 0.4), h.setA(1, 1, 0.6);
   h.setB(0, 0, 0.9), h.setB(0, 1, 0.1), h.setB(1, 0, 0.2), h.setB(1, 1, 0.8);
   return h;
-}
-
-std::string tempPath(const std::string& name) {
-  return testing::TempDir() + "/test_dhmm_" + std::to_string(::getpid()) + "_" + name;
 }
 
 }  // namespace
@@ -150,11 +149,11 @@ TEST(KMeansQuantiser, FindsWellSeparatedClusters) {
 }
 
 TEST(DhmmClassifier, RecognisesSyntheticGestures) {
-  core::SyntheticGestureOptions so;
+  sign_hand::sim::SyntheticGestureOptions so;
   so.classes = 5;
   so.samples_per_class = 20;
   so.seed = 4;
-  const core::GestureDataset all = core::makeSyntheticGestures(so);
+  const core::GestureDataset all = sign_hand::sim::makeSyntheticGestures(so);
   core::GestureDataset train;
   train.feature_name = "synthetic";
   train.dimension = 21;
@@ -224,11 +223,11 @@ TEST(DhmmClassifier, RefusesUnusableInput) {
   o = {};
   o.rejection_threshold = 1.5;
   EXPECT_THROW(core::DhmmClassifier{o}, std::invalid_argument);
-  core::SyntheticGestureOptions so;
+  sign_hand::sim::SyntheticGestureOptions so;
   so.classes = 2;
   so.samples_per_class = 1;
   so.min_length = so.max_length = 5;
   o = {};
   core::DhmmClassifier small(o);
-  EXPECT_THROW(small.train(core::makeSyntheticGestures(so)), std::invalid_argument);  // 10 frames, 20 symbols
+  EXPECT_THROW(small.train(sign_hand::sim::makeSyntheticGestures(so)), std::invalid_argument);  // 10 frames, 20 symbols
 }

@@ -14,19 +14,23 @@
 #include "sign_hand/dynamic/dtw_band.h"
 #include "sign_hand/dynamic/dtw_classifier.h"
 #include "sign_hand/dynamic/dtw_distance.h"
-#include "sign_hand/dynamic/synthetic_gestures.h"
+#include "sign_hand/sim/synthetic_gestures.h"
+#include "test_util.h"
 
 namespace core = sign_hand::core;
+
+using sign_hand::test::readAll;
+using sign_hand::test::tempPath;
 
 namespace {
 
 core::GestureDataset dataset(int classes, int per_class, std::uint32_t seed, int dims = 21) {
-  core::SyntheticGestureOptions o;
+  sign_hand::sim::SyntheticGestureOptions o;
   o.classes = classes;
   o.samples_per_class = per_class;
   o.dims = dims;
   o.seed = seed;
-  return core::makeSyntheticGestures(o);
+  return sign_hand::sim::makeSyntheticGestures(o);
 }
 
 // Fresh queries: the same prototypes (same seed) with more samples, the extra ones unseen.
@@ -57,17 +61,6 @@ double referenceDistance(const core::DtwClassifier& dtw, const core::TimeSeries&
   const double raw = core::dtwDistance(pq.data(), pt.data(), core::paddedStride(q.dims),
                                        core::sakoeChibaBand(q.length(), tmpl.length(), dtw.options().radius), &rows);
   return dtw.options().cost_scale == core::DtwCostScale::kTotal ? raw : raw / (q.length() + tmpl.length());
-}
-
-std::string tempPath(const std::string& name) {
-  return testing::TempDir() + "/test_dtw_" + std::to_string(::getpid()) + "_" + name;
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 void writeText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
@@ -440,7 +433,7 @@ TEST(DtwModelFile, EveryDefectIsReportedWithFileAndLine) {
   dtw.train(data);
   const std::string good_path = tempPath("good.model");
   dtw.save(good_path);
-  const std::string good = readText(good_path);
+  const std::string good = readAll(good_path);
 
   // Replaces the first line starting with `key` (after `after`, if given) by `line`.
   auto edit = [&good](const std::string& key, const std::string& line, const std::string& after = "") {

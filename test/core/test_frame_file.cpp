@@ -4,8 +4,10 @@
 #include <fstream>
 
 #include "sign_hand/data/frame_file.h"
+#include "test_util.h"
 
 using namespace sign_hand::core;
+using sign_hand::test::tempPath;
 
 namespace {
 
@@ -36,8 +38,6 @@ LabelledFrame sampleFrame(int id) {
   }
   return lf;
 }
-
-std::string tempPath(const char* name) { return ::testing::TempDir() + name; }
 
 }  // namespace
 

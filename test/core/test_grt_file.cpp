@@ -10,17 +10,14 @@
 #include "sign_hand/data/grt_file.h"
 #include "sign_hand/data/posture_dataset.h"
 #include "sign_hand/dynamic/gesture_dataset.h"
+#include "test_util.h"
 
 using namespace sign_hand::core;
+using sign_hand::test::replaced;
+using sign_hand::test::tempPath;
+using sign_hand::test::writeAll;
 
 namespace {
-
-std::string tempPath(const std::string& name) { return ::testing::TempDir() + "sign_hand_grt_" + name; }
-
-void writeAll(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-}
 
 // As GRT's ClassificationData::saveDatasetToFile writes it (tabs; "InfoText: " and
 // "ClassIDsAndCounters: " with their trailing space).
@@ -88,12 +85,6 @@ std::string timeSeriesError(const std::string& text) {
     return e.what();
   }
   return "";
-}
-
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return text.replace(at, from.size(), to);
 }
 
 }  // namespace

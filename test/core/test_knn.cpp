@@ -12,24 +12,15 @@
 #include "sign_hand/classify/model_file.h"
 #include "sign_hand/data/posture_dataset.h"
 #include "test_svm_synthetic.h"
+#include "test_util.h"
 
 using namespace sign_hand::core;
+using sign_hand::test::lineOf;
+using sign_hand::test::readAll;
+using sign_hand::test::tempPath;
+using sign_hand::test::writeAll;
 
 namespace {
-
-std::string tempPath(const std::string& name) { return ::testing::TempDir() + "sign_hand_knn_" + name; }
-
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void writeAll(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-}
 
 PostureDataset dataset(int dimension, const std::vector<std::vector<double>>& rows,
                        const std::vector<int>& labels) {
@@ -54,14 +45,6 @@ PostureDataset twoLines() {
 }
 
 // The line of `text` (1-based) that starts with `prefix`.
-int lineOf(const std::string& text, const std::string& prefix) {
-  std::istringstream in(text);
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n)
-    if (line.rfind(prefix, 0) == 0) return n;
-  return -1;
-}
-
 std::string loadError(const std::string& name, const std::string& text) {
   const std::string path = tempPath(name);
   writeAll(path, text);

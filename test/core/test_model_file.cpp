@@ -10,24 +10,14 @@
 #include "sign_hand/classify/model_file.h"
 #include "sign_hand/classify/svm_classifier.h"
 #include "test_svm_synthetic.h"
+#include "test_util.h"
 
 using namespace sign_hand::core;
+using sign_hand::test::readAll;
+using sign_hand::test::tempPath;
+using sign_hand::test::writeAll;
 
 namespace {
-
-std::string tempPath(const std::string& name) { return ::testing::TempDir() + "sign_hand_" + name; }
-
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void writeAll(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-}
 
 // One trained model saved once, shared by the tests (training takes a moment).
 class ModelFileTest : public ::testing::Test {

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "sign_hand/postprocess/posture_debouncer.h"
+#include "sign_hand/pipeline/posture_debouncer.h"
 
 using namespace sign_hand::core;
 

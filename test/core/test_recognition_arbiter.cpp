@@ -1,7 +1,7 @@
 // The static/dynamic arbitration (postprocess/recognition_arbiter.h), by hand-worked timelines.
 #include <gtest/gtest.h>
 
-#include "sign_hand/postprocess/recognition_arbiter.h"
+#include "sign_hand/pipeline/recognition_arbiter.h"
 
 using namespace sign_hand::core;
 

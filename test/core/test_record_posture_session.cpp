@@ -8,7 +8,6 @@
 #include "test_record_frames.h"
 
 using namespace sign_hand::core;
-using namespace sign_hand::core::record;
 
 namespace {
 

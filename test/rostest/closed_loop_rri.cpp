@@ -68,7 +68,7 @@ TEST(ClosedLoopRri, RobotBsCommandsAreRobotAsInOrder) {
   std::istringstream in(sequence_text);
   for (std::string l; in >> l;) sequence.push_back(l);
   ASSERT_FALSE(sequence.empty());
-  const sign_hand::core::PoseFile poses = sign_hand::core::readPoseFile(poses_path);
+  const sign_hand::actuate::PoseFile poses = sign_hand::actuate::readPoseFile(poses_path);
 
   std::vector<ros::Subscriber> subs;
   subs.push_back(nh.subscribe("/hand_motor_node/commands_written", 100, onHandWritten));

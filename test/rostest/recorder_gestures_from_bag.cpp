@@ -17,7 +17,7 @@
 #include "sign_hand/GroundTruth.h"
 #include "sign_hand/HandFrame.h"
 #include "sign_hand/data/frame_file.h"
-#include "sign_hand/sim/gesture_samples.h"
+#include "sign_hand/data/gesture_samples.h"
 
 namespace {
 

@@ -18,7 +18,7 @@
 namespace {
 
 struct Observed {
-  std::vector<sign_hand::core::TruthSpan> truth;
+  std::vector<sign_hand::eval::TruthSpan> truth;
   std::vector<sign_hand::Prediction> predictions;
   std::vector<sign_hand::MotorCommand> hand_written, wrist_written;
   std::vector<sign_hand::MotorCommand> hand_received, wrist_received;
@@ -90,9 +90,9 @@ TEST(ReplayEndToEnd, PosturesComeOutInOrderAndReachTheBoard) {
     ros::WallDuration(0.02).sleep();
   }
 
-  std::vector<sign_hand::core::RecognitionEvent> events;
+  std::vector<sign_hand::eval::RecognitionEvent> events;
   for (const auto& p : g.predictions) events.push_back({p.source_frame_id, p.label, static_cast<bool>(p.rejected)});
-  const sign_hand::core::SessionScore s = sign_hand::core::scoreSession(g.truth, events);
+  const sign_hand::eval::SessionScore s = sign_hand::eval::scoreSession(g.truth, events);
   ASSERT_GT(s.spans, 0) << "no ground truth arrived";
   std::string expected, recognised;
   for (const auto& l : s.expected) expected += l + " ";

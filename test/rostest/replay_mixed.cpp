@@ -25,8 +25,8 @@
 namespace {
 
 struct Observed {
-  std::vector<sign_hand::core::TruthSpan> truth;       // postures ("" elsewhere)
-  std::vector<sign_hand::core::FrameSpan> gesture_truth;
+  std::vector<sign_hand::eval::TruthSpan> truth;       // postures ("" elsewhere)
+  std::vector<sign_hand::eval::FrameSpan> gesture_truth;
   std::vector<sign_hand::Prediction> predictions;
   bool done = false;
 };
@@ -96,8 +96,8 @@ TEST(ReplayMixed, PosturesAndGesturesComeOutInOrderAndTheBoardsPlayTheTrajectori
   ASSERT_FALSE(g.gesture_truth.empty()) << "no gesture ground truth arrived";
 
   // Gestures: each once, in order, over its own frames.
-  std::vector<sign_hand::core::FrameSpan> gestures;
-  std::vector<sign_hand::core::RecognitionEvent> postures;
+  std::vector<sign_hand::eval::FrameSpan> gestures;
+  std::vector<sign_hand::eval::RecognitionEvent> postures;
   for (const auto& p : g.predictions) {
     if (p.kind == sign_hand::Prediction::KIND_DYNAMIC) {
       EXPECT_FALSE(p.rejected);
@@ -108,7 +108,7 @@ TEST(ReplayMixed, PosturesAndGesturesComeOutInOrderAndTheBoardsPlayTheTrajectori
       postures.push_back({p.source_frame_id, p.label, static_cast<bool>(p.rejected)});
     }
   }
-  const sign_hand::core::SpottingScore gs = sign_hand::core::scoreSpotting(g.gesture_truth, gestures);
+  const sign_hand::eval::SpottingScore gs = sign_hand::eval::scoreSpotting(g.gesture_truth, gestures);
   EXPECT_EQ(gs.correct, gs.spans) << "expected: " << join(gs.expected) << "\nreported: " << join(gs.recognised);
   EXPECT_EQ(gs.recognised, gs.expected);
   EXPECT_EQ(gs.false_alarms, 0);
@@ -119,7 +119,7 @@ TEST(ReplayMixed, PosturesAndGesturesComeOutInOrderAndTheBoardsPlayTheTrajectori
   // reported gesture the arbiter drops them as superseded while the spotter is still matching
   // the movement; a gesture with little motion ("click": the index bends a little) can leave
   // its held handshape to the static side first. This recording has one such gesture.
-  const sign_hand::core::SessionScore ps = sign_hand::core::scoreSession(g.truth, postures);
+  const sign_hand::eval::SessionScore ps = sign_hand::eval::scoreSession(g.truth, postures);
   EXPECT_EQ(ps.correct, ps.spans) << "expected: " << join(ps.expected) << "\nrecognised: " << join(ps.recognised);
   EXPECT_LE(ps.spurious, gs.spans) << "recognised: " << join(ps.recognised);
   std::vector<std::string> inside;

@@ -20,7 +20,7 @@
 
 namespace {
 
-namespace sim = sign_hand::core::sim;
+namespace sim = sign_hand::sim;
 using sign_hand_test::waitFor;
 
 // The latest transform of every child frame, from /tf and /tf_static.

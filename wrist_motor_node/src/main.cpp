@@ -5,5 +5,5 @@
 
 int main(int argc, char** argv) {
   return sign_hand::runMotorNode(argc, argv, "wrist_motor_node",
-                                 sign_hand::core::JointGroup::kWrist);
+                                 sign_hand::actuate::JointGroup::kWrist);
 }

@@ -11,6 +11,8 @@
 #include <sstream>
 #include <system_error>
 
+#include "sign_hand/util/atomic_write.h"
+
 namespace sign_hand::core {
 namespace {
 
@@ -324,20 +326,10 @@ void ModelFileWriter::addRawSection(const std::string& name, const std::string& 
 std::string ModelFileWriter::text() const { return body_ + "[end]\n"; }
 
 void ModelFileWriter::write(const std::string& path) const {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw ModelFileError(path + ": cannot create temporary file " + tmp);
-    out << text();
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw ModelFileError(path + ": write failed");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw ModelFileError(path + ": cannot rename temporary file into place");
+  try {
+    writeFileAtomically(path, text());
+  } catch (const AtomicWriteError& e) {
+    throw ModelFileError(e.what());
   }
 }
 

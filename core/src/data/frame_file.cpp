@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "sign_hand/data/crc32.h"
+#include "sign_hand/util/atomic_write.h"
 
 namespace sign_hand::core {
 namespace {
@@ -337,23 +338,15 @@ void writeAll(int fd, const std::string& data, const std::string& path) {
 
 void writeFrameFile(const std::string& path, const std::vector<LabelledFrame>& frames,
                     const std::vector<std::string>& comments) {
-  const std::string tmp = path + ".tmp";
   std::string data;
   for (const auto& c : comments) data += "# " + c + "\n";
   data += headerLine() + "\n";
   for (const auto& f : frames) data += formatFrameRow(f) + "\n";
-  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw FrameFileError(tmp + ": cannot create: " + std::strerror(errno));
   try {
-    writeAll(fd, data, tmp);
-  } catch (...) {
-    ::close(fd);
-    throw;
+    writeFileAtomically(path, data);
+  } catch (const AtomicWriteError& e) {
+    throw FrameFileError(e.what());
   }
-  ::fsync(fd);
-  ::close(fd);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw FrameFileError(path + ": cannot rename from " + tmp + ": " + std::strerror(errno));
 }
 
 namespace {

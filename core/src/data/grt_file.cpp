@@ -15,6 +15,7 @@
 #include "sign_hand/classify/model_file.h"  // formatModelNumber, parseModelNumber
 #include "sign_hand/data/posture_dataset.h"
 #include "sign_hand/dynamic/gesture_dataset.h"
+#include "sign_hand/util/atomic_write.h"
 
 namespace sign_hand::core {
 namespace {
@@ -223,20 +224,10 @@ std::string oneLine(std::string s) {
 
 // Writes `text` atomically (temporary file + rename).
 void writeText(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw GrtFileError(path + ": cannot create temporary file " + tmp);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw GrtFileError(path + ": write failed");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw GrtFileError(path + ": cannot rename temporary file into place");
+  try {
+    writeFileAtomically(path, text);
+  } catch (const AtomicWriteError& e) {
+    throw GrtFileError(e.what());
   }
 }
 

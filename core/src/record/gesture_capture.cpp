@@ -6,7 +6,7 @@
 
 #include "session_names.h"
 
-namespace sign_hand::core::record {
+namespace sign_hand::core {
 
 void checkGestureCaptureConfig(const GestureCaptureConfig& c) {
   detail::checkName("subject", c.subject);
@@ -192,4 +192,4 @@ void GestureCapture::advance(RecordEvents& out) {
   out.push_back(prompt());
 }
 
-}  // namespace sign_hand::core::record
+}  // namespace sign_hand::core

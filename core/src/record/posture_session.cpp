@@ -6,7 +6,7 @@
 #include "sign_hand/preprocess/static_gate.h"
 #include "session_names.h"
 
-namespace sign_hand::core::record {
+namespace sign_hand::core {
 
 const std::vector<std::string>& thesisPositions() {
   static const std::vector<std::string> kPositions = {"centre", "up", "down", "left", "right"};
@@ -220,4 +220,4 @@ void PostureSession::advance(RecordEvents& out) {
   out.push_back(prompt());
 }
 
-}  // namespace sign_hand::core::record
+}  // namespace sign_hand::core

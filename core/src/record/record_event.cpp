@@ -1,6 +1,6 @@
 #include "sign_hand/record/record_event.h"
 
-namespace sign_hand::core::record {
+namespace sign_hand::core {
 
 const char* recordEventKindName(RecordEventKind kind) {
   switch (kind) {
@@ -16,4 +16,4 @@ const char* recordEventKindName(RecordEventKind kind) {
   return "unknown";
 }
 
-}  // namespace sign_hand::core::record
+}  // namespace sign_hand::core

@@ -1,6 +1,6 @@
 #include "sign_hand/record/recorded_counts.h"
 
-namespace sign_hand::core::record {
+namespace sign_hand::core {
 
 RecordedCounts::RecordedCounts(const std::vector<LabelledFrame>& frames, const std::string& subject) {
   for (const LabelledFrame& f : frames) {
@@ -17,4 +17,4 @@ const RecordedGroup& RecordedCounts::group(const std::string& label, const std::
   return it == groups_.end() ? kEmpty : it->second;
 }
 
-}  // namespace sign_hand::core::record
+}  // namespace sign_hand::core

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <system_error>
 
-namespace sign_hand::core::record {
+namespace sign_hand::core {
 
 RecordingFile::RecordingFile(std::string path, const std::string& subject, std::vector<std::string> comments_if_new)
     : path_(std::move(path)), comments_if_new_(std::move(comments_if_new)) {
@@ -32,4 +32,4 @@ void RecordingFile::append(const RecordEvent& accepted) {
   appended_frames_ += accepted.sample.size();
 }
 
-}  // namespace sign_hand::core::record
+}  // namespace sign_hand::core

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace sign_hand::core::record::detail {
+namespace sign_hand::core::detail {
 
 // A name that can go into a frame file's subject/label/position column and a class list.
 inline void checkName(const std::string& field, const std::string& name) {
@@ -31,4 +31,4 @@ inline void checkFraction(const std::string& field, double v) {
 
 inline std::string percent(double fraction) { return std::to_string(static_cast<int>(fraction * 100.0 + 0.5)) + " %"; }
 
-}  // namespace sign_hand::core::record::detail
+}  // namespace sign_hand::core::detail

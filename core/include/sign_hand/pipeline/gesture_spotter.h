@@ -40,6 +40,7 @@
 #include "sign_hand/dynamic/dtw_classifier.h"
 #include "sign_hand/dynamic/gesture_preprocess.h"
 #include "sign_hand/frame.h"
+#include "sign_hand/pipeline/events.h"
 #include "sign_hand/preprocess/frame_validation.h"
 
 namespace sign_hand::core {
@@ -57,20 +58,6 @@ struct GestureSpotterOptions {
   double max_gap_s = 0.1;             // a resampled instant with no frame this close is invalid
   double refractory_overlap_s = 0.4;  // a later window may overlap a reported one by this much
   GesturePreprocessOptions preprocess;
-};
-
-struct SpottedGesture {
-  std::string label;
-  int label_index = -1;
-  double distance = 0.0;
-  double threshold = 0.0;
-  double confidence = 0.0;     // DtwPrediction::confidence: 1 perfect, 0.5 at the threshold
-  double score = 0.0;          // distance / threshold (lower is better; < 1)
-  std::int64_t first_frame_id = 0;  // the gesture as trimmed
-  std::int64_t last_frame_id = 0;
-  double first_stamp = 0.0, last_stamp = 0.0;
-  std::int64_t reported_frame_id = 0;  // the frame whose arrival completed the report
-  double reported_stamp = 0.0;
 };
 
 struct GestureSpotterCounters {

@@ -18,7 +18,8 @@
 #include "sign_hand/classify/posture_classifier.h"
 #include "sign_hand/features/posture_feature.h"
 #include "sign_hand/frame.h"
-#include "sign_hand/postprocess/posture_debouncer.h"
+#include "sign_hand/pipeline/events.h"
+#include "sign_hand/pipeline/posture_debouncer.h"
 #include "sign_hand/preprocess/frame_average.h"
 #include "sign_hand/preprocess/frame_validation.h"
 #include "sign_hand/preprocess/static_gate.h"
@@ -36,15 +37,6 @@ struct StaticRecogniserOptions {
   // neighbour jumps). Only transitions (or the hand leaving) let a posture count again.
   double rearm_speed = 0.05;
   int rearm_moving_parts = 2;
-};
-
-struct RecognisedPosture {
-  std::string label;        // class name ("" when rejected)
-  int label_index = -1;
-  double confidence = 0.0;
-  bool rejected = false;
-  std::int64_t frame_id = 0;  // the frame that completed the recognition
-  double stamp = 0.0;         // its stamp, s
 };
 
 struct StaticRecogniserCounters {

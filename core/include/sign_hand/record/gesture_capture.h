@@ -22,7 +22,7 @@
 #include "sign_hand/record/recorded_counts.h"
 #include "sign_hand/record/recording_session.h"
 
-namespace sign_hand::core::record {
+namespace sign_hand::core {
 
 constexpr const char* kGesturePosition = "free";
 
@@ -81,4 +81,4 @@ class GestureCapture : public RecordingSession {
   std::size_t accepted_ = 0, refused_ = 0;
 };
 
-}  // namespace sign_hand::core::record
+}  // namespace sign_hand::core

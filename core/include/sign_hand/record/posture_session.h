@@ -24,7 +24,7 @@
 #include "sign_hand/record/recorded_counts.h"
 #include "sign_hand/record/recording_session.h"
 
-namespace sign_hand::core::record {
+namespace sign_hand::core {
 
 // The five positions of thesis 4.1.2, in its order.
 const std::vector<std::string>& thesisPositions();
@@ -93,4 +93,4 @@ class PostureSession : public RecordingSession {
   std::size_t accepted_ = 0, refused_ = 0;
 };
 
-}  // namespace sign_hand::core::record
+}  // namespace sign_hand::core

@@ -9,7 +9,7 @@
 
 #include "sign_hand/frame.h"
 
-namespace sign_hand::core::record {
+namespace sign_hand::core {
 
 enum class RecordEventKind {
   kInfo,       // resume summary, ignored commands
@@ -32,4 +32,4 @@ struct RecordEvent {
 
 using RecordEvents = std::vector<RecordEvent>;
 
-}  // namespace sign_hand::core::record
+}  // namespace sign_hand::core

@@ -10,7 +10,7 @@
 
 #include "sign_hand/frame.h"
 
-namespace sign_hand::core::record {
+namespace sign_hand::core {
 
 struct RecordedGroup {
   int frames = 0;
@@ -32,4 +32,4 @@ class RecordedCounts {
   std::map<std::pair<std::string, std::string>, RecordedGroup> groups_;
 };
 
-}  // namespace sign_hand::core::record
+}  // namespace sign_hand::core

@@ -12,7 +12,7 @@
 #include "sign_hand/record/record_event.h"
 #include "sign_hand/record/recorded_counts.h"
 
-namespace sign_hand::core::record {
+namespace sign_hand::core {
 
 class RecordingFile {
  public:
@@ -43,4 +43,4 @@ class RecordingFile {
   std::size_t appended_blocks_ = 0, appended_frames_ = 0;
 };
 
-}  // namespace sign_hand::core::record
+}  // namespace sign_hand::core

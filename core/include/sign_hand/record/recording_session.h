@@ -5,7 +5,7 @@
 #include "sign_hand/frame.h"
 #include "sign_hand/record/record_event.h"
 
-namespace sign_hand::core::record {
+namespace sign_hand::core {
 
 class RecordingSession {
  public:
@@ -19,4 +19,4 @@ class RecordingSession {
   virtual std::size_t refused() const = 0;
 };
 
-}  // namespace sign_hand::core::record
+}  // namespace sign_hand::core

@@ -1,0 +1,275 @@
+#include "sign_hand/actuate/motor_channel.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <utility>
+
+#include "sign_hand/actuate/termios_serial_port.h"
+
+namespace sign_hand::actuate {
+namespace {
+
+std::unique_ptr<SerialPort> defaultPort(const MotorNodeConfig& config,
+                                        std::unique_ptr<SerialPort> port) {
+  if (port) return port;
+  return std::make_unique<TermiosSerialPort>(config.port, config.baud_rate);
+}
+
+std::string formatTargets(const std::vector<double>& targets) {
+  std::string out = "[";
+  char buf[16];
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    std::snprintf(buf, sizeof(buf), i ? ", %.2f" : "%.2f", targets[i]);
+    out += buf;
+  }
+  return out + "]";
+}
+
+double steadySeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+std::string formatPlayer(const PlayerStats& p) {
+  return "trajectories " + std::to_string(p.started) + " (completed " +
+         std::to_string(p.completed) + ", interrupted " + std::to_string(p.interrupted) +
+         ", samples " + std::to_string(p.samples) + ", skipped " + std::to_string(p.skipped) + ")";
+}
+
+}  // namespace
+
+MotorNodeConfig MotorNodeConfig::defaults(JointGroup group) {
+  MotorNodeConfig c;
+  c.group = group;
+  c.link.group = group;
+  c.port = group == JointGroup::kHand ? "/dev/ttyACM0" : "/dev/ttyACM1";
+  return c;
+}
+
+std::vector<MotorNodeConfig::Param> MotorNodeConfig::params() {
+  return {
+      {"port", &port},
+      {"baud_rate", &baud_rate},
+      {"ack_timeout", &link.ack_timeout},
+      {"retries", &link.retries},
+      {"write_timeout", &link.write_timeout},
+      {"reconnect_period", &link.reconnect_period},
+      {"reconnect_period_max", &link.reconnect_period_max},
+      {"heartbeat_period", &link.heartbeat_period},
+      {"enabled_on_start", &link.enabled_on_start},
+      {"status_period", &status_period},
+      {"trajectory_rate", &trajectory_rate},
+      {"robot_description_file", &robot_description_file},
+  };
+}
+
+std::vector<std::string> MotorNodeConfig::sanitize() {
+  const MotorNodeConfig d = defaults(group);
+  std::vector<std::string> warnings;
+  auto positive = [&](const char* name, double& value, double fallback) {
+    if (std::isfinite(value) && value > 0.0) return;
+    warnings.push_back(std::string("~") + name + " must be > 0; using " + std::to_string(fallback));
+    value = fallback;
+  };
+  positive("ack_timeout", link.ack_timeout, d.link.ack_timeout);
+  positive("write_timeout", link.write_timeout, d.link.write_timeout);
+  positive("reconnect_period", link.reconnect_period, d.link.reconnect_period);
+  positive("trajectory_rate", trajectory_rate, d.trajectory_rate);
+  if (!(link.reconnect_period_max >= link.reconnect_period)) {
+    warnings.push_back("~reconnect_period_max is below ~reconnect_period; using the latter");
+    link.reconnect_period_max = link.reconnect_period;
+  }
+  if (link.retries < 0) {
+    warnings.push_back("~retries must be >= 0; using 0");
+    link.retries = 0;
+  }
+  if (port.empty()) {
+    warnings.push_back("~port is empty; using " + d.port);
+    port = d.port;
+  }
+  link.group = group;
+  return warnings;
+}
+
+std::string predictionTopic(JointGroup group) {
+  return std::string("/position_") + jointGroupName(group);
+}
+
+std::string enableTopic(JointGroup group) {
+  return std::string("/enable_motors_") + jointGroupName(group);
+}
+
+MotorChannel::MotorChannel(MotorNodeConfig config, PoseTable poses,
+                           std::unique_ptr<SerialPort> port, MotorLink::WrittenCallback on_written,
+                           LogFn log, MotorLink::NowFn now)
+    : config_(std::move(config)),
+      poses_(std::move(poses)),
+      log_(log),
+      trajectories_(config_.group),
+      clock_(steadySeconds),
+      link_(defaultPort(config_, std::move(port)), config_.link, std::move(on_written), log,
+            std::move(now)),
+      player_(config_.trajectory_rate, [this](TargetCommand c) { submitLocked(std::move(c)); }) {}
+
+bool MotorChannel::setCommandRanges(std::vector<std::pair<double, double>> ranges) {
+  if (!ranges.empty() && ranges.size() != static_cast<std::size_t>(jointCount(config_.group)))
+    return false;
+  for (const auto& [lo, hi] : ranges)
+    if (!(lo >= 0.0 && lo <= hi && hi <= 1.0)) return false;
+  std::lock_guard<std::mutex> lock(mutex_);
+  ranges_ = std::move(ranges);
+  return true;
+}
+
+void MotorChannel::submitLocked(TargetCommand command) {
+  bool limited = false;
+  for (std::size_t j = 0; j < ranges_.size() && j < command.targets.size(); ++j) {
+    const double t = std::clamp(command.targets[j], ranges_[j].first, ranges_[j].second);
+    limited = limited || t != command.targets[j];
+    command.targets[j] = t;
+  }
+  if (limited) ++stats_.joint_limited;
+  link_.submit(std::move(command));  // never blocks: a mailbox
+}
+
+void MotorChannel::setTrajectories(TrajectoryTable trajectories, MotorLink::NowFn clock) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  player_.interrupt();  // it may hold a copy of a gesture the new table changes
+  trajectories_ = std::move(trajectories);
+  clock_ = clock ? std::move(clock) : MotorLink::NowFn(steadySeconds);
+}
+
+MotorChannel::Resolution MotorChannel::resolveLocked(const PredictionInput& p,
+                                                     std::optional<Problem>& problem) {
+  ++stats_.predictions;
+  if (p.rejected) {
+    ++stats_.rejected;
+    return {};
+  }
+  if (p.kind == PredictionKind::kDynamic && p.targets.empty()) {
+    if (const Trajectory* t = trajectories_.find(p.label)) return {std::nullopt, t};
+    // A gesture without a trajectory still shows its handshape when the pose table has one.
+    if (!poses_.lookup(p.label)) {
+      ++stats_.unknown_gesture;
+      problem = Problem{LogLevel::kWarn, "gesture:" + p.label,
+                        "no " + std::string(jointGroupName(config_.group)) +
+                            " trajectory (config/trajectories.yaml) or pose for gesture '" +
+                            p.label + "'; nothing sent"};
+      return {};
+    }
+    ++stats_.gesture_as_pose;
+  }
+  return {commandLocked(p, problem), nullptr};
+}
+
+std::optional<TargetCommand> MotorChannel::commandLocked(const PredictionInput& p,
+                                                         std::optional<Problem>& problem) {
+  TargetCommand command;
+  command.source = CommandSource{p.label, p.stamp, p.source_frame_id};
+  if (p.targets.empty()) {
+    std::optional<std::vector<double>> pose = poses_.lookup(p.label);
+    if (!pose) {
+      ++stats_.unknown_label;
+      problem = Problem{LogLevel::kWarn, "unknown:" + p.label,
+                        "no " + std::string(jointGroupName(config_.group)) + " pose for label '" +
+                            p.label + "' (config/poses.yaml); nothing sent"};
+      return std::nullopt;
+    }
+    ++stats_.from_pose;
+    command.targets = std::move(*pose);
+    return command;
+  }
+  const std::size_t expected = static_cast<std::size_t>(jointCount(config_.group));
+  if (p.targets.size() != expected) {
+    ++stats_.bad_target_count;
+    problem = Problem{LogLevel::kError, "count",
+                      "manual command with " + std::to_string(p.targets.size()) +
+                          " targets ignored: the " + jointGroupName(config_.group) + " needs " +
+                          std::to_string(expected)};
+    return std::nullopt;
+  }
+  ++stats_.manual;
+  command.targets = p.targets;
+  if (clampTargets(command.targets)) {
+    ++stats_.clamped;
+    problem = Problem{LogLevel::kWarn, "clamp",
+                      "manual targets " + formatTargets(p.targets) + " clamped to " +
+                          formatTargets(command.targets)};
+  }
+  return command;
+}
+
+void MotorChannel::handlePrediction(const PredictionInput& prediction) {
+  std::optional<Problem> problem;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    Resolution r = resolveLocked(prediction, problem);
+    // Predictions that send nothing (rejected, unknown, malformed) leave a gesture playing.
+    if (r.trajectory) {
+      player_.start(*r.trajectory,
+                    CommandSource{prediction.label, prediction.stamp, prediction.source_frame_id},
+                    clock_());
+    } else if (r.command) {
+      player_.interrupt();
+      submitLocked(std::move(*r.command));
+    }
+  }
+  // Logging outside the lock: the log sink may be slow.
+  if (problem) throttle_.log(log_, problem->level, problem->key, problem->message);
+}
+
+void MotorChannel::setEnabled(bool enabled) {
+  if (link_.enabled() != enabled && log_)
+    log_(LogLevel::kInfo, std::string(enabled ? "enabling" : "disabling") + " the " +
+                              jointGroupName(config_.group) + " motors");
+  if (!enabled) {
+    // The gesture stops where it is; enabling again sends that last sample, not the rest.
+    std::lock_guard<std::mutex> lock(mutex_);
+    player_.interrupt();
+  }
+  link_.setEnabled(enabled);
+}
+
+bool MotorChannel::tick() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return player_.tick(clock_());
+}
+
+ChannelStats MotorChannel::stats() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ChannelStats s = stats_;
+  s.trajectories = player_.stats();
+  return s;
+}
+
+std::string MotorChannel::statusLine() const {
+  const ChannelStats c = stats();
+  return std::string(jointGroupName(config_.group)) + ": " +
+         (link_.connected() ? "connected" : "NOT connected") + " to " + link_.portName() +
+         (link_.enabled() ? ", enabled" : ", disabled") + "; predictions " +
+         std::to_string(c.predictions) + " (rejected " + std::to_string(c.rejected) +
+         ", unknown label " + std::to_string(c.unknown_label) + ", unknown gesture " +
+         std::to_string(c.unknown_gesture) + ", manual " + std::to_string(c.manual) +
+         ", bad target count " + std::to_string(c.bad_target_count) + "); " +
+         formatPlayer(c.trajectories) + "; link: " + formatStats(link_.stats());
+}
+
+std::string MotorChannel::summary() const {
+  const ChannelStats c = stats();
+  const MotorLinkStats l = link_.stats();
+  return std::string(jointGroupName(config_.group)) + " motor summary (" + link_.portName() +
+         "):\n  predictions " + std::to_string(c.predictions) + ": from pose " +
+         std::to_string(c.from_pose) + ", manual " + std::to_string(c.manual) + " (clamped " +
+         std::to_string(c.clamped) + "), rejected " + std::to_string(c.rejected) +
+         ", narrowed into the joint limits " + std::to_string(c.joint_limited) +
+         ", unknown label " + std::to_string(c.unknown_label) + ", bad target count " +
+         std::to_string(c.bad_target_count) + "\n  gestures: " + formatPlayer(c.trajectories) +
+         ", as a pose " + std::to_string(c.gesture_as_pose) + ", unknown " +
+         std::to_string(c.unknown_gesture) +
+         " (samples the link replaced before sending count as superseded below)\n  link: " +
+         formatStats(l);
+}
+
+}  // namespace sign_hand::actuate

@@ -1,0 +1,4 @@
+# sign_hand_eval: the offline evaluation (protocols, parameter search, rejection calibration,
+# session scores, reports and figures) over the core's classifiers.
+sign_hand_add_library(sign_hand_eval)
+target_link_libraries(sign_hand_eval PUBLIC sign_hand_core)

@@ -1,0 +1,73 @@
+// One interface over every classifier the evaluation compares (thesis Tables 4.5-4.16 and
+// 5.2-5.4): static svm / knn / anbc (PostureClassifier, classifier_factory.h) and dynamic
+// dtw / hmm (DtwClassifier, DhmmClassifier), so that the protocols, the parameter search and
+// the rejection calibration are written once.
+//
+// Parameters are text (ClassifierParams, "key=value"):
+//   svm:  C, kernel=linear|rbf, gamma (rbf only: exp(-gamma |x-y|^2) on the [-1,1]-scaled
+//         features; default 1/dimension as libsvm), reject, seed. kernel=linear is the
+//         project's SvmPostureClassifier (the thesis' choice); rbf runs libsvm's own
+//         predictor, for the search's comparison only (no model file).
+//   knn, anbc: the keys of makePostureClassifier (classifier_factory.h).
+//   dtw:  radius, smoothing, normalise=none|offset|znorm, templates=medoid|all, gamma,
+//         null_rejection=0|1 (dtw_classifier.h).
+//   hmm:  states, symbols, threshold, delta, downsample, restarts, seed, null_rejection
+//         (dhmm_classifier.h).
+//
+// Rejection knob (what --calibrate sweeps): svm the probability threshold (reject), knn the
+// null-rejection coefficient (null_coeff, with null rejection switched on), anbc its gamma,
+// dtw its gamma, hmm its posterior threshold. Other rejection tests stay as configured.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sign_hand/classify/classifier_factory.h"
+#include "sign_hand/eval/eval_data.h"
+
+namespace sign_hand::eval {
+
+struct EvalOutcome {
+  int label = -1;  // index into the model's classes; -1 for no answer
+  double confidence = 0.0;
+  bool rejected = true;
+};
+
+struct RejectionKnob {
+  std::string key;               // the parameter it sets ("reject", "gamma", ...)
+  std::string meaning;           // for tables: "SVM probability threshold"
+  bool higher_rejects_more = true;
+  std::vector<double> grid;      // the calibration's default sweep, ascending
+};
+
+class EvalModel {
+ public:
+  virtual ~EvalModel() = default;
+  const std::string& classifier() const { return classifier_; }
+  const core::ClassifierParams& params() const { return params_; }
+  bool dynamic() const { return classifier_ == "dtw" || classifier_ == "hmm"; }
+  // Throws std::invalid_argument for unusable data or data of the wrong kind.
+  virtual void train(const EvalData& data) = 0;
+  // Sample i of `data` (same kind as trained on). Not thread-safe (scratch memory).
+  virtual EvalOutcome predict(const EvalData& data, std::size_t i) = 0;
+  virtual std::vector<std::string> classNames() const = 0;
+  virtual RejectionKnob rejectionKnob() const = 0;
+  // Sets the knob's value on the trained model (k-NN: switches its null rejection on).
+  virtual void setRejection(double value) = 0;
+  // One line: classifier and every parameter in effect.
+  virtual std::string describe() const = 0;
+
+ protected:
+  std::string classifier_;
+  core::ClassifierParams params_;
+};
+
+// "svm", "knn", "anbc", "dtw", "hmm".
+std::vector<std::string> evalClassifierNames();
+bool isDynamicClassifier(const std::string& name);
+// Throws std::invalid_argument for an unknown classifier, key or value.
+std::unique_ptr<EvalModel> makeEvalModel(const std::string& classifier,
+                                         const core::ClassifierParams& params = {});
+
+}  // namespace sign_hand::eval

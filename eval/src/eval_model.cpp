@@ -1,0 +1,340 @@
+#include "sign_hand/eval/eval_model.h"
+
+#include <svm.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <set>
+#include <stdexcept>
+
+#include "sign_hand/classify/anbc_classifier.h"
+#include "sign_hand/classify/feature_scaling.h"
+#include "sign_hand/classify/knn_classifier.h"
+#include "sign_hand/classify/libsvm_model.h"
+#include "sign_hand/dynamic/dhmm_classifier.h"
+#include "sign_hand/dynamic/dtw_classifier.h"
+
+namespace sign_hand::eval {
+namespace {
+
+void checkKeys(const std::string& who, const core::ClassifierParams& p,
+               const std::vector<std::string>& known) {
+  for (const auto& [key, value] : p.values) {
+    if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+    std::string list;
+    for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+    throw std::invalid_argument(who + ": unknown parameter '" + key + "' (known: " + list + ")");
+  }
+}
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+void requireKind(const EvalData& data, bool dynamic, const std::string& who) {
+  if (data.dynamic != dynamic)
+    throw std::invalid_argument(who + (dynamic ? " classifies gesture time series, not posture "
+                                                 "feature vectors"
+                                               : " classifies posture feature vectors, not "
+                                                 "gesture time series"));
+}
+
+// ---- static classifiers through the factory (svm linear, knn, anbc)
+class PostureModel : public EvalModel {
+ public:
+  PostureModel(const std::string& name, const core::ClassifierParams& params) {
+    classifier_ = name;
+    params_ = params;
+    factory_params_ = params;
+    factory_params_.values.erase("kernel");  // "linear" is the factory's only kernel
+    core::makePostureClassifier(name, factory_params_);  // validates the keys now
+  }
+  void train(const EvalData& data) override {
+    requireKind(data, false, classifier_);
+    model_ = core::makePostureClassifier(classifier_, factory_params_);
+    model_->train(data.postures);
+  }
+  EvalOutcome predict(const EvalData& data, std::size_t i) override {
+    const core::Prediction p = model_->predict(data.postures.row(i));
+    return {p.label, p.confidence, p.rejected};
+  }
+  std::vector<std::string> classNames() const override { return model_->classNames(); }
+  RejectionKnob rejectionKnob() const override {
+    if (classifier_ == "svm")
+      return {"reject", "SVM probability threshold", true,
+              {0.0, 0.3, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 0.99}};
+    if (classifier_ == "knn")
+      return {"null_coeff", "k-NN null-rejection coefficient (mu + g sigma)", false,
+              {0.0, 1.0, 2.0, 3.0, 5.0, 10.0, 20.0, 30.0, 50.0, 100.0}};
+    return {"gamma", "ANBC null-rejection coefficient (mu - g sigma)", false,
+            {0.0, 1.0, 2.0, 3.0, 5.0, 10.0, 20.0, 50.0}};
+  }
+  void setRejection(double value) override {
+    const RejectionKnob knob = rejectionKnob();
+    params_.set(knob.key, value);
+    factory_params_.set(knob.key, value);
+    if (classifier_ == "svm") {
+      model_->setRejectionThreshold(value);
+    } else if (classifier_ == "anbc") {
+      static_cast<core::AnbcClassifier&>(*model_).setGamma(value);
+    } else {
+      static_cast<core::KnnClassifier&>(*model_).setNullRejection(true, value);
+    }
+  }
+  std::string describe() const override {
+    return classifier_ + " (" + (params_.values.empty() ? "defaults" : params_.str()) + ")";
+  }
+
+ private:
+  core::ClassifierParams factory_params_;
+  std::unique_ptr<core::PostureClassifier> model_;
+};
+
+// ---- libsvm with an RBF kernel: the search's alternative to the thesis' linear kernel.
+class RbfSvmModel : public EvalModel {
+ public:
+  explicit RbfSvmModel(const core::ClassifierParams& params) {
+    classifier_ = "svm";
+    params_ = params;
+    C_ = params.number("C", 1.0);
+    gamma_ = params.number("gamma", 0.0);
+    reject_ = params.number("reject", 0.8);
+    seed_ = static_cast<unsigned>(params.integer("seed", 1));
+    if (!(C_ > 0)) throw std::invalid_argument("svm: C must be positive");
+    if (gamma_ < 0) throw std::invalid_argument("svm: gamma must be positive");
+    if (!(reject_ >= 0 && reject_ <= 1)) throw std::invalid_argument("svm: reject within [0, 1]");
+    core::silenceLibsvm();
+  }
+  ~RbfSvmModel() override { release(); }
+  void train(const EvalData& data) override {
+    requireKind(data, false, "svm");
+    const core::PostureDataset& d = data.postures;
+    if (d.size() == 0) throw std::invalid_argument("svm: empty training set");
+    release();
+    dim_ = d.dimension;
+    names_ = d.class_names;
+    scaling_ = core::FeatureScaling::fit(d.features.data(), d.size(), dim_);
+    x_space_.assign(d.size() * (dim_ + 1), svm_node{});
+    x_.resize(d.size());
+    y_.resize(d.size());
+    std::vector<double> scaled(dim_);
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      scaling_.apply(d.row(i), scaled.data());
+      x_[i] = &x_space_[i * (dim_ + 1)];
+      core::toLibsvmNodes(scaled.data(), dim_, x_[i]);
+      y_[i] = d.labels[i];
+    }
+    problem_ = svm_problem{};
+    problem_.l = static_cast<int>(d.size());
+    problem_.y = y_.data();
+    problem_.x = x_.data();
+    param_ = svm_parameter{};
+    param_.svm_type = C_SVC;
+    param_.kernel_type = RBF;
+    param_.gamma = gamma_ > 0 ? gamma_ : 1.0 / dim_;
+    param_.cache_size = 100;
+    param_.eps = 1e-3;
+    param_.C = C_;
+    param_.shrinking = 1;
+    param_.probability = 1;
+    if (const char* e = svm_check_parameter(&problem_, &param_))
+      throw std::invalid_argument(std::string("svm: libsvm refuses the parameters: ") + e);
+    std::srand(seed_);
+    model_ = svm_train(&problem_, &param_);  // keeps pointers into x_space_
+    if (!model_) throw std::runtime_error("svm: svm_train failed");
+    query_.assign(dim_ + 1, svm_node{});
+    scaled_.assign(dim_, 0.0);
+    probability_.assign(names_.size(), 0.0);
+  }
+  EvalOutcome predict(const EvalData& data, std::size_t i) override {
+    scaling_.apply(data.postures.row(i), scaled_.data());
+    core::toLibsvmNodes(scaled_.data(), dim_, query_.data());
+    const int label = static_cast<int>(svm_predict_probability(model_, query_.data(),
+                                                               probability_.data()));
+    // libsvm orders probabilities by its model's label order.
+    double confidence = 0.0;
+    for (int k = 0; k < model_->nr_class; ++k)
+      if (model_->label[k] == label) confidence = probability_[k];
+    return {label, confidence, confidence < reject_};
+  }
+  std::vector<std::string> classNames() const override { return names_; }
+  RejectionKnob rejectionKnob() const override {
+    return {"reject", "SVM probability threshold", true,
+            {0.0, 0.3, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 0.99}};
+  }
+  void setRejection(double value) override {
+    reject_ = value;
+    params_.set("reject", value);
+  }
+  std::string describe() const override {
+    return "svm (kernel=rbf,C=" + fmt("%g", C_) +
+           ",gamma=" + fmt("%g", gamma_ > 0 ? gamma_ : (dim_ ? 1.0 / dim_ : 0.0)) +
+           ",reject=" + fmt("%g", reject_) + ")";
+  }
+
+ private:
+  void release() {
+    if (model_) svm_free_and_destroy_model(&model_);
+    model_ = nullptr;
+  }
+  double C_, gamma_, reject_;
+  unsigned seed_;
+  int dim_ = 0;
+  std::vector<std::string> names_;
+  core::FeatureScaling scaling_;
+  std::vector<svm_node> x_space_, query_;
+  std::vector<svm_node*> x_;
+  std::vector<double> y_, scaled_, probability_;
+  svm_problem problem_{};
+  svm_parameter param_{};
+  svm_model* model_ = nullptr;
+};
+
+// ---- dynamic classifiers
+core::DtwOptions dtwOptions(const core::ClassifierParams& p) {
+  checkKeys("dtw", p, {"radius", "smoothing", "normalise", "templates", "gamma",
+                       "null_rejection"});
+  core::DtwOptions o;
+  o.radius = p.number("radius", o.radius);
+  o.smoothing_factor = static_cast<int>(p.integer("smoothing", o.smoothing_factor));
+  o.normalisation = core::parseSeriesNormalisation(p.text("normalise", "none") == "offset"
+                                                 ? "offset_first_frame"
+                                                 : p.text("normalise", "none") == "znorm"
+                                                       ? "z_normalise"
+                                                       : p.text("normalise", "none"));
+  const std::string t = p.text("templates", "medoid");
+  if (t == "medoid")
+    o.templates = core::DtwTemplateSelection::kClassMedoid;
+  else if (t == "all")
+    o.templates = core::DtwTemplateSelection::kAllSamples;
+  else
+    throw std::invalid_argument("dtw: templates must be medoid or all, not '" + t + "'");
+  o.rejection_gamma = p.number("gamma", o.rejection_gamma);
+  o.null_rejection = p.flag("null_rejection", o.null_rejection);
+  return o;
+}
+
+class DtwModel : public EvalModel {
+ public:
+  explicit DtwModel(const core::ClassifierParams& params) : model_(dtwOptions(params)) {
+    classifier_ = "dtw";
+    params_ = params;
+  }
+  void train(const EvalData& data) override {
+    requireKind(data, true, "dtw");
+    model_ = core::DtwClassifier(dtwOptions(params_));
+    model_.train(data.gestures);
+  }
+  EvalOutcome predict(const EvalData& data, std::size_t i) override {
+    const core::DtwPrediction p = model_.predict(data.gestures.samples[i], &ws_);
+    return {p.label, p.confidence, p.rejected};
+  }
+  std::vector<std::string> classNames() const override { return model_.classNames(); }
+  RejectionKnob rejectionKnob() const override {
+    return {"gamma", "DTW null-rejection coefficient (mu + g sigma)", false,
+            {0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 10.0}};
+  }
+  void setRejection(double value) override {
+    params_.set("gamma", value);
+    model_.setRejectionGamma(value);
+  }
+  std::string describe() const override {
+    const core::DtwOptions& o = model_.options();
+    return "dtw (radius=" + fmt("%g", o.radius) + ",smoothing=" +
+           std::to_string(o.smoothing_factor) + ",normalise=" +
+           core::seriesNormalisationName(o.normalisation) + ",templates=" +
+           core::dtwTemplateSelectionName(o.templates) + ",gamma=" + fmt("%g", o.rejection_gamma) +
+           ",null_rejection=" + (o.null_rejection ? "1" : "0") + ")";
+  }
+
+ private:
+  core::DtwClassifier model_;
+  core::DtwWorkspace ws_;
+};
+
+core::DhmmOptions dhmmOptions(const core::ClassifierParams& p) {
+  checkKeys("hmm", p, {"states", "symbols", "threshold", "delta", "downsample", "restarts",
+                       "seed", "null_rejection"});
+  core::DhmmOptions o;
+  o.states = static_cast<int>(p.integer("states", o.states));
+  o.symbols = static_cast<int>(p.integer("symbols", o.symbols));
+  o.rejection_threshold = p.number("threshold", o.rejection_threshold);
+  o.delta = static_cast<int>(p.integer("delta", o.delta));
+  o.downsample_factor = static_cast<int>(p.integer("downsample", o.downsample_factor));
+  o.random_restarts = static_cast<int>(p.integer("restarts", o.random_restarts));
+  o.seed = static_cast<std::uint32_t>(p.integer("seed", o.seed));
+  o.null_rejection = p.flag("null_rejection", o.null_rejection);
+  return o;
+}
+
+class DhmmModel : public EvalModel {
+ public:
+  explicit DhmmModel(const core::ClassifierParams& params) : model_(dhmmOptions(params)) {
+    classifier_ = "hmm";
+    params_ = params;
+  }
+  void train(const EvalData& data) override {
+    requireKind(data, true, "hmm");
+    model_ = core::DhmmClassifier(dhmmOptions(params_));
+    model_.train(data.gestures);
+  }
+  EvalOutcome predict(const EvalData& data, std::size_t i) override {
+    const core::DhmmPrediction p = model_.predict(data.gestures.samples[i], &ws_);
+    return {p.label, p.confidence, p.rejected};
+  }
+  std::vector<std::string> classNames() const override { return model_.classNames(); }
+  RejectionKnob rejectionKnob() const override {
+    return {"threshold", "HMM posterior threshold", true,
+            {0.0, 0.2, 0.4, 0.6, 0.8, 0.9, 0.95, 0.99}};
+  }
+  void setRejection(double value) override {
+    params_.set("threshold", value);
+    model_.setRejectionThreshold(value);
+  }
+  std::string describe() const override {
+    const core::DhmmOptions& o = model_.options();
+    return "hmm (states=" + std::to_string(o.states) + ",symbols=" + std::to_string(o.symbols) +
+           ",delta=" + std::to_string(o.delta) + ",downsample=" +
+           std::to_string(o.downsample_factor) + ",threshold=" +
+           fmt("%g", o.rejection_threshold) + ",null_rejection=" +
+           (o.null_rejection ? "1" : "0") + ")";
+  }
+
+ private:
+  core::DhmmClassifier model_;
+  core::DhmmWorkspace ws_;
+};
+
+}  // namespace
+
+std::vector<std::string> evalClassifierNames() { return {"svm", "knn", "anbc", "dtw", "hmm"}; }
+
+bool isDynamicClassifier(const std::string& name) { return name == "dtw" || name == "hmm"; }
+
+std::unique_ptr<EvalModel> makeEvalModel(const std::string& classifier,
+                                         const core::ClassifierParams& params) {
+  if (classifier == "svm") {
+    const std::string kernel = params.text("kernel", "linear");
+    if (kernel == "rbf") {
+      checkKeys("svm", params, {"C", "kernel", "gamma", "reject", "seed"});
+      return std::make_unique<RbfSvmModel>(params);
+    }
+    if (kernel != "linear")
+      throw std::invalid_argument("svm: kernel must be linear or rbf, not '" + kernel + "'");
+    if (params.has("gamma"))
+      throw std::invalid_argument("svm: gamma applies to kernel=rbf only");
+    return std::make_unique<PostureModel>(classifier, params);
+  }
+  if (classifier == "knn" || classifier == "anbc")
+    return std::make_unique<PostureModel>(classifier, params);
+  if (classifier == "dtw") return std::make_unique<DtwModel>(params);
+  if (classifier == "hmm") return std::make_unique<DhmmModel>(params);
+  throw std::invalid_argument("unknown classifier '" + classifier +
+                              "' (known: svm, knn, anbc, dtw, hmm)");
+}
+
+}  // namespace sign_hand::eval

@@ -1,0 +1,46 @@
+// Static-posture datasets as thesis 4.1 recorded them: every subject holds every posture in
+// each recording position for a fixed number of frames. Each (subject, label, position,
+// sample) is one recording: its own small variation of the posture and placement, its own edge
+// dropouts. Deterministic in (seed, subject index, label, position, sample).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sign_hand/frame.h"
+#include "sign_hand/sim/hand_model.h"
+#include "sign_hand/sim/robot_performer.h"
+#include "sign_hand/sim/subject.h"
+#include "sign_hand/sim/tracking_params.h"
+
+namespace sign_hand::sim {
+
+struct StaticDatasetConfig {
+  Mode mode = Mode::kHri;
+  int first_subject = 0;              // subjects first_subject .. first_subject + subjects - 1
+  int subjects = 10;
+  int frames_per_position = 240;      // per recording (2 s at 120 fps)
+  int recordings_per_position = 1;    // the frame files' "sample" index runs over these
+  std::vector<std::string> labels;    // empty: all of the mode's postures
+  std::vector<std::string> positions; // empty: HRI the five of thesis 4.1.2, RRI centre only
+  std::uint64_t seed = 1;
+  TrackingParams tracking;
+  double gap_between_recordings_s = 2.0;  // stamps and frame ids jump by this between recordings
+  // RRI: robot A (robot_performer.h), rendered from its own URDF at the pose table's commands;
+  // null loads RobotPerformer::loadDefault(). HRI ignores it.
+  std::shared_ptr<const RobotPerformer> robot;
+};
+
+// The labels and positions a config stands for (defaults filled in, names checked); throws
+// std::invalid_argument naming the field and the accepted values.
+std::vector<std::string> datasetLabels(const StaticDatasetConfig& config);
+std::vector<std::string> datasetPositions(const StaticDatasetConfig& config);
+
+// `model`: the human hand (HRI); RRI renders config.robot's hand instead.
+std::vector<core::LabelledFrame> generateStaticDataset(const HandModel& model, const StaticDatasetConfig& config);
+
+// Provenance lines for the frame file's '#' header: generator, seed, subjects, units.
+std::vector<std::string> describeDataset(const StaticDatasetConfig& config);
+
+}  // namespace sign_hand::sim

@@ -1,0 +1,107 @@
+// Simulated signers: who holds the hand in front of the camera, and how they sign.
+//
+// A subject is fully determined by (seed, index): subject s10 of seed 1 is the same hand
+// whichever range of subjects a dataset asks for, so training (s00-s09) and test (s10-s19)
+// sets made with one seed never share a hand.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "sign_hand/frame.h"
+#include "sign_hand/sim/hand_model.h"
+
+namespace sign_hand::sim {
+
+// The two posture sets of thesis 4.1: a human signs (HRI) or the robot hand signs (RRI).
+enum class Mode { kHri, kRri };
+const char* modeName(Mode mode);  // "hri", "rri"
+// Throws std::invalid_argument naming the accepted values.
+Mode parseMode(const std::string& name);
+
+// How a subject forms postures, on top of the library's targets.
+struct PostureStyle {
+  double curl_gain = 1.0;             // how far curled fingers close (fist tightness), x targets
+  std::array<double, core::kFingerCount> flex_offset_rad{};  // habitual flexion of extended fingers
+  double spread_gain = 1.0;           // x the targets' abduction (finger spread)
+  double dip_ratio = 2.0 / 3.0;       // DIP = ratio x PIP where a posture leaves DIP coupled
+  core::Vec3 thumb_reach_offset_m = core::Vec3::Zero();  // where the thumb lands on its target, palm frame
+  double thumb_angle_offset_rad = 0.0;       // on free (not reaching) thumb angles
+  // Enslaving of neighbouring fingers (thesis 4.1: the ring finger bends when the middle or
+  // the little finger bends): a finger that should be straight flexes by this fraction of
+  // its flexing neighbour's flexion.
+  double ring_coupling = 0.35;        // ring <- max(middle, pinky)
+  double pinky_coupling = 0.12;       // pinky <- ring
+  double middle_coupling = 0.08;      // middle <- ring
+  double wrist_roll_offset_rad = 0.0; // habitual forearm rotation
+  double repeat_sd_rad = 0.035;       // joint-angle spread between two recordings of a posture
+};
+
+// Where a subject habitually holds the hand relative to the thesis' nominal 0.35 m.
+struct PlacementHabit {
+  double distance_m = 0.35;
+  double distance_sd_m = 0.012;       // recording to recording
+  double direction_sd_rad = 0.04;     // of the palm position about the nominal direction
+  double orientation_sd_rad = 0.06;   // tilt of the palm away from facing the device
+};
+
+struct SubjectParams {
+  std::string id;                     // "s03", "robot00"; the frame files' subject column
+  core::HandSide side = core::HandSide::kRight;
+  HandShape shape;
+  PostureStyle style;
+  PlacementHabit placement;
+  // Robot-like: no enslaving, no self-occlusion faults (its rigid fingers do not hide each
+  // other the way soft ones do), no abduction, and the thumb's reach limited as the thesis'
+  // 3D-printed hand's is (digit 6: thumb and pinky fail to meet).
+  bool robot = false;
+  double thumb_cmc_flexion_max_rad = 1e9;   // below the URDF limit for a robot
+  double thumb_cmc_abduction_max_rad = 1e9;
+  double finger_flexion_max_rad = 1e9;      // per joint, long fingers
+};
+
+// The population human subjects are drawn from. Defaults: adult and child hands (hand length
+// 0.16-0.21 m), per-finger proportions +-6 %, some left-handed signers.
+struct SubjectVariation {
+  double hand_length_mean_m = 0.184;
+  double hand_length_sd_m = 0.013;
+  double hand_length_min_m = 0.160;
+  double hand_length_max_m = 0.210;
+  double finger_length_sd = 0.025;        // relative
+  double finger_length_limit = 0.06;      // relative, +-
+  double palm_width_sd = 0.04;            // relative
+  double palm_width_limit = 0.10;
+  double left_handed_probability = 0.15;
+  double curl_gain_min = 0.85, curl_gain_max = 1.08;
+  double flex_offset_sd_rad = 0.06;
+  double spread_gain_min = 0.65, spread_gain_max = 1.35;
+  double dip_ratio_min = 0.58, dip_ratio_max = 0.75;
+  double thumb_reach_offset_sd_m = 0.004;
+  double thumb_angle_offset_sd_rad = 0.08;
+  double ring_coupling_min = 0.22, ring_coupling_max = 0.50;
+  double pinky_coupling_min = 0.05, pinky_coupling_max = 0.20;
+  double middle_coupling_min = 0.03, middle_coupling_max = 0.12;
+  double wrist_roll_offset_sd_rad = 0.08;
+  double distance_mean_m = 0.35, distance_sd_m = 0.015;  // thesis: "approximately 35 cm"
+  double distance_min_m = 0.31, distance_max_m = 0.39;
+};
+
+// "s" + two digits for humans ("s07"), "robot" + two digits for robot sessions.
+std::string subjectId(Mode mode, int index);
+
+// reference_hand_length_m: the model's own hand length (HandModel::handLength()), which the
+// drawn hand length is divided by to give the scale.
+SubjectParams makeHumanSubject(int index, std::uint64_t seed, double reference_hand_length_m,
+                               const SubjectVariation& variation = {});
+
+// The thesis' robot hand: one fixed hand (a left hand, as in the thesis' RRI figures) whose
+// sessions differ only in where it was mounted; index and seed vary that mounting. Its frames
+// are rendered from urdf/robot_hand.urdf at its own size (scale 1; the reference length is
+// not used) by RobotPerformer.
+SubjectParams makeRobotSubject(int index, std::uint64_t seed, double reference_hand_length_m);
+
+// HRI -> human subjects, RRI -> the robot.
+SubjectParams makeSubject(Mode mode, int index, std::uint64_t seed, double reference_hand_length_m);
+
+}  // namespace sign_hand::sim

@@ -1,0 +1,172 @@
+// Continuous gesture spotting (pipeline/gesture_spotter.h) on simulated full-rate streams: a
+// model trained the thesis' way (30 frames at 0.2 s, signers s00-s09) must find each gesture of
+// an unseen signer's mixed session once, in order, wherever it starts, and report nothing for
+// held postures, pauses and meaningless movement; bad input is counted, never fatal.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sign_hand/dynamic/dtw_classifier.h"
+#include "sign_hand/eval/gesture_spotting_score.h"
+#include "sign_hand/pipeline/gesture_spotter.h"
+#include "sign_hand/sim/gesture_library.h"
+#include "sign_hand/sim/gesture_recording.h"
+#include "sign_hand/data/gesture_samples.h"
+#include "sign_hand/sim/session_simulator.h"
+
+using namespace sign_hand::core;
+using namespace sign_hand::eval;
+using namespace sign_hand::sim;
+
+namespace {
+
+const HandModel& hand() {
+  static const HandModel m = HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
+  return m;
+}
+
+// As scripts/train_models.sh: every training sample a template, gamma for live spotting.
+std::shared_ptr<const DtwClassifier> model() {
+  static const std::shared_ptr<const DtwClassifier> m = [] {
+    GestureRecordingConfig rc;
+    rc.subjects = 10;
+    const auto rows = generateGestureRecordings(hand(), rc);
+    const PreparedGestures prepared = prepareGestures(groupGestureRecordings(rows), gestureNames());
+    DtwOptions o;
+    o.templates = DtwTemplateSelection::kAllSamples;
+    o.rejection_gamma = 1.5;
+    auto c = std::make_shared<DtwClassifier>(o);
+    c->train(prepared.data);
+    return c;
+  }();
+  return m;
+}
+
+struct SpotRun {
+  std::vector<FrameSpan> truth, reports;
+  std::vector<HandFrame> frames;
+};
+
+SpotRun spot(const std::vector<std::string>& sequence, int subject, std::uint64_t seed, GestureSpotter* spotter,
+         std::size_t max_frames = std::numeric_limits<std::size_t>::max()) {
+  SessionConfig c;
+  c.seed = seed;
+  c.subject_index = subject;
+  c.gestures = gestureNames();
+  c.sequence = sequence;
+  SessionSimulator sim(hand(), c);
+  SpotRun r;
+  while (!sim.finished() && r.frames.size() < max_frames) {
+    r.frames.push_back(sim.next());
+    if (sim.spanStarted() && sim.span().kind == GroundTruthSpan::Kind::kDynamic)
+      r.truth.push_back({sim.span().first_frame_id, sim.span().last_frame_id, sim.span().label});
+    if (auto g = spotter->process(r.frames.back())) r.reports.push_back({g->first_frame_id, g->last_frame_id, g->label});
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST(GestureSpotter, FindsEachGestureOnceInOrderWhereverItStarts) {
+  GestureSpotter spotter(model(), GestureSpotterOptions{});
+  // Postures, pauses and fidgeting between the gestures: the gestures start at arbitrary
+  // frames, not on any block boundary.
+  const SpotRun r = spot({"3", "grab", "idle", "no", "5", "one", "idle", "love", "2"}, 15, 41, &spotter);
+  if (auto g = spotter.flush()) FAIL() << "nothing should still wait at the end, got " << g->label;
+  const SpottingScore s = scoreSpotting(r.truth, r.reports);
+  EXPECT_EQ(s.spans, 4);
+  EXPECT_EQ(s.correct, 4) << "reported " << s.recognised.size();
+  EXPECT_EQ(s.false_alarms, 0);
+  EXPECT_EQ(s.duplicates, 0);
+  EXPECT_EQ(s.recognised, (std::vector<std::string>{"grab", "no", "one", "love"}));
+  EXPECT_EQ(spotter.counters().gestures, 4u);
+  EXPECT_GT(spotter.counters().windows_still, 0u);  // the held postures never reach the DTW
+}
+
+TEST(GestureSpotter, ReportsNothingForPosturesPausesAndMeaninglessMovement) {
+  GestureSpotter spotter(model(), GestureSpotterOptions{});
+  const SpotRun r = spot({"1", "idle", "4", "idle", "idle", "7", "idle", "0"}, 16, 42, &spotter);
+  EXPECT_TRUE(r.reports.empty()) << r.reports.size() << " false alarms, first: " << r.reports.front().label;
+  EXPECT_FALSE(spotter.flush().has_value());
+  EXPECT_GT(spotter.counters().windows_classified, 0u);  // the movement was looked at, and rejected
+  EXPECT_EQ(spotter.counters().windows_rejected, spotter.counters().windows_classified);
+}
+
+TEST(GestureSpotter, AGestureCutOffByTheEndOfTheStreamIsNotReported) {
+  GestureSpotter spotter(model(), GestureSpotterOptions{});
+  // "no" takes 4-6 s; stop 2 s into it (lead-in ~0.8 s + transition <= 0.8 s + 2 s).
+  const SpotRun r = spot({"no", "3"}, 17, 43, &spotter, static_cast<std::size_t>(3.2 * 120));
+  EXPECT_TRUE(r.reports.empty());
+  EXPECT_FALSE(spotter.flush().has_value());
+}
+
+TEST(GestureSpotter, UnusableFramesAreCountedPerReasonAndTheStreamGoesOn) {
+  GestureSpotter spotter(model(), GestureSpotterOptions{});
+  SessionConfig c;
+  c.seed = 44;
+  c.subject_index = 12;
+  c.gestures = gestureNames();
+  c.sequence = {"grab", "2"};
+  SessionSimulator sim(hand(), c);
+  std::vector<std::string> labels;
+  int k = 0;
+  while (!sim.finished()) {
+    HandFrame f = sim.next();
+    ++k;
+    if (k % 97 == 0) f.palm_normal.x() = std::numeric_limits<double>::quiet_NaN();  // a corrupt frame
+    if (k % 89 == 0) f.fingers[2].tip_position.setZero(), f.fingers[2].joints.fill(Vec3::Zero());  // a lost finger
+    if (auto g = spotter.process(f)) labels.push_back(g->label);
+  }
+  if (auto g = spotter.flush()) labels.push_back(g->label);
+  EXPECT_EQ(labels, (std::vector<std::string>{"grab"}));
+  EXPECT_GT(spotter.counters().defects.count(FrameDefect::kNonFinite), 0u);
+  EXPECT_GT(spotter.counters().defects.total(), spotter.counters().defects.count(FrameDefect::kNonFinite));
+}
+
+TEST(GestureSpotter, TimeGoingBackwardsRestartsTheHistory) {
+  GestureSpotter spotter(model(), GestureSpotterOptions{});
+  SessionConfig c;
+  c.seed = 45;
+  c.subject_index = 13;
+  c.gestures = gestureNames();
+  c.sequence = {"4", "come", "6"};
+  SessionSimulator sim(hand(), c);
+  std::vector<HandFrame> frames;
+  while (!sim.finished()) frames.push_back(sim.next());
+  std::vector<std::string> labels;
+  // The recording twice, as a looping replay sends it: the second pass restarts the stream.
+  for (int pass = 0; pass < 2; ++pass)
+    for (const auto& f : frames)
+      if (auto g = spotter.process(f)) labels.push_back(g->label);
+  if (auto g = spotter.flush()) labels.push_back(g->label);
+  EXPECT_EQ(labels, (std::vector<std::string>{"come", "come"}));
+  EXPECT_EQ(spotter.counters().defects.count(FrameDefect::kTimeBackwards), 1u);
+}
+
+TEST(GestureSpotter, RefusesAModelOfAnotherFeatureAndBadOptions) {
+  GestureDataset d;
+  d.feature_name = "something_else_3d";
+  d.dimension = 3;
+  d.class_names = {"a", "b"};
+  for (int label = 0; label < 2; ++label)
+    for (int s = 0; s < 2; ++s) {
+      TimeSeries t(12, 3);
+      for (int i = 0; i < 12; ++i) t.frame(i)[0] = label + 0.1 * s + 0.01 * i;
+      d.add(t, label);
+    }
+  auto other = std::make_shared<DtwClassifier>();
+  other->train(d);
+  EXPECT_THROW(GestureSpotter(other, GestureSpotterOptions{}), std::invalid_argument);
+  EXPECT_THROW(GestureSpotter(nullptr, GestureSpotterOptions{}), std::invalid_argument);
+  EXPECT_THROW(GestureSpotter(std::make_shared<DtwClassifier>(), GestureSpotterOptions{}), std::invalid_argument);
+  GestureSpotterOptions bad;
+  bad.max_duration_s = 1.0;  // below min_duration_s
+  EXPECT_THROW(GestureSpotter(model(), bad), std::invalid_argument);
+  bad = {};
+  bad.min_moving_fraction = 1.5;
+  EXPECT_THROW(GestureSpotter(model(), bad), std::invalid_argument);
+}

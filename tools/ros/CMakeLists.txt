@@ -1,0 +1,12 @@
+# The ROS helpers: executables that talk to a ROS master (roscpp), named after their file.
+function(sign_hand_add_ros_tool name)
+  add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
+  target_link_libraries(${name} ${ARGN} ${catkin_LIBRARIES})
+  add_dependencies(${name} ${PROJECT_NAME}_generate_messages_cpp)
+  sign_hand_warnings(${name})
+  install(TARGETS ${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endfunction()
+
+sign_hand_add_ros_tool(demo_monitor sign_hand_ros sign_hand_eval)
+sign_hand_add_ros_tool(robot_joint_states sign_hand_actuate)
+sign_hand_add_ros_tool(servo_emulator sign_hand_actuate)
