@@ -11,6 +11,8 @@
 #include <sstream>
 #include <system_error>
 
+#include "sign_hand/util/number_text.h"
+
 namespace sign_hand::core {
 namespace {
 
@@ -69,20 +71,14 @@ bool validWord(const std::string& w) {
 
 }  // namespace
 
-std::string formatModelNumber(double value) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, value);
-  return std::string(buf, r.ptr);
-}
+std::string formatModelNumber(double value) { return formatDouble(value); }
 
 bool parseModelNumber(const std::string& word, double* value) {
   if (word.empty()) return false;
-  const char* first = word.data();
-  const char* last = word.data() + word.size();
-  if (*first == '+') ++first;  // printf-style writers may emit a sign; from_chars does not take it
+  // printf-style writers may emit a sign; the from_chars syntax does not take it
+  const std::string_view text = word[0] == '+' ? std::string_view(word).substr(1) : word;
   double v = 0.0;
-  const auto r = std::from_chars(first, last, v);
-  if (r.ec != std::errc() || r.ptr != last || !std::isfinite(v)) return false;
+  if (!parseDouble(text, &v) || !std::isfinite(v)) return false;
   *value = v;
   return true;
 }

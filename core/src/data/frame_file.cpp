@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "sign_hand/data/crc32.h"
+#include "sign_hand/util/number_text.h"
 
 namespace sign_hand::core {
 namespace {
@@ -58,12 +59,9 @@ void splitRow(const std::string& line, std::vector<std::string_view>& out) {
   }
 }
 
-bool parseDouble(std::string_view s, double& v) {
-  const char* b = s.data();
-  const char* e = s.data() + s.size();
-  while (b < e && *b == ' ') ++b;
-  auto r = std::from_chars(b, e, v);
-  return r.ec == std::errc() && r.ptr == e;
+bool parseNumber(std::string_view s, double& v) {
+  while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
+  return parseDouble(s, &v);
 }
 
 bool parseInt(std::string_view s, long long& v) {
@@ -82,11 +80,9 @@ void checkLine(const std::string& what, const std::string& s) {
 }
 
 void appendNum(std::string& out, double v) {
-  char buf[32];
   // Seven significant digits: 0.1 um on positions in metres, well under the Leap's own
   // resolution, and a third of the size of a full round-trip representation.
-  int n = std::snprintf(buf, sizeof buf, "%.7g", v);
-  out.append(buf, n);
+  out += formatSignificant(v, 7);
 }
 
 }  // namespace
@@ -113,8 +109,7 @@ std::string formatFrameRow(const LabelledFrame& lf) {
   s += ',';
   s += std::to_string(f.frame_id);
   s += ',';
-  char buf[32];
-  s.append(buf, std::snprintf(buf, sizeof buf, "%.6f", f.stamp));
+  s += formatFixed(f.stamp, 6);
   s += f.valid ? ",1," : ",0,";
   s += handSideName(f.side);
   s += ',';
@@ -244,7 +239,7 @@ FrameFileReadResult readFrameFile(const std::string& path, const FrameFileReadOp
     auto num = [&](double& v) {
       if (!bad.empty()) return;
       std::string_view s = field(c);
-      if (!parseDouble(s, v)) bad = "column '" + columns[c] + "': not a number '" + std::string(s) + "'";
+      if (!parseNumber(s, v)) bad = "column '" + columns[c] + "': not a number '" + std::string(s) + "'";
       else if (!std::isfinite(v)) bad = "column '" + columns[c] + "': non-finite value";
       ++c;
     };

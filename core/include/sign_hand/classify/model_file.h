@@ -117,7 +117,7 @@ class ModelFileWriter {
   std::string body_;
 };
 
-// Shortest text that reads back to exactly the same double (std::to_chars).
+// Shortest text that reads back to exactly the same double (util/number_text.h).
 std::string formatModelNumber(double value);
 // Parses a whole word as a finite double, locale-independently; false if it is not one.
 bool parseModelNumber(const std::string& word, double* value);
