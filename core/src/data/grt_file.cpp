@@ -11,14 +11,25 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <string_view>
 
-#include "sign_hand/classify/model_file.h"  // formatModelNumber, parseModelNumber
 #include "sign_hand/data/posture_dataset.h"
 #include "sign_hand/dynamic/gesture_dataset.h"
 #include "sign_hand/util/atomic_write.h"
+#include "sign_hand/util/number_text.h"
 
 namespace sign_hand::core {
 namespace {
+
+// A finite double as GRT's writers give it (an optional leading '+' taken, as model files do).
+bool parseFiniteNumber(const std::string& word, double* value) {
+  if (word.empty()) return false;
+  const std::string_view text = word[0] == '+' ? std::string_view(word).substr(1) : word;
+  double v = 0.0;
+  if (!parseDouble(text, &v) || !std::isfinite(v)) return false;
+  *value = v;
+  return true;
+}
 
 constexpr const char* kNameTableKey = "sign_hand_class_names:";
 constexpr const char* kTimeSeriesMarker = "************TIME_SERIES************";
@@ -107,7 +118,7 @@ class LineReader {
   }
   double number(const std::string& text, const std::string& what) const {
     double v = 0.0;
-    if (!parseModelNumber(text, &v))
+    if (!parseFiniteNumber(text, &v))
       fail(line(), what + ": " + echo(text) + " is not a finite number");
     return v;
   }
@@ -280,7 +291,7 @@ std::string headerText(const char* magic, const std::string& name, const std::st
   t += std::string("UseExternalRanges: ") + (use_ranges ? "1" : "0") + "\n";
   if (use_ranges)
     for (const GrtRange& r : ranges)
-      t += formatModelNumber(r.min) + "\t" + formatModelNumber(r.max) + "\n";
+      t += formatDouble(r.min) + "\t" + formatDouble(r.max) + "\n";
   t += std::string(data_key) + "\n";
   return t;
 }
@@ -289,7 +300,7 @@ void appendValues(std::string* t, const double* v, int n, char sep) {
   for (int j = 0; j < n; ++j) {
     if (j) *t += sep;
     if (!std::isfinite(v[j])) throw std::invalid_argument("GRT writer: non-finite value");
-    *t += formatModelNumber(v[j]);
+    *t += formatDouble(v[j]);
   }
 }
 
@@ -420,7 +431,7 @@ GrtClassificationData readGrtClassificationCsv(const std::string& path) {
     d.labels.push_back(label);
     for (int j = 0; j < d.dimension; ++j) {
       double v = 0.0;
-      if (!parseModelNumber(f[j + 1], &v))
+      if (!parseFiniteNumber(f[j + 1], &v))
         r.fail(line, "value " + std::to_string(j + 1) + ": " + echo(f[j + 1]) +
                          " is not a finite number");
       d.features.push_back(v);
@@ -577,7 +588,7 @@ GrtTimeSeriesData readGrtTimeSeriesCsv(const std::string& path) {
     }
     frame.assign(d.dimension, 0.0);
     for (int j = 0; j < d.dimension; ++j)
-      if (!parseModelNumber(f[j + 2], &frame[j]))
+      if (!parseFiniteNumber(f[j + 2], &frame[j]))
         r.fail(line, "value " + std::to_string(j + 1) + ": " + echo(f[j + 2]) +
                          " is not a finite number");
     const unsigned label = static_cast<unsigned>(values[1]);
