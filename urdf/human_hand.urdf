@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- A human right hand for the sign_hand simulator (sign_hand::core::sim::HandModel).
+<!-- A human right hand for the sign_hand simulator (sign_hand::sim::HandModel).
 
      Palm frame ("palm" link): origin at the palm centre (where the Leap SDK reports
      palm_position), +x toward the fingers (hand direction), +y toward the little finger (ulnar),

@@ -1,13 +1,13 @@
 <?xml version="1.0"?>
 <!-- The thesis' robot hand (3.1.1): the open-source 3D-printed InMoov hand on its printed
      forearm, five underactuated fingers each pulled by one tendon, and a wrist servo that rolls
-     the hand about the forearm axis from -45 to +45 deg. Read by sign_hand::core::sim::RobotHand
+     the hand about the forearm axis from -45 to +45 deg. Read by sign_hand::actuate::RobotJoints (motor limits) and sign_hand::sim::RobotHand
      (the motor nodes' joint limits, the joint-state node, the RRI simulator) and by
      robot_state_publisher / rviz (launch/view_robot.launch).
 
      Kinematics: the same palm frame and chain names as urdf/human_hand.urdf (origin at the palm
      centre, +x toward the fingers, +y toward the little finger, +z out of the palm; metres), so
-     sign_hand::core::sim::HandModel reads the fingers of both hands and the Leap simulator
+     sign_hand::sim::HandModel reads the fingers of both hands and the Leap simulator
      renders either. The joints a human hand moves and this one cannot (finger abduction, thumb
      opposition) are fixed joints here. Each finger has ONE actuated revolute joint
      (<finger>_mcp_flexion, thumb_cmc_flexion): its lower limit is the finger fully open

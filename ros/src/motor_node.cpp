@@ -108,7 +108,7 @@ actuate::TrajectorySpecs readTrajectories(const ros::NodeHandle& pnh, actuate::J
         pnh.resolveName("trajectories").c_str());
     return specs;
   }
-  const char* group_name = core::jointGroupName(group);
+  const char* group_name = actuate::jointGroupName(group);
   for (auto& [gesture, entry] : tree) {
     const std::string where = pnh.resolveName("trajectories/" + gesture + "/" + group_name);
     if (entry.getType() != XmlRpc::XmlRpcValue::TypeStruct || !entry.hasMember(group_name)) {
@@ -141,13 +141,13 @@ actuate::TrajectorySpecs readTrajectories(const ros::NodeHandle& pnh, actuate::J
 std::map<std::string, std::vector<double>> readPoses(const ros::NodeHandle& pnh,
                                                      actuate::JointGroup group) {
   std::map<std::string, std::vector<double>> poses;
-  const std::string key = std::string("poses/") + core::jointGroupName(group);
+  const std::string key = std::string("poses/") + actuate::jointGroupName(group);
   XmlRpc::XmlRpcValue tree;
   if (!pnh.getParam(key, tree) || tree.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
     ROS_WARN(
         "no pose table at %s (load config/poses.yaml): only manual targets will move "
         "the %s",
-        pnh.resolveName(key).c_str(), core::jointGroupName(group));
+        pnh.resolveName(key).c_str(), actuate::jointGroupName(group));
     return poses;
   }
   for (auto& [label, value] : tree) {
@@ -188,7 +188,7 @@ void applyJointLimits(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, act
     } else {
       ROS_WARN("no robot URDF (%s or %s): %s commands are kept in [0,1] only",
                pnh.resolveName("robot_description_file").c_str(),
-               nh.resolveName("robot_description").c_str(), core::jointGroupName(group));
+               nh.resolveName("robot_description").c_str(), actuate::jointGroupName(group));
       return;
     }
     std::vector<const actuate::ActuatedJoint*> joints;
@@ -207,10 +207,10 @@ void applyJointLimits(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, act
       text += buf;
     }
     channel.setCommandRanges(ranges);
-    ROS_INFO("%s joint limits from %s: %s", core::jointGroupName(group), robot.source().c_str(),
+    ROS_INFO("%s joint limits from %s: %s", actuate::jointGroupName(group), robot.source().c_str(),
              text.c_str());
   } catch (const actuate::RobotJointsError& e) {
-    ROS_ERROR("%s; %s commands are kept in [0,1] only", e.what(), core::jointGroupName(group));
+    ROS_ERROR("%s; %s commands are kept in [0,1] only", e.what(), actuate::jointGroupName(group));
   }
 }
 
@@ -277,10 +277,10 @@ int runMotorNode(int argc, char** argv, const char* node_name, actuate::JointGro
   applyJointLimits(nh, pnh, group, channel);
 
   ros::Subscriber prediction_sub = nh.subscribe<Prediction>(
-      core::predictionTopic(group), 20,
+      actuate::predictionTopic(group), 20,
       [&channel](const Prediction::ConstPtr& msg) { channel.handlePrediction(fromMsg(*msg)); });
   ros::Subscriber enable_sub = nh.subscribe<std_msgs::Bool>(
-      core::enableTopic(group), 5,
+      actuate::enableTopic(group), 5,
       [&channel](const std_msgs::Bool::ConstPtr& msg) { channel.setEnabled(msg->data); });
   // Wall time: the status should keep coming while a replayed bag is paused.
   ros::WallTimer status_timer;
