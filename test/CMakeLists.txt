@@ -20,7 +20,8 @@ foreach(library core actuate sim eval ros)
       # Unit tests use gtest_main; they need no ROS.
       target_link_libraries(${name} ${SIGN_HAND_TEST_LIBS_${library}} ${SIGN_HAND_TEST_EXTRA_${name}}
         gtest_main)
-      sign_hand_warnings(${name})
+      # Warnings, but not -Werror: gtest's macros trip -Wdangling-else in unbraced ifs.
+      target_compile_options(${name} PRIVATE -Wall -Wextra)
     endif()
   endforeach()
 endforeach()
@@ -39,7 +40,7 @@ foreach(launch ${ROS_TESTS})
     add_rostest_gtest(${name}_node ${launch} ${CMAKE_CURRENT_SOURCE_DIR}/rostest/${name}.cpp)
     target_link_libraries(${name}_node sign_hand_ros sign_hand_actuate sign_hand_sim sign_hand_eval
       ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
-    sign_hand_warnings(${name}_node)
+    target_compile_options(${name}_node PRIVATE -Wall -Wextra)
   else()
     add_rostest(${launch})
   endif()
