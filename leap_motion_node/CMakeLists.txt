@@ -4,3 +4,5 @@ if(LeapC_FOUND)
   target_compile_definitions(leap_motion_node PRIVATE SIGN_HAND_HAVE_LEAPC=1)
   target_link_libraries(leap_motion_node LeapC::LeapC)
 endif()
+# test/leapc_double builds these sources a second time, against the LeapC test double.
+set(SIGN_HAND_LEAP_MOTION_TARGET leap_motion_node PARENT_SCOPE)

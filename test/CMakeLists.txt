@@ -10,6 +10,9 @@ foreach(src ${CORE_TESTS})
   endif()
 endforeach()
 
+# The LeapC test double and leap_motion_node built against it (test/leapc_double/README.md).
+add_subdirectory(leapc_double)
+
 # Node tests: test/rostest/<name>.test; when <name>.cpp sits beside it, it is the gtest node.
 find_package(rostest REQUIRED)
 file(GLOB ROS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rostest/*.test)

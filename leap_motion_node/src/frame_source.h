@@ -29,8 +29,11 @@ class FrameSource {
   // A recording that has been played to its end; a device or simulator never finishes.
   virtual bool finished() const { return false; }
   // Whether stamps are the source's own clock (recordings, simulator: the node paces and
-  // re-stamps them) or already ROS wall time (a live device).
+  // re-stamps them) or already ROS time (a live device: its tracking time mapped to ROS time).
   virtual bool needsPacing() const = 0;
+  // A live device's state in one word ("no_service", "no_device", "tracking"), published on
+  // ~status when it changes; "" for sources that have none (recordings, simulator).
+  virtual std::string status() const { return ""; }
   // Starts the recording again from the beginning (loop mode); false if unsupported.
   virtual bool rewind() { return false; }
 };

@@ -1,6 +1,7 @@
 #include "leap_motion_node.h"
 
 #include <std_msgs/Bool.h>
+#include <std_msgs/String.h>
 
 #include "sign_hand/GroundTruth.h"
 #include "sign_hand/HandFrame.h"
@@ -27,6 +28,19 @@ LeapMotionNode::LeapMotionNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : pnh_
   if (publish_dynamic_) dynamic_pub_ = nh.advertise<sign_hand::HandFrame>("hand_data_dynamic", queue);
   truth_pub_ = nh.advertise<sign_hand::GroundTruth>("ground_truth", 50);
   done_pub_ = pnh.advertise<std_msgs::Bool>("replay_done", 1, /*latch=*/true);
+  // A live device's state (no_service / no_device / tracking), latched; sources without one
+  // (recordings, simulator) never publish it.
+  status_pub_ = pnh.advertise<std_msgs::String>("status", 10, /*latch=*/true);
+}
+
+void LeapMotionNode::publishStatus() {
+  const std::string status = source_->status();
+  if (status.empty() || status == status_) return;
+  if (status_ == "tracking") ++losses_;
+  status_ = status;
+  std_msgs::String msg;
+  msg.data = status;
+  status_pub_.publish(msg);
 }
 
 bool LeapMotionNode::waitForSubscribers() {
@@ -55,9 +69,7 @@ void LeapMotionNode::publish(SourceEvent& ev) {
     }
     f.stamp = due;
     f.frame_id = clock_->mapId(source_id);
-  } else {
-    f.stamp = ros::Time::now().toSec();  // live device: acquisition is now
-  }
+  }  // else a live device: the source stamped the frame with its tracking time in ROS time
   if (ev.truth) {
     const std::int64_t shift = f.frame_id - source_id;
     ev.truth->first_frame_id += shift;
@@ -87,6 +99,7 @@ int LeapMotionNode::run() {
   bool announced_end = false;
   while (ros::ok()) {
     std::optional<SourceEvent> ev = source_->next(0.05);
+    publishStatus();
     if (ev) {
       publish(*ev);
     } else if (source_->finished()) {
@@ -96,8 +109,9 @@ int LeapMotionNode::run() {
       ros::WallDuration(0.1).sleep();  // stay up (latched "done") until shut down
     }
     ros::spinOnce();
-    ROS_INFO_THROTTLE(30.0, "leap_motion: %lu frames published (%lu invalid)",
-                      static_cast<unsigned long>(published_), static_cast<unsigned long>(invalid_));
+    ROS_INFO_THROTTLE(30.0, "leap_motion: %lu frames published (%lu invalid)%s",
+                      static_cast<unsigned long>(published_), static_cast<unsigned long>(invalid_),
+                      status_.empty() ? "" : ("; device " + status_ + ", lost " + std::to_string(losses_) + " times").c_str());
   }
   return 0;
 }

@@ -22,6 +22,7 @@ class LeapMotionNode {
   bool waitForSubscribers();
   void publish(SourceEvent& event);
   void finishRecording();
+  void publishStatus();
 
   ros::NodeHandle& pnh_;
   std::unique_ptr<FrameSource> source_;
@@ -29,6 +30,7 @@ class LeapMotionNode {
   ros::Publisher dynamic_pub_;
   ros::Publisher truth_pub_;
   ros::Publisher done_pub_;
+  ros::Publisher status_pub_;
 
   std::string frame_id_;
   double rate_ = 1.0;
@@ -41,6 +43,8 @@ class LeapMotionNode {
 
   std::uint64_t published_ = 0;
   std::uint64_t invalid_ = 0;
+  std::string status_;       // last published ~status ("" until the source reports one)
+  std::uint64_t losses_ = 0;  // times the device went from tracking to lost
 };
 
 }  // namespace sign_hand

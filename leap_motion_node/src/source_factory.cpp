@@ -15,6 +15,12 @@ std::unique_ptr<FrameSource> makeFrameSource(ros::NodeHandle& pnh) {
     opt.preferred_hand = pnh.param<std::string>("preferred_hand", "any");
     if (opt.preferred_hand != "any" && opt.preferred_hand != "left" && opt.preferred_hand != "right")
       throw std::runtime_error("~preferred_hand must be any, left or right, not '" + opt.preferred_hand + "'");
+    opt.tracking_mode = pnh.param<std::string>("tracking_mode", opt.tracking_mode);
+    opt.device_serial = pnh.param<std::string>("device_serial", opt.device_serial);
+    opt.backoff_min_s = pnh.param("reconnect_backoff_min", opt.backoff_min_s);
+    opt.backoff_max_s = pnh.param("reconnect_backoff_max", opt.backoff_max_s);
+    opt.lost_frame_period_s = pnh.param("lost_frame_period", opt.lost_frame_period_s);
+    opt.clock_resync_s = pnh.param("clock_resync", opt.clock_resync_s);
     std::string error;
     auto src = makeLeapcSource(opt, &error);
     if (!src) throw std::runtime_error(error);
