@@ -21,8 +21,20 @@ find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
 find_package(LibSVM REQUIRED)
 # The Leap SDK is optional: the LeapC frame source is compiled only where the SDK is installed
-# (the lab PC). Elsewhere the replay and simulator sources stand in. See README "Leap SDK".
-find_package(LeapC QUIET)
+# (the lab PC). Elsewhere the replay and simulator sources stand in. See README "Leap SDK on the
+# lab PC". On the lab PC, -DSIGN_HAND_WITH_LEAPC=ON makes a missing SDK a configure error.
+option(SIGN_HAND_WITH_LEAPC "Require the Ultraleap SDK (LeapC): fail to configure without it" OFF)
+if(SIGN_HAND_WITH_LEAPC)
+  find_package(LeapC REQUIRED)
+else()
+  find_package(LeapC QUIET)
+endif()
+if(LeapC_FOUND)
+  message(STATUS "sign_hand: LeapC found (${LEAPC_LIBRARY}): leap_motion_node gets source:=leapc")
+else()
+  message(STATUS "sign_hand: LeapC not found: leap_motion_node has no source:=leapc "
+                 "(-DLEAPC_ROOT=<SDK dir>; -DSIGN_HAND_WITH_LEAPC=ON makes this an error)")
+endif()
 
 add_message_files(FILES
   FingerData.msg

@@ -13,8 +13,20 @@ truth_topic: /ground_truth    # topic holding sign_hand/GroundTruth spans inside
 rate: 1.0                     # 1 = real time, 2 = twice as fast, 0 = as fast as possible
 loop: false                   # start again at the end (ids keep increasing across loops)
 
-# --- leapc ---
+# --- leapc ---  (the device through the Ultraleap SDK 5.4 or newer; README "Leap SDK on the lab PC")
 preferred_hand: any           # any, left or right: which hand to carry when several are seen
+tracking_mode: desktop        # desktop (device on the table, looking up), head_mounted or screentop
+                              # (LeapSetTrackingMode); "" leaves the service's own setting
+device_serial: ""             # serial of the device to use when several are plugged in (the node logs
+                              # the serials it sees); "" = the service's default device
+reconnect_backoff_min: 0.05   # s to wait after LeapPollConnection fails (no service); doubles each
+reconnect_backoff_max: 2.0    # time up to this, so a missing service costs a few polls a second
+lost_frame_period: 0.1        # s: while no device streams (~status not "tracking") an invalid frame
+                              # (valid false, no hand) this often, so postures and gestures end
+clock_resync: 1.0             # s between re-measurements of the LeapC clock -> ROS time offset
+                              # (LeapGetNow); live frames are stamped with their tracking time
+# Hand confidence: Gemini always reports 1.0 (the SDK documents LEAP_HAND::confidence as unused),
+# so nothing should be tuned on it from live data; recordings and the simulator vary it.
 
 # --- simulator ---
 sim_mode: hri                 # hri (human subject, HRI posture set) or rri (robot hand, RRI set)

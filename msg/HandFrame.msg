@@ -7,17 +7,24 @@
 # camera" has hand_direction ~ -z and palm_normal ~ -y in this frame.
 # Units: metres, metres per second, unit vectors (REP 103). The SDK's millimetres are converted
 # at the source (leap_motion_node), nowhere else.
-Header header             # stamp: acquisition time of the frame (Leap clock mapped to ROS time)
+Header header             # stamp: the tracking time of the frame. Live: the LeapC frame timestamp
+                          # mapped to ROS time (so latency figures include the tracking service's
+                          # own delay); replay/simulator: when the node publishes it, paced.
 
-int64 leap_frame_id       # the device's frame counter; strictly increasing within a session
-bool valid                # false: the device produced a frame but no usable hand in it
+int64 leap_frame_id       # the device's tracking frame counter. Increases while the device streams,
+                          # but may reset to a lower value when streaming restarts (device re-plugged,
+                          # service restarted). Replays renumber it to increase across loops. The
+                          # invalid frames published while no device streams repeat the last id.
+bool valid                # false: no usable hand. Either the device saw no (preferred) hand, or no
+                          # device streams at all (then leap_motion/status is not "tracking")
 
 uint8 SIDE_UNKNOWN=0
 uint8 SIDE_LEFT=1
 uint8 SIDE_RIGHT=2
 uint8 hand_side
 uint8 hands_in_view       # number of hands the device saw; only the first is carried here
-float32 confidence        # SDK tracking confidence, 0..1
+float32 confidence        # SDK tracking confidence, 0..1. Gemini (SDK 5.x) always reports 1.0 (the
+                          # SDK documents it as unused); recordings and the simulator vary it
 
 float32[3] palm_position  # m
 float32[3] palm_velocity  # m/s
