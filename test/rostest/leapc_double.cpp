@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -28,10 +29,12 @@ struct Received {
 
 std::vector<Received> g_frames;
 std::vector<std::string> g_status;  // distinct consecutive values
+std::vector<sign_hand::HandFrame> g_default_frames;  // from default_device/
 
 void onFrame(const sign_hand::HandFrame& m) {
   g_frames.push_back({m, ros::Time::now().toSec()});
 }
+void onDefaultFrame(const sign_hand::HandFrame& m) { g_default_frames.push_back(m); }
 void onStatus(const std_msgs::String& m) {
   if (g_status.empty() || g_status.back() != m.data) g_status.push_back(m.data);
 }
@@ -63,11 +66,9 @@ std::string joined(const std::vector<std::string>& v) {
 }
 
 TEST(LeapcDouble, SessionThroughTheRealSource) {
-  ros::NodeHandle nh, pnh("~");
+  ros::NodeHandle pnh("~");
   const double timeout = pnh.param("timeout", 40.0);
   const std::string stats_file = pnh.param<std::string>("stats_file", "");
-  ros::Subscriber frames = nh.subscribe("hand_data_static", 1000, onFrame);
-  ros::Subscriber status = nh.subscribe("leap_motion/status", 20, onStatus);
 
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
   while (ros::ok() && ros::WallTime::now() < deadline &&
@@ -188,10 +189,43 @@ TEST(LeapcDouble, SessionThroughTheRealSource) {
   EXPECT_TRUE(screentop);
 }
 
+// The connection for the service's default device: not multi-device aware, no subscription,
+// the tracking mode through LeapSetTrackingMode, only the preferred (left) hand.
+TEST(LeapcDouble, DefaultDevice) {
+  ros::NodeHandle pnh("~");
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(pnh.param("timeout", 40.0));
+  auto valid = [] {
+    size_t n = 0;
+    for (const auto& f : g_default_frames) n += f.valid;
+    return n;
+  };
+  while (ros::ok() && ros::WallTime::now() < deadline && valid() < 30) {
+    ros::spinOnce();
+    ros::WallDuration(0.01).sleep();
+  }
+  ASSERT_EQ(valid(), 30u);
+  for (const auto& f : g_default_frames) {
+    if (!f.valid) continue;
+    EXPECT_EQ(f.hand_side, sign_hand::HandFrame::SIDE_LEFT);
+    EXPECT_NEAR(f.palm_position[1], kPalmY, 1e-6);
+  }
+  std::ifstream in(pnh.param<std::string>("default_stats_file", ""));
+  ASSERT_TRUE(in.good());
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("connection_flags 0\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("set_tracking_mode 0 0\n"), std::string::npos) << text;  // desktop, the default
+  EXPECT_EQ(text.find("subscribe"), std::string::npos) << text;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "leapc_double_test");
+  // Subscribed before either test runs, so neither node's frames are missed.
+  ros::NodeHandle nh;
+  ros::Subscriber frames = nh.subscribe("hand_data_static", 1000, onFrame);
+  ros::Subscriber status = nh.subscribe("leap_motion/status", 20, onStatus);
+  ros::Subscriber default_frames = nh.subscribe("default_device/hand_data_static", 1000, onDefaultFrame);
   return RUN_ALL_TESTS();
 }
