@@ -31,6 +31,9 @@ catkin_run_tests_target(include_layers check check_includes.xml
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_includes.sh --xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/check_includes.xml
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# The LeapC test double and leap_motion_node built against it (test/leapc_double/README.md).
+add_subdirectory(leapc_double)
+
 # Node tests: test/rostest/<name>.test; when <name>.cpp sits beside it, it is the gtest node.
 find_package(rostest REQUIRED)
 file(GLOB ROS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rostest/*.test)
