@@ -7,7 +7,9 @@ project(sign_hand)
 #   ros/         the thin ROS glue every node shares (message <-> core conversions)
 #   *_node/      one roscpp node each, a short main over core/
 #   tools/       one executable per file: train, simulate, servo emulator, benchmarks, ...
-if(NOT CMAKE_BUILD_TYPE)
+# Release unless the user chose a build type (-DCMAKE_BUILD_TYPE=Debug, catkin build's profile):
+# a package-scope default, so other packages of a shared workspace are not affected.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_CXX_STANDARD 17)
@@ -37,17 +39,24 @@ catkin_package(
   INCLUDE_DIRS core/include ros/include
   LIBRARIES sign_hand_core sign_hand_ros
   CATKIN_DEPENDS roscpp roslib rosbag std_msgs sensor_msgs message_runtime
-  DEPENDS EIGEN3
+  DEPENDS EIGEN3 LIBSVM urdfdom
 )
+
+# An executable of the package: target sign_hand_<name> (target names are global in a catkin_make
+# workspace, so they carry the package's name), file <name> (rosrun sign_hand <name>), installed.
+function(sign_hand_add_executable name)
+  add_executable(sign_hand_${name} ${ARGN})
+  set_target_properties(sign_hand_${name} PROPERTIES OUTPUT_NAME ${name})
+  target_link_libraries(sign_hand_${name} sign_hand_ros)
+  install(TARGETS sign_hand_${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endfunction()
 
 # A node: every .cpp in <dir>/src (main.cpp plus the node's own glue) makes one executable
 # named after the folder, over the shared ROS glue.
 function(sign_hand_add_node name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-  add_executable(${name} ${sources})
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  target_link_libraries(${name} sign_hand_ros)
-  install(TARGETS ${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  sign_hand_add_executable(${name} ${sources})
+  target_include_directories(sign_hand_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 endfunction()
 
 add_subdirectory(core)
@@ -63,5 +72,9 @@ if(CATKIN_ENABLE_TESTING)
   add_subdirectory(test)
 endif()
 
-install(DIRECTORY launch config urdf datasets
-  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# The install space: headers (the libraries' public API), and what the launch files load. The
+# generated datasets are build products of scripts/generate_datasets.sh, not part of the package.
+install(DIRECTORY core/include/ ros/include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+install(DIRECTORY launch config urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY datasets DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
+  PATTERN generated EXCLUDE)

@@ -11,6 +11,8 @@
   <maintainer email="lab@sign-hand.invalid">sign_hand lab</maintainer>
   <license>BSD-3-Clause</license>
 
+  <!-- rosdep keys (rosdep/base.yaml and the ROS distribution), for everything CMakeLists.txt
+       finds and every launch file starts, so that rosdep installs them (README "ROS Noetic lab PC"). -->
   <buildtool_depend>catkin</buildtool_depend>
 
   <build_depend>message_generation</build_depend>
@@ -21,13 +23,17 @@
   <depend>sensor_msgs</depend>
   <depend>eigen</depend>
   <depend>libsvm-dev</depend>
-  <depend>urdfdom</depend>
-  <depend>urdfdom_headers</depend>
+  <depend>liburdfdom-dev</depend>
+  <depend>liburdfdom-headers-dev</depend>
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>roslaunch</exec_depend>
+  <!-- launch/view_robot.launch -->
   <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rviz</exec_depend>
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
+  <test_depend>rosunit</test_depend>
   <test_depend>tf2_msgs</test_depend>
 </package>

@@ -1,4 +1,4 @@
-# Finds libsvm (Debian: libsvm-dev). Defines LibSVM::LibSVM.
+# Finds libsvm (Debian: libsvm-dev). Defines LibSVM::LibSVM, LIBSVM_INCLUDE_DIRS, LIBSVM_LIBRARIES.
 find_path(LIBSVM_INCLUDE_DIR svm.h PATH_SUFFIXES libsvm)
 find_library(LIBSVM_LIBRARY NAMES svm)
 include(FindPackageHandleStandardArgs)
@@ -9,3 +9,6 @@ if(LibSVM_FOUND AND NOT TARGET LibSVM::LibSVM)
     IMPORTED_LOCATION "${LIBSVM_LIBRARY}"
     INTERFACE_INCLUDE_DIRECTORIES "${LIBSVM_INCLUDE_DIR}")
 endif()
+# The plain variables too: catkin_package(DEPENDS LIBSVM) exports them to packages that use ours.
+set(LIBSVM_INCLUDE_DIRS "${LIBSVM_INCLUDE_DIR}")
+set(LIBSVM_LIBRARIES "${LIBSVM_LIBRARY}")

@@ -8,22 +8,28 @@
        roslaunch sign_hand closed_loop.launch set:=letters sequence:="A C I L X Y"
        roslaunch sign_hand closed_loop.launch view:=true      (robot B in rviz too) -->
 <launch>
-  <!-- The RRI model's posture set (config/models/rri_<set>.model) and what robot A signs
-       (space separated; "" = random postures of the whole RRI set, forever). -->
-  <arg name="set" default="digits"/>
-  <arg name="sequence" default="0 1 2 3 4 5 6 7 8 9"/>
-  <!-- Robot A's session: seed and mounting (robot<subject>; training used robot00-09). -->
-  <arg name="seed" default="3"/>
-  <!-- Robot B: emulated boards (or real serial devices with emulate:=false). -->
-  <arg name="emulate" default="true"/>
-  <arg name="hand_port" default="/dev/ttyACM0"/>
-  <arg name="wrist_port" default="/dev/ttyACM1"/>
-  <arg name="hand_link" default="/tmp/sign_hand_closed_loop_hand"/>
-  <arg name="wrist_link" default="/tmp/sign_hand_closed_loop_wrist"/>
-  <!-- Show robot B (view_robot.launch; rviz:=false for tf only). -->
-  <arg name="view" default="false"/>
-  <arg name="rviz" default="true"/>
-  <arg name="output" default="screen"/>
+  <arg name="set" default="digits"
+       doc="The RRI model's posture set (config/models/rri_&lt;set&gt;.model): digits, letters or all."/>
+  <arg name="sequence" default="0 1 2 3 4 5 6 7 8 9"
+       doc="What robot A signs, space separated; empty = random postures of the whole RRI set, forever."/>
+  <arg name="seed" default="3"
+       doc="Robot A's session: seed of its simulated signer and mounting (robot&lt;seed&gt;; training used robot00-09)."/>
+  <arg name="emulate" default="true"
+       doc="Robot B on emulated servo boards (true) or on the real serial devices hand_port and wrist_port (false)."/>
+  <arg name="hand_port" default="/dev/ttyACM0"
+       doc="Serial device of robot B's hand board (used when emulate is false)."/>
+  <arg name="wrist_port" default="/dev/ttyACM1"
+       doc="Serial device of robot B's wrist board (used when emulate is false)."/>
+  <arg name="hand_link" default="/tmp/sign_hand_closed_loop_hand"
+       doc="Path where the emulated hand board links its pty (used when emulate is true)."/>
+  <arg name="wrist_link" default="/tmp/sign_hand_closed_loop_wrist"
+       doc="Path where the emulated wrist board links its pty (used when emulate is true)."/>
+  <arg name="view" default="false"
+       doc="Also show robot B (launch/view_robot.launch)."/>
+  <arg name="rviz" default="true"
+       doc="With view: start rviz (false = robot_state_publisher and tf only)."/>
+  <arg name="output" default="screen"
+       doc="Where node output goes: screen or log."/>
 
   <include file="$(find sign_hand)/launch/pipeline.launch">
     <arg name="mode" value="rri"/>

@@ -3,21 +3,22 @@
      on the lab PC"), the classifier, and the two servo boards on real serial ports.
        roslaunch sign_hand lab.launch hand_port:=/dev/ttyACM0 wrist_port:=/dev/ttyACM1 -->
 <launch>
-  <!-- hri (a person signs) or rri (robot A signs): the posture set and model. -->
-  <arg name="mode" default="hri"/>
-  <!-- digits, letters or all: the posture set (and model) to recognise. -->
-  <arg name="set" default="digits"/>
-  <!-- The classifier's model. -->
-  <arg name="model" default="$(find sign_hand)/config/models/$(arg mode)_$(arg set).model"/>
-  <!-- Spot the dynamic gestures too (config/models/gestures.model). -->
-  <arg name="gestures" default="false"/>
-  <!-- Serial devices of the hand board (five linear motors) and the wrist board (servo). -->
-  <arg name="hand_port" default="/dev/ttyACM0"/>
-  <arg name="wrist_port" default="/dev/ttyACM1"/>
-  <!-- Motors start disabled unless true; /enable_motors_hand and /enable_motors_wrist switch them. -->
-  <arg name="enabled_on_start" default="false"/>
-  <!-- Stand-in boards on ptys instead of the real ports (bench testing without the hand). -->
-  <arg name="emulate" default="false"/>
+  <arg name="mode" default="hri"
+       doc="hri (a person signs) or rri (robot A signs): picks the posture set's model."/>
+  <arg name="set" default="digits"
+       doc="digits, letters or all: the posture set (and model) to recognise."/>
+  <arg name="model" default="$(find sign_hand)/config/models/$(arg mode)_$(arg set).model"
+       doc="The classifier's model file."/>
+  <arg name="gestures" default="false"
+       doc="Spot the dynamic gestures too (config/models/gestures.model)."/>
+  <arg name="hand_port" default="/dev/ttyACM0"
+       doc="Serial device of the hand board (five linear motors)."/>
+  <arg name="wrist_port" default="/dev/ttyACM1"
+       doc="Serial device of the wrist board (servo)."/>
+  <arg name="enabled_on_start" default="false"
+       doc="Motors start disabled unless true; /enable_motors_hand and /enable_motors_wrist switch them."/>
+  <arg name="emulate" default="false"
+       doc="Stand-in boards on ptys instead of the real ports (bench testing without the hand)."/>
 
   <include file="$(find sign_hand)/launch/pipeline.launch">
     <arg name="mode" value="$(arg mode)"/>

@@ -11,26 +11,28 @@
        rostopic pub -1 /enable_motors_hand std_msgs/Bool false
 -->
 <launch>
-  <!-- Start two servo emulators and point the nodes at them instead of the real ports. -->
-  <arg name="emulate" default="false"/>
-  <!-- Real boards' serial devices (used unless emulate). -->
-  <arg name="hand_port" default="/dev/ttyACM0"/>
-  <arg name="wrist_port" default="/dev/ttyACM1"/>
-  <!-- Where the emulators link their pty slaves (used when emulate). Give unique paths when
-       several emulated graphs run on one machine (the rostest does). -->
-  <arg name="hand_link" default="/tmp/sign_hand_servo_hand"/>
-  <arg name="wrist_link" default="/tmp/sign_hand_servo_wrist"/>
-  <arg name="baud_rate" default="115200"/>
-  <!-- Torque on at start-up; /enable_motors_hand and /enable_motors_wrist switch it later. -->
-  <arg name="enabled_on_start" default="true"/>
-  <!-- Emulator fault injection: hang up after this many frames (0 = never), then return after
-       emulator_recreate_after seconds on a new pty (exercises the nodes' reconnect path). -->
-  <arg name="emulator_fail_after" default="0"/>
-  <arg name="emulator_recreate_after" default="1.0"/>
-  <!-- The robot hand's URDF: the motor nodes clamp commands into its joint limits. -->
-  <arg name="robot_description_file" default="$(find sign_hand)/urdf/robot_hand.urdf"/>
-  <!-- Where node output goes: screen or log. -->
-  <arg name="output" default="screen"/>
+  <arg name="emulate" default="false"
+       doc="Start two servo emulators and point the nodes at them instead of the real ports."/>
+  <arg name="hand_port" default="/dev/ttyACM0"
+       doc="Serial device of the real hand board (used unless emulate)."/>
+  <arg name="wrist_port" default="/dev/ttyACM1"
+       doc="Serial device of the real wrist board (used unless emulate)."/>
+  <arg name="hand_link" default="/tmp/sign_hand_servo_hand"
+       doc="Where the hand emulator links its pty slave (used when emulate); unique per graph when several emulated graphs share a machine."/>
+  <arg name="wrist_link" default="/tmp/sign_hand_servo_wrist"
+       doc="Where the wrist emulator links its pty slave (used when emulate); unique per graph when several emulated graphs share a machine."/>
+  <arg name="baud_rate" default="115200"
+       doc="Serial baud rate of both boards."/>
+  <arg name="enabled_on_start" default="true"
+       doc="Torque on at start-up; /enable_motors_hand and /enable_motors_wrist switch it later."/>
+  <arg name="emulator_fail_after" default="0"
+       doc="Emulator fault injection: hang up after this many frames (0 = never)."/>
+  <arg name="emulator_recreate_after" default="1.0"
+       doc="Emulator fault injection: seconds after a hang-up until the emulator returns on a new pty (exercises the reconnect path)."/>
+  <arg name="robot_description_file" default="$(find sign_hand)/urdf/robot_hand.urdf"
+       doc="The robot hand's URDF; the motor nodes clamp commands into its joint limits."/>
+  <arg name="output" default="screen"
+       doc="Where node output goes: screen or log."/>
 
   <group if="$(arg emulate)">
     <node name="hand_servo_emulator" pkg="sign_hand" type="servo_emulator" output="$(arg output)">

@@ -3,45 +3,52 @@
      boards. Included by replay.launch (the demo), lab.launch (the device and real boards) and
      the rostests; each argument below is documented where it is declared. -->
 <launch>
-  <!-- Posture set and model: hri (a human signs; digits 0-9, A B C F I L U X Y) or rri (a
-       robot hand signs; digits 0-9, A C I L X Y). -->
-  <arg name="mode" default="hri"/>
-  <!-- Which postures the model knows, as the thesis trained and tested them (Tables 4.5-4.16):
-       digits, letters, or all (one model for both; ASL's B/4 and F/9 are then near-identical
-       handshapes). -->
-  <arg name="set" default="digits"/>
-  <!-- Frame source: leapc (device), replay (bag or frame_file) or simulator. -->
-  <arg name="source" default="replay"/>
-  <!-- Replay: a bag of sign_hand/HandFrame (and /ground_truth), or a frame file; one of them. -->
-  <arg name="bag" default=""/>
-  <arg name="frame_file" default=""/>
-  <!-- Replay speed: 1 real time, 2 twice as fast, 0 as fast as possible; loop at the end. -->
-  <arg name="rate" default="1.0"/>
-  <arg name="loop" default="false"/>
-  <!-- Simulator: seed of the simulated signer, and labels to sign ("" = random forever). -->
-  <arg name="sim_seed" default="1"/>
-  <arg name="sim_sequence" default=""/>
-  <!-- The classifier's model file (config/models/<mode>_<set>.model by default). -->
-  <arg name="model" default="$(find sign_hand)/config/models/$(arg mode)_$(arg set).model"/>
-  <!-- Dynamic gestures: spot them on /hand_data_dynamic with this ND-DTW model (postures then
-       wait config/classifier.yaml's static_holdoff for a gesture that contains them). -->
-  <arg name="gestures" default="false"/>
-  <arg name="gesture_model" default="$(find sign_hand)/config/models/gestures.model"/>
-  <!-- Servo boards: emulate them on ptys, or use these serial devices. -->
-  <arg name="emulate" default="true"/>
-  <arg name="hand_port" default="/dev/ttyACM0"/>
-  <arg name="wrist_port" default="/dev/ttyACM1"/>
-  <arg name="hand_link" default="/tmp/sign_hand_servo_hand"/>
-  <arg name="wrist_link" default="/tmp/sign_hand_servo_wrist"/>
-  <arg name="enabled_on_start" default="true"/>
-  <!-- The demo monitor: per-posture lines and the summary; it ends the launch when the
-       recording has been played (required). -->
-  <arg name="monitor" default="false"/>
-  <arg name="summary_file" default=""/>
-  <!-- Nodes that must subscribe before a recording starts (the classifier). -->
-  <arg name="wait_for_subscribers" default="1"/>
-  <arg name="start_delay" default="1.0"/>
-  <arg name="output" default="screen"/>
+  <arg name="mode" default="hri"
+       doc="Posture set and model: hri (a human signs; digits 0-9, A B C F I L U X Y) or rri (a robot hand signs; digits 0-9, A C I L X Y)."/>
+  <arg name="set" default="digits"
+       doc="Which postures the model knows (thesis Tables 4.5-4.16): digits, letters, or all (ASL's B/4 and F/9 are then near-identical handshapes)."/>
+  <arg name="source" default="replay"
+       doc="Frame source: leapc (device), replay (bag or frame_file) or simulator."/>
+  <arg name="bag" default=""
+       doc="Replay: a bag of sign_hand/HandFrame (and /ground_truth); give this or frame_file."/>
+  <arg name="frame_file" default=""
+       doc="Replay: a frame file (CSV); give this or bag."/>
+  <arg name="rate" default="1.0"
+       doc="Replay speed: 1 real time, 2 twice as fast, 0 as fast as possible."/>
+  <arg name="loop" default="false"
+       doc="Replay: start again at the end."/>
+  <arg name="sim_seed" default="1"
+       doc="Simulator: seed of the simulated signer."/>
+  <arg name="sim_sequence" default=""
+       doc="Simulator: labels to sign, space separated (empty = random, forever)."/>
+  <arg name="model" default="$(find sign_hand)/config/models/$(arg mode)_$(arg set).model"
+       doc="The classifier's model file (config/models/&lt;mode&gt;_&lt;set&gt;.model by default)."/>
+  <arg name="gestures" default="false"
+       doc="Spot dynamic gestures on /hand_data_dynamic with gesture_model (postures then wait config/classifier.yaml's static_holdoff for a gesture that contains them)."/>
+  <arg name="gesture_model" default="$(find sign_hand)/config/models/gestures.model"
+       doc="The ND-DTW gesture model used when gestures is true."/>
+  <arg name="emulate" default="true"
+       doc="Servo boards emulated on ptys (true) or the serial devices hand_port and wrist_port (false)."/>
+  <arg name="hand_port" default="/dev/ttyACM0"
+       doc="Serial device of the hand board (used unless emulate)."/>
+  <arg name="wrist_port" default="/dev/ttyACM1"
+       doc="Serial device of the wrist board (used unless emulate)."/>
+  <arg name="hand_link" default="/tmp/sign_hand_servo_hand"
+       doc="Where the emulated hand board links its pty (used when emulate)."/>
+  <arg name="wrist_link" default="/tmp/sign_hand_servo_wrist"
+       doc="Where the emulated wrist board links its pty (used when emulate)."/>
+  <arg name="enabled_on_start" default="true"
+       doc="Motors torqued at start-up; /enable_motors_hand and /enable_motors_wrist switch them later."/>
+  <arg name="monitor" default="false"
+       doc="Run the demo monitor: per-posture lines and the summary; it ends the launch when the recording has been played (required)."/>
+  <arg name="summary_file" default=""
+       doc="Demo monitor: also write the summary to this file (empty = none)."/>
+  <arg name="wait_for_subscribers" default="1"
+       doc="Replay: number of nodes (the classifier) that must subscribe before a recording starts."/>
+  <arg name="start_delay" default="1.0"
+       doc="Replay and simulator: seconds to wait before the first frame."/>
+  <arg name="output" default="screen"
+       doc="Where node output goes: screen or log."/>
 
   <node name="leap_motion" pkg="sign_hand" type="leap_motion_node" output="$(arg output)" required="false">
     <rosparam command="load" file="$(find sign_hand)/config/leap_motion.yaml"/>

@@ -9,31 +9,44 @@
        roslaunch sign_hand record.launch subject:=p01 source:=replay bag:=datasets/demo_hri_digits.bag
      Ctrl-C at any time keeps every accepted sample; the same command resumes. -->
 <launch>
-  <!-- static or dynamic. -->
-  <arg name="mode" default="static"/>
-  <!-- Who signs, and the file to append to. -->
-  <arg name="subject"/>
-  <arg name="file" default="$(env HOME)/sign_hand_recordings/$(arg subject)_$(arg mode).csv"/>
-  <!-- What to record (defaults: config/recorder.yaml). -->
-  <arg name="labels" default="0 1 2 3 4 5 6 7 8 9"/>
-  <arg name="positions" default="centre up down left right"/>
-  <arg name="frames_per_position" default="240"/>
-  <arg name="operator_start" default="false"/>
-  <arg name="gestures" default="grab click one four come no good ok L love"/>
-  <arg name="samples_per_gesture" default="10"/>
-  <!-- Frame source: leapc (the device), replay (a bag or frame file) or simulator. -->
-  <arg name="source" default="leapc"/>
-  <arg name="bag" default=""/>
-  <arg name="frame_file" default=""/>
-  <arg name="rate" default="1.0"/>
-  <!-- Simulator: hri (a person) or rri (the robot hand), and its signer. -->
-  <arg name="sim_mode" default="hri"/>
-  <arg name="sim_seed" default="1"/>
-  <arg name="sim_sequence" default=""/>
-  <!-- Replays: wait for the recorder to subscribe before playing. -->
-  <arg name="wait_for_subscribers" default="$(eval 1 if source == 'replay' and mode == 'static' else 0)"/>
-  <arg name="start_delay" default="1.0"/>
-  <arg name="output" default="screen"/>
+  <arg name="mode" default="static"
+       doc="static (postures, thesis 4.1) or dynamic (gestures, thesis 5.1-5.2)."/>
+  <arg name="subject"
+       doc="Who signs (required); names the default file and is written into every row."/>
+  <arg name="file" default="$(env HOME)/sign_hand_recordings/$(arg subject)_$(arg mode).csv"
+       doc="The frame file to append to (the same command resumes it)."/>
+  <arg name="labels" default="0 1 2 3 4 5 6 7 8 9"
+       doc="Static: the postures to record, space separated."/>
+  <arg name="positions" default="centre up down left right"
+       doc="Static: the hand positions each posture is recorded at, space separated."/>
+  <arg name="frames_per_position" default="240"
+       doc="Static: frames kept per posture and position."/>
+  <arg name="operator_start" default="false"
+       doc="Static: true = each block starts on /recorder/start; false = config/recorder.yaml's prepare_time after its prompt."/>
+  <arg name="gestures" default="grab click one four come no good ok L love"
+       doc="Dynamic: the gestures to record, space separated."/>
+  <arg name="samples_per_gesture" default="10"
+       doc="Dynamic: samples recorded per gesture."/>
+  <arg name="source" default="leapc"
+       doc="Frame source: leapc (the device), replay (a bag or frame file) or simulator."/>
+  <arg name="bag" default=""
+       doc="Replay: a bag of sign_hand/HandFrame; give this or frame_file."/>
+  <arg name="frame_file" default=""
+       doc="Replay: a frame file; give this or bag."/>
+  <arg name="rate" default="1.0"
+       doc="Replay speed: 1 real time, 0 as fast as possible."/>
+  <arg name="sim_mode" default="hri"
+       doc="Simulator: hri (a person) or rri (the robot hand)."/>
+  <arg name="sim_seed" default="1"
+       doc="Simulator: seed of the simulated signer."/>
+  <arg name="sim_sequence" default=""
+       doc="Simulator: labels to sign, space separated (empty = random)."/>
+  <arg name="wait_for_subscribers" default="$(eval 1 if source == 'replay' and mode == 'static' else 0)"
+       doc="Replay: nodes that must subscribe before playing (1 for static replays: the recorder)."/>
+  <arg name="start_delay" default="1.0"
+       doc="Replay and simulator: seconds to wait before the first frame."/>
+  <arg name="output" default="screen"
+       doc="Where the frame source's output goes: screen or log (the recorder always prints to screen)."/>
 
   <node name="leap_motion" pkg="sign_hand" type="leap_motion_node" output="$(arg output)">
     <rosparam command="load" file="$(find sign_hand)/config/leap_motion.yaml"/>

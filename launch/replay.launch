@@ -7,21 +7,22 @@
        roslaunch sign_hand replay.launch bag:=my.bag rate:=2
        roslaunch sign_hand replay.launch source:=simulator   (a simulated signer, forever) -->
 <launch>
-  <!-- hri or rri, and digits or letters: pick the bundled bag and the model. -->
-  <arg name="mode" default="hri"/>
-  <arg name="set" default="digits"/>
-  <!-- Spot the dynamic gestures too (config/models/gestures.model); the default recording is
-       then the mixed one: digits and the ten gestures, pauses and meaningless movement. -->
-  <arg name="gestures" default="false"/>
-  <!-- replay or simulator. -->
-  <arg name="source" default="replay"/>
-  <!-- The recording to replay, and its speed (1 = real time, 0 = as fast as possible). -->
-  <arg name="bag" default="$(eval find('sign_hand') + '/datasets/demo_' + arg('mode') + '_' + ('mixed' if arg('gestures') else arg('set')) + '.bag')"/>
-  <arg name="rate" default="1.0"/>
-  <!-- The classifier's model. -->
-  <arg name="model" default="$(find sign_hand)/config/models/$(arg mode)_$(arg set).model"/>
-  <!-- Also write the summary to this file. -->
-  <arg name="summary_file" default=""/>
+  <arg name="mode" default="hri"
+       doc="hri or rri: picks the bundled bag and the model."/>
+  <arg name="set" default="digits"
+       doc="digits or letters: picks the bundled bag and the model."/>
+  <arg name="gestures" default="false"
+       doc="Spot the dynamic gestures too (config/models/gestures.model); the default recording is then the mixed one: digits and the ten gestures, pauses and meaningless movement."/>
+  <arg name="source" default="replay"
+       doc="replay (a recording, then the launch ends) or simulator (a simulated signer, forever)."/>
+  <arg name="bag" default="$(eval find('sign_hand') + '/datasets/demo_' + arg('mode') + '_' + ('mixed' if arg('gestures') else arg('set')) + '.bag')"
+       doc="The recording to replay (default: datasets/demo_&lt;mode&gt;_&lt;set or mixed&gt;.bag)."/>
+  <arg name="rate" default="1.0"
+       doc="Replay speed: 1 = real time, 0 = as fast as possible."/>
+  <arg name="model" default="$(find sign_hand)/config/models/$(arg mode)_$(arg set).model"
+       doc="The classifier's model file."/>
+  <arg name="summary_file" default=""
+       doc="Also write the summary to this file (empty = none)."/>
 
   <include file="$(find sign_hand)/launch/pipeline.launch">
     <arg name="mode" value="$(arg mode)"/>

@@ -9,17 +9,24 @@
      rviz is the Debian package `rviz` (not installed by scripts/common.sh: tests need no GUI);
      scripts/view_robot.sh installs it when first asked for the view. -->
 <launch>
-  <!-- Start rviz with config/robot_hand.rviz; false for a headless run (tf only). -->
-  <arg name="rviz" default="true"/>
-  <arg name="urdf" default="$(find sign_hand)/urdf/robot_hand.urdf"/>
-  <!-- Also run launch/pipeline.launch on a recording, servo boards emulated; its arguments: -->
-  <arg name="replay" default="false"/>
-  <arg name="mode" default="rri"/>
-  <arg name="set" default="digits"/>
-  <arg name="bag" default="$(find sign_hand)/datasets/demo_$(arg mode)_$(arg set).bag"/>
-  <arg name="rate" default="1.0"/>
-  <arg name="loop" default="true"/>
-  <arg name="output" default="screen"/>
+  <arg name="rviz" default="true"
+       doc="Start rviz with config/robot_hand.rviz; false for a headless run (tf only)."/>
+  <arg name="urdf" default="$(find sign_hand)/urdf/robot_hand.urdf"
+       doc="The robot hand's URDF, loaded as robot_description."/>
+  <arg name="replay" default="false"
+       doc="Also run launch/pipeline.launch on a recording, servo boards emulated, so robot B moves."/>
+  <arg name="mode" default="rri"
+       doc="With replay: hri or rri, picks the recording and the model."/>
+  <arg name="set" default="digits"
+       doc="With replay: digits or letters, picks the recording and the model."/>
+  <arg name="bag" default="$(find sign_hand)/datasets/demo_$(arg mode)_$(arg set).bag"
+       doc="With replay: the recording to play."/>
+  <arg name="rate" default="1.0"
+       doc="With replay: replay speed (1 = real time)."/>
+  <arg name="loop" default="true"
+       doc="With replay: start the recording again at the end."/>
+  <arg name="output" default="screen"
+       doc="Where node output goes: screen or log."/>
 
   <param name="robot_description" textfile="$(arg urdf)"/>
   <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher"

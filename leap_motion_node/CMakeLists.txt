@@ -1,6 +1,6 @@
 sign_hand_add_node(leap_motion_node)
 # The LeapC source is real code only where the SDK was found (cmake/FindLeapC.cmake).
 if(LeapC_FOUND)
-  target_compile_definitions(leap_motion_node PRIVATE SIGN_HAND_HAVE_LEAPC=1)
-  target_link_libraries(leap_motion_node LeapC::LeapC)
+  target_compile_definitions(sign_hand_leap_motion_node PRIVATE SIGN_HAND_HAVE_LEAPC=1)
+  target_link_libraries(sign_hand_leap_motion_node LeapC::LeapC)
 endif()

@@ -10,7 +10,8 @@ want_rviz=1
 for arg in "$@"; do
   [ "$arg" = "rviz:=false" ] && want_rviz=0
 done
-if [ "$want_rviz" -eq 1 ] && ! command -v rviz > /dev/null; then
+# Under /opt/ros, rosdep installed rviz with the package's other dependencies (package.xml).
+if [ "$want_rviz" -eq 1 ] && ! command -v rviz > /dev/null && [ -z "$(sign_hand_opt_ros)" ]; then
   SIGN_HAND_DEBS=(rviz)
   sign_hand_install_debs
 fi

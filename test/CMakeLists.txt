@@ -22,3 +22,18 @@ foreach(launch ${ROS_TESTS})
     add_rostest(${launch})
   endif()
 endforeach()
+
+# Launch files: roslaunch-check on each (syntax, includes, node types, declared dependencies),
+# with the arguments a file cannot go without (view_robot's rviz is not a dependency of the tests).
+find_package(roslaunch REQUIRED)
+set(SIGN_HAND_LAUNCH_CHECK_ARGS_record subject:=p01)
+set(SIGN_HAND_LAUNCH_CHECK_ARGS_view_robot rviz:=false)
+file(GLOB LAUNCH_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/launch/*.launch)
+foreach(launch ${LAUNCH_FILES})
+  get_filename_component(name ${launch} NAME_WE)
+  roslaunch_add_file_check(${launch} ${SIGN_HAND_LAUNCH_CHECK_ARGS_${name}})
+endforeach()
+
+# Every README `name:=value` is an argument of its launch file; every argument has a doc=.
+catkin_run_tests_target("pyunit" "launch_args" "pyunit-launch_args.xml"
+  COMMAND "${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/launch_args_test.py --gtest_output=xml:${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-launch_args.xml")
