@@ -3,14 +3,17 @@
 # install/setup.bash sourced (no devel space, no source tree on the package path), the demo
 # `roslaunch sign_hand replay.launch` must run to its summary.
 #
-#   ./scripts/check_install.sh            # workspace: .ws/install_check (git-ignored), rebuilt
+#   ./scripts/check_install.sh            # workspace: .ws_install (git-ignored), made anew
+#
+# The workspace sits beside .ws at the same depth, so ccache's relative paths match and a build
+# that scripts/test.sh has made already is mostly cache hits.
 #
 # It also checks what the install space must hold and must not: the headers, the libraries, every
 # node and tool, and no datasets/generated.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 sign_hand_install_deps
 
-ws="$SIGN_HAND_WS/install_check"
+ws="$SIGN_HAND_ROOT/.ws_install"
 rm -rf "$ws"
 mkdir -p "$ws/src"
 SIGN_HAND_WS="$ws" sign_hand_link_sources
