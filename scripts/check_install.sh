@@ -1,28 +1,34 @@
 #!/usr/bin/env bash
-# Checks the install space: `catkin_make install` in a fresh workspace, then, with only
-# install/setup.bash sourced (no devel space, no source tree on the package path), the demo
-# `roslaunch sign_hand replay.launch` must run to its summary.
+# Checks the install space: `catkin_make install`, then, with only install/setup.bash sourced (no
+# devel space, no source tree on the package path), the demo `roslaunch sign_hand replay.launch`
+# must run to its summary. It also checks what the install space must hold and must not: every
+# public header, the libraries, every node and tool, and no datasets/generated.
 #
-#   ./scripts/check_install.sh            # workspace: .ws_install (git-ignored), made anew
+#   ./scripts/check_install.sh          # a fresh workspace, .ws_install (git-ignored), made anew
+#   ./scripts/check_install.sh --reuse  # the install step of scripts/test.sh's built workspace
+#                                       # (what CI runs: on a fresh clone that one is fresh too)
 #
-# The workspace sits beside .ws at the same depth, so ccache's relative paths match and a build
-# that scripts/test.sh has made already is mostly cache hits.
-#
-# It also checks what the install space must hold and must not: the headers, the libraries, every
-# node and tool, and no datasets/generated.
+# .ws_install sits beside .ws at the same depth, so ccache's relative paths match and a tree
+# that .ws has built already is mostly cache hits.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 sign_hand_install_deps
 
-ws="$SIGN_HAND_ROOT/.ws_install"
-rm -rf "$ws"
-mkdir -p "$ws/src"
-SIGN_HAND_WS="$ws" sign_hand_link_sources
-sign_hand_log "catkin_make install in $ws"
 start=$(date +%s)
-(cd "$ws" && catkin_make install -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 \
-    -DCATKIN_ENABLE_TESTING=OFF -j"$(nproc)" > "$ws/build.log" 2>&1) || {
-  tail -n 60 "$ws/build.log"
-  sign_hand_log "install build failed; full log: $ws/build.log"
+if [ "${1:-}" = "--reuse" ]; then
+  ws="$SIGN_HAND_WS"
+  cmake_args=()
+else
+  ws="$SIGN_HAND_ROOT/.ws_install"
+  rm -rf "$ws"
+  mkdir -p "$ws/src"
+  SIGN_HAND_WS="$ws" sign_hand_link_sources
+  cmake_args=(-DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=OFF)
+fi
+rm -rf "$ws/install"
+sign_hand_log "catkin_make install in $ws"
+(cd "$ws" && catkin_make install "${cmake_args[@]}" -j"$(nproc)" > "$ws/install.log" 2>&1) || {
+  tail -n 60 "$ws/install.log"
+  sign_hand_log "install build failed; full log: $ws/install.log"
   exit 1
 }
 sign_hand_log "built and installed in $(( $(date +%s) - start )) s"
@@ -52,7 +58,7 @@ check "no datasets/generated" test ! -e "$inst/share/sign_hand/datasets/generate
 
 # A shell that knows only the install space: a fresh environment, then install/setup.bash.
 port=$((20000 + RANDOM % 20000))
-summary="$ws/replay.summary"
+summary="$ws/install_replay.summary"
 sign_hand_log "roslaunch sign_hand replay.launch from the install space (master port $port)"
 env -i HOME="$HOME" PATH=/usr/bin:/bin LANG=C.UTF-8 ROS_HOME="$ws/ros_home" \
     ROS_MASTER_URI="http://localhost:$port" bash -c '
@@ -62,12 +68,12 @@ env -i HOME="$HOME" PATH=/usr/bin:/bin LANG=C.UTF-8 ROS_HOME="$ws/ros_home" \
   case "$pkg" in "$1"/*) ;; *) echo "rospack finds sign_hand at $pkg, not in $1"; exit 1;; esac
   echo "  ok: rospack find sign_hand = $pkg"
   timeout 300 roslaunch -p "$2" sign_hand replay.launch summary_file:="$3" > "$4" 2>&1
-' _ "$inst" "$port" "$summary" "$ws/replay.log" || { tail -n 30 "$ws/replay.log"; fail=1; }
+' _ "$inst" "$port" "$summary" "$ws/install_replay.log" || { tail -n 30 "$ws/install_replay.log"; fail=1; }
 if [ -s "$summary" ]; then
   echo "  ok: the demo ran; its summary:"
   sed 's/^/    /' "$summary"
 else
-  echo "  MISSING: the demo's summary ($summary); log: $ws/replay.log"
+  echo "  MISSING: the demo's summary ($summary); log: $ws/install_replay.log"
   fail=1
 fi
 if [ "$fail" -ne 0 ]; then

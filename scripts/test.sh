@@ -26,4 +26,15 @@ if [ -z "$ran" ] || [ "$ran" -eq 0 ]; then
   sign_hand_log "no tests ran: treating as failure"
   exit 1
 fi
+# The install space of the workspace just built (a fresh one on CI's fresh clone): headers,
+# nodes, tools, data, and the demo run from install/setup.bash alone (about a minute).
+"$SIGN_HAND_ROOT/scripts/check_install.sh" --reuse || {
+  sign_hand_log "install space check FAILED"
+  exit 1
+}
+# The Debian 11 / GCC 10 portability build takes longer than CI should (a root of its own and a
+# second full build, README "ROS Noetic lab PC"); asked for, it runs here too.
+if [ "${SIGN_HAND_CHECK_DEBIAN11:-0}" = 1 ]; then
+  "$SIGN_HAND_ROOT/scripts/check_debian11.sh" || { sign_hand_log "Debian 11 check FAILED"; exit 1; }
+fi
 sign_hand_log "all $ran tests passed"
