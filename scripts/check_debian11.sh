@@ -74,7 +74,11 @@ echo "built: $(grep -c 'Built target' build.log) targets"
 rm -rf build/test_results
 catkin_make run_tests_sign_hand_gtest -j1 > test.log 2>&1 || true
 grep -E '^\[ *FAILED *\]' test.log || true
-catkin_test_results build/test_results | tail -n 3
+results=$(catkin_test_results build/test_results) && rc=0 || rc=$?
+echo "$results" | tail -n 3
+ran=$(echo "$results" | sed -n 's/^Summary: \([0-9]*\) tests.*/\1/p')
+[ "${ran:-0}" -gt 0 ] || { echo "no gtest ran"; exit 1; }
+exit "$rc"
 INNER
 
 log "building the package with catkin_make (-j$JOBS) and running the core gtests"
@@ -84,5 +88,5 @@ unshare --mount --fork sh -c "mount -t proc proc '$ROOTFS/proc' && exec chroot '
   /usr/bin/env -i PATH=/usr/bin:/bin HOME=/root LANG=C.UTF-8 JOBS=$JOBS bash /ws/run.sh"
 rc=$?
 set -e
-log "done in $(( $(date +%s) - start )) s (root $((made - start)) s), exit $rc"
+log "done in $(( $(date +%s) - start )) s (root $((made - start)) s), exit $rc; logs: $ws/build.log, $ws/test.log"
 exit $rc
