@@ -1,10 +1,9 @@
 # Offline tools: one executable per tools/<name>.cpp, named <name> (rosrun sign_hand <name>),
 # over the libraries it needs and never roscpp. The ROS helpers are in ros/.
+# Target sign_hand_<name> (sign_hand_add_executable).
 function(sign_hand_add_tool name)
-  add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
-  target_link_libraries(${name} ${ARGN})
-  sign_hand_warnings(${name})
-  install(TARGETS ${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  sign_hand_add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
+  target_link_libraries(sign_hand_${name} ${ARGN})
 endfunction()
 
 sign_hand_add_tool(bench_dtw sign_hand_sim)
@@ -22,7 +21,7 @@ sign_hand_add_tool(train_gestures sign_hand_eval)
 file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src ${TOOL_SOURCES})
   get_filename_component(name ${src} NAME_WE)
-  if(NOT TARGET ${name})
+  if(NOT TARGET sign_hand_${name})
     message(FATAL_ERROR "tools/${name}.cpp: add sign_hand_add_tool(${name} <libraries>) to tools/CMakeLists.txt")
   endif()
 endforeach()
