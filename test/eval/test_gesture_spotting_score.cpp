@@ -3,7 +3,6 @@
 
 #include "sign_hand/eval/gesture_spotting_score.h"
 
-using namespace sign_hand::core;
 using namespace sign_hand::eval;
 
 TEST(GestureSpottingScore, CountsCorrectWrongMissedFalseAlarmsAndDuplicates) {

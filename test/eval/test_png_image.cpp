@@ -9,7 +9,6 @@
 #include "sign_hand/eval/bitmap_font.h"
 #include "sign_hand/eval/png_image.h"
 
-using namespace sign_hand::core;
 using namespace sign_hand::eval;
 
 namespace {

@@ -2,7 +2,6 @@
 
 #include "sign_hand/eval/session_score.h"
 
-using namespace sign_hand::core;
 using namespace sign_hand::eval;
 
 TEST(SessionScore, CountsEachOutcome) {
