@@ -67,12 +67,13 @@ git -C "$SIGN_HAND_ROOT" ls-files -z --cached --others --exclude-standard \
 cat > "$ws/run.sh" <<'INNER'
 set -e
 cd /ws
-catkin_make -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -j"$JOBS" > build.log 2>&1 \
-  || { tail -n 60 build.log; echo "BUILD FAILED"; exit 1; }
-catkin_make tests -j"$JOBS" >> build.log 2>&1 || { tail -n 60 build.log; echo "TEST BUILD FAILED"; exit 1; }
+# One invocation for the package and its tests: a second catkin_make here (catkin 0.8.9,
+# CMake 3.18) reconfigures and recompiles the whole library.
+catkin_make all tests -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -j"$JOBS" \
+  > build.log 2>&1 || { tail -n 60 build.log; echo "BUILD FAILED"; exit 1; }
 echo "built: $(grep -c 'Built target' build.log) targets"
 rm -rf build/test_results
-catkin_make run_tests_sign_hand_gtest -j1 > test.log 2>&1 || true
+make -C build run_tests_sign_hand_gtest -j1 > test.log 2>&1 || true
 grep -E '^\[ *FAILED *\]' test.log || true
 results=$(catkin_test_results build/test_results) && rc=0 || rc=$?
 echo "$results" | tail -n 3
