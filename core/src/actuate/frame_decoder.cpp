@@ -1,59 +1,50 @@
 #include "sign_hand/actuate/frame_decoder.h"
 
-#include <algorithm>
-
-#include "sign_hand/actuate/crc16.h"
-
 namespace sign_hand::core {
+namespace {
+
+// Turns the portable decoder's callbacks into DecodeEvents.
+class EventCollector : public FrameSink {
+ public:
+  explicit EventCollector(std::vector<DecodeEvent>& events) : events_(events) {}
+  void onFrame(const FrameView& frame) override {
+    DecodeEvent e;
+    e.kind = DecodeEvent::Kind::kFrame;
+    e.frame.seq = frame.seq;
+    e.frame.type = frame.type;
+    e.frame.payload.assign(frame.payload, frame.payload + frame.length);
+    events_.push_back(std::move(e));
+  }
+  void onBadFrame(DecodeError error, std::uint8_t seq, std::uint8_t type) override {
+    DecodeEvent e;
+    e.kind = error == DecodeError::kBadCrc ? DecodeEvent::Kind::kBadCrc
+                                           : DecodeEvent::Kind::kBadLength;
+    e.frame.seq = seq;
+    e.frame.type = type;
+    events_.push_back(std::move(e));
+  }
+
+ private:
+  std::vector<DecodeEvent>& events_;
+};
+
+}  // namespace
 
 std::vector<DecodeEvent> FrameDecoder::feed(const std::uint8_t* data, std::size_t size) {
-  buffer_.insert(buffer_.end(), data, data + size);
   std::vector<DecodeEvent> events;
-  std::size_t pos = 0;  // start of the unexamined bytes; erased once at the end
-  while (true) {
-    // Hunt for the sync pair. A lone trailing 0xA5 is kept: its partner may be in the next read.
-    std::size_t sync = pos;
-    while (sync < buffer_.size() && !(buffer_[sync] == kSync0 &&
-                                      (sync + 1 == buffer_.size() || buffer_[sync + 1] == kSync1)))
-      ++sync;
-    stats_.garbage_bytes += sync - pos;
-    pos = sync;
-    if (buffer_.size() - pos < kHeaderSize) break;
-
-    const std::uint8_t length = buffer_[pos + 4];
-    DecodeEvent event;
-    event.frame.seq = buffer_[pos + 2];
-    event.frame.type = buffer_[pos + 3];
-    if (length > kMaxPayload) {
-      // Cannot be a frame: drop this sync byte and look again from the next one.
-      ++stats_.bad_length;
-      event.kind = DecodeEvent::Kind::kBadLength;
-      events.push_back(std::move(event));
-      ++pos;
-      continue;
-    }
-    const std::size_t total = kHeaderSize + length + kCrcSize;
-    if (buffer_.size() - pos < total) break;  // wait for the rest
-
-    const std::uint16_t expected = crc16Ccitt(buffer_.data() + pos + 2, kHeaderSize - 2 + length);
-    const std::uint16_t received = static_cast<std::uint16_t>(
-        (buffer_[pos + kHeaderSize + length] << 8) | buffer_[pos + kHeaderSize + length + 1]);
-    if (expected != received) {
-      ++stats_.bad_crc;
-      event.kind = DecodeEvent::Kind::kBadCrc;
-      events.push_back(std::move(event));
-      ++pos;  // the real frame may start inside this candidate
-      continue;
-    }
-    ++stats_.frames;
-    event.kind = DecodeEvent::Kind::kFrame;
-    event.frame.payload.assign(buffer_.begin() + pos + kHeaderSize,
-                               buffer_.begin() + pos + kHeaderSize + length);
-    events.push_back(std::move(event));
-    pos += total;
-  }
-  buffer_.erase(buffer_.begin(), buffer_.begin() + pos);
+  EventCollector collector(events);
+  for (std::size_t i = 0; i < size; ++i) decoder_.feed(data[i], collector);
   return events;
+}
+
+DecoderStats FrameDecoder::stats() const {
+  const StreamStats& s = decoder_.stats();
+  DecoderStats out;
+  out.frames = s.frames;
+  out.bad_crc = s.bad_crc;
+  out.bad_length = s.bad_length;
+  out.garbage_bytes = s.garbage_bytes;
+  return out;
 }
 
 }  // namespace sign_hand::core

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "sign_hand/actuate/crc16.h"
 
 namespace sign_hand::core {
 namespace {
@@ -23,8 +22,12 @@ const char* messageTypeName(std::uint8_t type) {
     case MessageType::kSetWrist: return "set_wrist";
     case MessageType::kEnable: return "enable";
     case MessageType::kPing: return "ping";
+    case MessageType::kSetCalibration: return "set_calibration";
+    case MessageType::kSetLinkTimeout: return "set_link_timeout";
+    case MessageType::kGetStatus: return "get_status";
     case MessageType::kAck: return "ack";
     case MessageType::kNack: return "nack";
+    case MessageType::kStatus: return "status";
   }
   return "unknown";
 }
@@ -44,30 +47,12 @@ const char* jointGroupName(JointGroup group) {
   return group == JointGroup::kHand ? "hand" : "wrist";
 }
 
-int jointCount(JointGroup group) {
-  return group == JointGroup::kHand ? kHandJointCount : kWristJointCount;
-}
-
-MessageType setMessageType(JointGroup group) {
-  return group == JointGroup::kHand ? MessageType::kSetFingers : MessageType::kSetWrist;
-}
-
 std::vector<std::uint8_t> encodeFrame(const Frame& frame) {
   if (frame.payload.size() > kMaxPayload)
     throw std::length_error("servo frame payload of " + std::to_string(frame.payload.size()) +
                             " bytes exceeds " + std::to_string(kMaxPayload));
-  std::vector<std::uint8_t> out;
-  out.reserve(kHeaderSize + frame.payload.size() + kCrcSize);
-  out.push_back(kSync0);
-  out.push_back(kSync1);
-  out.push_back(frame.seq);
-  out.push_back(frame.type);
-  out.push_back(static_cast<std::uint8_t>(frame.payload.size()));
-  out.insert(out.end(), frame.payload.begin(), frame.payload.end());
-  // The CRC starts after the sync pair: the syncs are constant, so they add no protection.
-  const std::uint16_t crc = crc16Ccitt(out.data() + 2, out.size() - 2);
-  out.push_back(static_cast<std::uint8_t>(crc >> 8));
-  out.push_back(static_cast<std::uint8_t>(crc & 0xFF));
+  std::vector<std::uint8_t> out(kHeaderSize + frame.payload.size() + kCrcSize);
+  encodeFrameInto(frame.seq, frame.type, frame.payload.data(), frame.payload.size(), out.data());
   return out;
 }
 
@@ -109,14 +94,29 @@ Frame makeNack(std::uint8_t seq, std::uint8_t rejected_seq, NackError error) {
                {rejected_seq, static_cast<std::uint8_t>(error)}};
 }
 
-int expectedPayloadSize(std::uint8_t type) {
-  switch (static_cast<MessageType>(type)) {
-    case MessageType::kSetFingers: return 2 * kHandJointCount;
-    case MessageType::kSetWrist: return 2 * kWristJointCount;
-    case MessageType::kEnable: return 1;
-    case MessageType::kPing: return 0;
-    default: return -1;
-  }
+Frame makeSetCalibration(std::uint8_t seq, std::uint8_t channel, const ChannelCalibration& cal) {
+  Frame f{seq, static_cast<std::uint8_t>(MessageType::kSetCalibration),
+          std::vector<std::uint8_t>(kCalibrationPayload)};
+  writeCalibration(channel, cal, f.payload.data());
+  return f;
+}
+
+Frame makeSetLinkTimeout(std::uint8_t seq, std::uint16_t timeout_ms) {
+  Frame f{seq, static_cast<std::uint8_t>(MessageType::kSetLinkTimeout), {0, 0}};
+  writeU16(f.payload.data(), timeout_ms);
+  return f;
+}
+
+Frame makeGetStatus(std::uint8_t seq) {
+  return Frame{seq, static_cast<std::uint8_t>(MessageType::kGetStatus), {}};
+}
+
+bool parseStatus(const Frame& frame, StatusReport& status) {
+  if (static_cast<MessageType>(frame.type) != MessageType::kStatus ||
+      frame.payload.size() > kMaxPayload)
+    return false;
+  return parseStatus(frame.payload.data(), static_cast<std::uint8_t>(frame.payload.size()),
+                     status);
 }
 
 bool parseTargets(const Frame& frame, std::vector<std::uint16_t>& wire_targets) {

@@ -3,23 +3,23 @@
 #include <cstdio>
 
 namespace sign_hand::core {
-namespace {
 
-std::vector<double> restPosition(JointGroup group) {
-  // Fingers open (tendons slack), wrist at 0 deg.
-  return std::vector<double>(jointCount(group), group == JointGroup::kHand ? 1.0 : 0.5);
+ServoBoard::ServoBoard(JointGroup group) : group_(group), core_(group, *this) {
+  core_.reset(stored_, 0);
+  syncTargets();
 }
-
-}  // namespace
-
-ServoBoard::ServoBoard(JointGroup group) : group_(group), targets_(restPosition(group)) {}
 
 void ServoBoard::reset() {
   decoder_.reset();
-  targets_ = restPosition(group_);
-  enabled_ = false;
+  core_.reset(stored_, 0);
+  syncTargets();
   drop_next_ = 0;
   nack_next_ = 0;
+}
+
+void ServoBoard::syncTargets() {
+  targets_.resize(jointCount(group_));
+  for (std::size_t i = 0; i < targets_.size(); ++i) targets_[i] = fromWire(core_.targets()[i]);
 }
 
 ServoBoardStats ServoBoard::stats() const {
@@ -28,33 +28,36 @@ ServoBoardStats ServoBoard::stats() const {
   return s;
 }
 
+void ServoBoard::send(const std::uint8_t* bytes, std::size_t size) {
+  if (reply_) reply_->insert(reply_->end(), bytes, bytes + size);
+}
+
 std::vector<std::uint8_t> ServoBoard::receive(const std::uint8_t* data, std::size_t size,
-                                              std::vector<BoardCommand>* accepted) {
+                                              std::vector<BoardCommand>* accepted,
+                                              std::uint32_t now_ms) {
   std::vector<std::uint8_t> reply;
-  for (const DecodeEvent& event : decoder_.feed(data, size)) {
-    switch (event.kind) {
-      case DecodeEvent::Kind::kFrame: handleFrame(event.frame, reply, accepted); break;
-      case DecodeEvent::Kind::kBadCrc:
-        ++stats_.bad_crc;
-        nack(event.frame, NackError::kBadCrc, reply);
-        break;
-      case DecodeEvent::Kind::kBadLength:
-        ++stats_.bad_length;
-        nack(event.frame, NackError::kBadLength, reply);
-        break;
-    }
-  }
+  reply_ = &reply;
+  accepted_ = accepted;
+  now_ms_ = now_ms;
+  for (std::size_t i = 0; i < size; ++i) decoder_.feed(data[i], *this);
+  reply_ = nullptr;
+  accepted_ = nullptr;
   return reply;
 }
 
-void ServoBoard::nack(const Frame& frame, NackError error, std::vector<std::uint8_t>& reply) {
-  ++stats_.nacked;
-  const std::vector<std::uint8_t> bytes = encodeFrame(makeNack(tx_seq_++, frame.seq, error));
-  reply.insert(reply.end(), bytes.begin(), bytes.end());
+void ServoBoard::tick(std::uint32_t now_ms) {
+  core_.tick(now_ms);
+  if (core_.safing()) core_.restReached();  // no servos here to wait for
+  syncTargets();
 }
 
-void ServoBoard::handleFrame(const Frame& frame, std::vector<std::uint8_t>& reply,
-                             std::vector<BoardCommand>* accepted) {
+void ServoBoard::onBadFrame(DecodeError error, std::uint8_t seq, std::uint8_t) {
+  ++stats_.nacked;
+  ++(error == DecodeError::kBadCrc ? stats_.bad_crc : stats_.bad_length);
+  core_.handleBadFrame(error, seq);
+}
+
+void ServoBoard::onFrame(const FrameView& frame) {
   if (drop_next_ > 0) {
     --drop_next_;
     ++stats_.dropped;
@@ -63,55 +66,31 @@ void ServoBoard::handleFrame(const Frame& frame, std::vector<std::uint8_t>& repl
   if (nack_next_ > 0) {
     --nack_next_;
     ++stats_.injected;
-    return nack(frame, nack_error_, reply);
+    ++stats_.nacked;
+    core_.nack(frame.seq, nack_error_);
+    return;
   }
-  const auto type = static_cast<MessageType>(frame.type);
-  // The hand board has no wrist servo and vice versa: the other set message is unknown here,
-  // which catches a node pointed at the wrong port on its first frame.
-  const bool known =
-      type == setMessageType(group_) || type == MessageType::kEnable || type == MessageType::kPing;
-  if (!known) {
-    ++stats_.unknown_type;
-    return nack(frame, NackError::kUnknownType, reply);
+  const FrameOutcome outcome = core_.handleFrame(frame, now_ms_);
+  if (!outcome.accepted) {
+    ++stats_.nacked;
+    switch (outcome.error) {
+      case NackError::kUnknownType: ++stats_.unknown_type; break;
+      case NackError::kBadLength: ++stats_.bad_length; break;
+      case NackError::kBadValue: ++stats_.bad_value; break;
+      case NackError::kDisabled: ++stats_.disabled; break;
+      case NackError::kBadCrc: ++stats_.bad_crc; break;
+    }
+    return;
   }
-  if (static_cast<int>(frame.payload.size()) != expectedPayloadSize(frame.type)) {
-    ++stats_.bad_length;
-    return nack(frame, NackError::kBadLength, reply);
-  }
+  syncTargets();
+  ++stats_.accepted;
+  if (!accepted_) return;
   BoardCommand command;
   command.seq = frame.seq;
-  command.type = type;
-  if (type == MessageType::kEnable) {
-    std::uint8_t value = 0;
-    parseEnable(frame, value);
-    if (value > 1) {
-      ++stats_.bad_value;
-      return nack(frame, NackError::kBadValue, reply);
-    }
-    enabled_ = value == 1;
-  } else if (type != MessageType::kPing) {
-    std::vector<std::uint16_t> wire;
-    parseTargets(frame, wire);
-    for (std::uint16_t v : wire)
-      if (v > kWireFullScale) {
-        ++stats_.bad_value;
-        return nack(frame, NackError::kBadValue, reply);
-      }
-    // Torque off means the servos must not move; refusing (rather than storing) keeps the
-    // PC's idea of "what the hand shows" honest, and the PC re-sends after enabling.
-    if (!enabled_) {
-      ++stats_.disabled;
-      return nack(frame, NackError::kDisabled, reply);
-    }
-    for (std::size_t i = 0; i < wire.size(); ++i) targets_[i] = fromWire(wire[i]);
-  }
+  command.type = static_cast<MessageType>(frame.type);
   command.targets = targets_;
-  command.enabled = enabled_;
-  ++stats_.accepted;
-  const std::vector<std::uint8_t> bytes =
-      encodeFrame(makeAck(tx_seq_++, frame.seq, enabled_ ? kFlagEnabled : 0));
-  reply.insert(reply.end(), bytes.begin(), bytes.end());
-  if (accepted) accepted->push_back(std::move(command));
+  command.enabled = core_.enabled();
+  accepted_->push_back(std::move(command));
 }
 
 std::string describeCommand(JointGroup group, const BoardCommand& command) {

@@ -7,12 +7,16 @@
 // whose length byte was corrupted upwards waits for bytes that never belong to it; the next
 // frame (or the sender's retransmission) completes it, its CRC fails, and the rescan recovers
 // the real frame: no timer is needed to heal.
+//
+// The decoding itself is the portable StreamDecoder (board_protocol.h) that the firmware runs;
+// this class only collects its events into frames with vectors for the host.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
+#include "sign_hand/actuate/board_protocol.h"
 #include "sign_hand/actuate/serial_protocol.h"
 
 namespace sign_hand::core {
@@ -41,13 +45,12 @@ class FrameDecoder {
     return feed(data.data(), data.size());
   }
   // Forgets buffered bytes (after a reconnect: they belong to the old session).
-  void reset() { buffer_.clear(); }
-  std::size_t buffered() const { return buffer_.size(); }
-  const DecoderStats& stats() const { return stats_; }
+  void reset() { decoder_.reset(); }
+  std::size_t buffered() const { return decoder_.buffered(); }
+  DecoderStats stats() const;
 
  private:
-  std::vector<std::uint8_t> buffer_;
-  DecoderStats stats_;
+  StreamDecoder decoder_;
 };
 
 }  // namespace sign_hand::core

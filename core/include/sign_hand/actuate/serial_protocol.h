@@ -19,47 +19,15 @@
 #include <string>
 #include <vector>
 
+#include "sign_hand/actuate/board_protocol.h"
+
 namespace sign_hand::core {
 
-constexpr std::uint8_t kSync0 = 0xA5;
-constexpr std::uint8_t kSync1 = 0x5A;
-constexpr std::size_t kHeaderSize = 5;  // sync, sync, seq, type, length
-constexpr std::size_t kCrcSize = 2;
-constexpr std::size_t kMaxPayload = 32;
-constexpr std::size_t kMaxFrameSize = kHeaderSize + kMaxPayload + kCrcSize;
-constexpr std::uint16_t kWireFullScale = 10000;
-constexpr int kHandJointCount = 5;   // thumb, index, middle, ring, pinky
-constexpr int kWristJointCount = 1;  // roll about the forearm axis
-
-enum class MessageType : std::uint8_t {
-  // PC -> board
-  kSetFingers = 0x01,  // payload: 5 x uint16 targets, thumb..pinky
-  kSetWrist = 0x02,    // payload: 1 x uint16 target
-  kEnable = 0x03,      // payload: uint8 0 = torque off, 1 = torque on
-  kPing = 0x04,        // payload: none; a heartbeat the board must acknowledge
-  // board -> PC
-  kAck = 0x81,   // payload: uint8 acknowledged seq, uint8 BoardFlags
-  kNack = 0x82,  // payload: uint8 rejected seq, uint8 NackError
-};
+// Constants, message types, flags, NACK codes, JointGroup, jointCount(), setMessageType() and
+// expectedPayloadSize() are the portable code's (board_protocol.h), shared with the firmware.
 const char* messageTypeName(std::uint8_t type);  // "set_fingers", ..., "unknown"
-
-// Bits of the ACK's status byte: the board's state after applying the frame.
-enum BoardFlags : std::uint8_t { kFlagEnabled = 0x01 };
-
-enum class NackError : std::uint8_t {
-  kBadCrc = 0x01,       // CRC mismatch (the seq echoed may itself be corrupt)
-  kBadLength = 0x02,    // length byte over kMaxPayload, or wrong for the type
-  kUnknownType = 0x03,  // type this board does not implement (e.g. set_wrist to the hand board)
-  kDisabled = 0x04,     // a set command while torque is off; the target is not stored
-  kBadValue = 0x05,     // a target above kWireFullScale or an enable byte other than 0/1
-};
 const char* nackErrorName(std::uint8_t code);
-
-// Which actuator a node / board drives; decides the set message and the number of targets.
-enum class JointGroup : std::uint8_t { kHand, kWrist };
 const char* jointGroupName(JointGroup group);  // "hand" / "wrist"
-int jointCount(JointGroup group);
-MessageType setMessageType(JointGroup group);
 
 struct Frame {
   std::uint8_t seq = 0;
@@ -80,6 +48,11 @@ double fromWire(std::uint16_t value);
 Frame makeSetTargets(std::uint8_t seq, JointGroup group, const std::vector<double>& targets);
 Frame makeEnable(std::uint8_t seq, bool enabled);
 Frame makePing(std::uint8_t seq);
+// Calibration of one channel, stored by the board in EEPROM (survives a reset).
+Frame makeSetCalibration(std::uint8_t seq, std::uint8_t channel, const ChannelCalibration& cal);
+// Link timeout in ms (0: never), stored in EEPROM.
+Frame makeSetLinkTimeout(std::uint8_t seq, std::uint16_t timeout_ms);
+Frame makeGetStatus(std::uint8_t seq);
 // Builders for board -> PC frames.
 Frame makeAck(std::uint8_t seq, std::uint8_t acked_seq, std::uint8_t flags);
 Frame makeNack(std::uint8_t seq, std::uint8_t rejected_seq, NackError error);
@@ -95,9 +68,7 @@ struct Reply {
 };
 bool parseReply(const Frame& frame, Reply& reply);
 
-// Number of payload bytes a PC -> board type must carry, or -1 for types the board does not
-// accept.
-int expectedPayloadSize(std::uint8_t type);
+bool parseStatus(const Frame& frame, StatusReport& status);  // a kStatus frame
 
 // "A5 5A 07 01 ..." for logs and docs.
 std::string toHex(const std::vector<std::uint8_t>& bytes);
