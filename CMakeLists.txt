@@ -7,6 +7,7 @@ project(sign_hand)
 #   ros/         the thin ROS glue every node shares (message <-> core conversions)
 #   *_node/      one roscpp node each, a short main over core/
 #   tools/       one executable per file: train, simulate, servo emulator, benchmarks, ...
+#   firmware/    the servo boards' AVR firmware, and its simavr harness (node, tests, bench)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -30,6 +31,7 @@ add_message_files(FILES
   Prediction.msg
   MotorCommand.msg
   GroundTruth.msg
+  ServoPulses.msg
 )
 generate_messages(DEPENDENCIES std_msgs)
 
@@ -58,6 +60,8 @@ add_subdirectory(hand_motor_node)
 add_subdirectory(wrist_motor_node)
 add_subdirectory(recorder_node)
 add_subdirectory(tools)
+# The servo boards' firmware (avr-gcc) and its simavr firmware-in-the-loop harness and tests.
+add_subdirectory(firmware)
 
 if(CATKIN_ENABLE_TESTING)
   add_subdirectory(test)

@@ -7,6 +7,7 @@ extern "C" {
 #include "avr_ioport.h"
 #include "avr_uart.h"
 #include "sim_avr.h"
+#include "sim_cycle_timers.h"
 #include "sim_elf.h"
 #include "sim_interrupts.h"
 #include "sim_irq.h"
@@ -18,6 +19,11 @@ namespace {
 constexpr std::uint8_t kUsartRxVector = 18;  // ATmega328P USART_RX_vect
 
 // simavr's sleep hook carries no user pointer: find the board by its core.
+// A cycle timer that does nothing: it only stops a sleeping core from skipping past the end of
+// run(), so that bytes written afterwards arrive at the cycle they were written, not at the
+// next firmware interrupt.
+avr_cycle_count_t wakeUp(avr_t*, avr_cycle_count_t, void*) { return 0; }
+
 std::mutex g_boards_mutex;
 std::map<avr_t*, AvrBoard*> g_boards;
 
@@ -81,6 +87,7 @@ std::uint64_t AvrBoard::cycle() const { return avr_ ? avr_->cycle : 0; }
 bool AvrBoard::run(std::uint64_t cycles) {
   if (!avr_) return false;
   const std::uint64_t until = avr_->cycle + cycles;
+  avr_cycle_timer_register(avr_, cycles, &wakeUp, this);
   while (avr_->cycle < until) {
     feedUart();
     const int state = avr_run(avr_);

@@ -47,16 +47,26 @@ class FirmwareIo : public BoardIo {
 FirmwareIo g_io;
 BoardCore g_board(fw::kGroup, g_io);
 ServoOutput g_output(fw::kChannels, fw::kTicksPerUs);
+ServoOutput g_before_step(fw::kChannels, fw::kTicksPerUs);  // g_output before the last step
 
-void publishPulses() {
+// Hands the output to the pulse generator; `immediate`: only if the next frame has not started.
+bool publishPulses(const ServoOutput& output, bool immediate) {
   uint16_t ticks[fw::kChannels];
   const bool driving = g_board.driving();
-  for (uint8_t c = 0; c < fw::kChannels; ++c) {
-    ticks[c] = g_output.ticks(c);
-    // Status reports 0.25 us units; 0 = not driven.
+  for (uint8_t c = 0; c < fw::kChannels; ++c) ticks[c] = output.ticks(c);
+  const uint8_t mask = driving ? fw::kServoMask : 0;
+  if (immediate ? !fw::pwmSetBeforeNextFrame(ticks, mask) : (fw::pwmSet(ticks, mask), false))
+    return false;
+  // Status reports 0.25 us units; 0 = not driven.
+  for (uint8_t c = 0; c < fw::kChannels; ++c)
     g_board.pulse_qus[c] = driving ? static_cast<uint16_t>(ticks[c] * (4 / fw::kTicksPerUs)) : 0;
-  }
-  fw::pwmSet(ticks, driving ? fw::kServoMask : 0);
+  return true;
+}
+
+bool sameTargets(const uint16_t* a, const uint16_t* b) {
+  for (uint8_t c = 0; c < fw::kChannels; ++c)
+    if (a[c] != b[c]) return false;
+  return true;
 }
 
 }  // namespace
@@ -67,7 +77,8 @@ int main() {
   g_output.jumpTo(g_board.settings(), g_board.targets());
   fw::uartInit(fw::kBaudRate);
   fw::pwmInit();
-  publishPulses();
+  g_before_step = g_output;
+  publishPulses(g_output, false);
   // 250 ms: well above the longest legitimate stall (a calibration write, about 25 ms of
   // EEPROM programming) and short enough that a hung board lets go of its servos quickly.
   wdt_enable(WDTO_250MS);
@@ -79,7 +90,17 @@ int main() {
   bool rest_driven = false;
   while (true) {
     wdt_reset();
+    uint16_t before[fw::kChannels];
+    for (uint8_t c = 0; c < fw::kChannels; ++c) before[c] = g_board.targets()[c];
+    const bool was_driving = g_board.driving();
     while (fw::uartAvailable()) g_board.receive(fw::uartRead(), now_ms);
+    if (!sameTargets(before, g_board.targets()) || was_driving != g_board.driving()) {
+      // A new command between two frames: redo the coming frame's slew step from where the last
+      // frame was, so the command shows in the next frame rather than the one after.
+      ServoOutput redo = g_before_step;
+      redo.step(g_board.settings(), g_board.targets());
+      if (publishPulses(redo, true)) g_output = redo;
+    }
     const uint8_t frames = fw::pwmFrameCount();
     if (frames != frames_seen) {
       // One or more 20 ms servo frames ended: the clock, the link timeout, the slew step.
@@ -88,12 +109,13 @@ int main() {
       now_ms += 20UL * elapsed;
       g_board.tick(now_ms);
       bool settled = true;
+      g_before_step = g_output;
       for (uint8_t i = 0; i < elapsed; ++i) settled = g_output.step(g_board.settings(), g_board.targets());
       // After a link loss, torque goes off once the rest pulse has been driven for a frame.
       if (g_board.safing() && settled && rest_driven) g_board.restReached();
       rest_driven = g_board.safing() && settled;
       g_board.rx_overruns = fw::uartOverruns();
-      publishPulses();
+      publishPulses(g_output, false);
     }
     // Sleep until the next interrupt (a byte, or the servo timer) unless work arrived meanwhile.
     cli();

@@ -19,6 +19,7 @@ volatile uint16_t g_width[kChannels];  // next frame's widths, from pwmSet()
 volatile uint8_t g_mask = 0;
 volatile uint8_t g_frames = 0;
 volatile uint16_t g_late = 0;
+volatile uint8_t g_starts = 0;  // frame starts; == g_frames between a frame's end and the next start
 
 // ISR-only state.
 uint16_t s_width[kChannels];
@@ -55,6 +56,15 @@ void pwmSet(const uint16_t* ticks, uint8_t drive_mask) {
   }
 }
 
+bool pwmSetBeforeNextFrame(const uint16_t* ticks, uint8_t drive_mask) {
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+    if (g_starts != g_frames) return false;
+    for (uint8_t c = 0; c < kChannels; ++c) g_width[c] = ticks[c];
+    g_mask = drive_mask;
+  }
+  return true;
+}
+
 uint8_t pwmFrameCount() { return g_frames; }
 
 uint16_t pwmLateEdges() {
@@ -68,6 +78,7 @@ ISR(TIMER1_COMPA_vect) {
   if (event == 0) {  // frame start: take the widths handed over since the last frame
     for (uint8_t c = 0; c < kChannels; ++c) s_width[c] = g_width[c];
     s_mask = g_mask;
+    ++g_starts;
   }
   const uint8_t port = event < kChannels ? static_cast<uint8_t>(s_mask & (1u << event)) : 0;
   if (TIFR1 & _BV(OCF1B)) ++g_late;

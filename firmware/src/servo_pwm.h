@@ -11,6 +11,10 @@ void pwmInit();
 // New widths (timer ticks) and driven-channel mask, taken at the next frame start. Call right
 // after frameCount() changed: the last pulse has just ended, so no edge is near.
 void pwmSet(const uint16_t* ticks, uint8_t drive_mask);
+// The same, but only if the next frame has not started yet (the ISR takes the widths at a frame's
+// start): a new command then shows in the very next frame instead of one later. False when the
+// frame had already started; nothing is changed then.
+bool pwmSetBeforeNextFrame(const uint16_t* ticks, uint8_t drive_mask);
 // Incremented when a frame's last pulse has ended (every 20 ms).
 uint8_t pwmFrameCount();
 // Edges the ISR reached after their time (another interrupt held it off longer than the early

@@ -18,9 +18,11 @@ volatile uint16_t g_overruns = 0;
 void uartInit(uint32_t baud) {
   // Double speed: 115200 baud is 2.1 % off at 16 MHz with U2X, 3.5 % without.
   const uint16_t ubrr = static_cast<uint16_t>((F_CPU / 4 / baud - 1) / 2);
+  // U2X before the divisor: the chip does not care, but simavr derives its line timing when the
+  // divisor is written, from the U2X bit at that moment.
+  UCSR0A = _BV(U2X0);
   UBRR0H = static_cast<uint8_t>(ubrr >> 8);
   UBRR0L = static_cast<uint8_t>(ubrr);
-  UCSR0A = _BV(U2X0);
   UCSR0C = _BV(UCSZ01) | _BV(UCSZ00);  // 8N1
   UCSR0B = _BV(RXEN0) | _BV(TXEN0) | _BV(RXCIE0);
 }
