@@ -10,25 +10,26 @@ if(NOT SIGN_HAND_AVR_GXX)
 endif()
 # Always run make (it knows the dependencies); it prints the memory report when it links.
 add_custom_target(sign_hand_firmware ALL
-  COMMAND ${SIGN_HAND_MAKE} --no-print-directory -C ${CMAKE_CURRENT_SOURCE_DIR}
+  COMMAND ${CMAKE_COMMAND} -E env MAKEFLAGS= ${SIGN_HAND_MAKE} --no-print-directory -C ${CMAKE_CURRENT_SOURCE_DIR}
           BUILD=${SIGN_HAND_FIRMWARE_DIR}
   COMMENT "firmware: ${SIGN_HAND_FIRMWARE_DIR}/sign_hand_{hand,wrist}.hex"
   VERBATIM)
 install(FILES ${SIGN_HAND_FIRMWARE_DIR}/sign_hand_hand.hex ${SIGN_HAND_FIRMWARE_DIR}/sign_hand_wrist.hex
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/firmware OPTIONAL)
 
-find_package(PkgConfig)
-if(PkgConfig_FOUND)
-  pkg_check_modules(SIMAVR IMPORTED_TARGET simavr)
-endif()
-if(NOT SIMAVR_FOUND)
+# Found directly rather than through simavr.pc, which requires libelf.pc (libelf-dev) only for
+# static linking.
+find_path(SIMAVR_INCLUDE_DIR sim_avr.h PATH_SUFFIXES simavr)
+find_library(SIMAVR_LIBRARY simavr)
+if(NOT SIMAVR_INCLUDE_DIR OR NOT SIMAVR_LIBRARY)
   message(STATUS "sign_hand: simavr not found (Debian simavr, libsimavr-dev): no firmware-in-the-loop tests")
   return()
 endif()
 
 add_library(sign_hand_firmware_sim STATIC sim/avr_board.cpp sim/pty_bridge.cpp)
 target_include_directories(sign_hand_firmware_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sim)
-target_link_libraries(sign_hand_firmware_sim PUBLIC PkgConfig::SIMAVR sign_hand_core)
+target_include_directories(sign_hand_firmware_sim SYSTEM PRIVATE ${SIMAVR_INCLUDE_DIR})
+target_link_libraries(sign_hand_firmware_sim PUBLIC ${SIMAVR_LIBRARY} sign_hand_core)
 target_compile_definitions(sign_hand_firmware_sim PUBLIC
   SIGN_HAND_FIRMWARE_DIR="${SIGN_HAND_FIRMWARE_DIR}")
 set_target_properties(sign_hand_firmware_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)

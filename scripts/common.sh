@@ -6,12 +6,14 @@ SIGN_HAND_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # The workspace lives beside the sources but is git-ignored (.gitignore: /.ws/).
 SIGN_HAND_WS="${SIGN_HAND_WS:-$SIGN_HAND_ROOT/.ws}"
 
-# Debian 12's ROS 1 (Noetic-era) packages and the libraries the core uses.
+# Debian 12's ROS 1 (Noetic-era) packages and the libraries the core uses; gcc-avr/avr-libc
+# build the servo boards' firmware, simavr/libsimavr-dev run it in the firmware-in-the-loop tests.
 SIGN_HAND_DEBS=(
   ros-core-dev catkin python3-rostest python3-rosbag librosbag-dev rosbash
   libstd-msgs-dev ros-message-generation ros-message-runtime python3-roslaunch
   libsvm-dev liburdfdom-dev libeigen3-dev libgtest-dev socat g++ cmake
   libsensor-msgs-dev ros-robot-state-publisher libtf2-msgs-dev
+  gcc-avr avr-libc make simavr libsimavr-dev
 )
 
 # pyenv's python3 shadows the system one, which is the one with the ROS Python modules.

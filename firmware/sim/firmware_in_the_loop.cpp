@@ -197,7 +197,8 @@ TEST(FirmwareInTheLoop, PosturesOnThePinsAndFaults) {
   ASSERT_GE(released, 0) << "the wrist was still driven " << link_timeout + 2.0 << " s after the cut";
   const double slew_s = 500.0 / 2000.0;  // 2000 -> 1500 us at the default 2000 us/s
   EXPECT_LT(released, link_timeout + slew_s + 0.3);
-  EXPECT_GT(released, link_timeout - 0.3);
+  // The board counts from the last frame it got, up to one heartbeat (1 s) before the cut.
+  EXPECT_GT(released, link_timeout - 1.2);
   float last_driven = 0;
   for (std::size_t k = first; k < g.wrist_pulses.size(); ++k)
     if (g.wrist_pulses[k].driven[0]) last_driven = g.wrist_pulses[k].width_us[0];
