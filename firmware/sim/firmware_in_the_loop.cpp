@@ -36,6 +36,12 @@ struct Observed {
 };
 Observed g;
 
+void onHandWritten(const sign_hand::MotorCommand& m) { g.hand_written.push_back(m); }
+void onWristWritten(const sign_hand::MotorCommand& m) { g.wrist_written.push_back(m); }
+void onHandPulses(const sign_hand::ServoPulses& m) { g.hand_pulses.push_back(m); }
+void onWristPulses(const sign_hand::ServoPulses& m) { g.wrist_pulses.push_back(m); }
+void onDone(const std_msgs::Bool& m) { g.done = g.done || m.data; }
+
 double expectedUs(double target) { return 1000.0 + 1000.0 * target; }
 
 std::map<std::string, std::vector<double>> poseTable(const std::string& param) {
@@ -125,16 +131,11 @@ TEST(FirmwareInTheLoop, PosturesOnThePinsAndFaults) {
   const double timeout = pnh.param("timeout", 120.0);
   const double link_timeout = pnh.param("link_timeout", 3.0);
   std::vector<ros::Subscriber> subs;
-  subs.push_back(nh.subscribe<sign_hand::MotorCommand>("/hand_motor_node/commands_written", 500,
-      [](const sign_hand::MotorCommandConstPtr& m) { g.hand_written.push_back(*m); }));
-  subs.push_back(nh.subscribe<sign_hand::MotorCommand>("/wrist_motor_node/commands_written", 500,
-      [](const sign_hand::MotorCommandConstPtr& m) { g.wrist_written.push_back(*m); }));
-  subs.push_back(nh.subscribe<sign_hand::ServoPulses>("/hand_board/pulses", 10000,
-      [](const sign_hand::ServoPulsesConstPtr& m) { g.hand_pulses.push_back(*m); }));
-  subs.push_back(nh.subscribe<sign_hand::ServoPulses>("/wrist_board/pulses", 10000,
-      [](const sign_hand::ServoPulsesConstPtr& m) { g.wrist_pulses.push_back(*m); }));
-  subs.push_back(nh.subscribe<std_msgs::Bool>("/leap_motion/replay_done", 1,
-      [](const std_msgs::BoolConstPtr& m) { g.done = g.done || m->data; }));
+  subs.push_back(nh.subscribe("/hand_motor_node/commands_written", 500, onHandWritten));
+  subs.push_back(nh.subscribe("/wrist_motor_node/commands_written", 500, onWristWritten));
+  subs.push_back(nh.subscribe("/hand_board/pulses", 10000, onHandPulses));
+  subs.push_back(nh.subscribe("/wrist_board/pulses", 10000, onWristPulses));
+  subs.push_back(nh.subscribe("/leap_motion/replay_done", 1, onDone));
   ros::Publisher hand_pub = nh.advertise<sign_hand::Prediction>("/position_hand", 1);
   ros::Publisher wrist_pub = nh.advertise<sign_hand::Prediction>("/position_wrist", 1);
   ros::Publisher garbage_pub = nh.advertise<std_msgs::UInt32>("/hand_board/inject_garbage", 1);
