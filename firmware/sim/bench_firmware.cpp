@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
       b.insert(b.end(), f.begin(), f.end());
       return b; }, 300, 9));
     ChannelCalibration cal;
-    printCycles("set_calibration (EEPROM write, 3.4 ms/byte)", handlingCycles(board, link, [&](int i) {
+    printCycles("set_calibration (+3.4 ms/changed byte on a chip)", handlingCycles(board, link, [&](int i) {
       cal.min_us = static_cast<std::uint16_t>(900 + i % 50);
       return encodeFrame(makeSetCalibration(seq++, static_cast<std::uint8_t>(i % 5), cal)); }, 20, 9));
   }
@@ -206,7 +206,7 @@ int main(int argc, char** argv) {
     const Summary a = summarise(sim_ms), b = summarise(last_ms);
     std::printf("  simulated time, n=%zu: first channel median %.2f ms, max %.2f ms; all five channels median %.2f ms, max %.2f ms\n",
                 sim_ms.size(), a.median, a.max, b.median, b.max);
-    std::printf("  (the frame itself takes 17 x 86.8 us = 1.48 ms on the wire; pulses repeat every 20 ms)\n");
+    std::printf("  (the frame takes 17 bytes x 93.5 us = 1.59 ms in simavr, which times 11 bits a byte; pulses repeat every 20 ms)\n");
   }
   {
     AvrBoard board;
