@@ -13,6 +13,7 @@ project(sign_hand)
 #              sign_hand_ros_motors  the motor nodes' ROS wiring          -> ros, actuate, roscpp
 #   *_node/    one roscpp node each, a short main over the libraries
 #   tools/     offline tools (no roscpp); tools/ros/ the ROS helpers
+#   firmware/  the servo boards' AVR firmware, and its simavr harness (node, tests, bench)
 # Release unless the user chose a build type (-DCMAKE_BUILD_TYPE=Debug, catkin build's profile):
 # a package-scope default, so other packages of a shared workspace are not affected.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -59,6 +60,7 @@ add_message_files(FILES
   Prediction.msg
   MotorCommand.msg
   GroundTruth.msg
+  ServoPulses.msg
 )
 generate_messages(DEPENDENCIES std_msgs)
 
@@ -115,6 +117,8 @@ add_subdirectory(hand_motor_node)
 add_subdirectory(wrist_motor_node)
 add_subdirectory(recorder_node)
 add_subdirectory(tools)
+# The servo boards' firmware (avr-gcc) and its simavr firmware-in-the-loop harness and tests.
+add_subdirectory(firmware)
 
 if(CATKIN_ENABLE_TESTING)
   add_subdirectory(test)

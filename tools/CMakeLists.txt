@@ -12,6 +12,8 @@ sign_hand_add_tool(bench_static sign_hand_core)
 sign_hand_add_tool(evaluate sign_hand_eval)
 sign_hand_add_tool(export_grt sign_hand_core)
 sign_hand_add_tool(score_sessions sign_hand_eval sign_hand_sim)
+# Reads and writes a servo board's calibration over its serial port.
+sign_hand_add_tool(servo_config sign_hand_actuate)
 # Writes bags: rosbag_storage and the message conversions, no roscpp.
 sign_hand_add_tool(simulate sign_hand_sim sign_hand_ros ${rosbag_storage_LIBRARIES})
 sign_hand_add_tool(train sign_hand_eval)
