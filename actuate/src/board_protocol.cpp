@@ -147,8 +147,11 @@ bool ServoOutput::step(const BoardSettings& settings, const uint16_t* wire) {
     if (cal.slew_us_per_s == 0) max_step = 0xFFFF;
     if (max_step == 0) max_step = 1;
     uint16_t& now = ticks_[c];
-    if (now < goal) now = static_cast<uint16_t>(goal - now > max_step ? now + max_step : goal);
-    else if (now > goal) now = static_cast<uint16_t>(now - goal > max_step ? now - max_step : goal);
+    // The differences are positive (uint16_t promotes to int): compare them unsigned.
+    if (now < goal)
+      now = static_cast<uint16_t>(static_cast<uint32_t>(goal - now) > max_step ? now + max_step : goal);
+    else if (now > goal)
+      now = static_cast<uint16_t>(static_cast<uint32_t>(now - goal) > max_step ? now - max_step : goal);
     if (now != goal) settled = false;
   }
   return settled;
