@@ -23,7 +23,7 @@ BULLSEYE_DEBS=(
   g++ cmake make catkin ros-core-dev ros-message-generation ros-message-runtime
   libroscpp-dev libroslib-dev librosbag-dev libstd-msgs-dev libsensor-msgs-dev libtf2-msgs-dev
   librostest-dev python3-rostest libsvm-dev liburdfdom-dev liburdfdom-headers-dev libeigen3-dev
-  libgtest-dev googletest
+  libgtest-dev googletest libyaml-cpp-dev zlib1g-dev ccache
 )
 
 if [ "$(id -u)" -ne 0 ]; then
@@ -69,6 +69,8 @@ set -e
 cd /ws
 # One invocation for the package and its tests: a second catkin_make here (catkin 0.8.9,
 # CMake 3.18) reconfigures and recompiles the whole library.
+# ccache: its cache lives in the cached root, so a second check rebuilds only what changed.
+export CCACHE_DIR=/var/cache/ccache CMAKE_CXX_COMPILER_LAUNCHER=ccache CMAKE_C_COMPILER_LAUNCHER=ccache
 catkin_make all tests -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -j"$JOBS" \
   > build.log 2>&1 || { tail -n 60 build.log; echo "BUILD FAILED"; exit 1; }
 echo "built: $(grep -c 'Built target' build.log) targets"
