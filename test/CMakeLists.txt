@@ -27,8 +27,9 @@ foreach(library core actuate sim eval ros)
 endforeach()
 
 # No library includes a header of a library above it (scripts/check_includes.sh).
+# (One quoted command: run_tests.py would take the script's --xml as its own option.)
 catkin_run_tests_target(include_layers check check_includes.xml
-  COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_includes.sh --xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/check_includes.xml
+  COMMAND "${PROJECT_SOURCE_DIR}/scripts/check_includes.sh --xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/check_includes.xml"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # The LeapC test double and leap_motion_node built against it (test/leapc_double/README.md).
