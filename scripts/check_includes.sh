@@ -51,9 +51,12 @@ for lib in core actuate sim eval ros; do
         violations+=("$file:$line: data/ includes sign_hand/$header (classify/ is above data/)")
       fi
     done < <(grep -n '^#include "sign_hand/' "$file" | sed -E 's/^([0-9]+):#include "sign_hand\/([^"]+)".*/\1:\2/')
-  done < <(find "$lib" -name '*.h' -o -name '*.cpp' | sort)
+  done < <(find "$lib/" -name '*.h' -o -name '*.cpp' | sort)
 done
 
+# The build runs this from the catkin workspace's symlink farm (.ws/src/sign_hand/core -> ...):
+# "$lib/" makes find descend a symlinked folder; finding nothing to check is itself a failure.
+if [ "$checked" -eq 0 ]; then violations+=("no sign_hand/ includes found under core actuate sim eval ros (run from $(pwd))"); fi
 for v in ${violations[@]+"${violations[@]}"}; do echo "$v" >&2; done
 echo "check_includes: $checked includes checked, ${#violations[@]} violations"
 if [ -n "$xml" ]; then
