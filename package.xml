@@ -30,4 +30,5 @@
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>tf2_msgs</test_depend>
+  <test_depend>yaml-cpp</test_depend>
 </package>

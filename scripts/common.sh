@@ -11,7 +11,7 @@ SIGN_HAND_DEBS=(
   ros-core-dev catkin python3-rostest python3-rosbag librosbag-dev rosbash
   libstd-msgs-dev ros-message-generation ros-message-runtime python3-roslaunch
   libsvm-dev liburdfdom-dev libeigen3-dev libgtest-dev socat g++ cmake
-  libsensor-msgs-dev ros-robot-state-publisher libtf2-msgs-dev
+  libsensor-msgs-dev ros-robot-state-publisher libtf2-msgs-dev libyaml-cpp-dev
 )
 
 # pyenv's python3 shadows the system one, which is the one with the ROS Python modules.

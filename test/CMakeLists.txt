@@ -10,6 +10,19 @@ foreach(src ${CORE_TESTS})
   endif()
 endforeach()
 
+# ROS-glue tests: test/ros/test_*.cpp over sign_hand_ros without a ROS master (the parameter
+# tables against config/*.yaml, read with yaml-cpp).
+find_package(yaml-cpp REQUIRED)
+file(GLOB ROS_GLUE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ros/test_*.cpp)
+foreach(src ${ROS_GLUE_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  catkin_add_gtest(${name} ${src} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  if(TARGET ${name})
+    target_compile_definitions(${name} PRIVATE SIGN_HAND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_link_libraries(${name} sign_hand_ros ${YAML_CPP_LIBRARIES} gtest_main)
+  endif()
+endforeach()
+
 # Node tests: test/rostest/<name>.test; when <name>.cpp sits beside it, it is the gtest node.
 find_package(rostest REQUIRED)
 file(GLOB ROS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rostest/*.test)

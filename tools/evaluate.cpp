@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "sign_hand/classifiers/classifier_registry.h"
 #include "sign_hand/classify/model_file.h"
 #include "sign_hand/data/frame_file.h"
 #include "sign_hand/data/grt_file.h"
@@ -68,7 +69,9 @@ void usage(FILE* to) {
                "                [--params [CLASSIFIER:]k=v,...] [--protocol holdout|loso|kfold]\n"
                "                [--folds K] [--search] [--grid 'k=v1,v2;...'] [--calibrate]\n"
                "                [--unknown LIST] [--max-far PERCENT] [--report out.md]\n"
-               "                [--figures DIR] [--summary FILE.tsv] (see tools/evaluate.cpp)\n");
+               "                [--figures DIR] [--summary FILE.tsv] (see tools/evaluate.cpp)\n"
+               "classifier parameters (--params; default shown):\n%s",
+               sign_hand::core::describeClassifierKeys().c_str());
 }
 
 EvaluateOptions parseArgs(int argc, char** argv) {

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "sign_hand/classify/posture_classifier.h"
+#include "sign_hand/classifiers/classifier_registry.h"
 #include "sign_hand/eval/gesture_spotting_score.h"
 #include "sign_hand/eval/session_score.h"
 #include "sign_hand/pipeline/gesture_spotter.h"

@@ -9,7 +9,7 @@
 //       [--adaptive]
 //
 // --classifier picks the model (thesis 4.4: the multi-class SVM, k-NN or ANBC; default svm);
-// --params passes any classifier parameter of classifier_factory.h (k=5,scaling=1 ...);
+// --params passes any classifier parameter of the classifier registry (k=5,scaling=1 ...);
 // --C, --k, --reject and --seed are shorthands for C=, k=, reject=, seed=.
 // --adaptive (anbc with buffer=N): the test set is predicted in file order with the ANBC's
 // adaptive mode (predictAndAdapt), as the live system would meet the new signer; the model
@@ -36,7 +36,7 @@
 #include <vector>
 
 #include "sign_hand/classify/anbc_classifier.h"
-#include "sign_hand/classify/classifier_factory.h"
+#include "sign_hand/classifiers/classifier_registry.h"
 #include "sign_hand/classify/evaluation.h"
 #include "sign_hand/classify/model_file.h"
 #include "sign_hand/classify/svm_classifier.h"
@@ -84,9 +84,10 @@ void usage(FILE* to) {
       "             [--max-messages N] [--reject-multiple-hands] [--adaptive]\n"
       "defaults: --classifier svm, --feature thesis_distances_9d, --classes every label of\n"
       "          the training files, --block 10, --max-speed 0.010, --reject 0.8; classifier\n"
-      "          parameters as the thesis/GRT (svm: C=1 seed=1; knn: k=10; anbc: gamma=10)\n"
-      "parameters: svm: C kernel(linear) seed; knn: k scaling null_rejection null_coeff;\n"
-      "            anbc: gamma null_rejection scaling buffer adapt_every; all: reject\n");
+      "          parameters as the thesis/GRT\n"
+      "parameters (--params key=value,...; default shown):\n");
+  for (const std::string& name : postureClassifierNames())
+    std::fprintf(to, "%s", describeClassifierKeys(name).c_str());
 }
 
 double number(const std::string& flag, const std::string& v) {

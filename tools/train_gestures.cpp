@@ -2,7 +2,7 @@
 // frame files (simulate gestures) to a model file and the tables of thesis 5.6.
 //
 //   rosrun sign_hand train_gestures --train train.csv[,more.csv] --test test.csv [--out FILE]
-//       [--classifier dtw|dhmm] [--normalise none|offset|znorm] [--templates medoid|all]
+//       [--classifier dtw|hmm] [--normalise none|offset|znorm] [--templates medoid|all]
 //       [--radius 0.25] [--smoothing 5] [--gamma 0.25]                      (DTW)
 //       [--symbols 20] [--states 10] [--dhmm-threshold 0.2] [--seed 1]     (DHMM)
 //       [--no-rejection] [--max-messages 10]
@@ -16,6 +16,7 @@
 //   rejected: N
 //   n_test: M
 // Exit status: 0 success, 1 bad usage, 2 unreadable input or unusable data.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -26,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "sign_hand/classifiers/classifier_registry.h"
 #include "sign_hand/classify/evaluation.h"
 #include "sign_hand/data/frame_file.h"
 #include "sign_hand/dynamic/dhmm_classifier.h"
@@ -106,8 +108,15 @@ Args parseArgs(int argc, char** argv) {
     else throw UsageError("unknown option " + opt);
   }
   if (a.train.empty() || a.test.empty()) throw UsageError("--train and --test are required");
-  if (a.classifier != "dtw" && a.classifier != "dhmm")
-    throw UsageError("--classifier: expected dtw or dhmm, got '" + a.classifier + "'");
+  // The registry's gesture classifiers, by CLI name or alias ("dhmm" is the HMM's old name).
+  const std::vector<std::string> gestures = classifierNames(ClassifierKind::kGesture);
+  try {
+    a.classifier = findClassifier(a.classifier).name;
+  } catch (const std::invalid_argument&) {
+    a.classifier.clear();
+  }
+  if (std::find(gestures.begin(), gestures.end(), a.classifier) == gestures.end())
+    throw UsageError("--classifier: expected " + joinClassifierNames(gestures));
   return a;
 }
 

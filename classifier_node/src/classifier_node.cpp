@@ -1,44 +1,43 @@
 #include "classifier_node.h"
 
+#include <stdexcept>
+#include <vector>
+
 #include "sign_hand/Prediction.h"
+#include "sign_hand/classifiers/classifier_registry.h"
 #include "sign_hand/ros/frame_conversion.h"
+#include "sign_hand/ros/param_reader.h"
 
 namespace sign_hand {
 
 ClassifierNode::ClassifierNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
-  model_path_ = pnh.param<std::string>("model_path", "");
-  options_.gate.max_speed = pnh.param("static_max_speed", 0.010);
-  options_.average_window = pnh.param("average_window", 6);
-  options_.debounce.window_frames = pnh.param("debounce_window", 12);
-  options_.debounce.min_fraction = pnh.param("debounce_min_fraction", 0.75);
-  options_.debounce.rearm_after_s = pnh.param("rearm_after", 0.2);
-  options_.debounce.rearm_after_absence_s = pnh.param("rearm_after_absence", 0.5);
-  options_.rearm_speed = pnh.param("rearm_speed", 0.05);
-  options_.rearm_moving_parts = pnh.param("rearm_moving_parts", 2);
-  options_.validation.reject_multiple_hands = pnh.param("reject_multiple_hands", false);
-  rejection_threshold_ = pnh.param("rejection_threshold", -1.0);
-  verbose_ = pnh.param("verbose", true);
-
-  gesture_model_path_ = pnh.param<std::string>("gesture_model_path", "");
-  spot_options_.validation = options_.validation;
-  spot_options_.moving_speed = options_.gate.max_speed;  // one threshold routes both ways
-  spot_options_.min_moving_fraction = pnh.param("gesture_min_moving_fraction", 0.5);
-  spot_options_.sample_period_s = pnh.param("gesture_sample_period", 0.2);
-  spot_options_.min_duration_s = pnh.param("gesture_min_duration", 2.6);
-  spot_options_.max_duration_s = pnh.param("gesture_max_duration", 6.6);
-  spot_options_.duration_step_s = pnh.param("gesture_duration_step", 0.4);
-  spot_options_.evaluate_period_s = pnh.param("gesture_evaluate_period", 0.05);
-  spot_options_.confirm_after_s = pnh.param("gesture_confirm_after", 0.8);
-  spot_options_.refractory_overlap_s = pnh.param("gesture_refractory_overlap", 0.4);
-  gesture_rejection_gamma_ = pnh.param("gesture_rejection_gamma", -1.0);
-  arbiter_options_.static_holdoff_s = pnh.param("static_holdoff", 3.0);
+  // Every option is read and checked before any model is loaded: a bad value stops the node
+  // once, by name, instead of surfacing as an unusable model retried forever.
+  core::ParamTable table = config_.params();
+  const ParamReadReport read = readParams(pnh, table, "classifier");
+  std::vector<std::string> errors = table.validate();
+  errors.insert(errors.begin(), read.wrong_type.begin(), read.wrong_type.end());
+  if (!errors.empty()) {
+    std::string all;
+    for (const std::string& e : errors) all += (all.empty() ? "" : "; ") + e;
+    throw std::invalid_argument("bad parameters: " + all);
+  }
+  config_.deriveShared();
+  model_path_ = config_.model_path;
+  options_ = config_.recogniser;
+  rejection_threshold_ = config_.rejection_threshold;
+  verbose_ = config_.verbose;
+  gesture_model_path_ = config_.gesture_model_path;
+  spot_options_ = config_.spotter;
+  gesture_rejection_gamma_ = config_.gesture_rejection_gamma;
+  arbiter_options_ = config_.arbiter;
 
   hand_pub_ = nh.advertise<sign_hand::Prediction>("position_hand", 20);
   wrist_pub_ = nh.advertise<sign_hand::Prediction>("position_wrist", 20);
   const bool ok = loadModel();
   const bool gesture_ok = loadGestureModel();
   if (!ok || !gesture_ok) {
-    retry_timer_ = nh.createWallTimer(ros::WallDuration(pnh.param("model_retry_period", 5.0)),
+    retry_timer_ = nh.createWallTimer(ros::WallDuration(config_.model_retry_period),
                                       [this](const ros::WallTimerEvent&) {
                                         const bool s = recogniser_ || loadModel();
                                         const bool g = gesture_model_path_.empty() || spotter_ || loadGestureModel();
@@ -48,16 +47,15 @@ ClassifierNode::ClassifierNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   // Deep queues: a burst of frames (replay at full speed) must not be dropped silently. The
   // dynamic subscription comes first, so a recording that waits for its static subscriber
   // finds the dynamic one connected too.
-  const int queue = pnh.param("queue_size", 500);
+  const int queue = config_.queue_size;
   if (!gesture_model_path_.empty())
     dynamic_sub_ = nh.subscribe("hand_data_dynamic", queue, &ClassifierNode::onDynamicFrame, this,
                                 ros::TransportHints().tcpNoDelay());
   frames_sub_ = nh.subscribe("hand_data_static", queue, &ClassifierNode::onFrame, this,
                              ros::TransportHints().tcpNoDelay());
   if (!gesture_model_path_.empty())
-    done_sub_ = nh.subscribe(pnh.param<std::string>("source_done_topic", "/leap_motion/replay_done"), 1,
-                             &ClassifierNode::onSourceDone, this);
-  status_timer_ = nh.createWallTimer(ros::WallDuration(pnh.param("status_period", 30.0)), &ClassifierNode::onStatusTimer, this);
+    done_sub_ = nh.subscribe(config_.source_done_topic, 1, &ClassifierNode::onSourceDone, this);
+  status_timer_ = nh.createWallTimer(ros::WallDuration(config_.status_period), &ClassifierNode::onStatusTimer, this);
 }
 
 ClassifierNode::~ClassifierNode() {

@@ -17,11 +17,13 @@
 #include "sign_hand/pipeline/gesture_spotter.h"
 #include "sign_hand/pipeline/static_posture_recogniser.h"
 #include "sign_hand/postprocess/recognition_arbiter.h"
+#include "sign_hand/ros/classifier_params.h"
 
 namespace sign_hand {
 
 class ClassifierNode {
  public:
+  // Throws std::invalid_argument naming every bad parameter (before loading any model).
   ClassifierNode(ros::NodeHandle& nh, ros::NodeHandle& pnh);
   ~ClassifierNode();
 
@@ -40,6 +42,7 @@ class ClassifierNode {
   void onStatusTimer(const ros::WallTimerEvent&);
   std::string statusLine() const;
 
+  ClassifierNodeConfig config_;  // the parameters, read and checked once
   std::string model_path_;
   core::StaticRecogniserOptions options_;
   double rejection_threshold_ = -1.0;  // < 0: the model's own

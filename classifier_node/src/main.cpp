@@ -2,13 +2,20 @@
 // publishes them for the motor nodes. See config/classifier.yaml for every parameter.
 #include <ros/ros.h>
 
+#include <stdexcept>
+
 #include "classifier_node.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "classifier");
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
-  sign_hand::ClassifierNode node(nh, pnh);
-  ros::spin();
+  try {
+    sign_hand::ClassifierNode node(nh, pnh);
+    ros::spin();
+  } catch (const std::invalid_argument& e) {  // bad parameters: fail once, by name
+    ROS_FATAL("classifier: %s", e.what());
+    return 2;
+  }
   return 0;
 }

@@ -2,24 +2,38 @@
 
 #include <std_msgs/Bool.h>
 
+#include <stdexcept>
+#include <vector>
+
 #include "sign_hand/GroundTruth.h"
 #include "sign_hand/HandFrame.h"
 #include "sign_hand/ros/frame_conversion.h"
+#include "sign_hand/ros/param_reader.h"
 #include "source_factory.h"
 
 namespace sign_hand {
 
 LeapMotionNode::LeapMotionNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : pnh_(pnh) {
-  frame_id_ = pnh.param<std::string>("frame_id", "leap_hands");
-  rate_ = pnh.param("rate", 1.0);
-  loop_ = pnh.param("loop", false);
-  publish_dynamic_ = pnh.param("publish_dynamic", false);
-  start_delay_ = pnh.param("start_delay", 0.0);
-  wait_for_subscribers_ = pnh.param("wait_for_subscribers", 0);
-  wait_timeout_ = pnh.param("wait_timeout", 10.0);
-  const int queue = pnh.param("queue_size", 200);
+  LeapMotionNodeConfig config;
+  core::ParamTable table = config.params();
+  const ParamReadReport read = readParams(pnh, table, "leap_motion");
+  std::vector<std::string> errors = read.wrong_type;
+  for (std::string& e : table.validate()) errors.push_back(std::move(e));
+  if (!errors.empty()) {
+    std::string all;
+    for (const std::string& e : errors) all += (all.empty() ? "" : "; ") + e;
+    throw std::invalid_argument("bad parameters: " + all);
+  }
+  frame_id_ = config.frame_id;
+  rate_ = config.rate;
+  loop_ = config.loop;
+  publish_dynamic_ = config.publish_dynamic;
+  start_delay_ = config.start_delay;
+  wait_for_subscribers_ = config.wait_for_subscribers;
+  wait_timeout_ = config.wait_timeout;
+  const int queue = config.queue_size;
 
-  source_ = makeFrameSource(pnh);
+  source_ = makeFrameSource(config);
   ROS_INFO("leap_motion: source is %s", source_->describe().c_str());
   if (source_->needsPacing()) clock_ = std::make_unique<core::ReplayClock>(rate_);
 

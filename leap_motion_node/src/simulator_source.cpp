@@ -50,21 +50,21 @@ class SimulatorSource : public FrameSource {
 
 }  // namespace
 
-std::unique_ptr<FrameSource> makeSimulatorSource(ros::NodeHandle& pnh) {
+std::unique_ptr<FrameSource> makeSimulatorSource(const LeapMotionNodeConfig& params) {
   core::sim::SessionConfig config;
-  config.mode = core::sim::parseMode(pnh.param<std::string>("sim_mode", "hri"));
-  config.seed = static_cast<std::uint64_t>(pnh.param("sim_seed", 1));
-  config.subject_index = pnh.param("sim_subject", 100);
-  std::istringstream labels(pnh.param<std::string>("sim_sequence", ""));
+  config.mode = core::sim::parseMode(params.sim_mode);
+  config.seed = static_cast<std::uint64_t>(params.sim_seed);
+  config.subject_index = params.sim_subject;
+  std::istringstream labels(params.sim_sequence);
   for (std::string l; labels >> l;) config.sequence.push_back(l);
-  std::string urdf = pnh.param<std::string>("sim_urdf", "");
+  std::string urdf = params.sim_urdf;
   if (urdf.empty()) urdf = ros::package::getPath("sign_hand") + "/urdf/human_hand.urdf";
   try {
     if (config.mode == core::sim::Mode::kRri) {
       // Robot A: its URDF and the pose table whose commands it performs (the closed loop
       // compares robot B's commands with these).
-      std::string robot_urdf = pnh.param<std::string>("sim_robot_urdf", "");
-      std::string poses = pnh.param<std::string>("sim_poses", "");
+      std::string robot_urdf = params.sim_robot_urdf;
+      std::string poses = params.sim_poses;
       if (robot_urdf.empty()) robot_urdf = ros::package::getPath("sign_hand") + "/urdf/robot_hand.urdf";
       if (poses.empty()) poses = ros::package::getPath("sign_hand") + "/config/poses.yaml";
       config.robot = core::sim::RobotPerformer::load(robot_urdf, poses);

@@ -8,11 +8,11 @@
 
 namespace sign_hand {
 
-std::unique_ptr<FrameSource> makeFrameSource(ros::NodeHandle& pnh) {
-  const std::string kind = pnh.param<std::string>("source", "replay");
+std::unique_ptr<FrameSource> makeFrameSource(const LeapMotionNodeConfig& config) {
+  const std::string& kind = config.source;
   if (kind == "leapc") {
     LeapcOptions opt;
-    opt.preferred_hand = pnh.param<std::string>("preferred_hand", "any");
+    opt.preferred_hand = config.preferred_hand;
     if (opt.preferred_hand != "any" && opt.preferred_hand != "left" && opt.preferred_hand != "right")
       throw std::runtime_error("~preferred_hand must be any, left or right, not '" + opt.preferred_hand + "'");
     std::string error;
@@ -21,18 +21,17 @@ std::unique_ptr<FrameSource> makeFrameSource(ros::NodeHandle& pnh) {
     return src;
   }
   if (kind == "replay") {
-    const std::string bag = pnh.param<std::string>("bag", "");
-    const std::string frame_file = pnh.param<std::string>("frame_file", "");
+    const std::string& bag = config.bag;
+    const std::string& frame_file = config.frame_file;
     if (bag.empty() == frame_file.empty())
       throw std::runtime_error("~source replay needs exactly one of ~bag and ~frame_file");
     if (!bag.empty())
-      return RecordedSource::fromBag(bag, pnh.param<std::string>("bag_topic", "/hand_data_static"),
-                                     pnh.param<std::string>("truth_topic", "/ground_truth"));
+      return RecordedSource::fromBag(bag, config.bag_topic, config.truth_topic);
     auto src = RecordedSource::fromFrameFile(frame_file);
     for (const auto& e : src->loadErrors()) ROS_WARN("%s", e.c_str());
     return src;
   }
-  if (kind == "simulator") return makeSimulatorSource(pnh);
+  if (kind == "simulator") return makeSimulatorSource(config);
   throw std::runtime_error("unknown ~source '" + kind + "' (leapc, replay or simulator)");
 }
 

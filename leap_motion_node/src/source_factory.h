@@ -7,9 +7,10 @@
 #include <ros/node_handle.h>
 
 #include "frame_source.h"
+#include "sign_hand/ros/leap_motion_params.h"
 
 namespace sign_hand {
 
-std::unique_ptr<FrameSource> makeFrameSource(ros::NodeHandle& pnh);
+std::unique_ptr<FrameSource> makeFrameSource(const LeapMotionNodeConfig& config);
 
 }  // namespace sign_hand

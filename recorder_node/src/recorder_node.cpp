@@ -1,7 +1,6 @@
 #include "recorder_node.h"
 
 #include <ctime>
-#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -11,28 +10,13 @@
 #include "sign_hand/record/gesture_capture.h"
 #include "sign_hand/record/posture_session.h"
 #include "sign_hand/ros/frame_conversion.h"
+#include "sign_hand/ros/param_reader.h"
+#include "sign_hand/ros/recorder_params.h"
 
 namespace sign_hand {
 namespace {
 
 using core::record::RecordEventKind;
-
-// A list parameter: a YAML list of strings, or one space-separated string ("0 1 2", which
-// keeps YAML from reading digits as numbers).
-std::vector<std::string> listParam(ros::NodeHandle& pnh, const std::string& name,
-                                   const std::vector<std::string>& fallback) {
-  std::vector<std::string> list;
-  if (pnh.getParam(name, list)) return list;
-  std::string text;
-  if (pnh.getParam(name, text)) {
-    std::istringstream in(text);
-    for (std::string w; in >> w;) list.push_back(w);
-    return list;
-  }
-  if (pnh.hasParam(name))
-    throw std::invalid_argument("~" + name + ": expected a list of strings or a space-separated string");
-  return fallback;
-}
 
 std::string utcNow() {
   char buf[32];
@@ -46,28 +30,24 @@ std::string utcNow() {
 }  // namespace
 
 RecorderNode::RecorderNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
-  mode_ = pnh.param<std::string>("mode", "static");
-  if (mode_ != "static" && mode_ != "dynamic")
-    throw std::invalid_argument("~mode: expected static or dynamic, got '" + mode_ + "'");
-  const std::string subject = pnh.param<std::string>("subject", "");
-  const std::string path = pnh.param<std::string>("file", "");
-  if (path.empty()) throw std::invalid_argument("~file: the frame file to append to is not set");
-  exit_when_done_ = pnh.param("exit_when_done", true);
-  core::ValidationOptions validation;
-  validation.reject_multiple_hands = pnh.param("reject_multiple_hands", false);
+  RecorderNodeConfig config;
+  core::ParamTable table = config.params();
+  const ParamReadReport read = readParams(pnh, table, "recorder");
+  std::vector<std::string> errors = read.wrong_type;
+  for (std::string& e : table.validate()) errors.push_back(std::move(e));
+  if (!errors.empty()) {
+    std::string all;
+    for (const std::string& e : errors) all += (all.empty() ? "" : "; ") + e;
+    throw std::invalid_argument("bad parameters: " + all);
+  }
+  config.deriveShared();
+  mode_ = config.mode;
+  const std::string& subject = config.subject;
+  const std::string& path = config.file;
+  exit_when_done_ = config.exit_when_done;
 
   if (mode_ == "static") {
-    core::record::PostureSessionConfig c;
-    c.subject = subject;
-    c.labels = listParam(pnh, "labels", {});
-    c.positions = listParam(pnh, "positions", core::record::thesisPositions());
-    c.frames_per_position = pnh.param("frames_per_position", c.frames_per_position);
-    c.operator_start = pnh.param("operator_start", c.operator_start);
-    c.prepare_s = pnh.param("prepare_time", c.prepare_s);
-    c.max_unusable_fraction = pnh.param("max_unusable_fraction", c.max_unusable_fraction);
-    c.max_speed = pnh.param("static_max_speed", c.max_speed);
-    c.progress_every = pnh.param("progress_every", c.progress_every);
-    c.validation = validation;
+    const core::record::PostureSessionConfig& c = config.posture;
     core::record::checkPostureSessionConfig(c);  // before touching the file
     file_ = std::make_unique<core::record::RecordingFile>(
         path, subject,
@@ -76,20 +56,7 @@ RecorderNode::RecorderNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
                                  "(label, position)"});
     session_ = std::make_unique<core::record::PostureSession>(c, file_->counts());
   } else {
-    core::record::GestureCaptureConfig c;
-    c.subject = subject;
-    c.gestures = listParam(pnh, "gestures", {});
-    c.samples_per_gesture = pnh.param("samples_per_gesture", c.samples_per_gesture);
-    c.frames_per_sample = pnh.param("frames_per_sample", c.frames_per_sample);
-    c.frame_interval_s = pnh.param("frame_interval", c.frame_interval_s);
-    c.max_invalid_fraction = pnh.param("max_invalid_fraction", c.max_invalid_fraction);
-    c.preprocess.max_interior_invalid_run = pnh.param("max_interior_invalid_run", c.preprocess.max_interior_invalid_run);
-    c.preprocess.trim.max_trim_fraction = pnh.param("max_trim_fraction", c.preprocess.trim.max_trim_fraction);
-    c.preprocess.trim.motion_threshold = pnh.param("trim_motion_threshold", c.preprocess.trim.motion_threshold);
-    c.preprocess.min_length = pnh.param("min_length", c.preprocess.min_length);
-    c.preprocess.check_hand_up = pnh.param("check_hand_up", c.preprocess.check_hand_up);
-    c.progress_every = pnh.param("gesture_progress_every", c.progress_every);
-    c.validation = validation;
+    const core::record::GestureCaptureConfig& c = config.gesture;
     core::record::checkGestureCaptureConfig(c);
     file_ = std::make_unique<core::record::RecordingFile>(
         path, subject,
@@ -112,7 +79,7 @@ RecorderNode::RecorderNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   start_sub_ = pnh.subscribe("start", 10, &RecorderNode::onStart, this);
   stop_sub_ = pnh.subscribe("stop", 10, &RecorderNode::onStop, this);
   const std::string topic = mode_ == "static" ? "hand_data_static" : "hand_data_dynamic";
-  frames_sub_ = nh.subscribe(topic, pnh.param("queue_size", 1000), &RecorderNode::onFrame, this,
+  frames_sub_ = nh.subscribe(topic, config.queue_size, &RecorderNode::onFrame, this,
                              ros::TransportHints().tcpNoDelay());
   handle(session_->begin());
 }

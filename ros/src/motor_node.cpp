@@ -17,12 +17,12 @@
 #include <cstdio>
 #include <map>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include "sign_hand/MotorCommand.h"
 #include "sign_hand/Prediction.h"
 #include "sign_hand/actuate/motor_channel.h"
+#include "sign_hand/ros/param_reader.h"
 #include "sign_hand/sim/robot_hand.h"
 
 namespace sign_hand {
@@ -252,8 +252,9 @@ int runMotorNode(int argc, char** argv, const char* node_name, core::JointGroup 
   ros::NodeHandle pnh("~");
 
   core::MotorNodeConfig config = core::MotorNodeConfig::defaults(group);
-  for (const auto& p : config.params())
-    std::visit([&](auto* value) { pnh.param(p.name, *value, *value); }, p.value);
+  core::ParamTable table = config.params();
+  readParams(pnh, table, node_name);
+  // A motor node keeps running on a bad value: it warns and uses the default.
   for (const std::string& warning : config.sanitize()) ROS_WARN("%s", warning.c_str());
 
   core::PoseTable poses(group);

@@ -10,6 +10,7 @@
 
 #include "sign_hand/classify/anbc_classifier.h"
 #include "sign_hand/classify/model_file.h"
+#include "sign_hand/classifiers/classifier_registry.h"
 #include "sign_hand/data/posture_dataset.h"
 #include "test_svm_synthetic.h"
 

@@ -7,9 +7,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "sign_hand/classify/classifier_factory.h"
 #include "sign_hand/classify/knn_classifier.h"
 #include "sign_hand/classify/model_file.h"
+#include "sign_hand/classifiers/classifier_registry.h"
 #include "sign_hand/data/posture_dataset.h"
 #include "test_svm_synthetic.h"
 

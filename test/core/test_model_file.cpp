@@ -9,6 +9,7 @@
 
 #include "sign_hand/classify/model_file.h"
 #include "sign_hand/classify/svm_classifier.h"
+#include "sign_hand/classifiers/classifier_registry.h"
 #include "test_svm_synthetic.h"
 
 using namespace sign_hand::core;

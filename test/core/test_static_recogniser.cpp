@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "sign_hand/classify/posture_classifier.h"
+#include "sign_hand/classifiers/classifier_registry.h"
 #include "sign_hand/pipeline/static_posture_recogniser.h"
 #include "sign_hand/sim/hand_model.h"
 #include "sign_hand/sim/session_simulator.h"

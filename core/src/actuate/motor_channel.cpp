@@ -48,46 +48,46 @@ MotorNodeConfig MotorNodeConfig::defaults(JointGroup group) {
   return c;
 }
 
-std::vector<MotorNodeConfig::Param> MotorNodeConfig::params() {
-  return {
-      {"port", &port},
-      {"baud_rate", &baud_rate},
-      {"ack_timeout", &link.ack_timeout},
-      {"retries", &link.retries},
-      {"write_timeout", &link.write_timeout},
-      {"reconnect_period", &link.reconnect_period},
-      {"reconnect_period_max", &link.reconnect_period_max},
-      {"heartbeat_period", &link.heartbeat_period},
-      {"enabled_on_start", &link.enabled_on_start},
-      {"status_period", &status_period},
-      {"trajectory_rate", &trajectory_rate},
-      {"robot_description_file", &robot_description_file},
-  };
+ParamTable MotorNodeConfig::params() {
+  ParamTable t;
+  t.add("port", &port, "serial device of the board (a symlink is fine)", notEmpty())
+      .add("baud_rate", &baud_rate, "line rate, 8N1 (a CDC-ACM board ignores it)")
+      .add("ack_timeout", &link.ack_timeout, "s to wait for an ACK before retransmitting",
+           positive())
+      .add("retries", &link.retries, "retransmissions before a frame is given up",
+           nonNegative())
+      .add("write_timeout", &link.write_timeout, "s for one frame to leave the port", positive())
+      .add("reconnect_period", &link.reconnect_period, "s before reopening a vanished port",
+           positive())
+      .add("reconnect_period_max", &link.reconnect_period_max,
+           "s, the longest reopen period (it doubles after each failure)")
+      .add("heartbeat_period", &link.heartbeat_period, "s of idle link before a ping; 0: none")
+      .add("enabled_on_start", &link.enabled_on_start, "torque state at start and reconnect")
+      .add("status_period", &status_period, "s between status lines; <= 0: none")
+      .add("trajectory_rate", &trajectory_rate, "Hz, samples of a gesture trajectory",
+           positive())
+      .add("robot_description_file", &robot_description_file,
+           "the robot's URDF (joint limits); \"\": the robot_description parameter")
+      .allowNamespace("poses", "the pose table, config/poses.yaml")
+      .allowNamespace("trajectories", "the gesture trajectories, config/trajectories.yaml");
+  return t;
 }
 
 std::vector<std::string> MotorNodeConfig::sanitize() {
-  const MotorNodeConfig d = defaults(group);
   std::vector<std::string> warnings;
-  auto positive = [&](const char* name, double& value, double fallback) {
-    if (std::isfinite(value) && value > 0.0) return;
-    warnings.push_back(std::string("~") + name + " must be > 0; using " + std::to_string(fallback));
-    value = fallback;
-  };
-  positive("ack_timeout", link.ack_timeout, d.link.ack_timeout);
-  positive("write_timeout", link.write_timeout, d.link.write_timeout);
-  positive("reconnect_period", link.reconnect_period, d.link.reconnect_period);
-  positive("trajectory_rate", trajectory_rate, d.trajectory_rate);
-  if (!(link.reconnect_period_max >= link.reconnect_period)) {
-    warnings.push_back("~reconnect_period_max is below ~reconnect_period; using the latter");
-    link.reconnect_period_max = link.reconnect_period;
-  }
-  if (link.retries < 0) {
+  if (link.retries < 0) {  // fewer retries than none is none, not the default three
     warnings.push_back("~retries must be >= 0; using 0");
     link.retries = 0;
   }
-  if (port.empty()) {
-    warnings.push_back("~port is empty; using " + d.port);
-    port = d.port;
+  // The table's defaults are this group's (params() on a copy made from defaults(group)).
+  MotorNodeConfig d = defaults(group);
+  ParamTable defaults_table = d.params();
+  ParamTable table = params();
+  for (ParamSpec& s : table) s.default_value = defaults_table.find(s.name)->value();
+  for (std::string& w : table.restoreInvalid()) warnings.push_back(std::move(w));
+  if (!(link.reconnect_period_max >= link.reconnect_period)) {
+    warnings.push_back("~reconnect_period_max is below ~reconnect_period; using the latter");
+    link.reconnect_period_max = link.reconnect_period;
   }
   link.group = group;
   return warnings;

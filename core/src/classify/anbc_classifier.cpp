@@ -273,15 +273,8 @@ void AnbcClassifier::save(const std::string& path) const {
   w.addInteger("scaling", options_.scaling ? 1 : 0);
   w.addInteger("buffer_size", options_.buffer_size);
   w.addInteger("adapt_every", options_.adapt_every);
-  if (options_.scaling) {
-    w.beginSection("scaling");
-    w.addNumber("lower", FeatureScaling::kLower);
-    w.addNumber("upper", FeatureScaling::kUpper);
-    w.addNumbers("min", scaling_.min());
-    w.addNumbers("max", scaling_.max());
-  }
-  w.beginSection("rejection");
-  w.addNumber("threshold", rejection_threshold_);
+  if (options_.scaling) writeScalingSection(w, scaling_);
+  writeRejectionSection(w, rejection_threshold_);
   for (int c = 0; c < classCount(); ++c) {
     w.beginSection(classSection(c));
     w.addNumbers("mean", mu_[c]);
@@ -298,7 +291,11 @@ void AnbcClassifier::save(const std::string& path) const {
 
 std::unique_ptr<AnbcClassifier> AnbcClassifier::load(const std::string& path,
                                                      const ModelExpectation& expect) {
-  const ModelFileReader file = ModelFileReader::read(path, {"rows"});
+  return load(ModelFileReader::read(path, {"rows"}), expect);
+}
+
+std::unique_ptr<AnbcClassifier> AnbcClassifier::load(const ModelFileReader& file,
+                                                     const ModelExpectation& expect) {
   ModelHeaderLimits limits;
   limits.max_dimension = kMaxFeatureDimension;
   limits.max_classes = kMaxPostureClasses;
@@ -314,27 +311,14 @@ std::unique_ptr<AnbcClassifier> AnbcClassifier::load(const std::string& path,
   options.scaling = anbc.integer("scaling", 0, 1) != 0;
   options.buffer_size = static_cast<int>(anbc.integer("buffer_size", 0, 1 << 24));
   options.adapt_every = static_cast<int>(anbc.integer("adapt_every", 0, 1 << 24));
-  const ModelSection& rejection = file.section("rejection");
-  options.rejection_threshold = rejection.number("threshold");
-  if (options.rejection_threshold < 0.0 || options.rejection_threshold > 1.0)
-    rejection.fail(rejection.entry("threshold").line, "threshold must be within [0, 1]");
+  options.rejection_threshold = readRejectionThreshold(file);
 
   auto out = std::make_unique<AnbcClassifier>(options);
   out->class_names_ = header.class_names;
   out->feature_name_ = header.feature_name;
   out->feature_dimension_ = dim;
   out->feature_units_ = header.feature_units.empty() ? "unknown" : header.feature_units;
-  if (options.scaling) {
-    const ModelSection& scaling = file.section("scaling");
-    if (scaling.number("lower") != FeatureScaling::kLower ||
-        scaling.number("upper") != FeatureScaling::kUpper)
-      scaling.fail(scaling.line(), "only scaling to [-1, 1] is supported");
-    try {
-      out->scaling_ = FeatureScaling(scaling.numbers("min", dim), scaling.numbers("max", dim));
-    } catch (const std::invalid_argument& e) {
-      scaling.fail(scaling.line(), e.what());
-    }
-  }
+  if (options.scaling) out->scaling_ = readScalingSection(file, dim);
   out->mu_.resize(classes);
   out->sigma_.resize(classes);
   out->weights_.resize(classes);

@@ -209,15 +209,8 @@ void KnnClassifier::save(const std::string& path) const {
   w.addInteger("scaling", options_.scaling ? 1 : 0);
   w.addInteger("null_rejection", options_.null_rejection ? 1 : 0);
   w.addNumber("null_coeff", options_.null_coeff);
-  if (options_.scaling) {
-    w.beginSection("scaling");
-    w.addNumber("lower", FeatureScaling::kLower);
-    w.addNumber("upper", FeatureScaling::kUpper);
-    w.addNumbers("min", scaling_.min());
-    w.addNumbers("max", scaling_.max());
-  }
-  w.beginSection("rejection");
-  w.addNumber("threshold", rejection_threshold_);
+  if (options_.scaling) writeScalingSection(w, scaling_);
+  writeRejectionSection(w, rejection_threshold_);
   if (options_.null_rejection) {
     w.addNumbers("null_mu", null_mu_);
     w.addNumbers("null_sigma", null_sigma_);
@@ -230,7 +223,11 @@ void KnnClassifier::save(const std::string& path) const {
 
 std::unique_ptr<KnnClassifier> KnnClassifier::load(const std::string& path,
                                                    const ModelExpectation& expect) {
-  const ModelFileReader file = ModelFileReader::read(path, {"rows"});
+  return load(ModelFileReader::read(path, {"rows"}), expect);
+}
+
+std::unique_ptr<KnnClassifier> KnnClassifier::load(const ModelFileReader& file,
+                                                   const ModelExpectation& expect) {
   ModelHeaderLimits limits;
   limits.max_dimension = kMaxFeatureDimension;
   limits.max_classes = kMaxPostureClasses;
@@ -249,9 +246,7 @@ std::unique_ptr<KnnClassifier> KnnClassifier::load(const std::string& path,
   if (options.null_coeff < 0.0) knn.fail(knn.entry("null_coeff").line, "null_coeff must be >= 0");
 
   const ModelSection& rejection = file.section("rejection");
-  options.rejection_threshold = rejection.number("threshold");
-  if (options.rejection_threshold < 0.0 || options.rejection_threshold > 1.0)
-    rejection.fail(rejection.entry("threshold").line, "threshold must be within [0, 1]");
+  options.rejection_threshold = readRejectionThreshold(file);
 
   auto out = std::make_unique<KnnClassifier>(options);
   out->class_names_ = header.class_names;
@@ -259,17 +254,7 @@ std::unique_ptr<KnnClassifier> KnnClassifier::load(const std::string& path,
   out->feature_dimension_ = dim;
   out->feature_units_ = header.feature_units.empty() ? "unknown" : header.feature_units;
 
-  if (options.scaling) {
-    const ModelSection& scaling = file.section("scaling");
-    if (scaling.number("lower") != FeatureScaling::kLower ||
-        scaling.number("upper") != FeatureScaling::kUpper)
-      scaling.fail(scaling.line(), "only scaling to [-1, 1] is supported");
-    try {
-      out->scaling_ = FeatureScaling(scaling.numbers("min", dim), scaling.numbers("max", dim));
-    } catch (const std::invalid_argument& e) {
-      scaling.fail(scaling.line(), e.what());
-    }
-  }
+  if (options.scaling) out->scaling_ = readScalingSection(file, dim);
   if (options.null_rejection) {
     out->null_mu_ = rejection.numbers("null_mu", classes);
     out->null_sigma_ = rejection.numbers("null_sigma", classes);

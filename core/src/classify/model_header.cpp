@@ -1,6 +1,8 @@
 #include "sign_hand/classify/model_header.h"
 
 #include <set>
+#include <stdexcept>
+#include <utility>
 
 namespace sign_hand::core {
 
@@ -53,6 +55,44 @@ ModelHeader readModelHeader(const ModelFileReader& file, const std::string& expe
     classes.fail(classes.entry("names").line, "model classes differ from the expected '" + want + "'");
   }
   return h;
+}
+
+void writeScalingSection(ModelFileWriter& w, const FeatureScaling& scaling) {
+  w.beginSection("scaling");
+  w.addNumber("lower", FeatureScaling::kLower);
+  w.addNumber("upper", FeatureScaling::kUpper);
+  w.addNumbers("min", scaling.min());
+  w.addNumbers("max", scaling.max());
+}
+
+FeatureScaling readScalingSection(const ModelFileReader& file, int dimension) {
+  const ModelSection& scaling = file.section("scaling");
+  if (scaling.number("lower") != FeatureScaling::kLower ||
+      scaling.number("upper") != FeatureScaling::kUpper)
+    scaling.fail(scaling.line(), "only scaling to [-1, 1] is supported");
+  std::vector<double> min = scaling.numbers("min", dimension);
+  std::vector<double> max = scaling.numbers("max", dimension);
+  for (int d = 0; d < dimension; ++d)
+    if (min[d] > max[d])
+      scaling.fail(scaling.entry("max").line, "max < min for feature " + std::to_string(d + 1));
+  try {
+    return FeatureScaling(std::move(min), std::move(max));
+  } catch (const std::invalid_argument& e) {
+    scaling.fail(scaling.line(), e.what());
+  }
+}
+
+void writeRejectionSection(ModelFileWriter& w, double threshold) {
+  w.beginSection("rejection");
+  w.addNumber("threshold", threshold);
+}
+
+double readRejectionThreshold(const ModelFileReader& file) {
+  const ModelSection& rejection = file.section("rejection");
+  const double threshold = rejection.number("threshold");
+  if (threshold < 0.0 || threshold > 1.0)
+    rejection.fail(rejection.entry("threshold").line, "threshold must be within [0, 1]");
+  return threshold;
 }
 
 }  // namespace sign_hand::core

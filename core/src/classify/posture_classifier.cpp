@@ -1,14 +1,10 @@
-// The classifier interface's shared pieces and the one model loader, dispatching on the
-// model file's [model] type to the classifier that wrote it.
+// The classifier interface's shared pieces. The model loader is the classifier registry's
+// (sign_hand/classifiers/classifier_registry.h).
 #include "sign_hand/classify/posture_classifier.h"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "sign_hand/classify/anbc_classifier.h"
-#include "sign_hand/classify/knn_classifier.h"
-#include "sign_hand/classify/model_file.h"
-#include "sign_hand/classify/svm_classifier.h"
 #include "sign_hand/data/posture_dataset.h"
 
 namespace sign_hand::core {
@@ -44,22 +40,6 @@ void checkPostureTrainingData(const PostureDataset& data, const std::string& who
   if (!few.empty())
     throw std::invalid_argument(who + ": fewer than " + std::to_string(min_per_class) +
                                 " rows for class(es) " + few);
-}
-
-std::unique_ptr<PostureClassifier> loadPostureClassifier(const std::string& path,
-                                                         const ModelExpectation& expect) {
-  // Read once with every raw section any classifier writes, only to learn the type; the
-  // classifier's own load() then validates the file completely.
-  const ModelFileReader file = ModelFileReader::read(path, {"libsvm", "rows"});
-  const ModelSection& model = file.section("model");
-  const std::string type = model.word("type");
-  if (type == SvmPostureClassifier::kType) return SvmPostureClassifier::load(path, expect);
-  if (type == KnnClassifier::kType) return KnnClassifier::load(path, expect);
-  if (type == AnbcClassifier::kType) return AnbcClassifier::load(path, expect);
-  model.fail(model.entry("type").line, "unknown model type '" + type + "' (known: " +
-                                           SvmPostureClassifier::kType + ", " +
-                                           KnnClassifier::kType + ", " + AnbcClassifier::kType +
-                                           ")");
 }
 
 }  // namespace sign_hand::core

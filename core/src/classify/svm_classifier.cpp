@@ -193,13 +193,8 @@ void SvmPostureClassifier::save(const std::string& path) const {
       {"sign_hand static posture model: multi-class SVM (thesis 4.4.3)",
        "features are scaled to [lower, upper] with the training min/max, then fed to [libsvm]"});
   writeModelHeader(w, {kType, feature_name_, feature_dimension_, feature_units_, class_names_});
-  w.beginSection("scaling");
-  w.addNumber("lower", FeatureScaling::kLower);
-  w.addNumber("upper", FeatureScaling::kUpper);
-  w.addNumbers("min", scaling_.min());
-  w.addNumbers("max", scaling_.max());
-  w.beginSection("rejection");
-  w.addNumber("threshold", rejection_threshold_);
+  writeScalingSection(w, scaling_);
+  writeRejectionSection(w, rejection_threshold_);
   w.beginSection("training");
   w.add("svm_type", "c_svc");
   w.add("kernel", "linear");
@@ -226,7 +221,12 @@ void SvmPostureClassifier::save(const std::string& path) const {
 
 std::unique_ptr<SvmPostureClassifier> SvmPostureClassifier::load(const std::string& path,
                                                                  const ModelExpectation& expect) {
-  const ModelFileReader file = ModelFileReader::read(path, {"libsvm"});
+  return load(ModelFileReader::read(path, {"libsvm"}), expect);
+}
+
+std::unique_ptr<SvmPostureClassifier> SvmPostureClassifier::load(const ModelFileReader& file,
+                                                                 const ModelExpectation& expect) {
+  const std::string& path = file.path();
 
   ModelHeaderLimits limits;
   limits.max_dimension = kMaxFeatureDimension;
@@ -239,20 +239,8 @@ std::unique_ptr<SvmPostureClassifier> SvmPostureClassifier::load(const std::stri
   const std::vector<std::string>& names = header.class_names;
   const int count = static_cast<int>(names.size());
 
-  const ModelSection& scaling = file.section("scaling");
-  if (scaling.number("lower") != FeatureScaling::kLower ||
-      scaling.number("upper") != FeatureScaling::kUpper)
-    scaling.fail(scaling.line(), "only scaling to [-1, 1] is supported");
-  std::vector<double> min = scaling.numbers("min", dim);
-  std::vector<double> max = scaling.numbers("max", dim);
-  for (int d = 0; d < dim; ++d)
-    if (min[d] > max[d])
-      scaling.fail(scaling.entry("max").line, "max < min for feature " + std::to_string(d + 1));
-
-  const ModelSection& rejection = file.section("rejection");
-  const double threshold = rejection.number("threshold");
-  if (threshold < 0.0 || threshold > 1.0)
-    rejection.fail(rejection.entry("threshold").line, "threshold must be within [0, 1]");
+  FeatureScaling scaling = readScalingSection(file, dim);
+  const double threshold = readRejectionThreshold(file);
 
   const ModelSection& training = file.section("training");
   SvmTrainingOptions options;
@@ -273,11 +261,7 @@ std::unique_ptr<SvmPostureClassifier> SvmPostureClassifier::load(const std::stri
   out->feature_units_ = units;
   out->rejection_threshold_ = threshold;
   out->training_samples_ = static_cast<std::size_t>(samples);
-  try {
-    out->scaling_ = FeatureScaling(min, max);
-  } catch (const std::invalid_argument& e) {
-    scaling.fail(scaling.line(), e.what());
-  }
+  out->scaling_ = std::move(scaling);
   if (file.has("provenance")) {
     // Informational only (what it was trained from), in the file's order.
     const ModelSection& provenance = file.section("provenance");

@@ -178,7 +178,10 @@ void DhmmClassifier::save(const std::string& path) const {
 }
 
 DhmmClassifier DhmmClassifier::load(const std::string& path, const ModelExpectation& expect) {
-  const ModelFileReader file = ModelFileReader::read(path, {});
+  return load(ModelFileReader::read(path, {}), expect);
+}
+
+DhmmClassifier DhmmClassifier::load(const ModelFileReader& file, const ModelExpectation& expect) {
   ModelHeaderLimits limits;
   limits.max_dimension = kMaxDimension;
   limits.max_classes = kMaxGestureClasses;

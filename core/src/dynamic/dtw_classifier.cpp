@@ -414,7 +414,10 @@ void DtwClassifier::save(const std::string& path) const {
 }
 
 DtwClassifier DtwClassifier::load(const std::string& path, const ModelExpectation& expect) {
-  const ModelFileReader file = ModelFileReader::read(path, {});
+  return load(ModelFileReader::read(path, {}), expect);
+}
+
+DtwClassifier DtwClassifier::load(const ModelFileReader& file, const ModelExpectation& expect) {
   ModelHeaderLimits limits;
   limits.max_dimension = kMaxDimension;
   limits.max_classes = kMaxGestureClasses;

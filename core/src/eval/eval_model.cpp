@@ -19,16 +19,6 @@
 namespace sign_hand::core {
 namespace {
 
-void checkKeys(const std::string& who, const ClassifierParams& p,
-               const std::vector<std::string>& known) {
-  for (const auto& [key, value] : p.values) {
-    if (std::find(known.begin(), known.end(), key) != known.end()) continue;
-    std::string list;
-    for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-    throw std::invalid_argument(who + ": unknown parameter '" + key + "' (known: " + list + ")");
-  }
-}
-
 std::string fmt(const char* f, double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, f, v);
@@ -100,13 +90,12 @@ class RbfSvmModel : public EvalModel {
   explicit RbfSvmModel(const ClassifierParams& params) {
     classifier_ = "svm";
     params_ = params;
-    C_ = params.number("C", 1.0);
-    gamma_ = params.number("gamma", 0.0);
-    reject_ = params.number("reject", 0.8);
-    seed_ = static_cast<unsigned>(params.integer("seed", 1));
-    if (!(C_ > 0)) throw std::invalid_argument("svm: C must be positive");
-    if (gamma_ < 0) throw std::invalid_argument("svm: gamma must be positive");
-    if (!(reject_ >= 0 && reject_ <= 1)) throw std::invalid_argument("svm: reject within [0, 1]");
+    const ClassifierSpec& row = findClassifier("svm");
+    row.checkKeys(params);
+    C_ = row.number(params, "C");
+    gamma_ = row.number(params, "gamma");
+    reject_ = row.number(params, "reject");
+    seed_ = static_cast<unsigned>(row.integer(params, "seed"));
     silenceLibsvm();
   }
   ~RbfSvmModel() override { release(); }
@@ -195,38 +184,24 @@ class RbfSvmModel : public EvalModel {
 };
 
 // ---- dynamic classifiers
-DtwOptions dtwOptions(const ClassifierParams& p) {
-  checkKeys("dtw", p, {"radius", "smoothing", "normalise", "templates", "gamma",
-                       "null_rejection"});
-  DtwOptions o;
-  o.radius = p.number("radius", o.radius);
-  o.smoothing_factor = static_cast<int>(p.integer("smoothing", o.smoothing_factor));
-  o.normalisation = parseSeriesNormalisation(p.text("normalise", "none") == "offset"
-                                                 ? "offset_first_frame"
-                                                 : p.text("normalise", "none") == "znorm"
-                                                       ? "z_normalise"
-                                                       : p.text("normalise", "none"));
-  const std::string t = p.text("templates", "medoid");
-  if (t == "medoid")
-    o.templates = DtwTemplateSelection::kClassMedoid;
-  else if (t == "all")
-    o.templates = DtwTemplateSelection::kAllSamples;
-  else
-    throw std::invalid_argument("dtw: templates must be medoid or all, not '" + t + "'");
-  o.rejection_gamma = p.number("gamma", o.rejection_gamma);
-  o.null_rejection = p.flag("null_rejection", o.null_rejection);
-  return o;
+// Gesture classifiers as the registry makes them (its keys, defaults and checks).
+DtwClassifier makeDtw(const ClassifierParams& p) {
+  return std::get<DtwClassifier>(findClassifier("dtw").make(p));
+}
+
+DhmmClassifier makeDhmm(const ClassifierParams& p) {
+  return std::get<DhmmClassifier>(findClassifier("hmm").make(p));
 }
 
 class DtwModel : public EvalModel {
  public:
-  explicit DtwModel(const ClassifierParams& params) : model_(dtwOptions(params)) {
+  explicit DtwModel(const ClassifierParams& params) : model_(makeDtw(params)) {
     classifier_ = "dtw";
     params_ = params;
   }
   void train(const EvalData& data) override {
     requireKind(data, true, "dtw");
-    model_ = DtwClassifier(dtwOptions(params_));
+    model_ = makeDtw(params_);
     model_.train(data.gestures);
   }
   EvalOutcome predict(const EvalData& data, std::size_t i) override {
@@ -256,30 +231,15 @@ class DtwModel : public EvalModel {
   DtwWorkspace ws_;
 };
 
-DhmmOptions dhmmOptions(const ClassifierParams& p) {
-  checkKeys("hmm", p, {"states", "symbols", "threshold", "delta", "downsample", "restarts",
-                       "seed", "null_rejection"});
-  DhmmOptions o;
-  o.states = static_cast<int>(p.integer("states", o.states));
-  o.symbols = static_cast<int>(p.integer("symbols", o.symbols));
-  o.rejection_threshold = p.number("threshold", o.rejection_threshold);
-  o.delta = static_cast<int>(p.integer("delta", o.delta));
-  o.downsample_factor = static_cast<int>(p.integer("downsample", o.downsample_factor));
-  o.random_restarts = static_cast<int>(p.integer("restarts", o.random_restarts));
-  o.seed = static_cast<std::uint32_t>(p.integer("seed", o.seed));
-  o.null_rejection = p.flag("null_rejection", o.null_rejection);
-  return o;
-}
-
 class DhmmModel : public EvalModel {
  public:
-  explicit DhmmModel(const ClassifierParams& params) : model_(dhmmOptions(params)) {
+  explicit DhmmModel(const ClassifierParams& params) : model_(makeDhmm(params)) {
     classifier_ = "hmm";
     params_ = params;
   }
   void train(const EvalData& data) override {
     requireKind(data, true, "hmm");
-    model_ = DhmmClassifier(dhmmOptions(params_));
+    model_ = makeDhmm(params_);
     model_.train(data.gestures);
   }
   EvalOutcome predict(const EvalData& data, std::size_t i) override {
@@ -311,30 +271,29 @@ class DhmmModel : public EvalModel {
 
 }  // namespace
 
-std::vector<std::string> evalClassifierNames() { return {"svm", "knn", "anbc", "dtw", "hmm"}; }
+bool EvalModel::dynamic() const { return isDynamicClassifier(classifier_); }
 
-bool isDynamicClassifier(const std::string& name) { return name == "dtw" || name == "hmm"; }
+std::vector<std::string> evalClassifierNames() { return classifierNames(); }
 
-std::unique_ptr<EvalModel> makeEvalModel(const std::string& classifier,
-                                         const ClassifierParams& params) {
+bool isDynamicClassifier(const std::string& name) {
+  for (const ClassifierSpec& s : classifierRegistry())
+    if (s.name == name) return s.dynamic();
+  return false;
+}
+
+std::unique_ptr<EvalModel> makeEvalModel(const std::string& name, const ClassifierParams& params) {
+  const ClassifierSpec& spec = findClassifier(name);  // throws for an unknown name
+  const std::string& classifier = spec.name;
   if (classifier == "svm") {
-    const std::string kernel = params.text("kernel", "linear");
-    if (kernel == "rbf") {
-      checkKeys("svm", params, {"C", "kernel", "gamma", "reject", "seed"});
-      return std::make_unique<RbfSvmModel>(params);
-    }
-    if (kernel != "linear")
-      throw std::invalid_argument("svm: kernel must be linear or rbf, not '" + kernel + "'");
+    const std::string kernel = spec.word(params, "kernel");
+    if (kernel == "rbf") return std::make_unique<RbfSvmModel>(params);
     if (params.has("gamma"))
       throw std::invalid_argument("svm: gamma applies to kernel=rbf only");
     return std::make_unique<PostureModel>(classifier, params);
   }
-  if (classifier == "knn" || classifier == "anbc")
-    return std::make_unique<PostureModel>(classifier, params);
   if (classifier == "dtw") return std::make_unique<DtwModel>(params);
   if (classifier == "hmm") return std::make_unique<DhmmModel>(params);
-  throw std::invalid_argument("unknown classifier '" + classifier +
-                              "' (known: svm, knn, anbc, dtw, hmm)");
+  return std::make_unique<PostureModel>(classifier, params);
 }
 
 }  // namespace sign_hand::core

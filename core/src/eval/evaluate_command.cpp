@@ -6,6 +6,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "sign_hand/classifiers/classifier_registry.h"
 #include "sign_hand/eval/cross_validation.h"
 #include "sign_hand/eval/markdown_report.h"
 #include "sign_hand/eval/plots.h"
@@ -90,14 +91,7 @@ void printLog(FILE* out, const char* role, const std::vector<std::string>& log) 
   for (const std::string& l : log) std::fprintf(out, "%s %s\n", role, l.c_str());
 }
 
-std::string classTitle(const std::string& c) {
-  if (c == "svm") return "SVM";
-  if (c == "knn") return "k-NN";
-  if (c == "anbc") return "ANBC";
-  if (c == "dtw") return "ND-DTW";
-  if (c == "hmm") return "DHMM";
-  return c;
-}
+std::string classTitle(const std::string& c) { return classifierReportName(c); }
 
 struct ClassifierRun {
   TestResult result;

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "sign_hand/classifiers/classifier_registry.h"
 #include "sign_hand/eval/thesis_results.h"
 
 namespace sign_hand::core {
@@ -13,14 +14,7 @@ std::string fmt(const char* f, double v) {
   return buf;
 }
 
-std::string classifierTitle(const std::string& c) {
-  if (c == "svm") return "SVM";
-  if (c == "knn") return "k-NN";
-  if (c == "anbc") return "ANBC";
-  if (c == "dtw") return "ND-DTW";
-  if (c == "hmm") return "DHMM";
-  return c;
-}
+std::string classifierTitle(const std::string& c) { return classifierReportName(c); }
 
 double rowAccuracy(const ConfusionMatrix& m, int c) {
   const std::size_t n = m.rowTotal(c);

@@ -10,7 +10,6 @@
 #include <optional>
 #include <string>
 #include <utility>
-#include <variant>
 #include <vector>
 
 #include "sign_hand/actuate/link_log.h"
@@ -19,6 +18,7 @@
 #include "sign_hand/actuate/serial_port.h"
 #include "sign_hand/actuate/trajectory_player.h"
 #include "sign_hand/actuate/trajectory_table.h"
+#include "sign_hand/util/param_table.h"
 
 namespace sign_hand::core {
 
@@ -35,15 +35,13 @@ struct MotorNodeConfig {
   // The defaults of a node driving `group` (hand: /dev/ttyACM0, wrist: /dev/ttyACM1).
   static MotorNodeConfig defaults(JointGroup group);
 
-  // Private parameter name -> field, so the node reads every parameter with one loop and the
-  // names live in one place (they are documented in config/hand_motor.yaml).
-  struct Param {
-    const char* name;
-    std::variant<std::string*, int*, double*, bool*> value;
-  };
-  std::vector<Param> params();
+  // The node's private parameters (documented in config/hand_motor.yaml): name, field,
+  // default (this config's value when called on defaults()), check, doc. The node reads them
+  // with one loop; the table points into this config.
+  ParamTable params();
 
-  // Replaces unusable values with the defaults; returns a warning for each.
+  // Replaces unusable values with the defaults (negative ~retries with 0, a
+  // ~reconnect_period_max below ~reconnect_period with the latter); a warning for each.
   std::vector<std::string> sanitize();
 };
 

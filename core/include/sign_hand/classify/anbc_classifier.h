@@ -70,6 +70,9 @@ class AnbcClassifier : public PostureClassifier {
 
   static std::unique_ptr<AnbcClassifier> load(const std::string& path,
                                               const ModelExpectation& expect = {});
+  // The same from a file already read (read with the raw section "rows").
+  static std::unique_ptr<AnbcClassifier> load(const ModelFileReader& file,
+                                              const ModelExpectation& expect);
 
   // The weighted log-likelihood L_c(x) of each class (classCount() values into `out`).
   void logLikelihoods(const double* features, double* out) const;

@@ -58,6 +58,9 @@ class KnnClassifier : public PostureClassifier {
   // Reads a model file written by save(); throws ModelFileError "<file>:<line>: why".
   static std::unique_ptr<KnnClassifier> load(const std::string& path,
                                              const ModelExpectation& expect = {});
+  // The same from a file already read (read with the raw section "rows").
+  static std::unique_ptr<KnnClassifier> load(const ModelFileReader& file,
+                                             const ModelExpectation& expect);
 
   const KnnOptions& options() const { return options_; }
   std::size_t trainingSamples() const { return labels_.size(); }

@@ -4,6 +4,11 @@
 //   [feature]  name <feature>  dimension <N>  (units <unit>)
 //   [classes]  count <K>  names <name> ...
 //
+// the two sections the feature-vector classifiers share,
+//
+//   [scaling]   lower -1  upper 1  min <N values>  max <N values>   (FeatureScaling)
+//   [rejection] threshold <P in [0, 1]>  (then the classifier's own rejection keys)
+//
 // and the check of a loaded model against what its caller needs (ModelExpectation), so the
 // SVM, the DTW and the HMM refuse a mismatched model with the same file:line messages.
 #pragma once
@@ -11,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "sign_hand/classify/feature_scaling.h"
 #include "sign_hand/classify/model_file.h"
 
 namespace sign_hand::core {
@@ -45,5 +51,16 @@ void writeModelHeader(ModelFileWriter& writer, const ModelHeader& header);
 // and the model meets `expect`. Throws ModelFileError ("<file>:<line>: why").
 ModelHeader readModelHeader(const ModelFileReader& file, const std::string& expected_type,
                             const ModelHeaderLimits& limits, const ModelExpectation& expect);
+
+// [scaling]: the training min/max that map each feature to [-1, 1].
+void writeScalingSection(ModelFileWriter& writer, const FeatureScaling& scaling);
+// Checks the range is [-1, 1], `dimension` values each and min <= max per feature. Throws
+// ModelFileError ("<file>:<line>: [scaling] why").
+FeatureScaling readScalingSection(const ModelFileReader& file, int dimension);
+
+// Begins [rejection] with its threshold; the caller may add its own keys after it.
+void writeRejectionSection(ModelFileWriter& writer, double threshold);
+// [rejection] threshold, checked to be within [0, 1]; ModelFileError otherwise.
+double readRejectionThreshold(const ModelFileReader& file);
 
 }  // namespace sign_hand::core

@@ -1,5 +1,6 @@
 // The interface every static-posture classifier implements (thesis 4.4: SVM now; k-NN, ANBC
-// and DTW-based classifiers later), and the one loader the nodes and tools call.
+// and DTW-based classifiers later). The loader the nodes and tools call,
+// loadPostureClassifier, is in sign_hand/classifiers/classifier_registry.h.
 //
 // A classifier is trained on a PostureDataset, predicts from one feature vector, and saves
 // itself to a model file (model_file.h) that records the feature it expects, so a model is
@@ -61,12 +62,5 @@ class PostureClassifier {
 // `min_per_class` rows in every class. Throws std::invalid_argument naming the problem.
 void checkPostureTrainingData(const PostureDataset& data, const std::string& who,
                               std::size_t min_per_class = 1);
-
-// Reads any model file this package writes, dispatching on its type (svm_linear_ovo, knn,
-// anbc); checks it against
-// `expect`. Throws ModelFileError ("<file>:<line>: why") for unreadable, corrupt,
-// truncated or mismatched models.
-std::unique_ptr<PostureClassifier> loadPostureClassifier(const std::string& path,
-                                                         const ModelExpectation& expect = {});
 
 }  // namespace sign_hand::core

@@ -47,6 +47,9 @@ class SvmPostureClassifier : public PostureClassifier {
   // Throws ModelFileError "<file>:<line>: why".
   static std::unique_ptr<SvmPostureClassifier> load(const std::string& path,
                                                     const ModelExpectation& expect = {});
+  // The same from a file already read (read with the raw section "libsvm").
+  static std::unique_ptr<SvmPostureClassifier> load(const ModelFileReader& file,
+                                                    const ModelExpectation& expect);
 
   // Free-form provenance saved with the model ([provenance] key value lines: training
   // files, pre-processing options, ...). Keys are single words; values are split into words.

@@ -88,6 +88,7 @@ class DhmmClassifier {
 
   void save(const std::string& path) const;
   static DhmmClassifier load(const std::string& path, const ModelExpectation& expect = {});
+  static DhmmClassifier load(const ModelFileReader& file, const ModelExpectation& expect);
 
   void setRejectionThreshold(double threshold);  // within [0, 1]
   void setNullRejection(bool on) { options_.null_rejection = on; }

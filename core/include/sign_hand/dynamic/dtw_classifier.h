@@ -144,6 +144,8 @@ class DtwClassifier {
   // Throws ModelFileError "<file>:<line>: why" for unreadable, corrupt, truncated or
   // mismatched (against `expect`) files.
   static DtwClassifier load(const std::string& path, const ModelExpectation& expect = {});
+  // The same from a file already read (no raw sections).
+  static DtwClassifier load(const ModelFileReader& file, const ModelExpectation& expect);
 
   // Re-derives every class threshold from the stored training statistics.
   void setRejectionGamma(double gamma);

@@ -1,14 +1,15 @@
 // One interface over every classifier the evaluation compares (thesis Tables 4.5-4.16 and
-// 5.2-5.4): static svm / knn / anbc (PostureClassifier, classifier_factory.h) and dynamic
-// dtw / hmm (DtwClassifier, DhmmClassifier), so that the protocols, the parameter search and
+// 5.2-5.4): static svm / knn / anbc (PostureClassifier) and dynamic dtw / hmm
+// (DtwClassifier, DhmmClassifier), all made through the classifier registry, so that the protocols, the parameter search and
 // the rejection calibration are written once.
 //
-// Parameters are text (ClassifierParams, "key=value"):
+// Parameters are text (ClassifierParams, "key=value"); their keys, defaults and checks are the
+// registry's (classifiers/classifier_registry.h, `--help` lists them):
 //   svm:  C, kernel=linear|rbf, gamma (rbf only: exp(-gamma |x-y|^2) on the [-1,1]-scaled
 //         features; default 1/dimension as libsvm), reject, seed. kernel=linear is the
 //         project's SvmPostureClassifier (the thesis' choice); rbf runs libsvm's own
 //         predictor, for the search's comparison only (no model file).
-//   knn, anbc: the keys of makePostureClassifier (classifier_factory.h).
+//   knn, anbc: the keys of makePostureClassifier.
 //   dtw:  radius, smoothing, normalise=none|offset|znorm, templates=medoid|all, gamma,
 //         null_rejection=0|1 (dtw_classifier.h).
 //   hmm:  states, symbols, threshold, delta, downsample, restarts, seed, null_rejection
@@ -23,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "sign_hand/classify/classifier_factory.h"
+#include "sign_hand/classifiers/classifier_registry.h"
 #include "sign_hand/eval/eval_data.h"
 
 namespace sign_hand::core {
@@ -46,7 +47,7 @@ class EvalModel {
   virtual ~EvalModel() = default;
   const std::string& classifier() const { return classifier_; }
   const ClassifierParams& params() const { return params_; }
-  bool dynamic() const { return classifier_ == "dtw" || classifier_ == "hmm"; }
+  bool dynamic() const;
   // Throws std::invalid_argument for unusable data or data of the wrong kind.
   virtual void train(const EvalData& data) = 0;
   // Sample i of `data` (same kind as trained on). Not thread-safe (scratch memory).
@@ -63,10 +64,12 @@ class EvalModel {
   ClassifierParams params_;
 };
 
-// "svm", "knn", "anbc", "dtw", "hmm".
+// "svm", "knn", "anbc", "dtw", "hmm" (the registry's CLI names).
 std::vector<std::string> evalClassifierNames();
+// false for an unknown name.
 bool isDynamicClassifier(const std::string& name);
-// Throws std::invalid_argument for an unknown classifier, key or value.
+// Throws std::invalid_argument for an unknown classifier, key or value. Accepts the
+// registry's aliases ("dhmm"); classifier() is then the CLI name ("hmm").
 std::unique_ptr<EvalModel> makeEvalModel(const std::string& classifier,
                                          const ClassifierParams& params = {});
 

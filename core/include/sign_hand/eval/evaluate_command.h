@@ -20,7 +20,7 @@
 #include <utility>
 #include <vector>
 
-#include "sign_hand/classify/classifier_factory.h"
+#include "sign_hand/classify/classifier_params.h"
 #include "sign_hand/eval/eval_loader.h"
 #include "sign_hand/eval/experiment.h"
 #include "sign_hand/eval/parameter_search.h"

@@ -18,7 +18,7 @@
 #include <utility>
 #include <vector>
 
-#include "sign_hand/classify/classifier_factory.h"
+#include "sign_hand/classify/classifier_params.h"
 #include "sign_hand/eval/eval_data.h"
 
 namespace sign_hand::core {

@@ -1,0 +1,43 @@
+// leap_motion_node's private parameters (config/leap_motion.yaml): the node's own and every
+// frame source's, in one table read with one loop. ROS-free.
+#pragma once
+
+#include <string>
+
+#include "sign_hand/util/param_table.h"
+
+namespace sign_hand {
+
+struct LeapMotionNodeConfig {
+  std::string source = "replay";  // leapc, replay or simulator
+  // replay
+  std::string bag;
+  std::string frame_file;
+  std::string bag_topic = "/hand_data_static";
+  std::string truth_topic = "/ground_truth";
+  double rate = 1.0;
+  bool loop = false;
+  // leapc
+  std::string preferred_hand = "any";
+  // simulator
+  std::string sim_mode = "hri";
+  int sim_seed = 1;
+  int sim_subject = 100;
+  std::string sim_sequence;
+  std::string sim_urdf;
+  std::string sim_robot_urdf;
+  std::string sim_poses;
+  // publishing
+  std::string frame_id = "leap_hands";
+  bool publish_dynamic = true;
+  int queue_size = 200;
+  int wait_for_subscribers = 0;
+  double wait_timeout = 10.0;
+  double start_delay = 0.0;
+
+  // The table over this config's fields. Adding a parameter: one add() line in
+  // leap_motion_params.cpp plus its line in config/leap_motion.yaml.
+  core::ParamTable params();
+};
+
+}  // namespace sign_hand

@@ -1,0 +1,29 @@
+// Reads a node's parameter table (sign_hand/util/param_table.h) from its private namespace in
+// one loop, and reports what the table does not know: a mistyped key in a launch file or YAML
+// would otherwise be ignored without a word.
+#pragma once
+
+#include <ros/node_handle.h>
+
+#include <string>
+#include <vector>
+
+#include "sign_hand/util/param_table.h"
+
+namespace sign_hand {
+
+struct ParamReadReport {
+  // "~rate: expected a number, got a string": the default is kept.
+  std::vector<std::string> wrong_type;
+  // Private keys the table neither lists nor allows ("~static_max_sped").
+  std::vector<std::string> unknown;
+};
+
+// Sets every field of `table` from `pnh` (an absent key leaves the field at its default),
+// then lists the private keys the table does not know (ros::NodeHandle::getParamNames).
+// Logs each wrong type as an error and each unknown key as a warning, prefixed `who`.
+// Values are not checked here: call table.validate() (or restoreInvalid()) next.
+ParamReadReport readParams(const ros::NodeHandle& pnh, core::ParamTable& table,
+                           const std::string& who);
+
+}  // namespace sign_hand

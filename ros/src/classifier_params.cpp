@@ -1,0 +1,74 @@
+#include "sign_hand/ros/classifier_params.h"
+
+namespace sign_hand {
+
+core::ParamTable ClassifierNodeConfig::params() {
+  using namespace core;
+  StaticRecogniserOptions& r = recogniser;
+  GestureSpotterOptions& s = spotter;
+  ParamTable t;
+  // The models.
+  t.add("model_path", &model_path, "posture model file (config/models/*.model)")
+      .add("model_retry_period", &model_retry_period, "s between attempts to load a model",
+           positive())
+      .add("rejection_threshold", &rejection_threshold, "< 0: the model's own; else 0..1",
+           negativeOrInRange(0.0, 1.0))
+      // Pre-processing (thesis 4.2 / 4.5).
+      .add("static_max_speed", &r.gate.max_speed, "m/s: below it a frame is a held posture",
+           positive())
+      .add("average_window", &r.average_window, "still frames averaged before classifying",
+           atLeast(1))
+      .add("reject_multiple_hands", &r.validation.reject_multiple_hands,
+           "drop frames with more than one hand")
+      // Post-processing: one event per held posture.
+      .add("debounce_window", &r.debounce.window_frames, "classified frames considered",
+           atLeast(1))
+      .add("debounce_min_fraction", &r.debounce.min_fraction,
+           "share of the window one label must hold", inRange(0.0, 1.0))
+      .add("rearm_after", &r.debounce.rearm_after_s,
+           "s of transition-like motion that lets a posture count again", nonNegative())
+      .add("rearm_after_absence", &r.debounce.rearm_after_absence_s,
+           "s without a usable hand that does the same", nonNegative())
+      .add("rearm_speed", &r.rearm_speed, "m/s: a part this fast moves like a transition",
+           positive())
+      .add("rearm_moving_parts", &r.rearm_moving_parts,
+           "parts (palm + 5 fingertips) that must move so", inRange(1, 6))
+      .add("queue_size", &queue_size, "frames buffered on each subscription", atLeast(1))
+      .add("status_period", &status_period, "s between status lines", positive())
+      .add("verbose", &verbose, "log each recognised posture and gesture")
+      // Dynamic gestures (thesis ch. 5).
+      .add("gesture_model_path", &gesture_model_path, "ND-DTW model; \"\": postures only")
+      .add("gesture_rejection_gamma", &gesture_rejection_gamma, "< 0: the model's own")
+      .add("gesture_sample_period", &s.sample_period_s, "s between resampled frames",
+           positive())
+      .add("gesture_min_duration", &s.min_duration_s, "s, shortest window tried", positive())
+      .add("gesture_max_duration", &s.max_duration_s, "s, longest window tried", positive())
+      .add("gesture_duration_step", &s.duration_step_s, "s between window lengths", positive())
+      .add("gesture_evaluate_period", &s.evaluate_period_s, "s between evaluations",
+           nonNegative())
+      .add("gesture_min_moving_fraction", &s.min_moving_fraction,
+           "share of a window's frames that must move", inRange(0.0, 1.0))
+      .add("gesture_confirm_after", &s.confirm_after_s, "s a candidate must stay unbeaten",
+           nonNegative())
+      .add("gesture_refractory_overlap", &s.refractory_overlap_s,
+           "s a later gesture may overlap a reported one", nonNegative())
+      .add("static_holdoff", &arbiter.static_holdoff_s,
+           "s a posture waits for a gesture that contains it", nonNegative())
+      .add("source_done_topic", &source_done_topic, "latched end-of-recording topic")
+      // The spotter's own cross-checks (GestureSpotter's constructor), by parameter name.
+      .addRule([&s]() -> std::string {
+        if (s.min_duration_s < 2.0 * s.sample_period_s)
+          return "~gesture_min_duration must be at least two ~gesture_sample_period";
+        if (s.max_duration_s < s.min_duration_s)
+          return "~gesture_max_duration must be >= ~gesture_min_duration";
+        return "";
+      });
+  return t;
+}
+
+void ClassifierNodeConfig::deriveShared() {
+  spotter.validation = recogniser.validation;
+  spotter.moving_speed = recogniser.gate.max_speed;
+}
+
+}  // namespace sign_hand
