@@ -1,4 +1,6 @@
-# classifier_node parameters (private namespace ~). Loaded by the launch files.
+# classifier_node parameters (private namespace ~). Loaded by the launch files. The node's table
+# is ros/src/classifier_params.cpp (the defaults there must equal these: test/ros gtest); an
+# unknown key is warned about, and a bad value stops the node at start, naming the parameter.
 
 # The model: a file written by `rosrun sign_hand train` (config/models/*.model). The node checks
 # that its feature is one it can compute; a missing or corrupt file is reported and retried.

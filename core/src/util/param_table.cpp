@@ -1,11 +1,12 @@
 #include "sign_hand/util/param_table.h"
 
 #include <cmath>
-#include <cstdio>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
+
+#include "sign_hand/util/number_text.h"
 
 namespace sign_hand::core {
 namespace {
@@ -30,11 +31,8 @@ WordList splitWords(const std::string& text) {
   return out;
 }
 
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
+// Shortest round-trip text, locale-independent ("0.01", "50", "1e-05").
+std::string number(double v) { return formatDouble(v); }
 
 ParamCheck numeric(std::function<bool(double)> ok, std::string rule) {
   return [ok = std::move(ok), rule = std::move(rule)](const ParamValue& v) -> std::string {
