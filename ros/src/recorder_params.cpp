@@ -15,7 +15,7 @@ core::ParamTable RecorderNodeConfig::params() {
   ParamTable t;
   t.add("mode", &mode, "static (postures) or dynamic (gestures)", oneOf({"static", "dynamic"}))
       .add("subject", &subject, "who signs: required, no commas or spaces")
-      .add("file", &file, "the frame file to append to", notEmpty())
+      .add("file", &file, "required: the frame file to append to", notEmpty())
       .add("exit_when_done", &exit_when_done, "end the node once everything is recorded")
       .add("queue_size", &queue_size, "frames buffered on the subscription", atLeast(1))
       .add("reject_multiple_hands", &reject_multiple_hands, "two hands in view: unusable")
