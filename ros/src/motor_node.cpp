@@ -253,7 +253,8 @@ int runMotorNode(int argc, char** argv, const char* node_name, core::JointGroup 
 
   core::MotorNodeConfig config = core::MotorNodeConfig::defaults(group);
   core::ParamTable table = config.params();
-  readParams(pnh, table, node_name);
+  for (const std::string& w : readParams(pnh, table, node_name).wrong_type)
+    ROS_WARN("%s; using the default", w.c_str());
   // A motor node keeps running on a bad value: it warns and uses the default.
   for (const std::string& warning : config.sanitize()) ROS_WARN("%s", warning.c_str());
 

@@ -73,8 +73,7 @@ ParamReadReport readParams(const ros::NodeHandle& pnh, core::ParamTable& table,
     if (!pnh.getParam(spec.name, value)) continue;  // absent: the default stays
     std::string why;
     if (convert(value, spec, &why)) continue;
-    report.wrong_type.push_back(pnh.resolveName(spec.name) + ": " + why + "; using " +
-                                core::formatParamValue(spec.default_value));
+    report.wrong_type.push_back(pnh.resolveName(spec.name) + ": " + why);
     spec.set(spec.default_value);
   }
   std::vector<std::string> names;
@@ -85,7 +84,6 @@ ParamReadReport readParams(const ros::NodeHandle& pnh, core::ParamTable& table,
       const std::string key = name.substr(prefix.size());
       if (!table.knows(key)) report.unknown.push_back(name);
     }
-  for (const std::string& m : report.wrong_type) ROS_ERROR("%s: %s", who.c_str(), m.c_str());
   for (const std::string& m : report.unknown)
     ROS_WARN("%s: unknown parameter %s (ignored; the known ones are in its config/*.yaml)",
              who.c_str(), m.c_str());

@@ -13,7 +13,7 @@
 namespace sign_hand {
 
 struct ParamReadReport {
-  // "~rate: expected a number, got a string": the default is kept.
+  // "/leap_motion/rate: expected a number, got a string": the field keeps its default.
   std::vector<std::string> wrong_type;
   // Private keys the table neither lists nor allows ("~static_max_sped").
   std::vector<std::string> unknown;
@@ -21,7 +21,8 @@ struct ParamReadReport {
 
 // Sets every field of `table` from `pnh` (an absent key leaves the field at its default),
 // then lists the private keys the table does not know (ros::NodeHandle::getParamNames).
-// Logs each wrong type as an error and each unknown key as a warning, prefixed `who`.
+// Logs each unknown key as a warning, prefixed `who`; the caller decides what a wrong type
+// means (the classifier fails, a motor node warns and keeps the default).
 // Values are not checked here: call table.validate() (or restoreInvalid()) next.
 ParamReadReport readParams(const ros::NodeHandle& pnh, core::ParamTable& table,
                            const std::string& who);
