@@ -11,10 +11,7 @@ namespace sign_hand {
 std::unique_ptr<FrameSource> makeFrameSource(const LeapMotionNodeConfig& config) {
   const std::string& kind = config.source;
   if (kind == "leapc") {
-    LeapcOptions opt;
-    opt.preferred_hand = config.preferred_hand;
-    if (opt.preferred_hand != "any" && opt.preferred_hand != "left" && opt.preferred_hand != "right")
-      throw std::runtime_error("~preferred_hand must be any, left or right, not '" + opt.preferred_hand + "'");
+    const LeapcOptions& opt = config.leapc;  // checked by the parameter table
     std::string error;
     auto src = makeLeapcSource(opt, &error);
     if (!src) throw std::runtime_error(error);

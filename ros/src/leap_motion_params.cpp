@@ -14,8 +14,20 @@ core::ParamTable LeapMotionNodeConfig::params() {
       .add("rate", &rate, "replay: 1 real time, 2 twice as fast, 0 as fast as possible",
            nonNegative())
       .add("loop", &loop, "replay: start again at the end")
-      .add("preferred_hand", &preferred_hand, "leapc: which hand to carry",
+      .add("preferred_hand", &leapc.preferred_hand, "leapc: which hand to carry",
            oneOf({"any", "left", "right"}))
+      .add("tracking_mode", &leapc.tracking_mode,
+           "leapc: desktop, head_mounted or screentop; \"\": the service's",
+           oneOf({"desktop", "head_mounted", "screentop", ""}))
+      .add("device_serial", &leapc.device_serial, "leapc: the device; \"\": the default one")
+      .add("reconnect_backoff_min", &leapc.backoff_min_s, "leapc: s after a failed poll",
+           positive())
+      .add("reconnect_backoff_max", &leapc.backoff_max_s, "leapc: s, the longest wait",
+           positive())
+      .add("lost_frame_period", &leapc.lost_frame_period_s,
+           "leapc: s between invalid frames while no device streams", positive())
+      .add("clock_resync", &leapc.clock_resync_s, "leapc: s between clock re-measurements",
+           positive())
       .add("sim_mode", &sim_mode, "simulator: hri (a person) or rri (robot A)",
            oneOf({"hri", "rri"}))
       .add("sim_seed", &sim_seed, "simulator: every random choice follows from it")

@@ -8,6 +8,17 @@
 
 namespace sign_hand {
 
+// The LeapC source's options (leap_motion_node/src/leapc_source.h).
+struct LeapcOptions {
+  std::string preferred_hand = "any";     // "left", "right" or "any": which hand to carry
+  std::string tracking_mode = "desktop";  // desktop, head_mounted, screentop; "" = the service's
+  std::string device_serial;              // "" = the service's default device
+  double backoff_min_s = 0.05;            // first wait after LeapPollConnection fails
+  double backoff_max_s = 2.0;             // the wait doubles up to this
+  double lost_frame_period_s = 0.1;       // while no device streams: an invalid frame this often
+  double clock_resync_s = 1.0;            // how often the LeapC -> ROS clock offset is re-measured
+};
+
 struct LeapMotionNodeConfig {
   std::string source = "replay";  // leapc, replay or simulator
   // replay
@@ -17,8 +28,7 @@ struct LeapMotionNodeConfig {
   std::string truth_topic = "/ground_truth";
   double rate = 1.0;
   bool loop = false;
-  // leapc
-  std::string preferred_hand = "any";
+  LeapcOptions leapc;
   // simulator
   std::string sim_mode = "hri";
   int sim_seed = 1;
