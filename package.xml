@@ -36,4 +36,5 @@
   <test_depend>roslaunch</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>tf2_msgs</test_depend>
+  <test_depend>yaml-cpp</test_depend>
 </package>

@@ -17,13 +17,13 @@
 #include <cstdio>
 #include <map>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include "sign_hand/MotorCommand.h"
 #include "sign_hand/Prediction.h"
 #include "sign_hand/actuate/motor_channel.h"
 #include "sign_hand/actuate/robot_joints.h"
+#include "sign_hand/ros/param_reader.h"
 
 namespace sign_hand {
 namespace {
@@ -252,8 +252,10 @@ int runMotorNode(int argc, char** argv, const char* node_name, actuate::JointGro
   ros::NodeHandle pnh("~");
 
   actuate::MotorNodeConfig config = actuate::MotorNodeConfig::defaults(group);
-  for (const auto& p : config.params())
-    std::visit([&](auto* value) { pnh.param(p.name, *value, *value); }, p.value);
+  core::ParamTable table = config.params();
+  for (const std::string& w : readParams(pnh, table, node_name).wrong_type)
+    ROS_WARN("%s; using the default", w.c_str());
+  // A motor node keeps running on a bad value: it warns and uses the default.
   for (const std::string& warning : config.sanitize()) ROS_WARN("%s", warning.c_str());
 
   actuate::PoseTable poses(group);
