@@ -6,11 +6,15 @@
 //   score_sessions --model config/models/hri_digits.model --mode hri --labels 0,1,...,9
 //                  [--subjects 10-19] [--repeats 2] [--seed 100] [--urdf FILE]
 //   score_sessions ... --gesture-model config/models/gestures.model [--gestures G,G,..]
-//                  [--idle N] [--gamma G] [--confirm S] [--holdoff S]
+//                  [--idle N] [--gamma G] [--confirm S] [--settle S] [--end-still S] [--end-travel M] [--hold S]
+//                  [--gesture-motion S] [--palm-travel M]
 // With a gesture model the sessions are mixed (postures, the dynamic gestures, N pauses or
 // meaningless movements a round) and core::GestureSpotter and core::RecognitionArbiter, as
 // classifier_node runs them, spot the gestures on the same stream: spotting precision and
 // recall are printed too, and postures published during gestures count as spurious.
+// Latencies (simulated time, the stamp of the frame on which a result comes out):
+//   posture, from the first frame of the stable hold (the ground truth's posture span) and
+//   from the frame the hold completed (the arbiter's own wait); gesture, from its last frame.
 // Prints one line per session and the totals, ending with machine-readable lines.
 #include <chrono>
 #include <cstdio>
@@ -44,7 +48,7 @@ std::vector<std::string> split(const std::string& s) {
 const char* const kUsage =
     "usage: score_sessions --model FILE --labels L,L,.. [--mode hri|rri] [--subjects A-B] "
     "[--repeats N] [--seed S] [--urdf FILE] [--gesture-model FILE [--gestures G,G,..] [--idle N] "
-    "[--gamma G] [--confirm S] [--holdoff S]]\n";
+    "[--gamma G] [--confirm S] [--settle S] [--end-still S] [--end-travel M] [--hold S] [--gesture-motion S] [--palm-travel M]] [--verbose]\n";
 
 int usage(const std::string& why) {
   std::fprintf(stderr, "score_sessions: %s\n%s", why.c_str(), kUsage);
@@ -57,7 +61,9 @@ int main(int argc, char** argv) {
   std::string model_path, urdf, mode_name = "hri", subjects = "10-19", gesture_model_path;
   std::vector<std::string> labels, gestures;
   int repeats = 2, idle = 2;
-  double gamma = -1.0, confirm = -1.0, holdoff = -1.0;
+  bool verbose = false;
+  double end_still = -1.0, end_travel = -1.0;
+  double gamma = -1.0, confirm = -1.0, settle = -1.0, hold = -1.0, gesture_motion = -1.0, palm_travel = -1.0;
   unsigned long seed = 100;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -80,7 +86,13 @@ int main(int argc, char** argv) {
     else if (a == "--idle") idle = std::atoi(value().c_str());
     else if (a == "--gamma") gamma = std::atof(value().c_str());
     else if (a == "--confirm") confirm = std::atof(value().c_str());
-    else if (a == "--holdoff") holdoff = std::atof(value().c_str());
+    else if (a == "--verbose") verbose = true;
+    else if (a == "--settle") settle = std::atof(value().c_str());
+    else if (a == "--end-still") end_still = std::atof(value().c_str());
+    else if (a == "--end-travel") end_travel = std::atof(value().c_str());
+    else if (a == "--hold") hold = std::atof(value().c_str());
+    else if (a == "--gesture-motion") gesture_motion = std::atof(value().c_str());
+    else if (a == "--palm-travel") palm_travel = std::atof(value().c_str());
 
     else if (a == "--help" || a == "-h") {
       std::fputs(kUsage, stdout);
@@ -97,6 +109,13 @@ int main(int argc, char** argv) {
     std::shared_ptr<const DtwClassifier> gesture_model;
     GestureSpotterOptions spot_options;
     if (confirm >= 0.0) spot_options.confirm_after_s = confirm;
+    if (settle >= 0.0) spot_options.end_settle_s = settle;
+    if (end_still >= 0.0) spot_options.end_still_s = end_still;
+    if (end_travel >= 0.0) spot_options.end_palm_travel_m = end_travel;
+    ArbiterOptions arbiter_options;
+    if (hold >= 0.0) arbiter_options.hold_s = hold;
+    if (gesture_motion >= 0.0) arbiter_options.gesture_motion_s = gesture_motion;
+    if (palm_travel >= 0.0) arbiter_options.gesture_palm_travel_m = palm_travel;
     if (!gesture_model_path.empty()) {
       auto m = std::make_shared<DtwClassifier>(DtwClassifier::load(gesture_model_path));
       if (gamma >= 0.0) m->setRejectionGamma(gamma);
@@ -107,7 +126,8 @@ int main(int argc, char** argv) {
     SpottingScore spot_total;
     double spot_seconds = 0.0, spot_max_us = 0.0;
     std::uint64_t spot_frames = 0;
-    int static_in_gestures = 0, superseded = 0;
+    int static_in_gestures = 0, superseded = 0, transitional_dropped = 0, in_gesture_dropped = 0, outside_dropped = 0;
+    std::vector<double> posture_from_truth_ms, posture_from_hold_ms, posture_from_complete_ms, gesture_from_end_ms;
     int sessions = 0;
     for (int subject = first; subject <= last; ++subject) {
       sim::SessionConfig config;
@@ -132,28 +152,49 @@ int main(int argc, char** argv) {
       StaticPostureRecogniser recogniser(loadPostureClassifier(model_path), StaticRecogniserOptions{});
       std::unique_ptr<GestureSpotter> spotter;
       if (gesture_model) spotter = std::make_unique<GestureSpotter>(gesture_model, spot_options);
-      ArbiterOptions arbiter_options;
-      if (holdoff >= 0.0) arbiter_options.static_holdoff_s = holdoff;
       RecognitionArbiter arbiter(arbiter_options);
       std::vector<TruthSpan> truth;
       std::vector<RecognitionEvent> events;
       std::vector<FrameSpan> gesture_truth, gesture_reports;
+      std::vector<double> gesture_report_stamps;
+      std::vector<double> truth_first_stamp, truth_last_stamp;  // per truth span
+      std::vector<bool> truth_is_gesture;
+      // Per event: when it came out and when its hold completed (static chain alone: the same).
+      std::vector<double> event_stamp, event_complete, event_hold_first;
+      auto emit = [&](const ArbitratedPosture& a, double now) {
+        events.push_back({a.posture.frame_id, a.posture.label, a.posture.rejected});
+        event_stamp.push_back(now);
+        event_complete.push_back(a.hold_complete_stamp);
+        event_hold_first.push_back(a.hold_first_stamp);
+      };
       auto report = [&](const SpottedGesture& g) {
         gesture_reports.push_back({g.first_frame_id, g.last_frame_id, g.label});
+        gesture_report_stamps.push_back(g.reported_stamp);
       };
+      double previous_stamp = 0.0;
       while (!simulator.finished()) {
         const HandFrame f = simulator.next();
         if (simulator.spanStarted()) {
+          if (!truth_first_stamp.empty()) truth_last_stamp.push_back(previous_stamp);
           const auto& s = simulator.span();
           truth.push_back({s.first_frame_id, s.last_frame_id,
                            s.kind == sim::GroundTruthSpan::Kind::kStatic ? s.label : std::string()});
+          truth_first_stamp.push_back(s.first_stamp_s);
+          truth_is_gesture.push_back(s.kind == sim::GroundTruthSpan::Kind::kDynamic);
           if (s.kind == sim::GroundTruthSpan::Kind::kDynamic)
             gesture_truth.push_back({s.first_frame_id, s.last_frame_id, s.label});
         }
+        previous_stamp = f.stamp;
         std::optional<RecognisedPosture> posture = recogniser.process(f);
         if (!spotter) {
-          if (posture) events.push_back({posture->frame_id, posture->label, posture->rejected});
+          if (posture) {
+            events.push_back({posture->frame_id, posture->label, posture->rejected});
+            event_stamp.push_back(f.stamp);
+            event_complete.push_back(f.stamp);
+            event_hold_first.push_back(f.stamp);  // the static chain alone: no arbiter's view of the hold
+          }
         } else {
+          arbiter.observe(f);
           if (posture) arbiter.addPosture(*posture);
           const auto t0 = std::chrono::steady_clock::now();
           std::optional<SpottedGesture> g = spotter->process(f);
@@ -162,22 +203,86 @@ int main(int argc, char** argv) {
           spot_max_us = std::max(spot_max_us, us);
           ++spot_frames;
           if (g) {
-            for (const auto& p : arbiter.addGesture(*g)) events.push_back({p.frame_id, p.label, p.rejected});
+            for (const auto& p : arbiter.addGesture(*g)) emit(p, f.stamp);
             report(*g);
           }
-          for (const auto& p : arbiter.release(f.stamp, spotter->pending(), spotter->matchingFrom()))
-            events.push_back({p.frame_id, p.label, p.rejected});
+          for (const auto& p : arbiter.release(spotter->pending())) emit(p, f.stamp);
         }
       }
+      truth_last_stamp.push_back(previous_stamp);
       if (spotter) {
         if (auto g = spotter->flush()) {
-          for (const auto& p : arbiter.addGesture(*g)) events.push_back({p.frame_id, p.label, p.rejected});
+          for (const auto& p : arbiter.addGesture(*g)) emit(p, previous_stamp);
           report(*g);
         }
-        for (const auto& p : arbiter.flush()) events.push_back({p.frame_id, p.label, p.rejected});
+        for (const auto& p : arbiter.flush()) emit(p, previous_stamp);
         superseded += static_cast<int>(arbiter.counters().postures_superseded);
+        transitional_dropped += static_cast<int>(arbiter.counters().postures_transitional);
+        in_gesture_dropped += static_cast<int>(arbiter.counters().postures_in_gesture);
+        outside_dropped += static_cast<int>(arbiter.counters().postures_outside_space);
+      }
+      // Latencies of the first accepted answer in each posture span, and of every gesture
+      // report from the last frame of the gesture span it overlaps most.
+      for (std::size_t k = 0; k < truth.size(); ++k) {
+        if (truth[k].label.empty()) continue;
+        bool answered = false;
+        for (std::size_t e = 0; e < events.size(); ++e) {
+          if (events[e].rejected || events[e].source_frame_id < truth[k].first_frame_id ||
+              events[e].source_frame_id > truth[k].last_frame_id)
+            continue;
+          posture_from_truth_ms.push_back(1e3 * (event_stamp[e] - truth_first_stamp[k]));
+          posture_from_hold_ms.push_back(1e3 * (event_stamp[e] - event_hold_first[e]));
+          posture_from_complete_ms.push_back(1e3 * (event_stamp[e] - event_complete[e]));
+          answered = true;
+          if (verbose && event_stamp[e] - event_hold_first[e] > 0.3)
+            std::printf("    slow: posture %s signed from %.3f s, still from %.3f s, hold complete %.3f s, out at %.3f s\n",
+                        truth[k].label.c_str(), truth_first_stamp[k], event_hold_first[e], event_complete[e], event_stamp[e]);
+          break;
+        }
+        if (verbose && !answered)
+          std::printf("    missed: posture %s held %.3f..%.3f s\n", truth[k].label.c_str(), truth_first_stamp[k],
+                      truth_last_stamp[k]);
+      }
+      for (std::size_t r = 0; r < gesture_reports.size(); ++r) {
+        std::int64_t best = 0;
+        double end = 0.0;
+        for (std::size_t k = 0; k < truth.size(); ++k) {
+          const std::int64_t ov = std::min(gesture_reports[r].last_frame_id, truth[k].last_frame_id) -
+                                  std::max(gesture_reports[r].first_frame_id, truth[k].first_frame_id);
+          if (truth_is_gesture[k] && ov > best) {
+            best = ov;
+            end = truth_last_stamp[k];
+          }
+        }
+        if (best > 0) gesture_from_end_ms.push_back(1e3 * (gesture_report_stamps[r] - end));
+        if (verbose)
+          std::printf("    gesture %s frames %ld..%ld reported at %.3f s, %.0f ms after the gesture's last frame\n",
+                      gesture_reports[r].label.c_str(), static_cast<long>(gesture_reports[r].first_frame_id),
+                      static_cast<long>(gesture_reports[r].last_frame_id), gesture_report_stamps[r],
+                      best > 0 ? 1e3 * (gesture_report_stamps[r] - end) : 0.0);
       }
       const SessionScore s = scoreSession(truth, events);
+      if (verbose) {
+        // Every answer that went out, with what the signer was doing (spotting the spurious ones).
+        for (std::size_t e = 0; e < events.size(); ++e) {
+          std::string what = "(outside)";
+          for (std::size_t k = 0; k < truth.size(); ++k) {
+            if (events[e].source_frame_id < truth[k].first_frame_id || events[e].source_frame_id > truth[k].last_frame_id)
+              continue;
+            what = !truth[k].label.empty() ? truth[k].label : truth_is_gesture[k] ? "(gesture" : "(transition";
+            if (truth[k].label.empty()) {
+              for (const auto& g : gesture_truth)
+                if (g.first_frame_id == truth[k].first_frame_id) what += " " + g.label;
+              char at[64];
+              std::snprintf(at, sizeof at, " %.2f s in, %.2f s before its end)", event_stamp[e] - truth_first_stamp[k],
+                            truth_last_stamp[k] - event_stamp[e]);
+              what += at;
+            }
+          }
+          std::printf("    event frame %ld at %.3f s: %s%s  truth %s\n", static_cast<long>(events[e].source_frame_id),
+                      event_stamp[e], events[e].rejected ? "rejected" : events[e].label.c_str(), "", what.c_str());
+        }
+      }
       std::printf("subject %-8s postures %3d correct %3d wrong %2d rejected %2d missed %2d spurious %2d duplicates %2d  %.1f %%\n",
                   simulator.subject().id.c_str(), s.spans, s.correct, s.wrong, s.rejected, s.missed, s.spurious,
                   s.duplicates, s.accuracyPercent());
@@ -221,15 +326,31 @@ int main(int argc, char** argv) {
                 "accuracy_percent: %.2f\n",
                 sessions, total.spans, total.correct, total.wrong, total.rejected, total.missed, total.spurious,
                 total.duplicates, total.accuracyPercent());
+    const LatencyStats hold_lat = latencyStats(posture_from_hold_ms);
+    const LatencyStats complete_lat = latencyStats(posture_from_complete_ms);
+    const LatencyStats truth_lat = latencyStats(posture_from_truth_ms);
+    std::printf("spurious_per_100_postures: %.2f\n"
+                "posture_latency_from_hold_start_ms: median %.1f p99 %.1f max %.1f (n %zu)\n"
+                "posture_latency_from_hold_complete_ms: median %.1f p99 %.1f max %.1f\n"
+                "posture_latency_from_signed_span_start_ms: median %.1f p99 %.1f max %.1f\n",
+                total.spans ? 100.0 * total.spurious / total.spans : 0.0, hold_lat.median, hold_lat.p99, hold_lat.max,
+                hold_lat.count, complete_lat.median, complete_lat.p99, complete_lat.max, truth_lat.median, truth_lat.p99,
+                truth_lat.max);
     if (gesture_model) {
-      std::printf("postures_reported_during_gestures: %d\npostures_superseded_by_gestures: %d\n", static_in_gestures,
-                  superseded);
+      const LatencyStats g_lat = latencyStats(gesture_from_end_ms);
+      std::printf("postures_reported_during_gestures: %d\npostures_superseded_by_gestures: %d\n"
+                  "postures_dropped_transitional: %d\npostures_dropped_in_gesture_motion: %d\n"
+                  "postures_dropped_outside_signing_space: %d\n",
+                  static_in_gestures, superseded, transitional_dropped, in_gesture_dropped, outside_dropped);
       std::printf("gestures: %d\ngestures_correct: %d\ngestures_wrong: %d\ngestures_missed: %d\n"
                   "gesture_false_alarms: %d\ngesture_duplicates: %d\nspotting_precision_percent: %.2f\n"
-                  "spotting_recall_percent: %.2f\nspotter_us_per_frame_mean: %.2f\nspotter_us_per_frame_max: %.1f\n",
+                  "spotting_recall_percent: %.2f\n"
+                  "gesture_latency_from_last_frame_ms: median %.1f p99 %.1f max %.1f (n %zu)\n"
+                  "spotter_us_per_frame_mean: %.2f\nspotter_us_per_frame_max: %.1f\n",
                   spot_total.spans, spot_total.correct, spot_total.wrong, spot_total.missed, spot_total.false_alarms,
-                  spot_total.duplicates, spot_total.precisionPercent(), spot_total.recallPercent(),
-                  spot_frames ? spot_seconds * 1e6 / spot_frames : 0.0, spot_max_us);
+                  spot_total.duplicates, spot_total.precisionPercent(), spot_total.recallPercent(), g_lat.median,
+                  g_lat.p99, g_lat.max, g_lat.count, spot_frames ? spot_seconds * 1e6 / spot_frames : 0.0,
+                  spot_max_us);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "score_sessions: %s\n", e.what());

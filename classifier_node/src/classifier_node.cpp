@@ -28,10 +28,30 @@ ClassifierNode::ClassifierNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   spot_options_.max_duration_s = pnh.param("gesture_max_duration", 6.6);
   spot_options_.duration_step_s = pnh.param("gesture_duration_step", 0.4);
   spot_options_.evaluate_period_s = pnh.param("gesture_evaluate_period", 0.05);
-  spot_options_.confirm_after_s = pnh.param("gesture_confirm_after", 0.8);
+  spot_options_.confirm_after_s = pnh.param("gesture_confirm_after", 0.2);
+  spot_options_.end_settle_s = pnh.param("gesture_end_settle", 0.2);
+  spot_options_.end_still_s = pnh.param("gesture_end_still", 0.5);
+  spot_options_.end_palm_travel_m = pnh.param("gesture_end_palm_travel", 0.015);
   spot_options_.refractory_overlap_s = pnh.param("gesture_refractory_overlap", 0.4);
   gesture_rejection_gamma_ = pnh.param("gesture_rejection_gamma", -1.0);
-  arbiter_options_.static_holdoff_s = pnh.param("static_holdoff", 3.0);
+  arbiter_options_.validation = options_.validation;
+  arbiter_options_.gate = options_.gate;
+  arbiter_options_.hold_s = pnh.param("posture_hold", 0.25);
+  arbiter_options_.onset_frames = pnh.param("onset_frames", 12);
+  arbiter_options_.onset_monotony = pnh.param("onset_monotony", 0.75);
+  arbiter_options_.onset_rise = pnh.param("onset_rise", 0.002);
+  arbiter_options_.onset_speed = pnh.param("onset_speed", 0.006);
+  arbiter_options_.gesture_motion_s = pnh.param("gesture_motion", 1.0);
+  arbiter_options_.gesture_palm_travel_m = pnh.param("gesture_palm_travel", 0.02);
+  arbiter_options_.motion_break_s = pnh.param("motion_break", 0.3);
+  arbiter_options_.wobble_speed = options_.rearm_speed;  // the recogniser's drift / transition line
+  arbiter_options_.wobble_max_s = pnh.param("hold_wobble_max", 0.1);
+  arbiter_options_.absence_break_s = options_.debounce.rearm_after_absence_s;  // as the recogniser re-arms
+  arbiter_options_.fast_break_s = options_.debounce.rearm_after_s;
+  arbiter_options_.drift_break_max_s = pnh.param("hold_drift_break_max", 0.5);
+  arbiter_options_.max_palm_distance_m = pnh.param("signing_space_max_distance", 0.42);
+  arbiter_options_.max_palm_angle_rad = pnh.param("signing_space_max_angle", 0.61);
+  arbiter_options_.slack_s = pnh.param("gesture_cover_slack", 0.3);
 
   hand_pub_ = nh.advertise<sign_hand::Prediction>("position_hand", 20);
   wrist_pub_ = nh.advertise<sign_hand::Prediction>("position_wrist", 20);
@@ -104,10 +124,10 @@ bool ClassifierNode::loadGestureModel() {
   const auto& m = spotter_->model();
   std::string classes;
   for (const auto& n : m.classNames()) classes += (classes.empty() ? "" : " ") + n;
-  ROS_INFO("classifier: gesture model %s (%s, %d templates, %d classes: %s); postures wait %.1f s for a gesture "
-           "that contains them",
+  ROS_INFO("classifier: gesture model %s (%s, %d templates, %d classes: %s); a posture counts after a %.2f s "
+           "hold unless the motion before it was a gesture's",
            gesture_model_path_.c_str(), core::DtwClassifier::kType, m.templateCount(), m.classCount(), classes.c_str(),
-           arbiter_options_.static_holdoff_s);
+           arbiter_options_.hold_s);
   return true;
 }
 
@@ -125,8 +145,9 @@ void ClassifierNode::onFrame(const sign_hand::HandFrame::ConstPtr& msg) {
   if (recogniser_->counters().defects.total() != defects_before)
     ROS_WARN_THROTTLE(5.0, "classifier: dropping unusable frames (%s)", recogniser_->counters().defects.summary().c_str());
   if (arbiter_) {
+    arbiter_->observe(frame_);
     if (posture) arbiter_->addPosture(*posture);
-    releasePostures(frame_.stamp);
+    releasePostures();
   } else if (posture) {
     publishPosture(*posture);
   }
@@ -139,23 +160,23 @@ void ClassifierNode::onDynamicFrame(const sign_hand::HandFrame::ConstPtr& msg) {
   }
   fromMsg(*msg, dynamic_frame_);
   if (std::optional<core::SpottedGesture> g = spotter_->process(dynamic_frame_)) {
-    for (const auto& p : arbiter_->addGesture(*g)) publishPosture(p);
+    for (const auto& p : arbiter_->addGesture(*g)) publishPosture(p.posture);
     publishGesture(*g);
   }
-  releasePostures(dynamic_frame_.stamp);
+  releasePostures();
 }
 
-void ClassifierNode::releasePostures(double now) {
-  for (const auto& p : arbiter_->release(now, spotter_->pending(), spotter_->matchingFrom())) publishPosture(p);
+void ClassifierNode::releasePostures() {
+  for (const auto& p : arbiter_->release(spotter_->pending())) publishPosture(p.posture);
 }
 
 void ClassifierNode::onSourceDone(const std_msgs::Bool::ConstPtr& done) {
   if (!done->data || !spotter_) return;
   if (std::optional<core::SpottedGesture> g = spotter_->flush()) {
-    for (const auto& p : arbiter_->addGesture(*g)) publishPosture(p);
+    for (const auto& p : arbiter_->addGesture(*g)) publishPosture(p.posture);
     publishGesture(*g);
   }
-  for (const auto& p : arbiter_->flush()) publishPosture(p);
+  for (const auto& p : arbiter_->flush()) publishPosture(p.posture);
 }
 
 void ClassifierNode::publishPosture(const core::RecognisedPosture& posture) {
@@ -210,11 +231,13 @@ std::string ClassifierNode::statusLine() const {
     const auto& a = arbiter_->counters();
     std::snprintf(buf, sizeof buf,
                   "; dynamic: frames %lu, windows %lu (still %lu, dropped %lu, classified %lu, rejected %lu), "
-                  "gestures %lu, postures superseded by gestures %lu; dropped: %s",
+                  "gestures %lu; postures dropped: transitional %lu, a gesture's handshape %lu, superseded by "
+                  "gestures %lu; dropped: %s",
                   static_cast<unsigned long>(d.frames), static_cast<unsigned long>(d.windows),
                   static_cast<unsigned long>(d.windows_still), static_cast<unsigned long>(d.windows_dropped),
                   static_cast<unsigned long>(d.windows_classified), static_cast<unsigned long>(d.windows_rejected),
-                  static_cast<unsigned long>(d.gestures), static_cast<unsigned long>(a.postures_superseded),
+                  static_cast<unsigned long>(d.gestures), static_cast<unsigned long>(a.postures_transitional),
+                  static_cast<unsigned long>(a.postures_in_gesture), static_cast<unsigned long>(a.postures_superseded),
                   d.defects.summary().c_str());
     line += buf;
   } else if (dynamic_dropped_without_model_) {

@@ -1,8 +1,8 @@
 // classifier_node: the recognition stage of thesis Fig. 3.6.
 //   /hand_data_static  -> StaticPostureRecogniser (SVM)  -> postures
 //   /hand_data_dynamic -> GestureSpotter (ND-DTW)         -> gestures   (when ~gesture_model_path is set)
-// Both paths feed RecognitionArbiter, which holds a posture back until no gesture contains it,
-// and the results go out as sign_hand/Prediction on /position_hand and /position_wrist
+// Both paths feed RecognitionArbiter, which lets a posture out once the hand has held still for
+// a short hold, unless the motion before it shows a gesture, and the results go out as sign_hand/Prediction on /position_hand and /position_wrist
 // (kind STATIC or DYNAMIC). Parameters: config/classifier.yaml.
 #pragma once
 
@@ -34,7 +34,7 @@ class ClassifierNode {
   void onDynamicFrame(const sign_hand::HandFrame::ConstPtr& msg);
   void publishPosture(const core::RecognisedPosture& posture);
   void publishGesture(const core::SpottedGesture& gesture);
-  void releasePostures(double now);
+  void releasePostures();
   // The recording has been played: report what still waits (a pending gesture, held postures).
   void onSourceDone(const std_msgs::Bool::ConstPtr& done);
   void onStatusTimer(const ros::WallTimerEvent&);

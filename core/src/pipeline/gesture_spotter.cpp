@@ -38,6 +38,9 @@ GestureSpotter::GestureSpotter(std::shared_ptr<const DtwClassifier> model, const
   require(o.duration_step_s > 0.0, "duration_step_s <= 0");
   require(o.evaluate_period_s >= 0.0, "evaluate_period_s < 0");
   require(o.confirm_after_s >= 0.0, "confirm_after_s < 0");
+  require(o.end_settle_s >= 0.0, "end_settle_s < 0");
+  require(o.end_still_s >= 0.0, "end_still_s < 0");
+  require(o.end_palm_travel_m >= 0.0, "end_palm_travel_m < 0");
   require(o.max_gap_s > 0.0, "max_gap_s <= 0");
   const int max_samples = static_cast<int>(std::floor(o.max_duration_s / o.sample_period_s + 1e-9)) + 1;
   window_entries_.reserve(max_samples);
@@ -53,6 +56,7 @@ void GestureSpotter::reset() {
   reported_until_ = -1e300;
   pending_.reset();
   matching_from_ = std::numeric_limits<double>::infinity();
+  still_since_ = std::numeric_limits<double>::infinity();
 }
 
 std::optional<SpottedGesture> GestureSpotter::process(const HandFrame& frame) {
@@ -78,8 +82,11 @@ std::optional<SpottedGesture> GestureSpotter::process(const HandFrame& frame) {
     e.usable = true;
     gestureFeature(frame, e.feature.data());
     e.moving = StaticGate::maxSpeed(frame) >= options_.moving_speed;
+    e.palm = frame.palm_position;
     if (e.moving) ++counters_.moving;
   }
+  if (!e.usable || e.moving) still_since_ = std::numeric_limits<double>::infinity();
+  else if (!std::isfinite(still_since_)) still_since_ = e.stamp;
   // The oldest window needs max_duration_s plus the gap tolerance of its first instant.
   while (!history_.empty() && history_.front().stamp < e.stamp - options_.max_duration_s - options_.max_gap_s)
     history_.pop_front();
@@ -225,13 +232,36 @@ std::optional<SpottedGesture> GestureSpotter::classifyWindow() {
   return g;
 }
 
+double GestureSpotter::pendingPalmTravel() const {
+  // The palm's largest distance, after the candidate's end, from where it was at the end.
+  const Entry* end = nullptr;
+  double travel = 0.0;
+  for (auto it = history_.rbegin(); it != history_.rend() && it->stamp >= pending_->last_stamp; ++it)
+    if (it->usable) end = &*it;
+  if (!end) return 0.0;
+  for (auto it = history_.rbegin(); it != history_.rend() && it->stamp > end->stamp; ++it)
+    if (it->usable) travel = std::max(travel, (it->palm - end->palm).norm());
+  return travel;
+}
+
 std::optional<SpottedGesture> GestureSpotter::confirm(const Entry& newest) {
   if (!pending_) return std::nullopt;
+  // Streaming: the candidate is reported as soon as it can no longer improve. Every window
+  // ending at an evaluation instant has been tried, so a better match of this gesture can only
+  // come from windows ending later; once the candidate has stayed unbeaten for
+  // confirm_after_s and its end lies end_settle_s in the past, those windows only add what
+  // came after the gesture (a still hand, trimmed away: the same match; the next movement:
+  // a worse one).
   if (newest.stamp - pending_since_ < options_.confirm_after_s) return std::nullopt;
-  // Every window that could start where the candidate starts, up to the longest gesture,
-  // must have had its chance: a good match of the first part of a gesture is otherwise
-  // reported before the whole of it has been seen (and the rest reported again).
-  if (newest.stamp - pending_->first_stamp < options_.max_duration_s) return std::nullopt;
+  if (newest.stamp - pending_->last_stamp < options_.end_settle_s) return std::nullopt;
+  // ... and the gesture is over: the hand has come to rest, or has gone elsewhere (the palm
+  // travels; a rolling or re-shaping hand keeps its palm in place), or every window starting
+  // with the candidate has been tried. A good match of the first part of a rotation gesture
+  // is otherwise reported while the wrist is still rolling, and the rest reported again.
+  const bool rested = still_since_ <= newest.stamp - options_.end_still_s;
+  const bool moved_on = pendingPalmTravel() >= options_.end_palm_travel_m;
+  const bool exhausted = newest.stamp - pending_->first_stamp >= options_.max_duration_s;
+  if (!rested && !moved_on && !exhausted) return std::nullopt;
   SpottedGesture out = *pending_;
   pending_.reset();
   out.reported_frame_id = newest.frame_id;

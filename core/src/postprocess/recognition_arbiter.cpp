@@ -1,31 +1,184 @@
 #include "sign_hand/postprocess/recognition_arbiter.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace sign_hand::core {
 
 RecognitionArbiter::RecognitionArbiter(const ArbiterOptions& options) : options_(options) {
-  if (!(options_.static_holdoff_s >= 0.0) || !(options_.slack_s >= 0.0))
-    throw std::invalid_argument("RecognitionArbiter: static_holdoff_s and slack_s must be >= 0");
+  const auto& o = options_;
+  if (!(o.hold_s >= 0.0) || !(o.slack_s >= 0.0) || !(o.onset_frames >= 2) || !(o.onset_rise >= 0.0) || !(o.onset_monotony >= 0.0) ||
+      !(o.onset_speed >= 0.0) || !(o.gesture_motion_s > 0.0) || !(o.gesture_palm_travel_m >= 0.0) ||
+       !(o.motion_break_s >= 0.0) || !(o.absence_break_s >= 0.0) || !(o.drift_break_max_s >= 0.0) || !(o.fast_break_s >= 0.0) || !(o.max_palm_distance_m > 0.0) || !(o.max_palm_angle_rad > 0.0) || !(o.wobble_speed >= 0.0) || !(o.wobble_max_s >= 0.0))
+    throw std::invalid_argument(
+        "RecognitionArbiter: hold_s, slack_s, onset_rise, onset_monotony, onset_speed, gesture_palm_travel_m and "
+        "motion_break_s, wobble_speed and wobble_max_s must be >= 0, gesture_motion_s, max_palm_distance_m and max_palm_angle_rad > 0, onset_frames >= 2");
 }
 
-bool RecognitionArbiter::covers(const SpottedGesture& g, const RecognisedPosture& p) const {
-  return p.stamp >= g.first_stamp - options_.slack_s && p.stamp <= g.last_stamp + options_.slack_s;
+bool RecognitionArbiter::covers(const SpottedGesture& g, double stamp) const {
+  return stamp >= g.first_stamp - options_.slack_s && stamp <= g.last_stamp + options_.slack_s;
+}
+
+// The movement that just ended (the hand came to rest at still_since_): long, with the palm in
+// place, is a gesture changing its handshape.
+bool RecognitionArbiter::gestureBeforeHold() const {
+  if (motion_.empty() || motion_last_ - motion_start_ < options_.gesture_motion_s) return false;
+  const Vec3& end = motion_.back().palm;
+  for (const Moving& m : motion_)
+    if ((m.palm - end).norm() > options_.gesture_palm_travel_m) return false;
+  return true;
+}
+
+void RecognitionArbiter::observe(const HandFrame& frame) {
+  ++counters_.frames;
+  have_frame_ = true;
+  newest_id_ = frame.frame_id;
+  newest_stamp_ = frame.stamp;
+  const bool usable = validateFrame(frame, options_.validation) == FrameDefect::kNone;
+  if (!usable) {
+    // No hand: a hold does not go on through it.
+    // (A dropout in the middle of a movement does not end the movement.) A hand gone for
+    // absence_break_s ends the holds waiting for completion.
+    if (absent_since_ < 0.0) absent_since_ = frame.stamp;
+    if (frame.stamp - absent_since_ >= options_.absence_break_s) breakWaitingHolds();
+    still_ = false;
+    wobble_since_ = -1.0;
+    run_speeds_.clear();
+    updateEntries();
+    return;
+  }
+  absent_since_ = -1.0;
+  const double speed = StaticGate::maxSpeed(frame);
+  bool wobble = false;  // the drift of a held hand: the hold goes on
+  if (still_ && speed >= options_.gate.max_speed && speed < options_.wobble_speed) {
+    if (wobble_since_ < 0.0) wobble_since_ = frame.stamp;
+    wobble = frame.stamp - wobble_since_ <= options_.wobble_max_s;
+  } else if (speed < options_.gate.max_speed) {
+    wobble_since_ = -1.0;
+  }
+  if (speed >= options_.gate.max_speed && !wobble) {
+    if (still_ && frame.stamp - still_since_ >= options_.motion_break_s) {
+      motion_.clear();  // a real rest lay between: a new movement starts here
+      motion_last_ = -1e300;
+    }
+    still_ = false;
+    wobble_since_ = -1.0;
+    run_speeds_.clear();
+    // Faster than drift for fast_break_s: the hand is moving on (a transition); answers that
+    // had not completed their hold were transitional handshapes.
+    if (speed >= options_.wobble_speed) {
+      if (fast_since_ < 0.0) fast_since_ = frame.stamp;
+      if (frame.stamp - fast_since_ >= options_.fast_break_s) breakWaitingHolds();
+    } else {
+      fast_since_ = -1.0;
+    }
+    if (motion_last_ < -1e299) motion_start_ = frame.stamp;
+    motion_last_ = frame.stamp;
+    motion_.push_back({frame.stamp, frame.palm_position});
+    while (!motion_.empty() && motion_.front().stamp < frame.stamp - options_.gesture_motion_s) motion_.pop_front();
+    updateEntries();
+    return;
+  }
+  fast_since_ = -1.0;
+  if (!still_) {
+    still_ = true;
+    ++run_;
+    still_since_ = frame.stamp;
+    still_first_id_ = frame.frame_id;
+    run_in_gesture_ = gestureBeforeHold();
+    // An answer whose hold was interrupted by drift only (the static recogniser does not answer
+    // again for the same posture then): its hold starts over with this run.
+    for (Entry& e : queue_)
+      if (!e.complete && !e.broken && frame.stamp - e.run_start < options_.drift_break_max_s + options_.hold_s) {
+        e.run = run_;
+        e.run_start = still_since_;
+        e.in_gesture = e.in_gesture || run_in_gesture_;
+      } else if (!e.complete) {
+        e.broken = true;
+      }
+  }
+  // Onset: a part whose speed has kept rising over the last onset_frames (a minimum-jerk
+  // movement leaving rest), unlike the tremor of a held hand, which rises and falls within a
+  // few frames.
+  PartSpeeds now{};
+  now[0] = frame.palm_velocity.norm();
+  for (std::size_t k = 0; k < frame.fingers.size() && k + 1 < now.size(); ++k) now[k + 1] = frame.fingers[k].tip_velocity.norm();
+  run_speeds_.push_back(now);
+  while (static_cast<int>(run_speeds_.size()) > options_.onset_frames) run_speeds_.pop_front();
+  run_onset_ = speed >= options_.gate.max_speed;  // a wobble frame never completes a hold
+  if (!run_onset_ && static_cast<int>(run_speeds_.size()) == options_.onset_frames) {
+    for (std::size_t part = 0; part < now.size() && !run_onset_; ++part) {
+      const double last = run_speeds_.back()[part], first = run_speeds_.front()[part];
+      if (last < options_.onset_speed || last - first < options_.onset_rise) continue;
+      int rising = 0;
+      for (std::size_t k = 1; k < run_speeds_.size(); ++k) rising += run_speeds_[k][part] >= run_speeds_[k - 1][part];
+      run_onset_ = rising >= options_.onset_monotony * (options_.onset_frames - 1);
+    }
+  }
+  in_space_ = inSigningSpace(frame);
+  updateEntries();
+}
+
+bool RecognitionArbiter::inSigningSpace(const HandFrame& frame) const {
+  const double d = frame.palm_position.norm();
+  if (!(d > 0.0) || d > options_.max_palm_distance_m) return false;
+  return frame.palm_position.y() / d >= std::cos(options_.max_palm_angle_rad);  // +y: the device's axis, up
+}
+
+void RecognitionArbiter::breakWaitingHolds() {
+  for (Entry& e : queue_)
+    if (!e.complete) e.broken = true;
+}
+
+void RecognitionArbiter::updateEntries() {
+  for (Entry& e : queue_) {
+    if (e.complete) continue;
+    if (!still_ || e.run != run_) continue;  // broken: dropped by release()
+    if (newest_stamp_ - e.run_start >= options_.hold_s && !run_onset_) {
+      e.outside_space = !in_space_;
+      e.complete = true;
+      e.out.posture.frame_id = newest_id_;
+      e.out.posture.stamp = newest_stamp_;
+      e.out.hold_complete_stamp = newest_stamp_;
+    }
+  }
 }
 
 void RecognitionArbiter::addPosture(const RecognisedPosture& posture) {
   ++counters_.postures_in;
-  queue_.push_back(posture);
+  Entry e;
+  e.out.posture = posture;
+  if (still_ && have_frame_) {
+    e.run = run_;
+    e.in_gesture = run_in_gesture_;
+    e.out.hold_first_frame_id = still_first_id_;
+    e.out.hold_first_stamp = still_since_;
+    e.run_start = still_since_;
+  } else {
+    // Answered outside a still run the arbiter saw (its gate disagrees): a run of its own,
+    // which is already over.
+    e.run = ~std::uint64_t{0};
+    e.out.hold_first_frame_id = posture.frame_id;
+    e.out.hold_first_stamp = posture.stamp;
+    e.run_start = posture.stamp;
+    e.broken = true;
+  }
+  queue_.push_back(e);
+  updateEntries();
 }
 
-std::vector<RecognisedPosture> RecognitionArbiter::addGesture(const SpottedGesture& gesture) {
-  std::vector<RecognisedPosture> before;
+std::vector<ArbitratedPosture> RecognitionArbiter::addGesture(const SpottedGesture& gesture) {
+  std::vector<ArbitratedPosture> before;
   for (auto it = queue_.begin(); it != queue_.end();) {
-    if (covers(gesture, *it)) {
+    if (covers(gesture, it->out.hold_first_stamp)) {
       ++counters_.postures_superseded;
       it = queue_.erase(it);
-    } else if (it->stamp < gesture.first_stamp) {
-      before.push_back(*it);
+    } else if (it->complete && it->out.hold_first_stamp < gesture.first_stamp) {
+      if (it->in_gesture) ++counters_.postures_in_gesture;
+      else if (it->outside_space) ++counters_.postures_outside_space;
+      else before.push_back(it->out);
       it = queue_.erase(it);
     } else {
       ++it;
@@ -35,23 +188,42 @@ std::vector<RecognisedPosture> RecognitionArbiter::addGesture(const SpottedGestu
   return before;
 }
 
-std::vector<RecognisedPosture> RecognitionArbiter::release(double now, const std::optional<SpottedGesture>& pending,
-                                                           double matching_from) {
-  std::vector<RecognisedPosture> out;
+std::vector<ArbitratedPosture> RecognitionArbiter::release(const std::optional<SpottedGesture>& pending) {
+  std::vector<ArbitratedPosture> out;
   while (!queue_.empty()) {
-    const RecognisedPosture& p = queue_.front();
-    if (now - p.stamp < options_.static_holdoff_s) break;
-    if (pending && covers(*pending, p)) break;  // keep the order: later ones wait too
-    if (p.stamp + options_.slack_s >= matching_from) break;
-    out.push_back(p);
+    Entry& e = queue_.front();
+    if (!e.complete) {
+      if (!e.broken) break;  // the hold is still building up (or drifting)
+      ++counters_.postures_transitional;
+      queue_.pop_front();
+      continue;
+    }
+    if (e.in_gesture) {
+      ++counters_.postures_in_gesture;
+      queue_.pop_front();
+      continue;
+    }
+    if (e.outside_space) {
+      ++counters_.postures_outside_space;
+      queue_.pop_front();
+      continue;
+    }
+    if (pending && covers(*pending, e.out.hold_first_stamp)) break;  // later ones wait too
+    out.push_back(e.out);
     queue_.pop_front();
   }
   counters_.postures_released += out.size();
   return out;
 }
 
-std::vector<RecognisedPosture> RecognitionArbiter::flush() {
-  std::vector<RecognisedPosture> out(queue_.begin(), queue_.end());
+std::vector<ArbitratedPosture> RecognitionArbiter::flush() {
+  std::vector<ArbitratedPosture> out;
+  for (const Entry& e : queue_) {
+    if (!e.complete) ++counters_.postures_transitional;
+    else if (e.in_gesture) ++counters_.postures_in_gesture;
+    else if (e.outside_space) ++counters_.postures_outside_space;
+    else out.push_back(e.out);
+  }
   queue_.clear();
   counters_.postures_released += out.size();
   return out;

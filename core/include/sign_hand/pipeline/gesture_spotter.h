@@ -15,9 +15,12 @@
 //                    still ends, > 30 % trimmed drops, hand up), and ask the ND-DTW model
 //   candidates       a window whose DTW distance is within its class threshold; its score is
 //                    distance / threshold (< 1)
-//   post-processing  overlapping candidates compete; the best (lowest score) is reported once
-//                    no better overlapping candidate has come for confirm_after_s and every
-//                    window starting with it, up to max_duration_s, has been tried; windows
+//   post-processing  overlapping candidates compete; the best (lowest score) is reported as
+//                    soon as its end is certain: no better overlapping candidate has come for
+//                    confirm_after_s, its end lies end_settle_s in the past, and the motion
+//                    has stopped (still for end_still_s) or moved on (the palm travelled
+//                    end_palm_travel_m: a transition) - later windows cannot improve on it -
+//                    or every window starting with it has been tried; windows
 //                    that start before the end of a reported gesture are ignored afterwards:
 //                    one report per gesture, wherever it began.
 //
@@ -53,7 +56,10 @@ struct GestureSpotterOptions {
   double max_duration_s = 6.6;        // longest window tried (30 frames x 0.2 s plus margin)
   double duration_step_s = 0.4;       // window lengths tried: min, min + step, ..., max
   double evaluate_period_s = 0.05;    // how often windows ending at the newest frame are tried
-  double confirm_after_s = 0.8;       // a candidate is reported after this long unbeaten
+  double confirm_after_s = 0.2;       // a candidate is reported after this long unbeaten ...
+  double end_settle_s = 0.2;          // ... and once its end lies this far in the past,
+  double end_still_s = 0.5;           // ... and the hand has been still this long (s), or
+  double end_palm_travel_m = 0.015;   // ... the palm has moved this far since (m): gone elsewhere
   double max_gap_s = 0.1;             // a resampled instant with no frame this close is invalid
   double refractory_overlap_s = 0.4;  // a later window may overlap a reported one by this much
   GesturePreprocessOptions preprocess;
@@ -118,6 +124,7 @@ class GestureSpotter {
     double stamp = 0.0;
     bool usable = false;
     bool moving = false;
+    Vec3 palm = Vec3::Zero();
     std::array<double, kGestureFeatureDimension> feature{};
   };
   void evaluate(const Entry& newest);
@@ -125,6 +132,7 @@ class GestureSpotter {
   bool buildWindow(double t_end, double duration);
   std::optional<SpottedGesture> classifyWindow();
   std::optional<SpottedGesture> confirm(const Entry& newest);
+  double pendingPalmTravel() const;
 
   std::shared_ptr<const DtwClassifier> model_;
   GestureSpotterOptions options_;
@@ -135,6 +143,7 @@ class GestureSpotter {
   std::optional<SpottedGesture> pending_;
   double pending_since_ = 0.0;  // stamp at which pending_ was last improved
   double matching_from_ = std::numeric_limits<double>::infinity();
+  double still_since_ = std::numeric_limits<double>::infinity();  // current still run's start
   // Scratch, reused across evaluations.
   std::vector<const Entry*> window_entries_;
   RawGesture raw_;

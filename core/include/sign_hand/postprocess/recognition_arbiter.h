@@ -1,70 +1,171 @@
-// Arbitration between the static and the dynamic path (post-processing, both paths on).
+// Arbitration between the static and the dynamic path, by motion (both paths on).
 //
-// A gesture such as "one" (5 -> 1 -> 5) holds a handshape for most of a second; the static
-// path, seeing a still hand, reports that handshape as a posture before the spotter, which
-// needs the whole gesture, can report the gesture. The arbiter holds each posture back for at
-// least static_holdoff_s, and longer while the spotter is still matching movement that
-// contains it (GestureSpotter::matchingFrom(), or a candidate awaiting confirmation): a
-// posture held between two ordinary transitions sits in windows that are mostly still, which
-// the spotter leaves to the static side, so it goes after the hold-off; a posture inside a
-// gesture waits until the gesture is reported, which cancels it (counted as superseded). With
-// static_holdoff_s = 0 and no spotter, postures pass at once.
+// The arbiter watches every frame's motion itself and decides each posture the moment its
+// hold completes; it never holds postures back for a fixed time.
+//
+//   hold        A posture counts when the hand has been still (all six speeds under the
+//               static gate) for hold_s without a break. The static recogniser answers a
+//               little earlier (its averaging + debounce windows); the arbiter keeps that
+//               answer until the still run reaches hold_s and emits it on that frame. A still
+//               run (drift under wobble_speed for up to wobble_max_s does not break it)
+//               ended by movement faster than wobble_speed before hold_s was a transitional
+//               handshape (the hand slowing between two movements): its answer is dropped,
+//               never emitted. Ended by slower drift, the hold starts over with the next run.
+//   onset       While the hold builds up, the speeds must not be rising: a hand that has just
+//               come to rest and is starting the next movement (a gesture leaving its first
+//               handshape: minimum-jerk motion starts slowly, under the gate for a while) shows
+//               its largest speeds at the end of the run. The hold completes only on a frame
+//               under the gate on which no part's speed has kept rising for onset_frames.
+//   gesture     The movement that led into the hold tells a gesture's held handshape ("one"
+//               5 -> 1 -> 5, "four", the held "A" of grab) from a posture: a gesture changes the
+//               handshape in place, the fingers moving for a second or more while the palm stays
+//               put; a transition between postures is short (0.4-0.8 s) and carries the palm
+//               across the workspace (simulated signers: the palm moves a few mm in a gesture,
+//               moves 18 mm or more in a transition). A hold after at least gesture_motion_s of movement in which
+//               the palm moved less than gesture_palm_travel_m is a gesture's handshape: it is
+//               never emitted (counted as in_gesture). The rotation gestures (no, good, ok, L,
+//               love) keep their handshape while the forearm rolls, which the gate sees as
+//               motion, so they never complete a hold at all.
+//   space       A hold outside the signing space (a hand resting low and far) is no posture.
+//   spotter     A posture whose hold lies inside the spotter's pending (unconfirmed) candidate
+//               waits for it; a reported gesture drops the postures it covers.
 //
 // Order is kept: postures go out oldest first, and a reported gesture first releases the
-// postures that came before it, so the motors never play an older posture over a newer
-// gesture.
+// postures that came before it.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <deque>
-#include <limits>
 #include <optional>
 #include <vector>
 
+#include "sign_hand/frame.h"
 #include "sign_hand/pipeline/gesture_spotter.h"
 #include "sign_hand/pipeline/static_posture_recogniser.h"
+#include "sign_hand/preprocess/frame_validation.h"
+#include "sign_hand/preprocess/static_gate.h"
 
 namespace sign_hand::core {
 
 struct ArbiterOptions {
-  double static_holdoff_s = 3.0;  // s a posture waits for a gesture that might contain it
-  // A gesture "covers" frames this close to its matched ends too. Wider slack catches more of
-  // a gesture's slow start, but the matched span can begin in the transition into the gesture,
-  // and then a wide slack swallows the posture held before it (0.8 s lost 7 % of postures on
-  // the mixed sessions; 0.3 s none).
+  ValidationOptions validation;
+  StaticGate gate;                      // still: palm and fingertips under 10 mm/s
+  double hold_s = 0.25;                 // still this long (s) before a posture counts
+  // A movement is starting when one part's speed has risen over the last onset_frames frames
+  // (0.1 s at 120 frames/s) in at least onset_monotony of the steps, by onset_rise (m/s) in
+  // all, to at least onset_speed (m/s).
+  int onset_frames = 12;
+  double onset_monotony = 0.75;
+  double onset_rise = 0.002;
+  double onset_speed = 0.006;
+  double gesture_motion_s = 1.0;        // movement at least this long before the hold ...
+  double gesture_palm_travel_m = 0.02;   // ... with the palm within this distance: a gesture
+  double motion_break_s = 0.3;          // a still run this long ends a movement (shorter: a pause in it)
+  // A held hand drifts: a few frames over the gate but under wobble_speed (m/s), for at most
+  // wobble_max_s, do not break a hold (the static recogniser's "drift"; a transition is faster).
+  double wobble_speed = 0.05;
+  double wobble_max_s = 0.1;
+  // A hold interrupted by drift only (under wobble_speed) or a dropout shorter than
+  // absence_break_s starts over with the next still run instead of being dropped: the static
+  // recogniser does not answer twice for one held posture (its re-arming rules are the same).
+  double absence_break_s = 0.5;
+  double drift_break_max_s = 0.5;  // ... and only within this long of its previous start
+  double fast_break_s = 0.2;       // movement over wobble_speed this long ends it (as it re-arms the recogniser)
+  // The signing space: a hand resting far off (a pause, the hand lowered and relaxed) holds
+  // still too, in a shape near "5". Holds with the palm further than max_palm_distance_m from
+  // the device or more than max_palm_angle_rad off its axis (+y, up) are not postures. The
+  // simulated signers sign within 0.36 m and 26 deg and rest at 0.45 m, 40 deg.
+  double max_palm_distance_m = 0.42;
+  double max_palm_angle_rad = 0.61;  // 35 deg
+  // A gesture "covers" postures this close to its matched ends too (0.8 s lost 7 % of the
+  // postures held just before a gesture on the mixed sessions; 0.3 s none).
   double slack_s = 0.3;
 };
 
 struct ArbiterCounters {
-  std::uint64_t postures_in = 0;
+  std::uint64_t frames = 0;
+  std::uint64_t postures_in = 0;           // answers of the static recogniser
   std::uint64_t postures_released = 0;
-  std::uint64_t postures_superseded = 0;  // inside a reported gesture: dropped
+  std::uint64_t postures_transitional = 0; // the hold broke before hold_s: dropped
+  std::uint64_t postures_in_gesture = 0;   // held handshape of a gesture (motion): dropped
+  std::uint64_t postures_superseded = 0;   // inside a reported gesture: dropped
+  std::uint64_t postures_outside_space = 0; // held outside the signing space: dropped
+};
+
+// A released posture with the timing of its hold (for latency figures).
+struct ArbitratedPosture {
+  RecognisedPosture posture;   // frame_id / stamp: the frame that completed the hold
+  std::int64_t hold_first_frame_id = 0;
+  double hold_first_stamp = 0.0;  // the first still frame of the hold
+  double hold_complete_stamp = 0.0;
 };
 
 class RecognitionArbiter {
  public:
   explicit RecognitionArbiter(const ArbiterOptions& options = {});
 
+  // Every frame, in order, before the static recogniser's answer for it is added.
+  void observe(const HandFrame& frame);
+  // The static recogniser's answer on the newest observed frame.
   void addPosture(const RecognisedPosture& posture);
-  // A reported gesture: cancels the waiting postures it covers and returns those before it,
+  // A reported gesture: drops the waiting postures it covers and returns those before it,
   // oldest first, to be published ahead of the gesture.
-  std::vector<RecognisedPosture> addGesture(const SpottedGesture& gesture);
-  // The postures whose wait is over at `now` (s, the newest frame's stamp), oldest first.
-  // `pending`: the spotter's unconfirmed candidate, whose span keeps postures inside it waiting;
-  // `matching_from`: postures after this stamp lie in movement still being matched and wait.
-  std::vector<RecognisedPosture> release(double now, const std::optional<SpottedGesture>& pending,
-                                         double matching_from = std::numeric_limits<double>::infinity());
-  // The stream ended: everything still waiting is released (a gesture that never came).
-  std::vector<RecognisedPosture> flush();
+  std::vector<ArbitratedPosture> addGesture(const SpottedGesture& gesture);
+  // The postures decided by now (the newest observed frame), oldest first. `pending`: the
+  // spotter's unconfirmed candidate; postures whose hold lies inside it wait.
+  std::vector<ArbitratedPosture> release(const std::optional<SpottedGesture>& pending);
+  // The stream ended: postures whose hold had completed go out, the rest are dropped.
+  std::vector<ArbitratedPosture> flush();
 
   std::size_t waiting() const { return queue_.size(); }
   const ArbiterCounters& counters() const { return counters_; }
+  // Diagnostics: is the hand, at the newest frame, in a still run, and since when.
+  bool still() const { return still_; }
+  double stillSince() const { return still_since_; }
 
  private:
-  bool covers(const SpottedGesture& g, const RecognisedPosture& p) const;
+  struct Entry {
+    ArbitratedPosture out;
+    std::uint64_t run = 0;   // the still run it was answered in
+    bool complete = false;   // the hold reached hold_s
+    bool broken = false;     // the hand moved on (or left) before: a transitional handshape
+    double run_start = 0.0;  // the hold is counted from here (the latest still run)
+    bool in_gesture = false; // the movement before the hold was a gesture's
+    bool outside_space = false;  // the hold completed outside the signing space
+  };
+  struct Moving {
+    double stamp;
+    Vec3 palm;
+  };
+  bool covers(const SpottedGesture& g, double stamp) const;
+  bool gestureBeforeHold() const;
+  bool inSigningSpace(const HandFrame& frame) const;
+  void updateEntries();
+  void breakWaitingHolds();
+
   ArbiterOptions options_;
-  std::deque<RecognisedPosture> queue_;
+  std::deque<Entry> queue_;
   ArbiterCounters counters_;
+  // Motion state.
+  bool have_frame_ = false;
+  std::int64_t newest_id_ = 0;
+  double newest_stamp_ = 0.0;
+  bool still_ = false;
+  std::uint64_t run_ = 0;          // increments with every new still run
+  std::int64_t still_first_id_ = 0;
+  double still_since_ = 0.0;
+  double wobble_since_ = -1.0;
+  double absent_since_ = -1.0;
+  double fast_since_ = -1.0;       // first frame of the current run of frames over wobble_speed     // first frame of the current dropout (< 0: none)     // first frame of the current wobble (< 0: none)
+  bool run_onset_ = false;         // the current run shows a movement starting
+  bool in_space_ = false;          // the newest frame's palm is in the signing space
+  bool run_in_gesture_ = false;    // the movement before the current run was a gesture's
+  using PartSpeeds = std::array<double, 6>;  // palm, five fingertips, m/s
+  std::deque<PartSpeeds> run_speeds_;          // the newest onset_frames frames of the run
+  double motion_start_ = 0.0;      // first moving frame of the current movement
+  double motion_last_ = -1e300;    // its latest moving frame
+  std::deque<Moving> motion_;      // moving frames of the current movement, last gesture_motion_s
 };
 
 }  // namespace sign_hand::core
