@@ -35,10 +35,30 @@ gesture_max_duration: 6.6         # s, longest window tried (30 x 0.2 s plus mar
 gesture_duration_step: 0.4        # s between the window lengths tried
 gesture_evaluate_period: 0.05     # s between evaluations (every 6th frame at 120 frames/s)
 gesture_min_moving_fraction: 0.5  # share of a window's frames that must move, else it is a static hold
-gesture_confirm_after: 0.8        # s a candidate must stay unbeaten before it is reported
+# Streaming: a candidate is reported as soon as it can no longer improve (no fixed delay):
+gesture_confirm_after: 0.2        # s the best candidate must stay unbeaten, and
+gesture_end_settle: 0.2           # s its (trimmed) end must lie in the past, and then either
+gesture_end_still: 0.5            # s the hand has been still (under static_max_speed), or
+gesture_end_palm_travel: 0.015    # m the palm has travelled since its end (a transition), or every
+                                  #   window starting with it has been tried (gesture_max_duration)
 gesture_refractory_overlap: 0.4   # s a later gesture may overlap a reported one
-# A gesture such as "one" (5 -> 1 -> 5) holds a handshape for most of a second, which the static
-# path would report as a posture. With gestures on, each posture waits this long for a gesture
-# that contains it (then it is dropped as superseded) before it is published; 0 publishes at once.
-static_holdoff: 3.0
+
+# Arbitration by motion (gestures on; core/postprocess/recognition_arbiter.h). A gesture such as
+# "one" (5 -> 1 -> 5) holds a handshape for most of a second, which the static path would report
+# as a posture; the arbiter tells it from a posture by the motion, never by waiting.
+# Calibrated on simulated validation signers s20-s29 (tools/score_sessions; docs/results.md).
+posture_hold: 0.25                # s the hand must be still (static_max_speed) before a posture counts
+hold_wobble_max: 0.1              # s of drift (over static_max_speed, under rearm_speed) a hold rides out
+hold_drift_break_max: 0.5         # s a hold broken by drift only may restart (else: transitional)
+onset_frames: 12                  # frames (0.1 s) over which a part's rising speed ...
+onset_monotony: 0.75              # ... rises in this share of the steps ...
+onset_rise: 0.002                 # ... by this much in all (m/s) ...
+onset_speed: 0.006                # ... to at least this (m/s): a movement is starting, the hold is not complete
+gesture_motion: 1.0               # s of movement before a hold ...
+gesture_palm_travel: 0.02         # ... with the palm within this (m): a gesture reshaping the hand in place
+motion_break: 0.3                 # s still that ends a movement (shorter: a pause within it)
+signing_space_max_distance: 0.42  # m: holds with the palm further from the device are no postures (resting)
+signing_space_max_angle: 0.61     # rad (35 deg) off the device's axis: likewise
+gesture_cover_slack: 0.3          # s around a reported gesture within which postures are superseded
+# (rearm_after and rearm_after_absence above also end a hold waiting to complete, as they re-arm.)
 source_done_topic: /leap_motion/replay_done  # latched true at the end of a recording: flush what waits

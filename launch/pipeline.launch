@@ -24,7 +24,7 @@
   <!-- The classifier's model file (config/models/<mode>_<set>.model by default). -->
   <arg name="model" default="$(find sign_hand)/config/models/$(arg mode)_$(arg set).model"/>
   <!-- Dynamic gestures: spot them on /hand_data_dynamic with this ND-DTW model (postures then
-       wait config/classifier.yaml's static_holdoff for a gesture that contains them). -->
+       count after posture_hold of stillness unless the motion before them was a gesture's). -->
   <arg name="gestures" default="false"/>
   <arg name="gesture_model" default="$(find sign_hand)/config/models/gestures.model"/>
   <!-- Servo boards: emulate them on ptys, or use these serial devices. -->

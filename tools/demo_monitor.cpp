@@ -62,6 +62,8 @@ class DemoMonitor {
                       gt.kind == sign_hand::GroundTruth::KIND_STATIC ? gt.label : std::string()});
     if (gt.kind == sign_hand::GroundTruth::KIND_DYNAMIC)
       gesture_truth_.push_back({gt.first_frame_id, gt.last_frame_id, gt.label});
+    truth_stamps_.push_back(gt.header.stamp);
+    truth_is_gesture_.push_back(gt.kind == sign_hand::GroundTruth::KIND_DYNAMIC);
     if (!start_) start_ = gt.header.stamp;
   }
 
@@ -69,6 +71,7 @@ class DemoMonitor {
     if (p.kind == sign_hand::Prediction::KIND_MANUAL) return;
     if (p.kind == sign_hand::Prediction::KIND_DYNAMIC) {
       gesture_events_.push_back({p.first_frame_id, p.last_frame_id, p.label});
+      gesture_sources_.push_back(p.source_frame_id);
       pending_.push_back({p, ros::WallTime::now()});
       return;
     }
@@ -195,8 +198,52 @@ class DemoMonitor {
     }
   }
 
+  // The first command written on either board for a recognition (its source frame), if any.
+  std::optional<ros::Time> firstWrite(std::int64_t source) const {
+    std::optional<ros::Time> t;
+    for (const auto* store : {&hand_commands_, &wrist_commands_}) {
+      const auto it = store->find(source);
+      if (it != store->end() && (!t || it->second.header.stamp < *t)) t = it->second.header.stamp;
+    }
+    return t;
+  }
+
+  // Posture: from the first frame of the signed hold (its ground-truth span) to the first
+  // command on the serial port. Gesture: from its last frame (the next span's first frame
+  // stamp, one frame later) to the first trajectory command.
+  void userLatencies(LatencyStats* posture, LatencyStats* gesture) const {
+    std::vector<double> p_ms, g_ms;
+    for (std::size_t k = 0; k < truth_.size(); ++k) {
+      if (truth_[k].label.empty()) continue;
+      for (const auto& e : events_) {
+        if (e.rejected || e.source_frame_id < truth_[k].first_frame_id || e.source_frame_id > truth_[k].last_frame_id)
+          continue;
+        if (const auto w = firstWrite(e.source_frame_id)) p_ms.push_back((*w - truth_stamps_[k]).toSec() * 1e3);
+        break;
+      }
+    }
+    for (std::size_t r = 0; r < gesture_events_.size(); ++r) {
+      std::int64_t best = 0;
+      std::size_t best_k = 0;
+      for (std::size_t k = 0; k + 1 < truth_.size(); ++k) {
+        const std::int64_t ov = std::min(gesture_events_[r].last_frame_id, truth_[k].last_frame_id) -
+                                std::max(gesture_events_[r].first_frame_id, truth_[k].first_frame_id);
+        if (truth_is_gesture_[k] && ov > best) {
+          best = ov;
+          best_k = k;
+        }
+      }
+      if (best <= 0) continue;
+      if (const auto w = firstWrite(gesture_sources_[r])) g_ms.push_back((*w - truth_stamps_[best_k + 1]).toSec() * 1e3);
+    }
+    *posture = sign_hand::core::latencyStats(p_ms);
+    *gesture = sign_hand::core::latencyStats(g_ms);
+  }
+
   void summarise() {
     const sign_hand::core::SessionScore s = sign_hand::core::scoreSession(truth_, events_);
+    LatencyStats from_hold, from_gesture_end;
+    userLatencies(&from_hold, &from_gesture_end);
     const LatencyStats hand = sign_hand::core::latencyStats(hand_latency_ms_);
     const LatencyStats wrist = sign_hand::core::latencyStats(wrist_latency_ms_);
     const sign_hand::core::SpottingScore g = sign_hand::core::scoreSpotting(gesture_truth_, gesture_events_);
@@ -213,9 +260,12 @@ class DemoMonitor {
                     "spotting_precision_percent: %.2f\n"
                     "spotting_recall_percent: %.2f\n"
                     "gestures: %d\n"
-                    "gestures_correct: %d\n",
+                    "gestures_correct: %d\n"
+                    "gesture end -> serial latency: median %.0f ms, p99 %.0f ms over %zu gestures\n"
+                    "gesture_latency_p99_ms: %.1f\n",
                     ge.c_str(), gr.c_str(), g.spans, g.correct, g.wrong, g.missed, g.false_alarms, g.duplicates,
-                    g.precisionPercent(), g.recallPercent(), g.spans, g.correct);
+                    g.precisionPercent(), g.recallPercent(), g.spans, g.correct, from_gesture_end.median,
+                    from_gesture_end.p99, from_gesture_end.count, from_gesture_end.p99);
       gesture_lines = gbuf;
     }
     std::string expected, recognised;
@@ -229,17 +279,22 @@ class DemoMonitor {
                   "postures %d: correct %d, wrong %d, rejected %d, missed %d; spurious %d, duplicates %d\n"
                   "frame -> serial latency (hand):  median %.2f ms, p99 %.2f ms, max %.2f ms over %zu commands\n"
                   "frame -> serial latency (wrist): median %.2f ms, p99 %.2f ms, max %.2f ms over %zu commands\n"
+                  "signed hold start -> serial latency: median %.0f ms, p99 %.0f ms over %zu postures\n"
                   "accuracy_percent: %.2f\n"
                   "postures: %d\n"
                   "correct: %d\n"
                   "rejected: %d\n"
                   "latency_median_ms: %.3f\n"
                   "latency_p99_ms: %.3f\n"
+                  "spurious: %d\n"
+                  "hold_latency_median_ms: %.1f\n"
+                  "hold_latency_p99_ms: %.1f\n"
                   "%s"
                   "======================================================\n",
                   expected.c_str(), recognised.c_str(), s.spans, s.correct, s.wrong, s.rejected, s.missed, s.spurious,
                   s.duplicates, hand.median, hand.p99, hand.max, hand.count, wrist.median, wrist.p99, wrist.max,
-                  wrist.count, s.accuracyPercent(), s.spans, s.correct, s.rejected, hand.median, hand.p99,
+                  wrist.count, from_hold.median, from_hold.p99, from_hold.count, s.accuracyPercent(), s.spans,
+                  s.correct, s.rejected, hand.median, hand.p99, s.spurious, from_hold.median, from_hold.p99,
                   gesture_lines.c_str());
     // Every line carries the [demo] prefix, so scripts/demo.sh can pick the demo's own output
     // out of roslaunch's.
@@ -277,6 +332,9 @@ class DemoMonitor {
   std::map<std::int64_t, sign_hand::MotorCommand> wrist_commands_;
   std::vector<double> hand_latency_ms_;
   std::vector<double> wrist_latency_ms_;
+  std::vector<ros::Time> truth_stamps_;  // header stamp (first frame) of each truth span
+  std::vector<bool> truth_is_gesture_;
+  std::vector<std::int64_t> gesture_sources_;  // source_frame_id of each reported gesture
   bool done_ = false;
   bool summarised_ = false;
   ros::WallTime done_at_;

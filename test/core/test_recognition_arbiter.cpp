@@ -1,20 +1,90 @@
-// The static/dynamic arbitration (postprocess/recognition_arbiter.h), by hand-worked timelines.
+// The static/dynamic arbitration by motion (postprocess/recognition_arbiter.h), on hand-made
+// frame sequences at 120 frames/s: holds, transitions, gestures with a held handshape, a
+// gesture right after a posture and a posture right after a gesture.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "sign_hand/postprocess/recognition_arbiter.h"
+#include "test_record_frames.h"
 
 using namespace sign_hand::core;
 
 namespace {
 
-RecognisedPosture posture(const std::string& label, double stamp, std::int64_t id) {
-  RecognisedPosture p;
-  p.label = label;
-  p.stamp = stamp;
-  p.frame_id = id;
-  p.confidence = 0.99;
-  return p;
-}
+// Drives an arbiter frame by frame the way classifier_node does (observe, the recogniser's
+// answer if any, release), recording what comes out and on which frame.
+class Timeline {
+ public:
+  explicit Timeline(const ArbiterOptions& o = {}) : arbiter(o) {}
+
+  // n frames of a held hand (palm at `palm`), all parts near 2 mm/s.
+  void still(int n, const std::string& answer_at_18 = "") {
+    for (int k = 0; k < n; ++k) {
+      HandFrame f = test::stillFrame(id, 0.0);
+      place(&f);
+      step(f, k == 17 && !answer_at_18.empty() ? answer_at_18 : "");
+    }
+  }
+  // n frames of a transition: the palm and the fingertips move at 0.2 m/s, the palm travels.
+  void transition(int n) {
+    for (int k = 0; k < n; ++k) {
+      HandFrame f = test::stillFrame(id, 0.0);
+      palm_ += Vec3(0.2 / 120.0, 0.0, 0.0);
+      place(&f);
+      f.palm_velocity = Vec3(0.2, 0.0, 0.0);
+      for (auto& fi : f.fingers) fi.tip_velocity = Vec3(0.2, 0.0, 0.0);
+      step(f, "");
+    }
+  }
+  // n frames of a gesture changing its handshape in place: fingertips at 0.06 m/s, palm still.
+  void reshape(int n) {
+    for (int k = 0; k < n; ++k) {
+      HandFrame f = test::stillFrame(id, 0.0);
+      place(&f);
+      for (int i = 1; i < kFingerCount; ++i) f.fingers[i].tip_velocity = Vec3(0.0, -0.06, 0.0);
+      step(f, "");
+    }
+  }
+  // A still run in which the index fingertip starts moving: 2 mm/s rising 0.25 mm/s a frame
+  // (a minimum-jerk movement leaving rest), the answer at its 18th frame.
+  void onset(int n, const std::string& answer_at_18) {
+    for (int k = 0; k < n; ++k) {
+      HandFrame f = test::stillFrame(id, 0.0);
+      place(&f);
+      f.fingers[1].tip_velocity = Vec3(0.0, 0.002 + 0.00025 * k, 0.0);
+      step(f, k == 17 ? answer_at_18 : "");
+    }
+  }
+  void moveTo(const Vec3& palm) { palm_ = palm; }
+
+  RecognitionArbiter arbiter;
+  std::optional<SpottedGesture> pending;
+  std::vector<ArbitratedPosture> out;
+  std::int64_t id = 1;
+
+ private:
+  void place(HandFrame* f) {
+    const Vec3 shift = palm_ - f->palm_position;
+    f->palm_position += shift;
+    for (auto& fi : f->fingers) fi.tip_position += shift;
+  }
+  void step(const HandFrame& f, const std::string& answer) {
+    arbiter.observe(f);
+    if (!answer.empty()) {
+      RecognisedPosture p;
+      p.label = answer;
+      p.label_index = 0;
+      p.confidence = 0.95;
+      p.frame_id = f.frame_id;
+      p.stamp = f.stamp;
+      arbiter.addPosture(p);
+    }
+    for (const auto& p : arbiter.release(pending)) out.push_back(p);
+    ++id;
+  }
+  Vec3 palm_ = Vec3(0.0, 0.35, 0.0);
+};
 
 SpottedGesture gesture(const std::string& label, double first, double last) {
   SpottedGesture g;
@@ -24,67 +94,192 @@ SpottedGesture gesture(const std::string& label, double first, double last) {
   return g;
 }
 
-std::vector<std::string> labels(const std::vector<RecognisedPosture>& ps) {
-  std::vector<std::string> out;
-  for (const auto& p : ps) out.push_back(p.label);
-  return out;
-}
+double stampOf(std::int64_t id) { return static_cast<double>(id) / 120.0; }
 
 }  // namespace
 
-TEST(RecognitionArbiter, APostureWaitsForTheHoldoffThenPasses) {
-  ArbiterOptions o;
-  o.static_holdoff_s = 3.0;
-  RecognitionArbiter a(o);
-  a.addPosture(posture("3", 10.0, 1200));
-  EXPECT_TRUE(a.release(12.9, std::nullopt).empty());
-  const auto out = a.release(13.0, std::nullopt);
+TEST(RecognitionArbiter, AHoldCountsOnceTheHandHasBeenStillForTheHoldTime) {
+  Timeline t;
+  t.transition(60);
+  const std::int64_t first_still = t.id;
+  t.still(120, "3");
+  ASSERT_EQ(t.out.size(), 1u);
+  const ArbitratedPosture& p = t.out[0];
+  EXPECT_EQ(p.posture.label, "3");
+  EXPECT_EQ(p.hold_first_frame_id, first_still);
+  // Emitted on the frame the 0.25 s hold completed (30 frames in), not later.
+  EXPECT_EQ(p.posture.frame_id, first_still + 30);
+  EXPECT_NEAR(p.posture.stamp - p.hold_first_stamp, 0.25, 1e-9);
+  EXPECT_DOUBLE_EQ(p.hold_complete_stamp, p.posture.stamp);
+  EXPECT_EQ(t.arbiter.counters().postures_released, 1u);
+  EXPECT_EQ(t.arbiter.waiting(), 0u);
+}
+
+TEST(RecognitionArbiter, AHandSlowingBetweenTwoMovementsIsNeverSigned) {
+  Timeline t;
+  t.transition(60);
+  t.still(22, "5");    // 0.18 s still: the recogniser answered, the hold did not complete
+  t.transition(60);    // and the hand moved on
+  t.still(10);
+  EXPECT_TRUE(t.out.empty());
+  EXPECT_EQ(t.arbiter.counters().postures_transitional, 1u);
+  EXPECT_EQ(t.arbiter.waiting(), 0u);
+}
+
+TEST(RecognitionArbiter, DriftOfAHeldHandDoesNotLoseThePosture) {
+  Timeline t;
+  t.transition(60);
+  t.still(22, "7");
+  // A burst of drift (30 mm/s, over the gate, under a transition's speed) for 0.2 s.
+  for (int k = 0; k < 24; ++k) {
+    HandFrame f = test::stillFrame(t.id, 0.0);
+    f.fingers[2].tip_velocity = Vec3(0.0, 0.03, 0.0);
+    t.arbiter.observe(f);
+    for (const auto& p : t.arbiter.release(std::nullopt)) t.out.push_back(p);
+    ++t.id;
+  }
+  EXPECT_TRUE(t.out.empty());
+  t.still(40);  // the hold starts over and completes
+  ASSERT_EQ(t.out.size(), 1u);
+  EXPECT_EQ(t.out[0].posture.label, "7");
+}
+
+TEST(RecognitionArbiter, AGesturesHeldHandshapeIsNotAPosture) {
+  Timeline t;
+  t.transition(60);
+  t.still(10);         // the gesture's first handshape, briefly
+  t.reshape(150);      // 5 -> 1 in place: 1.25 s of finger motion, the palm still
+  t.still(100, "1");   // the held "1" of the gesture "one"
+  t.reshape(150);      // 1 -> 5
+  EXPECT_TRUE(t.out.empty());
+  EXPECT_EQ(t.arbiter.counters().postures_in_gesture, 1u);
+  // The spotter reports the gesture: nothing was waiting, nothing comes out before it.
+  EXPECT_TRUE(t.arbiter.addGesture(gesture("one", stampOf(70), stampOf(t.id))).empty());
+}
+
+TEST(RecognitionArbiter, AMovementStartingInTheHoldKeepsItFromCompleting) {
+  Timeline t;
+  t.transition(60);
+  t.onset(60, "5");  // the index starts to bend while still under the gate
+  t.reshape(100);
+  EXPECT_TRUE(t.out.empty());
+  EXPECT_EQ(t.arbiter.counters().postures_transitional, 1u);
+  // The same hold with the tremor of a held hand (a burst that rises and falls) completes.
+  Timeline u;
+  u.transition(60);
+  u.still(20, "5");
+  for (int k = 0; k < 6; ++k) {
+    HandFrame f = test::stillFrame(u.id, 0.0);
+    f.fingers[1].tip_velocity = Vec3(0.0, k < 3 ? 0.004 + 0.002 * k : 0.008 - 0.002 * (k - 3), 0.0);
+    u.arbiter.observe(f);
+    for (const auto& p : u.arbiter.release(std::nullopt)) u.out.push_back(p);
+    ++u.id;
+  }
+  u.still(40);
+  ASSERT_EQ(u.out.size(), 1u);
+  EXPECT_EQ(u.out[0].posture.label, "5");
+}
+
+TEST(RecognitionArbiter, AGestureRightAfterAPosture) {
+  Timeline t;
+  t.transition(60);
+  t.still(60, "9");   // the posture goes out at once, not held back for the gesture
+  ASSERT_EQ(t.out.size(), 1u);
+  EXPECT_EQ(t.out[0].posture.label, "9");
+  const double gesture_start = stampOf(t.id);
+  t.reshape(150);
+  t.still(100, "4");  // the gesture "four" holds its handshape
+  t.reshape(150);
+  t.still(20, "5");   // and ends on its open hand, briefly, before the next transition
+  t.transition(60);
+  EXPECT_EQ(t.out.size(), 1u);
+  EXPECT_TRUE(t.arbiter.addGesture(gesture("four", gesture_start, stampOf(t.id - 60))).empty());
+  EXPECT_EQ(t.arbiter.counters().postures_in_gesture, 1u);
+  EXPECT_EQ(t.arbiter.counters().postures_transitional, 1u);
+}
+
+TEST(RecognitionArbiter, APostureRightAfterAGesture) {
+  Timeline t;
+  t.transition(60);
+  t.reshape(150);      // the last part of a gesture
+  t.transition(60);    // and the hand goes to the next posture
+  const std::int64_t first_still = t.id;
+  t.still(60, "2");
+  ASSERT_EQ(t.out.size(), 1u);
+  EXPECT_EQ(t.out[0].posture.label, "2");
+  EXPECT_EQ(t.out[0].posture.frame_id, first_still + 30);
+  EXPECT_EQ(t.arbiter.counters().postures_in_gesture, 0u);
+}
+
+TEST(RecognitionArbiter, APendingGestureCandidateKeepsThePosturesInsideItWaiting) {
+  Timeline t;
+  t.transition(60);
+  const double hold_start = stampOf(t.id);
+  t.pending = gesture("one", hold_start - 1.0, hold_start + 2.0);
+  t.still(60, "1");
+  EXPECT_TRUE(t.out.empty());
+  EXPECT_EQ(t.arbiter.waiting(), 1u);
+  // The candidate is confirmed: the posture inside it is superseded.
+  EXPECT_TRUE(t.arbiter.addGesture(*t.pending).empty());
+  EXPECT_EQ(t.arbiter.counters().postures_superseded, 1u);
+  t.pending.reset();
+  // A candidate that vanishes lets the posture go.
+  t.transition(60);
+  t.pending = gesture("one", stampOf(t.id) - 1.0, stampOf(t.id) + 2.0);
+  t.still(60, "3");
+  EXPECT_TRUE(t.out.empty());
+  t.pending.reset();
+  t.still(1);
+  ASSERT_EQ(t.out.size(), 1u);
+  EXPECT_EQ(t.out[0].posture.label, "3");
+}
+
+TEST(RecognitionArbiter, AGestureReleasesThePosturesBeforeItFirst) {
+  Timeline t;
+  t.transition(60);
+  const double first_hold = stampOf(t.id);
+  t.pending = gesture("grab", first_hold + 5.0, first_hold + 8.0);  // later: does not cover it
+  t.still(60, "6");
+  ASSERT_EQ(t.out.size(), 1u);  // not covered: out at once
+  t.transition(60);
+  t.pending = gesture("grab", stampOf(t.id) - 0.1, stampOf(t.id) + 3.0);
+  t.still(60, "8");  // covered by the candidate: waits
+  EXPECT_EQ(t.out.size(), 1u);
+  const auto before = t.arbiter.addGesture(gesture("grab", stampOf(t.id) + 1.0, stampOf(t.id) + 4.0));
+  ASSERT_EQ(before.size(), 1u);  // the real gesture starts later: "8" goes out ahead of it
+  EXPECT_EQ(before[0].posture.label, "8");
+}
+
+TEST(RecognitionArbiter, AHandRestingOutsideTheSigningSpaceIsNoPosture) {
+  Timeline t;
+  t.transition(60);
+  t.moveTo(Vec3(0.0, 0.45 * std::cos(0.7), 0.45 * std::sin(0.7)));  // low and far, 40 deg off
+  t.still(120, "5");
+  EXPECT_TRUE(t.out.empty());
+  EXPECT_EQ(t.arbiter.counters().postures_outside_space, 1u);
+}
+
+TEST(RecognitionArbiter, TheStreamEndingReleasesCompletedHoldsOnly) {
+  Timeline t;
+  t.transition(60);
+  t.pending = gesture("one", 0.0, 100.0);
+  t.still(60, "1");
+  t.pending.reset();
+  RecognitionArbiter& a = t.arbiter;
+  const auto out = a.flush();
   ASSERT_EQ(out.size(), 1u);
-  EXPECT_EQ(out[0].label, "3");
-  EXPECT_EQ(out[0].frame_id, 1200);  // the frame that recognised it, not the release time
-  EXPECT_EQ(a.counters().postures_released, 1u);
+  EXPECT_EQ(out[0].posture.label, "1");
   EXPECT_EQ(a.waiting(), 0u);
 }
 
-TEST(RecognitionArbiter, AGestureSupersedesThePosturesInsideIt) {
-  RecognitionArbiter a(ArbiterOptions{3.0, 0.3});
-  a.addPosture(posture("5", 9.0, 1));    // before the gesture (slack 0.3 s): goes out first
-  a.addPosture(posture("1", 11.5, 2));   // the handshape "one" passes through: dropped
-  a.addPosture(posture("5", 14.1, 3));   // within the slack after its end: dropped
-  a.addPosture(posture("7", 15.0, 4));   // after it: waits on
-  EXPECT_EQ(labels(a.addGesture(gesture("one", 10.0, 14.0))), (std::vector<std::string>{"5"}));
-  EXPECT_EQ(a.counters().postures_superseded, 2u);
-  EXPECT_EQ(labels(a.release(20.0, std::nullopt)), (std::vector<std::string>{"7"}));
-}
-
-TEST(RecognitionArbiter, MovementStillBeingMatchedKeepsThePosturesInsideItWaiting) {
-  RecognitionArbiter a(ArbiterOptions{3.0, 0.3});
-  a.addPosture(posture("9", 12.0, 1));
-  // The spotter is matching windows that start at 11.0 s: "9" may be a gesture's handshape.
-  EXPECT_TRUE(a.release(16.0, std::nullopt, 11.0).empty());
-  // Its windows now start after the posture (plus slack): the posture was not in a gesture.
-  EXPECT_TRUE(a.release(16.1, std::nullopt, 12.2).empty());
-  EXPECT_EQ(labels(a.release(16.2, std::nullopt, 12.4)), (std::vector<std::string>{"9"}));
-}
-
-TEST(RecognitionArbiter, APendingGestureCandidateKeepsPosturesInsideItWaiting) {
-  RecognitionArbiter a(ArbiterOptions{1.0, 0.0});
-  a.addPosture(posture("1", 11.0, 1));
-  a.addPosture(posture("2", 16.0, 2));
-  const SpottedGesture pending = gesture("one", 10.0, 13.0);
-  // At 17.5 both postures are past the hold-off, but "1" lies inside the candidate: it and,
-  // to keep the order, "2" wait.
-  EXPECT_TRUE(a.release(17.5, pending).empty());
-  // The candidate was not confirmed (it vanished): both go, in order.
-  EXPECT_EQ(labels(a.release(17.6, std::nullopt)), (std::vector<std::string>{"1", "2"}));
-}
-
-TEST(RecognitionArbiter, ZeroHoldoffPassesAtOnceAndFlushReleasesTheRest) {
-  RecognitionArbiter a(ArbiterOptions{0.0, 0.3});
-  a.addPosture(posture("7", 5.0, 1));
-  EXPECT_EQ(labels(a.release(5.0, std::nullopt)), (std::vector<std::string>{"7"}));
-  RecognitionArbiter b(ArbiterOptions{3.0, 0.3});
-  b.addPosture(posture("8", 5.0, 1));
-  EXPECT_EQ(labels(b.flush()), (std::vector<std::string>{"8"}));
-  EXPECT_THROW(RecognitionArbiter(ArbiterOptions{-1.0, 0.3}), std::invalid_argument);
+TEST(RecognitionArbiter, RefusesBadOptions) {
+  ArbiterOptions o;
+  o.hold_s = -0.1;
+  EXPECT_THROW(RecognitionArbiter{o}, std::invalid_argument);
+  o = ArbiterOptions{};
+  o.onset_frames = 1;
+  EXPECT_THROW(RecognitionArbiter{o}, std::invalid_argument);
+  o = ArbiterOptions{};
+  o.gesture_motion_s = 0.0;
+  EXPECT_THROW(RecognitionArbiter{o}, std::invalid_argument);
 }

@@ -114,20 +114,37 @@ TEST(ReplayMixed, PosturesAndGesturesComeOutInOrderAndTheBoardsPlayTheTrajectori
   EXPECT_EQ(gs.false_alarms, 0);
   EXPECT_EQ(gs.duplicates, 0);
 
-  // Postures: every held posture, with its label, in order. Handshapes the signer shows in
-  // passing (the open hand a gesture starts from) may be reported too (spurious). Inside a
-  // reported gesture the arbiter drops them as superseded while the spotter is still matching
-  // the movement; a gesture with little motion ("click": the index bends a little) can leave
-  // its held handshape to the static side first. This recording has one such gesture.
+  // Postures: every held posture, with its label, in order, and nothing else: no handshape
+  // seen in passing (a transition, the open hand a gesture starts from, a gesture's held
+  // handshape) comes out as a posture.
   const sign_hand::core::SessionScore ps = sign_hand::core::scoreSession(g.truth, postures);
   EXPECT_EQ(ps.correct, ps.spans) << "expected: " << join(ps.expected) << "\nrecognised: " << join(ps.recognised);
-  EXPECT_LE(ps.spurious, gs.spans) << "recognised: " << join(ps.recognised);
+  EXPECT_EQ(ps.recognised, ps.expected);
+  EXPECT_EQ(ps.spurious, 0) << "recognised: " << join(ps.recognised);
   std::vector<std::string> inside;
   for (const auto& e : postures)
     for (const auto& r : gestures)
       if (!e.rejected && e.source_frame_id >= r.first_frame_id && e.source_frame_id <= r.last_frame_id)
         inside.push_back(e.label + " in " + r.label);
-  EXPECT_LE(inside.size(), 2u) << "postures published inside reported gestures: " << join(inside);
+  EXPECT_TRUE(inside.empty()) << "postures published inside reported gestures: " << join(inside);
+
+  // The serial port: every posture command the hand board received comes from a frame of a
+  // held posture (none from a transition or a gesture).
+  {
+    std::set<std::int64_t> gesture_sources;
+    for (const auto& p : g.predictions)
+      if (p.kind == sign_hand::Prediction::KIND_DYNAMIC) gesture_sources.insert(p.source_frame_id);
+    int posture_commands = 0;
+    for (const auto& c : hand_written.copy()) {
+      if (c.source_frame_id < 0 || gesture_sources.count(c.source_frame_id)) continue;
+      ++posture_commands;
+      bool held = false;
+      for (const auto& t : g.truth)
+        held = held || (!t.label.empty() && c.source_frame_id >= t.first_frame_id && c.source_frame_id <= t.last_frame_id);
+      EXPECT_TRUE(held) << "a posture command from frame " << c.source_frame_id << " (not a held posture) reached the board";
+    }
+    EXPECT_GE(posture_commands, ps.spans);
+  }
 
   // The boards: each gesture played as a movement and received in the order written.
   const auto hw = hand_written.copy(), ww = wrist_written.copy();
