@@ -107,6 +107,43 @@ if [ "$quick" -eq 0 ]; then
     --classifier dtw,hmm --calibrate --unknown good,love --passes 1
 fi
 
+# Live: postures and gestures together on mixed sessions of unseen signers (the static chain,
+# the spotter and the arbiter exactly as classifier_node runs them; tools/score_sessions).
+live() {
+  local args=(--model config/models/hri_digits.model --labels 0,1,2,3,4,5,6,7,8,9 --subjects 10-19
+              --repeats 3 --seed 300 --gesture-model config/models/gestures.model)
+  sign_hand_log "live_mixed: score_sessions ${args[*]}"
+  "$SIGN_HAND_WS/devel/lib/sign_hand/score_sessions" "${args[@]}" > "$WORK/live_mixed.log" 2>&1 || {
+    tail -n 30 "$WORK/live_mixed.log"
+    exit 1
+  }
+  local f="$WORK/live_mixed.log"
+  v() { sed -n "s/^$1: //p" "$f"; }
+  {
+    echo "## live_mixed (issue 11: postures and gestures together, live)"
+    echo
+    echo "\`score_sessions ${args[*]}\`: 10 unseen signers (s10-s19), each"
+    echo "signing the ten digits, the ten gestures and two pauses or meaningless movements three times"
+    echo "in random order; latencies in simulated time, from the stamps of the frames involved."
+    echo
+    echo "| figure | value | target |"
+    echo "|---|---|---|"
+    echo "| postures | $(v postures) (correct $(v correct), rejected $(v rejected), missed $(v missed)) | |"
+    echo "| posture accuracy | $(v accuracy_percent) % | |"
+    echo "| spurious postures (transitions, gestures, pauses) | $(v spurious) = $(v spurious_per_100_postures) per 100 postures | <= 1 per 100 |"
+    echo "| posture latency from the first still frame of the hold | $(v posture_latency_from_hold_start_ms) | p99 <= 300 ms |"
+    echo "| posture latency from the frame the hold completed | $(v posture_latency_from_hold_complete_ms) | |"
+    echo "| posture latency from the signed span's first frame (ground truth) | $(v posture_latency_from_signed_span_start_ms) | |"
+    echo "| gestures | $(v gestures) (correct $(v gestures_correct), missed $(v gestures_missed), false alarms $(v gesture_false_alarms), duplicates $(v gesture_duplicates)) | |"
+    echo "| gesture precision / recall | $(v spotting_precision_percent) % / $(v spotting_recall_percent) % | >= 98 % each |"
+    echo "| gesture latency from its last frame | $(v gesture_latency_from_last_frame_ms) | p99 <= 500 ms |"
+    echo "| answers dropped by the arbiter | transitional $(v postures_dropped_transitional), a gesture's handshape $(v postures_dropped_in_gesture_motion), outside the signing space $(v postures_dropped_outside_signing_space), superseded $(v postures_superseded_by_gestures) | |"
+    echo
+  } > "$WORK/live_mixed.md"
+  sections+=(live_mixed)
+}
+live
+
 # ---- the page
 elapsed=$(( $(date +%s) - started ))
 {
