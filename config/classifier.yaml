@@ -60,5 +60,7 @@ motion_break: 0.3                 # s still that ends a movement (shorter: a pau
 signing_space_max_distance: 0.42  # m: holds with the palm further from the device are no postures (resting)
 signing_space_max_angle: 0.61     # rad (35 deg) off the device's axis: likewise
 gesture_cover_slack: 0.3          # s around a reported gesture within which postures are superseded
-# (rearm_after and rearm_after_absence above also end a hold waiting to complete, as they re-arm.)
+# (rearm_after and rearm_after_absence above also end a hold waiting to complete, as they re-arm;
+#  a hold must be entered by a movement of rearm_moving_parts parts at rearm_speed, or the hand
+#  arriving: after one part alone, a tracking glitch, it is dropped.)
 source_done_topic: /leap_motion/replay_done  # latched true at the end of a recording: flush what waits

@@ -48,7 +48,7 @@ std::vector<std::string> split(const std::string& s) {
 const char* const kUsage =
     "usage: score_sessions --model FILE --labels L,L,.. [--mode hri|rri] [--subjects A-B] "
     "[--repeats N] [--seed S] [--urdf FILE] [--gesture-model FILE [--gestures G,G,..] [--idle N] "
-    "[--gamma G] [--confirm S] [--settle S] [--end-still S] [--end-travel M] [--hold S] [--gesture-motion S] [--palm-travel M]] [--verbose]\n";
+    "[--gamma G] [--confirm S] [--settle S] [--end-still S] [--end-travel M] [--hold S] [--gesture-motion S] [--palm-travel M]] [--sequence L,L,.. (one session, seed as given)] [--verbose]\n";
 
 int usage(const std::string& why) {
   std::fprintf(stderr, "score_sessions: %s\n%s", why.c_str(), kUsage);
@@ -59,7 +59,7 @@ int usage(const std::string& why) {
 
 int main(int argc, char** argv) {
   std::string model_path, urdf, mode_name = "hri", subjects = "10-19", gesture_model_path;
-  std::vector<std::string> labels, gestures;
+  std::vector<std::string> labels, gestures, fixed_sequence;
   int repeats = 2, idle = 2;
   bool verbose = false;
   double end_still = -1.0, end_travel = -1.0;
@@ -87,6 +87,7 @@ int main(int argc, char** argv) {
     else if (a == "--gamma") gamma = std::atof(value().c_str());
     else if (a == "--confirm") confirm = std::atof(value().c_str());
     else if (a == "--verbose") verbose = true;
+    else if (a == "--sequence") fixed_sequence = split(value());
     else if (a == "--settle") settle = std::atof(value().c_str());
     else if (a == "--end-still") end_still = std::atof(value().c_str());
     else if (a == "--end-travel") end_travel = std::atof(value().c_str());
@@ -126,7 +127,7 @@ int main(int argc, char** argv) {
     SpottingScore spot_total;
     double spot_seconds = 0.0, spot_max_us = 0.0;
     std::uint64_t spot_frames = 0;
-    int static_in_gestures = 0, superseded = 0, transitional_dropped = 0, in_gesture_dropped = 0, outside_dropped = 0;
+    int static_in_gestures = 0, superseded = 0, transitional_dropped = 0, in_gesture_dropped = 0, outside_dropped = 0, glitch_dropped = 0;
     std::vector<double> posture_from_truth_ms, posture_from_hold_ms, posture_from_complete_ms, gesture_from_end_ms;
     int sessions = 0;
     for (int subject = first; subject <= last; ++subject) {
@@ -141,6 +142,12 @@ int main(int argc, char** argv) {
         config.gestures = gestures;
         items.insert(items.end(), gestures.begin(), gestures.end());
         for (int k = 0; k < idle; ++k) items.push_back(sim::kIdleToken);
+      }
+      if (!fixed_sequence.empty()) {
+        // One given session (a bundled recording's: simulate session --seed S --sequence ...).
+        config.seed = seed;
+        repeats = 0;
+        config.sequence = fixed_sequence;
       }
       for (int r = 0; r < repeats; ++r) {
         std::vector<std::string> round = items;
@@ -220,6 +227,7 @@ int main(int argc, char** argv) {
         transitional_dropped += static_cast<int>(arbiter.counters().postures_transitional);
         in_gesture_dropped += static_cast<int>(arbiter.counters().postures_in_gesture);
         outside_dropped += static_cast<int>(arbiter.counters().postures_outside_space);
+        glitch_dropped += static_cast<int>(arbiter.counters().postures_after_glitch);
       }
       // Latencies of the first accepted answer in each posture span, and of every gesture
       // report from the last frame of the gesture span it overlaps most.
@@ -340,8 +348,9 @@ int main(int argc, char** argv) {
       const LatencyStats g_lat = latencyStats(gesture_from_end_ms);
       std::printf("postures_reported_during_gestures: %d\npostures_superseded_by_gestures: %d\n"
                   "postures_dropped_transitional: %d\npostures_dropped_in_gesture_motion: %d\n"
-                  "postures_dropped_outside_signing_space: %d\n",
-                  static_in_gestures, superseded, transitional_dropped, in_gesture_dropped, outside_dropped);
+                  "postures_dropped_outside_signing_space: %d\npostures_dropped_after_one_part_movement: %d\n",
+                  static_in_gestures, superseded, transitional_dropped, in_gesture_dropped, outside_dropped,
+                  glitch_dropped);
       std::printf("gestures: %d\ngestures_correct: %d\ngestures_wrong: %d\ngestures_missed: %d\n"
                   "gesture_false_alarms: %d\ngesture_duplicates: %d\nspotting_precision_percent: %.2f\n"
                   "spotting_recall_percent: %.2f\n"

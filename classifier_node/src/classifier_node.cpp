@@ -49,6 +49,7 @@ ClassifierNode::ClassifierNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   arbiter_options_.absence_break_s = options_.debounce.rearm_after_absence_s;  // as the recogniser re-arms
   arbiter_options_.fast_break_s = options_.debounce.rearm_after_s;
   arbiter_options_.drift_break_max_s = pnh.param("hold_drift_break_max", 0.5);
+  arbiter_options_.min_moving_parts = options_.rearm_moving_parts;  // a transition, as the recogniser sees one
   arbiter_options_.max_palm_distance_m = pnh.param("signing_space_max_distance", 0.42);
   arbiter_options_.max_palm_angle_rad = pnh.param("signing_space_max_angle", 0.61);
   arbiter_options_.slack_s = pnh.param("gesture_cover_slack", 0.3);

@@ -9,7 +9,7 @@ namespace sign_hand::core {
 
 RecognitionArbiter::RecognitionArbiter(const ArbiterOptions& options) : options_(options) {
   const auto& o = options_;
-  if (!(o.hold_s >= 0.0) || !(o.slack_s >= 0.0) || !(o.onset_frames >= 2) || !(o.onset_rise >= 0.0) || !(o.onset_monotony >= 0.0) ||
+  if (!(o.hold_s >= 0.0) || !(o.slack_s >= 0.0) || !(o.onset_frames >= 2) || !(o.min_moving_parts >= 0) || !(o.onset_rise >= 0.0) || !(o.onset_monotony >= 0.0) ||
       !(o.onset_speed >= 0.0) || !(o.gesture_motion_s > 0.0) || !(o.gesture_palm_travel_m >= 0.0) ||
        !(o.motion_break_s >= 0.0) || !(o.absence_break_s >= 0.0) || !(o.drift_break_max_s >= 0.0) || !(o.fast_break_s >= 0.0) || !(o.max_palm_distance_m > 0.0) || !(o.max_palm_angle_rad > 0.0) || !(o.wobble_speed >= 0.0) || !(o.wobble_max_s >= 0.0))
     throw std::invalid_argument(
@@ -42,6 +42,7 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
     // (A dropout in the middle of a movement does not end the movement.) A hand gone for
     // absence_break_s ends the holds waiting for completion.
     if (absent_since_ < 0.0) absent_since_ = frame.stamp;
+    movement_absent_ = true;
     if (frame.stamp - absent_since_ >= options_.absence_break_s) breakWaitingHolds();
     still_ = false;
     wobble_since_ = -1.0;
@@ -74,6 +75,9 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
     } else {
       fast_since_ = -1.0;
     }
+    int fast_parts = frame.palm_velocity.norm() >= options_.wobble_speed ? 1 : 0;
+    for (const Finger& fi : frame.fingers) fast_parts += fi.tip_velocity.norm() >= options_.wobble_speed ? 1 : 0;
+    movement_parts_ = std::max(movement_parts_, fast_parts);
     if (motion_last_ < -1e299) motion_start_ = frame.stamp;
     motion_last_ = frame.stamp;
     motion_.push_back({frame.stamp, frame.palm_position});
@@ -88,6 +92,7 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
     still_since_ = frame.stamp;
     still_first_id_ = frame.frame_id;
     run_in_gesture_ = gestureBeforeHold();
+    run_after_glitch_ = !movement_absent_ && movement_parts_ < options_.min_moving_parts;
     // An answer whose hold was interrupted by drift only (the static recogniser does not answer
     // again for the same posture then): its hold starts over with this run.
     for (Entry& e : queue_)
@@ -153,6 +158,9 @@ void RecognitionArbiter::addPosture(const RecognisedPosture& posture) {
   if (still_ && have_frame_) {
     e.run = run_;
     e.in_gesture = run_in_gesture_;
+    // Back from a glitch to the posture answered before it, which has not gone out (the glitch
+    // broke its hold): that is the posture, not a glitch.
+    e.after_glitch = run_after_glitch_ && !(posture.label == last_answer_label_ && !last_answer_emitted_);
     e.out.hold_first_frame_id = still_first_id_;
     e.out.hold_first_stamp = still_since_;
     e.run_start = still_since_;
@@ -166,6 +174,11 @@ void RecognitionArbiter::addPosture(const RecognisedPosture& posture) {
     e.broken = true;
   }
   queue_.push_back(e);
+  // The movement into the next answered hold starts here.
+  movement_parts_ = 0;
+  movement_absent_ = false;
+  last_answer_label_ = posture.label;
+  last_answer_emitted_ = false;
   updateEntries();
 }
 
@@ -178,6 +191,7 @@ std::vector<ArbitratedPosture> RecognitionArbiter::addGesture(const SpottedGestu
     } else if (it->complete && it->out.hold_first_stamp < gesture.first_stamp) {
       if (it->in_gesture) ++counters_.postures_in_gesture;
       else if (it->outside_space) ++counters_.postures_outside_space;
+      else if (it->after_glitch) ++counters_.postures_after_glitch;
       else before.push_back(it->out);
       it = queue_.erase(it);
     } else {
@@ -208,7 +222,13 @@ std::vector<ArbitratedPosture> RecognitionArbiter::release(const std::optional<S
       queue_.pop_front();
       continue;
     }
+    if (e.after_glitch) {
+      ++counters_.postures_after_glitch;
+      queue_.pop_front();
+      continue;
+    }
     if (pending && covers(*pending, e.out.hold_first_stamp)) break;  // later ones wait too
+    if (e.out.posture.label == last_answer_label_) last_answer_emitted_ = true;
     out.push_back(e.out);
     queue_.pop_front();
   }
@@ -222,6 +242,7 @@ std::vector<ArbitratedPosture> RecognitionArbiter::flush() {
     if (!e.complete) ++counters_.postures_transitional;
     else if (e.in_gesture) ++counters_.postures_in_gesture;
     else if (e.outside_space) ++counters_.postures_outside_space;
+    else if (e.after_glitch) ++counters_.postures_after_glitch;
     else out.push_back(e.out);
   }
   queue_.clear();

@@ -26,6 +26,9 @@
 //               never emitted (counted as in_gesture). The rotation gestures (no, good, ok, L,
 //               love) keep their handshape while the forearm rolls, which the gate sees as
 //               motion, so they never complete a hold at all.
+//   entry       A hold entered by a movement of one part alone (a tracking glitch: a finger
+//               jumps and stays) is no posture; postures are entered by transitions (or the
+//               glitch ends and the hand shows again the posture whose hold it broke).
 //   space       A hold outside the signing space (a hand resting low and far) is no posture.
 //   spotter     A posture whose hold lies inside the spotter's pending (unconfirmed) candidate
 //               waits for it; a reported gesture drops the postures it covers.
@@ -38,6 +41,7 @@
 #include <cstdint>
 #include <deque>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "sign_hand/frame.h"
@@ -72,6 +76,13 @@ struct ArbiterOptions {
   double absence_break_s = 0.5;
   double drift_break_max_s = 0.5;  // ... and only within this long of its previous start
   double fast_break_s = 0.2;       // movement over wobble_speed this long ends it (as it re-arms the recogniser)
+  // A hold must be entered the way a posture is: by the hand arriving (out of view since the
+  // recogniser's previous answer) or by a movement since that answer in which at least
+  // min_moving_parts of the six parts went over wobble_speed together.
+  // After a movement of one part alone the recogniser answers only when the label changed
+  // without a transition: a tracking glitch (a finger swapped with its neighbour jumps and
+  // stays there) or a twitch of one finger in a gesture, never a posture.
+  int min_moving_parts = 2;
   // The signing space: a hand resting far off (a pause, the hand lowered and relaxed) holds
   // still too, in a shape near "5". Holds with the palm further than max_palm_distance_m from
   // the device or more than max_palm_angle_rad off its axis (+y, up) are not postures. The
@@ -91,6 +102,7 @@ struct ArbiterCounters {
   std::uint64_t postures_in_gesture = 0;   // held handshape of a gesture (motion): dropped
   std::uint64_t postures_superseded = 0;   // inside a reported gesture: dropped
   std::uint64_t postures_outside_space = 0; // held outside the signing space: dropped
+  std::uint64_t postures_after_glitch = 0;  // entered by a one-part movement: dropped
 };
 
 // A released posture with the timing of its hold (for latency figures).
@@ -133,6 +145,7 @@ class RecognitionArbiter {
     double run_start = 0.0;  // the hold is counted from here (the latest still run)
     bool in_gesture = false; // the movement before the hold was a gesture's
     bool outside_space = false;  // the hold completed outside the signing space
+    bool after_glitch = false;   // the hold was entered by a one-part movement
   };
   struct Moving {
     double stamp;
@@ -161,6 +174,11 @@ class RecognitionArbiter {
   bool run_onset_ = false;         // the current run shows a movement starting
   bool in_space_ = false;          // the newest frame's palm is in the signing space
   bool run_in_gesture_ = false;    // the movement before the current run was a gesture's
+  bool run_after_glitch_ = false;  // ... moved one part only
+  int movement_parts_ = 0;         // most parts over wobble_speed in a frame since the last answer
+  bool movement_absent_ = true;    // the hand was out of view since the last answer
+  std::string last_answer_label_;  // the newest answer of the recogniser ...
+  bool last_answer_emitted_ = false;  // ... and whether it went out
   using PartSpeeds = std::array<double, 6>;  // palm, five fingertips, m/s
   std::deque<PartSpeeds> run_speeds_;          // the newest onset_frames frames of the run
   double motion_start_ = 0.0;      // first moving frame of the current movement
