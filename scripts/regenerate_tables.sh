@@ -137,7 +137,7 @@ live() {
     echo "| gestures | $(v gestures) (correct $(v gestures_correct), missed $(v gestures_missed), false alarms $(v gesture_false_alarms), duplicates $(v gesture_duplicates)) | |"
     echo "| gesture precision / recall | $(v spotting_precision_percent) % / $(v spotting_recall_percent) % | >= 98 % each |"
     echo "| gesture latency from its last frame | $(v gesture_latency_from_last_frame_ms) | p99 <= 500 ms |"
-    echo "| answers dropped by the arbiter | transitional $(v postures_dropped_transitional), a gesture's handshape $(v postures_dropped_in_gesture_motion), outside the signing space $(v postures_dropped_outside_signing_space), superseded $(v postures_superseded_by_gestures) | |"
+    echo "| answers dropped by the arbiter | transitional $(v postures_dropped_transitional), a gesture's handshape $(v postures_dropped_in_gesture_motion), outside the signing space $(v postures_dropped_outside_signing_space), after a one-part movement $(v postures_dropped_after_one_part_movement), superseded $(v postures_superseded_by_gestures) | |"
     echo
   } > "$WORK/live_mixed.md"
   sections+=(live_mixed)

@@ -283,3 +283,27 @@ TEST(RecognitionArbiter, RefusesBadOptions) {
   o.gesture_motion_s = 0.0;
   EXPECT_THROW(RecognitionArbiter{o}, std::invalid_argument);
 }
+
+TEST(RecognitionArbiter, AHoldEnteredByOneFingerJumpingIsNoPosture) {
+  Timeline t;
+  t.transition(60);
+  t.still(60, "5");  // a posture, out after its hold
+  ASSERT_EQ(t.out.size(), 1u);
+  // A tracking glitch: the index alone jumps (its neighbour's place) and decays; the hand
+  // looks still again in a shape it never made.
+  for (int k = 0; k < 40; ++k) {
+    HandFrame f = test::stillFrame(t.id, 0.0);
+    f.fingers[1].tip_velocity = Vec3(0.0, 1.0 * std::exp(-k / 8.0) + 0.002, 0.0);
+    t.arbiter.observe(f);
+    for (const auto& p : t.arbiter.release(std::nullopt)) t.out.push_back(p);
+    ++t.id;
+  }
+  t.still(60, "9");
+  EXPECT_EQ(t.out.size(), 1u);
+  EXPECT_EQ(t.arbiter.counters().postures_after_glitch, 1u);
+  // A real transition afterwards: the next posture counts.
+  t.transition(60);
+  t.still(60, "2");
+  ASSERT_EQ(t.out.size(), 2u);
+  EXPECT_EQ(t.out[1].posture.label, "2");
+}
