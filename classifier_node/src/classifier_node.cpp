@@ -102,10 +102,10 @@ bool ClassifierNode::loadGestureModel() {
   const auto& m = spotter_->model();
   std::string classes;
   for (const auto& n : m.classNames()) classes += (classes.empty() ? "" : " ") + n;
-  ROS_INFO("classifier: gesture model %s (%s, %d templates, %d classes: %s); postures wait %.1f s for a gesture "
-           "that contains them",
+  ROS_INFO("classifier: gesture model %s (%s, %d templates, %d classes: %s); a posture counts after a %.2f s "
+           "hold unless the motion before it was a gesture's",
            gesture_model_path_.c_str(), core::DtwClassifier::kType, m.templateCount(), m.classCount(), classes.c_str(),
-           arbiter_options_.static_holdoff_s);
+           arbiter_options_.hold_s);
   return true;
 }
 
@@ -123,8 +123,9 @@ void ClassifierNode::onFrame(const sign_hand::HandFrame::ConstPtr& msg) {
   if (recogniser_->counters().defects.total() != defects_before)
     ROS_WARN_THROTTLE(5.0, "classifier: dropping unusable frames (%s)", recogniser_->counters().defects.summary().c_str());
   if (arbiter_) {
+    arbiter_->observe(frame_);
     if (posture) arbiter_->addPosture(*posture);
-    releasePostures(frame_.stamp);
+    releasePostures();
   } else if (posture) {
     publishPosture(*posture);
   }
@@ -137,23 +138,23 @@ void ClassifierNode::onDynamicFrame(const sign_hand::HandFrame::ConstPtr& msg) {
   }
   fromMsg(*msg, dynamic_frame_);
   if (std::optional<core::SpottedGesture> g = spotter_->process(dynamic_frame_)) {
-    for (const auto& p : arbiter_->addGesture(*g)) publishPosture(p);
+    for (const auto& p : arbiter_->addGesture(*g)) publishPosture(p.posture);
     publishGesture(*g);
   }
-  releasePostures(dynamic_frame_.stamp);
+  releasePostures();
 }
 
-void ClassifierNode::releasePostures(double now) {
-  for (const auto& p : arbiter_->release(now, spotter_->pending(), spotter_->matchingFrom())) publishPosture(p);
+void ClassifierNode::releasePostures() {
+  for (const auto& p : arbiter_->release(spotter_->pending())) publishPosture(p.posture);
 }
 
 void ClassifierNode::onSourceDone(const std_msgs::Bool::ConstPtr& done) {
   if (!done->data || !spotter_) return;
   if (std::optional<core::SpottedGesture> g = spotter_->flush()) {
-    for (const auto& p : arbiter_->addGesture(*g)) publishPosture(p);
+    for (const auto& p : arbiter_->addGesture(*g)) publishPosture(p.posture);
     publishGesture(*g);
   }
-  for (const auto& p : arbiter_->flush()) publishPosture(p);
+  for (const auto& p : arbiter_->flush()) publishPosture(p.posture);
 }
 
 void ClassifierNode::publishPosture(const core::RecognisedPosture& posture) {
@@ -208,11 +209,13 @@ std::string ClassifierNode::statusLine() const {
     const auto& a = arbiter_->counters();
     std::snprintf(buf, sizeof buf,
                   "; dynamic: frames %lu, windows %lu (still %lu, dropped %lu, classified %lu, rejected %lu), "
-                  "gestures %lu, postures superseded by gestures %lu; dropped: %s",
+                  "gestures %lu; postures dropped: transitional %lu, a gesture's handshape %lu, superseded by "
+                  "gestures %lu; dropped: %s",
                   static_cast<unsigned long>(d.frames), static_cast<unsigned long>(d.windows),
                   static_cast<unsigned long>(d.windows_still), static_cast<unsigned long>(d.windows_dropped),
                   static_cast<unsigned long>(d.windows_classified), static_cast<unsigned long>(d.windows_rejected),
-                  static_cast<unsigned long>(d.gestures), static_cast<unsigned long>(a.postures_superseded),
+                  static_cast<unsigned long>(d.gestures), static_cast<unsigned long>(a.postures_transitional),
+                  static_cast<unsigned long>(a.postures_in_gesture), static_cast<unsigned long>(a.postures_superseded),
                   d.defects.summary().c_str());
     line += buf;
   } else if (dynamic_dropped_without_model_) {

@@ -52,8 +52,34 @@ core::ParamTable ClassifierNodeConfig::params() {
            nonNegative())
       .add("gesture_refractory_overlap", &s.refractory_overlap_s,
            "s a later gesture may overlap a reported one", nonNegative())
-      .add("static_holdoff", &arbiter.static_holdoff_s,
-           "s a posture waits for a gesture that contains it", nonNegative())
+      .add("gesture_end_settle", &s.end_settle_s, "s a candidate's end must lie in the past",
+           nonNegative())
+      .add("gesture_end_still", &s.end_still_s, "s of stillness after it that ends it",
+           nonNegative())
+      .add("gesture_end_palm_travel", &s.end_palm_travel_m,
+           "m the palm travels after it that ends it", nonNegative())
+      // Static/dynamic arbitration by motion (pipeline/recognition_arbiter.h).
+      .add("posture_hold", &arbiter.hold_s, "s still before a posture counts", nonNegative())
+      .add("hold_wobble_max", &arbiter.wobble_max_s, "s of drift a hold rides out", nonNegative())
+      .add("hold_drift_break_max", &arbiter.drift_break_max_s,
+           "s a hold broken by drift only may restart", nonNegative())
+      .add("onset_frames", &arbiter.onset_frames, "frames over which a rising speed is seen",
+           atLeast(1))
+      .add("onset_monotony", &arbiter.onset_monotony, "share of those steps that rise",
+           inRange(0.0, 1.0))
+      .add("onset_rise", &arbiter.onset_rise, "m/s the speed rises by in all", nonNegative())
+      .add("onset_speed", &arbiter.onset_speed, "m/s the speed rises to", nonNegative())
+      .add("gesture_motion", &arbiter.gesture_motion_s, "s of movement before a gesture's hold",
+           nonNegative())
+      .add("gesture_palm_travel", &arbiter.gesture_palm_travel_m,
+           "m the palm stays within in that movement", nonNegative())
+      .add("motion_break", &arbiter.motion_break_s, "s still that ends a movement", nonNegative())
+      .add("signing_space_max_distance", &arbiter.max_palm_distance_m,
+           "m from the device beyond which a hold is no posture", positive())
+      .add("signing_space_max_angle", &arbiter.max_palm_angle_rad,
+           "rad off the device's axis beyond which a hold is no posture", positive())
+      .add("gesture_cover_slack", &arbiter.slack_s,
+           "s around a reported gesture within which postures are superseded", nonNegative())
       .add("source_done_topic", &source_done_topic, "latched end-of-recording topic")
       // The spotter's own cross-checks (GestureSpotter's constructor), by parameter name.
       .addRule([&s]() -> std::string {
@@ -68,7 +94,14 @@ core::ParamTable ClassifierNodeConfig::params() {
 
 void ClassifierNodeConfig::deriveShared() {
   spotter.validation = recogniser.validation;
-  spotter.moving_speed = recogniser.gate.max_speed;
+  spotter.moving_speed = recogniser.gate.max_speed;  // one threshold routes both ways
+  // The arbiter sees motion as the recogniser does.
+  arbiter.validation = recogniser.validation;
+  arbiter.gate = recogniser.gate;
+  arbiter.wobble_speed = recogniser.rearm_speed;  // the drift / transition line
+  arbiter.absence_break_s = recogniser.debounce.rearm_after_absence_s;
+  arbiter.fast_break_s = recogniser.debounce.rearm_after_s;
+  arbiter.min_moving_parts = recogniser.rearm_moving_parts;
 }
 
 }  // namespace sign_hand
