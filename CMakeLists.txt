@@ -9,8 +9,10 @@ project(sign_hand)
 #                                 trajectory tables, URDF joint limits, servo emulator  -> core
 #   sim/       sign_hand_sim      the hand and Leap simulator                  -> core, actuate
 #   eval/      sign_hand_eval     protocols, search, calibration, reports, figures  -> core
-#   ros/       sign_hand_ros      message <-> core conversions (roscpp-free)  -> core
-#              sign_hand_ros_motors  the motor nodes' ROS wiring          -> ros, actuate, roscpp
+#   ros/       sign_hand_ros      message <-> core conversions, node parameter tables
+#                                 (roscpp-free)                        -> core
+#              sign_hand_ros_params  reads a parameter table from ~     -> ros, roscpp
+#              sign_hand_ros_motors  the motor nodes' ROS wiring   -> ros_params, actuate
 #   *_node/    one roscpp node each, a short main over the libraries
 #   tools/     offline tools (no roscpp); tools/ros/ the ROS helpers
 #   firmware/  the servo boards' AVR firmware, and its simavr harness (node, tests, bench)
@@ -65,7 +67,7 @@ add_message_files(FILES
 generate_messages(DEPENDENCIES std_msgs)
 
 set(SIGN_HAND_LIBRARIES sign_hand_core sign_hand_actuate sign_hand_sim sign_hand_eval sign_hand_ros
-  sign_hand_ros_motors)
+  sign_hand_ros_params sign_hand_ros_motors)
 catkin_package(
   INCLUDE_DIRS core/include actuate/include sim/include eval/include ros/include
   LIBRARIES ${SIGN_HAND_LIBRARIES}

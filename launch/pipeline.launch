@@ -24,7 +24,7 @@
   <arg name="model" default="$(find sign_hand)/config/models/$(arg mode)_$(arg set).model"
        doc="The classifier's model file (config/models/&lt;mode&gt;_&lt;set&gt;.model by default)."/>
   <arg name="gestures" default="false"
-       doc="Spot dynamic gestures on /hand_data_dynamic with gesture_model (postures then wait config/classifier.yaml's static_holdoff for a gesture that contains them)."/>
+       doc="Spot dynamic gestures on /hand_data_dynamic with gesture_model (postures then count after config/classifier.yaml's posture_hold of stillness unless the motion before them was a gesture's)."/>
   <arg name="gesture_model" default="$(find sign_hand)/config/models/gestures.model"
        doc="The ND-DTW gesture model used when gestures is true."/>
   <arg name="emulate" default="true"

@@ -5,7 +5,10 @@ set(SIGN_HAND_TEST_LIBS_core sign_hand_core)
 set(SIGN_HAND_TEST_LIBS_actuate sign_hand_actuate)
 set(SIGN_HAND_TEST_LIBS_sim sign_hand_sim)
 set(SIGN_HAND_TEST_LIBS_eval sign_hand_eval sign_hand_sim)
-set(SIGN_HAND_TEST_LIBS_ros sign_hand_core)
+# test/ros: the parameter tables (sign_hand_ros, roscpp-free) against config/*.yaml, read
+# with yaml-cpp; the motor tables are actuate's.
+find_package(yaml-cpp REQUIRED)
+set(SIGN_HAND_TEST_LIBS_ros sign_hand_ros sign_hand_actuate ${YAML_CPP_LIBRARIES})
 # The dynamic classifiers' tests train on the simulator's synthetic gestures (a test fixture).
 set(SIGN_HAND_TEST_EXTRA_test_dhmm sign_hand_sim)
 set(SIGN_HAND_TEST_EXTRA_test_dtw_classifier sign_hand_sim)

@@ -1,8 +1,8 @@
 // classifier_node: the recognition stage of thesis Fig. 3.6.
 //   /hand_data_static  -> StaticPostureRecogniser (SVM)  -> postures
 //   /hand_data_dynamic -> GestureSpotter (ND-DTW)         -> gestures   (when ~gesture_model_path is set)
-// Both paths feed RecognitionArbiter, which holds a posture back until no gesture contains it,
-// and the results go out as sign_hand/Prediction on /position_hand and /position_wrist
+// Both paths feed RecognitionArbiter, which lets a posture out once the hand has held still for
+// a short hold, unless the motion before it shows a gesture, and the results go out as sign_hand/Prediction on /position_hand and /position_wrist
 // (kind STATIC or DYNAMIC). Parameters: config/classifier.yaml.
 #pragma once
 
@@ -17,11 +17,13 @@
 #include "sign_hand/pipeline/gesture_spotter.h"
 #include "sign_hand/pipeline/static_posture_recogniser.h"
 #include "sign_hand/pipeline/recognition_arbiter.h"
+#include "sign_hand/ros/classifier_params.h"
 
 namespace sign_hand {
 
 class ClassifierNode {
  public:
+  // Throws std::invalid_argument naming every bad parameter (before loading any model).
   ClassifierNode(ros::NodeHandle& nh, ros::NodeHandle& pnh);
   ~ClassifierNode();
 
@@ -34,12 +36,13 @@ class ClassifierNode {
   void onDynamicFrame(const sign_hand::HandFrame::ConstPtr& msg);
   void publishPosture(const core::RecognisedPosture& posture);
   void publishGesture(const core::SpottedGesture& gesture);
-  void releasePostures(double now);
+  void releasePostures();
   // The recording has been played: report what still waits (a pending gesture, held postures).
   void onSourceDone(const std_msgs::Bool::ConstPtr& done);
   void onStatusTimer(const ros::WallTimerEvent&);
   std::string statusLine() const;
 
+  ClassifierNodeConfig config_;  // the parameters, read and checked once
   std::string model_path_;
   core::StaticRecogniserOptions options_;
   double rejection_threshold_ = -1.0;  // < 0: the model's own

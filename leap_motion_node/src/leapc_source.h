@@ -7,18 +7,9 @@
 #include <string>
 
 #include "frame_source.h"
+#include "sign_hand/ros/leap_motion_params.h"  // LeapcOptions
 
 namespace sign_hand {
-
-struct LeapcOptions {
-  std::string preferred_hand = "any";     // "left", "right" or "any": which hand to carry
-  std::string tracking_mode = "desktop";  // desktop, head_mounted, screentop; "" = the service's
-  std::string device_serial;              // "" = the service's default device
-  double backoff_min_s = 0.05;            // first wait after LeapPollConnection fails
-  double backoff_max_s = 2.0;             // the wait doubles up to this
-  double lost_frame_period_s = 0.1;       // while no device streams: an invalid frame this often
-  double clock_resync_s = 1.0;            // how often the LeapC -> ROS clock offset is re-measured
-};
 
 // Returns nullptr with *error set when this build has no LeapC support, an option is wrong or
 // the connection cannot be created.
