@@ -10,6 +10,23 @@ rejection_threshold: -1.0    # < 0: the model's own (thesis 4.4.3: 0.8); else 0.
 static_max_speed: 0.010      # m/s: palm and every fingertip below this count as a held posture
 average_window: 6            # still frames averaged before classifying (jitter of the distal phalanges)
 reject_multiple_hands: false # true: drop frames in which the device sees more than one hand
+# Plausibility (issue 15): finite but impossible frames are invalid, counted per reason
+# (out_of_range, implausible_hand, too_fast) and never classified. Generous defaults: the box is
+# well beyond the Leap's interaction volume; the bundled people and robot A are far inside.
+range_min: [-1.0, -0.2, -1.0] # m, device frame (x right, y up, z toward the user): every position ...
+range_max: [1.0, 1.2, 1.0]    # ... (palm, fingertips, joints) must lie in this box
+max_bone_length: 0.15        # m, any finger bone (human metacarpals ~0.07-0.1 m)
+min_palm_width: 0.02         # m, index MCP to pinky MCP (adults ~0.05-0.08 m) ...
+max_palm_width: 0.15         # ... within these bounds
+max_frame_speed: 10.0        # m/s, palm and fingertips (fast signing ~2-3 m/s)
+# Stream order (frame id and the source's stamp). When the two disagree by more than
+# stream_max_jump (a clock step, a frame stamped in the future, restarted ids, a looping
+# replay), the stream is discontinuous: filters, windows and the reference are reset, the
+# frame is used, it is counted and warned about. Late frames are dropped (time_backwards),
+# but never more than stream_max_dropped_run in a row.
+stream_max_jump: 1.0         # s
+stream_max_id_back: 1000     # frame ids this much lower than the last are a restart
+stream_max_dropped_run: 30   # out-of-order frames dropped in a row at most (0.25 s at 120 frames/s)
 
 # Post-processing: one event per held posture
 debounce_window: 12          # classified frames considered (12 = 0.1 s at 120 frames/s)

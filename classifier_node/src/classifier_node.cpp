@@ -3,7 +3,34 @@
 #include "sign_hand/Prediction.h"
 #include "sign_hand/ros/frame_conversion.h"
 
+#include <cmath>
+#include <vector>
+
 namespace sign_hand {
+
+namespace {
+
+Eigen::Vector3d vec3Param(ros::NodeHandle& pnh, const std::string& name, const Eigen::Vector3d& fallback) {
+  std::vector<double> v;
+  if (!pnh.getParam(name, v)) return fallback;
+  if (v.size() != 3 || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2])) {
+    ROS_ERROR("classifier: ~%s must be 3 finite numbers [x, y, z] (m); using the default", name.c_str());
+    return fallback;
+  }
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+// The plausibility gates of validation (config/classifier.yaml documents each).
+void loadPlausibility(ros::NodeHandle& pnh, core::ValidationOptions* v) {
+  v->range_min = vec3Param(pnh, "range_min", v->range_min);
+  v->range_max = vec3Param(pnh, "range_max", v->range_max);
+  v->max_bone_length = pnh.param("max_bone_length", v->max_bone_length);
+  v->min_palm_width = pnh.param("min_palm_width", v->min_palm_width);
+  v->max_palm_width = pnh.param("max_palm_width", v->max_palm_width);
+  v->max_speed = pnh.param("max_frame_speed", v->max_speed);
+}
+
+}  // namespace
 
 ClassifierNode::ClassifierNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   model_path_ = pnh.param<std::string>("model_path", "");
@@ -16,11 +43,16 @@ ClassifierNode::ClassifierNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   options_.rearm_speed = pnh.param("rearm_speed", 0.05);
   options_.rearm_moving_parts = pnh.param("rearm_moving_parts", 2);
   options_.validation.reject_multiple_hands = pnh.param("reject_multiple_hands", false);
+  loadPlausibility(pnh, &options_.validation);
+  options_.order.max_jump_s = pnh.param("stream_max_jump", options_.order.max_jump_s);
+  options_.order.max_id_back = pnh.param("stream_max_id_back", static_cast<int>(options_.order.max_id_back));
+  options_.order.max_dropped_run = pnh.param("stream_max_dropped_run", options_.order.max_dropped_run);
   rejection_threshold_ = pnh.param("rejection_threshold", -1.0);
   verbose_ = pnh.param("verbose", true);
 
   gesture_model_path_ = pnh.param<std::string>("gesture_model_path", "");
   spot_options_.validation = options_.validation;
+  spot_options_.order = options_.order;
   spot_options_.moving_speed = options_.gate.max_speed;  // one threshold routes both ways
   spot_options_.min_moving_fraction = pnh.param("gesture_min_moving_fraction", 0.5);
   spot_options_.sample_period_s = pnh.param("gesture_sample_period", 0.2);
@@ -121,9 +153,15 @@ void ClassifierNode::onFrame(const sign_hand::HandFrame::ConstPtr& msg) {
   frame_id_ = msg->header.frame_id;
   fromMsg(*msg, frame_);
   const std::uint64_t defects_before = recogniser_->counters().defects.total();
+  const std::uint64_t breaks_before = recogniser_->counters().discontinuities;
   std::optional<core::RecognisedPosture> posture = recogniser_->process(frame_);
   if (recogniser_->counters().defects.total() != defects_before)
     ROS_WARN_THROTTLE(5.0, "classifier: dropping unusable frames (%s)", recogniser_->counters().defects.summary().c_str());
+  if (recogniser_->counters().discontinuities != breaks_before)
+    ROS_WARN_THROTTLE(1.0, "classifier: the frame stream jumped (frame %ld at %.3f s; clock step, restart or "
+                      "loop): filters reset, going on (%lu discontinuities so far)",
+                      static_cast<long>(frame_.frame_id), frame_.stamp,
+                      static_cast<unsigned long>(recogniser_->counters().discontinuities));
   if (arbiter_) {
     if (posture) arbiter_->addPosture(*posture);
     releasePostures(frame_.stamp);
@@ -138,7 +176,19 @@ void ClassifierNode::onDynamicFrame(const sign_hand::HandFrame::ConstPtr& msg) {
     return;
   }
   fromMsg(*msg, dynamic_frame_);
-  if (std::optional<core::SpottedGesture> g = spotter_->process(dynamic_frame_)) {
+  const std::uint64_t breaks_before = spotter_->counters().discontinuities;
+  std::optional<core::SpottedGesture> g = spotter_->process(dynamic_frame_);
+  if (spotter_->counters().discontinuities != breaks_before) {
+    // Postures held for arbitration carry the old stream's stamps: release them now, or a
+    // clock stepped back would hold them until it caught up.
+    if (g)
+      for (const auto& p : arbiter_->addGesture(*g)) publishPosture(p);
+    for (const auto& p : arbiter_->flush()) publishPosture(p);
+    if (g) publishGesture(*g);
+    releasePostures(dynamic_frame_.stamp);
+    return;
+  }
+  if (g) {
     for (const auto& p : arbiter_->addGesture(*g)) publishPosture(p);
     publishGesture(*g);
   }
@@ -199,11 +249,11 @@ std::string ClassifierNode::statusLine() const {
   char buf[512];
   int n = std::snprintf(buf, sizeof buf,
                         "frames %lu, moving %lu, classified %lu (%lu below threshold), postures %lu, rejected %lu; "
-                        "dropped: %s",
+                        "dropped: %s; stream discontinuities %lu",
                         static_cast<unsigned long>(c.frames), static_cast<unsigned long>(c.moving),
                         static_cast<unsigned long>(c.classified), static_cast<unsigned long>(c.rejected_answers),
                         static_cast<unsigned long>(c.events), static_cast<unsigned long>(c.rejected_events),
-                        c.defects.summary().c_str());
+                        c.defects.summary().c_str(), static_cast<unsigned long>(c.discontinuities));
   std::string line(buf, static_cast<std::size_t>(std::max(0, std::min<int>(n, sizeof buf - 1))));
   if (spotter_) {
     const auto& d = spotter_->counters();

@@ -358,3 +358,47 @@ TEST_F(MotorLinkTest, HandGroupSendsFiveFingers) {
   link_->submit(c);
   ASSERT_TRUE(waitUntil([&] { return emulator_->targets() == c.targets; }));
 }
+
+TEST_F(MotorLinkTest, BoardThatStopsAnsweringIsReportedWhileCommandsFlow) {
+  // Issue 15: with targets coming at 20 Hz every retransmission is superseded by a newer
+  // target, so no transaction ever "gives up"; the silence must be reported all the same,
+  // once, counted, and warned about at a bounded rate; and cleared when the board answers.
+  config_.ack_timeout = 0.1;
+  startEmulator();
+  startLink();
+  ASSERT_TRUE(waitUntil([&] { return emulator_->enabled() && link_->stats().acks >= 1; }));
+  std::atomic<bool> feeding{true};
+  std::thread feeder([&] {
+    for (int i = 0; feeding; ++i) {
+      link_->submit(wrist((i % 10) / 10.0));
+      std::this_thread::sleep_for(50ms);
+    }
+  });
+  emulator_->dropNextFrames(1000000);
+  const bool reported = waitUntil([&] { return link_->stats().board_silent; });
+  const MotorLinkStats during = link_->stats();
+  std::this_thread::sleep_for(1500ms);  // stays silent: no second "silence", a bounded number of lines
+  const MotorLinkStats later = link_->stats();
+  emulator_->dropNextFrames(0);
+  const bool recovered = waitUntil([&] { return !link_->stats().board_silent && link_->stats().acks > later.acks; });
+  feeding = false;
+  feeder.join();
+  ASSERT_TRUE(reported) << formatStats(link_->stats());
+  EXPECT_EQ(during.board_silences, 1u);
+  EXPECT_EQ(later.board_silences, 1u);
+  EXPECT_TRUE(later.board_silent);
+  // The link's own measure of how long the board had been silent when it was first reported.
+  EXPECT_LT(during.silent_for, 1.0);
+  EXPECT_TRUE(recovered) << formatStats(link_->stats());
+  std::lock_guard<std::mutex> lock(log_mutex_);
+  int warnings = 0;
+  bool answered_again = false;
+  for (const std::string& m : log_) {
+    if (m.find("board not acknowledging") != std::string::npos) ++warnings;
+    if (m.find("board answers again") != std::string::npos) answered_again = true;
+  }
+  EXPECT_GE(warnings, 1);
+  EXPECT_LE(warnings, 3);  // ~1.5 s silent at one line per 2 s (plus the first)
+  EXPECT_TRUE(answered_again);
+  EXPECT_NE(formatStats(later).find("board SILENT"), std::string::npos);
+}

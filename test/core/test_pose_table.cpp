@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <regex>
@@ -75,12 +76,58 @@ TEST(PoseTable, UnknownLabelsAreCounted) {
   EXPECT_EQ(hand.labels(), std::vector<std::string>{"5"});
 }
 
-TEST(PoseTable, ClampTargetsHandlesNan) {
+TEST(PoseTable, ClampTargetsClampsFiniteValuesOnlyAndNanIsNeverAnEndStop) {
   std::vector<double> v{std::nan(""), 0.25, 3.0};
   EXPECT_TRUE(clampTargets(v));
-  EXPECT_EQ(v, (std::vector<double>{0.0, 0.25, 1.0}));
+  EXPECT_TRUE(std::isnan(v[0]));  // left for allFinite's callers to refuse, not made 0
+  EXPECT_EQ(v[1], 0.25);
+  EXPECT_EQ(v[2], 1.0);
+  EXPECT_FALSE(allFinite(v));
   std::vector<double> fine{0.0, 1.0};
   EXPECT_FALSE(clampTargets(fine));
+  EXPECT_TRUE(allFinite(fine));
+  EXPECT_FALSE(allFinite({0.5, std::numeric_limits<double>::infinity()}));
+}
+
+TEST(PoseTable, NonFinitePoseIsRefusedNamingLabelAndJoint) {
+  PoseTable hand(JointGroup::kHand);
+  LogCapture log;
+  EXPECT_EQ(hand.load({{"5", {1, 1, 1, 1, 1}}, {"B", {0, 1, std::nan(""), 1, 1}}}, log.fn()), 1u);
+  EXPECT_FALSE(hand.lookup("B"));
+  EXPECT_TRUE(log.contains(LogLevel::kError, "pose 'B': middle = nan is not a finite number")) << log.lines.size();
+}
+
+TEST(MotorChannel, NonFiniteOrAbsurdTargetsNeverBecomeACommand) {
+  MotorNodeConfig config = MotorNodeConfig::defaults(JointGroup::kWrist);
+  config.port = "/nonexistent/sign_hand_wrist";
+  config.link.reconnect_period = 0.05;
+  PoseTable poses(JointGroup::kWrist);
+  poses.load({{"1", {0.5}}}, {});
+  LogCapture log;
+  std::mutex log_mutex;
+  LogFn locked = [&](LogLevel l, const std::string& m) {
+    std::lock_guard<std::mutex> lock(log_mutex);
+    log.lines.emplace_back(l, m);
+  };
+  MotorChannel channel(config, poses, nullptr, {}, locked);
+  channel.start();
+  PredictionInput p;
+  p.kind = PredictionKind::kManual;
+  for (double bad : {std::nan(""), std::numeric_limits<double>::infinity(),
+                     -std::numeric_limits<double>::infinity()}) {
+    p.targets = {bad};
+    channel.handlePrediction(p);
+  }
+  p.targets = {1e30};  // finite: clamped, as before
+  channel.handlePrediction(p);
+  channel.stop();
+  const ChannelStats s = channel.stats();
+  EXPECT_EQ(s.non_finite, 3u);
+  EXPECT_EQ(s.manual, 1u);
+  EXPECT_EQ(s.clamped, 1u);
+  EXPECT_EQ(channel.linkStats().submitted, 1u);  // only the clamped finite one
+  std::lock_guard<std::mutex> lock(log_mutex);
+  EXPECT_TRUE(log.contains(LogLevel::kError, "non-finite targets [nan] ignored"));
 }
 
 TEST(MotorChannel, RoutesPredictionsThroughThePoseTableOrManualTargets) {

@@ -118,10 +118,13 @@ TEST(ValidateFrame, FingerWithoutDataIsMissing) {
   EXPECT_EQ(defectOf(f, &field), FrameDefect::kMissingFinger);
   EXPECT_EQ(field, "pinky");
 
-  // One joint at the origin is a legitimate position, not a missing finger.
+  // One joint at the origin is a position, not a missing finger (here 30 cm from the next
+  // joint, so the plausibility gate calls the bone implausible instead).
   f = goodFrame();
   f.fingers[0].joints[kCarpal] = Vec3::Zero();
-  EXPECT_EQ(defectOf(f), FrameDefect::kNone);
+  std::string field;
+  EXPECT_EQ(defectOf(f, &field), FrameDefect::kImplausibleHand);
+  EXPECT_EQ(field, "thumb.bone0");
 }
 
 TEST(ValidateFrame, MultipleHandsOnlyWhenRefused) {

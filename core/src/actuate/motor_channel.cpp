@@ -124,6 +124,13 @@ bool MotorChannel::setCommandRanges(std::vector<std::pair<double, double>> range
 }
 
 void MotorChannel::submitLocked(TargetCommand command) {
+  // The last door before the link: whatever the source (pose, manual, trajectory sample),
+  // nothing non-finite or outside [0,1] becomes a motor command.
+  for (double t : command.targets)
+    if (!(t >= 0.0 && t <= 1.0)) {
+      ++stats_.refused_out_of_range;
+      return;
+    }
   bool limited = false;
   for (std::size_t j = 0; j < ranges_.size() && j < command.targets.size(); ++j) {
     const double t = std::clamp(command.targets[j], ranges_[j].first, ranges_[j].second);
@@ -190,6 +197,15 @@ std::optional<TargetCommand> MotorChannel::commandLocked(const PredictionInput& 
                           std::to_string(expected)};
     return std::nullopt;
   }
+  if (!allFinite(p.targets)) {
+    // Clamping would turn NaN into an end stop: a manual target must be a number.
+    ++stats_.non_finite;
+    problem = Problem{LogLevel::kError, "non_finite",
+                      "manual command with non-finite targets " + formatTargets(p.targets) +
+                          " ignored (prediction '" + p.label + "', frame " +
+                          std::to_string(p.source_frame_id) + ")"};
+    return std::nullopt;
+  }
   ++stats_.manual;
   command.targets = p.targets;
   if (clampTargets(command.targets)) {
@@ -252,7 +268,9 @@ std::string MotorChannel::statusLine() const {
          std::to_string(c.predictions) + " (rejected " + std::to_string(c.rejected) +
          ", unknown label " + std::to_string(c.unknown_label) + ", unknown gesture " +
          std::to_string(c.unknown_gesture) + ", manual " + std::to_string(c.manual) +
-         ", bad target count " + std::to_string(c.bad_target_count) + "); " +
+         ", bad target count " + std::to_string(c.bad_target_count) + ", non-finite " +
+         std::to_string(c.non_finite) + ", refused out of range " +
+         std::to_string(c.refused_out_of_range) + "); " +
          formatPlayer(c.trajectories) + "; link: " + formatStats(link_.stats());
 }
 

@@ -32,6 +32,8 @@ std::string formatSeconds(double s) {
 
 // Idle granularity: how quickly an idle link notices a hang-up between heartbeats.
 constexpr auto kIdlePoll = std::chrono::milliseconds(50);
+// While the board stays silent its warning repeats at most this often (bounded log rate).
+constexpr auto kSilenceWarningPeriod = std::chrono::seconds(2);
 
 }  // namespace
 
@@ -45,7 +47,9 @@ std::string formatStats(const MotorLinkStats& s) {
          ", write errors " + std::to_string(s.write_errors) + ", disconnects " +
          std::to_string(s.disconnects) + ", reconnects " + std::to_string(s.reconnects) +
          ", open failures " + std::to_string(s.open_failures) + ", rx bad crc " +
-         std::to_string(s.rx.bad_crc) + ", rx garbage bytes " + std::to_string(s.rx.garbage_bytes);
+         std::to_string(s.rx.bad_crc) + ", rx garbage bytes " + std::to_string(s.rx.garbage_bytes) +
+         ", board silences " + std::to_string(s.board_silences) +
+         (s.board_silent ? ", board SILENT for " + std::to_string(s.silent_for) + " s" : "");
 }
 
 MotorLink::MotorLink(std::unique_ptr<SerialPort> port, MotorLinkConfig config,
@@ -161,10 +165,57 @@ bool MotorLink::ensureOpen(double& backoff) {
     needs_sync_ = true;
     suspect_ = false;
     if (have_target_) target_dirty_ = true;
+    stats_.board_silent = false;  // a new connection: judged afresh
+    stats_.silent_for = 0.0;
   }
+  have_unanswered_ = false;
   connected_ = true;
   if (log_) log_(LogLevel::kInfo, port_name_ + (reconnect ? ": reconnected" : ": connected"));
   return true;
+}
+
+void MotorLink::noteSilence() {
+  const auto now = SteadyClock::now();
+  if (!have_unanswered_ || now - unanswered_since_ < seconds(config_.ack_timeout) * 0.999) return;
+  const double silent_for = std::chrono::duration<double>(now - unanswered_since_).count();
+  bool first;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    first = !stats_.board_silent;
+    if (first) ++stats_.board_silences;
+    stats_.board_silent = true;
+    stats_.silent_for = silent_for;
+  }
+  // The first at once, then at most one line per kSilenceWarningPeriod while it stays silent.
+  if (first || now - last_silence_warning_ >= kSilenceWarningPeriod) {
+    last_silence_warning_ = now;
+    if (log_) {
+      char buf[64];
+      std::snprintf(buf, sizeof(buf), "%.2f", silent_for);
+      log_(LogLevel::kWarn, port_name_ + ": board not acknowledging: no answer for " + buf +
+                                " s (" + (first ? "just now" : "still") + "; silences so far " +
+                                std::to_string(stats().board_silences) + ")");
+    }
+  }
+}
+
+void MotorLink::noteAnswer() {
+  const auto now = SteadyClock::now();
+  const double silent_for =
+      have_unanswered_ ? std::chrono::duration<double>(now - unanswered_since_).count() : 0.0;
+  have_unanswered_ = false;
+  bool was_silent;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    was_silent = stats_.board_silent;
+    stats_.board_silent = false;
+    stats_.silent_for = 0.0;
+  }
+  if (was_silent && log_) {
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "%.2f", silent_for);
+    log_(LogLevel::kInfo, port_name_ + ": board answers again after " + buf + " s of silence");
+  }
 }
 
 void MotorLink::lostPort(const std::string& why) {
@@ -217,6 +268,10 @@ MotorLink::TxResult MotorLink::transact(const Frame& frame, int& attempts, doubl
       std::lock_guard<std::mutex> lock(mutex_);
       ++stats_.frames_written;
     }
+    if (!have_unanswered_) {
+      have_unanswered_ = true;
+      unanswered_since_ = SteadyClock::now();
+    }
     const auto deadline = SteadyClock::now() + seconds(config_.ack_timeout);
     bool retransmit_now = false;
     while (!retransmit_now) {
@@ -237,6 +292,7 @@ MotorLink::TxResult MotorLink::transact(const Frame& frame, int& attempts, doubl
       for (const DecodeEvent& e : events) {
         Reply candidate;
         if (e.kind != DecodeEvent::Kind::kFrame || !parseReply(e.frame, candidate)) continue;
+        noteAnswer();  // any well-formed reply: the board is alive
         if (candidate.seq != frame.seq) {
           std::lock_guard<std::mutex> lock(mutex_);
           ++stats_.stale_replies;  // a late answer to an earlier attempt or frame
@@ -259,8 +315,13 @@ MotorLink::TxResult MotorLink::transact(const Frame& frame, int& attempts, doubl
       }
     }
     if (!retransmit_now) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      ++stats_.ack_timeouts;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        ++stats_.ack_timeouts;
+      }
+      // Checked on every unanswered attempt, so a board that stops answering is reported
+      // within one ack_timeout even while new targets keep superseding the retransmissions.
+      noteSilence();
     }
   }
   std::lock_guard<std::mutex> lock(mutex_);

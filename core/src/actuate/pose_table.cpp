@@ -8,11 +8,18 @@ namespace sign_hand::core {
 bool clampTargets(std::vector<double>& targets) {
   bool changed = false;
   for (double& t : targets) {
-    const double c = std::isnan(t) ? 0.0 : std::min(1.0, std::max(0.0, t));
-    if (c != t || std::isnan(t)) changed = true;
+    if (!std::isfinite(t)) continue;  // not a number to clamp: refused by allFinite's callers
+    const double c = std::min(1.0, std::max(0.0, t));
+    if (c != t) changed = true;
     t = c;
   }
   return changed;
+}
+
+bool allFinite(const std::vector<double>& targets) {
+  for (double t : targets)
+    if (!std::isfinite(t)) return false;
+  return true;
 }
 
 std::string PoseTable::jointName(JointGroup group, std::size_t joint) {
@@ -31,6 +38,15 @@ std::size_t PoseTable::load(const std::map<std::string, std::vector<double>>& en
         log(LogLevel::kError, "pose '" + label + "' has " + std::to_string(values.size()) +
                                   " values, the " + jointGroupName(group_) + " needs " +
                                   std::to_string(expected) + "; ignored");
+      continue;
+    }
+    if (!allFinite(values)) {
+      if (log) {
+        std::size_t j = 0;
+        while (std::isfinite(values[j])) ++j;
+        log(LogLevel::kError, "pose '" + label + "': " + jointName(group_, j) + " = " +
+                                  std::to_string(values[j]) + " is not a finite number; ignored");
+      }
       continue;
     }
     std::vector<double> clamped = values;

@@ -65,6 +65,13 @@ std::optional<Trajectory> buildTrajectory(const std::string& gesture,
                    "; gesture ignored");
         return std::nullopt;
       }
+      for (std::size_t j = 0; j < spec.targets.size(); ++j)
+        if (!std::isfinite(spec.targets[j])) {
+          report(log, LogLevel::kError,
+                 at + ": " + PoseTable::jointName(poses.group(), j) + " = " +
+                     std::to_string(spec.targets[j]) + " is not a finite number; gesture ignored");
+          return std::nullopt;
+        }
       frame.targets = spec.targets;
       for (std::size_t j = 0; j < frame.targets.size(); ++j) {
         std::vector<double> one{frame.targets[j]};

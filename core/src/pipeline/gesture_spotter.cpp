@@ -23,7 +23,7 @@ bool overlaps(const SpottedGesture& a, const SpottedGesture& b, double slack) {
 }  // namespace
 
 GestureSpotter::GestureSpotter(std::shared_ptr<const DtwClassifier> model, const GestureSpotterOptions& options)
-    : model_(std::move(model)), options_(options) {
+    : model_(std::move(model)), options_(options), order_(options.order) {
   require(model_ && model_->trained(), "the DTW model is not trained");
   require(model_->featureName() == kGestureFeatureName && model_->featureDimension() == kGestureFeatureDimension,
           ("the model's feature is '" + (model_ ? model_->featureName() : std::string()) + "', expected " +
@@ -57,16 +57,23 @@ void GestureSpotter::reset() {
 
 std::optional<SpottedGesture> GestureSpotter::process(const HandFrame& frame) {
   ++counters_.frames;
-  if (!order_.accept(frame)) {
-    // Time went backwards (a replay restarted): what came before cannot form a gesture with
-    // what follows. A pending candidate was complete, so it is still worth reporting.
-    counters_.defects.add(FrameDefect::kTimeBackwards);
-    std::optional<SpottedGesture> out = flush();
-    history_.clear();
-    last_evaluation_ = -1e300;
-    reported_until_ = -1e300;
-    matching_from_ = std::numeric_limits<double>::infinity();
-    return out;
+  std::optional<SpottedGesture> flushed;
+  switch (order_.check(frame)) {
+    case StreamVerdict::kInOrder: break;
+    case StreamVerdict::kOutOfOrder:
+      counters_.defects.add(FrameDefect::kTimeBackwards);
+      return std::nullopt;
+    case StreamVerdict::kDiscontinuity:
+      // A new stream (a replay restarted, the clock stepped): what came before cannot form a
+      // gesture with what follows. A pending candidate was complete, so it is still worth
+      // reporting; this frame then starts the new history.
+      ++counters_.discontinuities;
+      flushed = flush();
+      history_.clear();
+      last_evaluation_ = -1e300;
+      reported_until_ = -1e300;
+      matching_from_ = std::numeric_limits<double>::infinity();
+      break;
   }
   Entry e;
   e.frame_id = frame.frame_id;
@@ -89,6 +96,7 @@ std::optional<SpottedGesture> GestureSpotter::process(const HandFrame& frame) {
     last_evaluation_ = e.stamp;
     evaluate(history_.back());
   }
+  if (flushed) return flushed;
   return confirm(history_.back());
 }
 

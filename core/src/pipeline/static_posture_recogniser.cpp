@@ -9,6 +9,7 @@ StaticPostureRecogniser::StaticPostureRecogniser(std::unique_ptr<PostureClassifi
                                                  const StaticRecogniserOptions& options)
     : classifier_(std::move(classifier)),
       options_(options),
+      order_(options.order),
       averager_(static_cast<std::size_t>(std::max(1, options.average_window))),
       debouncer_(options.debounce) {
   if (!classifier_ || !classifier_->trained()) throw std::invalid_argument("static recogniser needs a trained classifier");
@@ -37,7 +38,17 @@ void StaticPostureRecogniser::reset() {
 std::optional<RecognisedPosture> StaticPostureRecogniser::process(const HandFrame& frame) {
   ++counters_.frames;
   FrameDefect defect = validateFrame(frame, options_.validation);
-  if (defect == FrameDefect::kNone && !order_.accept(frame)) defect = FrameDefect::kTimeBackwards;
+  if (defect == FrameDefect::kNone) {
+    const StreamVerdict order = order_.check(frame);
+    if (order == StreamVerdict::kOutOfOrder) defect = FrameDefect::kTimeBackwards;
+    if (order == StreamVerdict::kDiscontinuity) {
+      // A new stream (clock step, future stamp, restarted ids): nothing held before it can
+      // be averaged or debounced with what follows. Start afresh with this frame.
+      ++counters_.discontinuities;
+      averager_.reset();
+      debouncer_.reset();
+    }
+  }
   if (defect != FrameDefect::kNone) {
     counters_.defects.add(defect);
     // An out-of-order frame says nothing about the hand; a missing hand breaks the hold.

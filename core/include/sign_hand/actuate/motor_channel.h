@@ -68,6 +68,8 @@ struct ChannelStats {
   std::size_t unknown_label = 0;     // no pose for the label: nothing sent
   std::size_t bad_target_count = 0;  // manual targets of the wrong length: nothing sent
   std::size_t clamped = 0;           // manual targets clamped into [0,1]
+  std::size_t non_finite = 0;        // manual targets with NaN or inf: nothing sent
+  std::size_t refused_out_of_range = 0;  // commands with a target outside [0,1] at the link: dropped
   std::size_t gesture_as_pose = 0;   // dynamic labels without a trajectory, sent as a pose
   std::size_t unknown_gesture = 0;   // dynamic labels with neither trajectory nor pose
   std::size_t joint_limited = 0;     // commands narrowed into the robot's joint limits

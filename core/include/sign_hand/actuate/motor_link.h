@@ -83,6 +83,9 @@ struct MotorLinkStats {
   std::size_t reconnects = 0;   // successful opens after the first
   std::size_t open_failures = 0;
   std::size_t stale_replies = 0;  // replies to a seq we were not waiting for
+  std::size_t board_silences = 0;  // times the board went silent (no answer for ack_timeout)
+  bool board_silent = false;       // it is silent now (reported within one ack_timeout)
+  double silent_for = 0.0;         // s since the first unanswered frame, while silent
   DecoderStats rx;                // the board's bytes as decoded
 };
 
@@ -127,6 +130,9 @@ class MotorLink {
   bool waitForWork(std::chrono::steady_clock::duration timeout);  // true: work pending
   bool sleepUnlessStopped(std::chrono::steady_clock::duration duration);
   void log(LogLevel level, const std::string& key, const std::string& message);
+  // Board health, thread-only: an attempt went unanswered for ack_timeout / any reply came.
+  void noteSilence();
+  void noteAnswer();
 
   const MotorLinkConfig config_;
   std::unique_ptr<SerialPort> port_;  // thread-only after start()
@@ -150,6 +156,9 @@ class MotorLink {
   TargetCommand current_;
   bool ever_connected_ = false;
   MotorLinkStats stats_;
+  std::chrono::steady_clock::time_point unanswered_since_{};  // first unanswered write
+  bool have_unanswered_ = false;
+  std::chrono::steady_clock::time_point last_silence_warning_{};
 
   std::atomic<bool> connected_{false};
   std::thread thread_;

@@ -16,8 +16,10 @@
 
 namespace sign_hand::core {
 
-// Clamps each value to [0,1] (NaN -> 0); true if anything changed.
+// Clamps each finite value to [0,1]; true if anything changed. Non-finite values are left
+// alone: they are refused (allFinite) before clamping, never turned into an end stop.
 bool clampTargets(std::vector<double>& targets);
+bool allFinite(const std::vector<double>& targets);
 
 class PoseTable {
  public:

@@ -46,6 +46,7 @@ namespace sign_hand::core {
 
 struct GestureSpotterOptions {
   ValidationOptions validation;
+  StreamOrderOptions order;
   double moving_speed = 0.010;        // m/s: a frame moves when a part is this fast (thesis 10 mm/s)
   double min_moving_fraction = 0.5;   // of a window's resampled usable frames, after trimming
   double sample_period_s = 0.2;       // the thesis' recording step (5 frames per second)
@@ -76,6 +77,7 @@ struct SpottedGesture {
 struct GestureSpotterCounters {
   std::uint64_t frames = 0;              // offered
   DefectCounter defects;                 // unusable frames (kept in the history as gaps)
+  std::uint64_t discontinuities = 0;     // new streams (clock steps, restarts): history reset
   std::uint64_t moving = 0;              // usable frames at or above moving_speed
   std::uint64_t evaluations = 0;         // evaluation instants
   std::uint64_t windows = 0;             // windows built
@@ -95,7 +97,8 @@ class GestureSpotter {
   GestureSpotter(std::shared_ptr<const DtwClassifier> model, const GestureSpotterOptions& options);
 
   // One frame of the stream, in order. Returns the gesture this frame's arrival confirmed, if
-  // any. A frame that goes back in time restarts the history (counted as time_backwards).
+  // any. A late frame is dropped (time_backwards); a discontinuity (StreamOrder) reports the
+  // pending candidate, restarts the history and counts in counters().discontinuities.
   std::optional<SpottedGesture> process(const HandFrame& frame);
   // The stream has ended: reports the candidate still waiting for confirmation, if any
   // (a gesture in progress that never completed is not a candidate and is not reported).

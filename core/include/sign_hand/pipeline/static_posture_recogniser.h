@@ -27,6 +27,7 @@ namespace sign_hand::core {
 
 struct StaticRecogniserOptions {
   ValidationOptions validation;
+  StreamOrderOptions order;
   StaticGate gate;              // max_speed 0.010 m/s
   int average_window = 6;       // still frames averaged before classification (50 ms)
   DebouncerOptions debounce;
@@ -50,6 +51,7 @@ struct RecognisedPosture {
 struct StaticRecogniserCounters {
   std::uint64_t frames = 0;            // frames offered
   DefectCounter defects;               // frames dropped by validation / ordering, per reason
+  std::uint64_t discontinuities = 0;   // new streams (clock steps, restarts): state was reset
   std::uint64_t moving = 0;            // valid frames above the velocity gate
   std::uint64_t classified = 0;        // averaged still frames given to the classifier
   std::uint64_t rejected_answers = 0;  // of those, below the rejection threshold
