@@ -143,7 +143,9 @@ TEST(GestureSpotter, TimeGoingBackwardsRestartsTheHistory) {
       if (auto g = spotter.process(f)) labels.push_back(g->label);
   if (auto g = spotter.flush()) labels.push_back(g->label);
   EXPECT_EQ(labels, (std::vector<std::string>{"come", "come"}));
-  EXPECT_EQ(spotter.counters().defects.count(FrameDefect::kTimeBackwards), 1u);
+  // The loop is a discontinuity (a new stream), not a run of dropped late frames.
+  EXPECT_EQ(spotter.counters().discontinuities, 1u);
+  EXPECT_EQ(spotter.counters().defects.count(FrameDefect::kTimeBackwards), 0u);
 }
 
 TEST(GestureSpotter, RefusesAModelOfAnotherFeatureAndBadOptions) {

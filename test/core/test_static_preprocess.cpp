@@ -122,7 +122,6 @@ TEST(ValidateFrame, FingerWithoutDataIsMissing) {
   // joint, so the plausibility gate calls the bone implausible instead).
   f = goodFrame();
   f.fingers[0].joints[kCarpal] = Vec3::Zero();
-  std::string field;
   EXPECT_EQ(defectOf(f, &field), FrameDefect::kImplausibleHand);
   EXPECT_EQ(field, "thumb.bone0");
 }

@@ -126,7 +126,7 @@ TEST(StreamOrder, LateFramesAreDroppedButNeverForever) {
   int dropped = 0;
   StreamVerdict v = StreamVerdict::kOutOfOrder;
   for (int i = 0; i < 100 && v == StreamVerdict::kOutOfOrder; ++i) {
-    v = order.check(frameAt(20 + i, 40 / 120.0 + i / 600.0));
+    v = order.check(frameAt(i, (40 + i) / 120.0));  // ids from 0 again, the clock going on
     if (v == StreamVerdict::kOutOfOrder) ++dropped;
   }
   EXPECT_EQ(v, StreamVerdict::kDiscontinuity);
