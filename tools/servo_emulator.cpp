@@ -7,6 +7,8 @@
 //           ~link            symlink to create (default /tmp/sign_hand_servo_<kind>)
 //           ~fail_after      hang up after this many accepted frames, 0 = never (default 0)
 //           ~recreate_after  s until a new pty appears after a hang-up (default 1.0)
+//   sub     ~silent          std_msgs/Bool: true = the board stops answering (every frame is
+//                            dropped unread, as by a board that hung), false = it answers again
 //   pub     ~received        sign_hand/MotorCommand, one per accepted set frame (targets the
 //                            board now holds, acknowledged = true, header.stamp = receive time)
 //           ~enabled         std_msgs/Bool, latched: torque state after each enable frame
@@ -18,6 +20,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <limits>
 #include <cstdio>
 #include <string>
 
@@ -99,6 +102,14 @@ int main(int argc, char** argv) {
     ROS_FATAL("%s", error.c_str());
     return 1;
   }
+  // Fault injection from tests: a board that goes silent while commands flow (issue 15).
+  ros::Subscriber silent_sub = pnh.subscribe<std_msgs::Bool>(
+      "silent", 1, [&](const std_msgs::Bool::ConstPtr& m) {
+        emulator.dropNextFrames(m->data ? std::numeric_limits<int>::max() : 0);
+        ROS_WARN("%s%s", prefix.c_str(), m->data ? "silent: dropping every frame" : "answering again");
+      });
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
   const std::string faults =
       config.fail_after > 0
           ? " (hangs up after every " + std::to_string(config.fail_after) + " frames)"

@@ -3,6 +3,9 @@
 // empty files, random bytes) fails with a ModelFileError that names the file and the reason.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -257,3 +260,29 @@ TEST(ModelFileFormat, DuplicateKeysAndStrayEntriesAreErrors) {
 }
 
 }  // namespace
+
+TEST(ModelFileRead, OnlyRegularFilesAreOpenedAndSizesAreReal) {
+  // Issue 15: a FIFO as ~model_path blocked classifier_node in open(); a directory was "a file
+  // of 9223372036854775807 bytes". Both are refused before any open, with what they are.
+  const std::string dir = ::testing::TempDir() + "sign_hand_model_dir_" + std::to_string(::getpid());
+  ASSERT_EQ(::mkdir(dir.c_str(), 0700), 0);
+  const std::string fifo = dir + "/model.fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  auto messageOf = [](const std::string& path) {
+    try {
+      ModelFileReader::read(path, {});
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  const std::string on_dir = messageOf(dir);
+  const std::string on_fifo = messageOf(fifo);  // returns at once: nothing opened the FIFO
+  const std::string on_missing = messageOf(dir + "/none.model");
+  ::unlink(fifo.c_str());
+  ::rmdir(dir.c_str());
+  EXPECT_NE(on_dir.find(dir + ": is a directory, not a file"), std::string::npos) << on_dir;
+  EXPECT_EQ(on_dir.find("bytes"), std::string::npos) << on_dir;
+  EXPECT_NE(on_fifo.find("is a FIFO (named pipe), not a file"), std::string::npos) << on_fifo;
+  EXPECT_NE(on_missing.find("does not exist"), std::string::npos) << on_missing;
+}

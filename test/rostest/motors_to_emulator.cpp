@@ -3,11 +3,14 @@
 // generous deadline, never a timing assertion.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Log.h>
 #include <std_msgs/Bool.h>
 
 #include <atomic>
 #include <cmath>
 #include <functional>
+#include <limits>
+#include <string>
 #include <mutex>
 #include <vector>
 
@@ -37,6 +40,18 @@ class MotorsToEmulator : public ::testing::Test {
     flaky_pub_ = nh.advertise<sign_hand::Prediction>("/flaky/position_hand", 10);
     subs_.push_back(nh.subscribe("/flaky_servo_emulator/received", 50, onFlakyReceived));
     subs_.push_back(nh.subscribe("/flaky_servo_emulator/enabled", 20, onFlakyEnabled));
+    wrist_silent_pub_ = nh.advertise<std_msgs::Bool>("/wrist_servo_emulator/silent", 1);
+    subs_.push_back(nh.subscribe("/rosout", 200, onLog));
+  }
+  // Lines the wrist motor node logged containing `text`, with their wall receive times.
+  static void onLog(const rosgraph_msgs::Log::ConstPtr& m) {
+    if (m->name != "/wrist_motor_node") return;
+    std::lock_guard<std::mutex> lock(log_mutex_);
+    wrist_log_.emplace_back(ros::WallTime::now().toSec(), m->msg);
+  }
+  static std::vector<std::pair<double, std::string>> wristLog() {
+    std::lock_guard<std::mutex> lock(log_mutex_);
+    return wrist_log_;
   }
   static void TearDownTestSuite() {
     subs_.clear();
@@ -45,6 +60,7 @@ class MotorsToEmulator : public ::testing::Test {
     hand_enable_pub_.shutdown();
     wrist_enable_pub_.shutdown();
     flaky_pub_.shutdown();
+    wrist_silent_pub_.shutdown();
   }
 
   void SetUp() override {
@@ -103,7 +119,10 @@ class MotorsToEmulator : public ::testing::Test {
     return found;
   }
 
-  static ros::Publisher hand_pub_, wrist_pub_, hand_enable_pub_, wrist_enable_pub_, flaky_pub_;
+  static ros::Publisher hand_pub_, wrist_pub_, hand_enable_pub_, wrist_enable_pub_, flaky_pub_,
+      wrist_silent_pub_;
+  static std::mutex log_mutex_;
+  static std::vector<std::pair<double, std::string>> wrist_log_;
   static std::vector<ros::Subscriber> subs_;
   static Topic hand_received_, wrist_received_, hand_written_, flaky_received_;
   static std::atomic<int> flaky_connections_;
@@ -113,7 +132,9 @@ class MotorsToEmulator : public ::testing::Test {
 
 ros::Publisher MotorsToEmulator::hand_pub_, MotorsToEmulator::wrist_pub_,
     MotorsToEmulator::hand_enable_pub_, MotorsToEmulator::wrist_enable_pub_,
-    MotorsToEmulator::flaky_pub_;
+    MotorsToEmulator::flaky_pub_, MotorsToEmulator::wrist_silent_pub_;
+std::mutex MotorsToEmulator::log_mutex_;
+std::vector<std::pair<double, std::string>> MotorsToEmulator::wrist_log_;
 std::vector<ros::Subscriber> MotorsToEmulator::subs_;
 Topic MotorsToEmulator::hand_received_, MotorsToEmulator::wrist_received_,
     MotorsToEmulator::hand_written_, MotorsToEmulator::flaky_received_;
@@ -227,6 +248,69 @@ TEST_F(MotorsToEmulator, NodeSurvivesABoardThatKeepsHangingUp) {
         << "'" << label << "' never reached the flaky board";
   }
   EXPECT_GE(flaky_connections_.load(), 2) << "the board never hung up: nothing was tested";
+}
+
+TEST_F(MotorsToEmulator, NonFiniteManualTargetsSendNothing) {
+  // Issue 15: `{kind: 2, targets: [.nan]}` on /position_wrist used to send wrist 0 (-45 deg).
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  std::size_t wrist_from = wrist_received_.size();
+  std::size_t hand_from = hand_received_.size();
+  wrist_pub_.publish(manual({nan}));
+  wrist_pub_.publish(manual({-inf}));
+  hand_pub_.publish(manual({0.2f, nan, 0.6f, 0.8f, 1.0f}));
+  wrist_pub_.publish(manual({0.6f}));  // then a good one: it must be the only one received
+  hand_pub_.publish(manual({0.3f, 0.3f, 0.3f, 0.3f, 0.3f}));
+  ASSERT_GE(waitForTargets(wrist_received_, wrist_from, {0.6f}), 0);
+  ASSERT_GE(waitForTargets(hand_received_, hand_from, {0.3f, 0.3f, 0.3f, 0.3f, 0.3f}), 0);
+  for (const auto& m : wrist_received_.copy())
+    for (float t : m.targets) EXPECT_TRUE(std::isfinite(t));
+  EXPECT_EQ(wrist_received_.distinctSince(wrist_from), 1u) << "a non-finite target moved the wrist";
+  EXPECT_EQ(hand_received_.distinctSince(hand_from), 1u) << "a non-finite target moved the hand";
+}
+
+TEST_F(MotorsToEmulator, ABoardThatStopsAnsweringIsReportedWhileCommandsFlow) {
+  // Issue 15: with commands at 20 Hz the silence used to show only when they paused (8.6 s).
+  ASSERT_TRUE(waitFor([] { return wrist_silent_pub_.getNumSubscribers() > 0; }));
+  std_msgs::Bool on;
+  on.data = true;
+  wrist_silent_pub_.publish(on);
+  ros::WallDuration(0.3).sleep();  // the emulator takes the switch
+  const std::size_t log_from = wristLog().size();
+  const double start = ros::WallTime::now().toSec();
+  double reported_at = -1.0;
+  std::string line;
+  for (int i = 0; i < 200 && reported_at < 0.0; ++i) {  // at most 10 s of commands at 20 Hz
+    wrist_pub_.publish(manual({0.3f + 0.02f * static_cast<float>(i % 10)}));
+    ros::WallDuration(0.05).sleep();
+    const auto log = wristLog();
+    for (std::size_t k = log_from; k < log.size(); ++k)
+      if (log[k].second.find("board not acknowledging") != std::string::npos) {
+        reported_at = log[k].first;
+        line = log[k].second;
+        break;
+      }
+  }
+  std_msgs::Bool off;
+  off.data = false;
+  wrist_silent_pub_.publish(off);
+  ASSERT_GE(reported_at, 0.0) << "the silent board was never reported";
+  std::printf("silent board reported %.2f s after the commands started (wall, incl. the log path): %s\n",
+              reported_at - start, line.c_str());
+  // The node's own measure, in the line: "no answer for 0.10 s".
+  const std::size_t at = line.find("no answer for ");
+  ASSERT_NE(at, std::string::npos) << line;
+  EXPECT_LT(std::stod(line.substr(at + 14)), 1.0) << line;
+  // It answers again: the next command arrives, and the recovery is logged.
+  const std::size_t wrist_from = wrist_received_.size();
+  ros::WallDuration(0.3).sleep();
+  wrist_pub_.publish(manual({0.9f}));
+  ASSERT_GE(waitForTargets(wrist_received_, wrist_from, {0.9f}), 0);
+  EXPECT_TRUE(waitFor([&] {
+    for (const auto& [t, m] : wristLog())
+      if (m.find("board answers again") != std::string::npos) return true;
+    return false;
+  }));
 }
 
 int main(int argc, char** argv) {

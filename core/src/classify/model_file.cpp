@@ -1,5 +1,7 @@
 #include "sign_hand/classify/model_file.h"
 
+#include "sign_hand/util/regular_file.h"
+
 #include <unistd.h>
 
 #include <cctype>
@@ -163,15 +165,15 @@ ModelFileReader ModelFileReader::read(const std::string& path,
                                       const std::vector<std::string>& raw_sections) {
   ModelFileReader r;
   r.path_ = path;
+  // stat() first: a FIFO would block the open, a directory has no meaningful size.
+  std::uintmax_t size = 0;
+  const std::string problem = regularFileProblem(path, &size);
+  if (!problem.empty()) r.fail(problem);
+  if (size == 0) r.fail("empty file (not a model)");
+  if (size > static_cast<std::uintmax_t>(kMaxModelFileBytes))
+    r.fail("file of " + std::to_string(size) + " bytes is too large for a model");
   std::ifstream in(path, std::ios::binary);
   if (!in) r.fail("cannot open model file");
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size < 0) r.fail("cannot read model file");
-  if (size == 0) r.fail("empty file (not a model)");
-  if (size > kMaxModelFileBytes)
-    r.fail("file of " + std::to_string(size) + " bytes is too large for a model");
-  in.seekg(0);
 
   const std::set<std::string> raw(raw_sections.begin(), raw_sections.end());
   auto at = [&path](int line, const std::string& m) {

@@ -1,5 +1,7 @@
 #include "sign_hand/data/frame_file.h"
 
+#include "sign_hand/util/regular_file.h"
+
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <fcntl.h>
@@ -137,6 +139,8 @@ std::string formatFrameRow(const LabelledFrame& lf) {
 }
 
 FrameFileReadResult readFrameFile(const std::string& path, const FrameFileReadOptions& options) {
+  if (const std::string problem = regularFileProblem(path); !problem.empty())
+    throw FrameFileError(path + ": " + problem);
   std::ifstream in(path);
   if (!in) throw FrameFileError(path + ": cannot open: " + std::strerror(errno));
 

@@ -1,5 +1,7 @@
 #include "sign_hand/data/grt_file.h"
 
+#include "sign_hand/util/regular_file.h"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -55,6 +57,8 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 class LineReader {
  public:
   explicit LineReader(const std::string& path) : path_(path) {
+    if (const std::string problem = regularFileProblem(path); !problem.empty())
+      throw GrtFileError(path + ": " + problem);
     std::ifstream in(path, std::ios::binary);
     if (!in) throw GrtFileError(path + ": cannot open file");
     std::string line;
