@@ -283,7 +283,8 @@ std::string MotorChannel::summary() const {
          std::to_string(c.clamped) + "), rejected " + std::to_string(c.rejected) +
          ", narrowed into the joint limits " + std::to_string(c.joint_limited) +
          ", unknown label " + std::to_string(c.unknown_label) + ", bad target count " +
-         std::to_string(c.bad_target_count) + "\n  gestures: " + formatPlayer(c.trajectories) +
+         std::to_string(c.bad_target_count) + ", non-finite " + std::to_string(c.non_finite) +
+         ", refused out of range " + std::to_string(c.refused_out_of_range) + "\n  gestures: " + formatPlayer(c.trajectories) +
          ", as a pose " + std::to_string(c.gesture_as_pose) + ", unknown " +
          std::to_string(c.unknown_gesture) +
          " (samples the link replaced before sending count as superseded below)\n  link: " +
