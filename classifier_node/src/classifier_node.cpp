@@ -8,6 +8,9 @@
 #include "sign_hand/ros/frame_conversion.h"
 #include "sign_hand/ros/param_reader.h"
 
+#include <cmath>
+#include <vector>
+
 namespace sign_hand {
 
 ClassifierNode::ClassifierNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
@@ -119,9 +122,15 @@ void ClassifierNode::onFrame(const sign_hand::HandFrame::ConstPtr& msg) {
   frame_id_ = msg->header.frame_id;
   fromMsg(*msg, frame_);
   const std::uint64_t defects_before = recogniser_->counters().defects.total();
+  const std::uint64_t breaks_before = recogniser_->counters().discontinuities;
   std::optional<core::RecognisedPosture> posture = recogniser_->process(frame_);
   if (recogniser_->counters().defects.total() != defects_before)
     ROS_WARN_THROTTLE(5.0, "classifier: dropping unusable frames (%s)", recogniser_->counters().defects.summary().c_str());
+  if (recogniser_->counters().discontinuities != breaks_before)
+    ROS_WARN_THROTTLE(1.0, "classifier: the frame stream jumped (frame %ld at %.3f s; clock step, restart or "
+                      "loop): filters reset, going on (%lu discontinuities so far)",
+                      static_cast<long>(frame_.frame_id), frame_.stamp,
+                      static_cast<unsigned long>(recogniser_->counters().discontinuities));
   if (arbiter_) {
     arbiter_->observe(frame_);
     if (posture) arbiter_->addPosture(*posture);
@@ -137,7 +146,19 @@ void ClassifierNode::onDynamicFrame(const sign_hand::HandFrame::ConstPtr& msg) {
     return;
   }
   fromMsg(*msg, dynamic_frame_);
-  if (std::optional<core::SpottedGesture> g = spotter_->process(dynamic_frame_)) {
+  const std::uint64_t breaks_before = spotter_->counters().discontinuities;
+  std::optional<core::SpottedGesture> g = spotter_->process(dynamic_frame_);
+  if (spotter_->counters().discontinuities != breaks_before) {
+    // Postures held for arbitration carry the old stream's stamps: release them now, or a
+    // clock stepped back would hold them until it caught up.
+    if (g)
+      for (const auto& p : arbiter_->addGesture(*g)) publishPosture(p.posture);
+    for (const auto& p : arbiter_->flush()) publishPosture(p.posture);
+    if (g) publishGesture(*g);
+    releasePostures();
+    return;
+  }
+  if (g) {
     for (const auto& p : arbiter_->addGesture(*g)) publishPosture(p.posture);
     publishGesture(*g);
   }
@@ -198,11 +219,11 @@ std::string ClassifierNode::statusLine() const {
   char buf[512];
   int n = std::snprintf(buf, sizeof buf,
                         "frames %lu, moving %lu, classified %lu (%lu below threshold), postures %lu, rejected %lu; "
-                        "dropped: %s",
+                        "dropped: %s; stream discontinuities %lu",
                         static_cast<unsigned long>(c.frames), static_cast<unsigned long>(c.moving),
                         static_cast<unsigned long>(c.classified), static_cast<unsigned long>(c.rejected_answers),
                         static_cast<unsigned long>(c.events), static_cast<unsigned long>(c.rejected_events),
-                        c.defects.summary().c_str());
+                        c.defects.summary().c_str(), static_cast<unsigned long>(c.discontinuities));
   std::string line(buf, static_cast<std::size_t>(std::max(0, std::min<int>(n, sizeof buf - 1))));
   if (spotter_) {
     const auto& d = spotter_->counters();

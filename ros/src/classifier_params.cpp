@@ -21,6 +21,26 @@ core::ParamTable ClassifierNodeConfig::params() {
       .add("reject_multiple_hands", &r.validation.reject_multiple_hands,
            "drop frames with more than one hand")
       // Post-processing: one event per held posture.
+      // Plausibility gates of validation: out-of-range frames are invalid, counted by reason.
+      .add("range_min_x", &r.validation.range_min.x(), "m, device frame: the box every position "
+           "(palm, tips, joints) lies in")
+      .add("range_min_y", &r.validation.range_min.y(), "m")
+      .add("range_min_z", &r.validation.range_min.z(), "m")
+      .add("range_max_x", &r.validation.range_max.x(), "m")
+      .add("range_max_y", &r.validation.range_max.y(), "m")
+      .add("range_max_z", &r.validation.range_max.z(), "m")
+      .add("max_bone_length", &r.validation.max_bone_length, "m, any finger bone", positive())
+      .add("min_palm_width", &r.validation.min_palm_width, "m, palm width at least",
+           nonNegative())
+      .add("max_palm_width", &r.validation.max_palm_width, "m, palm width at most", positive())
+      .add("max_frame_speed", &r.validation.max_speed, "m/s, palm and fingertips", positive())
+      // Stream order: a jump beyond these is a discontinuity (reset, count, go on).
+      .add("stream_max_jump", &r.order.max_jump_s, "s the id and stamp may disagree by",
+           positive())
+      .add("stream_max_id_back", &stream_max_id_back, "frame ids lower than the last: a restart",
+           atLeast(1))
+      .add("stream_max_dropped_run", &r.order.max_dropped_run,
+           "out-of-order frames dropped in a row at most", atLeast(0))
       .add("debounce_window", &r.debounce.window_frames, "classified frames considered",
            atLeast(1))
       .add("debounce_min_fraction", &r.debounce.min_fraction,
@@ -93,7 +113,9 @@ core::ParamTable ClassifierNodeConfig::params() {
 }
 
 void ClassifierNodeConfig::deriveShared() {
+  recogniser.order.max_id_back = stream_max_id_back;
   spotter.validation = recogniser.validation;
+  spotter.order = recogniser.order;
   spotter.moving_speed = recogniser.gate.max_speed;  // one threshold routes both ways
   // The arbiter sees motion as the recogniser does.
   arbiter.validation = recogniser.validation;

@@ -17,6 +17,8 @@ struct ClassifierNodeConfig {
   double model_retry_period = 5.0;      // s between attempts to load a model file
   double rejection_threshold = -1.0;    // < 0: the model's own
   core::StaticRecogniserOptions recogniser;
+  // The table holds ints; the stream order keeps an int64 (deriveShared copies it).
+  int stream_max_id_back = static_cast<int>(core::StreamOrderOptions().max_id_back);
   int queue_size = 500;
   double status_period = 30.0;
   bool verbose = true;
