@@ -23,7 +23,7 @@
 namespace {
 
 std::mutex g_mutex;
-std::vector<sign_hand::core::TruthSpan> g_truth;
+std::vector<sign_hand::eval::TruthSpan> g_truth;
 std::vector<sign_hand::Prediction> g_predictions;
 std::size_t g_hand_written = 0, g_wrist_written = 0;
 std::vector<std::string> g_classifier_log;
@@ -101,7 +101,7 @@ TEST(StreamFaults, RecognitionResumesAfterAFutureStampAndAClockStepAndAbsurdFram
   ASSERT_TRUE(g_done) << "the replay did not finish within " << timeout << " s";
   spinFor(2.0);  // the last postures through the classifier and the motor nodes
 
-  std::vector<sign_hand::core::RecognitionEvent> events;
+  std::vector<sign_hand::eval::RecognitionEvent> events;
   std::size_t hand_written_before, wrist_written_before, predictions_before;
   sign_hand::HandFrame last;
   {
@@ -109,7 +109,7 @@ TEST(StreamFaults, RecognitionResumesAfterAFutureStampAndAClockStepAndAbsurdFram
     ASSERT_GT(g_relayed, g_step_at) << "the recording is shorter than the faults' positions";
     for (const auto& p : g_predictions)
       events.push_back({p.source_frame_id, p.label, static_cast<bool>(p.rejected)});
-    const sign_hand::core::SessionScore s = sign_hand::core::scoreSession(g_truth, events);
+    const sign_hand::eval::SessionScore s = sign_hand::eval::scoreSession(g_truth, events);
     ASSERT_GE(s.expected.size(), 10u);
     std::string expected, recognised;
     for (const auto& l : s.expected) expected += l + " ";

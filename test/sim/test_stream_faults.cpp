@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "sign_hand/classifiers/classifier_registry.h"
 #include "sign_hand/classify/posture_classifier.h"
 #include "sign_hand/pipeline/static_posture_recogniser.h"
 #include "sign_hand/preprocess/frame_validation.h"
@@ -13,6 +14,7 @@
 #include "sign_hand/sim/session_simulator.h"
 
 using namespace sign_hand::core;
+namespace sim = sign_hand::sim;
 
 namespace {
 
