@@ -86,8 +86,11 @@ INNER
 
 log "building the package with catkin_make (-j$JOBS) and running the core gtests"
 set +e
-# A private mount namespace, so /proc is mounted for the build only and vanishes with it.
-unshare --mount --fork sh -c "mount -t proc proc '$ROOTFS/proc' && exec chroot '$ROOTFS' \
+# A private mount namespace, so /proc and a private devpts (the pty tests of the serial port
+# and motor link open ptys) are mounted for the build only and vanish with it.
+unshare --mount --fork sh -c "mount -t proc proc '$ROOTFS/proc' && mkdir -p '$ROOTFS/dev/pts' \
+  && mount -t devpts -o newinstance,ptmxmode=0666 devpts '$ROOTFS/dev/pts' \
+  && mount --bind '$ROOTFS/dev/pts/ptmx' '$ROOTFS/dev/ptmx' && exec chroot '$ROOTFS' \
   /usr/bin/env -i PATH=/usr/bin:/bin HOME=/root LANG=C.UTF-8 JOBS=$JOBS bash /ws/run.sh"
 rc=$?
 set -e
