@@ -266,3 +266,30 @@ TEST(FrameFileBlocks, KillNineKeepsEveryAcknowledgedBlock) {
   }
   std::printf("%d of %d kills interrupted a write\n", torn_rounds, kRounds);
 }
+
+// The block checksum is the IEEE CRC-32 (zlib's crc32()): files written before the switch to
+// zlib must still read. The end line below was computed over rows 7-9 of
+// datasets/sample_hri.csv (Python: '%08x' % zlib.crc32(rows)), and the frame-file code before
+// zlib accepted it too; a corrupted digit must still be refused.
+TEST(FrameFileBlocks, BlockChecksumIsTheIeeeCrc32) {
+  std::ifstream in(std::string(SIGN_HAND_SOURCE_DIR) + "/datasets/sample_hri.csv");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  ASSERT_GE(lines.size(), 9u);
+  std::string rows;
+  for (int i = 6; i < 9; ++i) rows += lines[i] + "\n";
+  for (const std::string crc : {"42ebf7b3", "42ebf7b4"}) {
+    const std::string path = tempPath("ieee_" + crc);
+    appendRaw(path, lines[5] + "\n#@block-begin static\n" + rows + "#@block-end rows=3 crc32=" +
+                        crc + "\n");
+    const FrameFileReadResult r = readFrameFile(path);
+    if (crc == std::string("42ebf7b3")) {
+      EXPECT_EQ(r.frames.size(), 3u);
+      EXPECT_TRUE(r.errors.empty()) << ::testing::PrintToString(r.errors);
+    } else {
+      EXPECT_EQ(r.frames.size(), 0u);
+      EXPECT_TRUE(contains(r.errors, "crc32 mismatch")) << ::testing::PrintToString(r.errors);
+    }
+    std::remove(path.c_str());
+  }
+}

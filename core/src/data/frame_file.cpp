@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <fcntl.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <cerrno>
 #include <charconv>
@@ -14,7 +15,6 @@
 #include <map>
 #include <sstream>
 
-#include "sign_hand/data/crc32.h"
 
 namespace sign_hand::core {
 namespace {
@@ -22,6 +22,13 @@ namespace {
 const char* const kAxes[3] = {"x", "y", "z"};
 const char* const kBlockBegin = "#@block-begin";
 const char* const kBlockEnd = "#@block-end";
+
+// The block checksum: zlib's CRC-32 (IEEE 802.3, the PNG/gzip polynomial), continued over the
+// bytes between the two marker lines; a block torn by a power loss can never pass for a whole one.
+std::uint32_t blockCrc(std::uint32_t crc, std::string_view bytes) {
+  return static_cast<std::uint32_t>(
+      ::crc32_z(crc, reinterpret_cast<const Bytef*>(bytes.data()), bytes.size()));
+}
 
 std::vector<std::string> buildColumns() {
   std::vector<std::string> c = {"subject", "label", "position", "sample", "frame_id", "stamp_s",
@@ -209,8 +216,8 @@ FrameFileReadResult readFrameFile(const std::string& path, const FrameFileReadOp
       continue;
     }
     if (in_block) {
-      block_crc = crc32Update(block_crc, line);
-      block_crc = crc32Update(block_crc, "\n");
+      block_crc = blockCrc(block_crc, line);
+      block_crc = blockCrc(block_crc, "\n");
       ++block_lines;
     }
     if (line.empty() || line[0] == '#' || line == "\r") continue;
@@ -387,7 +394,7 @@ void appendFrameFile(const std::string& path, const std::vector<LabelledFrame>& 
   for (const auto& f : frames) rows += formatFrameRow(f) + "\n";
   char end[64];
   std::snprintf(end, sizeof end, "%s rows=%zu crc32=%08x\n", kBlockEnd, frames.size(),
-                static_cast<unsigned>(crc32Update(0, rows)));
+                static_cast<unsigned>(blockCrc(0, rows)));
 
   int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_APPEND, 0644);
   if (fd < 0) throw FrameFileError(path + ": cannot open for append: " + std::strerror(errno));
