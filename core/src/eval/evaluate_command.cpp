@@ -298,7 +298,7 @@ int runEvaluate(const EvaluateOptions& o, FILE* out) {
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const TestResult& r = runs[i].result;
       const std::string path = (fs::path(o.figures) / (name + "_" + r.classifier + "_confusion.png")).string();
-      writePng(path, plotConfusionHeatMap(r.matrix, name + ": " + classTitle(r.classifier)));
+      plotConfusionHeatMap(r.matrix, name + ": " + classTitle(r.classifier)).writePng(path);
       figures.push_back(path);
       points.push_back({classTitle(r.classifier), std::max(r.usPerSample(), 1e-3),
                         r.matrix.accuracyPercent(), false, static_cast<int>(i)});
@@ -307,7 +307,7 @@ int runEvaluate(const EvaluateOptions& o, FILE* out) {
                           t->average_percent, true, static_cast<int>(i)});
     }
     const std::string path = (fs::path(o.figures) / (name + "_accuracy_time.png")).string();
-    writePng(path, plotAccuracyTime(points, name + ": accuracy vs prediction time"));
+    plotAccuracyTime(points, name + ": accuracy vs prediction time").writePng(path);
     figures.push_back(path);
     std::fprintf(out, "\nfigures: %s\n", join(figures).c_str());
   }

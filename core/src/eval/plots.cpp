@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
-
-#include "sign_hand/eval/bitmap_font.h"
 
 namespace sign_hand::core {
 namespace {
@@ -15,18 +14,11 @@ constexpr Rgb kWhite{255, 255, 255};
 constexpr Rgb kGrid{225, 225, 225};
 constexpr Rgb kAxis{90, 90, 90};
 
-// Distinct, colour-blind-safe hues (Okabe-Ito).
+constexpr double kTitleSize = 15.0;
+constexpr double kLabelSize = 11.0;
+
 constexpr Rgb kPalette[] = {{0, 114, 178}, {213, 94, 0}, {0, 158, 115}, {204, 121, 167},
                             {230, 159, 0}, {86, 180, 233}, {0, 0, 0}};
-
-Rgb seriesColour(int i) { return kPalette[static_cast<std::size_t>(std::abs(i)) % 7]; }
-
-// White (0) to a dark blue (1).
-Rgb heat(double f) {
-  f = std::clamp(f, 0.0, 1.0);
-  auto mix = [f](int a, int b) { return static_cast<std::uint8_t>(std::lround(a + (b - a) * f)); };
-  return {mix(255, 8), mix(255, 48), mix(255, 107)};
-}
 
 std::string fmt(const char* f, double v) {
   char buf[64];
@@ -34,65 +26,84 @@ std::string fmt(const char* f, double v) {
   return buf;
 }
 
-void drawCentred(RgbImage* img, int cx, int y, const std::string& s, Rgb c, int scale = 1) {
-  drawText(img, cx - textWidth(s, scale) / 2, y, s, c, scale);
+// ".95"; "1.00"; "<.01" for a few samples (never a misleading ".00").
+std::string cellText(double f) {
+  std::string v = fmt("%.2f", f);
+  if (v == "0.00") return "<.01";
+  if (v[0] == '0') return v.substr(1);
+  return v;
+}
+
+int ceilInt(double x) { return static_cast<int>(std::ceil(x)); }
+
+std::string heatMapFooter(const ConfusionMatrix& m) {
+  return "fraction of each row; " + std::to_string(m.total()) + " samples, accuracy " +
+         fmt("%.2f", m.accuracyPercent()) + " %";
 }
 
 }  // namespace
 
-RgbImage plotConfusionHeatMap(const ConfusionMatrix& m, const std::string& title) {
-  const std::vector<std::string>& names = m.classNames();
-  const int n = static_cast<int>(names.size());
-  const bool rej = m.rejected() > 0;
-  const int cols = n + (rej ? 1 : 0);
-  std::size_t longest = 3;
-  for (const std::string& s : names) longest = std::max(longest, s.size());
-  const int cell = std::max(34, static_cast<int>(longest) * kGlyphAdvance + 6);
-  const int left = 30 + static_cast<int>(longest) * kGlyphAdvance + 8;
-  const int top = 62;
-  const int width = left + cols * cell + 20;
-  const int height = top + n * cell + 40;
-  RgbImage img(std::max(width, textWidth(title, 2) + 20), height);
-
-  drawText(&img, 10, 8, title, kBlack, 2);
-  drawCentred(&img, left + cols * cell / 2, 30, "predicted class", kAxis);
-  drawTextUp(&img, 8, top + n * cell / 2 + textWidth("original class") / 2, "original class",
-             kAxis);
-  for (int c = 0; c < cols; ++c)
-    drawCentred(&img, left + c * cell + cell / 2, top - 12, c < n ? names[c] : "rej", kBlack);
-  for (int r = 0; r < n; ++r) {
-    const std::size_t total = m.rowTotal(r);
-    drawText(&img, left - 6 - textWidth(names[r]), top + r * cell + cell / 2 - 3, names[r],
-             kBlack);
-    for (int c = 0; c < cols; ++c) {
-      const std::size_t k = c < n ? m.count(r, c) : m.rowRejected(r);
-      const double f = total ? static_cast<double>(k) / total : 0.0;
-      const int x0 = left + c * cell, y0 = top + r * cell;
-      img.fillRect(x0, y0, x0 + cell - 1, y0 + cell - 1, heat(f));
-      if (k > 0) {
-        // ".95"; "1.00"; "<.01" for a few samples (never a misleading ".00").
-        std::string v = fmt("%.2f", f);
-        if (v == "0.00")
-          v = "<.01";
-        else if (v[0] == '0')
-          v = v.substr(1);
-        drawCentred(&img, x0 + cell / 2, y0 + cell / 2 - 3, v, f > 0.5 ? kWhite : kBlack);
-      }
-    }
-  }
-  for (int i = 0; i <= cols; ++i)
-    img.drawLine(left + i * cell, top, left + i * cell, top + n * cell, kGrid);
-  for (int i = 0; i <= n; ++i)
-    img.drawLine(left, top + i * cell, left + cols * cell, top + i * cell, kGrid);
-  img.drawRect(left, top, left + cols * cell, top + n * cell, kAxis);
-  drawText(&img, left, top + n * cell + 12,
-           "fraction of each row; " + std::to_string(m.total()) + " samples, accuracy " +
-               fmt("%.2f", m.accuracyPercent()) + " %",
-           kAxis);
-  return img;
+Rgb heatColour(double f) {
+  f = std::clamp(f, 0.0, 1.0);
+  auto mix = [f](int a, int b) { return static_cast<std::uint8_t>(std::lround(a + (b - a) * f)); };
+  return {mix(255, 8), mix(255, 48), mix(255, 107)};
 }
 
-RgbImage plotAccuracyTime(const std::vector<ScatterPoint>& points, const std::string& title) {
+Rgb seriesColour(int i) { return kPalette[static_cast<std::size_t>(std::abs(i)) % 7]; }
+
+HeatMapLayout confusionHeatMapLayout(const ConfusionMatrix& m, const std::string& title) {
+  const Figure scratch(1, 1);  // text measurement only
+  HeatMapLayout l;
+  l.rows = static_cast<int>(m.classNames().size());
+  l.cols = l.rows + (m.rejected() > 0 ? 1 : 0);
+  double longest = scratch.textWidth("rej");
+  for (const std::string& s : m.classNames()) longest = std::max(longest, scratch.textWidth(s));
+  l.cell = std::max(34, ceilInt(longest) + 8);
+  l.left = 30 + ceilInt(longest) + 10;
+  l.top = 62;
+  l.width = std::max({l.left + l.cols * l.cell + 20, ceilInt(scratch.textWidth(title, kTitleSize)) + 20,
+                      l.left + ceilInt(scratch.textWidth(heatMapFooter(m))) + 10});
+  l.height = l.top + l.rows * l.cell + 40;
+  return l;
+}
+
+Figure plotConfusionHeatMap(const ConfusionMatrix& m, const std::string& title) {
+  const HeatMapLayout l = confusionHeatMapLayout(m, title);
+  const std::vector<std::string>& names = m.classNames();
+  const int grid_w = l.cols * l.cell, grid_h = l.rows * l.cell;
+  Figure fig(l.width, l.height);
+
+  fig.text(10, 8, title, kBlack, kTitleSize);
+  fig.text(l.left + grid_w / 2.0, 30, "predicted class", kAxis, kLabelSize, TextAlign::kCentre);
+  fig.textUp(14, l.top + grid_h / 2.0, "original class", kAxis);
+  for (int c = 0; c < l.cols; ++c)
+    fig.text(l.left + c * l.cell + l.cell / 2.0, l.top - 16, c < l.rows ? names[c] : "rej", kBlack,
+             kLabelSize, TextAlign::kCentre);
+  for (int r = 0; r < l.rows; ++r) {
+    const std::size_t total = m.rowTotal(r);
+    const int y0 = l.top + r * l.cell;
+    fig.text(l.left - 6, y0 + l.cell / 2.0 - 7, names[r], kBlack, kLabelSize, TextAlign::kRight);
+    for (int c = 0; c < l.cols; ++c) {
+      const std::size_t k = c < l.rows ? m.count(r, c) : m.rowRejected(r);
+      const double f = total ? static_cast<double>(k) / total : 0.0;
+      const int x0 = l.left + c * l.cell;
+      fig.fillRect(x0, y0, l.cell, l.cell, heatColour(f));
+      if (k > 0)
+        fig.text(x0 + l.cell / 2.0, y0 + l.cell / 2.0 - 7, cellText(f), f > 0.5 ? kWhite : kBlack,
+                 kLabelSize, TextAlign::kCentre);
+    }
+  }
+  for (int i = 1; i < l.cols; ++i)
+    fig.line(l.left + i * l.cell, l.top, l.left + i * l.cell, l.top + grid_h - 1, kGrid);
+  for (int i = 1; i < l.rows; ++i)
+    fig.line(l.left, l.top + i * l.cell, l.left + grid_w - 1, l.top + i * l.cell, kGrid);
+  // The frame lies just outside the cells, so that it hides none of them.
+  fig.strokeRect(l.left - 1, l.top - 1, grid_w + 2, grid_h + 2, kAxis);
+  fig.text(l.left, l.top + grid_h + 12, heatMapFooter(m), kAxis);
+  return fig;
+}
+
+Figure plotAccuracyTime(const std::vector<ScatterPoint>& points, const std::string& title) {
   if (points.empty()) throw std::invalid_argument("accuracy-time plot: no points");
   double xmin = points.front().us_per_sample, xmax = xmin;
   double ymin = points.front().accuracy_percent;
@@ -113,8 +124,8 @@ RgbImage plotAccuracyTime(const std::vector<ScatterPoint>& points, const std::st
 
   const int width = 640, height = 420;
   const int left = 70, right = width - 150, top = 50, bottom = height - 60;
-  RgbImage img(width, height);
-  drawText(&img, 10, 10, title, kBlack, 2);
+  Figure fig(width, height);
+  fig.text(10, 10, title, kBlack, kTitleSize);
   auto px = [&](double us) {
     return left + static_cast<int>(std::lround((std::log10(us) - d0) / (d1 - d0) *
                                                (right - left)));
@@ -125,46 +136,45 @@ RgbImage plotAccuracyTime(const std::vector<ScatterPoint>& points, const std::st
   // Grid and ticks.
   for (int d = d0; d <= d1; ++d) {
     const int x = px(std::pow(10.0, d));
-    img.drawLine(x, top, x, bottom, kGrid);
+    fig.line(x, top, x, bottom, kGrid);
     for (int k = 2; k < 10 && d < d1; ++k) {
       const int xm = px(k * std::pow(10.0, d));
-      img.drawLine(xm, bottom - 3, xm, bottom, kAxis);
+      fig.line(xm, bottom - 3, xm, bottom, kAxis);
     }
-    drawCentred(&img, x, bottom + 6, fmt("%g", std::pow(10.0, d)), kBlack);
+    fig.text(x, bottom + 6, fmt("%g", std::pow(10.0, d)), kBlack, kLabelSize, TextAlign::kCentre);
   }
   const double ystep = (y1 - y0) > 20 ? 10.0 : (y1 - y0) > 8 ? 2.0 : 1.0;
   for (double a = y0; a <= y1 + 1e-9; a += ystep) {
     const int y = py(a);
-    img.drawLine(left, y, right, y, kGrid);
-    const std::string s = fmt("%g", a);
-    drawText(&img, left - 6 - textWidth(s), y - 3, s, kBlack);
+    fig.line(left, y, right, y, kGrid);
+    fig.text(left - 6, y - 7, fmt("%g", a), kBlack, kLabelSize, TextAlign::kRight);
   }
-  img.drawRect(left, top, right, bottom, kAxis);
-  drawCentred(&img, (left + right) / 2, bottom + 22, "prediction time per sample (us, log scale)",
-              kAxis);
-  drawTextUp(&img, 12, (top + bottom) / 2 + textWidth("accuracy (%)") / 2, "accuracy (%)",
-             kAxis);
+  fig.strokeRect(left, top, right - left + 1, bottom - top + 1, kAxis);
+  fig.text((left + right) / 2.0, bottom + 24, "prediction time per sample (us, log scale)", kAxis,
+           kLabelSize, TextAlign::kCentre);
+  fig.textUp(16, (top + bottom) / 2.0, "accuracy (%)", kAxis);
 
-  // Markers: filled squares (this project), hollow squares (thesis); labels beside them.
+  // Markers, 11 x 11 pixels centred on the point: filled (this project), hollow (thesis),
+  // labels beside them.
   for (const ScatterPoint& p : points) {
     const int x = px(p.us_per_sample);
     const int y = py(std::max(p.accuracy_percent, y0));
     const Rgb c = seriesColour(p.series);
     if (p.hollow) {
-      img.drawRect(x - 5, y - 5, x + 5, y + 5, c);
-      img.drawRect(x - 4, y - 4, x + 4, y + 4, c);
+      fig.strokeRect(x - 5, y - 5, 11, 11, c);
+      fig.strokeRect(x - 4, y - 4, 9, 9, c);
     } else {
-      img.fillRect(x - 5, y - 5, x + 5, y + 5, c);
+      fig.fillRect(x - 5, y - 5, 11, 11, c);
     }
-    drawText(&img, x + 9, y - 3, p.label, c);
+    fig.text(x + 9, y - 7, p.label, c);
   }
   // Legend for the marker styles.
   const int lx = right + 12;
-  img.fillRect(lx, top + 4, lx + 8, top + 12, kAxis);
-  drawText(&img, lx + 14, top + 5, "this project", kBlack);
-  img.drawRect(lx, top + 20, lx + 8, top + 28, kAxis);
-  drawText(&img, lx + 14, top + 21, "thesis", kBlack);
-  return img;
+  fig.fillRect(lx, top + 4, 9, 9, kAxis);
+  fig.text(lx + 14, top + 2, "this project", kBlack);
+  fig.strokeRect(lx, top + 20, 9, 9, kAxis);
+  fig.text(lx + 14, top + 18, "thesis", kBlack);
+  return fig;
 }
 
 }  // namespace sign_hand::core
