@@ -1,13 +1,14 @@
 # Pose table: what the robot hand shows for each recognised label (thesis 3.2 and 4.1).
 #
-# Loaded by launch/motors.launch into each motor node's private namespace
-# (~poses/hand/<label>, ~poses/wrist/<label>); hand_motor_node reads `hand`, wrist_motor_node
-# reads `wrist`. Labels are quoted so YAML keeps "0".."9" as strings (the classifier's class
-# names; an unquoted 1 would be an integer key, which the parameter server cannot hold).
+# Read with yaml-cpp (actuate/pose_file.h) by the motor nodes (~poses_file, passed by
+# launch/motors.launch) and by the simulator's robot A; hand_motor_node uses `hand`,
+# wrist_motor_node `wrist`. Labels are the classifier's class names, read as text: quoted or
+# not, `1:` is the label "1". A value that is not a finite number in [0,1], a wrong count or a
+# label given twice stops the reader with file:line:column and the key.
 # A label missing here is counted and warned about by the node, and moves nothing.
 #
 # hand:  five tendon targets, thumb, index, middle, ring, pinky; 0 = fully closed (tendon
-#        pulled), 1 = fully open. Values outside [0,1] are clamped with a warning.
+#        pulled), 1 = fully open.
 # wrist: roll about the forearm axis; 0 = -45 deg, 0.5 = 0 deg (palm to the observer),
 #        1 = +45 deg, the mechanical limits of the thesis' wrist servo (3.1.1).
 #

@@ -1,9 +1,8 @@
 # Gesture trajectories: how the robot hand repeats each of the ten dynamic gestures of thesis 5.1
 # (Fig. 5.1 and 5.2), as timed keyframes for the hand and for the wrist.
 #
-# Loaded by launch/motors.launch into each motor node's private namespace
-# (~trajectories/<gesture>/hand, ~trajectories/<gesture>/wrist); hand_motor_node reads `hand`,
-# wrist_motor_node reads `wrist`. A KIND_DYNAMIC Prediction whose label is a gesture here plays
+# Read with yaml-cpp (actuate/trajectory_file.h) by the motor nodes (~trajectories_file, passed
+# by launch/motors.launch); hand_motor_node uses `hand`, wrist_motor_node `wrist`. A KIND_DYNAMIC Prediction whose label is a gesture here plays
 # its trajectory; a KIND_STATIC one with the same name (the posture "L") still shows the pose
 # from config/poses.yaml. Playback, interpolation and interruption: docs/motor_trajectories.md.
 #
@@ -13,9 +12,11 @@
 # Times start at 0 and strictly increase; between keyframes every joint moves along a
 # minimum-jerk curve, so a pose repeated at two times is a hold. A keyframe with an unknown
 # pose, a wrong number of targets or a time out of order drops that gesture's trajectory (with
-# an error naming gesture and keyframe); targets outside [0,1] are clamped with a warning.
+# an error naming file:line, gesture and keyframe); a time or target that is not a finite
+# number (targets: in [0,1]), or any other shape, stops the reader with file:line:column.
 #
-# Gesture names are quoted: YAML 1.1 reads a bare `no` as the boolean false.
+# Gesture names are read as text (a bare `no` is the name "no"); they are quoted all the same,
+# since other YAML readers take YAML 1.1's `no` for the boolean false.
 #
 # Durations are 2.4-2.8 s; a human takes 4-6 s per gesture in the thesis' recordings, but the
 # robot has no reason to sign slowly. The wrist swings of the rotation gestures take 0.7 s per

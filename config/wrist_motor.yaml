@@ -4,8 +4,8 @@
 # Topics: subscribes /position_wrist (sign_hand/Prediction) and /enable_motors_wrist
 # (std_msgs/Bool); publishes ~commands_written (sign_hand/MotorCommand), one message per
 # wrist-target frame written to the board. The pose table comes from config/poses.yaml
-# (~poses/wrist), gesture trajectories from config/trajectories.yaml
-# (~trajectories). Protocol and timing: docs/serial_protocol.md.
+# (~poses_file, its `wrist:` map), gesture trajectories from config/trajectories.yaml
+# (~trajectories_file). Protocol and timing: docs/serial_protocol.md.
 
 # Serial device of the wrist's servo microcontroller. A symlink is fine and preferred on the lab
 # PC (/dev/serial/by-id/... survives re-plugging into another USB port); it is resolved again at
@@ -52,7 +52,7 @@ enabled_on_start: true
 status_period: 10.0
 
 # Samples per second of a dynamic gesture's trajectory (config/trajectories.yaml,
-# ~trajectories): each is one target command to the link, whose latest-wins mailbox drops a
+# ~trajectories_file): each is one target command to the link, whose latest-wins mailbox drops a
 # sample the board has not taken yet (counted as superseded). At 115200 baud one round trip is
 # a few ms, so 50 Hz leaves the link mostly idle; must be > 0. See docs/motor_trajectories.md.
 trajectory_rate: 50.0
@@ -63,3 +63,12 @@ trajectory_rate: 50.0
 # commands outside it are clamped (counted in the summary). "" reads the URDF from the
 # robot_description parameter instead; with neither, commands are kept in [0,1] only.
 robot_description_file: ""
+
+# The pose table (label -> targets) and the gesture trajectories, YAML files read with yaml-cpp
+# by the same reader as the simulator's (actuate/pose_file.h, actuate/trajectory_file.h); this
+# node uses their `wrist:` entries. "" is the package's config/poses.yaml and
+# config/trajectories.yaml (launch/motors.launch passes them explicitly). A file that cannot be
+# read, or holds a non-finite or out-of-range value or a wrong shape, stops the node at
+# start-up with an error naming file:line:column and the key.
+poses_file: ""
+trajectories_file: ""

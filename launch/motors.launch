@@ -29,6 +29,11 @@
   <arg name="emulator_recreate_after" default="1.0"/>
   <!-- The robot hand's URDF: the motor nodes clamp commands into its joint limits. -->
   <arg name="robot_description_file" default="$(find sign_hand)/urdf/robot_hand.urdf"/>
+  <!-- The pose table and the gesture trajectories (YAML files the nodes read themselves). -->
+  <arg name="poses_file" default="$(find sign_hand)/config/poses.yaml"
+       doc="pose table, label -> targets (config/poses.yaml's format)"/>
+  <arg name="trajectories_file" default="$(find sign_hand)/config/trajectories.yaml"
+       doc="gesture trajectories (config/trajectories.yaml's format)"/>
   <!-- Where node output goes: screen or log. -->
   <arg name="output" default="screen"/>
 
@@ -50,8 +55,8 @@
   <!-- Parameters: config/*_motor.yaml first, then the arguments above override them. -->
   <node name="hand_motor_node" pkg="sign_hand" type="hand_motor_node" output="$(arg output)">
     <rosparam command="load" file="$(find sign_hand)/config/hand_motor.yaml"/>
-    <rosparam command="load" file="$(find sign_hand)/config/poses.yaml" ns="poses"/>
-    <rosparam command="load" file="$(find sign_hand)/config/trajectories.yaml" ns="trajectories"/>
+    <param name="poses_file" value="$(arg poses_file)"/>
+    <param name="trajectories_file" value="$(arg trajectories_file)"/>
     <param name="port" value="$(arg hand_port)" unless="$(arg emulate)"/>
     <param name="port" value="$(arg hand_link)" if="$(arg emulate)"/>
     <param name="baud_rate" value="$(arg baud_rate)"/>
@@ -60,8 +65,8 @@
   </node>
   <node name="wrist_motor_node" pkg="sign_hand" type="wrist_motor_node" output="$(arg output)">
     <rosparam command="load" file="$(find sign_hand)/config/wrist_motor.yaml"/>
-    <rosparam command="load" file="$(find sign_hand)/config/poses.yaml" ns="poses"/>
-    <rosparam command="load" file="$(find sign_hand)/config/trajectories.yaml" ns="trajectories"/>
+    <param name="poses_file" value="$(arg poses_file)"/>
+    <param name="trajectories_file" value="$(arg trajectories_file)"/>
     <param name="port" value="$(arg wrist_port)" unless="$(arg emulate)"/>
     <param name="port" value="$(arg wrist_link)" if="$(arg emulate)"/>
     <param name="baud_rate" value="$(arg baud_rate)"/>

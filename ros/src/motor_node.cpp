@@ -4,11 +4,12 @@
 //   pub  ~commands_written                            sign_hand/MotorCommand, one per set frame
 //   params ~port ~baud_rate ~ack_timeout ~retries ~write_timeout ~reconnect_period
 //          ~reconnect_period_max ~heartbeat_period ~enabled_on_start ~status_period
-//          ~poses/<hand|wrist>/<label>  (config/poses.yaml)
-//          ~trajectory_rate ~trajectories/<gesture>/<hand|wrist>  (config/trajectories.yaml)
+//          ~poses_file  (config/poses.yaml)
+//          ~trajectory_rate ~trajectories_file  (config/trajectories.yaml)
 //          ~robot_description_file, else robot_description  (urdf/robot_hand.urdf: joint limits)
 #include "sign_hand/ros/motor_node.h"
 
+#include <ros/package.h>
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
 
@@ -23,6 +24,8 @@
 #include "sign_hand/MotorCommand.h"
 #include "sign_hand/Prediction.h"
 #include "sign_hand/actuate/motor_channel.h"
+#include "sign_hand/actuate/pose_file.h"
+#include "sign_hand/actuate/trajectory_file.h"
 #include "sign_hand/sim/robot_hand.h"
 
 namespace sign_hand {
@@ -42,134 +45,33 @@ void rosLog(core::LogLevel level, const std::string& message) {
   }
 }
 
-bool toDouble(const XmlRpc::XmlRpcValue& v, double& out) {
-  if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble)
-    out = static_cast<double>(v);
-  else if (v.getType() == XmlRpc::XmlRpcValue::TypeInt)
-    out = static_cast<int>(v);
-  else
-    return false;
-  return true;
+// A table file parameter: "" is the package's config/<name>.
+std::string tableFile(const std::string& param, const char* name) {
+  return param.empty() ? ros::package::getPath("sign_hand") + "/config/" + name : param;
 }
 
-// A number or a list of numbers (a wrist target may be written either way).
-bool toTargets(const XmlRpc::XmlRpcValue& value, std::vector<double>& targets) {
-  targets.clear();
-  double d = 0.0;
-  if (value.getType() != XmlRpc::XmlRpcValue::TypeArray) {
-    if (!toDouble(value, d)) return false;
-    targets.push_back(d);
-    return true;
-  }
-  for (int i = 0; i < value.size(); ++i) {
-    if (!toDouble(value[i], d)) return false;
-    targets.push_back(d);
-  }
-  return true;
-}
-
-// One keyframe: a struct {time: s, pose: "label"} or {time: s, targets: [..]}.
-bool readKeyframe(XmlRpc::XmlRpcValue& value, core::KeyframeSpec& spec, std::string& why) {
-  if (value.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
-    why = "is not a {time, pose | targets} map";
-    return false;
-  }
-  if (!value.hasMember("time") || !toDouble(value["time"], spec.time)) {
-    why = "has no numeric 'time'";
-    return false;
-  }
-  if (value.hasMember("pose")) {
-    if (value["pose"].getType() != XmlRpc::XmlRpcValue::TypeString) {
-      why = "has a 'pose' that is not a string (quote labels: \"5\")";
-      return false;
-    }
-    spec.pose = static_cast<std::string>(value["pose"]);
-  }
-  if (value.hasMember("targets") && !toTargets(value["targets"], spec.targets)) {
-    why = "has 'targets' that are not numbers";
-    return false;
-  }
-  if (spec.pose.empty() && spec.targets.empty()) {
-    why = "has neither 'pose' nor 'targets'";
-    return false;
-  }
-  return true;
-}
-
-// ~trajectories/<gesture>/<group>: a list of keyframes per gesture. Shape errors drop the
-// gesture here; value checks (times, poses, counts, range) are buildTrajectory()'s.
-core::TrajectorySpecs readTrajectories(const ros::NodeHandle& pnh, core::JointGroup group) {
-  core::TrajectorySpecs specs;
-  XmlRpc::XmlRpcValue tree;
-  if (!pnh.getParam("trajectories", tree) || tree.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
-    ROS_WARN(
-        "no gesture trajectories at %s (load config/trajectories.yaml): dynamic gestures will "
-        "show their pose, if the pose table has one",
-        pnh.resolveName("trajectories").c_str());
-    return specs;
-  }
+// The pose table and gesture trajectories from their YAML files (~poses_file,
+// ~trajectories_file), read as the simulator reads them. Shape and value errors
+// (core::TableFileError, naming file:line:column and key) stop the node; what needs the pose
+// table is checked, and reported, by PoseTable::load and TrajectoryTable::load.
+void loadTables(const core::MotorNodeConfig& config, core::PoseTable& poses,
+                core::TrajectoryTable& trajectories) {
+  const core::JointGroup group = config.group;
   const char* group_name = core::jointGroupName(group);
-  for (auto& [gesture, entry] : tree) {
-    const std::string where = pnh.resolveName("trajectories/" + gesture + "/" + group_name);
-    if (entry.getType() != XmlRpc::XmlRpcValue::TypeStruct || !entry.hasMember(group_name)) {
-      ROS_WARN("gesture '%s' has no %s; its %s will not move for it", gesture.c_str(),
-               where.c_str(), group_name);
-      continue;
-    }
-    XmlRpc::XmlRpcValue& list = entry[group_name];
-    if (list.getType() != XmlRpc::XmlRpcValue::TypeArray) {
-      ROS_ERROR("%s is not a list of keyframes; gesture ignored", where.c_str());
-      continue;
-    }
-    std::vector<core::KeyframeSpec> keyframes;
-    std::string why;
-    for (int k = 0; k < list.size(); ++k) {
-      core::KeyframeSpec spec;
-      if (!readKeyframe(list[k], spec, why)) {
-        ROS_ERROR("%s keyframe %d %s; gesture ignored", where.c_str(), k, why.c_str());
-        break;
-      }
-      keyframes.push_back(std::move(spec));
-    }
-    if (why.empty()) specs[gesture] = std::move(keyframes);
-  }
-  return specs;
-}
-
-// ~poses/<group>: a struct of label -> number (wrist) or list of numbers (hand). Shape errors
-// are reported here; value checks (count, range) are the PoseTable's.
-std::map<std::string, std::vector<double>> readPoses(const ros::NodeHandle& pnh,
-                                                     core::JointGroup group) {
-  std::map<std::string, std::vector<double>> poses;
-  const std::string key = std::string("poses/") + core::jointGroupName(group);
-  XmlRpc::XmlRpcValue tree;
-  if (!pnh.getParam(key, tree) || tree.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
-    ROS_WARN(
-        "no pose table at %s (load config/poses.yaml): only manual targets will move "
-        "the %s",
-        pnh.resolveName(key).c_str(), core::jointGroupName(group));
-    return poses;
-  }
-  for (auto& [label, value] : tree) {
-    std::vector<double> targets;
-    double d = 0.0;
-    bool ok = true;
-    if (value.getType() == XmlRpc::XmlRpcValue::TypeArray) {
-      for (int i = 0; ok && i < value.size(); ++i) {
-        ok = toDouble(value[i], d);
-        targets.push_back(d);
-      }
-    } else {
-      ok = toDouble(value, d);
-      targets.push_back(d);
-    }
-    if (ok)
-      poses[label] = targets;
-    else
-      ROS_ERROR("pose '%s' in %s is not a number or list of numbers; ignored", label.c_str(),
-                pnh.resolveName(key).c_str());
-  }
-  return poses;
+  const std::string poses_path = tableFile(config.poses_file, "poses.yaml");
+  poses.load(core::readPoseFile(poses_path).group(group), rosLog);
+  if (poses.size() == 0)
+    ROS_WARN("no %s poses in %s: only manual targets will move the %s", group_name,
+             poses_path.c_str(), group_name);
+  const std::string trajectories_path = tableFile(config.trajectories_file, "trajectories.yaml");
+  const core::TrajectoryFile file = core::readTrajectoryFile(trajectories_path);
+  for (const std::string& gesture : file.gestures)
+    if (!file.group(group).count(gesture))
+      ROS_WARN("gesture '%s' in %s has no %s keyframes; its %s will not move for it",
+               gesture.c_str(), trajectories_path.c_str(), group_name, group_name);
+  trajectories.load(file.group(group), poses, [&](core::LogLevel level, const std::string& m) {
+    rosLog(level, trajectories_path + ": " + m);
+  });
 }
 
 // The robot's joint limits from its URDF (~robot_description_file, else the robot_description
@@ -257,9 +159,13 @@ int runMotorNode(int argc, char** argv, const char* node_name, core::JointGroup 
   for (const std::string& warning : config.sanitize()) ROS_WARN("%s", warning.c_str());
 
   core::PoseTable poses(group);
-  poses.load(readPoses(pnh, group), rosLog);
   core::TrajectoryTable trajectories(group);
-  trajectories.load(readTrajectories(pnh, group), poses, rosLog);
+  try {
+    loadTables(config, poses, trajectories);
+  } catch (const core::TableFileError& e) {
+    ROS_FATAL("%s: %s", node_name, e.what());
+    return 1;
+  }
   ROS_INFO("%s: %zu poses, %zu gesture trajectories at %g Hz, port %s at %d baud, motors %s on "
            "start",
            node_name, poses.size(), trajectories.size(), config.trajectory_rate,

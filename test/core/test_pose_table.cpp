@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "sign_hand/actuate/motor_channel.h"
+#include "sign_hand/actuate/pose_file.h"
 #include "sign_hand/actuate/pose_table.h"
 
 using namespace sign_hand::core;
@@ -160,8 +161,7 @@ TEST(MotorNodeConfig, DefaultsAndSanitize) {
   EXPECT_EQ(names.count("enabled_on_start"), 1u);
 }
 
-// The shipped configuration files. The core never parses YAML (the nodes get these through the
-// parameter server); this reads the two simple shapes the files use, to check their content.
+// The shipped configuration files: the pose table through the nodes' reader (pose_file.h).
 namespace {
 
 std::string sourcePath(const std::string& relative) {
@@ -180,29 +180,6 @@ std::set<std::string> topLevelKeys(const std::string& path) {
   return keys;
 }
 
-// `section:` followed by `  "label": [a, b, ...]` or `  "label": a` lines.
-std::map<std::string, std::vector<double>> poseSection(const std::string& path,
-                                                       const std::string& section) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in.good()) << path;
-  std::map<std::string, std::vector<double>> out;
-  const std::regex entry(R"regex(^\s+"([^"]+)":\s*\[?([-0-9., ]+)\]?)regex");
-  bool inside = false;
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line[0] != ' ' && line[0] != '#') inside = line == section + ":";
-    std::smatch m;
-    if (!inside || !std::regex_search(line, m, entry)) continue;
-    std::vector<double> values;
-    std::string numbers = m[2];
-    for (char& c : numbers)
-      if (c == ',') c = ' ';
-    std::istringstream ss(numbers);
-    for (double v; ss >> v;) values.push_back(v);
-    out[m[1]] = values;
-  }
-  return out;
-}
-
 }  // namespace
 
 TEST(ConfigFiles, EveryNodeParameterIsInBothNodeFilesAndNothingElse) {
@@ -218,8 +195,9 @@ TEST(ConfigFiles, PoseFileCoversEveryPostureWithValidValues) {
   LogCapture log;
   PoseTable hand(JointGroup::kHand);
   PoseTable wrist(JointGroup::kWrist);
-  hand.load(poseSection(path, "hand"), log.fn());
-  wrist.load(poseSection(path, "wrist"), log.fn());
+  const PoseFile file = readPoseFile(path);
+  hand.load(file.hand, log.fn());
+  wrist.load(file.wrist, log.fn());
   EXPECT_TRUE(log.lines.empty()) << log.lines.front().second;
   // HRI: digits 0-9 and A B C F I L U X Y; RRI (0-9 A C I L X Y) is a subset.
   const std::vector<std::string> hri = {"0", "1", "2", "3", "4", "5", "6", "7", "8", "9",

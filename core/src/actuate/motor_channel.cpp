@@ -62,6 +62,8 @@ std::vector<MotorNodeConfig::Param> MotorNodeConfig::params() {
       {"status_period", &status_period},
       {"trajectory_rate", &trajectory_rate},
       {"robot_description_file", &robot_description_file},
+      {"poses_file", &poses_file},
+      {"trajectories_file", &trajectories_file},
   };
 }
 

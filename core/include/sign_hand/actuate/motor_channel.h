@@ -30,6 +30,10 @@ struct MotorNodeConfig {
   double trajectory_rate = 50.0;  // Hz, samples of a gesture trajectory sent to the link
   // The robot's URDF (joint limits, setCommandRanges()); "": the robot_description parameter.
   std::string robot_description_file;
+  // The pose table and gesture trajectories (pose_file.h, trajectory_file.h); "": the
+  // package's config/poses.yaml and config/trajectories.yaml.
+  std::string poses_file;
+  std::string trajectories_file;
   MotorLinkConfig link;
 
   // The defaults of a node driving `group` (hand: /dev/ttyACM0, wrist: /dev/ttyACM1).

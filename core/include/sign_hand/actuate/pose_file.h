@@ -1,32 +1,37 @@
-// Reads config/poses.yaml without ROS, for the programs that need the pose table but no
-// parameter server (the RRI simulator's robot A performs the table's commands). The nodes
-// keep reading it from ROS parameters (motor_node.cpp); this reader accepts only the file's
-// own shape, so a file both can read is one the parameter server reads the same way:
+// Reads the pose table, config/poses.yaml, with yaml-cpp: the one reader the motor nodes (the
+// file named by ~poses_file) and the simulator's robot A (the RRI performer) share.
 //
-//   hand:                      # or wrist:, the two top-level keys
-//     "1": [0.0, 1.0, 0, 0, 0]  # a quoted or bare label, then a number or a [list]
+//   hand:                          # and/or wrist:, the only top-level keys
+//     "1": [0.0, 1.0, 0.0, 0.0, 0.0] # label: five finger targets, thumb..pinky
+//   wrist:
+//     "1": 0.5                     # label: one wrist target (or a one-element list)
 //
-// '#' starts a comment. Anything else is an error naming file:line.
+// Labels are read as text, quoted or not (`1:` is the label "1"). Every value must be a finite
+// number in [0,1], with five per hand entry and one per wrist entry; a label given twice, an
+// unknown top-level key or any other shape is refused. Errors throw TableFileError naming
+// file:line:column and the key.
 #pragma once
 
 #include <map>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace sign_hand::core {
+#include "sign_hand/actuate/serial_protocol.h"
+#include "sign_hand/actuate/table_file.h"
 
-class PoseFileError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace sign_hand::core {
 
 struct PoseFile {
   std::map<std::string, std::vector<double>> hand;   // label -> five finger commands
   std::map<std::string, std::vector<double>> wrist;  // label -> one wrist command
+
+  const std::map<std::string, std::vector<double>>& group(JointGroup g) const {
+    return g == JointGroup::kWrist ? wrist : hand;
+  }
 };
 
 PoseFile readPoseFile(const std::string& path);
+// The same for YAML text; `source_name` stands for the file in messages.
 PoseFile parsePoseFile(const std::string& text, const std::string& source_name);
 
 }  // namespace sign_hand::core

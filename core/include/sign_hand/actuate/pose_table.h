@@ -1,6 +1,5 @@
 // Label -> joint targets for one joint group (the hand's five fingers or the wrist), built from
-// the map the node reads from ROS parameters (config/poses.yaml). The core never parses YAML:
-// the node hands over plain vectors, this class validates them.
+// the map of config/poses.yaml (read by pose_file.h), or any other; this class validates them.
 //
 // Fingers: 0 closed, 1 open, thumb..pinky. Wrist: 0 = -45 deg, 0.5 = 0 deg, 1 = +45 deg.
 #pragma once

@@ -1,7 +1,6 @@
-// Gesture name -> Trajectory for one joint group, built from the keyframe lists the node reads
-// from ROS parameters (config/trajectories.yaml, ~trajectories/<gesture>/<hand|wrist>). As with
-// the PoseTable, the core never parses YAML: the node hands over plain specs, this class
-// validates them and resolves pose labels through the pose table.
+// Gesture name -> Trajectory for one joint group, built from the keyframe lists of
+// config/trajectories.yaml (read by trajectory_file.h). This class checks what needs the pose
+// table (labels, target counts) and the time order, and resolves pose labels through it.
 #pragma once
 
 #include <cstddef>
