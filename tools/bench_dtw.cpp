@@ -38,8 +38,10 @@
 #include "sign_hand/dynamic/dtw_distance.h"
 #include "sign_hand/dynamic/synthetic_gestures.h"
 #include "sign_hand/sim/gesture_samples.h"
+#include "tool_cli.h"
 
 namespace core = sign_hand::core;
+namespace tools = sign_hand::tools;
 
 namespace {
 
@@ -159,31 +161,28 @@ void benchDhmm(const Split& data, int runs, int queries) {
 
 }  // namespace
 
+int bench(int runs, int queries, const std::string& train, const std::string& test,
+          const std::string& isa);
+
 int main(int argc, char** argv) {
   int runs = 21, queries = 1000;
   std::string train, test, isa = "best";
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--runs") && i + 1 < argc)
-      runs = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--queries") && i + 1 < argc)
-      queries = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--train") && i + 1 < argc)
-      train = argv[++i];
-    else if (!std::strcmp(argv[i], "--test") && i + 1 < argc)
-      test = argv[++i];
-    else if (!std::strcmp(argv[i], "--isa") && i + 1 < argc)
-      isa = argv[++i];
-    else {
-      std::fprintf(stderr,
-                   "usage: bench_dtw [--runs N] [--queries N] [--train FILE.csv --test FILE.csv] "
-                   "[--isa avx512|avx2|sse2|best]\n");
-      return 2;
-    }
-  }
-  if (runs < 1 || queries < 1 || train.empty() != test.empty()) {
-    std::fprintf(stderr, "bench_dtw: --runs and --queries must be >= 1; --train and --test go together\n");
-    return 2;
-  }
+  CLI::App app("bench_dtw: DTW and discrete-HMM prediction time on synthetic or recorded gestures",
+               "bench_dtw");
+  tools::configureApp(app);
+  app.add_option("--runs", runs, "timed runs (median)")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--queries", queries, "predictions per run")->check(CLI::PositiveNumber)->capture_default_str();
+  CLI::Option* train_opt = app.add_option("--train", train, "recorded training gestures (frame file)");
+  CLI::Option* test_opt = app.add_option("--test", test, "recorded test gestures (frame file)");
+  train_opt->needs(test_opt);
+  test_opt->needs(train_opt);
+  app.add_option("--isa", isa, "DTW kernels: avx512, avx2, sse2 or best")->capture_default_str();
+  return tools::runTool(app, argc, argv, {}, [&] { return bench(runs, queries, train, test, isa); },
+                        {/*usage=*/2, /*failure=*/2});
+}
+
+int bench(int runs, int queries, const std::string& train, const std::string& test,
+          const std::string& isa) {
   if (!core::useDtwInstructionSet(isa)) {
     std::fprintf(stderr, "bench_dtw: --isa %s: unknown or not supported by this machine\n", isa.c_str());
     return 2;

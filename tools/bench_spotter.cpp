@@ -25,8 +25,10 @@
 #include "sign_hand/sim/gesture_library.h"
 #include "sign_hand/sim/hand_model.h"
 #include "sign_hand/sim/session_simulator.h"
+#include "tool_cli.h"
 
 namespace core = sign_hand::core;
+namespace tools = sign_hand::tools;
 
 namespace {
 
@@ -69,32 +71,16 @@ int main(int argc, char** argv) {
   int subject = 13, repeats = 1;
   unsigned long seed = 500;
   double evaluate_period = -1.0;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "bench_spotter: %s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "--model") model_path = value();
-    else if (a == "--subject") subject = std::atoi(value().c_str());
-    else if (a == "--seed") seed = std::strtoul(value().c_str(), nullptr, 10);
-    else if (a == "--repeats") repeats = std::atoi(value().c_str());
-    else if (a == "--evaluate-period") evaluate_period = std::atof(value().c_str());
-    else if (a == "--urdf") urdf = value();
-    else {
-      std::fprintf(stderr,
-                   "usage: bench_spotter --model FILE [--subject N] [--seed S] [--repeats N] "
-                   "[--evaluate-period S] [--urdf FILE]\n");
-      return a == "--help" || a == "-h" ? 0 : 2;
-    }
-  }
-  if (model_path.empty()) {
-    std::fprintf(stderr, "bench_spotter: --model is required\n");
-    return 2;
-  }
+  CLI::App app("bench_spotter: the gesture spotter's time per frame on a simulated mixed session",
+               "bench_spotter");
+  tools::configureApp(app);
+  app.add_option("--model", model_path, "DTW gesture model")->required();
+  app.add_option("--subject", subject, "simulated signer")->capture_default_str();
+  app.add_option("--seed", seed, "session seed")->capture_default_str();
+  app.add_option("--repeats", repeats, "rounds of the gestures")->capture_default_str();
+  app.add_option("--evaluate-period", evaluate_period, "spotter evaluation period, s (default: the spotter's)");
+  app.add_option("--urdf", urdf, "hand model (default: human_hand.urdf of the package)");
+  return tools::runTool(app, argc, argv, {}, [&]() -> int {
   try {
     auto model = std::make_shared<core::DtwClassifier>(core::DtwClassifier::load(model_path));
     const auto hand = core::sim::HandModel::load(urdf.empty() ? core::sim::findUrdf() : urdf);
@@ -154,4 +140,5 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+  }, {/*usage=*/2, /*failure=*/1});
 }

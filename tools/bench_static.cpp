@@ -28,9 +28,11 @@
 #include "sign_hand/classify/svm_classifier.h"
 #include "sign_hand/data/frame_file.h"
 #include "sign_hand/data/posture_dataset.h"
+#include "tool_cli.h"
 #include "sign_hand/features/posture_feature.h"
 
 using namespace sign_hand::core;
+namespace tools = sign_hand::tools;
 using Clock = std::chrono::steady_clock;
 
 namespace {
@@ -41,13 +43,6 @@ struct Args {
   PostureDatasetOptions dataset;
   int reps = 21;
 };
-
-void usage(FILE* to) {
-  std::fprintf(to,
-               "usage: bench_static --model M --test frames.csv [--block N] [--max-speed M_PER_S] "
-               "[--reps N]\n"
-               "       bench_static M frames.csv [options]\n");
-}
 
 // Median over `reps` runs of body() (one pass over n samples), in microseconds per sample.
 template <typename F>
@@ -172,56 +167,26 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app("bench_static: the static classifier's prediction time and the fast path's "
+               "agreement with libsvm", "bench_static");
+  tools::configureApp(app);
   Args a;
-  std::vector<std::string> positional;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "--help" || flag == "-h") {
-      usage(stdout);
-      return 0;
-    }
-    if (flag.rfind("--", 0) != 0) {
-      positional.push_back(flag);
-      continue;
-    }
-    if (i + 1 >= argc) {
-      std::fprintf(stderr, "bench_static: %s needs a value\n", flag.c_str());
-      usage(stderr);
-      return 1;
-    }
-    const std::string v = argv[++i];
-    double x = 0.0;
-    const bool numeric = parseModelNumber(v, &x);
-    if (flag == "--model")
-      a.model = v;
-    else if (flag == "--test")
-      a.test = v;
-    else if (flag == "--block" && numeric && x >= 1)
-      a.dataset.block_size = static_cast<std::size_t>(x);
-    else if (flag == "--max-speed" && numeric && x > 0)
-      a.dataset.max_speed = x;
-    else if (flag == "--reps" && numeric && x >= 1)
-      a.reps = static_cast<int>(x);
-    else {
-      std::fprintf(stderr, "bench_static: bad option %s %s\n", flag.c_str(), v.c_str());
-      usage(stderr);
-      return 1;
-    }
-  }
-  if (positional.size() > 2) {
-    usage(stderr);
-    return 1;
-  }
-  if (!positional.empty()) a.model = positional[0];
-  if (positional.size() == 2) a.test = positional[1];
-  if (a.test.empty()) {
-    usage(stderr);
-    return 1;
-  }
-  try {
-    return run(a);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_static: %s\n", e.what());
-    return 2;
-  }
+  std::string model_pos, test_pos;
+  app.add_option("--model", a.model, "model file")->capture_default_str();
+  app.add_option("--test", a.test, "test frame file");
+  app.add_option("MODEL", model_pos, "model file (instead of --model)");
+  app.add_option("TEST", test_pos, "test frame file (instead of --test)");
+  app.add_option("--block", a.dataset.block_size, "frames averaged into one sample")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--max-speed", a.dataset.max_speed, "static gate, m/s")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--reps", a.reps, "timed runs (median)")->check(CLI::PositiveNumber)->capture_default_str();
+  auto check = [&] {
+    if (!model_pos.empty()) a.model = model_pos;
+    if (!test_pos.empty()) a.test = test_pos;
+    if (a.test.empty()) throw tools::UsageError("a test frame file is required (--test or TEST)");
+  };
+  return tools::runTool(app, argc, argv, check, [&] { return run(a); });
 }

@@ -31,126 +31,105 @@
 #include "sign_hand/data/frame_file.h"
 #include "sign_hand/data/grt_file.h"
 #include "sign_hand/eval/evaluate_command.h"
+#include "sign_hand/eval/eval_loader.h"
+#include "sign_hand/eval/experiment.h"
+#include "sign_hand/eval/parameter_search.h"
+#include "tool_cli.h"
 
 using namespace sign_hand::core;
+namespace tools = sign_hand::tools;
 
 namespace {
 
-struct UsageError : std::invalid_argument {
-  using std::invalid_argument::invalid_argument;
+// What CLI11 reads as text, converted by the evaluation code's own parsers in check().
+struct Text {
+  std::string format, protocol;
+  std::vector<std::string> params, grid, rejection_grid;
 };
 
-std::vector<std::string> splitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
+void addOptions(CLI::App& app, EvaluateOptions& o, tools::DataFiles& files, Text& t) {
+  tools::addDataFiles(app, &files);
+  app.add_option("--format", t.format, "data files: auto, frames, grt or grt-csv (default auto)")
+      ->group("Data set");
+  tools::addPostureOptions(app, &o.postures);
+  app.add_option("--set", o.set, "static postures: digits, letters or all")->capture_default_str();
+  tools::addList(app, "--classes", &o.classes, "explicit classes (overrides --set)");
+  tools::addList(app, "--unknown", &o.unknown, "classes presented as unknowns (--calibrate)")
+      ->group("Rejection calibration");
+  o.classifiers.clear();
+  tools::addList(app, "--classifier", &o.classifiers, "svm, knn, anbc, dtw, hmm (default svm)");
+  app.add_option("--params", t.params,
+                 "[CLASSIFIER:]k=v,... e.g. C=10  knn:k=5  dtw:radius=0.5; may be repeated")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  const std::string protocol = "Protocol";
+  app.add_option("--protocol", t.protocol, "holdout, loso or kfold (default holdout)")->group(protocol);
+  app.add_option("--folds", o.protocol.folds, "folds (loso: subject groups; 0 = one subject per fold)")
+      ->capture_default_str()
+      ->group(protocol);
+  app.add_option("--seed", o.protocol.seed, "fold assignment seed")->capture_default_str()->group(protocol);
+  app.add_option("--passes", o.protocol.passes, "timing passes over the test set")
+      ->capture_default_str()
+      ->group(protocol);
+  const std::string search = "Parameter search";
+  app.add_flag("--search", o.search, "search the classifier's parameter grid")->group(search);
+  app.add_option("--grid", t.grid, "'k=v1,v2;k2=...' (a product; may be repeated)")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->group(search);
+  app.add_option("--search-folds", o.search_folds, "cross-validation folds of the search")
+      ->capture_default_str()
+      ->group(search);
+  const std::string calibration = "Rejection calibration";
+  app.add_flag("--calibrate", o.calibrate, "calibrate the rejection threshold (hold-out)")
+      ->group(calibration);
+  app.add_option("--validation-folds", o.validation_folds, "1/N of the training subjects validate")
+      ->capture_default_str()
+      ->group(calibration);
+  app.add_option("--max-far", o.max_far, "largest false-acceptance rate, percent (default: balanced)")
+      ->group(calibration);
+  tools::addList(app, "--rejection-grid", &t.rejection_grid, "the thresholds to sweep")->group(calibration);
+  const std::string output = "Output";
+  app.add_option("--name", o.name, "experiment name (file names; default from the thesis)")->group(output);
+  app.add_option("--thesis", o.thesis, "thesis experiment: auto, none, hri_digits, ...")
+      ->capture_default_str()
+      ->group(output);
+  app.add_option("--report", o.report, "Markdown report to write")->group(output);
+  app.add_option("--figures", o.figures, "directory for the PNG figures")->group(output);
+  app.add_option("--summary", o.summary, "TSV to append one line per classifier to")->group(output);
 }
 
-double number(const std::string& flag, const std::string& v) {
-  double x = 0.0;
-  if (!parseModelNumber(v, &x)) throw UsageError(flag + ": '" + v + "' is not a number");
-  return x;
-}
-
-int integer(const std::string& flag, const std::string& v) {
-  const double x = number(flag, v);
-  if (x != static_cast<int>(x)) throw UsageError(flag + ": '" + v + "' is not an integer");
-  return static_cast<int>(x);
-}
-
-void usage(FILE* to) {
-  std::fprintf(to,
-               "usage: evaluate --train FILES [--test FILES] [--classifier svm|knn|anbc|dtw|hmm[,...]]\n"
-               "                [--feature NAME] [--set digits|letters|all] [--classes LIST]\n"
-               "                [--params [CLASSIFIER:]k=v,...] [--protocol holdout|loso|kfold]\n"
-               "                [--folds K] [--search] [--grid 'k=v1,v2;...'] [--calibrate]\n"
-               "                [--unknown LIST] [--max-far PERCENT] [--report out.md]\n"
-               "                [--figures DIR] [--summary FILE.tsv] (see tools/evaluate.cpp)\n");
-}
-
-EvaluateOptions parseArgs(int argc, char** argv) {
-  EvaluateOptions o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "--help" || flag == "-h") {
-      usage(stdout);
-      std::exit(0);
-    }
-    if (flag == "--search") {
-      o.search = true;
-      continue;
-    }
-    if (flag == "--calibrate") {
-      o.calibrate = true;
-      continue;
-    }
-    if (i + 1 >= argc) throw UsageError(flag + " needs a value (or is unknown)");
-    const std::string v = argv[++i];
-    if (flag == "--train") o.train = splitList(v);
-    else if (flag == "--test") o.test = splitList(v);
-    else if (flag == "--format") o.format = parseEvalFileFormat(v);
-    else if (flag == "--classifier") o.classifiers = splitList(v);
-    else if (flag == "--feature") o.postures.feature = v;
-    else if (flag == "--block") {
-      const int n = integer(flag, v);
-      if (n < 1) throw UsageError("--block needs a positive integer");
-      o.postures.block_size = static_cast<std::size_t>(n);
-    } else if (flag == "--max-speed") o.postures.max_speed = number(flag, v);
-    else if (flag == "--set") o.set = v;
-    else if (flag == "--classes") o.classes = splitList(v);
-    else if (flag == "--params") {
-      // "svm:C=10,kernel=rbf" applies to svm only; "C=10" to every classifier.
-      const std::size_t colon = v.find(':');
-      const std::size_t eq = v.find('=');
-      if (colon != std::string::npos && (eq == std::string::npos || colon < eq))
-        o.params.emplace_back(v.substr(0, colon), ClassifierParams::parse(v.substr(colon + 1)));
-      else
-        o.params.emplace_back("", ClassifierParams::parse(v));
-    } else if (flag == "--protocol") o.protocol.protocol = parseProtocol(v);
-    else if (flag == "--folds") o.protocol.folds = integer(flag, v);
-    else if (flag == "--seed") o.protocol.seed = static_cast<unsigned>(integer(flag, v));
-    else if (flag == "--passes") o.protocol.passes = integer(flag, v);
-    else if (flag == "--grid") o.grid.push_back(parseGridProduct(v));
-    else if (flag == "--search-folds") o.search_folds = integer(flag, v);
-    else if (flag == "--unknown") o.unknown = splitList(v);
-    else if (flag == "--validation-folds") o.validation_folds = integer(flag, v);
-    else if (flag == "--max-far") o.max_far = number(flag, v);
-    else if (flag == "--rejection-grid") {
-      for (const std::string& x : splitList(v)) o.rejection_grid.push_back(number(flag, x));
-    } else if (flag == "--name") o.name = v;
-    else if (flag == "--thesis") o.thesis = v;
-    else if (flag == "--report") o.report = v;
-    else if (flag == "--figures") o.figures = v;
-    else if (flag == "--summary") o.summary = v;
-    else if (flag == "--max-messages") o.max_messages = static_cast<std::size_t>(integer(flag, v));
-    else throw UsageError("unknown option " + flag);
+void check(EvaluateOptions& o, const tools::DataFiles& files, const Text& t) {
+  o.train = files.train;
+  o.test = files.test;
+  o.max_messages = files.max_messages;
+  if (o.classifiers.empty()) o.classifiers = {"svm"};
+  if (!t.format.empty()) o.format = parseEvalFileFormat(t.format);
+  if (!t.protocol.empty()) o.protocol.protocol = parseProtocol(t.protocol);
+  for (const std::string& v : t.params) {
+    // "svm:C=10,kernel=rbf" applies to svm only; "C=10" to every classifier.
+    const std::size_t colon = v.find(':');
+    const std::size_t eq = v.find('=');
+    if (colon != std::string::npos && (eq == std::string::npos || colon < eq))
+      o.params.emplace_back(v.substr(0, colon), ClassifierParams::parse(v.substr(colon + 1)));
+    else
+      o.params.emplace_back("", ClassifierParams::parse(v));
   }
-  if (o.train.empty()) throw UsageError("--train is required");
-  return o;
+  for (const std::string& g : t.grid) o.grid.push_back(parseGridProduct(g));
+  for (const std::string& x : t.rejection_grid) {
+    double v = 0.0;
+    if (!parseModelNumber(x, &v)) throw tools::UsageError("--rejection-grid: '" + x + "' is not a number");
+    o.rejection_grid.push_back(v);
+  }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app("evaluate: the thesis' classifier experiments (4.6, 5.6) on any recordings", "evaluate");
+  tools::configureApp(app);
   EvaluateOptions options;
-  try {
-    options = parseArgs(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "evaluate: %s\n", e.what());
-    usage(stderr);
-    return 1;
-  }
-  try {
-    return runEvaluate(options, stdout);
-  } catch (const FrameFileError& e) {
-    std::fprintf(stderr, "evaluate: cannot read frames: %s\n", e.what());
-  } catch (const GrtFileError& e) {
-    std::fprintf(stderr, "evaluate: cannot read GRT data: %s\n", e.what());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "evaluate: %s\n", e.what());
-  }
-  return 2;
+  tools::DataFiles files;
+  Text text;
+  addOptions(app, options, files, text);
+  return tools::runTool(app, argc, argv, [&] { check(options, files, text); },
+                        [&] { return runEvaluate(options, stdout); });
 }

@@ -27,14 +27,12 @@
 #include "sign_hand/data/posture_dataset.h"
 #include "sign_hand/dynamic/gesture_dataset.h"
 #include "sign_hand/sim/gesture_samples.h"
+#include "tool_cli.h"
 
 using namespace sign_hand::core;
+namespace tools = sign_hand::tools;
 
 namespace {
-
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 struct Args {
   std::vector<std::string> postures, gestures, classes;
@@ -42,67 +40,24 @@ struct Args {
   PostureDatasetOptions dataset;
 };
 
-std::vector<std::string> splitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
+void addOptions(CLI::App& app, Args& a) {
+  const std::string data = "Data set";
+  CLI::Option* postures =
+      tools::addList(app, "--postures", &a.postures, "frame files through the static pipeline")->group(data);
+  CLI::Option* gestures =
+      tools::addList(app, "--gestures", &a.gestures, "gesture frame files, one time series per recording")
+          ->group(data);
+  postures->excludes(gestures);
+  tools::addList(app, "--classes", &a.classes, "classes to export (default: every label)")->group(data);
+  tools::addPostureOptions(app, &a.dataset);
+  app.add_option("--out", a.out, "GRT file to write (ending in .csv: GRT's CSV form)")->required();
+  app.add_option("--name", a.name, "the data set's name in the file")->capture_default_str();
+  app.add_option("--info", a.info, "the file's info text (default: the feature)");
 }
 
-void usage(FILE* to) {
-  std::fprintf(to,
-               "usage: export_grt (--postures a.csv[,b.csv] | --gestures g.csv[,h.csv]) --out FILE\n"
-               "                  [--classes c1,c2,...] [--feature NAME] [--block N]\n"
-               "                  [--max-speed M_PER_S] [--name DatasetName] [--info TEXT]\n"
-               "FILE ending in .csv: GRT's CSV form; otherwise GRT's own format\n");
-}
-
-double number(const std::string& flag, const std::string& v) {
-  double x = 0.0;
-  if (!parseModelNumber(v, &x)) throw UsageError(flag + ": '" + v + "' is not a number");
-  return x;
-}
-
-Args parseArgs(int argc, char** argv) {
-  Args a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "--help" || flag == "-h") {
-      usage(stdout);
-      std::exit(0);
-    }
-    if (i + 1 >= argc) throw UsageError(flag + " needs a value");
-    const std::string v = argv[++i];
-    if (flag == "--postures")
-      a.postures = splitList(v);
-    else if (flag == "--gestures")
-      a.gestures = splitList(v);
-    else if (flag == "--classes")
-      a.classes = splitList(v);
-    else if (flag == "--out")
-      a.out = v;
-    else if (flag == "--name")
-      a.name = v;
-    else if (flag == "--info")
-      a.info = v;
-    else if (flag == "--feature")
-      a.dataset.feature = v;
-    else if (flag == "--block") {
-      const double n = number(flag, v);
-      if (n < 1 || n != static_cast<double>(static_cast<long>(n)))
-        throw UsageError("--block needs a positive integer");
-      a.dataset.block_size = static_cast<std::size_t>(n);
-    } else if (flag == "--max-speed")
-      a.dataset.max_speed = number(flag, v);
-    else
-      throw UsageError("unknown option " + flag);
-  }
+void check(const Args& a) {
   if (a.postures.empty() == a.gestures.empty())
-    throw UsageError("give exactly one of --postures and --gestures");
-  if (a.out.empty()) throw UsageError("--out is required");
-  return a;
+    throw tools::UsageError("give exactly one of --postures and --gestures");
 }
 
 std::vector<LabelledFrame> readFrames(const std::vector<std::string>& paths) {
@@ -157,18 +112,9 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app("export_grt: the project's data sets as GRT data files (data/grt_file.h)", "export_grt");
+  tools::configureApp(app);
   Args args;
-  try {
-    args = parseArgs(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "export_grt: %s\n", e.what());
-    usage(stderr);
-    return 1;
-  }
-  try {
-    return run(args);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "export_grt: %s\n", e.what());
-  }
-  return 2;
+  addOptions(app, args);
+  return tools::runTool(app, argc, argv, [&] { check(args); }, [&] { return run(args); });
 }

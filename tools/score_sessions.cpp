@@ -28,69 +28,70 @@
 #include "sign_hand/sim/hand_model.h"
 #include "sign_hand/sim/random.h"
 #include "sign_hand/sim/session_simulator.h"
+#include "tool_cli.h"
 
 using namespace sign_hand::core;
+namespace tools = sign_hand::tools;
 
 namespace {
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
-const char* const kUsage =
-    "usage: score_sessions --model FILE --labels L,L,.. [--mode hri|rri] [--subjects A-B] "
-    "[--repeats N] [--seed S] [--urdf FILE] [--gesture-model FILE [--gestures G,G,..] [--idle N] "
-    "[--gamma G] [--confirm S] [--holdoff S]]\n";
-
-int usage(const std::string& why) {
-  std::fprintf(stderr, "score_sessions: %s\n%s", why.c_str(), kUsage);
-  return 2;
-}
-
-}  // namespace
-
-int main(int argc, char** argv) {
+struct Args {
   std::string model_path, urdf, mode_name = "hri", subjects = "10-19", gesture_model_path;
   std::vector<std::string> labels, gestures;
   int repeats = 2, idle = 2;
   double gamma = -1.0, confirm = -1.0, holdoff = -1.0;
   unsigned long seed = 100;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "score_sessions: %s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "--model") model_path = value();
-    else if (a == "--labels") labels = split(value());
-    else if (a == "--mode") mode_name = value();
-    else if (a == "--subjects") subjects = value();
-    else if (a == "--repeats") repeats = std::atoi(value().c_str());
-    else if (a == "--seed") seed = std::strtoul(value().c_str(), nullptr, 10);
-    else if (a == "--urdf") urdf = value();
-    else if (a == "--gesture-model") gesture_model_path = value();
-    else if (a == "--gestures") gestures = split(value());
-    else if (a == "--idle") idle = std::atoi(value().c_str());
-    else if (a == "--gamma") gamma = std::atof(value().c_str());
-    else if (a == "--confirm") confirm = std::atof(value().c_str());
-    else if (a == "--holdoff") holdoff = std::atof(value().c_str());
+  int first = 0, last = 0;  // from subjects
+};
 
-    else if (a == "--help" || a == "-h") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    } else return usage("unknown argument " + a);
-  }
-  if (model_path.empty() || labels.empty()) return usage("--model and --labels are required");
-  int first = 0, last = 0;
-  if (std::sscanf(subjects.c_str(), "%d-%d", &first, &last) != 2 || last < first) return usage("--subjects wants A-B");
+void addOptions(CLI::App& app, Args& a) {
+  app.add_option("--model", a.model_path, "posture model file")->required();
+  tools::addList(app, "--labels", &a.labels, "the postures the signers sign")->required();
+  app.add_option("--mode", a.mode_name, "hri or rri")->capture_default_str();
+  app.add_option("--subjects", a.subjects, "simulated signers A-B")->capture_default_str();
+  app.add_option("--repeats", a.repeats, "times each label is signed per session")->capture_default_str();
+  app.add_option("--seed", a.seed, "session seed (plus the subject index)")->capture_default_str();
+  app.add_option("--urdf", a.urdf, "hand model (default: human_hand.urdf of the package)");
+  const std::string g = "Gesture spotting";
+  app.add_option("--gesture-model", a.gesture_model_path, "DTW gesture model: mixed sessions")->group(g);
+  tools::addList(app, "--gestures", &a.gestures, "gestures performed (default: the model's)")->group(g);
+  app.add_option("--idle", a.idle, "pauses or meaningless movements a round")->capture_default_str()->group(g);
+  app.add_option("--gamma", a.gamma, "DTW rejection gamma (default: the model's)")->group(g);
+  app.add_option("--confirm", a.confirm, "spotter confirmation time, s (default: the spotter's)")->group(g);
+  app.add_option("--holdoff", a.holdoff, "arbiter hold-off, s (default: the arbiter's)")->group(g);
+}
 
+void check(Args& a) {
+  if (std::sscanf(a.subjects.c_str(), "%d-%d", &a.first, &a.last) != 2 || a.last < a.first)
+    throw tools::UsageError("--subjects wants A-B");
+}
+
+int run(const Args& args);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app("score_sessions: the live static chain over simulated signing sessions, scored "
+               "against the simulator's ground truth", "score_sessions");
+  tools::configureApp(app);
+  Args args;
+  addOptions(app, args);
+  return tools::runTool(app, argc, argv, [&] { check(args); }, [&] { return run(args); },
+                        {/*usage=*/2, /*failure=*/1});
+}
+
+namespace {
+
+int run(const Args& args) {
+  const std::string& model_path = args.model_path;
+  const std::string& urdf = args.urdf;
+  const std::string& mode_name = args.mode_name;
+  const std::string& gesture_model_path = args.gesture_model_path;
+  const std::vector<std::string>& labels = args.labels;
+  std::vector<std::string> gestures = args.gestures;
+  const int repeats = args.repeats, idle = args.idle, first = args.first, last = args.last;
+  const double gamma = args.gamma, confirm = args.confirm, holdoff = args.holdoff;
+  const unsigned long seed = args.seed;
   try {
     const sim::HandModel hand = sim::HandModel::load(urdf.empty() ? sim::findUrdf() : urdf);
     const sim::Mode mode = sim::parseMode(mode_name);
@@ -237,3 +238,5 @@ int main(int argc, char** argv) {
   }
   return 0;
 }
+
+}  // namespace

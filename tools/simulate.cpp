@@ -26,6 +26,7 @@
 #include "sign_hand/sim/robot_performer.h"
 #include "sign_hand/sim/session_simulator.h"
 #include "sign_hand/sim/static_dataset.h"
+#include "tool_cli.h"
 
 namespace sim = sign_hand::core::sim;
 using sign_hand::core::LabelledFrame;
@@ -92,25 +93,35 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// --help after a subcommand: its options were printed.
+struct HelpShown {};
+
+// One subcommand's options, parsed by CLI11: `valued` options take a value (kept as text, then
+// converted by integer() / real() with the subcommand's own default and minimum), `flags` none.
 class Args {
  public:
-  Args(int argc, char** argv, int first, const std::set<std::string>& valued, const std::set<std::string>& flags) {
-    for (int i = first; i < argc; ++i) {
-      const std::string a = argv[i];
-      if (flags.count(a)) {
-        values_[a] = "1";
-      } else if (valued.count(a)) {
-        if (i + 1 >= argc) throw UsageError("option " + a + " needs a value");
-        values_[a] = argv[++i];
-      } else {
-        throw UsageError("unknown argument '" + a + "'");
-      }
+  Args(int argc, char** argv, int first, const std::set<std::string>& valued, const std::set<std::string>& flags)
+      : app_("simulate " + std::string(argv[first - 1]) + " (simulate --help describes every option)",
+             "simulate " + std::string(argv[first - 1])) {
+    sign_hand::tools::configureApp(app_);
+    for (const std::string& name : valued) options_[name] = app_.add_option(name, values_[name]);
+    for (const std::string& name : flags) options_[name] = app_.add_flag(name);
+    try {
+      // CLI11 takes argv[0] as the program name: hand it the subcommand's word.
+      app_.parse(argc - first + 1, argv + first - 1);
+    } catch (const CLI::CallForHelp&) {
+      std::fputs(app_.help().c_str(), stdout);
+      throw HelpShown{};
+    } catch (const CLI::ParseError& e) {
+      throw UsageError(e.what());
     }
   }
-  bool has(const std::string& k) const { return values_.count(k) > 0; }
+  bool has(const std::string& k) const {
+    const auto it = options_.find(k);
+    return it != options_.end() && it->second->count() > 0;
+  }
   std::string str(const std::string& k, const std::string& def = "") const {
-    auto it = values_.find(k);
-    return it == values_.end() ? def : it->second;
+    return has(k) ? values_.at(k) : def;
   }
   long long integer(const std::string& k, long long def, long long min) const {
     if (!has(k)) return def;
@@ -131,17 +142,12 @@ class Args {
   }
 
  private:
+  CLI::App app_;
   std::map<std::string, std::string> values_;
+  std::map<std::string, CLI::Option*> options_;
 };
 
-std::vector<std::string> splitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
+using sign_hand::tools::splitList;
 
 sim::Mode modeArg(const Args& a, const std::string& def) {
   try {
@@ -376,6 +382,8 @@ int main(int argc, char** argv) {
     if (cmd == "gestures") return runGestures(argc, argv);
     if (cmd == "gesture-list") return runGestureList(argc, argv);
     throw UsageError(cmd.empty() ? "no subcommand" : "unknown subcommand '" + cmd + "'");
+  } catch (const HelpShown&) {
+    return 0;
   } catch (const UsageError& e) {
     std::fprintf(stderr, "simulate: %s (simulate --help for usage)\n", e.what());
     return 2;

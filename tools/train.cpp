@@ -42,31 +42,26 @@
 #include "sign_hand/classify/svm_classifier.h"
 #include "sign_hand/data/frame_file.h"
 #include "sign_hand/data/posture_dataset.h"
+#include "tool_cli.h"
 
 using namespace sign_hand::core;
+namespace tools = sign_hand::tools;
 
 namespace {
 
 struct Args {
-  std::vector<std::string> train, test;
+  tools::DataFiles files;
   std::string out;
   std::vector<std::string> classes;
   PostureDatasetOptions dataset;
   std::string classifier = "svm";
+  std::vector<std::string> params_text;                    // --params, in order
+  std::vector<std::pair<std::string, std::string>> shorthands;  // --C --k --reject --seed
   ClassifierParams params;
+  std::vector<std::string> subset_text;
   std::vector<std::pair<std::string, std::vector<std::string>>> subsets;
-  std::size_t max_messages = 10;
   bool adaptive = false;
 };
-
-std::vector<std::string> splitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
 
 std::string joinList(const std::vector<std::string>& v, const char* sep = ",") {
   std::string s;
@@ -74,84 +69,42 @@ std::string joinList(const std::vector<std::string>& v, const char* sep = ",") {
   return s;
 }
 
-void usage(FILE* to) {
-  std::fprintf(
-      to,
-      "usage: train --train a.csv[,b.csv] [--test c.csv[,d.csv]] --out model\n"
-      "             [--classifier svm|knn|anbc] [--params key=value,...]\n"
-      "             [--feature NAME] [--classes 0,1,...] [--block N] [--max-speed M_PER_S]\n"
-      "             [--C X] [--k N] [--reject P] [--seed N] [--subset NAME=c1,c2,...]\n"
-      "             [--max-messages N] [--reject-multiple-hands] [--adaptive]\n"
-      "defaults: --classifier svm, --feature thesis_distances_9d, --classes every label of\n"
-      "          the training files, --block 10, --max-speed 0.010, --reject 0.8; classifier\n"
-      "          parameters as the thesis/GRT (svm: C=1 seed=1; knn: k=10; anbc: gamma=10)\n"
-      "parameters: svm: C kernel(linear) seed; knn: k scaling null_rejection null_coeff;\n"
-      "            anbc: gamma null_rejection scaling buffer adapt_every; all: reject\n");
+void addOptions(CLI::App& app, Args& a) {
+  tools::addDataFiles(app, &a.files);
+  tools::addPostureOptions(app, &a.dataset);
+  app.add_option("--out", a.out, "model file to write")->required();
+  tools::addList(app, "--classes", &a.classes, "classes to train (default: every label of the training files)");
+  app.add_option("--classifier", a.classifier, "svm, knn or anbc (thesis 4.4)")->capture_default_str();
+  app.add_option("--params", a.params_text,
+                 "classifier parameters key=value,... (svm: C kernel seed; knn: k scaling "
+                 "null_rejection null_coeff; anbc: gamma null_rejection scaling buffer "
+                 "adapt_every; all: reject); may be repeated")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  for (const char* key : {"C", "k", "reject", "seed"})
+    app.add_option_function<std::string>(
+        std::string("--") + key,
+        [&a, key](const std::string& v) { a.shorthands.emplace_back(key, v); },
+        std::string("shorthand for --params ") + key + "=VALUE");
+  app.add_option("--subset", a.subset_text,
+                 "NAME=c1,c2,...: also report the accuracy over these classes; may be repeated")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_flag("--adaptive", a.adaptive,
+               "anbc with buffer=N: predict the test set in file order with adaptation");
 }
 
-double number(const std::string& flag, const std::string& v) {
-  double x = 0.0;
-  if (!parseModelNumber(v, &x)) throw std::invalid_argument(flag + ": '" + v + "' is not a number");
-  return x;
-}
-
-Args parseArgs(int argc, char** argv) {
-  Args a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "--help" || flag == "-h") {
-      usage(stdout);
-      std::exit(0);
-    }
-    if (flag == "--adaptive") {
-      a.adaptive = true;
-      continue;
-    }
-    if (flag == "--reject-multiple-hands") {
-      a.dataset.validation.reject_multiple_hands = true;
-      continue;
-    }
-    if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
-    const std::string v = argv[++i];
-    if (flag == "--train")
-      a.train = splitList(v);
-    else if (flag == "--test")
-      a.test = splitList(v);
-    else if (flag == "--out")
-      a.out = v;
-    else if (flag == "--feature")
-      a.dataset.feature = v;
-    else if (flag == "--classes")
-      a.classes = splitList(v);
-    else if (flag == "--block") {
-      const double n = number(flag, v);
-      if (n < 1 || n != static_cast<double>(static_cast<long>(n)))
-        throw std::invalid_argument("--block needs a positive integer");
-      a.dataset.block_size = static_cast<std::size_t>(n);
-    } else if (flag == "--max-speed")
-      a.dataset.max_speed = number(flag, v);
-    else if (flag == "--classifier")
-      a.classifier = v;
-    else if (flag == "--params") {
-      for (const auto& [key, value] : ClassifierParams::parse(v).values) a.params.set(key, value);
-    } else if (flag == "--C" || flag == "--k" || flag == "--reject" || flag == "--seed")
-      a.params.set(flag.substr(2), v);
-    else if (flag == "--max-messages")
-      a.max_messages = static_cast<std::size_t>(number(flag, v));
-    else if (flag == "--subset") {
-      const std::size_t eq = v.find('=');
-      if (eq == std::string::npos || eq == 0)
-        throw std::invalid_argument("--subset needs NAME=c1,c2,...");
-      a.subsets.emplace_back(v.substr(0, eq), splitList(v.substr(eq + 1)));
-    } else
-      throw std::invalid_argument("unknown option " + flag);
+// The values CLI11 cannot check: parameters (by the classifier factory), subsets, --adaptive.
+void checkArgs(Args& a) {
+  for (const std::string& text : a.params_text)
+    for (const auto& [key, value] : ClassifierParams::parse(text).values) a.params.set(key, value);
+  for (const auto& [key, value] : a.shorthands) a.params.set(key, value);
+  for (const std::string& v : a.subset_text) {
+    const std::size_t eq = v.find('=');
+    if (eq == std::string::npos || eq == 0) throw tools::UsageError("--subset needs NAME=c1,c2,...");
+    a.subsets.emplace_back(v.substr(0, eq), tools::splitList(v.substr(eq + 1)));
   }
-  if (a.train.empty()) throw std::invalid_argument("--train is required");
-  if (a.out.empty()) throw std::invalid_argument("--out is required");
   makePostureClassifier(a.classifier, a.params);  // unknown names, keys and values: usage error
   if (a.adaptive && (a.classifier != "anbc" || a.params.integer("buffer", 0) <= 0))
-    throw std::invalid_argument("--adaptive needs --classifier anbc with a buffer (--params buffer=N)");
-  return a;
+    throw tools::UsageError("--adaptive needs --classifier anbc with a buffer (--params buffer=N)");
 }
 
 // Reads and concatenates frame files, reporting dropped rows (first messages, then counts).
@@ -197,7 +150,7 @@ std::vector<int> indicesOf(const std::vector<std::string>& names,
 
 int run(const Args& a) {
   // ---- training set
-  const std::vector<LabelledFrame> train_frames = readFrames(a.train, "train", a.max_messages);
+  const std::vector<LabelledFrame> train_frames = readFrames(a.files.train, "train", a.files.max_messages);
   PostureDatasetReport train_report;
   const PostureDataset train =
       buildPostureDataset(train_frames, a.classes, a.dataset, &train_report);
@@ -214,7 +167,7 @@ int run(const Args& a) {
 
   const std::unique_ptr<PostureClassifier> model = makePostureClassifier(a.classifier, a.params);
   if (auto* svm = dynamic_cast<SvmPostureClassifier*>(model.get()))
-    svm->setProvenance({{"train_files", joinList(a.train, " ")},
+    svm->setProvenance({{"train_files", joinList(a.files.train, " ")},
                         {"block_size", std::to_string(a.dataset.block_size)},
                         {"max_speed", formatModelNumber(a.dataset.max_speed)},
                         {"train_rows", std::to_string(train.size())}});
@@ -236,13 +189,13 @@ int run(const Args& a) {
                 m.rejected());
   }
 
-  if (a.test.empty()) {
+  if (a.files.test.empty()) {
     std::printf("no --test files: evaluation skipped\n");
     return 0;
   }
 
   // ---- test set, through the same pre-processing
-  const std::vector<LabelledFrame> test_frames = readFrames(a.test, "test", a.max_messages);
+  const std::vector<LabelledFrame> test_frames = readFrames(a.files.test, "test", a.files.max_messages);
   PostureDatasetReport test_report;
   const PostureDataset test =
       buildPostureDataset(test_frames, classifier.classNames(), a.dataset, &test_report);
@@ -298,22 +251,10 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app("train: static-posture training (thesis 4.2-4.4) from frame files to a model "
+               "file, then the test-set evaluation of 4.6", "train");
+  tools::configureApp(app);
   Args args;
-  try {
-    args = parseArgs(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "train: %s\n", e.what());
-    usage(stderr);
-    return 1;
-  }
-  try {
-    return run(args);
-  } catch (const FrameFileError& e) {
-    std::fprintf(stderr, "train: cannot read frames: %s\n", e.what());
-  } catch (const ModelFileError& e) {
-    std::fprintf(stderr, "train: %s\n", e.what());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "train: %s\n", e.what());
-  }
-  return 2;
+  addOptions(app, args);
+  return tools::runTool(app, argc, argv, [&] { checkArgs(args); }, [&] { return run(args); });
 }

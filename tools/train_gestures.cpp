@@ -31,84 +31,60 @@
 #include "sign_hand/dynamic/dhmm_classifier.h"
 #include "sign_hand/dynamic/dtw_classifier.h"
 #include "sign_hand/sim/gesture_samples.h"
+#include "tool_cli.h"
 
 using namespace sign_hand::core;
+namespace tools = sign_hand::tools;
 
 namespace {
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 struct Args {
-  std::vector<std::string> train, test;
+  tools::DataFiles files;
   std::string out;
   std::string classifier = "dtw";
   DtwOptions dtw;
   DhmmOptions dhmm;
-  std::size_t max_messages = 10;
+  bool no_rejection = false;
 };
 
-std::vector<std::string> splitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
-double number(const std::string& opt, const std::string& v) {
-  char* end = nullptr;
-  const double x = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0') throw UsageError(opt + ": not a number '" + v + "'");
-  return x;
-}
-
-int integer(const std::string& opt, const std::string& v) {
-  const double x = number(opt, v);
-  if (x != static_cast<int>(x)) throw UsageError(opt + ": not an integer '" + v + "'");
-  return static_cast<int>(x);
-}
-
-Args parseArgs(int argc, char** argv) {
-  Args a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string opt = argv[i];
-    if (opt == "--no-rejection") {
-      a.dtw.null_rejection = false;
-      a.dhmm.null_rejection = false;
-      continue;
-    }
-    if (i + 1 >= argc) throw UsageError("unknown option or missing value: " + opt);
-    const std::string v = argv[++i];
-    if (opt == "--train") a.train = splitList(v);
-    else if (opt == "--test") a.test = splitList(v);
-    else if (opt == "--out") a.out = v;
-    else if (opt == "--classifier") a.classifier = v;
-    else if (opt == "--normalise") {
-      if (v == "none") a.dtw.normalisation = SeriesNormalisation::kNone;
-      else if (v == "offset") a.dtw.normalisation = SeriesNormalisation::kOffsetFirstFrame;
-      else if (v == "znorm") a.dtw.normalisation = SeriesNormalisation::kZNormalise;
-      else throw UsageError("--normalise: expected none, offset or znorm, got '" + v + "'");
-    } else if (opt == "--templates") {
-      if (v == "medoid") a.dtw.templates = DtwTemplateSelection::kClassMedoid;
-      else if (v == "all") a.dtw.templates = DtwTemplateSelection::kAllSamples;
-      else throw UsageError("--templates: expected medoid or all, got '" + v + "'");
-    } else if (opt == "--radius") a.dtw.radius = number(opt, v);
-    else if (opt == "--smoothing") a.dtw.smoothing_factor = integer(opt, v);
-    else if (opt == "--gamma") a.dtw.rejection_gamma = number(opt, v);
-    else if (opt == "--symbols") a.dhmm.symbols = integer(opt, v);
-    else if (opt == "--states") a.dhmm.states = integer(opt, v);
-    else if (opt == "--dhmm-threshold") a.dhmm.rejection_threshold = number(opt, v);
-    else if (opt == "--seed") a.dhmm.seed = static_cast<std::uint32_t>(integer(opt, v));
-    else if (opt == "--max-messages") a.max_messages = static_cast<std::size_t>(integer(opt, v));
-    else throw UsageError("unknown option " + opt);
-  }
-  if (a.train.empty() || a.test.empty()) throw UsageError("--train and --test are required");
-  if (a.classifier != "dtw" && a.classifier != "dhmm")
-    throw UsageError("--classifier: expected dtw or dhmm, got '" + a.classifier + "'");
-  return a;
+void addOptions(CLI::App& app, Args& a) {
+  tools::addDataFiles(app, &a.files, /*test_required=*/true);
+  app.add_option("--out", a.out, "model file to write (default: none)");
+  app.add_option("--classifier", a.classifier, "dtw or dhmm")
+      ->check(CLI::IsMember({"dtw", "dhmm"}))
+      ->capture_default_str();
+  const std::string dtw = "ND-DTW (dtw_classifier.h)", dhmm = "Discrete HMM (dhmm_classifier.h)";
+  app.add_option("--normalise", a.dtw.normalisation, "series normalisation: none, offset or znorm")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, SeriesNormalisation>{
+              {"none", SeriesNormalisation::kNone},
+              {"offset", SeriesNormalisation::kOffsetFirstFrame},
+              {"znorm", SeriesNormalisation::kZNormalise}},
+          CLI::ignore_case))
+      ->group(dtw);
+  app.add_option("--templates", a.dtw.templates, "templates per class: medoid or all")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, DtwTemplateSelection>{
+              {"medoid", DtwTemplateSelection::kClassMedoid},
+              {"all", DtwTemplateSelection::kAllSamples}},
+          CLI::ignore_case))
+      ->group(dtw);
+  app.add_option("--radius", a.dtw.radius, "warping band radius, fraction of the length")
+      ->capture_default_str()
+      ->group(dtw);
+  app.add_option("--smoothing", a.dtw.smoothing_factor, "moving-average factor")
+      ->capture_default_str()
+      ->group(dtw);
+  app.add_option("--gamma", a.dtw.rejection_gamma, "null rejection: mean + gamma * sd")
+      ->capture_default_str()
+      ->group(dtw);
+  app.add_option("--symbols", a.dhmm.symbols, "k-means symbols")->capture_default_str()->group(dhmm);
+  app.add_option("--states", a.dhmm.states, "hidden states")->capture_default_str()->group(dhmm);
+  app.add_option("--dhmm-threshold", a.dhmm.rejection_threshold, "rejection threshold")
+      ->capture_default_str()
+      ->group(dhmm);
+  app.add_option("--seed", a.dhmm.seed, "k-means and training seed")->capture_default_str()->group(dhmm);
+  app.add_flag("--no-rejection", a.no_rejection, "no null rejection (either classifier)");
 }
 
 PreparedGestures load(const char* role, const std::vector<std::string>& paths,
@@ -168,8 +144,8 @@ std::string describe(const Args& a) {
 }
 
 int run(const Args& a) {
-  const PreparedGestures train = load("train", a.train, {}, a.max_messages);
-  const PreparedGestures test = load("test", a.test, train.data.class_names, a.max_messages);
+  const PreparedGestures train = load("train", a.files.train, {}, a.files.max_messages);
+  const PreparedGestures test = load("test", a.files.test, train.data.class_names, a.files.max_messages);
   if (test.data.size() == 0) throw std::invalid_argument("the test files yield no usable samples");
   std::printf("classes (%zu):", train.data.class_names.size());
   const auto counts = train.data.classCounts();
@@ -217,19 +193,13 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app("train_gestures: dynamic-gesture training and evaluation (thesis 5.2-5.6) from "
+               "gesture frame files", "train_gestures");
+  tools::configureApp(app);
   Args args;
-  try {
-    args = parseArgs(argc, argv);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "train_gestures: %s (see the header of tools/train_gestures.cpp)\n", e.what());
-    return 1;
-  }
-  try {
-    return run(args);
-  } catch (const FrameFileError& e) {
-    std::fprintf(stderr, "train_gestures: cannot read frames: %s\n", e.what());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "train_gestures: %s\n", e.what());
-  }
-  return 2;
+  addOptions(app, args);
+  auto check = [&] {
+    if (args.no_rejection) args.dtw.null_rejection = args.dhmm.null_rejection = false;
+  };
+  return tools::runTool(app, argc, argv, check, [&] { return run(args); });
 }
