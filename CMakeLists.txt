@@ -20,6 +20,13 @@ find_package(Eigen3 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
 find_package(LibSVM REQUIRED)
+# Infrastructure from Debian's libraries: figures (cairo), the frame files' CRC-32 (zlib), the
+# pose and trajectory tables (yaml-cpp), the tools' command lines (CLI11, header-only).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_package(ZLIB REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
 # The Leap SDK is optional: the LeapC frame source is compiled only where the SDK is installed
 # (the lab PC). Elsewhere the replay and simulator sources stand in. See README "Leap SDK".
 find_package(LeapC QUIET)
