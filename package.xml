@@ -23,6 +23,8 @@
   <depend>libsvm-dev</depend>
   <depend>urdfdom</depend>
   <depend>urdfdom_headers</depend>
+  <depend>yaml-cpp</depend>
+  <depend>zlib</depend>
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>roslaunch</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
