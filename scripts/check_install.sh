@@ -42,7 +42,7 @@ headers=0
 while IFS= read -r h; do
   headers=$((headers + 1))
   [ -f "$inst/include/${h#*/include/}" ] || { echo "  MISSING: header ${h#*/include/}"; fail=1; }
-done < <(cd "$SIGN_HAND_ROOT" && git ls-files '*/include/*.h')
+done < <(cd "$SIGN_HAND_ROOT" && git ls-files '*/include/*.h' ':!test/*')
 check "the $headers public headers" test "$headers" -gt 0
 check "generated message headers" test -f "$inst/include/sign_hand/HandFrame.h"
 have_libraries() { compgen -G "$inst/lib/libsign_hand_*.so" > /dev/null; }
