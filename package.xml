@@ -25,6 +25,8 @@
   <depend>libsvm-dev</depend>
   <depend>liburdfdom-dev</depend>
   <depend>liburdfdom-headers-dev</depend>
+  <depend>yaml-cpp</depend>
+  <depend>zlib</depend>
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>roslaunch</exec_depend>
   <!-- launch/view_robot.launch -->

@@ -16,7 +16,8 @@ SIGN_HAND_DEBS=(
   ros-core-dev catkin python3-rostest python3-rosbag librosbag-dev rosbash
   libstd-msgs-dev ros-message-generation ros-message-runtime python3-roslaunch
   libsvm-dev liburdfdom-dev libeigen3-dev libgtest-dev socat g++ cmake
-  libsensor-msgs-dev ros-robot-state-publisher libtf2-msgs-dev libyaml-cpp-dev
+  libsensor-msgs-dev ros-robot-state-publisher libtf2-msgs-dev
+  pkg-config libcairo2-dev fonts-dejavu-core zlib1g-dev libyaml-cpp-dev libcli11-dev
   gcc-avr avr-libc make simavr libsimavr-dev
 )
 

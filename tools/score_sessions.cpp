@@ -19,7 +19,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -32,81 +31,89 @@
 #include "sign_hand/sim/hand_model.h"
 #include "sign_hand/sim/random.h"
 #include "sign_hand/sim/session_simulator.h"
+#include "tool_cli.h"
 
 using namespace sign_hand::core;
 namespace sim = sign_hand::sim;
 using namespace sign_hand::eval;
+namespace tools = sign_hand::tools;
 
 namespace {
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
-const char* const kUsage =
-    "usage: score_sessions --model FILE --labels L,L,.. [--mode hri|rri] [--subjects A-B] "
-    "[--repeats N] [--seed S] [--urdf FILE] [--gesture-model FILE [--gestures G,G,..] [--idle N] "
-    "[--gamma G] [--confirm S] [--settle S] [--end-still S] [--end-travel M] [--hold S] [--gesture-motion S] [--palm-travel M]] [--sequence L,L,.. (one session, seed as given)] [--verbose]\n";
-
-int usage(const std::string& why) {
-  std::fprintf(stderr, "score_sessions: %s\n%s", why.c_str(), kUsage);
-  return 2;
-}
-
-}  // namespace
-
-int main(int argc, char** argv) {
+struct Args {
   std::string model_path, urdf, mode_name = "hri", subjects = "10-19", gesture_model_path;
   std::vector<std::string> labels, gestures, fixed_sequence;
   int repeats = 2, idle = 2;
   bool verbose = false;
-  double end_still = -1.0, end_travel = -1.0;
-  double gamma = -1.0, confirm = -1.0, settle = -1.0, hold = -1.0, gesture_motion = -1.0, palm_travel = -1.0;
+  // < 0: the spotter's or the arbiter's own default.
+  double gamma = -1.0, confirm = -1.0, settle = -1.0, end_still = -1.0, end_travel = -1.0;
+  double hold = -1.0, gesture_motion = -1.0, palm_travel = -1.0;
   unsigned long seed = 100;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "score_sessions: %s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "--model") model_path = value();
-    else if (a == "--labels") labels = split(value());
-    else if (a == "--mode") mode_name = value();
-    else if (a == "--subjects") subjects = value();
-    else if (a == "--repeats") repeats = std::atoi(value().c_str());
-    else if (a == "--seed") seed = std::strtoul(value().c_str(), nullptr, 10);
-    else if (a == "--urdf") urdf = value();
-    else if (a == "--gesture-model") gesture_model_path = value();
-    else if (a == "--gestures") gestures = split(value());
-    else if (a == "--idle") idle = std::atoi(value().c_str());
-    else if (a == "--gamma") gamma = std::atof(value().c_str());
-    else if (a == "--confirm") confirm = std::atof(value().c_str());
-    else if (a == "--verbose") verbose = true;
-    else if (a == "--sequence") fixed_sequence = split(value());
-    else if (a == "--settle") settle = std::atof(value().c_str());
-    else if (a == "--end-still") end_still = std::atof(value().c_str());
-    else if (a == "--end-travel") end_travel = std::atof(value().c_str());
-    else if (a == "--hold") hold = std::atof(value().c_str());
-    else if (a == "--gesture-motion") gesture_motion = std::atof(value().c_str());
-    else if (a == "--palm-travel") palm_travel = std::atof(value().c_str());
+  int first = 0, last = 0;  // from subjects
+};
 
-    else if (a == "--help" || a == "-h") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    } else return usage("unknown argument " + a);
-  }
-  if (model_path.empty() || labels.empty()) return usage("--model and --labels are required");
-  int first = 0, last = 0;
-  if (std::sscanf(subjects.c_str(), "%d-%d", &first, &last) != 2 || last < first) return usage("--subjects wants A-B");
+void addOptions(CLI::App& app, Args& a) {
+  app.add_option("--model", a.model_path, "posture model file")->required();
+  tools::addList(app, "--labels", &a.labels, "the postures the signers sign")->required();
+  app.add_option("--mode", a.mode_name, "hri or rri")->capture_default_str();
+  app.add_option("--subjects", a.subjects, "simulated signers A-B")->capture_default_str();
+  app.add_option("--repeats", a.repeats, "times each label is signed per session")->capture_default_str();
+  app.add_option("--seed", a.seed, "session seed (plus the subject index)")->capture_default_str();
+  app.add_option("--urdf", a.urdf, "hand model (default: human_hand.urdf of the package)");
+  tools::addList(app, "--sequence", &a.fixed_sequence,
+                 "one given session, seed as given (a bundled recording's)");
+  app.add_flag("--verbose", a.verbose, "every answer, slow or missed posture and gesture report");
+  const std::string g = "Gesture spotting";
+  app.add_option("--gesture-model", a.gesture_model_path, "DTW gesture model: mixed sessions")->group(g);
+  tools::addList(app, "--gestures", &a.gestures, "gestures performed (default: the model's)")->group(g);
+  app.add_option("--idle", a.idle, "pauses or meaningless movements a round")->capture_default_str()->group(g);
+  app.add_option("--gamma", a.gamma, "DTW rejection gamma (default: the model's)")->group(g);
+  app.add_option("--confirm", a.confirm, "spotter confirmation time, s (default: the spotter's)")->group(g);
+  app.add_option("--settle", a.settle, "spotter end settle time, s")->group(g);
+  app.add_option("--end-still", a.end_still, "spotter: still time that ends a gesture, s")->group(g);
+  app.add_option("--end-travel", a.end_travel, "spotter: palm travel that counts as motion, m")->group(g);
+  app.add_option("--hold", a.hold, "arbiter: still hold before a posture counts, s")->group(g);
+  app.add_option("--gesture-motion", a.gesture_motion, "arbiter: motion that marks a gesture, s")->group(g);
+  app.add_option("--palm-travel", a.palm_travel, "arbiter: palm travel of a gesture, m")->group(g);
+}
 
-  try {
+void check(Args& a) {
+  if (std::sscanf(a.subjects.c_str(), "%d-%d", &a.first, &a.last) != 2 || a.last < a.first)
+    throw tools::UsageError("--subjects wants A-B");
+}
+
+int run(Args args);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app("score_sessions: the live static chain over simulated signing sessions, scored "
+               "against the simulator's ground truth", "score_sessions");
+  tools::configureApp(app);
+  Args args;
+  addOptions(app, args);
+  return tools::runTool(app, argc, argv, [&] { check(args); }, [&] { return run(args); },
+                        {/*usage=*/2, /*failure=*/1});
+}
+
+namespace {
+
+int run(Args args) {
+  const std::string& model_path = args.model_path;
+  const std::string& urdf = args.urdf;
+  const std::string& mode_name = args.mode_name;
+  const std::string& gesture_model_path = args.gesture_model_path;
+  const std::vector<std::string>& labels = args.labels;
+  const std::vector<std::string>& fixed_sequence = args.fixed_sequence;
+  std::vector<std::string>& gestures = args.gestures;
+  int& repeats = args.repeats;
+  const int idle = args.idle, first = args.first, last = args.last;
+  const bool verbose = args.verbose;
+  const double gamma = args.gamma, confirm = args.confirm, settle = args.settle;
+  const double end_still = args.end_still, end_travel = args.end_travel, hold = args.hold;
+  const double gesture_motion = args.gesture_motion, palm_travel = args.palm_travel;
+  const unsigned long seed = args.seed;
+    try {
     const sim::HandModel hand = sim::HandModel::load(urdf.empty() ? sim::findUrdf() : urdf);
     const sim::Mode mode = sim::parseMode(mode_name);
     std::shared_ptr<const DtwClassifier> gesture_model;
@@ -369,3 +376,5 @@ int main(int argc, char** argv) {
   }
   return 0;
 }
+
+}  // namespace

@@ -3,14 +3,15 @@
 // get_status). Stop the board's motor node first: the port is opened exclusively.
 //
 //   servo_config PORT status
-//   servo_config PORT calibrate CHANNEL MIN_US MAX_US [inverted] [SLEW_US_PER_S]
+//   servo_config PORT calibrate CHANNEL MIN_US MAX_US [--inverted] [--slew US_PER_S]
 //   servo_config PORT link_timeout MS
 //
-//   e.g. servo_config /dev/ttyACM0 calibrate 2 1100 1900 inverted 1500
+//   e.g. servo_config /dev/ttyACM0 calibrate 2 1100 1900 --inverted --slew 1500
 // Options: --baud N (default 115200). Exit status 0 when the board acknowledged.
+#include <CLI/CLI.hpp>
+
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <thread>
 #include <vector>
@@ -22,26 +23,6 @@
 namespace {
 
 using namespace sign_hand::actuate;
-
-int usage() {
-  std::fprintf(stderr,
-               "usage: servo_config PORT status\n"
-               "       servo_config PORT calibrate CHANNEL MIN_US MAX_US [inverted] [SLEW_US_PER_S]\n"
-               "       servo_config PORT link_timeout MS\n"
-               "options: --baud N (default 115200)\n");
-  return 2;
-}
-
-bool number(const std::string& text, long lo, long hi, long& out, const char* what) {
-  char* end = nullptr;
-  out = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || out < lo || out > hi) {
-    std::fprintf(stderr, "servo_config: %s must be an integer in [%ld, %ld], not '%s'\n", what, lo, hi,
-                 text.c_str());
-    return false;
-  }
-  return true;
-}
 
 // Sends one frame and waits up to 0.5 s for its answer (the board may be writing EEPROM).
 bool exchange(SerialPort& port, const Frame& frame, Frame& answer) {
@@ -63,21 +44,64 @@ bool exchange(SerialPort& port, const Frame& frame, Frame& answer) {
   return false;
 }
 
+// The request the command line asks for; the ranges are the protocol's (serial_protocol.h).
+struct Request {
+  std::string port;
+  long baud = 115200;
+  long channel = 0, min_us = 0, max_us = 0, slew = 2000, link_timeout_ms = 0;
+  bool inverted = false;
+  Frame frame;
+};
+
+void addCommands(CLI::App& app, Request& r) {
+  app.add_option("PORT", r.port, "the board's serial device")->required();
+  app.add_option("--baud", r.baud, "line rate")->check(CLI::Range(1L, 4000000L))->capture_default_str();
+  app.require_subcommand(1);
+  app.add_subcommand("status", "print the board's status report");
+  CLI::App* cal = app.add_subcommand("calibrate", "store one channel's pulse range in EEPROM");
+  cal->add_option("CHANNEL", r.channel)->required()->check(CLI::Range(0L, long{kMaxChannels - 1}));
+  cal->add_option("MIN_US", r.min_us)->required()->check(CLI::Range(long{kMinPulseUs}, long{kMaxPulseUs}));
+  cal->add_option("MAX_US", r.max_us)->required()->check(CLI::Range(long{kMinPulseUs}, long{kMaxPulseUs}));
+  cal->add_flag("--inverted", r.inverted, "the channel's direction is reversed");
+  cal->add_option("--slew", r.slew, "slew limit, us per s (0: none)")
+      ->check(CLI::Range(0L, 65535L))
+      ->capture_default_str();
+  CLI::App* link = app.add_subcommand("link_timeout", "store the link-loss timeout in EEPROM");
+  link->add_option("MS", r.link_timeout_ms)->required()->check(CLI::Range(0L, 65535L));
+}
+
+// The frame for the chosen subcommand (after parsing: CLI11 has checked the ranges).
+void makeRequest(const CLI::App& app, Request& r) {
+  const std::uint8_t seq = 0x42;
+  if (app.got_subcommand("status")) {
+    r.frame = makeGetStatus(seq);
+  } else if (app.got_subcommand("calibrate")) {
+    ChannelCalibration cal;
+    cal.min_us = static_cast<std::uint16_t>(r.min_us);
+    cal.max_us = static_cast<std::uint16_t>(r.max_us);
+    cal.flags = r.inverted ? kCalInverted : 0;
+    cal.slew_us_per_s = static_cast<std::uint16_t>(r.slew);
+    if (!validCalibration(cal)) throw CLI::ValidationError("MIN_US", "must be below MAX_US");
+    r.frame = makeSetCalibration(seq, static_cast<std::uint8_t>(r.channel), cal);
+  } else {
+    r.frame = makeSetLinkTimeout(seq, static_cast<std::uint16_t>(r.link_timeout_ms));
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string> args;
-  long baud = 115200;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--baud" && i + 1 < argc) {
-      if (!number(argv[++i], 1, 4000000, baud, "--baud")) return 2;
-    } else {
-      args.push_back(a);
-    }
+  CLI::App app("servo_config: read and set a servo board's stored settings over its serial port",
+               "servo_config");
+  Request r;
+  addCommands(app, r);
+  try {
+    app.parse(argc, argv);
+    makeRequest(app, r);
+  } catch (const CLI::ParseError& e) {
+    return e.get_exit_code() == 0 ? app.exit(e) : (app.exit(e), 2);
   }
-  if (args.size() < 2) return usage();
-  TermiosSerialPort port(args[0], static_cast<int>(baud));
+  TermiosSerialPort port(r.port, static_cast<int>(r.baud));
   std::string error;
   if (!port.open(error)) {
     std::fprintf(stderr, "servo_config: %s\n", error.c_str());
@@ -85,43 +109,10 @@ int main(int argc, char** argv) {
   }
   // An Uno/Nano resets when its port opens; its bootloader listens for ~1.5 s.
   std::this_thread::sleep_for(std::chrono::milliseconds(2000));
-  const std::uint8_t seq = 0x42;
-  Frame request;
-  const std::string& cmd = args[1];
-  if (cmd == "status" && args.size() == 2) {
-    request = makeGetStatus(seq);
-  } else if (cmd == "calibrate" && (args.size() >= 5 && args.size() <= 7)) {
-    long channel, min_us, max_us, slew = 2000;
-    if (!number(args[2], 0, kMaxChannels - 1, channel, "CHANNEL") ||
-        !number(args[3], kMinPulseUs, kMaxPulseUs, min_us, "MIN_US") ||
-        !number(args[4], kMinPulseUs, kMaxPulseUs, max_us, "MAX_US"))
-      return 2;
-    ChannelCalibration cal;
-    cal.min_us = static_cast<std::uint16_t>(min_us);
-    cal.max_us = static_cast<std::uint16_t>(max_us);
-    std::size_t next = 5;
-    if (next < args.size() && args[next] == "inverted") {
-      cal.flags = kCalInverted;
-      ++next;
-    }
-    if (next < args.size() && !number(args[next++], 0, 65535, slew, "SLEW_US_PER_S")) return 2;
-    if (next != args.size()) return usage();
-    cal.slew_us_per_s = static_cast<std::uint16_t>(slew);
-    if (!validCalibration(cal)) {
-      std::fprintf(stderr, "servo_config: MIN_US must be below MAX_US\n");
-      return 2;
-    }
-    request = makeSetCalibration(seq, static_cast<std::uint8_t>(channel), cal);
-  } else if (cmd == "link_timeout" && args.size() == 3) {
-    long ms;
-    if (!number(args[2], 0, 65535, ms, "MS")) return 2;
-    request = makeSetLinkTimeout(seq, static_cast<std::uint16_t>(ms));
-  } else {
-    return usage();
-  }
+  const Frame& request = r.frame;
   Frame answer;
   if (!exchange(port, request, answer)) {
-    std::fprintf(stderr, "servo_config: no answer from %s (wrong port, baud rate, or firmware?)\n", args[0].c_str());
+    std::fprintf(stderr, "servo_config: no answer from %s (wrong port, baud rate, or firmware?)\n", r.port.c_str());
     return 1;
   }
   StatusReport s;

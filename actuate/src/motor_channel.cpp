@@ -69,8 +69,9 @@ core::ParamTable MotorNodeConfig::params() {
            positive())
       .add("robot_description_file", &robot_description_file,
            "the robot's URDF (joint limits); \"\": the robot_description parameter")
-      .allowNamespace("poses", "the pose table, config/poses.yaml")
-      .allowNamespace("trajectories", "the gesture trajectories, config/trajectories.yaml");
+      .add("poses_file", &poses_file, "the pose table (YAML); \"\": the package's config/poses.yaml")
+      .add("trajectories_file", &trajectories_file,
+           "the gesture trajectories (YAML); \"\": the package's config/trajectories.yaml");
   return t;
 }
 
