@@ -17,14 +17,7 @@ ClassifierNode::ClassifierNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   // Every option is read and checked before any model is loaded: a bad value stops the node
   // once, by name, instead of surfacing as an unusable model retried forever.
   core::ParamTable table = config_.params();
-  const ParamReadReport read = readParams(pnh, table, "classifier");
-  std::vector<std::string> errors = table.validate();
-  errors.insert(errors.begin(), read.wrong_type.begin(), read.wrong_type.end());
-  if (!errors.empty()) {
-    std::string all;
-    for (const std::string& e : errors) all += (all.empty() ? "" : "; ") + e;
-    throw std::invalid_argument("bad parameters: " + all);
-  }
+  readParamsOrThrow(pnh, table, "classifier");
   config_.deriveShared();
   model_path_ = config_.model_path;
   options_ = config_.recogniser;

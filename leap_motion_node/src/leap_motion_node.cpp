@@ -17,14 +17,7 @@ namespace sign_hand {
 LeapMotionNode::LeapMotionNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : pnh_(pnh) {
   LeapMotionNodeConfig config;
   core::ParamTable table = config.params();
-  const ParamReadReport read = readParams(pnh, table, "leap_motion");
-  std::vector<std::string> errors = read.wrong_type;
-  for (std::string& e : table.validate()) errors.push_back(std::move(e));
-  if (!errors.empty()) {
-    std::string all;
-    for (const std::string& e : errors) all += (all.empty() ? "" : "; ") + e;
-    throw std::invalid_argument("bad parameters: " + all);
-  }
+  readParamsOrThrow(pnh, table, "leap_motion");
   frame_id_ = config.frame_id;
   rate_ = config.rate;
   loop_ = config.loop;

@@ -32,14 +32,7 @@ std::string utcNow() {
 RecorderNode::RecorderNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   RecorderNodeConfig config;
   core::ParamTable table = config.params();
-  const ParamReadReport read = readParams(pnh, table, "recorder");
-  std::vector<std::string> errors = read.wrong_type;
-  for (std::string& e : table.validate()) errors.push_back(std::move(e));
-  if (!errors.empty()) {
-    std::string all;
-    for (const std::string& e : errors) all += (all.empty() ? "" : "; ") + e;
-    throw std::invalid_argument("bad parameters: " + all);
-  }
+  readParamsOrThrow(pnh, table, "recorder");
   config.deriveShared();
   mode_ = config.mode;
   const std::string& subject = config.subject;

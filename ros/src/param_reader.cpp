@@ -2,6 +2,7 @@
 
 #include <ros/console.h>
 
+#include <stdexcept>
 #include <type_traits>
 
 namespace sign_hand {
@@ -88,6 +89,16 @@ ParamReadReport readParams(const ros::NodeHandle& pnh, core::ParamTable& table,
     ROS_WARN("%s: unknown parameter %s (ignored; the known ones are in its config/*.yaml)",
              who.c_str(), m.c_str());
   return report;
+}
+
+void readParamsOrThrow(const ros::NodeHandle& pnh, core::ParamTable& table,
+                       const std::string& who) {
+  std::vector<std::string> errors = readParams(pnh, table, who).wrong_type;
+  for (std::string& e : table.validate()) errors.push_back(std::move(e));
+  if (errors.empty()) return;
+  std::string all;
+  for (const std::string& e : errors) all += (all.empty() ? "" : "; ") + e;
+  throw std::invalid_argument("bad parameters: " + all);
 }
 
 }  // namespace sign_hand
