@@ -33,10 +33,10 @@
 #include <vector>
 
 #include "sign_hand/data/frame_file.h"
+#include "sign_hand/data/gesture_samples.h"
 #include "sign_hand/dynamic/dhmm_classifier.h"
 #include "sign_hand/dynamic/dtw_classifier.h"
 #include "sign_hand/dynamic/dtw_distance.h"
-#include "sign_hand/data/gesture_samples.h"
 #include "sign_hand/sim/synthetic_gestures.h"
 #include "tool_cli.h"
 
@@ -79,7 +79,8 @@ Split makeData(int train_per_class, int queries_per_class) {
 
 // Simulated gestures from frame files, pre-processed as train_gestures does. Throws
 // std::runtime_error naming the file when it is unusable.
-core::GestureDataset loadGestures(const std::string& path, const std::vector<std::string>& classes) {
+core::GestureDataset loadGestures(const std::string& path,
+                                  const std::vector<std::string>& classes) {
   const core::FrameFileReadResult r = core::readFrameFile(path);
   if (r.frames.empty()) throw std::runtime_error(path + ": no frames");
   core::PreparedGestures p = core::prepareGestures(core::groupGestureRecordings(r.frames), classes);
@@ -110,7 +111,8 @@ double medianMicrosPerCall(int runs, int calls, F&& f) {
 
 volatile double g_sink = 0.0;  // keeps the timed predictions from being optimised away
 
-void benchDtw(const Split& data, const core::DtwOptions& options, const std::string& tag, int runs, int queries) {
+void benchDtw(const Split& data, const core::DtwOptions& options, const std::string& tag, int runs,
+              int queries) {
   core::DtwClassifier dtw(options);
   dtw.train(data.train);
   core::DtwWorkspace ws;
@@ -136,12 +138,14 @@ void benchDtw(const Split& data, const core::DtwOptions& options, const std::str
   std::printf("dtw_exhaustive_us_%d_templates%s: %.2f\n", templates, tag.c_str(), exhaustive);
   std::printf("dtw_pruned_us_%d_templates%s: %.2f\n", templates, tag.c_str(), fast);
   std::printf("dtw_speedup_%d_templates%s: %.1f\n", templates, tag.c_str(), exhaustive / fast);
-  std::printf("dtw_pruned_templates_skipped_by_bound_%d_templates%s: %.1f of %d per query\n", templates, tag.c_str(),
-              static_cast<double>(pruned) / queries, templates);
-  std::printf("dtw_pruned_templates_abandoned_%d_templates%s: %.1f of %d per query\n", templates, tag.c_str(),
-              static_cast<double>(abandoned) / queries, templates);
-  std::printf("dtw_identical_%d_templates%s: %s (%d of %d queries: same label and bit-identical distance)\n",
-              templates, tag.c_str(), identical == queries ? "yes" : "NO", identical, queries);
+  std::printf("dtw_pruned_templates_skipped_by_bound_%d_templates%s: %.1f of %d per query\n",
+              templates, tag.c_str(), static_cast<double>(pruned) / queries, templates);
+  std::printf("dtw_pruned_templates_abandoned_%d_templates%s: %.1f of %d per query\n", templates,
+              tag.c_str(), static_cast<double>(abandoned) / queries, templates);
+  std::printf(
+      "dtw_identical_%d_templates%s: %s (%d of %d queries: same label and bit-identical "
+      "distance)\n",
+      templates, tag.c_str(), identical == queries ? "yes" : "NO", identical, queries);
 }
 
 void benchDhmm(const Split& data, int runs, int queries) {
@@ -151,11 +155,13 @@ void benchDhmm(const Split& data, int runs, int queries) {
   core::DhmmWorkspace ws;
   const int n = static_cast<int>(data.queries.size());
   int correct = 0;
-  for (int i = 0; i < n; ++i) correct += hmm.predict(data.queries[i], &ws).label == i / (n / 10) ? 1 : 0;
+  for (int i = 0; i < n; ++i)
+    correct += hmm.predict(data.queries[i], &ws).label == i / (n / 10) ? 1 : 0;
   const double us = medianMicrosPerCall(runs, queries, [&](int i) {
     g_sink = g_sink + hmm.predict(data.queries[i % n], &ws).log_likelihood;
   });
-  std::printf("dhmm_us_%d_classes_%d_states_%d_symbols: %.2f\n", hmm.classCount(), options.states, options.symbols, us);
+  std::printf("dhmm_us_%d_classes_%d_states_%d_symbols: %.2f\n", hmm.classCount(), options.states,
+              options.symbols, us);
   std::printf("dhmm_synthetic_accuracy: %.3f\n", static_cast<double>(correct) / n);
 }
 
@@ -170,9 +176,14 @@ int main(int argc, char** argv) {
   CLI::App app("bench_dtw: DTW and discrete-HMM prediction time on synthetic or recorded gestures",
                "bench_dtw");
   tools::configureApp(app);
-  app.add_option("--runs", runs, "timed runs (median)")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--queries", queries, "predictions per run")->check(CLI::PositiveNumber)->capture_default_str();
-  CLI::Option* train_opt = app.add_option("--train", train, "recorded training gestures (frame file)");
+  app.add_option("--runs", runs, "timed runs (median)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--queries", queries, "predictions per run")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  CLI::Option* train_opt =
+      app.add_option("--train", train, "recorded training gestures (frame file)");
   CLI::Option* test_opt = app.add_option("--test", test, "recorded test gestures (frame file)");
   train_opt->needs(test_opt);
   test_opt->needs(train_opt);
@@ -184,13 +195,16 @@ int main(int argc, char** argv) {
 int bench(int runs, int queries, const std::string& train, const std::string& test,
           const std::string& isa) {
   if (!core::useDtwInstructionSet(isa)) {
-    std::fprintf(stderr, "bench_dtw: --isa %s: unknown or not supported by this machine\n", isa.c_str());
+    std::fprintf(stderr, "bench_dtw: --isa %s: unknown or not supported by this machine\n",
+                 isa.c_str());
     return 2;
   }
   std::printf("# dtw kernels: %s\n", core::dtwInstructionSet());
   const Split data = makeData(10, 100);
-  std::printf("# 30 frames x 21 dims, 10 classes, %zu distinct queries, median of %d runs of %d predictions\n",
-              data.queries.size(), runs, queries);
+  std::printf(
+      "# 30 frames x 21 dims, 10 classes, %zu distinct queries, median of %d runs of %d "
+      "predictions\n",
+      data.queries.size(), runs, queries);
 
   core::DtwOptions options;
   options.radius = 0.25;
@@ -214,8 +228,9 @@ int bench(int runs, int queries, const std::string& train, const std::string& te
       std::fprintf(stderr, "bench_dtw: %s\n", e.what());
       return 2;
     }
-    std::printf("# simulated gestures: %zu training samples, %zu queries (%s, %s), %d-D\n", sim.train.size(),
-                sim.queries.size(), train.c_str(), test.c_str(), sim.train.dimension);
+    std::printf("# simulated gestures: %zu training samples, %zu queries (%s, %s), %d-D\n",
+                sim.train.size(), sim.queries.size(), train.c_str(), test.c_str(),
+                sim.train.dimension);
     options.smoothing_factor = 1;
     options.templates = core::DtwTemplateSelection::kClassMedoid;
     benchDtw(sim, options, "_simulated", runs, queries);

@@ -28,8 +28,8 @@
 #include "sign_hand/classify/svm_classifier.h"
 #include "sign_hand/data/frame_file.h"
 #include "sign_hand/data/posture_dataset.h"
-#include "tool_cli.h"
 #include "sign_hand/features/posture_feature.h"
+#include "tool_cli.h"
 
 using namespace sign_hand::core;
 namespace tools = sign_hand::tools;
@@ -167,8 +167,10 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("bench_static: the static classifier's prediction time and the fast path's "
-               "agreement with libsvm", "bench_static");
+  CLI::App app(
+      "bench_static: the static classifier's prediction time and the fast path's "
+      "agreement with libsvm",
+      "bench_static");
   tools::configureApp(app);
   Args a;
   std::string model_pos, test_pos;
@@ -182,7 +184,9 @@ int main(int argc, char** argv) {
   app.add_option("--max-speed", a.dataset.max_speed, "static gate, m/s")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--reps", a.reps, "timed runs (median)")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--reps", a.reps, "timed runs (median)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   auto check = [&] {
     if (!model_pos.empty()) a.model = model_pos;
     if (!test_pos.empty()) a.test = test_pos;

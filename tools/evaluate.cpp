@@ -31,8 +31,8 @@
 #include "sign_hand/classify/model_file.h"
 #include "sign_hand/data/frame_file.h"
 #include "sign_hand/data/grt_file.h"
-#include "sign_hand/eval/evaluate_command.h"
 #include "sign_hand/eval/eval_loader.h"
+#include "sign_hand/eval/evaluate_command.h"
 #include "sign_hand/eval/experiment.h"
 #include "sign_hand/eval/parameter_search.h"
 #include "tool_cli.h"
@@ -64,11 +64,15 @@ void addOptions(CLI::App& app, EvaluateOptions& o, tools::DataFiles& files, Text
                  "[CLASSIFIER:]k=v,... e.g. C=10  knn:k=5  dtw:radius=0.5; may be repeated")
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   const std::string protocol = "Protocol";
-  app.add_option("--protocol", t.protocol, "holdout, loso or kfold (default holdout)")->group(protocol);
-  app.add_option("--folds", o.protocol.folds, "folds (loso: subject groups; 0 = one subject per fold)")
+  app.add_option("--protocol", t.protocol, "holdout, loso or kfold (default holdout)")
+      ->group(protocol);
+  app.add_option("--folds", o.protocol.folds,
+                 "folds (loso: subject groups; 0 = one subject per fold)")
       ->capture_default_str()
       ->group(protocol);
-  app.add_option("--seed", o.protocol.seed, "fold assignment seed")->capture_default_str()->group(protocol);
+  app.add_option("--seed", o.protocol.seed, "fold assignment seed")
+      ->capture_default_str()
+      ->group(protocol);
   app.add_option("--passes", o.protocol.passes, "timing passes over the test set")
       ->capture_default_str()
       ->group(protocol);
@@ -86,11 +90,14 @@ void addOptions(CLI::App& app, EvaluateOptions& o, tools::DataFiles& files, Text
   app.add_option("--validation-folds", o.validation_folds, "1/N of the training subjects validate")
       ->capture_default_str()
       ->group(calibration);
-  app.add_option("--max-far", o.max_far, "largest false-acceptance rate, percent (default: balanced)")
+  app.add_option("--max-far", o.max_far,
+                 "largest false-acceptance rate, percent (default: balanced)")
       ->group(calibration);
-  tools::addList(app, "--rejection-grid", &t.rejection_grid, "the thresholds to sweep")->group(calibration);
+  tools::addList(app, "--rejection-grid", &t.rejection_grid, "the thresholds to sweep")
+      ->group(calibration);
   const std::string output = "Output";
-  app.add_option("--name", o.name, "experiment name (file names; default from the thesis)")->group(output);
+  app.add_option("--name", o.name, "experiment name (file names; default from the thesis)")
+      ->group(output);
   app.add_option("--thesis", o.thesis, "thesis experiment: auto, none, hri_digits, ...")
       ->capture_default_str()
       ->group(output);
@@ -118,7 +125,8 @@ void check(EvaluateOptions& o, const tools::DataFiles& files, const Text& t) {
   for (const std::string& g : t.grid) o.grid.push_back(parseGridProduct(g));
   for (const std::string& x : t.rejection_grid) {
     double v = 0.0;
-    if (!parseModelNumber(x, &v)) throw tools::UsageError("--rejection-grid: '" + x + "' is not a number");
+    if (!parseModelNumber(x, &v))
+      throw tools::UsageError("--rejection-grid: '" + x + "' is not a number");
     o.rejection_grid.push_back(v);
   }
 }
@@ -126,7 +134,8 @@ void check(EvaluateOptions& o, const tools::DataFiles& files, const Text& t) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("evaluate: the thesis' classifier experiments (4.6, 5.6) on any recordings", "evaluate");
+  CLI::App app("evaluate: the thesis' classifier experiments (4.6, 5.6) on any recordings",
+               "evaluate");
   tools::configureApp(app);
   app.footer("classifier parameters (--params [CLASSIFIER:]k=v,...; default shown):\n" +
              sign_hand::core::describeClassifierKeys());
@@ -134,6 +143,7 @@ int main(int argc, char** argv) {
   tools::DataFiles files;
   Text text;
   addOptions(app, options, files, text);
-  return tools::runTool(app, argc, argv, [&] { check(options, files, text); },
-                        [&] { return runEvaluate(options, stdout); });
+  return tools::runTool(
+      app, argc, argv, [&] { check(options, files, text); },
+      [&] { return runEvaluate(options, stdout); });
 }

@@ -23,10 +23,10 @@
 
 #include "sign_hand/classify/model_file.h"
 #include "sign_hand/data/frame_file.h"
+#include "sign_hand/data/gesture_samples.h"
 #include "sign_hand/data/grt_file.h"
 #include "sign_hand/data/posture_dataset.h"
 #include "sign_hand/dynamic/gesture_dataset.h"
-#include "sign_hand/data/gesture_samples.h"
 #include "tool_cli.h"
 
 using namespace sign_hand::core;
@@ -43,12 +43,14 @@ struct Args {
 void addOptions(CLI::App& app, Args& a) {
   const std::string data = "Data set";
   CLI::Option* postures =
-      tools::addList(app, "--postures", &a.postures, "frame files through the static pipeline")->group(data);
-  CLI::Option* gestures =
-      tools::addList(app, "--gestures", &a.gestures, "gesture frame files, one time series per recording")
+      tools::addList(app, "--postures", &a.postures, "frame files through the static pipeline")
           ->group(data);
+  CLI::Option* gestures = tools::addList(app, "--gestures", &a.gestures,
+                                         "gesture frame files, one time series per recording")
+                              ->group(data);
   postures->excludes(gestures);
-  tools::addList(app, "--classes", &a.classes, "classes to export (default: every label)")->group(data);
+  tools::addList(app, "--classes", &a.classes, "classes to export (default: every label)")
+      ->group(data);
   tools::addPostureOptions(app, &a.dataset);
   app.add_option("--out", a.out, "GRT file to write (ending in .csv: GRT's CSV form)")->required();
   app.add_option("--name", a.name, "the data set's name in the file")->capture_default_str();
@@ -76,7 +78,8 @@ std::vector<LabelledFrame> readFrames(const std::vector<std::string>& paths) {
 }
 
 int run(const Args& a) {
-  const std::vector<LabelledFrame> frames = readFrames(a.postures.empty() ? a.gestures : a.postures);
+  const std::vector<LabelledFrame> frames =
+      readFrames(a.postures.empty() ? a.gestures : a.postures);
   if (!a.postures.empty()) {
     PostureDatasetReport report;
     const PostureDataset data = buildPostureDataset(frames, a.classes, a.dataset, &report);
@@ -112,9 +115,11 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("export_grt: the project's data sets as GRT data files (data/grt_file.h)", "export_grt");
+  CLI::App app("export_grt: the project's data sets as GRT data files (data/grt_file.h)",
+               "export_grt");
   tools::configureApp(app);
   Args args;
   addOptions(app, args);
-  return tools::runTool(app, argc, argv, [&] { check(args); }, [&] { return run(args); });
+  return tools::runTool(
+      app, argc, argv, [&] { check(args); }, [&] { return run(args); });
 }

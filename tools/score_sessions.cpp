@@ -6,7 +6,8 @@
 //   score_sessions --model config/models/hri_digits.model --mode hri --labels 0,1,...,9
 //                  [--subjects 10-19] [--repeats 2] [--seed 100] [--urdf FILE]
 //   score_sessions ... --gesture-model config/models/gestures.model [--gestures G,G,..]
-//                  [--idle N] [--gamma G] [--confirm S] [--settle S] [--end-still S] [--end-travel M] [--hold S]
+//                  [--idle N] [--gamma G] [--confirm S] [--settle S] [--end-still S] [--end-travel
+//                  M] [--hold S]
 //                  [--gesture-motion S] [--palm-travel M]
 // With a gesture model the sessions are mixed (postures, the dynamic gestures, N pauses or
 // meaningless movements a round) and core::GestureSpotter and core::RecognitionArbiter, as
@@ -57,23 +58,32 @@ void addOptions(CLI::App& app, Args& a) {
   tools::addList(app, "--labels", &a.labels, "the postures the signers sign")->required();
   app.add_option("--mode", a.mode_name, "hri or rri")->capture_default_str();
   app.add_option("--subjects", a.subjects, "simulated signers A-B")->capture_default_str();
-  app.add_option("--repeats", a.repeats, "times each label is signed per session")->capture_default_str();
+  app.add_option("--repeats", a.repeats, "times each label is signed per session")
+      ->capture_default_str();
   app.add_option("--seed", a.seed, "session seed (plus the subject index)")->capture_default_str();
   app.add_option("--urdf", a.urdf, "hand model (default: human_hand.urdf of the package)");
   tools::addList(app, "--sequence", &a.fixed_sequence,
                  "one given session, seed as given (a bundled recording's)");
   app.add_flag("--verbose", a.verbose, "every answer, slow or missed posture and gesture report");
   const std::string g = "Gesture spotting";
-  app.add_option("--gesture-model", a.gesture_model_path, "DTW gesture model: mixed sessions")->group(g);
-  tools::addList(app, "--gestures", &a.gestures, "gestures performed (default: the model's)")->group(g);
-  app.add_option("--idle", a.idle, "pauses or meaningless movements a round")->capture_default_str()->group(g);
+  app.add_option("--gesture-model", a.gesture_model_path, "DTW gesture model: mixed sessions")
+      ->group(g);
+  tools::addList(app, "--gestures", &a.gestures, "gestures performed (default: the model's)")
+      ->group(g);
+  app.add_option("--idle", a.idle, "pauses or meaningless movements a round")
+      ->capture_default_str()
+      ->group(g);
   app.add_option("--gamma", a.gamma, "DTW rejection gamma (default: the model's)")->group(g);
-  app.add_option("--confirm", a.confirm, "spotter confirmation time, s (default: the spotter's)")->group(g);
+  app.add_option("--confirm", a.confirm, "spotter confirmation time, s (default: the spotter's)")
+      ->group(g);
   app.add_option("--settle", a.settle, "spotter end settle time, s")->group(g);
-  app.add_option("--end-still", a.end_still, "spotter: still time that ends a gesture, s")->group(g);
-  app.add_option("--end-travel", a.end_travel, "spotter: palm travel that counts as motion, m")->group(g);
+  app.add_option("--end-still", a.end_still, "spotter: still time that ends a gesture, s")
+      ->group(g);
+  app.add_option("--end-travel", a.end_travel, "spotter: palm travel that counts as motion, m")
+      ->group(g);
   app.add_option("--hold", a.hold, "arbiter: still hold before a posture counts, s")->group(g);
-  app.add_option("--gesture-motion", a.gesture_motion, "arbiter: motion that marks a gesture, s")->group(g);
+  app.add_option("--gesture-motion", a.gesture_motion, "arbiter: motion that marks a gesture, s")
+      ->group(g);
   app.add_option("--palm-travel", a.palm_travel, "arbiter: palm travel of a gesture, m")->group(g);
 }
 
@@ -87,13 +97,16 @@ int run(Args args);
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("score_sessions: the live static chain over simulated signing sessions, scored "
-               "against the simulator's ground truth", "score_sessions");
+  CLI::App app(
+      "score_sessions: the live static chain over simulated signing sessions, scored "
+      "against the simulator's ground truth",
+      "score_sessions");
   tools::configureApp(app);
   Args args;
   addOptions(app, args);
-  return tools::runTool(app, argc, argv, [&] { check(args); }, [&] { return run(args); },
-                        {/*usage=*/2, /*failure=*/1});
+  return tools::runTool(
+      app, argc, argv, [&] { check(args); }, [&] { return run(args); },
+      {/*usage=*/2, /*failure=*/1});
 }
 
 namespace {
@@ -113,7 +126,7 @@ int run(Args args) {
   const double end_still = args.end_still, end_travel = args.end_travel, hold = args.hold;
   const double gesture_motion = args.gesture_motion, palm_travel = args.palm_travel;
   const unsigned long seed = args.seed;
-    try {
+  try {
     const sim::HandModel hand = sim::HandModel::load(urdf.empty() ? sim::findUrdf() : urdf);
     const sim::Mode mode = sim::parseMode(mode_name);
     std::shared_ptr<const DtwClassifier> gesture_model;
@@ -136,8 +149,10 @@ int run(Args args) {
     SpottingScore spot_total;
     double spot_seconds = 0.0, spot_max_us = 0.0;
     std::uint64_t spot_frames = 0;
-    int static_in_gestures = 0, superseded = 0, transitional_dropped = 0, in_gesture_dropped = 0, outside_dropped = 0, glitch_dropped = 0;
-    std::vector<double> posture_from_truth_ms, posture_from_hold_ms, posture_from_complete_ms, gesture_from_end_ms;
+    int static_in_gestures = 0, superseded = 0, transitional_dropped = 0, in_gesture_dropped = 0,
+        outside_dropped = 0, glitch_dropped = 0;
+    std::vector<double> posture_from_truth_ms, posture_from_hold_ms, posture_from_complete_ms,
+        gesture_from_end_ms;
     int sessions = 0;
     for (int subject = first; subject <= last; ++subject) {
       sim::SessionConfig config;
@@ -160,12 +175,15 @@ int run(Args args) {
       }
       for (int r = 0; r < repeats; ++r) {
         std::vector<std::string> round = items;
-        for (std::size_t k = round.size(); k > 1; --k) std::swap(round[k - 1], round[rng.uniformInt(0, static_cast<int>(k) - 1)]);
-        if (!config.sequence.empty() && config.sequence.back() == round.front()) std::swap(round.front(), round.back());
+        for (std::size_t k = round.size(); k > 1; --k)
+          std::swap(round[k - 1], round[rng.uniformInt(0, static_cast<int>(k) - 1)]);
+        if (!config.sequence.empty() && config.sequence.back() == round.front())
+          std::swap(round.front(), round.back());
         config.sequence.insert(config.sequence.end(), round.begin(), round.end());
       }
       sim::SessionSimulator simulator(hand, config);
-      StaticPostureRecogniser recogniser(loadPostureClassifier(model_path), StaticRecogniserOptions{});
+      StaticPostureRecogniser recogniser(loadPostureClassifier(model_path),
+                                         StaticRecogniserOptions{});
       std::unique_ptr<GestureSpotter> spotter;
       if (gesture_model) spotter = std::make_unique<GestureSpotter>(gesture_model, spot_options);
       RecognitionArbiter arbiter(arbiter_options);
@@ -193,8 +211,9 @@ int run(Args args) {
         if (simulator.spanStarted()) {
           if (!truth_first_stamp.empty()) truth_last_stamp.push_back(previous_stamp);
           const auto& s = simulator.span();
-          truth.push_back({s.first_frame_id, s.last_frame_id,
-                           s.kind == sim::GroundTruthSpan::Kind::kStatic ? s.label : std::string()});
+          truth.push_back(
+              {s.first_frame_id, s.last_frame_id,
+               s.kind == sim::GroundTruthSpan::Kind::kStatic ? s.label : std::string()});
           truth_first_stamp.push_back(s.first_stamp_s);
           truth_is_gesture.push_back(s.kind == sim::GroundTruthSpan::Kind::kDynamic);
           if (s.kind == sim::GroundTruthSpan::Kind::kDynamic)
@@ -207,14 +226,17 @@ int run(Args args) {
             events.push_back({posture->frame_id, posture->label, posture->rejected});
             event_stamp.push_back(f.stamp);
             event_complete.push_back(f.stamp);
-            event_hold_first.push_back(f.stamp);  // the static chain alone: no arbiter's view of the hold
+            event_hold_first.push_back(
+                f.stamp);  // the static chain alone: no arbiter's view of the hold
           }
         } else {
           arbiter.observe(f);
           if (posture) arbiter.addPosture(*posture);
           const auto t0 = std::chrono::steady_clock::now();
           std::optional<SpottedGesture> g = spotter->process(f);
-          const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+          const double us =
+              std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0)
+                  .count();
           spot_seconds += us * 1e-6;
           spot_max_us = std::max(spot_max_us, us);
           ++spot_frames;
@@ -252,20 +274,24 @@ int run(Args args) {
           posture_from_complete_ms.push_back(1e3 * (event_stamp[e] - event_complete[e]));
           answered = true;
           if (verbose && event_stamp[e] - event_hold_first[e] > 0.3)
-            std::printf("    slow: posture %s signed from %.3f s, still from %.3f s, hold complete %.3f s, out at %.3f s\n",
-                        truth[k].label.c_str(), truth_first_stamp[k], event_hold_first[e], event_complete[e], event_stamp[e]);
+            std::printf(
+                "    slow: posture %s signed from %.3f s, still from %.3f s, hold complete %.3f s, "
+                "out at %.3f s\n",
+                truth[k].label.c_str(), truth_first_stamp[k], event_hold_first[e],
+                event_complete[e], event_stamp[e]);
           break;
         }
         if (verbose && !answered)
-          std::printf("    missed: posture %s held %.3f..%.3f s\n", truth[k].label.c_str(), truth_first_stamp[k],
-                      truth_last_stamp[k]);
+          std::printf("    missed: posture %s held %.3f..%.3f s\n", truth[k].label.c_str(),
+                      truth_first_stamp[k], truth_last_stamp[k]);
       }
       for (std::size_t r = 0; r < gesture_reports.size(); ++r) {
         std::int64_t best = 0;
         double end = 0.0;
         for (std::size_t k = 0; k < truth.size(); ++k) {
-          const std::int64_t ov = std::min(gesture_reports[r].last_frame_id, truth[k].last_frame_id) -
-                                  std::max(gesture_reports[r].first_frame_id, truth[k].first_frame_id);
+          const std::int64_t ov =
+              std::min(gesture_reports[r].last_frame_id, truth[k].last_frame_id) -
+              std::max(gesture_reports[r].first_frame_id, truth[k].first_frame_id);
           if (truth_is_gesture[k] && ov > best) {
             best = ov;
             end = truth_last_stamp[k];
@@ -273,10 +299,13 @@ int run(Args args) {
         }
         if (best > 0) gesture_from_end_ms.push_back(1e3 * (gesture_report_stamps[r] - end));
         if (verbose)
-          std::printf("    gesture %s frames %ld..%ld reported at %.3f s, %.0f ms after the gesture's last frame\n",
-                      gesture_reports[r].label.c_str(), static_cast<long>(gesture_reports[r].first_frame_id),
-                      static_cast<long>(gesture_reports[r].last_frame_id), gesture_report_stamps[r],
-                      best > 0 ? 1e3 * (gesture_report_stamps[r] - end) : 0.0);
+          std::printf(
+              "    gesture %s frames %ld..%ld reported at %.3f s, %.0f ms after the gesture's last "
+              "frame\n",
+              gesture_reports[r].label.c_str(),
+              static_cast<long>(gesture_reports[r].first_frame_id),
+              static_cast<long>(gesture_reports[r].last_frame_id), gesture_report_stamps[r],
+              best > 0 ? 1e3 * (gesture_report_stamps[r] - end) : 0.0);
       }
       const SessionScore s = scoreSession(truth, events);
       if (verbose) {
@@ -284,49 +313,62 @@ int run(Args args) {
         for (std::size_t e = 0; e < events.size(); ++e) {
           std::string what = "(outside)";
           for (std::size_t k = 0; k < truth.size(); ++k) {
-            if (events[e].source_frame_id < truth[k].first_frame_id || events[e].source_frame_id > truth[k].last_frame_id)
+            if (events[e].source_frame_id < truth[k].first_frame_id ||
+                events[e].source_frame_id > truth[k].last_frame_id)
               continue;
-            what = !truth[k].label.empty() ? truth[k].label : truth_is_gesture[k] ? "(gesture" : "(transition";
+            what = !truth[k].label.empty() ? truth[k].label
+                   : truth_is_gesture[k]   ? "(gesture"
+                                           : "(transition";
             if (truth[k].label.empty()) {
               for (const auto& g : gesture_truth)
                 if (g.first_frame_id == truth[k].first_frame_id) what += " " + g.label;
               char at[64];
-              std::snprintf(at, sizeof at, " %.2f s in, %.2f s before its end)", event_stamp[e] - truth_first_stamp[k],
+              std::snprintf(at, sizeof at, " %.2f s in, %.2f s before its end)",
+                            event_stamp[e] - truth_first_stamp[k],
                             truth_last_stamp[k] - event_stamp[e]);
               what += at;
             }
           }
-          std::printf("    event frame %ld at %.3f s: %s%s  truth %s\n", static_cast<long>(events[e].source_frame_id),
-                      event_stamp[e], events[e].rejected ? "rejected" : events[e].label.c_str(), "", what.c_str());
+          std::printf("    event frame %ld at %.3f s: %s%s  truth %s\n",
+                      static_cast<long>(events[e].source_frame_id), event_stamp[e],
+                      events[e].rejected ? "rejected" : events[e].label.c_str(), "", what.c_str());
         }
       }
-      std::printf("subject %-8s postures %3d correct %3d wrong %2d rejected %2d missed %2d spurious %2d duplicates %2d  %.1f %%\n",
-                  simulator.subject().id.c_str(), s.spans, s.correct, s.wrong, s.rejected, s.missed, s.spurious,
-                  s.duplicates, s.accuracyPercent());
+      std::printf(
+          "subject %-8s postures %3d correct %3d wrong %2d rejected %2d missed %2d spurious %2d "
+          "duplicates %2d  %.1f %%\n",
+          simulator.subject().id.c_str(), s.spans, s.correct, s.wrong, s.rejected, s.missed,
+          s.spurious, s.duplicates, s.accuracyPercent());
       if (spotter) {
         // Where the spurious postures came from: inside a gesture, or elsewhere (idle, moves).
         int in_gesture = 0;
         for (const auto& e : events)
           for (const auto& t : gesture_truth)
-            if (!e.rejected && e.source_frame_id >= t.first_frame_id && e.source_frame_id <= t.last_frame_id) ++in_gesture;
+            if (!e.rejected && e.source_frame_id >= t.first_frame_id &&
+                e.source_frame_id <= t.last_frame_id)
+              ++in_gesture;
         static_in_gestures += in_gesture;
         const SpottingScore g = scoreSpotting(gesture_truth, gesture_reports);
-        std::printf("         %-8s gestures %3d correct %3d wrong %2d missed %2d false alarms %2d duplicates %2d  "
-                    "precision %.1f %% recall %.1f %%\n",
-                    "", g.spans, g.correct, g.wrong, g.missed, g.false_alarms, g.duplicates, g.precisionPercent(),
-                    g.recallPercent());
+        std::printf(
+            "         %-8s gestures %3d correct %3d wrong %2d missed %2d false alarms %2d "
+            "duplicates %2d  "
+            "precision %.1f %% recall %.1f %%\n",
+            "", g.spans, g.correct, g.wrong, g.missed, g.false_alarms, g.duplicates,
+            g.precisionPercent(), g.recallPercent());
         if (g.correct != g.spans || g.reports != g.spans) {
           std::string e, r;
           for (const auto& l : g.expected) e += " " + l;
           for (const auto& l : g.recognised) r += " " + l;
           std::printf("           expected:%s\n           reported:%s\n", e.c_str(), r.c_str());
           const GestureSpotterCounters& c = spotter->counters();
-          std::printf("           spotter: frames %lu moving %lu windows %lu still %lu dropped %lu classified %lu "
-                      "rejected %lu candidates %lu\n",
-                      (unsigned long)c.frames, (unsigned long)c.moving, (unsigned long)c.windows,
-                      (unsigned long)c.windows_still, (unsigned long)c.windows_dropped,
-                      (unsigned long)c.windows_classified, (unsigned long)c.windows_rejected,
-                      (unsigned long)c.candidates);
+          std::printf(
+              "           spotter: frames %lu moving %lu windows %lu still %lu dropped %lu "
+              "classified %lu "
+              "rejected %lu candidates %lu\n",
+              (unsigned long)c.frames, (unsigned long)c.moving, (unsigned long)c.windows,
+              (unsigned long)c.windows_still, (unsigned long)c.windows_dropped,
+              (unsigned long)c.windows_classified, (unsigned long)c.windows_rejected,
+              (unsigned long)c.candidates);
         }
         spot_total.add(g);
       }
@@ -339,36 +381,42 @@ int run(Args args) {
       total.duplicates += s.duplicates;
       ++sessions;
     }
-    std::printf("sessions: %d\npostures: %d\ncorrect: %d\nwrong: %d\nrejected: %d\nmissed: %d\nspurious: %d\nduplicates: %d\n"
-                "accuracy_percent: %.2f\n",
-                sessions, total.spans, total.correct, total.wrong, total.rejected, total.missed, total.spurious,
-                total.duplicates, total.accuracyPercent());
+    std::printf(
+        "sessions: %d\npostures: %d\ncorrect: %d\nwrong: %d\nrejected: %d\nmissed: %d\nspurious: "
+        "%d\nduplicates: %d\n"
+        "accuracy_percent: %.2f\n",
+        sessions, total.spans, total.correct, total.wrong, total.rejected, total.missed,
+        total.spurious, total.duplicates, total.accuracyPercent());
     const LatencyStats hold_lat = latencyStats(posture_from_hold_ms);
     const LatencyStats complete_lat = latencyStats(posture_from_complete_ms);
     const LatencyStats truth_lat = latencyStats(posture_from_truth_ms);
-    std::printf("spurious_per_100_postures: %.2f\n"
-                "posture_latency_from_hold_start_ms: median %.1f p99 %.1f max %.1f (n %zu)\n"
-                "posture_latency_from_hold_complete_ms: median %.1f p99 %.1f max %.1f\n"
-                "posture_latency_from_signed_span_start_ms: median %.1f p99 %.1f max %.1f\n",
-                total.spans ? 100.0 * total.spurious / total.spans : 0.0, hold_lat.median, hold_lat.p99, hold_lat.max,
-                hold_lat.count, complete_lat.median, complete_lat.p99, complete_lat.max, truth_lat.median, truth_lat.p99,
-                truth_lat.max);
+    std::printf(
+        "spurious_per_100_postures: %.2f\n"
+        "posture_latency_from_hold_start_ms: median %.1f p99 %.1f max %.1f (n %zu)\n"
+        "posture_latency_from_hold_complete_ms: median %.1f p99 %.1f max %.1f\n"
+        "posture_latency_from_signed_span_start_ms: median %.1f p99 %.1f max %.1f\n",
+        total.spans ? 100.0 * total.spurious / total.spans : 0.0, hold_lat.median, hold_lat.p99,
+        hold_lat.max, hold_lat.count, complete_lat.median, complete_lat.p99, complete_lat.max,
+        truth_lat.median, truth_lat.p99, truth_lat.max);
     if (gesture_model) {
       const LatencyStats g_lat = latencyStats(gesture_from_end_ms);
-      std::printf("postures_reported_during_gestures: %d\npostures_superseded_by_gestures: %d\n"
-                  "postures_dropped_transitional: %d\npostures_dropped_in_gesture_motion: %d\n"
-                  "postures_dropped_outside_signing_space: %d\npostures_dropped_after_one_part_movement: %d\n",
-                  static_in_gestures, superseded, transitional_dropped, in_gesture_dropped, outside_dropped,
-                  glitch_dropped);
-      std::printf("gestures: %d\ngestures_correct: %d\ngestures_wrong: %d\ngestures_missed: %d\n"
-                  "gesture_false_alarms: %d\ngesture_duplicates: %d\nspotting_precision_percent: %.2f\n"
-                  "spotting_recall_percent: %.2f\n"
-                  "gesture_latency_from_last_frame_ms: median %.1f p99 %.1f max %.1f (n %zu)\n"
-                  "spotter_us_per_frame_mean: %.2f\nspotter_us_per_frame_max: %.1f\n",
-                  spot_total.spans, spot_total.correct, spot_total.wrong, spot_total.missed, spot_total.false_alarms,
-                  spot_total.duplicates, spot_total.precisionPercent(), spot_total.recallPercent(), g_lat.median,
-                  g_lat.p99, g_lat.max, g_lat.count, spot_frames ? spot_seconds * 1e6 / spot_frames : 0.0,
-                  spot_max_us);
+      std::printf(
+          "postures_reported_during_gestures: %d\npostures_superseded_by_gestures: %d\n"
+          "postures_dropped_transitional: %d\npostures_dropped_in_gesture_motion: %d\n"
+          "postures_dropped_outside_signing_space: %d\npostures_dropped_after_one_part_movement: "
+          "%d\n",
+          static_in_gestures, superseded, transitional_dropped, in_gesture_dropped, outside_dropped,
+          glitch_dropped);
+      std::printf(
+          "gestures: %d\ngestures_correct: %d\ngestures_wrong: %d\ngestures_missed: %d\n"
+          "gesture_false_alarms: %d\ngesture_duplicates: %d\nspotting_precision_percent: %.2f\n"
+          "spotting_recall_percent: %.2f\n"
+          "gesture_latency_from_last_frame_ms: median %.1f p99 %.1f max %.1f (n %zu)\n"
+          "spotter_us_per_frame_mean: %.2f\nspotter_us_per_frame_max: %.1f\n",
+          spot_total.spans, spot_total.correct, spot_total.wrong, spot_total.missed,
+          spot_total.false_alarms, spot_total.duplicates, spot_total.precisionPercent(),
+          spot_total.recallPercent(), g_lat.median, g_lat.p99, g_lat.max, g_lat.count,
+          spot_frames ? spot_seconds * 1e6 / spot_frames : 0.0, spot_max_us);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "score_sessions: %s\n", e.what());

@@ -27,7 +27,9 @@ using namespace sign_hand::actuate;
 // Sends one frame and waits up to 0.5 s for its answer (the board may be writing EEPROM).
 bool exchange(SerialPort& port, const Frame& frame, Frame& answer) {
   const std::vector<std::uint8_t> bytes = encodeFrame(frame);
-  if (port.write(bytes.data(), bytes.size(), std::chrono::milliseconds(200)).status != IoStatus::kOk) return false;
+  if (port.write(bytes.data(), bytes.size(), std::chrono::milliseconds(200)).status !=
+      IoStatus::kOk)
+    return false;
   FrameDecoder decoder;
   const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
   std::uint8_t buf[128];
@@ -36,7 +38,8 @@ bool exchange(SerialPort& port, const Frame& frame, Frame& answer) {
     if (r.status == IoStatus::kDisconnected || r.status == IoStatus::kError) return false;
     if (r.status != IoStatus::kOk) continue;
     for (const DecodeEvent& e : decoder.feed(buf, r.bytes))
-      if (e.kind == DecodeEvent::Kind::kFrame && !e.frame.payload.empty() && e.frame.payload[0] == frame.seq) {
+      if (e.kind == DecodeEvent::Kind::kFrame && !e.frame.payload.empty() &&
+          e.frame.payload[0] == frame.seq) {
         answer = e.frame;
         return true;
       }
@@ -55,13 +58,19 @@ struct Request {
 
 void addCommands(CLI::App& app, Request& r) {
   app.add_option("PORT", r.port, "the board's serial device")->required();
-  app.add_option("--baud", r.baud, "line rate")->check(CLI::Range(1L, 4000000L))->capture_default_str();
+  app.add_option("--baud", r.baud, "line rate")
+      ->check(CLI::Range(1L, 4000000L))
+      ->capture_default_str();
   app.require_subcommand(1);
   app.add_subcommand("status", "print the board's status report");
   CLI::App* cal = app.add_subcommand("calibrate", "store one channel's pulse range in EEPROM");
   cal->add_option("CHANNEL", r.channel)->required()->check(CLI::Range(0L, long{kMaxChannels - 1}));
-  cal->add_option("MIN_US", r.min_us)->required()->check(CLI::Range(long{kMinPulseUs}, long{kMaxPulseUs}));
-  cal->add_option("MAX_US", r.max_us)->required()->check(CLI::Range(long{kMinPulseUs}, long{kMaxPulseUs}));
+  cal->add_option("MIN_US", r.min_us)
+      ->required()
+      ->check(CLI::Range(long{kMinPulseUs}, long{kMaxPulseUs}));
+  cal->add_option("MAX_US", r.max_us)
+      ->required()
+      ->check(CLI::Range(long{kMinPulseUs}, long{kMaxPulseUs}));
   cal->add_flag("--inverted", r.inverted, "the channel's direction is reversed");
   cal->add_option("--slew", r.slew, "slew limit, us per s (0: none)")
       ->check(CLI::Range(0L, 65535L))
@@ -112,7 +121,8 @@ int main(int argc, char** argv) {
   const Frame& request = r.frame;
   Frame answer;
   if (!exchange(port, request, answer)) {
-    std::fprintf(stderr, "servo_config: no answer from %s (wrong port, baud rate, or firmware?)\n", r.port.c_str());
+    std::fprintf(stderr, "servo_config: no answer from %s (wrong port, baud rate, or firmware?)\n",
+                 r.port.c_str());
     return 1;
   }
   StatusReport s;
@@ -120,10 +130,12 @@ int main(int argc, char** argv) {
   if (parseStatus(answer, s)) {
     std::printf("flags 0x%02X (torque %s%s%s), reset cause 0x%02X, link timeout %u ms\n", s.flags,
                 s.flags & kFlagEnabled ? "on" : "off", s.flags & kFlagLinkLost ? ", link lost" : "",
-                s.flags & kFlagWatchdogReset ? ", watchdog reset" : "", s.reset_cause, s.link_timeout_ms);
-    std::printf("frames %u, bad crc %u, bad length %u, garbage bytes %u, rx overruns %u\n", s.frames, s.bad_crc,
-                s.bad_length, s.garbage_bytes, s.rx_overruns);
-    for (int c = 0; c < s.channels; ++c) std::printf("channel %d pulse %.2f us\n", c, s.pulse_qus[c] / 4.0);
+                s.flags & kFlagWatchdogReset ? ", watchdog reset" : "", s.reset_cause,
+                s.link_timeout_ms);
+    std::printf("frames %u, bad crc %u, bad length %u, garbage bytes %u, rx overruns %u\n",
+                s.frames, s.bad_crc, s.bad_length, s.garbage_bytes, s.rx_overruns);
+    for (int c = 0; c < s.channels; ++c)
+      std::printf("channel %d pulse %.2f us\n", c, s.pulse_qus[c] / 4.0);
     return 0;
   }
   if (parseReply(answer, reply)) {

@@ -100,8 +100,10 @@ struct HelpShown {};
 // converted by integer() / real() with the subcommand's own default and minimum), `flags` none.
 class Args {
  public:
-  Args(int argc, char** argv, int first, const std::set<std::string>& valued, const std::set<std::string>& flags)
-      : app_("simulate " + std::string(argv[first - 1]) + " (simulate --help describes every option)",
+  Args(int argc, char** argv, int first, const std::set<std::string>& valued,
+       const std::set<std::string>& flags)
+      : app_("simulate " + std::string(argv[first - 1]) +
+                 " (simulate --help describes every option)",
              "simulate " + std::string(argv[first - 1])) {
     sign_hand::tools::configureApp(app_);
     for (const std::string& name : valued) options_[name] = app_.add_option(name, values_[name]);
@@ -129,7 +131,8 @@ class Args {
     char* end = nullptr;
     const long long n = std::strtoll(v.c_str(), &end, 10);
     if (v.empty() || *end != '\0') throw UsageError("option " + k + ": not an integer '" + v + "'");
-    if (n < min) throw UsageError("option " + k + ": must be >= " + std::to_string(min) + ", got " + v);
+    if (n < min)
+      throw UsageError("option " + k + ": must be >= " + std::to_string(min) + ", got " + v);
     return n;
   }
   double real(const std::string& k, double def) const {
@@ -164,7 +167,8 @@ sim::HandModel loadModel(const Args& a) {
 // RRI's robot A; null for HRI.
 std::shared_ptr<const sim::RobotPerformer> loadRobot(const Args& a, sim::Mode mode) {
   if (mode != sim::Mode::kRri) {
-    if (a.has("--robot-urdf") || a.has("--poses")) throw UsageError("--robot-urdf and --poses go with --mode rri");
+    if (a.has("--robot-urdf") || a.has("--poses"))
+      throw UsageError("--robot-urdf and --poses go with --mode rri");
     return nullptr;
   }
   return sim::RobotPerformer::load(
@@ -178,11 +182,11 @@ std::string requireOut(const Args& a) {
 }
 
 int runStatic(int argc, char** argv) {
-  const Args a(argc, argv, 2,
-               {"--out", "--mode", "--subjects", "--first-subject", "--frames-per-position",
-                "--recordings", "--labels", "--positions", "--seed", "--urdf", "--robot-urdf",
-                "--poses"},
-               {"--no-noise"});
+  const Args a(
+      argc, argv, 2,
+      {"--out", "--mode", "--subjects", "--first-subject", "--frames-per-position", "--recordings",
+       "--labels", "--positions", "--seed", "--urdf", "--robot-urdf", "--poses"},
+      {"--no-noise"});
   sim::StaticDatasetConfig c;
   c.mode = modeArg(a, "hri");
   c.subjects = static_cast<int>(a.integer("--subjects", 10, 1));
@@ -206,10 +210,11 @@ int runStatic(int argc, char** argv) {
   sign_hand::core::writeFrameFile(out, frames, sim::describeDataset(c));
   std::size_t invalid = 0;
   for (const auto& f : frames) invalid += f.frame.valid ? 0 : 1;
-  std::printf("%s: %zu frames (%zu invalid), %d subject(s) %s..%s, mode %s, seed %llu\n", out.c_str(),
-              frames.size(), invalid, c.subjects, sim::subjectId(c.mode, c.first_subject).c_str(),
-              sim::subjectId(c.mode, c.first_subject + c.subjects - 1).c_str(), sim::modeName(c.mode),
-              static_cast<unsigned long long>(c.seed));
+  std::printf("%s: %zu frames (%zu invalid), %d subject(s) %s..%s, mode %s, seed %llu\n",
+              out.c_str(), frames.size(), invalid, c.subjects,
+              sim::subjectId(c.mode, c.first_subject).c_str(),
+              sim::subjectId(c.mode, c.first_subject + c.subjects - 1).c_str(),
+              sim::modeName(c.mode), static_cast<unsigned long long>(c.seed));
   return 0;
 }
 
@@ -250,7 +255,8 @@ int runSession(int argc, char** argv) {
     if (sequence == "shuffled") {
       sim::Rng rng = sim::Rng::derive(c.seed, "session_order");
       for (std::size_t i = c.sequence.size(); i > 1; --i)
-        std::swap(c.sequence[i - 1], c.sequence[static_cast<std::size_t>(rng.uniformInt(0, static_cast<int>(i) - 1))]);
+        std::swap(c.sequence[i - 1],
+                  c.sequence[static_cast<std::size_t>(rng.uniformInt(0, static_cast<int>(i) - 1))]);
     }
   } else if (sequence == "random") {
     duration = a.real("--duration", -1.0);
@@ -258,21 +264,29 @@ int runSession(int argc, char** argv) {
   } else {
     c.sequence = splitList(sequence);
     for (const auto& l : c.sequence)
-      if (!sim::hasPosture(c.mode, l) && !(a.has("--mixed") && (sim::isGesture(l) || l == sim::kIdleToken)))
-        throw UsageError("option --sequence: unknown " + std::string(sim::modeName(c.mode)) + " posture '" + l + "'");
+      if (!sim::hasPosture(c.mode, l) &&
+          !(a.has("--mixed") && (sim::isGesture(l) || l == sim::kIdleToken)))
+        throw UsageError("option --sequence: unknown " + std::string(sim::modeName(c.mode)) +
+                         " posture '" + l + "'");
   }
-  if (a.has("--duration") && sequence != "random") throw UsageError("--duration only goes with --sequence random");
+  if (a.has("--duration") && sequence != "random")
+    throw UsageError("--duration only goes with --sequence random");
   const std::string compression = a.str("--compression", "lz4");
   rosbag::CompressionType ctype;
-  if (compression == "lz4") ctype = rosbag::compression::LZ4;
-  else if (compression == "bz2") ctype = rosbag::compression::BZ2;
-  else if (compression == "none") ctype = rosbag::compression::Uncompressed;
-  else throw UsageError("option --compression: expected lz4, bz2 or none, got '" + compression + "'");
+  if (compression == "lz4")
+    ctype = rosbag::compression::LZ4;
+  else if (compression == "bz2")
+    ctype = rosbag::compression::BZ2;
+  else if (compression == "none")
+    ctype = rosbag::compression::Uncompressed;
+  else
+    throw UsageError("option --compression: expected lz4, bz2 or none, got '" + compression + "'");
 
   c.robot = loadRobot(a, c.mode);
   const sim::HandModel model = loadModel(a);
   sim::SessionSimulator session(model, c);
-  const std::int64_t random_frames = duration > 0.0 ? static_cast<std::int64_t>(duration * c.tracking.fps) : -1;
+  const std::int64_t random_frames =
+      duration > 0.0 ? static_cast<std::int64_t>(duration * c.tracking.fps) : -1;
 
   rosbag::Bag bag;
   bag.open(out, rosbag::bagmode::Write);
@@ -294,7 +308,9 @@ int runSession(int argc, char** argv) {
       lf.frame = f;
       lf.subject = session.subject().id;
       // Postures, and in mixed sessions gestures; "" in transitions.
-      lf.label = session.span().kind != sim::GroundTruthSpan::Kind::kTransition ? session.span().label : "";
+      lf.label = session.span().kind != sim::GroundTruthSpan::Kind::kTransition
+                     ? session.span().label
+                     : "";
       lf.position = "free";
       lf.sample = static_cast<int>(spans - 1);
       rows.push_back(std::move(lf));
@@ -307,24 +323,30 @@ int runSession(int argc, char** argv) {
     sign_hand::core::writeFrameFile(
         a.str("--csv"), rows,
         {"sign_hand simulated session (sign_hand::sim::SessionSimulator), mode " +
-             std::string(sim::modeName(c.mode)) + ", seed " + std::to_string(c.seed) + ", subject " +
-             session.subject().id,
+             std::string(sim::modeName(c.mode)) + ", seed " + std::to_string(c.seed) +
+             ", subject " + session.subject().id,
          "sequence: " + (order.empty() ? std::string("random") : order) +
-             (c.gestures.empty() ? std::string() : std::string(" (mixed: postures, gestures, pauses, fidgeting)")),
-         "label: the held posture, empty in transitions; position: free; sample: ground-truth span index",
-         "units: m, m/s, s (from 1000000000), unit vectors; Leap device frame (datasets/README.md)"});
+             (c.gestures.empty() ? std::string()
+                                 : std::string(" (mixed: postures, gestures, pauses, fidgeting)")),
+         "label: the held posture, empty in transitions; position: free; sample: ground-truth span "
+         "index",
+         "units: m, m/s, s (from 1000000000), unit vectors; Leap device frame "
+         "(datasets/README.md)"});
   }
-  std::printf("%s: %lld frames (%lld invalid), %lld spans, %.1f s, subject %s (%s hand), mode %s, seed %llu\n",
-              out.c_str(), static_cast<long long>(frames), static_cast<long long>(invalid),
-              static_cast<long long>(spans), frames / c.tracking.fps, session.subject().id.c_str(),
-              sign_hand::core::handSideName(session.subject().side), sim::modeName(c.mode),
-              static_cast<unsigned long long>(c.seed));
+  std::printf(
+      "%s: %lld frames (%lld invalid), %lld spans, %.1f s, subject %s (%s hand), mode %s, seed "
+      "%llu\n",
+      out.c_str(), static_cast<long long>(frames), static_cast<long long>(invalid),
+      static_cast<long long>(spans), frames / c.tracking.fps, session.subject().id.c_str(),
+      sign_hand::core::handSideName(session.subject().side), sim::modeName(c.mode),
+      static_cast<unsigned long long>(c.seed));
   return 0;
 }
 
 int runGestures(int argc, char** argv) {
   const Args a(argc, argv, 2,
-               {"--out", "--subjects", "--first-subject", "--samples-per-subject", "--gestures", "--seed", "--urdf"},
+               {"--out", "--subjects", "--first-subject", "--samples-per-subject", "--gestures",
+                "--seed", "--urdf"},
                {"--no-noise"});
   sim::GestureRecordingConfig c;
   c.subjects = static_cast<int>(a.integer("--subjects", 10, 1));
@@ -344,8 +366,9 @@ int runGestures(int argc, char** argv) {
   sign_hand::core::writeFrameFile(out, frames, sim::describeGestureRecordings(c));
   std::size_t invalid = 0;
   for (const auto& f : frames) invalid += f.frame.valid ? 0 : 1;
-  std::printf("%s: %zu frames (%zu invalid), %zu samples, subject(s) %s..%s, seed %llu\n", out.c_str(),
-              frames.size(), invalid, frames.size() / static_cast<std::size_t>(c.frames_per_sample),
+  std::printf("%s: %zu frames (%zu invalid), %zu samples, subject(s) %s..%s, seed %llu\n",
+              out.c_str(), frames.size(), invalid,
+              frames.size() / static_cast<std::size_t>(c.frames_per_sample),
               sim::subjectId(sim::Mode::kHri, c.first_subject).c_str(),
               sim::subjectId(sim::Mode::kHri, c.first_subject + c.subjects - 1).c_str(),
               static_cast<unsigned long long>(c.seed));

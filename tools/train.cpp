@@ -35,13 +35,13 @@
 #include <string>
 #include <vector>
 
-#include "sign_hand/classify/anbc_classifier.h"
 #include "sign_hand/classifiers/classifier_registry.h"
-#include "sign_hand/eval/evaluation.h"
+#include "sign_hand/classify/anbc_classifier.h"
 #include "sign_hand/classify/model_file.h"
 #include "sign_hand/classify/svm_classifier.h"
 #include "sign_hand/data/frame_file.h"
 #include "sign_hand/data/posture_dataset.h"
+#include "sign_hand/eval/evaluation.h"
 #include "tool_cli.h"
 
 using namespace sign_hand::core;
@@ -56,7 +56,7 @@ struct Args {
   std::vector<std::string> classes;
   PostureDatasetOptions dataset;
   std::string classifier = "svm";
-  std::vector<std::string> params_text;                    // --params, in order
+  std::vector<std::string> params_text;                         // --params, in order
   std::vector<std::pair<std::string, std::string>> shorthands;  // --C --k --reject --seed
   ClassifierParams params;
   std::vector<std::string> subset_text;
@@ -74,8 +74,10 @@ void addOptions(CLI::App& app, Args& a) {
   tools::addDataFiles(app, &a.files);
   tools::addPostureOptions(app, &a.dataset);
   app.add_option("--out", a.out, "model file to write")->required();
-  tools::addList(app, "--classes", &a.classes, "classes to train (default: every label of the training files)");
-  app.add_option("--classifier", a.classifier, "svm, knn or anbc (thesis 4.4)")->capture_default_str();
+  tools::addList(app, "--classes", &a.classes,
+                 "classes to train (default: every label of the training files)");
+  app.add_option("--classifier", a.classifier, "svm, knn or anbc (thesis 4.4)")
+      ->capture_default_str();
   app.add_option("--params", a.params_text,
                  "classifier parameters key=value,... (svm: C kernel seed; knn: k scaling "
                  "null_rejection null_coeff; anbc: gamma null_rejection scaling buffer "
@@ -100,7 +102,8 @@ void checkArgs(Args& a) {
   for (const auto& [key, value] : a.shorthands) a.params.set(key, value);
   for (const std::string& v : a.subset_text) {
     const std::size_t eq = v.find('=');
-    if (eq == std::string::npos || eq == 0) throw tools::UsageError("--subset needs NAME=c1,c2,...");
+    if (eq == std::string::npos || eq == 0)
+      throw tools::UsageError("--subset needs NAME=c1,c2,...");
     a.subsets.emplace_back(v.substr(0, eq), tools::splitList(v.substr(eq + 1)));
   }
   makePostureClassifier(a.classifier, a.params);  // unknown names, keys and values: usage error
@@ -151,7 +154,8 @@ std::vector<int> indicesOf(const std::vector<std::string>& names,
 
 int run(const Args& a) {
   // ---- training set
-  const std::vector<LabelledFrame> train_frames = readFrames(a.files.train, "train", a.files.max_messages);
+  const std::vector<LabelledFrame> train_frames =
+      readFrames(a.files.train, "train", a.files.max_messages);
   PostureDatasetReport train_report;
   const PostureDataset train =
       buildPostureDataset(train_frames, a.classes, a.dataset, &train_report);
@@ -196,7 +200,8 @@ int run(const Args& a) {
   }
 
   // ---- test set, through the same pre-processing
-  const std::vector<LabelledFrame> test_frames = readFrames(a.files.test, "test", a.files.max_messages);
+  const std::vector<LabelledFrame> test_frames =
+      readFrames(a.files.test, "test", a.files.max_messages);
   PostureDatasetReport test_report;
   const PostureDataset test =
       buildPostureDataset(test_frames, classifier.classNames(), a.dataset, &test_report);
@@ -216,9 +221,11 @@ int run(const Args& a) {
     if (a.adaptive) {
       // One pass only: adaptation changes the model, a second pass would not be the same test.
       auto& anbc = dynamic_cast<AnbcClassifier&>(*model);
-      for (std::size_t i = 0; i < test.size(); ++i) predictions[i] = anbc.predictAndAdapt(test.row(i));
+      for (std::size_t i = 0; i < test.size(); ++i)
+        predictions[i] = anbc.predictAndAdapt(test.row(i));
     } else {
-      for (std::size_t i = 0; i < test.size(); ++i) predictions[i] = classifier.predict(test.row(i));
+      for (std::size_t i = 0; i < test.size(); ++i)
+        predictions[i] = classifier.predict(test.row(i));
     }
     ++passes;
     elapsed_us =
@@ -252,13 +259,16 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("train: static-posture training (thesis 4.2-4.4) from frame files to a model "
-               "file, then the test-set evaluation of 4.6", "train");
+  CLI::App app(
+      "train: static-posture training (thesis 4.2-4.4) from frame files to a model "
+      "file, then the test-set evaluation of 4.6",
+      "train");
   tools::configureApp(app);
   std::string keys = "classifier parameters (--params key=value,...; default shown):\n";
   for (const std::string& name : postureClassifierNames()) keys += describeClassifierKeys(name);
   app.footer(keys);
   Args args;
   addOptions(app, args);
-  return tools::runTool(app, argc, argv, [&] { checkArgs(args); }, [&] { return run(args); });
+  return tools::runTool(
+      app, argc, argv, [&] { checkArgs(args); }, [&] { return run(args); });
 }

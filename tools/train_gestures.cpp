@@ -28,11 +28,11 @@
 #include <vector>
 
 #include "sign_hand/classifiers/classifier_registry.h"
-#include "sign_hand/eval/evaluation.h"
 #include "sign_hand/data/frame_file.h"
+#include "sign_hand/data/gesture_samples.h"
 #include "sign_hand/dynamic/dhmm_classifier.h"
 #include "sign_hand/dynamic/dtw_classifier.h"
-#include "sign_hand/data/gesture_samples.h"
+#include "sign_hand/eval/evaluation.h"
 #include "tool_cli.h"
 
 using namespace sign_hand::core;
@@ -58,16 +58,16 @@ void addOptions(CLI::App& app, Args& a) {
                  joinClassifierNames(classifierNames(ClassifierKind::kGesture)))
       ->transform(CLI::Validator(
           [](std::string& name) {
-        const std::vector<std::string> gestures = classifierNames(ClassifierKind::kGesture);
-        try {
-          name = findClassifier(name).name;
-        } catch (const std::invalid_argument&) {
-          return "expected " + joinClassifierNames(gestures);
-        }
-        if (std::find(gestures.begin(), gestures.end(), name) == gestures.end())
-          return "expected " + joinClassifierNames(gestures);
-        return std::string();
-      },
+            const std::vector<std::string> gestures = classifierNames(ClassifierKind::kGesture);
+            try {
+              name = findClassifier(name).name;
+            } catch (const std::invalid_argument&) {
+              return "expected " + joinClassifierNames(gestures);
+            }
+            if (std::find(gestures.begin(), gestures.end(), name) == gestures.end())
+              return "expected " + joinClassifierNames(gestures);
+            return std::string();
+          },
           "NAME"))
       ->capture_default_str();
   const std::string dtw = "ND-DTW (dtw_classifier.h)", dhmm = "Discrete HMM (dhmm_classifier.h)";
@@ -95,12 +95,16 @@ void addOptions(CLI::App& app, Args& a) {
   app.add_option("--gamma", a.dtw.rejection_gamma, "null rejection: mean + gamma * sd")
       ->capture_default_str()
       ->group(dtw);
-  app.add_option("--symbols", a.dhmm.symbols, "k-means symbols")->capture_default_str()->group(dhmm);
+  app.add_option("--symbols", a.dhmm.symbols, "k-means symbols")
+      ->capture_default_str()
+      ->group(dhmm);
   app.add_option("--states", a.dhmm.states, "hidden states")->capture_default_str()->group(dhmm);
   app.add_option("--dhmm-threshold", a.dhmm.rejection_threshold, "rejection threshold")
       ->capture_default_str()
       ->group(dhmm);
-  app.add_option("--seed", a.dhmm.seed, "k-means and training seed")->capture_default_str()->group(dhmm);
+  app.add_option("--seed", a.dhmm.seed, "k-means and training seed")
+      ->capture_default_str()
+      ->group(dhmm);
   app.add_flag("--no-rejection", a.no_rejection, "no null rejection (either classifier)");
 }
 
@@ -109,9 +113,11 @@ PreparedGestures load(const char* role, const std::vector<std::string>& paths,
   std::vector<LabelledFrame> rows;
   for (const std::string& path : paths) {
     FrameFileReadResult r = readFrameFile(path);
-    std::printf("%s file %s: %zu rows, %zu rows dropped\n", role, path.c_str(), r.rows_read, r.rows_dropped);
+    std::printf("%s file %s: %zu rows, %zu rows dropped\n", role, path.c_str(), r.rows_read,
+                r.rows_dropped);
     for (const std::string& e : r.errors) std::printf("  dropped row: %s\n", e.c_str());
-    rows.insert(rows.end(), std::make_move_iterator(r.frames.begin()), std::make_move_iterator(r.frames.end()));
+    rows.insert(rows.end(), std::make_move_iterator(r.frames.begin()),
+                std::make_move_iterator(r.frames.end()));
   }
   PreparedGestures p = prepareGestures(groupGestureRecordings(rows), classes, {}, max_messages);
   std::printf("%s pre-processing: %zu recordings -> %zu samples, %zu dropped", role, p.recordings,
@@ -149,20 +155,25 @@ void evaluate(const Classifier& model, const GestureDataset& test, ConfusionMatr
 std::string describe(const Args& a) {
   char buf[256];
   if (a.classifier == "dtw")
-    std::snprintf(buf, sizeof buf, "ND-DTW (radius %.2f, smoothing %d, normalisation %s, templates %s, rejection %s gamma %.2f)",
-                  a.dtw.radius, a.dtw.smoothing_factor, seriesNormalisationName(a.dtw.normalisation),
+    std::snprintf(buf, sizeof buf,
+                  "ND-DTW (radius %.2f, smoothing %d, normalisation %s, templates %s, rejection %s "
+                  "gamma %.2f)",
+                  a.dtw.radius, a.dtw.smoothing_factor,
+                  seriesNormalisationName(a.dtw.normalisation),
                   dtwTemplateSelectionName(a.dtw.templates), a.dtw.null_rejection ? "on" : "off",
                   a.dtw.rejection_gamma);
   else
-    std::snprintf(buf, sizeof buf, "discrete HMM (%d symbols, %d states, %s, delta %d, rejection %s below %.2f)",
-                  a.dhmm.symbols, a.dhmm.states, a.dhmm.left_right ? "left-right" : "ergodic", a.dhmm.delta,
-                  a.dhmm.null_rejection ? "on" : "off", a.dhmm.rejection_threshold);
+    std::snprintf(buf, sizeof buf,
+                  "discrete HMM (%d symbols, %d states, %s, delta %d, rejection %s below %.2f)",
+                  a.dhmm.symbols, a.dhmm.states, a.dhmm.left_right ? "left-right" : "ergodic",
+                  a.dhmm.delta, a.dhmm.null_rejection ? "on" : "off", a.dhmm.rejection_threshold);
   return buf;
 }
 
 int run(const Args& a) {
   const PreparedGestures train = load("train", a.files.train, {}, a.files.max_messages);
-  const PreparedGestures test = load("test", a.files.test, train.data.class_names, a.files.max_messages);
+  const PreparedGestures test =
+      load("test", a.files.test, train.data.class_names, a.files.max_messages);
   if (test.data.size() == 0) throw std::invalid_argument("the test files yield no usable samples");
   std::printf("classes (%zu):", train.data.class_names.size());
   const auto counts = train.data.classCounts();
@@ -198,8 +209,9 @@ int run(const Args& a) {
   }
   const double us_per_sample = total_us / cm.total();
   std::printf("%-8s %8zu %12.1f %10.1f\n", "all", cm.total(), cm.accuracyPercent(), us_per_sample);
-  std::printf("\n== confusion matrix (cf. thesis Tables 5.3/5.4; rows original, columns predicted)\n%s",
-              cm.formatConfusion().c_str());
+  std::printf(
+      "\n== confusion matrix (cf. thesis Tables 5.3/5.4; rows original, columns predicted)\n%s",
+      cm.formatConfusion().c_str());
   std::printf("\naccuracy_percent: %.2f\n", cm.accuracyPercent());
   std::printf("predict_us_per_sample: %.1f\n", us_per_sample);
   std::printf("rejected: %zu\n", cm.rejected());
@@ -210,8 +222,10 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("train_gestures: dynamic-gesture training and evaluation (thesis 5.2-5.6) from "
-               "gesture frame files", "train_gestures");
+  CLI::App app(
+      "train_gestures: dynamic-gesture training and evaluation (thesis 5.2-5.6) from "
+      "gesture frame files",
+      "train_gestures");
   tools::configureApp(app);
   Args args;
   addOptions(app, args);

@@ -9,14 +9,22 @@ namespace actuate {
 
 int expectedPayloadSize(uint8_t type) {
   switch (static_cast<MessageType>(type)) {
-    case MessageType::kSetFingers: return 2 * kHandJointCount;
-    case MessageType::kSetWrist: return 2 * kWristJointCount;
-    case MessageType::kEnable: return 1;
-    case MessageType::kPing: return 0;
-    case MessageType::kSetCalibration: return static_cast<int>(kCalibrationPayload);
-    case MessageType::kSetLinkTimeout: return 2;
-    case MessageType::kGetStatus: return 0;
-    default: return -1;
+    case MessageType::kSetFingers:
+      return 2 * kHandJointCount;
+    case MessageType::kSetWrist:
+      return 2 * kWristJointCount;
+    case MessageType::kEnable:
+      return 1;
+    case MessageType::kPing:
+      return 0;
+    case MessageType::kSetCalibration:
+      return static_cast<int>(kCalibrationPayload);
+    case MessageType::kSetLinkTimeout:
+      return 2;
+    case MessageType::kGetStatus:
+      return 0;
+    default:
+      return -1;
   }
 }
 
@@ -83,8 +91,8 @@ void StreamDecoder::feed(uint8_t byte, FrameSink& sink) {
     const size_t total = kHeaderSize + length + kCrcSize;
     if (size_ < total) return;  // wait for the rest
     const uint16_t expected = crc16Ccitt(buf_ + 2, kHeaderSize - 2 + length);
-    const uint16_t received = static_cast<uint16_t>((buf_[kHeaderSize + length] << 8) |
-                                                    buf_[kHeaderSize + length + 1]);
+    const uint16_t received =
+        static_cast<uint16_t>((buf_[kHeaderSize + length] << 8) | buf_[kHeaderSize + length + 1]);
     if (expected != received) {
       ++stats_.bad_crc;
       sink.onBadFrame(DecodeError::kBadCrc, buf_[2], buf_[3]);
@@ -143,15 +151,18 @@ bool ServoOutput::step(const BoardSettings& settings, const uint16_t* wire) {
     const ChannelCalibration& cal = settings.channels[c];
     const uint16_t goal = pulseTicks(cal, wire[c], tpu_);
     // Ticks per 20 ms frame; at least one so a tiny slew still arrives.
-    uint32_t max_step = static_cast<uint32_t>(cal.slew_us_per_s) * tpu_ / (1000000 / kFramePeriodUs);
+    uint32_t max_step =
+        static_cast<uint32_t>(cal.slew_us_per_s) * tpu_ / (1000000 / kFramePeriodUs);
     if (cal.slew_us_per_s == 0) max_step = 0xFFFF;
     if (max_step == 0) max_step = 1;
     uint16_t& now = ticks_[c];
     // The differences are positive (uint16_t promotes to int): compare them unsigned.
     if (now < goal)
-      now = static_cast<uint16_t>(static_cast<uint32_t>(goal - now) > max_step ? now + max_step : goal);
+      now = static_cast<uint16_t>(static_cast<uint32_t>(goal - now) > max_step ? now + max_step
+                                                                               : goal);
     else if (now > goal)
-      now = static_cast<uint16_t>(static_cast<uint32_t>(now - goal) > max_step ? now - max_step : goal);
+      now = static_cast<uint16_t>(static_cast<uint32_t>(now - goal) > max_step ? now - max_step
+                                                                               : goal);
     if (now != goal) settled = false;
   }
   return settled;
@@ -263,8 +274,10 @@ FrameOutcome BoardCore::handleFrame(const FrameView& frame, uint32_t now_ms) {
   const bool known = type == setMessageType(group_) || type == MessageType::kEnable ||
                      type == MessageType::kPing || type == MessageType::kSetCalibration ||
                      type == MessageType::kSetLinkTimeout || type == MessageType::kGetStatus;
-  if (!known) out.error = NackError::kUnknownType;
-  else if (frame.length != expectedPayloadSize(frame.type)) out.error = NackError::kBadLength;
+  if (!known)
+    out.error = NackError::kUnknownType;
+  else if (frame.length != expectedPayloadSize(frame.type))
+    out.error = NackError::kBadLength;
   else {
     out.accepted = true;
     switch (type) {
@@ -330,11 +343,14 @@ FrameOutcome BoardCore::handleFrame(const FrameView& frame, uint32_t now_ms) {
         reply(static_cast<uint8_t>(MessageType::kStatus), payload, n);
         return out;
       }
-      default: break;  // ping: nothing to change
+      default:
+        break;  // ping: nothing to change
     }
   }
-  if (out.accepted) ack(frame.seq);
-  else nack(frame.seq, out.error);
+  if (out.accepted)
+    ack(frame.seq);
+  else
+    nack(frame.seq, out.error);
   return out;
 }
 

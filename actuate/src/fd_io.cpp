@@ -34,11 +34,16 @@ IoResult hangup(const char* what) {
 
 const char* ioStatusName(IoStatus status) {
   switch (status) {
-    case IoStatus::kOk: return "ok";
-    case IoStatus::kTimeout: return "timeout";
-    case IoStatus::kNotOpen: return "not open";
-    case IoStatus::kDisconnected: return "disconnected";
-    case IoStatus::kError: return "error";
+    case IoStatus::kOk:
+      return "ok";
+    case IoStatus::kTimeout:
+      return "timeout";
+    case IoStatus::kNotOpen:
+      return "not open";
+    case IoStatus::kDisconnected:
+      return "disconnected";
+    case IoStatus::kError:
+      return "error";
   }
   return "?";
 }

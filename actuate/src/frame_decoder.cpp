@@ -17,8 +17,8 @@ class EventCollector : public FrameSink {
   }
   void onBadFrame(DecodeError error, std::uint8_t seq, std::uint8_t type) override {
     DecodeEvent e;
-    e.kind = error == DecodeError::kBadCrc ? DecodeEvent::Kind::kBadCrc
-                                           : DecodeEvent::Kind::kBadLength;
+    e.kind =
+        error == DecodeError::kBadCrc ? DecodeEvent::Kind::kBadCrc : DecodeEvent::Kind::kBadLength;
     e.frame.seq = seq;
     e.frame.type = type;
     events_.push_back(std::move(e));

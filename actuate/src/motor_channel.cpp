@@ -28,8 +28,7 @@ std::string formatTargets(const std::vector<double>& targets) {
 }
 
 double steadySeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 std::string formatPlayer(const PlayerStats& p) {
@@ -55,8 +54,7 @@ core::ParamTable MotorNodeConfig::params() {
       .add("baud_rate", &baud_rate, "line rate, 8N1 (a CDC-ACM board ignores it)")
       .add("ack_timeout", &link.ack_timeout, "s to wait for an ACK before retransmitting",
            positive())
-      .add("retries", &link.retries, "retransmissions before a frame is given up",
-           nonNegative())
+      .add("retries", &link.retries, "retransmissions before a frame is given up", nonNegative())
       .add("write_timeout", &link.write_timeout, "s for one frame to leave the port", positive())
       .add("reconnect_period", &link.reconnect_period, "s before reopening a vanished port",
            positive())
@@ -65,11 +63,11 @@ core::ParamTable MotorNodeConfig::params() {
       .add("heartbeat_period", &link.heartbeat_period, "s of idle link before a ping; 0: none")
       .add("enabled_on_start", &link.enabled_on_start, "torque state at start and reconnect")
       .add("status_period", &status_period, "s between status lines; <= 0: none")
-      .add("trajectory_rate", &trajectory_rate, "Hz, samples of a gesture trajectory",
-           positive())
+      .add("trajectory_rate", &trajectory_rate, "Hz, samples of a gesture trajectory", positive())
       .add("robot_description_file", &robot_description_file,
            "the robot's URDF (joint limits); \"\": the robot_description parameter")
-      .add("poses_file", &poses_file, "the pose table (YAML); \"\": the package's config/poses.yaml")
+      .add("poses_file", &poses_file,
+           "the pose table (YAML); \"\": the package's config/poses.yaml")
       .add("trajectories_file", &trajectories_file,
            "the gesture trajectories (YAML); \"\": the package's config/trajectories.yaml");
   return t;
@@ -272,8 +270,8 @@ std::string MotorChannel::statusLine() const {
          std::to_string(c.unknown_gesture) + ", manual " + std::to_string(c.manual) +
          ", bad target count " + std::to_string(c.bad_target_count) + ", non-finite " +
          std::to_string(c.non_finite) + ", refused out of range " +
-         std::to_string(c.refused_out_of_range) + "); " +
-         formatPlayer(c.trajectories) + "; link: " + formatStats(link_.stats());
+         std::to_string(c.refused_out_of_range) + "); " + formatPlayer(c.trajectories) +
+         "; link: " + formatStats(link_.stats());
 }
 
 std::string MotorChannel::summary() const {
@@ -286,9 +284,9 @@ std::string MotorChannel::summary() const {
          ", narrowed into the joint limits " + std::to_string(c.joint_limited) +
          ", unknown label " + std::to_string(c.unknown_label) + ", bad target count " +
          std::to_string(c.bad_target_count) + ", non-finite " + std::to_string(c.non_finite) +
-         ", refused out of range " + std::to_string(c.refused_out_of_range) + "\n  gestures: " + formatPlayer(c.trajectories) +
-         ", as a pose " + std::to_string(c.gesture_as_pose) + ", unknown " +
-         std::to_string(c.unknown_gesture) +
+         ", refused out of range " + std::to_string(c.refused_out_of_range) +
+         "\n  gestures: " + formatPlayer(c.trajectories) + ", as a pose " +
+         std::to_string(c.gesture_as_pose) + ", unknown " + std::to_string(c.unknown_gesture) +
          " (samples the link replaced before sending count as superseded below)\n  link: " +
          formatStats(l);
 }

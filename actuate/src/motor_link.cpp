@@ -373,8 +373,12 @@ void MotorLink::sendTarget(const TargetCommand& command) {
     std::lock_guard<std::mutex> lock(mutex_);
     report.enabled = board_enabled_;
     switch (result) {
-      case TxResult::kAcked: suspect_ = false; break;
-      case TxResult::kTimedOut: suspect_ = true; break;
+      case TxResult::kAcked:
+        suspect_ = false;
+        break;
+      case TxResult::kTimedOut:
+        suspect_ = true;
+        break;
       case TxResult::kSuperseded:
         ++stats_.superseded;  // abandoned mid-retransmission for a newer target
         break;
@@ -385,7 +389,8 @@ void MotorLink::sendTarget(const TargetCommand& command) {
           target_dirty_ = true;
         }
         break;
-      default: break;
+      default:
+        break;
     }
   }
   if (result == TxResult::kTimedOut)

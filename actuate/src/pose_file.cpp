@@ -24,7 +24,8 @@ PoseFile readPoses(const YAML::Node& root, const std::string& source) {
     auto& table = group == JointGroup::kHand ? out.hand : out.wrist;
     if (!table.empty()) fail(source, section.first, "'" + name + "' given twice");
     if (section.second.IsNull()) continue;
-    if (!section.second.IsMap()) fail(source, section.second, "'" + name + "' must be a map of label: targets");
+    if (!section.second.IsMap())
+      fail(source, section.second, "'" + name + "' must be a map of label: targets");
     const std::size_t expected = static_cast<std::size_t>(jointCount(group));
     std::set<std::string> seen;
     for (const auto& entry : section.second) {
@@ -48,6 +49,8 @@ PoseFile parsePoseFile(const std::string& text, const std::string& source) {
   return readPoses(yaml_table::parseText(text, source), source);
 }
 
-PoseFile readPoseFile(const std::string& path) { return readPoses(yaml_table::loadFile(path), path); }
+PoseFile readPoseFile(const std::string& path) {
+  return readPoses(yaml_table::loadFile(path), path);
+}
 
 }  // namespace sign_hand::actuate

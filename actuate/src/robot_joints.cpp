@@ -62,9 +62,12 @@ RobotJoints RobotJoints::fromXml(const std::string& xml, const std::string& sour
   if (!model) throw RobotJointsError(source + ": not a valid URDF (urdfdom could not parse it)");
 
   const urdf::JointConstSharedPtr roll = model->getJoint("wrist_roll");
-  if (!roll || roll->type != urdf::Joint::REVOLUTE || roll->child_link_name != "palm" || !roll->limits)
-    throw RobotJointsError(source + ": needs a revolute joint 'wrist_roll' with a <limit> whose child is 'palm'");
-  if (roll->mimic) throw RobotJointsError(source + ": joint 'wrist_roll' must be actuated, not a <mimic>");
+  if (!roll || roll->type != urdf::Joint::REVOLUTE || roll->child_link_name != "palm" ||
+      !roll->limits)
+    throw RobotJointsError(
+        source + ": needs a revolute joint 'wrist_roll' with a <limit> whose child is 'palm'");
+  if (roll->mimic)
+    throw RobotJointsError(source + ": joint 'wrist_roll' must be actuated, not a <mimic>");
   hand.wrist_.name = roll->name;
   hand.wrist_.limit = {roll->limits->lower, roll->limits->upper};
   hand.wrist_.soft = softLimit(*roll);
@@ -79,14 +82,16 @@ RobotJoints RobotJoints::fromXml(const std::string& xml, const std::string& sour
       if (!j) throw RobotJointsError(source + ": missing joint '" + jn + "'");
       if (j->type == urdf::Joint::FIXED) continue;
       if (j->type != urdf::Joint::REVOLUTE || !j->limits)
-        throw RobotJointsError(source + ": joint '" + jn + "' must be fixed, or revolute with a <limit>");
+        throw RobotJointsError(source + ": joint '" + jn +
+                               "' must be fixed, or revolute with a <limit>");
       if (j->mimic) {
         mimics.push_back(j);
         continue;
       }
       if (!a.name.empty())
-        throw RobotJointsError(source + ": finger '" + core::fingerName(f) + "' has two actuated joints, '" +
-                               a.name + "' and '" + j->name + "' (one tendon: the others must <mimic>)");
+        throw RobotJointsError(source + ": finger '" + core::fingerName(f) +
+                               "' has two actuated joints, '" + a.name + "' and '" + j->name +
+                               "' (one tendon: the others must <mimic>)");
       a.name = j->name;
       a.dof = d;
       a.limit = {j->limits->lower, j->limits->upper};
@@ -94,11 +99,13 @@ RobotJoints RobotJoints::fromXml(const std::string& xml, const std::string& sour
       a.open_at_lower = true;
     }
     if (a.name.empty())
-      throw RobotJointsError(source + ": finger '" + core::fingerName(f) + "' has no actuated joint");
+      throw RobotJointsError(source + ": finger '" + core::fingerName(f) +
+                             "' has no actuated joint");
     for (const auto& j : mimics) {
       if (j->mimic->joint_name != a.name)
-        throw RobotJointsError(source + ": joint '" + j->name + "' mimics '" + j->mimic->joint_name +
-                               "', expected its finger's actuated joint '" + a.name + "'");
+        throw RobotJointsError(source + ": joint '" + j->name + "' mimics '" +
+                               j->mimic->joint_name + "', expected its finger's actuated joint '" +
+                               a.name + "'");
       MimicJoint m;
       m.name = j->name;
       for (int d = 0; d < kFingerJointCount; ++d)

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <stdexcept>
 
-
 namespace sign_hand::actuate {
 namespace {
 
@@ -18,27 +17,42 @@ void putU16(std::vector<std::uint8_t>& out, std::uint16_t v) {
 
 const char* messageTypeName(std::uint8_t type) {
   switch (static_cast<MessageType>(type)) {
-    case MessageType::kSetFingers: return "set_fingers";
-    case MessageType::kSetWrist: return "set_wrist";
-    case MessageType::kEnable: return "enable";
-    case MessageType::kPing: return "ping";
-    case MessageType::kSetCalibration: return "set_calibration";
-    case MessageType::kSetLinkTimeout: return "set_link_timeout";
-    case MessageType::kGetStatus: return "get_status";
-    case MessageType::kAck: return "ack";
-    case MessageType::kNack: return "nack";
-    case MessageType::kStatus: return "status";
+    case MessageType::kSetFingers:
+      return "set_fingers";
+    case MessageType::kSetWrist:
+      return "set_wrist";
+    case MessageType::kEnable:
+      return "enable";
+    case MessageType::kPing:
+      return "ping";
+    case MessageType::kSetCalibration:
+      return "set_calibration";
+    case MessageType::kSetLinkTimeout:
+      return "set_link_timeout";
+    case MessageType::kGetStatus:
+      return "get_status";
+    case MessageType::kAck:
+      return "ack";
+    case MessageType::kNack:
+      return "nack";
+    case MessageType::kStatus:
+      return "status";
   }
   return "unknown";
 }
 
 const char* nackErrorName(std::uint8_t code) {
   switch (static_cast<NackError>(code)) {
-    case NackError::kBadCrc: return "bad_crc";
-    case NackError::kBadLength: return "bad_length";
-    case NackError::kUnknownType: return "unknown_type";
-    case NackError::kDisabled: return "disabled";
-    case NackError::kBadValue: return "bad_value";
+    case NackError::kBadCrc:
+      return "bad_crc";
+    case NackError::kBadLength:
+      return "bad_length";
+    case NackError::kUnknownType:
+      return "unknown_type";
+    case NackError::kDisabled:
+      return "disabled";
+    case NackError::kBadValue:
+      return "bad_value";
   }
   return "unknown_error";
 }
@@ -115,8 +129,7 @@ bool parseStatus(const Frame& frame, StatusReport& status) {
   if (static_cast<MessageType>(frame.type) != MessageType::kStatus ||
       frame.payload.size() > kMaxPayload)
     return false;
-  return parseStatus(frame.payload.data(), static_cast<std::uint8_t>(frame.payload.size()),
-                     status);
+  return parseStatus(frame.payload.data(), static_cast<std::uint8_t>(frame.payload.size()), status);
 }
 
 bool parseTargets(const Frame& frame, std::vector<std::uint16_t>& wire_targets) {

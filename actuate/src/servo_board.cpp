@@ -74,11 +74,21 @@ void ServoBoard::onFrame(const FrameView& frame) {
   if (!outcome.accepted) {
     ++stats_.nacked;
     switch (outcome.error) {
-      case NackError::kUnknownType: ++stats_.unknown_type; break;
-      case NackError::kBadLength: ++stats_.bad_length; break;
-      case NackError::kBadValue: ++stats_.bad_value; break;
-      case NackError::kDisabled: ++stats_.disabled; break;
-      case NackError::kBadCrc: ++stats_.bad_crc; break;
+      case NackError::kUnknownType:
+        ++stats_.unknown_type;
+        break;
+      case NackError::kBadLength:
+        ++stats_.bad_length;
+        break;
+      case NackError::kBadValue:
+        ++stats_.bad_value;
+        break;
+      case NackError::kDisabled:
+        ++stats_.disabled;
+        break;
+      case NackError::kBadCrc:
+        ++stats_.bad_crc;
+        break;
     }
     return;
   }
@@ -105,9 +115,14 @@ std::string describeCommand(JointGroup group, const BoardCommand& command) {
         out += buf;
       }
       break;
-    case MessageType::kEnable: out += command.enabled ? " enable on" : " enable off"; break;
-    case MessageType::kPing: out += " ping"; break;
-    default: out += std::string(" ") + messageTypeName(static_cast<std::uint8_t>(command.type));
+    case MessageType::kEnable:
+      out += command.enabled ? " enable on" : " enable off";
+      break;
+    case MessageType::kPing:
+      out += " ping";
+      break;
+    default:
+      out += std::string(" ") + messageTypeName(static_cast<std::uint8_t>(command.type));
   }
   return out;
 }

@@ -7,7 +7,8 @@
 namespace sign_hand::actuate {
 namespace {
 
-KeyframeSpec readKeyframe(const YAML::Node& node, const std::string& source, const std::string& key) {
+KeyframeSpec readKeyframe(const YAML::Node& node, const std::string& source,
+                          const std::string& key) {
   using namespace yaml_table;
   if (!node.IsMap()) fail(source, node, key + ": expected a map {time, pose | targets}");
   KeyframeSpec spec;
@@ -26,7 +27,8 @@ KeyframeSpec readKeyframe(const YAML::Node& node, const std::string& source, con
       spec.targets = unitTargets(source, field.second, key + " targets");
       if (spec.targets.empty()) fail(source, field.second, key + " targets: empty");
     } else {
-      fail(source, field.first, key + ": unknown key '" + name + "' (expected time, pose, targets)");
+      fail(source, field.first,
+           key + ": unknown key '" + name + "' (expected time, pose, targets)");
     }
   }
   if (!has_time) fail(source, node, key + ": no time");
@@ -43,14 +45,16 @@ TrajectoryFile readTrajectories(const YAML::Node& root, const std::string& sourc
   std::set<std::string> seen;
   for (const auto& gesture : root) {
     const std::string name = keyText(source, gesture.first, "gesture name");
-    if (!seen.insert(name).second) fail(source, gesture.first, "gesture '" + name + "' given twice");
+    if (!seen.insert(name).second)
+      fail(source, gesture.first, "gesture '" + name + "' given twice");
     out.gestures.push_back(name);
     if (!gesture.second.IsMap())
       fail(source, gesture.second, "gesture '" + name + "': expected a map of hand: and/or wrist:");
     for (const auto& group : gesture.second) {
       const std::string g = keyText(source, group.first, "joint group");
       if (g != "hand" && g != "wrist")
-        fail(source, group.first, "gesture '" + name + "': unknown key '" + g + "' (expected hand or wrist)");
+        fail(source, group.first,
+             "gesture '" + name + "': unknown key '" + g + "' (expected hand or wrist)");
       const std::string key = "gesture '" + name + "' " + g;
       TrajectorySpecs& specs = g == "hand" ? out.hand : out.wrist;
       if (specs.count(name)) fail(source, group.first, key + " given twice");
@@ -58,7 +62,8 @@ TrajectoryFile readTrajectories(const YAML::Node& root, const std::string& sourc
         fail(source, group.second, key + ": expected a list of keyframes");
       std::vector<KeyframeSpec> keyframes;
       for (std::size_t k = 0; k < group.second.size(); ++k)
-        keyframes.push_back(readKeyframe(group.second[k], source, key + " keyframe " + std::to_string(k)));
+        keyframes.push_back(
+            readKeyframe(group.second[k], source, key + " keyframe " + std::to_string(k)));
       specs[name] = std::move(keyframes);
     }
   }

@@ -33,12 +33,12 @@ ClassifierNode::ClassifierNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   const bool ok = loadModel();
   const bool gesture_ok = loadGestureModel();
   if (!ok || !gesture_ok) {
-    retry_timer_ = nh.createWallTimer(ros::WallDuration(config_.model_retry_period),
-                                      [this](const ros::WallTimerEvent&) {
-                                        const bool s = recogniser_ || loadModel();
-                                        const bool g = gesture_model_path_.empty() || spotter_ || loadGestureModel();
-                                        if (s && g) retry_timer_.stop();
-                                      });
+    retry_timer_ = nh.createWallTimer(
+        ros::WallDuration(config_.model_retry_period), [this](const ros::WallTimerEvent&) {
+          const bool s = recogniser_ || loadModel();
+          const bool g = gesture_model_path_.empty() || spotter_ || loadGestureModel();
+          if (s && g) retry_timer_.stop();
+        });
   }
   // Deep queues: a burst of frames (replay at full speed) must not be dropped silently. The
   // dynamic subscription comes first, so a recording that waits for its static subscriber
@@ -51,7 +51,8 @@ ClassifierNode::ClassifierNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
                              ros::TransportHints().tcpNoDelay());
   if (!gesture_model_path_.empty())
     done_sub_ = nh.subscribe(config_.source_done_topic, 1, &ClassifierNode::onSourceDone, this);
-  status_timer_ = nh.createWallTimer(ros::WallDuration(config_.status_period), &ClassifierNode::onStatusTimer, this);
+  status_timer_ = nh.createWallTimer(ros::WallDuration(config_.status_period),
+                                     &ClassifierNode::onStatusTimer, this);
 }
 
 ClassifierNode::~ClassifierNode() {
@@ -74,9 +75,9 @@ bool ClassifierNode::loadModel() {
   const auto& c = recogniser_->classifier();
   std::string classes;
   for (const auto& n : c.classNames()) classes += (classes.empty() ? "" : " ") + n;
-  ROS_INFO("classifier: model %s (%s, feature %s/%d, %d classes: %s; reject below %.2f)", model_path_.c_str(),
-           c.type().c_str(), c.featureName().c_str(), c.featureDimension(), c.classCount(), classes.c_str(),
-           c.rejectionThreshold());
+  ROS_INFO("classifier: model %s (%s, feature %s/%d, %d classes: %s; reject below %.2f)",
+           model_path_.c_str(), c.type().c_str(), c.featureName().c_str(), c.featureDimension(),
+           c.classCount(), classes.c_str(), c.rejectionThreshold());
   return true;
 }
 
@@ -86,22 +87,26 @@ bool ClassifierNode::loadGestureModel() {
     return true;
   }
   try {
-    auto model = std::make_shared<core::DtwClassifier>(
-        core::DtwClassifier::load(gesture_model_path_, core::ModelExpectation{core::kGestureFeatureName, core::kGestureFeatureDimension, {}, 0}));
+    auto model = std::make_shared<core::DtwClassifier>(core::DtwClassifier::load(
+        gesture_model_path_,
+        core::ModelExpectation{core::kGestureFeatureName, core::kGestureFeatureDimension, {}, 0}));
     if (gesture_rejection_gamma_ >= 0.0) model->setRejectionGamma(gesture_rejection_gamma_);
     spotter_ = std::make_unique<core::GestureSpotter>(model, spot_options_);
     arbiter_ = std::make_unique<core::RecognitionArbiter>(arbiter_options_);
   } catch (const std::exception& e) {
-    ROS_ERROR("classifier: cannot use gesture model: %s (dynamic frames are dropped; retrying)", e.what());
+    ROS_ERROR("classifier: cannot use gesture model: %s (dynamic frames are dropped; retrying)",
+              e.what());
     return false;
   }
   const auto& m = spotter_->model();
   std::string classes;
   for (const auto& n : m.classNames()) classes += (classes.empty() ? "" : " ") + n;
-  ROS_INFO("classifier: gesture model %s (%s, %d templates, %d classes: %s); a posture counts after a %.2f s "
-           "hold unless the motion before it was a gesture's",
-           gesture_model_path_.c_str(), core::DtwClassifier::kType, m.templateCount(), m.classCount(), classes.c_str(),
-           arbiter_options_.hold_s);
+  ROS_INFO(
+      "classifier: gesture model %s (%s, %d templates, %d classes: %s); a posture counts after a "
+      "%.2f s "
+      "hold unless the motion before it was a gesture's",
+      gesture_model_path_.c_str(), core::DtwClassifier::kType, m.templateCount(), m.classCount(),
+      classes.c_str(), arbiter_options_.hold_s);
   return true;
 }
 
@@ -118,12 +123,15 @@ void ClassifierNode::onFrame(const sign_hand::HandFrame::ConstPtr& msg) {
   const std::uint64_t breaks_before = recogniser_->counters().discontinuities;
   std::optional<core::RecognisedPosture> posture = recogniser_->process(frame_);
   if (recogniser_->counters().defects.total() != defects_before)
-    ROS_WARN_THROTTLE(5.0, "classifier: dropping unusable frames (%s)", recogniser_->counters().defects.summary().c_str());
+    ROS_WARN_THROTTLE(5.0, "classifier: dropping unusable frames (%s)",
+                      recogniser_->counters().defects.summary().c_str());
   if (recogniser_->counters().discontinuities != breaks_before)
-    ROS_WARN_THROTTLE(1.0, "classifier: the frame stream jumped (frame %ld at %.3f s; clock step, restart or "
-                      "loop): filters reset, going on (%lu discontinuities so far)",
-                      static_cast<long>(frame_.frame_id), frame_.stamp,
-                      static_cast<unsigned long>(recogniser_->counters().discontinuities));
+    ROS_WARN_THROTTLE(
+        1.0,
+        "classifier: the frame stream jumped (frame %ld at %.3f s; clock step, restart or "
+        "loop): filters reset, going on (%lu discontinuities so far)",
+        static_cast<long>(frame_.frame_id), frame_.stamp,
+        static_cast<unsigned long>(recogniser_->counters().discontinuities));
   if (arbiter_) {
     arbiter_->observe(frame_);
     if (posture) arbiter_->addPosture(*posture);
@@ -183,8 +191,11 @@ void ClassifierNode::publishPosture(const core::RecognisedPosture& posture) {
   hand_pub_.publish(out);
   wrist_pub_.publish(out);
   if (verbose_) {
-    if (posture.rejected) ROS_INFO("classifier: held posture rejected (confidence %.2f)", posture.confidence);
-    else ROS_INFO("classifier: posture %s (confidence %.2f)", posture.label.c_str(), posture.confidence);
+    if (posture.rejected)
+      ROS_INFO("classifier: held posture rejected (confidence %.2f)", posture.confidence);
+    else
+      ROS_INFO("classifier: posture %s (confidence %.2f)", posture.label.c_str(),
+               posture.confidence);
   }
 }
 
@@ -202,42 +213,52 @@ void ClassifierNode::publishGesture(const core::SpottedGesture& g) {
   hand_pub_.publish(out);
   wrist_pub_.publish(out);
   if (verbose_)
-    ROS_INFO("classifier: gesture %s (confidence %.2f, DTW distance %.3f of threshold %.3f, %.1f s)", g.label.c_str(),
-             g.confidence, g.distance, g.threshold, g.last_stamp - g.first_stamp);
+    ROS_INFO(
+        "classifier: gesture %s (confidence %.2f, DTW distance %.3f of threshold %.3f, %.1f s)",
+        g.label.c_str(), g.confidence, g.distance, g.threshold, g.last_stamp - g.first_stamp);
 }
 
 std::string ClassifierNode::statusLine() const {
-  if (!recogniser_) return "no model, " + std::to_string(dropped_without_model_) + " frames dropped";
+  if (!recogniser_)
+    return "no model, " + std::to_string(dropped_without_model_) + " frames dropped";
   const auto& c = recogniser_->counters();
   char buf[512];
-  int n = std::snprintf(buf, sizeof buf,
-                        "frames %lu, moving %lu, classified %lu (%lu below threshold), postures %lu, rejected %lu; "
-                        "dropped: %s; stream discontinuities %lu",
-                        static_cast<unsigned long>(c.frames), static_cast<unsigned long>(c.moving),
-                        static_cast<unsigned long>(c.classified), static_cast<unsigned long>(c.rejected_answers),
-                        static_cast<unsigned long>(c.events), static_cast<unsigned long>(c.rejected_events),
-                        c.defects.summary().c_str(), static_cast<unsigned long>(c.discontinuities));
+  int n = std::snprintf(
+      buf, sizeof buf,
+      "frames %lu, moving %lu, classified %lu (%lu below threshold), postures %lu, rejected %lu; "
+      "dropped: %s; stream discontinuities %lu",
+      static_cast<unsigned long>(c.frames), static_cast<unsigned long>(c.moving),
+      static_cast<unsigned long>(c.classified), static_cast<unsigned long>(c.rejected_answers),
+      static_cast<unsigned long>(c.events), static_cast<unsigned long>(c.rejected_events),
+      c.defects.summary().c_str(), static_cast<unsigned long>(c.discontinuities));
   std::string line(buf, static_cast<std::size_t>(std::max(0, std::min<int>(n, sizeof buf - 1))));
   if (spotter_) {
     const auto& d = spotter_->counters();
     const auto& a = arbiter_->counters();
-    std::snprintf(buf, sizeof buf,
-                  "; dynamic: frames %lu, windows %lu (still %lu, dropped %lu, classified %lu, rejected %lu), "
-                  "gestures %lu; postures dropped: transitional %lu, a gesture's handshape %lu, superseded by "
-                  "gestures %lu; dropped: %s",
-                  static_cast<unsigned long>(d.frames), static_cast<unsigned long>(d.windows),
-                  static_cast<unsigned long>(d.windows_still), static_cast<unsigned long>(d.windows_dropped),
-                  static_cast<unsigned long>(d.windows_classified), static_cast<unsigned long>(d.windows_rejected),
-                  static_cast<unsigned long>(d.gestures), static_cast<unsigned long>(a.postures_transitional),
-                  static_cast<unsigned long>(a.postures_in_gesture), static_cast<unsigned long>(a.postures_superseded),
-                  d.defects.summary().c_str());
+    std::snprintf(
+        buf, sizeof buf,
+        "; dynamic: frames %lu, windows %lu (still %lu, dropped %lu, classified %lu, rejected "
+        "%lu), "
+        "gestures %lu; postures dropped: transitional %lu, a gesture's handshape %lu, superseded "
+        "by "
+        "gestures %lu; dropped: %s",
+        static_cast<unsigned long>(d.frames), static_cast<unsigned long>(d.windows),
+        static_cast<unsigned long>(d.windows_still), static_cast<unsigned long>(d.windows_dropped),
+        static_cast<unsigned long>(d.windows_classified),
+        static_cast<unsigned long>(d.windows_rejected), static_cast<unsigned long>(d.gestures),
+        static_cast<unsigned long>(a.postures_transitional),
+        static_cast<unsigned long>(a.postures_in_gesture),
+        static_cast<unsigned long>(a.postures_superseded), d.defects.summary().c_str());
     line += buf;
   } else if (dynamic_dropped_without_model_) {
-    line += "; dynamic frames dropped without a gesture model: " + std::to_string(dynamic_dropped_without_model_);
+    line += "; dynamic frames dropped without a gesture model: " +
+            std::to_string(dynamic_dropped_without_model_);
   }
   return line;
 }
 
-void ClassifierNode::onStatusTimer(const ros::WallTimerEvent&) { ROS_INFO("classifier: %s", statusLine().c_str()); }
+void ClassifierNode::onStatusTimer(const ros::WallTimerEvent&) {
+  ROS_INFO("classifier: %s", statusLine().c_str());
+}
 
 }  // namespace sign_hand

@@ -1,9 +1,11 @@
 // classifier_node: the recognition stage of thesis Fig. 3.6.
 //   /hand_data_static  -> StaticPostureRecogniser (SVM)  -> postures
-//   /hand_data_dynamic -> GestureSpotter (ND-DTW)         -> gestures   (when ~gesture_model_path is set)
+//   /hand_data_dynamic -> GestureSpotter (ND-DTW)         -> gestures   (when ~gesture_model_path
+//   is set)
 // Both paths feed RecognitionArbiter, which lets a posture out once the hand has held still for
-// a short hold, unless the motion before it shows a gesture, and the results go out as sign_hand/Prediction on /position_hand and /position_wrist
-// (kind STATIC or DYNAMIC). Parameters: config/classifier.yaml.
+// a short hold, unless the motion before it shows a gesture, and the results go out as
+// sign_hand/Prediction on /position_hand and /position_wrist (kind STATIC or DYNAMIC). Parameters:
+// config/classifier.yaml.
 #pragma once
 
 #include <memory>
@@ -15,8 +17,8 @@
 
 #include "sign_hand/HandFrame.h"
 #include "sign_hand/pipeline/gesture_spotter.h"
-#include "sign_hand/pipeline/static_posture_recogniser.h"
 #include "sign_hand/pipeline/recognition_arbiter.h"
+#include "sign_hand/pipeline/static_posture_recogniser.h"
 #include "sign_hand/ros/classifier_params.h"
 
 namespace sign_hand {

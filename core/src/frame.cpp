@@ -9,9 +9,12 @@ const char* fingerName(int finger) {
 
 const char* handSideName(HandSide side) {
   switch (side) {
-    case HandSide::kLeft: return "left";
-    case HandSide::kRight: return "right";
-    default: return "unknown";
+    case HandSide::kLeft:
+      return "left";
+    case HandSide::kRight:
+      return "right";
+    default:
+      return "unknown";
   }
 }
 

@@ -74,7 +74,7 @@ Fold subjectSplit(const std::vector<std::string>& subjects,
 }
 
 core::PostureDataset subsetPostureDataset(const core::PostureDataset& data,
-                                    const std::vector<std::size_t>& indices) {
+                                          const std::vector<std::size_t>& indices) {
   core::PostureDataset out;
   out.feature_name = data.feature_name;
   out.feature_units = data.feature_units;
@@ -94,7 +94,7 @@ core::PostureDataset subsetPostureDataset(const core::PostureDataset& data,
 }
 
 core::GestureDataset subsetGestureDataset(const core::GestureDataset& data,
-                                    const std::vector<std::size_t>& indices) {
+                                          const std::vector<std::size_t>& indices) {
   core::GestureDataset out;
   out.feature_name = data.feature_name;
   out.dimension = data.dimension;

@@ -38,8 +38,7 @@ EvalData EvalData::subset(const std::vector<std::size_t>& indices) const {
   return e;
 }
 
-EvalData EvalData::selectClasses(const std::vector<std::string>& names,
-                                 bool allow_missing) const {
+EvalData EvalData::selectClasses(const std::vector<std::string>& names, bool allow_missing) const {
   const std::vector<std::string>& all = classNames();
   std::vector<int> remap(all.size(), -1);
   for (std::size_t n = 0; n < names.size(); ++n) {
@@ -63,8 +62,7 @@ EvalData EvalData::selectClasses(const std::vector<std::string>& names,
 void EvalData::append(const EvalData& other) {
   if (other.dynamic != dynamic || other.classNames() != classNames() ||
       other.featureName() != featureName())
-    throw std::invalid_argument(
-        "cannot pool data sets of different kinds, classes or features");
+    throw std::invalid_argument("cannot pool data sets of different kinds, classes or features");
   if (dynamic) {
     for (std::size_t i = 0; i < other.size(); ++i)
       gestures.add(other.gestures.samples[i], other.gestures.labels[i]);

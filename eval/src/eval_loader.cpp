@@ -6,8 +6,8 @@
 #include <stdexcept>
 
 #include "sign_hand/data/frame_file.h"
-#include "sign_hand/data/grt_file.h"
 #include "sign_hand/data/gesture_samples.h"
+#include "sign_hand/data/grt_file.h"
 
 namespace sign_hand::eval {
 namespace {
@@ -39,7 +39,8 @@ void pool(EvalData* into, const EvalData& add, bool* first) {
 
 EvalData readGrt(const std::string& path, bool dynamic, bool csv, std::vector<std::string>* log) {
   if (dynamic) {
-    const core::GrtTimeSeriesData g = csv ? core::readGrtTimeSeriesCsv(path) : core::readGrtTimeSeriesFile(path);
+    const core::GrtTimeSeriesData g =
+        csv ? core::readGrtTimeSeriesCsv(path) : core::readGrtTimeSeriesFile(path);
     core::GestureDataset d = core::toGestureDataset(g);
     log->push_back(path + ": GRT time series, " + std::to_string(d.size()) + " samples of " +
                    std::to_string(d.dimension) + " dimensions, " +
@@ -50,8 +51,8 @@ EvalData readGrt(const std::string& path, bool dynamic, bool csv, std::vector<st
   const core::GrtClassificationData g =
       csv ? core::readGrtClassificationCsv(path) : core::readGrtClassificationFile(path);
   core::PostureDataset d = core::toPostureDataset(g);
-  log->push_back(path + ": GRT classification data, " + std::to_string(d.size()) +
-                 " samples of " + std::to_string(d.dimension) + " dimensions, " +
+  log->push_back(path + ": GRT classification data, " + std::to_string(d.size()) + " samples of " +
+                 std::to_string(d.dimension) + " dimensions, " +
                  std::to_string(d.class_names.size()) + " classes");
   return EvalData::fromPostures(std::move(d));
 }
@@ -62,11 +63,12 @@ EvalData readFrames(const std::string& path, const EvalLoadOptions& o,
   ro.max_errors = o.max_messages;
   core::FrameFileReadResult r = core::readFrameFile(path, ro);
   log->push_back(path + ": " + std::to_string(r.rows_read) + " rows, " +
-                 std::to_string(r.frames.size()) + " frames, " +
-                 std::to_string(r.rows_dropped) + " rows dropped");
+                 std::to_string(r.frames.size()) + " frames, " + std::to_string(r.rows_dropped) +
+                 " rows dropped");
   for (const std::string& e : r.errors) log->push_back("  dropped: " + e);
   if (o.dynamic) {
-    core::PreparedGestures p = core::prepareGestures(core::groupGestureRecordings(r.frames), {}, {}, o.max_messages);
+    core::PreparedGestures p =
+        core::prepareGestures(core::groupGestureRecordings(r.frames), {}, {}, o.max_messages);
     std::string line = "  gesture pre-processing: " + std::to_string(p.recordings) +
                        " recordings -> " + std::to_string(p.data.size()) + " samples, " +
                        std::to_string(p.droppedTotal()) + " dropped";

@@ -40,7 +40,7 @@ class PostureModel : public EvalModel {
     classifier_ = name;
     params_ = params;
     factory_params_ = params;
-    factory_params_.values.erase("kernel");  // "linear" is the factory's only kernel
+    factory_params_.values.erase("kernel");              // "linear" is the factory's only kernel
     core::makePostureClassifier(name, factory_params_);  // validates the keys now
   }
   void train(const EvalData& data) override {
@@ -55,12 +55,18 @@ class PostureModel : public EvalModel {
   std::vector<std::string> classNames() const override { return model_->classNames(); }
   RejectionKnob rejectionKnob() const override {
     if (classifier_ == "svm")
-      return {"reject", "SVM probability threshold", true,
+      return {"reject",
+              "SVM probability threshold",
+              true,
               {0.0, 0.3, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 0.99}};
     if (classifier_ == "knn")
-      return {"null_coeff", "k-NN null-rejection coefficient (mu + g sigma)", false,
+      return {"null_coeff",
+              "k-NN null-rejection coefficient (mu + g sigma)",
+              false,
               {0.0, 1.0, 2.0, 3.0, 5.0, 10.0, 20.0, 30.0, 50.0, 100.0}};
-    return {"gamma", "ANBC null-rejection coefficient (mu - g sigma)", false,
+    return {"gamma",
+            "ANBC null-rejection coefficient (mu - g sigma)",
+            false,
             {0.0, 1.0, 2.0, 3.0, 5.0, 10.0, 20.0, 50.0}};
   }
   void setRejection(double value) override {
@@ -142,8 +148,8 @@ class RbfSvmModel : public EvalModel {
   EvalOutcome predict(const EvalData& data, std::size_t i) override {
     scaling_.apply(data.postures.row(i), scaled_.data());
     core::toLibsvmNodes(scaled_.data(), dim_, query_.data());
-    const int label = static_cast<int>(svm_predict_probability(model_, query_.data(),
-                                                               probability_.data()));
+    const int label =
+        static_cast<int>(svm_predict_probability(model_, query_.data(), probability_.data()));
     // libsvm orders probabilities by its model's label order.
     double confidence = 0.0;
     for (int k = 0; k < model_->nr_class; ++k)
@@ -152,7 +158,9 @@ class RbfSvmModel : public EvalModel {
   }
   std::vector<std::string> classNames() const override { return names_; }
   RejectionKnob rejectionKnob() const override {
-    return {"reject", "SVM probability threshold", true,
+    return {"reject",
+            "SVM probability threshold",
+            true,
             {0.0, 0.3, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 0.99}};
   }
   void setRejection(double value) override {
@@ -210,7 +218,9 @@ class DtwModel : public EvalModel {
   }
   std::vector<std::string> classNames() const override { return model_.classNames(); }
   RejectionKnob rejectionKnob() const override {
-    return {"gamma", "DTW null-rejection coefficient (mu + g sigma)", false,
+    return {"gamma",
+            "DTW null-rejection coefficient (mu + g sigma)",
+            false,
             {0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 10.0}};
   }
   void setRejection(double value) override {
@@ -219,10 +229,11 @@ class DtwModel : public EvalModel {
   }
   std::string describe() const override {
     const core::DtwOptions& o = model_.options();
-    return "dtw (radius=" + fmt("%g", o.radius) + ",smoothing=" +
-           std::to_string(o.smoothing_factor) + ",normalise=" +
-           core::seriesNormalisationName(o.normalisation) + ",templates=" +
-           core::dtwTemplateSelectionName(o.templates) + ",gamma=" + fmt("%g", o.rejection_gamma) +
+    return "dtw (radius=" + fmt("%g", o.radius) +
+           ",smoothing=" + std::to_string(o.smoothing_factor) +
+           ",normalise=" + core::seriesNormalisationName(o.normalisation) +
+           ",templates=" + core::dtwTemplateSelectionName(o.templates) +
+           ",gamma=" + fmt("%g", o.rejection_gamma) +
            ",null_rejection=" + (o.null_rejection ? "1" : "0") + ")";
   }
 
@@ -248,8 +259,8 @@ class DhmmModel : public EvalModel {
   }
   std::vector<std::string> classNames() const override { return model_.classNames(); }
   RejectionKnob rejectionKnob() const override {
-    return {"threshold", "HMM posterior threshold", true,
-            {0.0, 0.2, 0.4, 0.6, 0.8, 0.9, 0.95, 0.99}};
+    return {
+        "threshold", "HMM posterior threshold", true, {0.0, 0.2, 0.4, 0.6, 0.8, 0.9, 0.95, 0.99}};
   }
   void setRejection(double value) override {
     params_.set("threshold", value);
@@ -258,10 +269,10 @@ class DhmmModel : public EvalModel {
   std::string describe() const override {
     const core::DhmmOptions& o = model_.options();
     return "hmm (states=" + std::to_string(o.states) + ",symbols=" + std::to_string(o.symbols) +
-           ",delta=" + std::to_string(o.delta) + ",downsample=" +
-           std::to_string(o.downsample_factor) + ",threshold=" +
-           fmt("%g", o.rejection_threshold) + ",null_rejection=" +
-           (o.null_rejection ? "1" : "0") + ")";
+           ",delta=" + std::to_string(o.delta) +
+           ",downsample=" + std::to_string(o.downsample_factor) +
+           ",threshold=" + fmt("%g", o.rejection_threshold) +
+           ",null_rejection=" + (o.null_rejection ? "1" : "0") + ")";
   }
 
  private:
@@ -281,14 +292,14 @@ bool isDynamicClassifier(const std::string& name) {
   return false;
 }
 
-std::unique_ptr<EvalModel> makeEvalModel(const std::string& name, const core::ClassifierParams& params) {
+std::unique_ptr<EvalModel> makeEvalModel(const std::string& name,
+                                         const core::ClassifierParams& params) {
   const core::ClassifierSpec& spec = core::findClassifier(name);  // throws for an unknown name
   const std::string& classifier = spec.name;
   if (classifier == "svm") {
     const std::string kernel = spec.word(params, "kernel");
     if (kernel == "rbf") return std::make_unique<RbfSvmModel>(params);
-    if (params.has("gamma"))
-      throw std::invalid_argument("svm: gamma applies to kernel=rbf only");
+    if (params.has("gamma")) throw std::invalid_argument("svm: gamma applies to kernel=rbf only");
     return std::make_unique<PostureModel>(classifier, params);
   }
   if (classifier == "dtw") return std::make_unique<DtwModel>(params);

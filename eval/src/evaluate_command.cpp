@@ -25,7 +25,8 @@ std::string fmt(const char* f, double v) {
 }
 
 bool isInteger(const std::string& s) {
-  return !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
+  return !s.empty() &&
+         std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
 }
 
 std::string join(const std::vector<std::string>& v, const char* sep = " ") {
@@ -74,8 +75,8 @@ std::vector<std::string> unknownClasses(const EvaluateOptions& o, const EvalData
   return unknown;
 }
 
-std::unique_ptr<EvalModel> trainModel(const std::string& classifier, const core::ClassifierParams& p,
-                                      const EvalData& data) {
+std::unique_ptr<EvalModel> trainModel(const std::string& classifier,
+                                      const core::ClassifierParams& p, const EvalData& data) {
   std::unique_ptr<EvalModel> m = makeEvalModel(classifier, p);
   m->train(data);
   return m;
@@ -121,8 +122,9 @@ int runEvaluate(const EvaluateOptions& o, FILE* out) {
   const bool dynamic = isDynamicClassifier(o.classifiers.front());
   for (const std::string& c : o.classifiers) {
     if (isDynamicClassifier(c) != dynamic)
-      throw std::invalid_argument("cannot mix static (svm, knn, anbc) and dynamic (dtw, hmm) "
-                                  "classifiers in one run");
+      throw std::invalid_argument(
+          "cannot mix static (svm, knn, anbc) and dynamic (dtw, hmm) "
+          "classifiers in one run");
     makeEvalModel(c, paramsFor(o, c));  // validates the names and parameters up front
   }
   if (o.set != "digits" && o.set != "letters" && o.set != "all")
@@ -151,29 +153,34 @@ int runEvaluate(const EvaluateOptions& o, FILE* out) {
   if (o.calibrate) unknown = unknownClasses(o, train_all.data, &known);
   const EvalData train = train_all.data.selectClasses(known);
   const EvalData test = test_all.data.selectClasses(known, true);
-  std::string experiment = o.thesis == "auto" ? inferThesisExperiment(train, o.set, o.classes)
+  std::string experiment = o.thesis == "auto"   ? inferThesisExperiment(train, o.set, o.classes)
                            : o.thesis == "none" ? std::string()
                                                 : o.thesis;
-  if (!experiment.empty() && thesisResults().end() ==
-                                 std::find_if(thesisResults().begin(), thesisResults().end(),
-                                              [&](const ThesisResult& t) {
-                                                return t.experiment == experiment;
-                                              }))
+  if (!experiment.empty() &&
+      thesisResults().end() ==
+          std::find_if(thesisResults().begin(), thesisResults().end(),
+                       [&](const ThesisResult& t) { return t.experiment == experiment; }))
     throw std::invalid_argument("--thesis: no thesis experiment '" + experiment +
                                 "' (known: hri_digits, hri_letters, rri_digits, rri_letters, "
                                 "gestures, none)");
   if (o.calibrate) experiment.clear();  // fewer classes than any thesis table
-  const std::string name = !o.name.empty() ? o.name : !experiment.empty() ? experiment : "evaluation";
+  const std::string name = !o.name.empty()       ? o.name
+                           : !experiment.empty() ? experiment
+                                                 : "evaluation";
 
   std::fprintf(out, "classes (%zu): %s\n", known.size(), join(known).c_str());
-  if (!unknown.empty()) std::fprintf(out, "unknown classes (calibration): %s\n", join(unknown).c_str());
-  std::fprintf(out, "feature: %s; training samples %zu from %zu subjects; test samples %zu from %zu subjects\n",
-               train.featureName().c_str(), train.size(), distinctSubjects(train.subjects).size(),
-               test.size(), test.size() ? distinctSubjects(test.subjects).size() : 0);
+  if (!unknown.empty())
+    std::fprintf(out, "unknown classes (calibration): %s\n", join(unknown).c_str());
+  std::fprintf(
+      out,
+      "feature: %s; training samples %zu from %zu subjects; test samples %zu from %zu subjects\n",
+      train.featureName().c_str(), train.size(), distinctSubjects(train.subjects).size(),
+      test.size(), test.size() ? distinctSubjects(test.subjects).size() : 0);
   std::string protocol_text = protocolName(o.protocol.protocol);
   if (o.protocol.protocol == Protocol::kLeaveSubjectsOut)
-    protocol_text += " (" + (o.protocol.folds > 0 ? std::to_string(o.protocol.folds) + " subject groups"
-                                                  : std::string("one subject per fold")) +
+    protocol_text += " (" +
+                     (o.protocol.folds > 0 ? std::to_string(o.protocol.folds) + " subject groups"
+                                           : std::string("one subject per fold")) +
                      ", training and test files pooled)";
   else if (o.protocol.protocol == Protocol::kKFold)
     protocol_text += " (stratified " + std::to_string(o.protocol.folds) +
@@ -190,17 +197,18 @@ int runEvaluate(const EvaluateOptions& o, FILE* out) {
     // Parameters for one set of training data: fixed, or searched on it.
     auto choose = [&](const EvalData& fold_train, int fold) {
       if (!o.search) return base;
-      const SearchResult s = searchParameters(classifier, base, grid, fold_train,
-                                              o.search_folds, o.protocol.seed, 1);
+      const SearchResult s =
+          searchParameters(classifier, base, grid, fold_train, o.search_folds, o.protocol.seed, 1);
       const std::string table = formatSearchTable(s);
       std::fprintf(out, "parameter search (fold %d, %s training samples):\n%s", fold + 1,
                    std::to_string(fold_train.size()).c_str(), table.c_str());
       std::fprintf(out, "chosen: %s\n", s.bestParams().str().c_str());
-      run.blocks.emplace_back("Parameter search for " + classTitle(classifier) +
-                                  (o.protocol.protocol == Protocol::kHoldout
-                                       ? std::string(" on the training set")
-                                       : " in fold " + std::to_string(fold + 1)) + ":",
-                              table);
+      run.blocks.emplace_back(
+          "Parameter search for " + classTitle(classifier) +
+              (o.protocol.protocol == Protocol::kHoldout ? std::string(" on the training set")
+                                                         : " in fold " + std::to_string(fold + 1)) +
+              ":",
+          table);
       run.chosen += (run.chosen.empty() ? "" : "; ") + s.bestParams().str();
       return s.bestParams();
     };
@@ -210,9 +218,10 @@ int runEvaluate(const EvaluateOptions& o, FILE* out) {
       core::ClassifierParams p = choose(train, 0);
       if (classifier == "knn") p.set("null_rejection", "1");
       const bool by_subject = distinctSubjects(train.subjects).size() >= 2;
-      const Fold split = by_subject
-                             ? leaveSubjectsOutFolds(train.subjects, o.validation_folds).front()
-                             : stratifiedKFolds(train.labels(), o.validation_folds, o.protocol.seed).front();
+      const Fold split =
+          by_subject
+              ? leaveSubjectsOutFolds(train.subjects, o.validation_folds).front()
+              : stratifiedKFolds(train.labels(), o.validation_folds, o.protocol.seed).front();
       const EvalData fit = train.subset(split.train), validation = train.subset(split.test);
       const EvalData unknown_all = train_all.data.selectClasses(unknown);
       std::vector<std::string> val_subjects = distinctSubjects(validation.subjects);
@@ -226,18 +235,21 @@ int runEvaluate(const EvaluateOptions& o, FILE* out) {
       const CalibrationResult cal =
           calibrateRejection(*m, validation, unknown_val, o.rejection_grid, o.max_far);
       const std::string table = formatCalibrationTable(cal);
-      std::fprintf(out, "rejection calibration (trained on %zu samples of %zu subjects, validated on %s):\n%s",
-                   fit.size(), distinctSubjects(fit.subjects).size(),
-                   (by_subject ? join(val_subjects, ",") : std::string("a sample fold")).c_str(),
-                   table.c_str());
+      std::fprintf(
+          out,
+          "rejection calibration (trained on %zu samples of %zu subjects, validated on %s):\n%s",
+          fit.size(), distinctSubjects(fit.subjects).size(),
+          (by_subject ? join(val_subjects, ",") : std::string("a sample fold")).c_str(),
+          table.c_str());
       p.set(cal.knob.key, cal.chosenValue());
-      std::fprintf(out, "chosen operating point: %s = %g\n", cal.knob.key.c_str(), cal.chosenValue());
-      run.blocks.emplace_back("Rejection calibration for " + classTitle(classifier) +
-                                  " (known: " + join(known, ",") + "; unknown: " +
-                                  join(unknown, ",") + "), validation subjects " +
-                                  join(val_subjects, ",") + ":",
+      std::fprintf(out, "chosen operating point: %s = %g\n", cal.knob.key.c_str(),
+                   cal.chosenValue());
+      run.blocks.emplace_back("Rejection calibration for " + classTitle(classifier) + " (known: " +
+                                  join(known, ",") + "; unknown: " + join(unknown, ",") +
+                                  "), validation subjects " + join(val_subjects, ",") + ":",
                               table);
-      run.chosen += (run.chosen.empty() ? "" : "; ") + cal.knob.key + "=" + fmt("%g", cal.chosenValue());
+      run.chosen +=
+          (run.chosen.empty() ? "" : "; ") + cal.knob.key + "=" + fmt("%g", cal.chosenValue());
       // The final model: every training sample, the chosen threshold; tested on the test
       // set's known and unknown classes.
       std::unique_ptr<EvalModel> final_model = trainModel(classifier, p, train);
@@ -258,20 +270,22 @@ int runEvaluate(const EvaluateOptions& o, FILE* out) {
       const ModelMaker make = [&](const EvalData& fold_train, int fold) {
         return trainModel(classifier, choose(fold_train, fold), fold_train);
       };
-      run.result = runProtocol(make, train, test, o.protocol,
-                               [&](int fold, int folds, const TestResult& r) {
-                                 if (folds > 1)
-                                   std::fprintf(out, "fold %d/%d: %.2f %% of %zu\n", fold + 1,
-                                                folds, r.matrix.accuracyPercent(),
-                                                r.matrix.total());
-                               });
+      run.result =
+          runProtocol(make, train, test, o.protocol, [&](int fold, int folds, const TestResult& r) {
+            if (folds > 1)
+              std::fprintf(out, "fold %d/%d: %.2f %% of %zu\n", fold + 1, folds,
+                           r.matrix.accuracyPercent(), r.matrix.total());
+          });
     }
     if (!run.chosen.empty()) run.result.description += " [chosen: " + run.chosen + "]";
     const TestResult& r = run.result;
     std::fprintf(out, "model: %s\n", r.description.c_str());
-    std::fprintf(out, "\n== accuracy (%%) and prediction time per class (cf. thesis Tables 4.5/4.9/4.13/4.15/5.2)\n%s",
+    std::fprintf(out,
+                 "\n== accuracy (%%) and prediction time per class (cf. thesis Tables "
+                 "4.5/4.9/4.13/4.15/5.2)\n%s",
                  formatAccuracyTimeTable({r}).c_str());
-    if (const ThesisResult* t = experiment.empty() ? nullptr : findThesisResult(experiment, classifier)) {
+    if (const ThesisResult* t =
+            experiment.empty() ? nullptr : findThesisResult(experiment, classifier)) {
       std::fprintf(out, "thesis %s %s: average %.2f %%, %.1f us per sample\n", t->table.c_str(),
                    classTitle(classifier).c_str(), t->average_percent, t->averageUsPerSample());
       std::fprintf(out, "  per class (accuracy %%):");
@@ -279,7 +293,9 @@ int runEvaluate(const EvaluateOptions& o, FILE* out) {
         std::fprintf(out, " %s=%g", c.label.c_str(), c.accuracy_percent);
       std::fprintf(out, "\n");
     }
-    std::fprintf(out, "\n== confusion matrix, rows original class, columns predicted (cf. thesis Tables 4.6-4.12/5.3-5.4)\n%s",
+    std::fprintf(out,
+                 "\n== confusion matrix, rows original class, columns predicted (cf. thesis Tables "
+                 "4.6-4.12/5.3-5.4)\n%s",
                  r.matrix.formatConfusion().c_str());
     runs.push_back(std::move(run));
   }
@@ -291,12 +307,14 @@ int runEvaluate(const EvaluateOptions& o, FILE* out) {
     std::vector<ScatterPoint> points;
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const TestResult& r = runs[i].result;
-      const std::string path = (fs::path(o.figures) / (name + "_" + r.classifier + "_confusion.png")).string();
+      const std::string path =
+          (fs::path(o.figures) / (name + "_" + r.classifier + "_confusion.png")).string();
       plotConfusionHeatMap(r.matrix, name + ": " + classTitle(r.classifier)).writePng(path);
       figures.push_back(path);
       points.push_back({classTitle(r.classifier), std::max(r.usPerSample(), 1e-3),
                         r.matrix.accuracyPercent(), false, static_cast<int>(i)});
-      if (const ThesisResult* t = experiment.empty() ? nullptr : findThesisResult(experiment, r.classifier))
+      if (const ThesisResult* t =
+              experiment.empty() ? nullptr : findThesisResult(experiment, r.classifier))
         points.push_back({classTitle(r.classifier) + " (thesis)", t->averageUsPerSample(),
                           t->average_percent, true, static_cast<int>(i)});
     }
@@ -313,14 +331,14 @@ int runEvaluate(const EvaluateOptions& o, FILE* out) {
       if (!any && !experiment.empty()) any = findThesisResult(experiment, c);
     s.heading = name + (any ? " (cf. thesis " + any->table + ")" : std::string());
     s.experiment = experiment;
-    s.notes.push_back("Training data: " + join(o.train, ", ") + " (" + std::to_string(train.size()) +
-                      " samples, subjects " + join(distinctSubjects(train.subjects), ",") + ")" +
-                      (test.size() ? "; test data: " + join(o.test, ", ") + " (" +
-                                         std::to_string(test.size()) + " samples, subjects " +
-                                         join(distinctSubjects(test.subjects), ",") + ")"
-                                   : std::string()) +
-                      ". Feature: `" + train.featureName() + "`. Classes: " + join(known, " ") +
-                      ". Protocol: " + protocol_text + ".");
+    s.notes.push_back(
+        "Training data: " + join(o.train, ", ") + " (" + std::to_string(train.size()) +
+        " samples, subjects " + join(distinctSubjects(train.subjects), ",") + ")" +
+        (test.size() ? "; test data: " + join(o.test, ", ") + " (" + std::to_string(test.size()) +
+                           " samples, subjects " + join(distinctSubjects(test.subjects), ",") + ")"
+                     : std::string()) +
+        ". Feature: `" + train.featureName() + "`. Classes: " + join(known, " ") +
+        ". Protocol: " + protocol_text + ".");
     for (const ClassifierRun& run : runs) s.results.push_back(run.result);
     for (const std::string& f : figures) s.figures.push_back(relativeTo(f, o.report));
     for (const ClassifierRun& run : runs)
@@ -337,7 +355,8 @@ int runEvaluate(const EvaluateOptions& o, FILE* out) {
     std::ofstream f(o.summary, std::ios::app);
     for (const ClassifierRun& run : runs) {
       const TestResult& r = run.result;
-      const ThesisResult* t = experiment.empty() ? nullptr : findThesisResult(experiment, r.classifier);
+      const ThesisResult* t =
+          experiment.empty() ? nullptr : findThesisResult(experiment, r.classifier);
       f << name << '\t' << r.classifier << '\t' << protocolName(o.protocol.protocol) << '\t'
         << train.featureName() << '\t' << r.matrix.total() << '\t'
         << fmt("%.2f", r.matrix.accuracyPercent()) << '\t' << fmt("%.3f", r.usPerSample()) << '\t'

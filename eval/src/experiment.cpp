@@ -49,8 +49,7 @@ void TestResult::pool(const TestResult& o) {
     for (std::size_t n = o.matrix.rowRejected(t); n > 0; --n) matrix.add(t, t, true);
     const std::size_t total = class_timed[t] + o.class_timed[t];
     if (total)
-      class_us[t] =
-          (class_us[t] * class_timed[t] + o.class_us[t] * o.class_timed[t]) / total;
+      class_us[t] = (class_us[t] * class_timed[t] + o.class_us[t] * o.class_timed[t]) / total;
     class_timed[t] = total;
   }
   outcomes.insert(outcomes.end(), o.outcomes.begin(), o.outcomes.end());
@@ -94,9 +93,12 @@ TestResult testModel(EvalModel& model, const EvalData& test, int passes) {
 
 const char* protocolName(Protocol p) {
   switch (p) {
-    case Protocol::kHoldout: return "holdout";
-    case Protocol::kLeaveSubjectsOut: return "loso";
-    case Protocol::kKFold: return "kfold";
+    case Protocol::kHoldout:
+      return "holdout";
+    case Protocol::kLeaveSubjectsOut:
+      return "loso";
+    case Protocol::kKFold:
+      return "kfold";
   }
   return "unknown";
 }
@@ -170,13 +172,15 @@ std::string formatAccuracyTimeTable(const std::vector<TestResult>& results) {
       sum += 100.0 * r.matrix.count(static_cast<int>(c), static_cast<int>(c)) / n;
       ++counted;
     }
-    out += pad(fmt("%.2f", counted ? sum / counted : 0.0), 13) + pad(fmt("%.2f", r.usPerSample()), 10);
+    out +=
+        pad(fmt("%.2f", counted ? sum / counted : 0.0), 13) + pad(fmt("%.2f", r.usPerSample()), 10);
   }
   out += "\n" + pad("overall", 8) + pad("", 9);
   for (const TestResult& r : results)
     out += pad(fmt("%.2f", r.matrix.accuracyPercent()), 13) + pad("", 10);
-  out += "\n(accuracy: rejected samples count as wrong; us: microseconds per sample, each\n"
-         " class' samples predicted as one batch, fastest of the passes)\n";
+  out +=
+      "\n(accuracy: rejected samples count as wrong; us: microseconds per sample, each\n"
+      " class' samples predicted as one batch, fastest of the passes)\n";
   return out;
 }
 

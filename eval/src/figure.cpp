@@ -16,7 +16,9 @@ constexpr int kMaxSide = 16384;
 // fontconfig resolves the generic family to the installed sans font (DejaVu Sans on Debian).
 constexpr const char* kFontFamily = "sans-serif";
 
-void setColour(cairo_t* cr, Rgb c) { cairo_set_source_rgb(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0); }
+void setColour(cairo_t* cr, Rgb c) {
+  cairo_set_source_rgb(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0);
+}
 
 void setFont(cairo_t* cr, double size) {
   cairo_select_font_face(cr, kFontFamily, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
@@ -46,8 +48,7 @@ cairo_status_t appendBytes(void* closure, const unsigned char* data, unsigned in
 Figure::Figure(int width, int height, Rgb background) : width_(width), height_(height) {
   if (width < 1 || height < 1 || width > kMaxSide || height > kMaxSide)
     throw std::invalid_argument("figure size " + std::to_string(width) + "x" +
-                                std::to_string(height) + " outside 1.." +
-                                std::to_string(kMaxSide));
+                                std::to_string(height) + " outside 1.." + std::to_string(kMaxSide));
   surface_ = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
   if (cairo_surface_status(surface_) != CAIRO_STATUS_SUCCESS)
     throw std::runtime_error(std::string("cannot create a figure: ") +

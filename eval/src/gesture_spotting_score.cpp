@@ -16,8 +16,8 @@ void SpottingScore::add(const SpottingScore& o) {
   recognised.insert(recognised.end(), o.recognised.begin(), o.recognised.end());
 }
 
-SpottingScore scoreSpotting(const std::vector<FrameSpan>& truth, const std::vector<FrameSpan>& reports,
-                            double min_overlap) {
+SpottingScore scoreSpotting(const std::vector<FrameSpan>& truth,
+                            const std::vector<FrameSpan>& reports, double min_overlap) {
   SpottingScore s;
   s.spans = static_cast<int>(truth.size());
   s.reports = static_cast<int>(reports.size());
@@ -35,8 +35,8 @@ SpottingScore scoreSpotting(const std::vector<FrameSpan>& truth, const std::vect
         best = static_cast<int>(i);
       }
     }
-    if (best < 0 ||
-        best_overlap < min_overlap * static_cast<double>(std::min(r.length(), truth[best].length()))) {
+    if (best < 0 || best_overlap < min_overlap * static_cast<double>(
+                                                     std::min(r.length(), truth[best].length()))) {
       ++s.false_alarms;
       continue;
     }
@@ -45,8 +45,10 @@ SpottingScore scoreSpotting(const std::vector<FrameSpan>& truth, const std::vect
       continue;
     }
     answered[best] = r.label == truth[best].label ? 1 : 2;
-    if (answered[best] == 1) ++s.correct;
-    else ++s.wrong;
+    if (answered[best] == 1)
+      ++s.correct;
+    else
+      ++s.wrong;
   }
   s.missed = static_cast<int>(std::count(answered.begin(), answered.end(), 0));
   return s;

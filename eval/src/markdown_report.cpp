@@ -35,7 +35,8 @@ double classAverage(const ConfusionMatrix& m) {
 // Shared by the accuracy and time tables: `value(result, class)` and the thesis' value.
 template <class Ours, class Theirs>
 std::string sideBySide(const std::vector<TestResult>& results, const std::string& experiment,
-                       const std::string& unit, Ours ours, Theirs theirs, double (*ours_avg)(const TestResult&),
+                       const std::string& unit, Ours ours, Theirs theirs,
+                       double (*ours_avg)(const TestResult&),
                        double (*theirs_avg)(const ThesisResult&), bool overall) {
   if (results.empty()) return "";
   std::vector<const ThesisResult*> thesis;
@@ -102,7 +103,9 @@ std::string markdownAccuracyTable(const std::vector<TestResult>& results,
       [](const TestResult& r, int c) {
         return r.matrix.rowTotal(c) ? fmt("%.2f", rowAccuracy(r.matrix, c)) : std::string("-");
       },
-      [](const ThesisResult&, const ThesisClassResult& t) { return fmt("%.2f", t.accuracy_percent); },
+      [](const ThesisResult&, const ThesisClassResult& t) {
+        return fmt("%.2f", t.accuracy_percent);
+      },
       [](const TestResult& r) { return classAverage(r.matrix); },
       [](const ThesisResult& t) { return t.average_percent; }, true);
 }
@@ -145,21 +148,24 @@ std::string markdownSection(const ReportSection& s) {
   std::string out = "## " + s.heading + "\n\n";
   for (const std::string& n : s.notes) out += n + "\n\n";
   if (!s.results.empty()) {
-    out += "Accuracy per class, % (rejected samples count as wrong; thesis beside each "
-           "classifier):\n\n" +
-           markdownAccuracyTable(s.results, s.experiment) +
-           "\nPrediction time, µs per sample (the thesis timed batches of 200 postures or 20 "
-           "gestures on its PC; ours is the fastest of repeated batch passes on this "
-           "machine):\n\n" +
-           markdownTimeTable(s.results, s.experiment) + "\n";
+    out +=
+        "Accuracy per class, % (rejected samples count as wrong; thesis beside each "
+        "classifier):\n\n" +
+        markdownAccuracyTable(s.results, s.experiment) +
+        "\nPrediction time, µs per sample (the thesis timed batches of 200 postures or 20 "
+        "gestures on its PC; ours is the fastest of repeated batch passes on this "
+        "machine):\n\n" +
+        markdownTimeTable(s.results, s.experiment) + "\n";
   }
   for (const TestResult& r : s.results) {
-    const ThesisResult* t = s.experiment.empty() ? nullptr : findThesisResult(s.experiment, r.classifier);
+    const ThesisResult* t =
+        s.experiment.empty() ? nullptr : findThesisResult(s.experiment, r.classifier);
     out += "Confusion matrix, " + classifierTitle(r.classifier) + " — " + r.description;
     if (t && !t->confusion_table.empty()) out += " (cf. thesis " + t->confusion_table + ")";
     out += ":\n\n" + markdownConfusion(r.matrix) + "\n";
-    if (t) out += "Thesis (" + (t->confusion_table.empty() ? t->table : t->confusion_table) +
-                  "), off-diagonal: " + t->confusion_note + ".\n\n";
+    if (t)
+      out += "Thesis (" + (t->confusion_table.empty() ? t->table : t->confusion_table) +
+             "), off-diagonal: " + t->confusion_note + ".\n\n";
   }
   for (const std::string& f : s.figures) {
     const std::size_t slash = f.find_last_of('/');

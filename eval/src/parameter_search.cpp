@@ -35,8 +35,8 @@ std::string fmt(const char* f, double v) {
 ParamGrid defaultParamGrid(const std::string& c) {
   if (c == "svm")
     return {GridProduct{{{"kernel", {"linear"}}, {"C", {"0.1", "1", "10", "100"}}}},
-            GridProduct{{{"kernel", {"rbf"}}, {"C", {"1", "10", "100"}},
-                         {"gamma", {"0.1", "1", "10"}}}}};
+            GridProduct{
+                {{"kernel", {"rbf"}}, {"C", {"1", "10", "100"}}, {"gamma", {"0.1", "1", "10"}}}}};
   if (c == "knn") return {GridProduct{{{"k", {"1", "3", "5", "10", "20"}}}}};
   if (c == "anbc") return {GridProduct{{{"gamma", {"2", "5", "10", "20"}}}}};
   if (c == "dtw")
@@ -60,7 +60,8 @@ GridProduct parseGridProduct(const std::string& text) {
   return g;
 }
 
-std::vector<core::ClassifierParams> expandGrid(const core::ClassifierParams& base, const ParamGrid& grid) {
+std::vector<core::ClassifierParams> expandGrid(const core::ClassifierParams& base,
+                                               const ParamGrid& grid) {
   std::vector<core::ClassifierParams> out;
   for (const GridProduct& product : grid) {
     std::vector<core::ClassifierParams> points = {base};
@@ -96,8 +97,8 @@ SearchResult searchParameters(const std::string& classifier, const core::Classif
   if (subjects >= 3) {
     protocol.protocol = Protocol::kLeaveSubjectsOut;
     protocol.folds = static_cast<int>(std::min<std::size_t>(folds, subjects));
-    result.validation = "leave-subjects-out, " + std::to_string(protocol.folds) +
-                        " folds of " + std::to_string(subjects) + " training subjects";
+    result.validation = "leave-subjects-out, " + std::to_string(protocol.folds) + " folds of " +
+                        std::to_string(subjects) + " training subjects";
   } else {
     protocol.protocol = Protocol::kKFold;
     protocol.folds = folds;
@@ -138,8 +139,10 @@ SearchResult searchParameters(const std::string& classifier, const core::Classif
   }
   if (!any) {
     std::string why = result.rows.empty() ? "empty grid" : result.rows.front().error;
-    throw std::invalid_argument(classifier + " parameter search: no grid point could be "
-                                "trained (" + why + ")");
+    throw std::invalid_argument(classifier +
+                                " parameter search: no grid point could be "
+                                "trained (" +
+                                why + ")");
   }
   return result;
 }
@@ -160,8 +163,10 @@ std::string formatSearchTable(const SearchResult& r) {
            pad(fmt("%.2f", row.accuracy_percent), 9) + pad(fmt("%.2f", row.us_per_sample), 9) +
            pad(std::to_string(row.rejected), 10) + "\n";
   }
-  out += "  (" + r.validation + "; label_%: predicted label right, rejected or not (the "
-         "score); acc_%: rejected counted wrong; * chosen: " + r.bestParams().str() + ")\n";
+  out += "  (" + r.validation +
+         "; label_%: predicted label right, rejected or not (the "
+         "score); acc_%: rejected counted wrong; * chosen: " +
+         r.bestParams().str() + ")\n";
   return out;
 }
 

@@ -17,7 +17,7 @@ constexpr Rgb kAxis{90, 90, 90};
 constexpr double kTitleSize = 15.0;
 constexpr double kLabelSize = 11.0;
 
-constexpr Rgb kPalette[] = {{0, 114, 178}, {213, 94, 0}, {0, 158, 115}, {204, 121, 167},
+constexpr Rgb kPalette[] = {{0, 114, 178}, {213, 94, 0},   {0, 158, 115}, {204, 121, 167},
                             {230, 159, 0}, {86, 180, 233}, {0, 0, 0}};
 
 std::string fmt(const char* f, double v) {
@@ -61,8 +61,9 @@ HeatMapLayout confusionHeatMapLayout(const ConfusionMatrix& m, const std::string
   l.cell = std::max(34, ceilInt(longest) + 8);
   l.left = 30 + ceilInt(longest) + 10;
   l.top = 62;
-  l.width = std::max({l.left + l.cols * l.cell + 20, ceilInt(scratch.textWidth(title, kTitleSize)) + 20,
-                      l.left + ceilInt(scratch.textWidth(heatMapFooter(m))) + 10});
+  l.width =
+      std::max({l.left + l.cols * l.cell + 20, ceilInt(scratch.textWidth(title, kTitleSize)) + 20,
+                l.left + ceilInt(scratch.textWidth(heatMapFooter(m))) + 10});
   l.height = l.top + l.rows * l.cell + 40;
   return l;
 }
@@ -109,8 +110,7 @@ Figure plotAccuracyTime(const std::vector<ScatterPoint>& points, const std::stri
   double ymin = points.front().accuracy_percent;
   for (const ScatterPoint& p : points) {
     if (!(p.us_per_sample > 0) || !std::isfinite(p.us_per_sample))
-      throw std::invalid_argument("accuracy-time plot: time of '" + p.label +
-                                  "' must be positive");
+      throw std::invalid_argument("accuracy-time plot: time of '" + p.label + "' must be positive");
     xmin = std::min(xmin, p.us_per_sample);
     xmax = std::max(xmax, p.us_per_sample);
     ymin = std::min(ymin, p.accuracy_percent);
@@ -127,8 +127,7 @@ Figure plotAccuracyTime(const std::vector<ScatterPoint>& points, const std::stri
   Figure fig(width, height);
   fig.text(10, 10, title, kBlack, kTitleSize);
   auto px = [&](double us) {
-    return left + static_cast<int>(std::lround((std::log10(us) - d0) / (d1 - d0) *
-                                               (right - left)));
+    return left + static_cast<int>(std::lround((std::log10(us) - d0) / (d1 - d0) * (right - left)));
   };
   auto py = [&](double acc) {
     return bottom - static_cast<int>(std::lround((acc - y0) / (y1 - y0) * (bottom - top)));

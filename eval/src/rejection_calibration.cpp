@@ -47,8 +47,8 @@ OpenSetRates measureOpenSet(EvalModel& model, const EvalData& known, const EvalD
   return openSetRates(k, known.labels(), u);
 }
 
-std::size_t chooseOperatingPoint(const std::vector<CalibrationRow>& rows,
-                                 bool higher_rejects_more, double max_far) {
+std::size_t chooseOperatingPoint(const std::vector<CalibrationRow>& rows, bool higher_rejects_more,
+                                 double max_far) {
   if (rows.empty()) throw std::invalid_argument("calibration: no thresholds");
   // "Rejects less" as a tie-break: the smaller value when higher values reject more.
   auto rejectsLess = [&](const CalibrationRow& a, const CalibrationRow& b) {
@@ -103,8 +103,7 @@ std::string formatCalibrationTable(const CalibrationResult& r) {
     const OpenSetRates& s = r.rows[i].rates;
     out += (i == r.chosen ? "* " : "  ") + pad(fmt("%g", r.rows[i].value), 11) +
            pad(fmt("%.2f", s.farPercent()), 9) + pad(fmt("%.2f", s.frrPercent()), 9) +
-           pad(fmt("%.2f", s.errorPercent()), 9) + pad(fmt("%.2f", s.accuracyPercent()), 9) +
-           "\n";
+           pad(fmt("%.2f", s.errorPercent()), 9) + pad(fmt("%.2f", s.accuracyPercent()), 9) + "\n";
   }
   const OpenSetRates& c = r.rows.at(r.chosen).rates;
   out += "  (" + r.knob.meaning + "; " + std::to_string(c.known) + " known and " +

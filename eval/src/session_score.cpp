@@ -5,11 +5,13 @@
 
 namespace sign_hand::eval {
 
-SessionScore scoreSession(const std::vector<TruthSpan>& truth, const std::vector<RecognitionEvent>& events) {
+SessionScore scoreSession(const std::vector<TruthSpan>& truth,
+                          const std::vector<RecognitionEvent>& events) {
   SessionScore s;
   std::vector<TruthSpan> spans = truth;
-  std::sort(spans.begin(), spans.end(),
-            [](const TruthSpan& a, const TruthSpan& b) { return a.first_frame_id < b.first_frame_id; });
+  std::sort(spans.begin(), spans.end(), [](const TruthSpan& a, const TruthSpan& b) {
+    return a.first_frame_id < b.first_frame_id;
+  });
   struct Outcome {
     bool answered = false;
     bool had_rejected = false;
@@ -21,8 +23,9 @@ SessionScore scoreSession(const std::vector<TruthSpan>& truth, const std::vector
   for (const RecognitionEvent& e : events) {
     if (!e.rejected) s.recognised.push_back(e.label);
     // The span containing the event's source frame (spans do not overlap).
-    auto it = std::upper_bound(spans.begin(), spans.end(), e.source_frame_id,
-                               [](std::int64_t id, const TruthSpan& t) { return id < t.first_frame_id; });
+    auto it =
+        std::upper_bound(spans.begin(), spans.end(), e.source_frame_id,
+                         [](std::int64_t id, const TruthSpan& t) { return id < t.first_frame_id; });
     if (it == spans.begin()) {
       ++s.spurious;
       continue;
@@ -43,15 +46,19 @@ SessionScore scoreSession(const std::vector<TruthSpan>& truth, const std::vector
       continue;
     }
     o.answered = true;
-    if (e.label == it->label) ++s.correct;
-    else ++s.wrong;
+    if (e.label == it->label)
+      ++s.correct;
+    else
+      ++s.wrong;
   }
   for (std::size_t k = 0; k < spans.size(); ++k) {
     if (spans[k].label.empty()) continue;
     ++s.spans;
     if (!outcome[k].answered) {
-      if (outcome[k].had_rejected) ++s.rejected;
-      else ++s.missed;
+      if (outcome[k].had_rejected)
+        ++s.rejected;
+      else
+        ++s.missed;
     }
   }
   return s;

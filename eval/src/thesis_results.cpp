@@ -71,32 +71,34 @@ std::vector<ThesisResult> build() {
            {"average", {98.44, 29.061, 99.06, 524.94, 97.27, 26.368}});
 
   // Table 4.13 (RRI, 10 digits); only ANBC's confusion matrix is printed (Table 4.14).
-  addTable(&t, "Table 4.13", "rri_digits", statics, {"", "", "Table 4.14"},
-           {"none printed (100 %)", "none printed (100 %)", "4: 0.020; 6: 0.030 (4 and 6 confused)"},
-           200,
-           {{"1", {100, 25.78, 100, 605.2, 100, 27.78}},
-            {"2", {100, 30.11, 100, 481.8, 100, 23.44}},
-            {"3", {100, 27.56, 100, 512.9, 100, 26.91}},
-            {"4", {100, 26.18, 100, 518.7, 98, 23.49}},
-            {"5", {100, 28.19, 100, 536.0, 100, 22.36}},
-            {"6", {100, 23.30, 100, 483.5, 97, 24.06}},
-            {"7", {100, 24.03, 100, 493.9, 100, 25.18}},
-            {"8", {100, 27.05, 100, 449.7, 100, 22.72}},
-            {"9", {100, 26.19, 100, 404.4, 100, 26.33}},
-            {"0", {100, 31.56, 100, 413.6, 100, 24.50}}},
-           {"average", {100, 26.995, 100, 489.97, 99.50, 24.677}});
+  addTable(
+      &t, "Table 4.13", "rri_digits", statics, {"", "", "Table 4.14"},
+      {"none printed (100 %)", "none printed (100 %)", "4: 0.020; 6: 0.030 (4 and 6 confused)"},
+      200,
+      {{"1", {100, 25.78, 100, 605.2, 100, 27.78}},
+       {"2", {100, 30.11, 100, 481.8, 100, 23.44}},
+       {"3", {100, 27.56, 100, 512.9, 100, 26.91}},
+       {"4", {100, 26.18, 100, 518.7, 98, 23.49}},
+       {"5", {100, 28.19, 100, 536.0, 100, 22.36}},
+       {"6", {100, 23.30, 100, 483.5, 97, 24.06}},
+       {"7", {100, 24.03, 100, 493.9, 100, 25.18}},
+       {"8", {100, 27.05, 100, 449.7, 100, 22.72}},
+       {"9", {100, 26.19, 100, 404.4, 100, 26.33}},
+       {"0", {100, 31.56, 100, 413.6, 100, 24.50}}},
+      {"average", {100, 26.995, 100, 489.97, 99.50, 24.677}});
 
   // Table 4.15 (RRI, 6 letters); only ANBC's confusion matrix is printed (Table 4.16).
-  addTable(&t, "Table 4.15", "rri_letters", statics, {"", "", "Table 4.16"},
-           {"none printed", "none printed (100 %)", "A: 0.015; C: 0.030 (A and C confused); X: 0.010"},
-           200,
-           {{"A", {100, 33.86, 100, 542.3, 98.5, 24.89}},
-            {"C", {100, 30.48, 100, 515.8, 97, 22.71}},
-            {"I", {100, 22.71, 100, 463.2, 100, 26.45}},
-            {"L", {100, 29.16, 100, 539.0, 100, 25.53}},
-            {"X", {99, 25.63, 100, 498.5, 99, 27.38}},
-            {"Y", {100, 28.79, 100, 531.7, 100, 25.23}}},
-           {"average", {99.83, 28.438, 100, 515.08, 99.08, 25.365}});
+  addTable(
+      &t, "Table 4.15", "rri_letters", statics, {"", "", "Table 4.16"},
+      {"none printed", "none printed (100 %)", "A: 0.015; C: 0.030 (A and C confused); X: 0.010"},
+      200,
+      {{"A", {100, 33.86, 100, 542.3, 98.5, 24.89}},
+       {"C", {100, 30.48, 100, 515.8, 97, 22.71}},
+       {"I", {100, 22.71, 100, 463.2, 100, 26.45}},
+       {"L", {100, 29.16, 100, 539.0, 100, 25.53}},
+       {"X", {99, 25.63, 100, 498.5, 99, 27.38}},
+       {"Y", {100, 28.79, 100, 531.7, 100, 25.23}}},
+      {"average", {99.83, 28.438, 100, 515.08, 99.08, 25.365}});
 
   // Table 5.2 (10 dynamic gestures): DHMM, ND-DTW; confusion matrices Tables 5.3, 5.4.
   addTable(&t, "Table 5.2", "gestures", {"hmm", "dtw"}, {"Table 5.3", "Table 5.4"},
@@ -131,8 +133,7 @@ const std::vector<ThesisResult>& thesisResults() {
   return results;
 }
 
-const ThesisResult* findThesisResult(const std::string& experiment,
-                                     const std::string& classifier) {
+const ThesisResult* findThesisResult(const std::string& experiment, const std::string& classifier) {
   for (const ThesisResult& r : thesisResults())
     if (r.experiment == experiment && r.classifier == classifier) return &r;
   return nullptr;

@@ -57,8 +57,8 @@ bool load(AvrBoard& board, const std::string& elf, int channels) {
 
 // Cycles from the last byte's receive interrupt to the first reply byte, for `frames`.
 std::vector<double> handlingCycles(AvrBoard& board, SimLink& link,
-                                   const std::function<std::vector<std::uint8_t>(int)>& make, int frames,
-                                   std::size_t reply_bytes) {
+                                   const std::function<std::vector<std::uint8_t>(int)>& make,
+                                   int frames, std::size_t reply_bytes) {
   std::vector<std::uint64_t> isr, tx;
   board.onRxInterrupt([&](std::uint64_t c) { isr.push_back(c); });
   board.onTxByte([&](std::uint8_t, std::uint64_t c) { tx.push_back(c); });
@@ -84,8 +84,8 @@ std::vector<double> handlingCycles(AvrBoard& board, SimLink& link,
 
 void printCycles(const char* what, const std::vector<double>& v) {
   const Summary s = summarise(v);
-  std::printf("  %-44s n=%4zu  median %6.0f  max %6.0f cycles  (max %7.1f us)\n", what, v.size(), s.median,
-              s.max, s.max / kF * 1e6);
+  std::printf("  %-44s n=%4zu  median %6.0f  max %6.0f cycles  (max %7.1f us)\n", what, v.size(),
+              s.median, s.max, s.max / kF * 1e6);
 }
 
 }  // namespace
@@ -101,28 +101,54 @@ int main(int argc, char** argv) {
     return t;
   };
 
-  std::printf("bench_firmware: %s, %s on simavr atmega328p @ %.0f MHz\n", hand_elf.c_str(), wrist_elf.c_str(), kF / 1e6);
+  std::printf("bench_firmware: %s, %s on simavr atmega328p @ %.0f MHz\n", hand_elf.c_str(),
+              wrist_elf.c_str(), kF / 1e6);
   std::printf("1. cycles from the last byte's RX interrupt to the first reply byte:\n");
   {
     AvrBoard board;
     if (!load(board, hand_elf, 5)) return 1;
     SimLink link(board);
     std::uint8_t seq = 0;
-    printCycles("enable (hand board)", handlingCycles(board, link, [&](int) { return encodeFrame(makeEnable(seq++, true)); }, 200, 9));
-    printCycles("set_fingers (hand board)", handlingCycles(board, link, [&](int) {
-      return encodeFrame(makeSetTargets(seq++, JointGroup::kHand, randomFingers())); }, 500, 9));
-    printCycles("ping", handlingCycles(board, link, [&](int) { return encodeFrame(makePing(seq++)); }, 200, 9));
-    printCycles("get_status (26-byte reply)", handlingCycles(board, link, [&](int) { return encodeFrame(makeGetStatus(seq++)); }, 200, 33));
+    printCycles(
+        "enable (hand board)",
+        handlingCycles(
+            board, link, [&](int) { return encodeFrame(makeEnable(seq++, true)); }, 200, 9));
+    printCycles("set_fingers (hand board)",
+                handlingCycles(
+                    board, link,
+                    [&](int) {
+                      return encodeFrame(makeSetTargets(seq++, JointGroup::kHand, randomFingers()));
+                    },
+                    500, 9));
+    printCycles("ping",
+                handlingCycles(
+                    board, link, [&](int) { return encodeFrame(makePing(seq++)); }, 200, 9));
+    printCycles("get_status (26-byte reply)",
+                handlingCycles(
+                    board, link, [&](int) { return encodeFrame(makeGetStatus(seq++)); }, 200, 33));
     // Noise whose false sync pairs make the decoder rescan when the real frame completes it.
-    printCycles("set_fingers after a false A5 5A candidate", handlingCycles(board, link, [&](int) {
-      std::vector<std::uint8_t> b = {kSync0, kSync1, 0x11, 0x01, 0x0A, kSync0, kSync1, 0x22, 0x01, 0x0A};
-      const std::vector<std::uint8_t> f = encodeFrame(makeSetTargets(seq++, JointGroup::kHand, randomFingers()));
-      b.insert(b.end(), f.begin(), f.end());
-      return b; }, 300, 9));
+    printCycles("set_fingers after a false A5 5A candidate",
+                handlingCycles(
+                    board, link,
+                    [&](int) {
+                      std::vector<std::uint8_t> b = {kSync0, kSync1, 0x11, 0x01, 0x0A,
+                                                     kSync0, kSync1, 0x22, 0x01, 0x0A};
+                      const std::vector<std::uint8_t> f =
+                          encodeFrame(makeSetTargets(seq++, JointGroup::kHand, randomFingers()));
+                      b.insert(b.end(), f.begin(), f.end());
+                      return b;
+                    },
+                    300, 9));
     ChannelCalibration cal;
-    printCycles("set_calibration (+3.4 ms/changed byte on a chip)", handlingCycles(board, link, [&](int i) {
-      cal.min_us = static_cast<std::uint16_t>(900 + i % 50);
-      return encodeFrame(makeSetCalibration(seq++, static_cast<std::uint8_t>(i % 5), cal)); }, 20, 9));
+    printCycles(
+        "set_calibration (+3.4 ms/changed byte on a chip)",
+        handlingCycles(
+            board, link,
+            [&](int i) {
+              cal.min_us = static_cast<std::uint16_t>(900 + i % 50);
+              return encodeFrame(makeSetCalibration(seq++, static_cast<std::uint8_t>(i % 5), cal));
+            },
+            20, 9));
   }
   {
     AvrBoard board;
@@ -131,8 +157,13 @@ int main(int argc, char** argv) {
     std::uint8_t seq = 0;
     Reply r;
     link.transact(makeEnable(seq++, true), r);
-    printCycles("set_wrist (wrist board)", handlingCycles(board, link, [&](int) {
-      return encodeFrame(makeSetTargets(seq++, JointGroup::kWrist, {unit(rng)})); }, 500, 9));
+    printCycles("set_wrist (wrist board)",
+                handlingCycles(
+                    board, link,
+                    [&](int) {
+                      return encodeFrame(makeSetTargets(seq++, JointGroup::kWrist, {unit(rng)}));
+                    },
+                    500, 9));
   }
 
   std::printf("2. 120 set_fingers per second for 10 s (simulated), each waiting for its ACK:\n");
@@ -164,9 +195,13 @@ int main(int argc, char** argv) {
       const double left = (c0 / kF + slot_end) - board.seconds();
       if (left > 0) board.runSeconds(left);
     }
-    const double busy = 1.0 - static_cast<double>(board.sleepingCycles() - s0) / (board.cycle() - c0);
-    std::printf("  %d of %d acknowledged; CPU awake %.1f %% of the time; %llu pulses, worst width error %.0f cycles (%.2f us, one tick = 8)\n",
-                acked, sent, busy * 100, static_cast<unsigned long long>(pulses), worst_err, worst_err / kF * 1e6);
+    const double busy =
+        1.0 - static_cast<double>(board.sleepingCycles() - s0) / (board.cycle() - c0);
+    std::printf(
+        "  %d of %d acknowledged; CPU awake %.1f %% of the time; %llu pulses, worst width error "
+        "%.0f cycles (%.2f us, one tick = 8)\n",
+        acked, sent, busy * 100, static_cast<unsigned long long>(pulses), worst_err,
+        worst_err / kF * 1e6);
   }
 
   std::printf("3. command -> first pulse with the new width (slew limit off):\n");
@@ -186,13 +221,16 @@ int main(int argc, char** argv) {
       board.runSeconds(0.05 + phase(rng));
       std::vector<double> t = randomFingers();
       std::vector<std::uint64_t> want(5);
-      for (int c = 0; c < 5; ++c) want[c] = static_cast<std::uint64_t>(std::lround((1000 + 1000 * toWire(t[c]) / 10000.0) * 16));
+      for (int c = 0; c < 5; ++c)
+        want[c] =
+            static_cast<std::uint64_t>(std::lround((1000 + 1000 * toWire(t[c]) / 10000.0) * 16));
       const std::uint64_t sent_at = board.cycle();
       std::uint64_t first = 0, all = 0;
       int got = 0;
       board.onPulse([&](int c, const Pulse& p) {
         if (p.rise < sent_at || want[c] == 0) return;
-        if (std::llabs(static_cast<long long>(p.width()) - static_cast<long long>(want[c])) > 8) return;
+        if (std::llabs(static_cast<long long>(p.width()) - static_cast<long long>(want[c])) > 8)
+          return;
         if (!first) first = p.rise;
         want[c] = 0;
         if (++got == 5) all = p.rise;
@@ -204,9 +242,13 @@ int main(int argc, char** argv) {
       if (all) last_ms.push_back((all - sent_at) / kF * 1e3);
     }
     const Summary a = summarise(sim_ms), b = summarise(last_ms);
-    std::printf("  simulated time, n=%zu: first channel median %.2f ms, max %.2f ms; all five channels median %.2f ms, max %.2f ms\n",
-                sim_ms.size(), a.median, a.max, b.median, b.max);
-    std::printf("  (the frame takes 17 bytes x 93.5 us = 1.59 ms in simavr, which times 11 bits a byte; pulses repeat every 20 ms)\n");
+    std::printf(
+        "  simulated time, n=%zu: first channel median %.2f ms, max %.2f ms; all five channels "
+        "median %.2f ms, max %.2f ms\n",
+        sim_ms.size(), a.median, a.max, b.median, b.max);
+    std::printf(
+        "  (the frame takes 17 bytes x 93.5 us = 1.59 ms in simavr, which times 11 bits a byte; "
+        "pulses repeat every 20 ms)\n");
   }
   {
     AvrBoard board;
@@ -226,7 +268,8 @@ int main(int argc, char** argv) {
     const Clock::time_point t0 = Clock::now();
     board.onPulse([&](int c, const Pulse& p) {
       if (c != 0 || seen || !want) return;
-      if (std::llabs(static_cast<long long>(p.width()) - static_cast<long long>(want.load())) > 8) return;
+      if (std::llabs(static_cast<long long>(p.width()) - static_cast<long long>(want.load())) > 8)
+        return;
       // This callback runs when the falling edge is simulated; the rise was width earlier.
       edge_wall = std::chrono::duration<double>(Clock::now() - t0).count() - p.width() / kF;
       seen = true;
@@ -248,11 +291,13 @@ int main(int argc, char** argv) {
       const double t = 0.05 + 0.9 * unit(rng);
       seen = false;
       want = static_cast<std::uint64_t>(std::lround((1000 + 1000 * toWire(t) / 10000.0) * 16));
-      const std::vector<std::uint8_t> f = encodeFrame(makeSetTargets(seq++, JointGroup::kHand, {t, 0.5, 0.5, 0.5, 0.5}));
+      const std::vector<std::uint8_t> f =
+          encodeFrame(makeSetTargets(seq++, JointGroup::kHand, {t, 0.5, 0.5, 0.5, 0.5}));
       const double written = std::chrono::duration<double>(Clock::now() - t0).count();
       if (::write(fd, f.data(), f.size()) != static_cast<ssize_t>(f.size())) break;
       const Clock::time_point until = Clock::now() + std::chrono::milliseconds(200);
-      while (!seen && Clock::now() < until) std::this_thread::sleep_for(std::chrono::microseconds(200));
+      while (!seen && Clock::now() < until)
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
       std::uint8_t drain[64];
       while (::read(fd, drain, sizeof(drain)) > 0 && false) {
       }
@@ -262,9 +307,13 @@ int main(int argc, char** argv) {
     const double lag = bridge.lag();
     bridge.stop();
     const Summary s = summarise(wall_ms);
-    std::printf("  through a pty, wall clock, n=%zu: median %.2f ms, max %.2f ms (simulation lag at the end %.2f ms)\n",
-                wall_ms.size(), s.median, s.max, lag * 1e3);
+    std::printf(
+        "  through a pty, wall clock, n=%zu: median %.2f ms, max %.2f ms (simulation lag at the "
+        "end %.2f ms)\n",
+        wall_ms.size(), s.median, s.max, lag * 1e3);
   }
-  std::printf("At 120 commands/s a command arrives every 8.33 ms; the pulses repeat every 20 ms (50 Hz servos).\n");
+  std::printf(
+      "At 120 commands/s a command arrives every 8.33 ms; the pulses repeat every 20 ms (50 Hz "
+      "servos).\n");
   return 0;
 }

@@ -57,27 +57,33 @@ int main(int argc, char** argv) {
       fs::Pulse p;
       const bool have = b.lastPulse(c, p);
       msg.width_cycles.push_back(have ? p.width() : 0);
-      msg.width_us.push_back(have ? static_cast<float>(p.width() * 1e6 / fs::AvrBoard::kFrequency) : 0.f);
+      msg.width_us.push_back(have ? static_cast<float>(p.width() * 1e6 / fs::AvrBoard::kFrequency)
+                                  : 0.f);
       msg.driven.push_back(have && b.cycle() - p.fall < frame_cycles + frame_cycles / 10);
     }
     pulses_pub.publish(msg);
   });
   std::mt19937 rng(std::random_device{}());
-  ros::Subscriber reset_sub = pnh.subscribe<std_msgs::Empty>("reset", 1, [&](const std_msgs::EmptyConstPtr&) {
-    ROS_WARN("[firmware_board %s] reset button (fault injection)", kind.c_str());
-    bridge.pressReset();
-  });
-  ros::Subscriber cut_sub = pnh.subscribe<std_msgs::Float64>("cut_link", 1, [&](const std_msgs::Float64ConstPtr& m) {
-    ROS_WARN("[firmware_board %s] line cut for %.2f s (fault injection)", kind.c_str(), m->data);
-    bridge.cutLink(m->data);
-  });
-  ros::Subscriber garbage_sub = pnh.subscribe<std_msgs::UInt32>("inject_garbage", 1, [&](const std_msgs::UInt32ConstPtr& m) {
-    std::vector<std::uint8_t> bytes(m->data);
-    std::uniform_int_distribution<int> byte(0, 255);
-    for (auto& b : bytes) b = static_cast<std::uint8_t>(byte(rng));
-    ROS_WARN("[firmware_board %s] %u garbage bytes into the receiver (fault injection)", kind.c_str(), m->data);
-    bridge.injectGarbage(std::move(bytes));
-  });
+  ros::Subscriber reset_sub =
+      pnh.subscribe<std_msgs::Empty>("reset", 1, [&](const std_msgs::EmptyConstPtr&) {
+        ROS_WARN("[firmware_board %s] reset button (fault injection)", kind.c_str());
+        bridge.pressReset();
+      });
+  ros::Subscriber cut_sub =
+      pnh.subscribe<std_msgs::Float64>("cut_link", 1, [&](const std_msgs::Float64ConstPtr& m) {
+        ROS_WARN("[firmware_board %s] line cut for %.2f s (fault injection)", kind.c_str(),
+                 m->data);
+        bridge.cutLink(m->data);
+      });
+  ros::Subscriber garbage_sub =
+      pnh.subscribe<std_msgs::UInt32>("inject_garbage", 1, [&](const std_msgs::UInt32ConstPtr& m) {
+        std::vector<std::uint8_t> bytes(m->data);
+        std::uniform_int_distribution<int> byte(0, 255);
+        for (auto& b : bytes) b = static_cast<std::uint8_t>(byte(rng));
+        ROS_WARN("[firmware_board %s] %u garbage bytes into the receiver (fault injection)",
+                 kind.c_str(), m->data);
+        bridge.injectGarbage(std::move(bytes));
+      });
 
   if (!bridge.start(error)) {
     ROS_FATAL("%s", error.c_str());
@@ -95,7 +101,8 @@ int main(int argc, char** argv) {
   }
   if (bridge.failed()) ROS_FATAL("[firmware_board %s] %s", kind.c_str(), bridge.failure().c_str());
   bridge.stop();
-  ROS_INFO("[firmware_board %s] stopped at %.1f s simulated; worst lag behind the wall clock %.1f ms",
-           kind.c_str(), board.seconds(), worst_lag * 1e3);
+  ROS_INFO(
+      "[firmware_board %s] stopped at %.1f s simulated; worst lag behind the wall clock %.1f ms",
+      kind.c_str(), board.seconds(), worst_lag * 1e3);
   return bridge.failed() ? 1 : 0;
 }

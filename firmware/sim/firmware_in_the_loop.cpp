@@ -79,12 +79,13 @@ bool matches(const sign_hand::ServoPulses& p, const std::vector<double>& targets
 }
 
 // Waits until the newest pulses match; returns the seconds it took, or -1.
-double waitForPulses(const std::vector<sign_hand::ServoPulses>& pulses, const std::vector<double>& targets,
-                     double timeout) {
+double waitForPulses(const std::vector<sign_hand::ServoPulses>& pulses,
+                     const std::vector<double>& targets, double timeout) {
   const ros::WallTime start = ros::WallTime::now();
   while (ros::ok() && (ros::WallTime::now() - start).toSec() < timeout) {
     ros::spinOnce();
-    if (!pulses.empty() && matches(pulses.back(), targets)) return (ros::WallTime::now() - start).toSec();
+    if (!pulses.empty() && matches(pulses.back(), targets))
+      return (ros::WallTime::now() - start).toSec();
     ros::WallDuration(0.005).sleep();
   }
   return -1;
@@ -108,14 +109,16 @@ void checkPostures(const std::vector<sign_hand::MotorCommand>& written,
     for (std::size_t k = 2; k < pulses.size(); ++k) {
       if (pulses[k].header.stamp < from || pulses[k].header.stamp >= to) continue;
       if (pulses[k].width_cycles == pulses[k - 1].width_cycles &&
-          pulses[k].width_cycles == pulses[k - 2].width_cycles && pulses[k - 2].header.stamp >= from)
+          pulses[k].width_cycles == pulses[k - 2].width_cycles &&
+          pulses[k - 2].header.stamp >= from)
         settled = &pulses[k];
     }
     if (!settled) continue;  // too short to settle (the node sends the next posture first)
     ++verified;
     for (std::size_t c = 0; c < pose->second.size(); ++c) {
       ASSERT_LT(c, settled->width_us.size());
-      EXPECT_TRUE(settled->driven[c]) << what << " " << cmd.label << " channel " << c << " not driven";
+      EXPECT_TRUE(settled->driven[c])
+          << what << " " << cmd.label << " channel " << c << " not driven";
       EXPECT_NEAR(settled->width_us[c], expectedUs(pose->second[c]), kTickUs)
           << what << " posture " << cmd.label << " channel " << c;
       EXPECT_NEAR(cmd.targets[c], pose->second[c], 1e-4) << what << " " << cmd.label;
@@ -123,7 +126,8 @@ void checkPostures(const std::vector<sign_hand::MotorCommand>& written,
   }
   EXPECT_GT(postures, 5) << what;
   EXPECT_GE(verified, postures - 1) << what << ": postures whose pulses settled";
-  std::printf("[firmware_in_the_loop] %s: %d of %d postures checked on the pins\n", what, verified, postures);
+  std::printf("[firmware_in_the_loop] %s: %d of %d postures checked on the pins\n", what, verified,
+              postures);
 }
 
 TEST(FirmwareInTheLoop, PosturesOnThePinsAndFaults) {
@@ -149,7 +153,8 @@ TEST(FirmwareInTheLoop, PosturesOnThePinsAndFaults) {
 
   // 1. The recording's postures, on the pins.
   checkPostures(g.hand_written, g.hand_pulses, poseTable("/hand_motor_node/poses/hand"), "hand");
-  checkPostures(g.wrist_written, g.wrist_pulses, poseTable("/wrist_motor_node/poses/wrist"), "wrist");
+  checkPostures(g.wrist_written, g.wrist_pulses, poseTable("/wrist_motor_node/poses/wrist"),
+                "wrist");
 
   auto manual = [](const std::vector<double>& t) {
     sign_hand::Prediction p;
@@ -193,9 +198,11 @@ TEST(FirmwareInTheLoop, PosturesOnThePinsAndFaults) {
   double released = -1;
   while (released < 0 && (ros::WallTime::now() - cut_at).toSec() < link_timeout + 2.0) {
     spinFor(0.01);
-    if (!g.wrist_pulses.empty() && !g.wrist_pulses.back().driven[0]) released = (ros::WallTime::now() - cut_at).toSec();
+    if (!g.wrist_pulses.empty() && !g.wrist_pulses.back().driven[0])
+      released = (ros::WallTime::now() - cut_at).toSec();
   }
-  ASSERT_GE(released, 0) << "the wrist was still driven " << link_timeout + 2.0 << " s after the cut";
+  ASSERT_GE(released, 0) << "the wrist was still driven " << link_timeout + 2.0
+                         << " s after the cut";
   const double slew_s = 500.0 / 2000.0;  // 2000 -> 1500 us at the default 2000 us/s
   EXPECT_LT(released, link_timeout + slew_s + 0.3);
   // The board counts from the last frame it got, up to one heartbeat (1 s) before the cut.
@@ -204,8 +211,9 @@ TEST(FirmwareInTheLoop, PosturesOnThePinsAndFaults) {
   for (std::size_t k = first; k < g.wrist_pulses.size(); ++k)
     if (g.wrist_pulses[k].driven[0]) last_driven = g.wrist_pulses[k].width_us[0];
   EXPECT_NEAR(last_driven, 1500.0, kTickUs) << "the last pulse before torque off is the rest pose";
-  std::printf("[firmware_in_the_loop] wrist line cut: at rest and released %.2f s later (timeout %.1f s)\n",
-              released, link_timeout);
+  std::printf(
+      "[firmware_in_the_loop] wrist line cut: at rest and released %.2f s later (timeout %.1f s)\n",
+      released, link_timeout);
   const double restored = waitForPulses(g.wrist_pulses, {1.0}, cut.data + 6.0);
   EXPECT_GE(restored, 0) << "the node did not restore the wrist after the line came back";
 }

@@ -21,11 +21,13 @@ class SimLink {
 
   // Writes `bytes` and runs until one reply frame arrives or `max_seconds` pass; the reply
   // frames decoded meanwhile are returned (empty on timeout).
-  std::vector<actuate::Frame> sendRaw(const std::vector<std::uint8_t>& bytes, double max_seconds = 0.05) {
+  std::vector<actuate::Frame> sendRaw(const std::vector<std::uint8_t>& bytes,
+                                      double max_seconds = 0.05) {
     board_.write(bytes);
     std::vector<actuate::Frame> replies;
     const std::uint64_t step = AvrBoard::kFrequency / 10000;  // 0.1 ms
-    const std::uint64_t until = board_.cycle() + static_cast<std::uint64_t>(max_seconds * AvrBoard::kFrequency);
+    const std::uint64_t until =
+        board_.cycle() + static_cast<std::uint64_t>(max_seconds * AvrBoard::kFrequency);
     while (replies.empty() && board_.cycle() < until) {
       if (!board_.run(step)) break;
       for (const actuate::DecodeEvent& e : decoder_.feed(board_.takeOutput()))

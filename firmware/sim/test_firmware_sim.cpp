@@ -15,15 +15,16 @@ namespace {
 
 using namespace sign_hand::actuate;
 using sign_hand::firmware_sim::AvrBoard;
+using sign_hand::firmware_sim::firmwareImage;
 using sign_hand::firmware_sim::Pulse;
 using sign_hand::firmware_sim::SimLink;
-using sign_hand::firmware_sim::firmwareImage;
 
 constexpr double kCyclesPerUs = AvrBoard::kFrequency / 1e6;
 constexpr double kTickCycles = 8;  // Timer1 at clk/8: one tick = 0.5 us = 8 cycles
 
 // What the calibration promises, computed independently of the firmware's integer code.
-double expectedWidthUs(double target, double min_us = 1000, double max_us = 2000, bool inverted = false) {
+double expectedWidthUs(double target, double min_us = 1000, double max_us = 2000,
+                       bool inverted = false) {
   const double t = inverted ? 1.0 - target : target;
   return min_us + t * (max_us - min_us);
 }
@@ -42,7 +43,9 @@ class FirmwareSim : public ::testing::Test {
     EXPECT_TRUE(link_.transact(f, r)) << "no answer to " << messageTypeName(f.type);
     return r;
   }
-  Frame fingers(const std::vector<double>& t) { return makeSetTargets(link_.nextSeq(), JointGroup::kHand, t); }
+  Frame fingers(const std::vector<double>& t) {
+    return makeSetTargets(link_.nextSeq(), JointGroup::kHand, t);
+  }
   // Runs until every channel's last pulse is the same over `frames` consecutive frames.
   void settle(double max_seconds = 2.0) {
     std::vector<std::uint64_t> last(board_.channels(), 0);
@@ -53,7 +56,10 @@ class FirmwareSim : public ::testing::Test {
       bool same = true;
       for (int c = 0; c < board_.channels(); ++c) {
         Pulse p;
-        if (!board_.lastPulse(c, p)) { same = false; continue; }
+        if (!board_.lastPulse(c, p)) {
+          same = false;
+          continue;
+        }
         if (p.width() != last[c]) same = false;
         last[c] = p.width();
       }
@@ -67,7 +73,8 @@ class FirmwareSim : public ::testing::Test {
       EXPECT_NEAR(static_cast<double>(p.width()), us[c] * kCyclesPerUs, kTickCycles)
           << "channel " << c << ": " << widthUs(p) << " us, expected " << us[c];
       EXPECT_GT(board_.seconds() - p.fall / double(AvrBoard::kFrequency), -1e-9);
-      EXPECT_LT(board_.seconds() - p.fall / double(AvrBoard::kFrequency), 0.025) << "stale pulse, channel " << c;
+      EXPECT_LT(board_.seconds() - p.fall / double(AvrBoard::kFrequency), 0.025)
+          << "stale pulse, channel " << c;
     }
   }
 
@@ -182,7 +189,8 @@ TEST_F(FirmwareSim, GarbageOnTheLineIsSkippedAndCounted) {
   const std::vector<Frame> status = link_.send(makeGetStatus(link_.nextSeq()));
   ASSERT_EQ(status.size(), 1u);
   StatusReport s;
-  ASSERT_TRUE(parseStatus(status[0], s)) << messageTypeName(status[0].type) << " " << toHex(status[0].payload);
+  ASSERT_TRUE(parseStatus(status[0], s))
+      << messageTypeName(status[0].type) << " " << toHex(status[0].payload);
   EXPECT_GT(s.garbage_bytes, 100u);
   EXPECT_EQ(s.rx_overruns, 0u);
   EXPECT_EQ(s.channels, 5u);
@@ -233,12 +241,25 @@ TEST_F(FirmwareSim, AnswersByteForByteLikeTheHostBoard) {
   for (int i = 0; i < 60; ++i) {
     std::vector<std::uint8_t> chunk;
     switch (i % 6) {
-      case 0: chunk = encodeFrame(makeEnable(i, i % 12 == 0)); break;
-      case 1: chunk = encodeFrame(makeSetTargets(i, JointGroup::kHand, {0.1, 0.2, 0.3, 0.4, 0.5})); break;
-      case 2: chunk = encodeFrame(makeSetTargets(i, JointGroup::kWrist, {0.5})); break;  // unknown here
-      case 3: chunk = encodeFrame(makePing(i)); chunk[6] ^= 0x40; break;                // bad CRC
-      case 4: for (int k = 0; k < 7; ++k) chunk.push_back(static_cast<std::uint8_t>(byte(rng))); break;
-      case 5: chunk = encodeFrame(Frame{static_cast<std::uint8_t>(i), 0x01, {1, 2, 3}}); break;  // bad length
+      case 0:
+        chunk = encodeFrame(makeEnable(i, i % 12 == 0));
+        break;
+      case 1:
+        chunk = encodeFrame(makeSetTargets(i, JointGroup::kHand, {0.1, 0.2, 0.3, 0.4, 0.5}));
+        break;
+      case 2:
+        chunk = encodeFrame(makeSetTargets(i, JointGroup::kWrist, {0.5}));
+        break;  // unknown here
+      case 3:
+        chunk = encodeFrame(makePing(i));
+        chunk[6] ^= 0x40;
+        break;  // bad CRC
+      case 4:
+        for (int k = 0; k < 7; ++k) chunk.push_back(static_cast<std::uint8_t>(byte(rng)));
+        break;
+      case 5:
+        chunk = encodeFrame(Frame{static_cast<std::uint8_t>(i), 0x01, {1, 2, 3}});
+        break;  // bad length
     }
     const std::vector<std::uint8_t> h = host.receive(chunk.data(), chunk.size(), nullptr);
     from_host.insert(from_host.end(), h.begin(), h.end());

@@ -110,7 +110,8 @@ int main() {
       g_board.tick(now_ms);
       bool settled = true;
       g_before_step = g_output;
-      for (uint8_t i = 0; i < elapsed; ++i) settled = g_output.step(g_board.settings(), g_board.targets());
+      for (uint8_t i = 0; i < elapsed; ++i)
+        settled = g_output.step(g_board.settings(), g_board.targets());
       // After a link loss, torque goes off once the rest pulse has been driven for a frame.
       if (g_board.safing() && settled && rest_driven) g_board.restReached();
       rest_driven = g_board.safing() && settled;

@@ -19,7 +19,8 @@ volatile uint16_t g_width[kChannels];  // next frame's widths, from pwmSet()
 volatile uint8_t g_mask = 0;
 volatile uint8_t g_frames = 0;
 volatile uint16_t g_late = 0;
-volatile uint8_t g_starts = 0;  // frame starts; == g_frames between a frame's end and the next start
+volatile uint8_t g_starts =
+    0;  // frame starts; == g_frames between a frame's end and the next start
 
 // ISR-only state.
 uint16_t s_width[kChannels];
@@ -39,8 +40,8 @@ void schedule(uint16_t edge) {
 void pwmInit() {
   DDRB |= kServoMask;
   PORTB &= static_cast<uint8_t>(~kServoMask);
-  TCCR1A = 0;            // normal mode, output compare pins disconnected: plain GPIO edges
-  TCCR1B = _BV(CS11);    // clk / 8
+  TCCR1A = 0;          // normal mode, output compare pins disconnected: plain GPIO edges
+  TCCR1B = _BV(CS11);  // clk / 8
   TCNT1 = 0;
   s_frame_start = 2000;  // first frame 1 ms after start
   s_event = 0;

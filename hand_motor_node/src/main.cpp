@@ -4,5 +4,6 @@
 #include "sign_hand/ros/motor_node.h"
 
 int main(int argc, char** argv) {
-  return sign_hand::runMotorNode(argc, argv, "hand_motor_node", sign_hand::actuate::JointGroup::kHand);
+  return sign_hand::runMotorNode(argc, argv, "hand_motor_node",
+                                 sign_hand::actuate::JointGroup::kHand);
 }

@@ -51,11 +51,13 @@ void convertLeapHand(const LeapHand& hand, core::HandSide side, core::HandFrame&
 
 // LeapC gives no per-finger velocity; the source differentiates tip positions between
 // consecutive frames of the same hand. dt <= 0 (first frame) leaves velocities at zero.
-inline void differentiateTips(const core::HandFrame& previous, double dt, core::HandFrame& current) {
+inline void differentiateTips(const core::HandFrame& previous, double dt,
+                              core::HandFrame& current) {
   for (int i = 0; i < core::kFingerCount; ++i) {
     current.fingers[i].tip_velocity =
-        dt > 0.0 ? core::Vec3((current.fingers[i].tip_position - previous.fingers[i].tip_position) / dt)
-                 : core::Vec3::Zero();
+        dt > 0.0
+            ? core::Vec3((current.fingers[i].tip_position - previous.fingers[i].tip_position) / dt)
+            : core::Vec3::Zero();
   }
 }
 

@@ -32,7 +32,8 @@ LeapMotionNode::LeapMotionNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : pnh_
   if (source_->needsPacing()) clock_ = std::make_unique<core::ReplayClock>(rate_);
 
   static_pub_ = nh.advertise<sign_hand::HandFrame>("hand_data_static", queue);
-  if (publish_dynamic_) dynamic_pub_ = nh.advertise<sign_hand::HandFrame>("hand_data_dynamic", queue);
+  if (publish_dynamic_)
+    dynamic_pub_ = nh.advertise<sign_hand::HandFrame>("hand_data_dynamic", queue);
   truth_pub_ = nh.advertise<sign_hand::GroundTruth>("ground_truth", 50);
   done_pub_ = pnh.advertise<std_msgs::Bool>("replay_done", 1, /*latch=*/true);
   // A live device's state (no_service / no_device / tracking), latched; sources without one
@@ -116,9 +117,12 @@ int LeapMotionNode::run() {
       ros::WallDuration(0.1).sleep();  // stay up (latched "done") until shut down
     }
     ros::spinOnce();
-    ROS_INFO_THROTTLE(30.0, "leap_motion: %lu frames published (%lu invalid)%s",
-                      static_cast<unsigned long>(published_), static_cast<unsigned long>(invalid_),
-                      status_.empty() ? "" : ("; device " + status_ + ", lost " + std::to_string(losses_) + " times").c_str());
+    ROS_INFO_THROTTLE(
+        30.0, "leap_motion: %lu frames published (%lu invalid)%s",
+        static_cast<unsigned long>(published_), static_cast<unsigned long>(invalid_),
+        status_.empty()
+            ? ""
+            : ("; device " + status_ + ", lost " + std::to_string(losses_) + " times").c_str());
   }
   return 0;
 }

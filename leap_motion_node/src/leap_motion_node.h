@@ -43,7 +43,7 @@ class LeapMotionNode {
 
   std::uint64_t published_ = 0;
   std::uint64_t invalid_ = 0;
-  std::string status_;       // last published ~status ("" until the source reports one)
+  std::string status_;        // last published ~status ("" until the source reports one)
   std::uint64_t losses_ = 0;  // times the device went from tracking to lost
 };
 

@@ -17,34 +17,53 @@ namespace {
 
 const char* resultName(eLeapRS rs) {
   switch (rs) {
-    case eLeapRS_Success: return "success";
-    case eLeapRS_Timeout: return "timeout";
-    case eLeapRS_NotConnected: return "not connected";
-    case eLeapRS_HandshakeIncomplete: return "handshake incomplete";
-    case eLeapRS_UnexpectedClosed: return "connection closed unexpectedly";
-    case eLeapRS_ConcurrentPoll: return "concurrent poll (a second thread polled)";
-    case eLeapRS_NotAvailable: return "tracking service not available";
-    case eLeapRS_CannotOpenDevice: return "cannot open device";
-    case eLeapRS_Unsupported: return "not supported by this service version";
-    case eLeapRS_InvalidArgument: return "invalid argument";
-    default: return "error";
+    case eLeapRS_Success:
+      return "success";
+    case eLeapRS_Timeout:
+      return "timeout";
+    case eLeapRS_NotConnected:
+      return "not connected";
+    case eLeapRS_HandshakeIncomplete:
+      return "handshake incomplete";
+    case eLeapRS_UnexpectedClosed:
+      return "connection closed unexpectedly";
+    case eLeapRS_ConcurrentPoll:
+      return "concurrent poll (a second thread polled)";
+    case eLeapRS_NotAvailable:
+      return "tracking service not available";
+    case eLeapRS_CannotOpenDevice:
+      return "cannot open device";
+    case eLeapRS_Unsupported:
+      return "not supported by this service version";
+    case eLeapRS_InvalidArgument:
+      return "invalid argument";
+    default:
+      return "error";
   }
 }
 
 bool parseTrackingMode(const std::string& name, eLeapTrackingMode* mode) {
-  if (name == "desktop") *mode = eLeapTrackingMode_Desktop;
-  else if (name == "head_mounted") *mode = eLeapTrackingMode_HMD;
-  else if (name == "screentop") *mode = eLeapTrackingMode_ScreenTop;
-  else return false;
+  if (name == "desktop")
+    *mode = eLeapTrackingMode_Desktop;
+  else if (name == "head_mounted")
+    *mode = eLeapTrackingMode_HMD;
+  else if (name == "screentop")
+    *mode = eLeapTrackingMode_ScreenTop;
+  else
+    return false;
   return true;
 }
 
 const char* trackingModeName(eLeapTrackingMode mode) {
   switch (mode) {
-    case eLeapTrackingMode_Desktop: return "desktop";
-    case eLeapTrackingMode_HMD: return "head_mounted";
-    case eLeapTrackingMode_ScreenTop: return "screentop";
-    default: return "unknown";
+    case eLeapTrackingMode_Desktop:
+      return "desktop";
+    case eLeapTrackingMode_HMD:
+      return "head_mounted";
+    case eLeapTrackingMode_ScreenTop:
+      return "screentop";
+    default:
+      return "unknown";
   }
 }
 
@@ -54,9 +73,12 @@ enum class State { kNoService, kNoDevice, kTracking };
 
 const char* stateName(State s) {
   switch (s) {
-    case State::kNoService: return "no_service";
-    case State::kNoDevice: return "no_device";
-    case State::kTracking: return "tracking";
+    case State::kNoService:
+      return "no_service";
+    case State::kNoDevice:
+      return "no_device";
+    case State::kTracking:
+      return "tracking";
   }
   return "";
 }
@@ -76,12 +98,15 @@ class LeapcSource : public FrameSource {
 
   bool open(std::string* error) {
     if (!options_.tracking_mode.empty() && !parseTrackingMode(options_.tracking_mode, &mode_)) {
-      *error = "~tracking_mode must be desktop, head_mounted, screentop or \"\", not '" + options_.tracking_mode + "'";
+      *error = "~tracking_mode must be desktop, head_mounted, screentop or \"\", not '" +
+               options_.tracking_mode + "'";
       return false;
     }
     if (!(options_.backoff_min_s > 0.0) || !(options_.backoff_max_s >= options_.backoff_min_s) ||
         !(options_.lost_frame_period_s > 0.0) || !(options_.clock_resync_s > 0.0)) {
-      *error = "~reconnect_backoff_min/max, ~lost_frame_period and ~clock_resync must be > 0 (max >= min)";
+      *error =
+          "~reconnect_backoff_min/max, ~lost_frame_period and ~clock_resync must be > 0 (max >= "
+          "min)";
       return false;
     }
     // Choosing a device by serial needs a multi-device-aware connection: the service then
@@ -106,7 +131,9 @@ class LeapcSource : public FrameSource {
 
   std::string describe() const override {
     return "Leap Motion device (LeapC" +
-           (multiDevice() ? ", serial " + options_.device_serial : std::string(", default device")) + ")";
+           (multiDevice() ? ", serial " + options_.device_serial
+                          : std::string(", default device")) +
+           ")";
   }
   bool needsPacing() const override { return false; }
   std::string status() const override { return stateName(state_); }
@@ -121,7 +148,8 @@ class LeapcSource : public FrameSource {
     }
     LEAP_CONNECTION_MESSAGE msg{};
     // Only this thread polls the connection (LeapC allows a single poller).
-    const eLeapRS rs = LeapPollConnection(connection_, static_cast<uint32_t>(std::max(timeout_s, 0.0) * 1000.0), &msg);
+    const eLeapRS rs = LeapPollConnection(
+        connection_, static_cast<uint32_t>(std::max(timeout_s, 0.0) * 1000.0), &msg);
     if (rs == eLeapRS_Timeout) return lostFrameIfDue();
     if (LEAP_FAILED(rs)) {
       onPollFailure(rs);
@@ -130,19 +158,31 @@ class LeapcSource : public FrameSource {
     backoff_s_ = 0.0;
     switch (msg.type) {
       case eLeapEventType_Tracking:
-        if (multiDevice() && (!device_ || msg.device_id != device_id_)) break;  // not the chosen device
+        if (multiDevice() && (!device_ || msg.device_id != device_id_))
+          break;  // not the chosen device
         if (state_ != State::kTracking) setState(State::kTracking, "tracking frames arrive");
         return convert(*msg.tracking_event);
-      case eLeapEventType_Connection: onConnection(); break;
+      case eLeapEventType_Connection:
+        onConnection();
+        break;
       case eLeapEventType_ConnectionLost:
         closeDevice();
         setState(State::kNoService, "connection to the tracking service lost");
         break;
-      case eLeapEventType_Device: onDevice(msg.device_event->device); break;
-      case eLeapEventType_DeviceLost: onDeviceLost(msg.device_event->device); break;
-      case eLeapEventType_DeviceFailure: ROS_ERROR("leap_motion: Leap device failure"); break;  // not sent by 5.x
-      case eLeapEventType_TrackingMode: onTrackingMode(msg.tracking_mode_event->current_tracking_mode); break;
-      default: break;
+      case eLeapEventType_Device:
+        onDevice(msg.device_event->device);
+        break;
+      case eLeapEventType_DeviceLost:
+        onDeviceLost(msg.device_event->device);
+        break;
+      case eLeapEventType_DeviceFailure:
+        ROS_ERROR("leap_motion: Leap device failure");
+        break;  // not sent by 5.x
+      case eLeapEventType_TrackingMode:
+        onTrackingMode(msg.tracking_mode_event->current_tracking_mode);
+        break;
+      default:
+        break;
     }
     return lostFrameIfDue();
   }
@@ -151,11 +191,14 @@ class LeapcSource : public FrameSource {
   bool multiDevice() const { return !options_.device_serial.empty(); }
 
   void onPollFailure(eLeapRS rs) {
-    backoff_s_ = backoff_s_ <= 0.0 ? options_.backoff_min_s : std::min(2.0 * backoff_s_, options_.backoff_max_s);
+    backoff_s_ = backoff_s_ <= 0.0 ? options_.backoff_min_s
+                                   : std::min(2.0 * backoff_s_, options_.backoff_max_s);
     retry_at_ = wallNow() + backoff_s_;
     closeDevice();
     setState(State::kNoService, std::string("LeapPollConnection: ") + resultName(rs));
-    ROS_WARN_THROTTLE(5.0, "leap_motion: LeapPollConnection: %s (is the tracking service running?); next try in %.2f s",
+    ROS_WARN_THROTTLE(5.0,
+                      "leap_motion: LeapPollConnection: %s (is the tracking service running?); "
+                      "next try in %.2f s",
                       resultName(rs), backoff_s_);
   }
 
@@ -217,8 +260,8 @@ class LeapcSource : public FrameSource {
       setState(State::kTracking, "device " + serial + " attached");
       return;
     }
-    ROS_WARN("leap_motion: no attached device has serial '%s' (attached: %s)", options_.device_serial.c_str(),
-             seen.empty() ? "none" : seen.c_str());
+    ROS_WARN("leap_motion: no attached device has serial '%s' (attached: %s)",
+             options_.device_serial.c_str(), seen.empty() ? "none" : seen.c_str());
   }
 
   void onDeviceLost(const LEAP_DEVICE_REF& ref) {
@@ -231,14 +274,17 @@ class LeapcSource : public FrameSource {
   // tracking-mode event.
   void applyTrackingMode(LEAP_DEVICE device) {
     if (options_.tracking_mode.empty()) return;
-    const eLeapRS rs = device ? LeapSetTrackingModeEx(connection_, device, mode_) : LeapSetTrackingMode(connection_, mode_);
-    if (LEAP_FAILED(rs)) ROS_WARN("leap_motion: setting tracking mode %s: %s", trackingModeName(mode_), resultName(rs));
+    const eLeapRS rs = device ? LeapSetTrackingModeEx(connection_, device, mode_)
+                              : LeapSetTrackingMode(connection_, mode_);
+    if (LEAP_FAILED(rs))
+      ROS_WARN("leap_motion: setting tracking mode %s: %s", trackingModeName(mode_),
+               resultName(rs));
   }
 
   void onTrackingMode(eLeapTrackingMode current) {
     if (!options_.tracking_mode.empty() && current != mode_)
-      ROS_WARN("leap_motion: the service reports tracking mode %s, not the requested %s", trackingModeName(current),
-               trackingModeName(mode_));
+      ROS_WARN("leap_motion: the service reports tracking mode %s, not the requested %s",
+               trackingModeName(current), trackingModeName(mode_));
     else
       ROS_INFO("leap_motion: tracking mode %s", trackingModeName(current));
   }
@@ -266,8 +312,8 @@ class LeapcSource : public FrameSource {
     if (s == state_) return;
     if (state_ == State::kTracking) {
       ++losses_;
-      ROS_WARN("leap_motion: %s: now %s (loss %lu); publishing invalid frames", why.c_str(), stateName(s),
-               static_cast<unsigned long>(losses_));
+      ROS_WARN("leap_motion: %s: now %s (loss %lu); publishing invalid frames", why.c_str(),
+               stateName(s), static_cast<unsigned long>(losses_));
     } else {
       ROS_INFO("leap_motion: %s: now %s", why.c_str(), stateName(s));
     }
@@ -307,8 +353,8 @@ class LeapcSource : public FrameSource {
     SourceEvent out;
     core::HandFrame& f = out.frame;
     if (ev.tracking_frame_id <= last_frame_id_) {
-      ROS_INFO("leap_motion: tracking frame ids restarted (%ld after %ld)", static_cast<long>(ev.tracking_frame_id),
-               static_cast<long>(last_frame_id_));
+      ROS_INFO("leap_motion: tracking frame ids restarted (%ld after %ld)",
+               static_cast<long>(ev.tracking_frame_id), static_cast<long>(last_frame_id_));
       have_previous_ = false;
     }
     f.frame_id = ev.tracking_frame_id;
@@ -333,7 +379,9 @@ class LeapcSource : public FrameSource {
       return out;
     }
     // Gemini reports confidence 1.0 always (LEAP_HAND::confidence is "not currently used").
-    convertLeapHand(*chosen, chosen->type == eLeapHandType_Left ? core::HandSide::kLeft : core::HandSide::kRight, f);
+    convertLeapHand(
+        *chosen,
+        chosen->type == eLeapHandType_Left ? core::HandSide::kLeft : core::HandSide::kRight, f);
     const bool same_hand = have_previous_ && previous_hand_id_ == chosen->id;
     differentiateTips(previous_, same_hand ? leap_t - previous_leap_t_ : 0.0, f);
     previous_ = f;

@@ -14,8 +14,8 @@
 namespace sign_hand {
 
 std::unique_ptr<RecordedSource> RecordedSource::fromBag(const std::string& path,
-                                                         const std::string& frame_topic,
-                                                         const std::string& truth_topic) {
+                                                        const std::string& frame_topic,
+                                                        const std::string& truth_topic) {
   auto src = std::make_unique<RecordedSource>();
   rosbag::Bag bag;
   try {
@@ -43,10 +43,12 @@ std::unique_ptr<RecordedSource> RecordedSource::fromBag(const std::string& path,
     src->events_.push_back(std::move(ev));
   }
   if (src->events_.empty())
-    throw std::runtime_error(path + ": no sign_hand/HandFrame messages on topic '" + frame_topic + "'" +
-                             (wrong_type ? " (" + std::to_string(wrong_type) + " of another type)" : ""));
+    throw std::runtime_error(
+        path + ": no sign_hand/HandFrame messages on topic '" + frame_topic + "'" +
+        (wrong_type ? " (" + std::to_string(wrong_type) + " of another type)" : ""));
   src->description_ = "bag " + path + " (" + std::to_string(src->events_.size()) + " frames on " +
-                      frame_topic + ", " + std::to_string(truth_by_frame.size()) + " ground-truth spans)";
+                      frame_topic + ", " + std::to_string(truth_by_frame.size()) +
+                      " ground-truth spans)";
   return src;
 }
 
@@ -76,7 +78,8 @@ std::unique_ptr<RecordedSource> RecordedSource::fromFrameFile(const std::string&
         gt.first_frame_id = r.frames[i].frame.frame_id;
         gt.last_frame_id = r.frames[j].frame.frame_id;
         gt.label = r.frames[i].label;
-        gt.kind = gt.label.empty() ? sign_hand::GroundTruth::KIND_TRANSITION : sign_hand::GroundTruth::KIND_STATIC;
+        gt.kind = gt.label.empty() ? sign_hand::GroundTruth::KIND_TRANSITION
+                                   : sign_hand::GroundTruth::KIND_STATIC;
         ev.truth = gt;
       }
       src->events_.push_back(std::move(ev));
@@ -84,8 +87,8 @@ std::unique_ptr<RecordedSource> RecordedSource::fromFrameFile(const std::string&
     i = j + 1;
   }
   if (src->events_.empty()) throw std::runtime_error(path + ": no readable frames");
-  src->description_ = "frame file " + path + " (" + std::to_string(src->events_.size()) + " frames, " +
-                      std::to_string(r.rows_dropped) + " rows dropped)";
+  src->description_ = "frame file " + path + " (" + std::to_string(src->events_.size()) +
+                      " frames, " + std::to_string(r.rows_dropped) + " rows dropped)";
   return src;
 }
 

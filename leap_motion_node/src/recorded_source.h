@@ -14,7 +14,8 @@ namespace sign_hand {
 class RecordedSource : public FrameSource {
  public:
   // Throws std::runtime_error naming the file if it cannot be read or holds no frames.
-  static std::unique_ptr<RecordedSource> fromBag(const std::string& path, const std::string& frame_topic,
+  static std::unique_ptr<RecordedSource> fromBag(const std::string& path,
+                                                 const std::string& frame_topic,
                                                  const std::string& truth_topic);
   static std::unique_ptr<RecordedSource> fromFrameFile(const std::string& path);
 

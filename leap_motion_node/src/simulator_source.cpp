@@ -16,9 +16,12 @@ class SimulatorSource : public FrameSource {
  public:
   SimulatorSource(sim::HandModel model, const sim::SessionConfig& config)
       : model_(std::move(model)), sim_(model_, config) {
-    description_ = std::string("hand simulator (") + sim::modeName(config.mode) + ", subject " +
-                   sim_.subject().id + ", seed " + std::to_string(config.seed) + ", " +
-                   (config.sequence.empty() ? "random postures" : std::to_string(config.sequence.size()) + " postures") + ")";
+    description_ =
+        std::string("hand simulator (") + sim::modeName(config.mode) + ", subject " +
+        sim_.subject().id + ", seed " + std::to_string(config.seed) + ", " +
+        (config.sequence.empty() ? "random postures"
+                                 : std::to_string(config.sequence.size()) + " postures") +
+        ")";
   }
 
   std::string describe() const override { return description_; }
@@ -65,7 +68,8 @@ std::unique_ptr<FrameSource> makeSimulatorSource(const LeapMotionNodeConfig& par
       // compares robot B's commands with these).
       std::string robot_urdf = params.sim_robot_urdf;
       std::string poses = params.sim_poses;
-      if (robot_urdf.empty()) robot_urdf = ros::package::getPath("sign_hand") + "/urdf/robot_hand.urdf";
+      if (robot_urdf.empty())
+        robot_urdf = ros::package::getPath("sign_hand") + "/urdf/robot_hand.urdf";
       if (poses.empty()) poses = ros::package::getPath("sign_hand") + "/config/poses.yaml";
       config.robot = sim::RobotPerformer::load(robot_urdf, poses);
     }

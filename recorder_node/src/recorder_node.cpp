@@ -44,25 +44,29 @@ RecorderNode::RecorderNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     core::checkPostureSessionConfig(c);  // before touching the file
     file_ = std::make_unique<core::RecordingFile>(
         path, subject,
-        std::vector<std::string>{"recorded by sign_hand recorder (static postures, thesis 4.1), started " + utcNow(),
-                                 "raw Leap frames, SI units, columns in datasets/README.md; one #@block per accepted "
-                                 "(label, position)"});
+        std::vector<std::string>{
+            "recorded by sign_hand recorder (static postures, thesis 4.1), started " + utcNow(),
+            "raw Leap frames, SI units, columns in datasets/README.md; one #@block per accepted "
+            "(label, position)"});
     session_ = std::make_unique<core::PostureSession>(c, file_->counts());
   } else {
     const core::GestureCaptureConfig& c = config.gesture;
     core::checkGestureCaptureConfig(c);
     file_ = std::make_unique<core::RecordingFile>(
         path, subject,
-        std::vector<std::string>{"recorded by sign_hand recorder (dynamic gestures, thesis 5.1), started " + utcNow(),
-                                 "raw Leap frames, SI units, columns in datasets/README.md; one #@block per accepted "
-                                 "sample"});
+        std::vector<std::string>{
+            "recorded by sign_hand recorder (dynamic gestures, thesis 5.1), started " + utcNow(),
+            "raw Leap frames, SI units, columns in datasets/README.md; one #@block per accepted "
+            "sample"});
     session_ = std::make_unique<core::GestureCapture>(c, file_->counts());
   }
 
-  if (!file_->recovery().message.empty()) ROS_WARN("recorder: %s", file_->recovery().message.c_str());
-  for (const std::string& e : file_->readErrors()) ROS_WARN("recorder: reading the file: %s", e.c_str());
-  ROS_INFO("recorder: %s mode, subject '%s', file %s (%zu readable frames already in it)", mode_.c_str(),
-           subject.c_str(), path.c_str(), file_->framesInFile());
+  if (!file_->recovery().message.empty())
+    ROS_WARN("recorder: %s", file_->recovery().message.c_str());
+  for (const std::string& e : file_->readErrors())
+    ROS_WARN("recorder: reading the file: %s", e.c_str());
+  ROS_INFO("recorder: %s mode, subject '%s', file %s (%zu readable frames already in it)",
+           mode_.c_str(), subject.c_str(), path.c_str(), file_->framesInFile());
 
   status_pub_ = pnh.advertise<std_msgs::String>("status", 50, /*latch=*/true);
   done_pub_ = pnh.advertise<std_msgs::Bool>("done", 1, /*latch=*/true);
@@ -79,10 +83,12 @@ RecorderNode::RecorderNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
 
 RecorderNode::~RecorderNode() {
   if (file_)
-    ROS_INFO("recorder: stopped; this session appended %zu samples (%zu frames) to %s, %zu refused; the file "
-             "holds every accepted sample, run again to resume",
-             file_->appendedBlocks(), file_->appendedFrames(), file_->path().c_str(),
-             session_ ? session_->refused() : 0);
+    ROS_INFO(
+        "recorder: stopped; this session appended %zu samples (%zu frames) to %s, %zu refused; the "
+        "file "
+        "holds every accepted sample, run again to resume",
+        file_->appendedBlocks(), file_->appendedFrames(), file_->path().c_str(),
+        session_ ? session_->refused() : 0);
 }
 
 void RecorderNode::onFrame(const sign_hand::HandFrame::ConstPtr& msg) {
@@ -115,9 +121,15 @@ void RecorderNode::handle(core::RecordEvents events) {
     }
     switch (ev.kind) {
       case RecordEventKind::kRefused:
-      case RecordEventKind::kCancelled: ROS_WARN("recorder: %s", ev.text.c_str()); break;
-      case RecordEventKind::kPrompt: ROS_INFO("recorder: >>> %s", ev.text.c_str()); break;
-      default: ROS_INFO("recorder: %s", ev.text.c_str()); break;
+      case RecordEventKind::kCancelled:
+        ROS_WARN("recorder: %s", ev.text.c_str());
+        break;
+      case RecordEventKind::kPrompt:
+        ROS_INFO("recorder: >>> %s", ev.text.c_str());
+        break;
+      default:
+        ROS_INFO("recorder: %s", ev.text.c_str());
+        break;
     }
     std_msgs::String status;
     status.data = std::string(core::recordEventKindName(ev.kind)) + ": " + ev.text;

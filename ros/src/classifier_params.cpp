@@ -22,7 +22,8 @@ core::ParamTable ClassifierNodeConfig::params() {
            "drop frames with more than one hand")
       // Post-processing: one event per held posture.
       // Plausibility gates of validation: out-of-range frames are invalid, counted by reason.
-      .add("range_min_x", &r.validation.range_min.x(), "m, device frame: the box every position "
+      .add("range_min_x", &r.validation.range_min.x(),
+           "m, device frame: the box every position "
            "(palm, tips, joints) lies in")
       .add("range_min_y", &r.validation.range_min.y(), "m")
       .add("range_min_z", &r.validation.range_min.z(), "m")
@@ -30,19 +31,16 @@ core::ParamTable ClassifierNodeConfig::params() {
       .add("range_max_y", &r.validation.range_max.y(), "m")
       .add("range_max_z", &r.validation.range_max.z(), "m")
       .add("max_bone_length", &r.validation.max_bone_length, "m, any finger bone", positive())
-      .add("min_palm_width", &r.validation.min_palm_width, "m, palm width at least",
-           nonNegative())
+      .add("min_palm_width", &r.validation.min_palm_width, "m, palm width at least", nonNegative())
       .add("max_palm_width", &r.validation.max_palm_width, "m, palm width at most", positive())
       .add("max_frame_speed", &r.validation.max_speed, "m/s, palm and fingertips", positive())
       // Stream order: a jump beyond these is a discontinuity (reset, count, go on).
-      .add("stream_max_jump", &r.order.max_jump_s, "s the id and stamp may disagree by",
-           positive())
+      .add("stream_max_jump", &r.order.max_jump_s, "s the id and stamp may disagree by", positive())
       .add("stream_max_id_back", &stream_max_id_back, "frame ids lower than the last: a restart",
            atLeast(1))
       .add("stream_max_dropped_run", &r.order.max_dropped_run,
            "out-of-order frames dropped in a row at most", atLeast(0))
-      .add("debounce_window", &r.debounce.window_frames, "classified frames considered",
-           atLeast(1))
+      .add("debounce_window", &r.debounce.window_frames, "classified frames considered", atLeast(1))
       .add("debounce_min_fraction", &r.debounce.min_fraction,
            "share of the window one label must hold", inRange(0.0, 1.0))
       .add("rearm_after", &r.debounce.rearm_after_s,
@@ -59,13 +57,11 @@ core::ParamTable ClassifierNodeConfig::params() {
       // Dynamic gestures (thesis ch. 5).
       .add("gesture_model_path", &gesture_model_path, "ND-DTW model; \"\": postures only")
       .add("gesture_rejection_gamma", &gesture_rejection_gamma, "< 0: the model's own")
-      .add("gesture_sample_period", &s.sample_period_s, "s between resampled frames",
-           positive())
+      .add("gesture_sample_period", &s.sample_period_s, "s between resampled frames", positive())
       .add("gesture_min_duration", &s.min_duration_s, "s, shortest window tried", positive())
       .add("gesture_max_duration", &s.max_duration_s, "s, longest window tried", positive())
       .add("gesture_duration_step", &s.duration_step_s, "s between window lengths", positive())
-      .add("gesture_evaluate_period", &s.evaluate_period_s, "s between evaluations",
-           nonNegative())
+      .add("gesture_evaluate_period", &s.evaluate_period_s, "s between evaluations", nonNegative())
       .add("gesture_min_moving_fraction", &s.min_moving_fraction,
            "share of a window's frames that must move", inRange(0.0, 1.0))
       .add("gesture_confirm_after", &s.confirm_after_s, "s a candidate must stay unbeaten",

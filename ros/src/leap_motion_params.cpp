@@ -22,8 +22,7 @@ core::ParamTable LeapMotionNodeConfig::params() {
       .add("device_serial", &leapc.device_serial, "leapc: the device; \"\": the default one")
       .add("reconnect_backoff_min", &leapc.backoff_min_s, "leapc: s after a failed poll",
            positive())
-      .add("reconnect_backoff_max", &leapc.backoff_max_s, "leapc: s, the longest wait",
-           positive())
+      .add("reconnect_backoff_max", &leapc.backoff_max_s, "leapc: s, the longest wait", positive())
       .add("lost_frame_period", &leapc.lost_frame_period_s,
            "leapc: s between invalid frames while no device streams", positive())
       .add("clock_resync", &leapc.clock_resync_s, "leapc: s between clock re-measurements",

@@ -38,10 +38,18 @@ void requestStop(int) { g_stop_requested = true; }
 
 void rosLog(actuate::LogLevel level, const std::string& message) {
   switch (level) {
-    case actuate::LogLevel::kDebug: ROS_DEBUG("%s", message.c_str()); break;
-    case actuate::LogLevel::kInfo: ROS_INFO("%s", message.c_str()); break;
-    case actuate::LogLevel::kWarn: ROS_WARN("%s", message.c_str()); break;
-    case actuate::LogLevel::kError: ROS_ERROR("%s", message.c_str()); break;
+    case actuate::LogLevel::kDebug:
+      ROS_DEBUG("%s", message.c_str());
+      break;
+    case actuate::LogLevel::kInfo:
+      ROS_INFO("%s", message.c_str());
+      break;
+    case actuate::LogLevel::kWarn:
+      ROS_WARN("%s", message.c_str());
+      break;
+    case actuate::LogLevel::kError:
+      ROS_ERROR("%s", message.c_str());
+      break;
   }
 }
 
@@ -77,8 +85,8 @@ void loadTables(const actuate::MotorNodeConfig& config, actuate::PoseTable& pose
 // The robot's joint limits from its URDF (~robot_description_file, else the robot_description
 // parameter): each joint's soft limits become the command interval the channel clamps into.
 // Without a URDF, or with a bad one (reported), commands are kept in [0,1] only.
-void applyJointLimits(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, actuate::JointGroup group,
-                      actuate::MotorChannel& channel) {
+void applyJointLimits(const ros::NodeHandle& nh, const ros::NodeHandle& pnh,
+                      actuate::JointGroup group, actuate::MotorChannel& channel) {
   const std::string& file = channel.config().robot_description_file;
   std::string xml;
   try {
@@ -133,9 +141,15 @@ actuate::PredictionInput fromMsg(const Prediction& msg) {
   actuate::PredictionInput p;
   p.label = msg.label;
   switch (msg.kind) {
-    case Prediction::KIND_DYNAMIC: p.kind = actuate::PredictionKind::kDynamic; break;
-    case Prediction::KIND_MANUAL: p.kind = actuate::PredictionKind::kManual; break;
-    default: p.kind = actuate::PredictionKind::kStatic; break;
+    case Prediction::KIND_DYNAMIC:
+      p.kind = actuate::PredictionKind::kDynamic;
+      break;
+    case Prediction::KIND_MANUAL:
+      p.kind = actuate::PredictionKind::kManual;
+      break;
+    default:
+      p.kind = actuate::PredictionKind::kStatic;
+      break;
   }
   p.rejected = msg.rejected;
   p.targets.assign(msg.targets.begin(), msg.targets.end());
@@ -168,11 +182,11 @@ int runMotorNode(int argc, char** argv, const char* node_name, actuate::JointGro
     ROS_FATAL("%s: %s", node_name, e.what());
     return 1;
   }
-  ROS_INFO("%s: %zu poses, %zu gesture trajectories at %g Hz, port %s at %d baud, motors %s on "
-           "start",
-           node_name, poses.size(), trajectories.size(), config.trajectory_rate,
-           config.port.c_str(), config.baud_rate,
-           config.link.enabled_on_start ? "enabled" : "disabled");
+  ROS_INFO(
+      "%s: %zu poses, %zu gesture trajectories at %g Hz, port %s at %d baud, motors %s on "
+      "start",
+      node_name, poses.size(), trajectories.size(), config.trajectory_rate, config.port.c_str(),
+      config.baud_rate, config.link.enabled_on_start ? "enabled" : "disabled");
 
   ros::Publisher written_pub = pnh.advertise<MotorCommand>("commands_written", 50);
   actuate::MotorChannel channel(
@@ -199,9 +213,9 @@ int runMotorNode(int argc, char** argv, const char* node_name, actuate::JointGro
 
   // Playback: one short, non-blocking tick per sample period, on the same spinner thread as the
   // callbacks (the channel's mutex orders samples against new commands either way).
-  ros::WallTimer trajectory_timer = pnh.createWallTimer(
-      ros::WallDuration(1.0 / config.trajectory_rate),
-      [&channel](const ros::WallTimerEvent&) { channel.tick(); });
+  ros::WallTimer trajectory_timer =
+      pnh.createWallTimer(ros::WallDuration(1.0 / config.trajectory_rate),
+                          [&channel](const ros::WallTimerEvent&) { channel.tick(); });
 
   channel.start();
   ros::AsyncSpinner spinner(1);  // one thread: callbacks stay in order (they never block)

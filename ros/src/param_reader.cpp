@@ -10,13 +10,20 @@ namespace {
 
 const char* typeName(const XmlRpc::XmlRpcValue& v) {
   switch (v.getType()) {
-    case XmlRpc::XmlRpcValue::TypeBoolean: return "a boolean";
-    case XmlRpc::XmlRpcValue::TypeInt: return "an integer";
-    case XmlRpc::XmlRpcValue::TypeDouble: return "a number";
-    case XmlRpc::XmlRpcValue::TypeString: return "a string";
-    case XmlRpc::XmlRpcValue::TypeArray: return "a list";
-    case XmlRpc::XmlRpcValue::TypeStruct: return "a map";
-    default: return "another type";
+    case XmlRpc::XmlRpcValue::TypeBoolean:
+      return "a boolean";
+    case XmlRpc::XmlRpcValue::TypeInt:
+      return "an integer";
+    case XmlRpc::XmlRpcValue::TypeDouble:
+      return "a number";
+    case XmlRpc::XmlRpcValue::TypeString:
+      return "a string";
+    case XmlRpc::XmlRpcValue::TypeArray:
+      return "a list";
+    case XmlRpc::XmlRpcValue::TypeStruct:
+      return "a map";
+    default:
+      return "another type";
   }
 }
 
@@ -48,8 +55,10 @@ bool convert(XmlRpc::XmlRpcValue& v, core::ParamSpec& spec, std::string* why) {
             core::WordList words;
             for (int i = 0; i < v.size(); ++i) {
               if (v[i].getType() != XmlRpc::XmlRpcValue::TypeString) {
-                *why = "expected a list of strings or a space-separated string, got a list "
-                       "with " + std::string(typeName(v[i]));
+                *why =
+                    "expected a list of strings or a space-separated string, got a list "
+                    "with " +
+                    std::string(typeName(v[i]));
                 return false;
               }
               words.push_back(static_cast<std::string>(v[i]));

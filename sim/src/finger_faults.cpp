@@ -12,11 +12,14 @@ constexpr int kPinky = static_cast<int>(core::FingerType::kPinky);
 constexpr double kCurledAbove = 0.3;  // curl above which a finger can hide behind others
 
 // Hann window: a burst fades in and out instead of switching on.
-double hann(double u) { return (u <= 0.0 || u >= 1.0) ? 0.0 : 0.5 - 0.5 * std::cos(2.0 * M_PI * u); }
+double hann(double u) {
+  return (u <= 0.0 || u >= 1.0) ? 0.0 : 0.5 - 0.5 * std::cos(2.0 * M_PI * u);
+}
 
 }  // namespace
 
-FingerFaults::FingerFaults(const HandModel& model, const SubjectParams& subject, const TrackingParams& params)
+FingerFaults::FingerFaults(const HandModel& model, const SubjectParams& subject,
+                           const TrackingParams& params)
     : model_(model), subject_(subject), p_(params), dt_(1.0 / params.fps) {}
 
 double FingerFaults::curl(int finger, const FingerAngles& q) {
@@ -37,20 +40,27 @@ void FingerFaults::maybeStart(int f, const HandPose& pose, double roll, Rng& rng
   const double c = curl(f, pose.fingers[f]);
   const double overlap = p_.occlusion_base + p_.occlusion_roll_gain * std::abs(std::sin(roll));
   const bool curled = c > kCurledAbove;
-  const double rate = curled ? p_.occlusion_rate_hz * c * overlap
-                             : p_.extended_snap_rate_hz * overlap;
+  const double rate =
+      curled ? p_.occlusion_rate_hz * c * overlap : p_.extended_snap_rate_hz * overlap;
   if (!rng.chance(rate * dt_)) return;
   o.start = t_;
   o.duration = rng.uniform(p_.occlusion_duration_min_s, p_.occlusion_duration_max_s);
   o.swap = curled && rng.chance(p_.swap_probability);
-  if (f == kThumb) o.neighbour = 1;
-  else if (f == kPinky) o.neighbour = kPinky - 1;
-  else if (f == 1) o.neighbour = 2;
-  else o.neighbour = rng.chance(0.5) ? f - 1 : f + 1;
+  if (f == kThumb)
+    o.neighbour = 1;
+  else if (f == kPinky)
+    o.neighbour = kPinky - 1;
+  else if (f == 1)
+    o.neighbour = 2;
+  else
+    o.neighbour = rng.chance(0.5) ? f - 1 : f + 1;
   const FingerAngles& q = pose.fingers[f];
-  if (f == kThumb) o.snap = curled ? FingerAngles{0.25, -0.15, 0.1, 0.1} : FingerAngles{0.6, 0.9, 0.5, 0.4};
-  else if (curled) o.snap = {q[kSpread], rng.uniform(0.0, 0.4), rng.uniform(0.1, 0.5), 0.15};
-  else o.snap = {q[kSpread], 1.2, 1.5, 1.0};
+  if (f == kThumb)
+    o.snap = curled ? FingerAngles{0.25, -0.15, 0.1, 0.1} : FingerAngles{0.6, 0.9, 0.5, 0.4};
+  else if (curled)
+    o.snap = {q[kSpread], rng.uniform(0.0, 0.4), rng.uniform(0.1, 0.5), 0.15};
+  else
+    o.snap = {q[kSpread], 1.2, 1.5, 1.0};
 }
 
 double FingerFaults::apply(HandJoints& joints, const HandPose& pose, double roll, Rng& rng) {
@@ -76,7 +86,8 @@ double FingerFaults::apply(HandJoints& joints, const HandPose& pose, double roll
       } else {
         wrong = model_.forwardFinger(f, o.snap, subject_.shape);
       }
-      for (int j = 0; j < core::kJointCount; ++j) joints[f][j] = (1.0 - w) * truth[f][j] + w * wrong[j];
+      for (int j = 0; j < core::kJointCount; ++j)
+        joints[f][j] = (1.0 - w) * truth[f][j] + w * wrong[j];
       worst = std::max(worst, w);
     }
 

@@ -9,14 +9,20 @@ namespace {
 // Extremes of the rotation gestures; subjects reach 35-50 deg (GesturePerformance).
 constexpr double kRoll = 45.0;
 
-GestureSpec shapeChange(const std::string& name, const std::string& description, const std::string& shape) {
+GestureSpec shapeChange(const std::string& name, const std::string& description,
+                        const std::string& shape) {
   // Leave the open hand, hold the target shape briefly, come back.
-  return {name, description, false,
+  return {name,
+          description,
+          false,
           {{0.0, "5", 0.0}, {0.42, shape, 0.0}, {0.58, shape, 0.0}, {1.0, "5", 0.0}}};
 }
 
-GestureSpec roll(const std::string& name, const std::string& description, const std::string& shape) {
-  return {name, description, true,
+GestureSpec roll(const std::string& name, const std::string& description,
+                 const std::string& shape) {
+  return {name,
+          description,
+          true,
           {{0.0, shape, 0.0}, {0.3, shape, -kRoll}, {0.7, shape, kRoll}, {1.0, shape, 0.0}}};
 }
 
@@ -35,7 +41,9 @@ const std::map<std::string, GestureSpec>& library() {
     add(shapeChange("one", "open hand to 1 (index only) and back", "1"));
     add(shapeChange("four", "open hand, the thumb folds across the palm (4) and reopens", "4"));
     // The thumb is held out to the side throughout, which is what tells come from grab.
-    add({"come", "thumb held out, the four fingers close and extend again", false,
+    add({"come",
+         "thumb held out, the four fingers close and extend again",
+         false,
          {{0.0, "open_thumb_out", 0.0},
           {0.42, "fist_thumb_out", 0.0},
           {0.58, "fist_thumb_out", 0.0},
@@ -44,7 +52,8 @@ const std::map<std::string, GestureSpec>& library() {
     add(roll("good", "Y handshape, wrist rolls -45 then +45 deg and back", "Y"));
     add(roll("ok", "9 handshape (thumb on index), wrist rolls -45 then +45 deg and back", "9"));
     add(roll("L", "L handshape, wrist rolls -45 then +45 deg and back", "L"));
-    add(roll("love", "ILY handshape (thumb, index, pinky), wrist rolls -45 then +45 deg and back", "ILY"));
+    add(roll("love", "ILY handshape (thumb, index, pinky), wrist rolls -45 then +45 deg and back",
+             "ILY"));
     return m;
   }();
   return kLibrary;

@@ -33,9 +33,10 @@ GestureStyle makeGestureStyle(const SubjectParams& subject, std::uint64_t seed) 
 }
 
 GesturePerformance::GesturePerformance(const GestureSpec& spec, const PostureSolver& solver,
-                                       const SubjectParams& subject, const GestureStyle& style, Rng& rng) {
-  duration_s_ = std::clamp(rng.normal(style.duration_mean_s, style.duration_sd_s), style.duration_min_s,
-                           style.duration_max_s);
+                                       const SubjectParams& subject, const GestureStyle& style,
+                                       Rng& rng) {
+  duration_s_ = std::clamp(rng.normal(style.duration_mean_s, style.duration_sd_s),
+                           style.duration_min_s, style.duration_max_s);
   const double amplitude = std::clamp(rng.normal(style.amplitude, style.amplitude_sd), 0.6, 1.0);
   const double roll_scale =
       std::clamp(rng.normal(style.roll_extreme_deg, style.roll_sd_deg), 30.0, 55.0) / 45.0;

@@ -108,7 +108,8 @@ HandModel HandModel::fromXml(const std::string& xml, const std::string& source_n
       }
       if (!j->limits) throw HandModelError(source_name + ": joint '" + jn + "' has no <limit>");
       core::Vec3 axis(j->axis.x, j->axis.y, j->axis.z);
-      if (axis.norm() < 1e-9) throw HandModelError(source_name + ": joint '" + jn + "' has a zero axis");
+      if (axis.norm() < 1e-9)
+        throw HandModelError(source_name + ": joint '" + jn + "' has a zero axis");
       c.axis[d] = axis.normalized();
       c.limits[d] = {j->limits->lower, j->limits->upper};
     }
@@ -119,7 +120,8 @@ HandModel HandModel::fromXml(const std::string& xml, const std::string& source_n
   return hand;
 }
 
-FingerJoints HandModel::forwardFinger(int finger, const FingerAngles& q, const HandShape& shape) const {
+FingerJoints HandModel::forwardFinger(int finger, const FingerAngles& q,
+                                      const HandShape& shape) const {
   const Chain& c = chains_[finger];
   const double s = shape.scale;
   const double sf = s * shape.finger_length[finger];
@@ -165,7 +167,8 @@ double HandModel::handLength(const HandShape& shape) const {
 
 double HandModel::chainLength(int finger, const HandShape& shape) const {
   const FingerJoints j = forwardFinger(finger, FingerAngles{}, shape);
-  return (j[core::kPip] - j[core::kMcp]).norm() + (j[core::kDip] - j[core::kPip]).norm() + (j[core::kTip] - j[core::kDip]).norm();
+  return (j[core::kPip] - j[core::kMcp]).norm() + (j[core::kDip] - j[core::kPip]).norm() +
+         (j[core::kTip] - j[core::kDip]).norm();
 }
 
 FingerAngles HandModel::clamp(int finger, const FingerAngles& q) const {
@@ -177,9 +180,7 @@ FingerAngles HandModel::clamp(int finger, const FingerAngles& q) const {
 
 static_assert(kDofCount == actuate::kFingerJointCount, "the URDFs' finger chains");
 
-std::string dofJointName(int finger, int dof) {
-  return actuate::fingerJointName(finger, dof);
-}
+std::string dofJointName(int finger, int dof) { return actuate::fingerJointName(finger, dof); }
 
 namespace {
 

@@ -22,7 +22,8 @@ HandPlacement HandMotion::next(const HandPlacement& held, Rng& rng) {
   const core::Vec3 turn = p_.drift_rotation_sd_rad * turn_.next(rng);
   core::Vec3 tremor;
   for (int i = 0; i < 3; ++i)
-    tremor[i] = p_.tremor_amplitude_m * std::sin(2.0 * M_PI * p_.tremor_frequency_hz * t_ + tremor_phase_[i]);
+    tremor[i] = p_.tremor_amplitude_m *
+                std::sin(2.0 * M_PI * p_.tremor_frequency_hz * t_ + tremor_phase_[i]);
 
   const bool moving = t_ - move_start_ < p_.adjustment_duration_s;
   if (!moving && rng.chance(p_.adjustment_rate_hz * dt_)) {

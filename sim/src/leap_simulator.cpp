@@ -48,7 +48,8 @@ void LeapSimulator::idle(double seconds) {
   valid_run_ = 0;
 }
 
-core::HandFrame LeapSimulator::step(const HandPose& pose, const HandPlacement& placement, double wrist_roll) {
+core::HandFrame LeapSimulator::step(const HandPose& pose, const HandPlacement& placement,
+                                    double wrist_roll) {
   // Every stage runs on every frame, dropped or not, so a dropout does not shift the random
   // streams of the frames after it.
   HandJoints joints = model_.forward(pose, subject_.shape);
@@ -57,10 +58,12 @@ core::HandFrame LeapSimulator::step(const HandPose& pose, const HandPlacement& p
   // A left hand is the right hand mirrored across its own long axis.
   const double mirror = subject_.side == core::HandSide::kLeft ? -1.0 : 1.0;
   for (auto& finger : joints)
-    for (core::Vec3& j : finger) j = now.palm_position + now.orientation * core::Vec3(j.x(), mirror * j.y(), j.z());
+    for (core::Vec3& j : finger)
+      j = now.palm_position + now.orientation * core::Vec3(j.x(), mirror * j.y(), j.z());
   core::Vec3 palm = now.palm_position;
   noise_.apply(joints, palm, rng_);
-  joints[kThumb][core::kCarpal] = joints[kThumb][core::kMcp];  // zero-length metacarpal, as the SDK has it
+  joints[kThumb][core::kCarpal] =
+      joints[kThumb][core::kMcp];  // zero-length metacarpal, as the SDK has it
   const bool dropped = dropouts_.next(rng_);
 
   core::HandFrame frame;
@@ -79,7 +82,7 @@ core::HandFrame LeapSimulator::step(const HandPose& pose, const HandPlacement& p
 }
 
 core::HandFrame LeapSimulator::render(const HandJoints& joints, const HandPlacement& placement,
-                                const core::Vec3& palm, double occlusion) {
+                                      const core::Vec3& palm, double occlusion) {
   core::HandFrame f;
   f.valid = true;
   f.side = subject_.side;
@@ -106,7 +109,8 @@ core::HandFrame LeapSimulator::render(const HandJoints& joints, const HandPlacem
       const double out = local(joints[kIndex][core::kMcp]).y() - local(j[core::kTip]).y();
       fi.is_extended = out > 0.015 * subject_.shape.scale;
     } else {
-      fi.is_extended = angleBetween(j[core::kMcp] - j[core::kCarpal], j[core::kTip] - j[core::kMcp]) < max_bend;
+      fi.is_extended =
+          angleBetween(j[core::kMcp] - j[core::kCarpal], j[core::kTip] - j[core::kMcp]) < max_bend;
     }
   }
 
@@ -137,8 +141,9 @@ void LeapSimulator::estimateVelocities(core::HandFrame& f) {
   };
   f.palm_velocity = filtered(f.palm_position, previous_.palm_position, previous_.palm_velocity);
   for (int i = 0; i < core::kFingerCount; ++i)
-    f.fingers[i].tip_velocity = filtered(f.fingers[i].tip_position, previous_.fingers[i].tip_position,
-                                         previous_.fingers[i].tip_velocity);
+    f.fingers[i].tip_velocity =
+        filtered(f.fingers[i].tip_position, previous_.fingers[i].tip_position,
+                 previous_.fingers[i].tip_velocity);
   previous_ = f;
 }
 

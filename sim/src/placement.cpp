@@ -59,12 +59,13 @@ HandPlacement facingPlacement(const core::Vec3& direction, double distance_m, do
   const double roll = side == core::HandSide::kLeft ? -wrist_roll_rad : wrist_roll_rad;
   HandPlacement p;
   p.palm_position = distance_m * u;
-  p.orientation = toward * facingCentre() * Eigen::AngleAxisd(roll, core::Vec3::UnitX()).toRotationMatrix();
+  p.orientation =
+      toward * facingCentre() * Eigen::AngleAxisd(roll, core::Vec3::UnitX()).toRotationMatrix();
   return p;
 }
 
-HandPlacement nominalPlacement(const std::string& position, double distance_m, double wrist_roll_rad,
-                               core::HandSide side) {
+HandPlacement nominalPlacement(const std::string& position, double distance_m,
+                               double wrist_roll_rad, core::HandSide side) {
   return facingPlacement(positionDirection(position), distance_m, wrist_roll_rad, side);
 }
 
@@ -75,11 +76,14 @@ HandPlacement recordingPlacement(const std::string& position, const SubjectParam
   // Two directions across the line of sight to scatter the palm position on.
   const core::Vec3 a = u.unitOrthogonal();
   const core::Vec3 b = u.cross(a);
-  const core::Vec3 dir = (u + rng.normal(0.0, h.direction_sd_rad) * a + rng.normal(0.0, h.direction_sd_rad) * b).normalized();
+  const core::Vec3 dir =
+      (u + rng.normal(0.0, h.direction_sd_rad) * a + rng.normal(0.0, h.direction_sd_rad) * b)
+          .normalized();
   const double distance = rng.normal(h.distance_m, h.distance_sd_m);
   HandPlacement p = facingPlacement(dir, distance, wrist_roll_rad, subject.side);
-  const core::Vec3 tilt(rng.normal(0.0, h.orientation_sd_rad), rng.normal(0.0, h.orientation_sd_rad),
-                  rng.normal(0.0, h.orientation_sd_rad));
+  const core::Vec3 tilt(rng.normal(0.0, h.orientation_sd_rad),
+                        rng.normal(0.0, h.orientation_sd_rad),
+                        rng.normal(0.0, h.orientation_sd_rad));
   return perturbed(p, core::Vec3::Zero(), tilt);
 }
 
@@ -89,7 +93,8 @@ double offAxisAngle(const core::Vec3& palm_position) {
   return std::acos(std::clamp(palm_position.y() / n, -1.0, 1.0));
 }
 
-HandPlacement perturbed(const HandPlacement& p, const core::Vec3& translation, const core::Vec3& rotation) {
+HandPlacement perturbed(const HandPlacement& p, const core::Vec3& translation,
+                        const core::Vec3& rotation) {
   HandPlacement out;
   out.palm_position = p.palm_position + translation;
   out.orientation = rotationVector(rotation) * p.orientation;

@@ -45,7 +45,8 @@ FingerAngles PostureSolver::limited(int finger, FingerAngles q, const SubjectPar
   return q;
 }
 
-HandPose PostureSolver::solve(const PostureSpec& spec, const SubjectParams& subject, Rng* rng) const {
+HandPose PostureSolver::solve(const PostureSpec& spec, const SubjectParams& subject,
+                              Rng* rng) const {
   const PostureStyle& st = subject.style;
   HandPose pose;
   for (int i = 0; i < 4; ++i) {
@@ -71,7 +72,8 @@ HandPose PostureSolver::solve(const PostureSpec& spec, const SubjectParams& subj
   const double flex_middle = flexion(pose.fingers[kMiddle]);
   const double flex_ring = flexion(pose.fingers[kRing]);
   const double flex_pinky = flexion(pose.fingers[kPinky]);
-  dragAlong(pose.fingers[kRing], st.ring_coupling * std::max(flex_middle, flex_pinky), st.dip_ratio);
+  dragAlong(pose.fingers[kRing], st.ring_coupling * std::max(flex_middle, flex_pinky),
+            st.dip_ratio);
   dragAlong(pose.fingers[kPinky], st.pinky_coupling * flex_ring, st.dip_ratio);
   dragAlong(pose.fingers[kMiddle], st.middle_coupling * flex_ring, st.dip_ratio);
 
@@ -111,7 +113,9 @@ FingerAngles PostureSolver::reach(const core::Vec3& target, const FingerAngles& 
   const FingerAngles q0 = limited(kThumb, start, subject);
   FingerAngles q = q0;
   const double w2 = ik_.rest_weight_m_per_rad * ik_.rest_weight_m_per_rad;
-  auto tip = [&](const FingerAngles& a) { return model_.forwardFinger(kThumb, a, subject.shape)[core::kTip]; };
+  auto tip = [&](const FingerAngles& a) {
+    return model_.forwardFinger(kThumb, a, subject.shape)[core::kTip];
+  };
   for (int it = 0; it < ik_.max_iterations; ++it) {
     const core::Vec3 p = tip(q);
     const core::Vec3 e = target - p;
@@ -125,7 +129,8 @@ FingerAngles PostureSolver::reach(const core::Vec3& target, const FingerAngles& 
     }
     Vec4 rest;
     for (int d = 0; d < kDofCount; ++d) rest[d] = q0[d] - q[d];
-    const Eigen::Matrix4d a = jac.transpose() * jac + (w2 + ik_.damping) * Eigen::Matrix4d::Identity();
+    const Eigen::Matrix4d a =
+        jac.transpose() * jac + (w2 + ik_.damping) * Eigen::Matrix4d::Identity();
     const Vec4 dq = a.ldlt().solve(jac.transpose() * e + w2 * rest);
     FingerAngles next = q;
     for (int d = 0; d < kDofCount; ++d) next[d] += dq[d];
@@ -136,10 +141,12 @@ FingerAngles PostureSolver::reach(const core::Vec3& target, const FingerAngles& 
   return q;
 }
 
-double PostureSolver::wristRoll(const PostureSpec& spec, const SubjectParams& subject, Rng* rng) const {
+double PostureSolver::wristRoll(const PostureSpec& spec, const SubjectParams& subject,
+                                Rng* rng) const {
   const double lo = spec.wrist_roll_min_deg * kDeg;
   const double hi = spec.wrist_roll_max_deg * kDeg;
-  double roll = (rng ? rng->uniform(lo, hi) : 0.5 * (lo + hi)) + subject.style.wrist_roll_offset_rad;
+  double roll =
+      (rng ? rng->uniform(lo, hi) : 0.5 * (lo + hi)) + subject.style.wrist_roll_offset_rad;
   if (subject.robot) roll = std::clamp(roll, -45.0 * kDeg, 45.0 * kDeg);  // thesis 3.1.1
   return roll;
 }

@@ -16,7 +16,8 @@ double limited(double command, const std::pair<double, double>& range) {
 
 }  // namespace
 
-RobotPerformer::RobotPerformer(RobotHand hand, const actuate::PoseFile& poses, const std::string& source)
+RobotPerformer::RobotPerformer(RobotHand hand, const actuate::PoseFile& poses,
+                               const std::string& source)
     : hand_(std::move(hand)), poses_source_(source) {
   for (const auto& [label, values] : poses.hand) {
     if (values.size() != core::kFingerCount)
@@ -35,15 +36,16 @@ RobotPerformer::RobotPerformer(RobotHand hand, const actuate::PoseFile& poses, c
   }
   for (const std::string& label : postureLabels(Mode::kRri)) {
     if (!poses.hand.count(label) || !poses.wrist.count(label))
-      throw std::invalid_argument(source + ": RRI posture '" + label +
-                                  "' needs both a hand and a wrist pose (robot A signs it with them)");
+      throw std::invalid_argument(
+          source + ": RRI posture '" + label +
+          "' needs both a hand and a wrist pose (robot A signs it with them)");
   }
 }
 
 std::shared_ptr<const RobotPerformer> RobotPerformer::load(const std::string& urdf_path,
                                                            const std::string& poses_path) {
-  return std::make_shared<const RobotPerformer>(RobotHand::load(urdf_path), actuate::readPoseFile(poses_path),
-                                                poses_path);
+  return std::make_shared<const RobotPerformer>(RobotHand::load(urdf_path),
+                                                actuate::readPoseFile(poses_path), poses_path);
 }
 
 std::shared_ptr<const RobotPerformer> RobotPerformer::loadDefault() {
@@ -72,7 +74,8 @@ HandPose RobotPerformer::pose(const RobotCommand& c, const SubjectParams& subjec
   return hand_.pose(landed);
 }
 
-double RobotPerformer::wristRoll(const RobotCommand& c, const SubjectParams& subject, Rng* rng) const {
+double RobotPerformer::wristRoll(const RobotCommand& c, const SubjectParams& subject,
+                                 Rng* rng) const {
   const double servo = rng ? rng->normal(0.0, subject.style.repeat_sd_rad) : 0.0;
   const actuate::JointRange& l = hand_.wrist().limit;
   return std::clamp(hand_.wristAngle(c.wrist) + servo, l.lower, l.upper) +

@@ -24,8 +24,8 @@ void checkRange(const char* name, double lo, double hi) {
 
 SessionSimulator::SessionSimulator(const HandModel& model, const SessionConfig& config)
     : robot_(config.mode != Mode::kRri ? nullptr
-             : config.robot              ? config.robot
-                                         : RobotPerformer::loadDefault()),
+             : config.robot            ? config.robot
+                                       : RobotPerformer::loadDefault()),
       model_(robot_ ? robot_->model() : model),
       config_(config),
       solver_(model_) {
@@ -42,10 +42,9 @@ SessionSimulator::SessionSimulator(const HandModel& model, const SessionConfig& 
   checkRange("transition duration", config_.transition_min_s, config_.transition_max_s);
   if (config_.lead_in_s < 0.0 || config_.lead_out_s < 0.0)
     throw std::invalid_argument("session lead-in/lead-out must be >= 0");
-  const SubjectParams subject = config_.subject
-                                    ? *config_.subject
-                                    : makeSubject(config_.mode, config_.subject_index, config_.seed,
-                                                  model_.handLength());
+  const SubjectParams subject = config_.subject ? *config_.subject
+                                                : makeSubject(config_.mode, config_.subject_index,
+                                                              config_.seed, model_.handLength());
   rng_ = Rng::derive(config_.seed, "session:" + subject.id);
   gesture_style_ = makeGestureStyle(subject, config_.seed);  // its own stream: rng_ is untouched
   leap_ = std::make_unique<LeapSimulator>(model_, subject, config_.tracking, config_.seed,
@@ -70,11 +69,12 @@ int SessionSimulator::framesFor(double seconds) const {
 SessionSimulator::Target SessionSimulator::restTarget() {
   // Relaxed, slightly curled, low and far: where a hand comes from and goes to.
   Target t;
-  for (int f = 1; f < core::kFingerCount; ++f) t.pose.fingers[f] = {0.0, 20 * kDeg, 25 * kDeg, 15 * kDeg};
+  for (int f = 1; f < core::kFingerCount; ++f)
+    t.pose.fingers[f] = {0.0, 20 * kDeg, 25 * kDeg, 15 * kDeg};
   t.pose.fingers[0] = {20 * kDeg, 0.0, 10 * kDeg, 10 * kDeg};
   if (robot_) t.pose = robot_->hand().pose({0.8, 0.8, 0.8, 0.8, 0.8});  // tendons slack
-  t.placement = facingPlacement(core::Vec3(0.0, std::cos(40 * kDeg), std::sin(40 * kDeg)), 0.45, 0.0,
-                                subject().side);
+  t.placement = facingPlacement(core::Vec3(0.0, std::cos(40 * kDeg), std::sin(40 * kDeg)), 0.45,
+                                0.0, subject().side);
   return t;
 }
 
@@ -93,12 +93,15 @@ SessionSimulator::Target SessionSimulator::holdTarget(const std::string& label) 
   // Anywhere in a cone about the device axis (uniform over its cross-section).
   const double theta = config_.workspace_half_angle_rad * std::sqrt(rng_.uniform());
   const double phi = rng_.uniform(0.0, 2.0 * M_PI);
-  const core::Vec3 dir(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
-  const double distance = s.placement.distance_m + rng_.uniform(-config_.distance_spread_m, config_.distance_spread_m);
+  const core::Vec3 dir(std::sin(theta) * std::cos(phi), std::cos(theta),
+                       std::sin(theta) * std::sin(phi));
+  const double distance =
+      s.placement.distance_m + rng_.uniform(-config_.distance_spread_m, config_.distance_spread_m);
   t.placement = facingPlacement(dir, distance, t.roll, s.side);
   const double tilt = s.placement.orientation_sd_rad;
-  t.placement = perturbed(t.placement, core::Vec3::Zero(),
-                          core::Vec3(rng_.normal(0.0, tilt), rng_.normal(0.0, tilt), rng_.normal(0.0, tilt)));
+  t.placement =
+      perturbed(t.placement, core::Vec3::Zero(),
+                core::Vec3(rng_.normal(0.0, tilt), rng_.normal(0.0, tilt), rng_.normal(0.0, tilt)));
   return t;
 }
 
@@ -107,14 +110,16 @@ std::string SessionSimulator::nextLabel() {
   const auto& labels = postureLabels(config_.mode);
   std::string label;
   do {
-    label = labels[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(labels.size()) - 1))];
+    label =
+        labels[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(labels.size()) - 1))];
   } while (label == previous_label_ && labels.size() > 1);
   return label;
 }
 
 SessionSimulator::Segment& SessionSimulator::pushSegment(GroundTruthSpan::Kind kind,
-                                                        const std::string& label, const Target& from,
-                                                        const Target& to, int frames) {
+                                                         const std::string& label,
+                                                         const Target& from, const Target& to,
+                                                         int frames) {
   Segment s;
   s.span.kind = kind;
   s.span.label = label;
@@ -142,12 +147,14 @@ void SessionSimulator::startNextSegment() {
     const int lead_in = first ? framesFor(config_.lead_in_s) : 0;
     Segment& enter = pushSegment(Kind::kTransition, "", last_target_, to, move + lead_in);
     enter.hidden_first = static_cast<int>(0.4 * lead_in);
-    pushSegment(Kind::kStatic, label, to, to, framesFor(rng_.uniform(config_.hold_min_s, config_.hold_max_s)));
+    pushSegment(Kind::kStatic, label, to, to,
+                framesFor(rng_.uniform(config_.hold_min_s, config_.hold_max_s)));
     previous_label_ = label;
     last_target_ = to;
   } else if (!left_view_) {
     const Target rest = restTarget();
-    Segment& leave = pushSegment(Kind::kTransition, "", last_target_, rest, framesFor(config_.lead_out_s));
+    Segment& leave =
+        pushSegment(Kind::kTransition, "", last_target_, rest, framesFor(config_.lead_out_s));
     leave.hidden_last = leave.frames / 2;
     leave.ends_session = true;
     last_target_ = rest;
@@ -169,8 +176,10 @@ HandPlacement SessionSimulator::randomPlacement(double half_angle_rad, double ro
   const SubjectParams& s = subject();
   const double theta = half_angle_rad * std::sqrt(rng_.uniform());
   const double phi = rng_.uniform(0.0, 2.0 * M_PI);
-  const core::Vec3 dir(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
-  const double distance = s.placement.distance_m + rng_.uniform(-config_.distance_spread_m, config_.distance_spread_m);
+  const core::Vec3 dir(std::sin(theta) * std::cos(phi), std::cos(theta),
+                       std::sin(theta) * std::sin(phi));
+  const double distance =
+      s.placement.distance_m + rng_.uniform(-config_.distance_spread_m, config_.distance_spread_m);
   return facingPlacement(dir, distance, roll_rad, s.side);
 }
 
@@ -185,7 +194,8 @@ void SessionSimulator::startMixedSegment() {
   } else {
     const double u = rng_.uniform();
     if (u < config_.gesture_share) {
-      label = config_.gestures[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(config_.gestures.size()) - 1))];
+      label = config_.gestures[static_cast<std::size_t>(
+          rng_.uniformInt(0, static_cast<int>(config_.gestures.size()) - 1))];
     } else if (u < config_.gesture_share + config_.idle_share) {
       pushIdle();
       return;
@@ -200,7 +210,8 @@ void SessionSimulator::startMixedSegment() {
   const Target to = holdTarget(label);
   const int move = framesFor(rng_.uniform(config_.transition_min_s, config_.transition_max_s));
   const int lead_in = enteringFrames();
-  Segment& enter = pushSegment(GroundTruthSpan::Kind::kTransition, "", last_target_, to, move + lead_in);
+  Segment& enter =
+      pushSegment(GroundTruthSpan::Kind::kTransition, "", last_target_, to, move + lead_in);
   enter.hidden_first = static_cast<int>(0.4 * lead_in);
   pushSegment(GroundTruthSpan::Kind::kStatic, label, to, to,
               framesFor(rng_.uniform(config_.hold_min_s, config_.hold_max_s)));
@@ -210,8 +221,8 @@ void SessionSimulator::startMixedSegment() {
 
 void SessionSimulator::pushGesture(const std::string& name) {
   using Kind = GroundTruthSpan::Kind;
-  const auto performance =
-      std::make_shared<const GesturePerformance>(gestureSpec(name), solver_, subject(), gesture_style_, rng_);
+  const auto performance = std::make_shared<const GesturePerformance>(
+      gestureSpec(name), solver_, subject(), gesture_style_, rng_);
   // In front of the device with the fingers up (thesis 5.3): the inner half of the workspace.
   const HandPlacement base = randomPlacement(0.5 * config_.workspace_half_angle_rad, 0.0);
   auto target = [&](double t) {
@@ -239,8 +250,9 @@ void SessionSimulator::pushIdle() {
   if (rng_.chance(0.5)) {
     // A pause: the hand drops to rest and stays there a while.
     const Target rest = restTarget();
-    Segment& drop = pushSegment(Kind::kTransition, "", last_target_, rest,
-                                framesFor(rng_.uniform(config_.transition_min_s, config_.transition_max_s)) + lead_in);
+    Segment& drop = pushSegment(
+        Kind::kTransition, "", last_target_, rest,
+        framesFor(rng_.uniform(config_.transition_min_s, config_.transition_max_s)) + lead_in);
     drop.hidden_first = static_cast<int>(0.4 * lead_in);
     pushSegment(Kind::kTransition, "", rest, rest, framesFor(rng_.uniform(1.0, 2.5)));
     last_target_ = rest;
@@ -250,7 +262,8 @@ void SessionSimulator::pushIdle() {
     Target to = restTarget();
     to.roll = rng_.uniform(-0.4, 0.4);
     to.placement = randomPlacement(config_.workspace_half_angle_rad, to.roll);
-    Segment& f = pushSegment(Kind::kTransition, "", last_target_, to, framesFor(rng_.uniform(1.5, 3.0)) + lead_in);
+    Segment& f = pushSegment(Kind::kTransition, "", last_target_, to,
+                             framesFor(rng_.uniform(1.5, 3.0)) + lead_in);
     f.hidden_first = static_cast<int>(0.4 * lead_in);
     f.fidget_hz = rng_.uniform(2.0, 4.0);
     f.fidget_amplitude_rad = rng_.uniform(15.0, 35.0) * kDeg;
@@ -290,7 +303,8 @@ core::HandFrame SessionSimulator::next() {
   } else if (current_.fidget_amplitude_rad > 0.0) {
     // Scratching: the four fingers flex and extend together, a few times a second.
     const double t = k / config_.tracking.fps;
-    const double bend = current_.fidget_amplitude_rad * 0.5 * (1.0 - std::cos(2.0 * M_PI * current_.fidget_hz * t));
+    const double bend =
+        current_.fidget_amplitude_rad * 0.5 * (1.0 - std::cos(2.0 * M_PI * current_.fidget_hz * t));
     for (int f = 1; f < core::kFingerCount; ++f) {
       pose.fingers[f][kBase] += 0.6 * bend;
       pose.fingers[f][kMid] += bend;

@@ -23,11 +23,14 @@ std::vector<std::string> datasetPositions(const StaticDatasetConfig& c) {
   return c.positions;
 }
 
-std::vector<core::LabelledFrame> generateStaticDataset(const HandModel& model, const StaticDatasetConfig& c) {
-  if (c.subjects < 0) throw std::invalid_argument("subjects must be >= 0, got " + std::to_string(c.subjects));
+std::vector<core::LabelledFrame> generateStaticDataset(const HandModel& model,
+                                                       const StaticDatasetConfig& c) {
+  if (c.subjects < 0)
+    throw std::invalid_argument("subjects must be >= 0, got " + std::to_string(c.subjects));
   if (c.first_subject < 0) throw std::invalid_argument("first_subject must be >= 0");
   if (c.frames_per_position < 1) throw std::invalid_argument("frames_per_position must be >= 1");
-  if (c.recordings_per_position < 1) throw std::invalid_argument("recordings_per_position must be >= 1");
+  if (c.recordings_per_position < 1)
+    throw std::invalid_argument("recordings_per_position must be >= 1");
   const auto labels = datasetLabels(c);
   const auto positions = datasetPositions(c);
   std::shared_ptr<const RobotPerformer> robot;
@@ -50,7 +53,8 @@ std::vector<core::LabelledFrame> generateStaticDataset(const HandModel& model, c
         for (int sample = 0; sample < c.recordings_per_position; ++sample) {
           // One stream per recording: changing the frame count or adding a label leaves the
           // other recordings' postures where they were.
-          Rng rng = Rng::derive(c.seed, "recording:" + subject.id + ":" + labels[li] + ":" + positions[pi],
+          Rng rng = Rng::derive(c.seed,
+                                "recording:" + subject.id + ":" + labels[li] + ":" + positions[pi],
                                 static_cast<std::uint64_t>(sample));
           HandPose pose;
           double roll = 0.0;

@@ -31,23 +31,29 @@ SubjectParams makeHumanSubject(int index, std::uint64_t seed, double reference_h
   const double length = std::clamp(rng.normal(v.hand_length_mean_m, v.hand_length_sd_m),
                                    v.hand_length_min_m, v.hand_length_max_m);
   s.shape.scale = length / reference_hand_length_m;
-  for (double& f : s.shape.finger_length) f = 1.0 + rng.clampedNormal(0.0, v.finger_length_sd, v.finger_length_limit);
+  for (double& f : s.shape.finger_length)
+    f = 1.0 + rng.clampedNormal(0.0, v.finger_length_sd, v.finger_length_limit);
   s.shape.palm_width = 1.0 + rng.clampedNormal(0.0, v.palm_width_sd, v.palm_width_limit);
 
   PostureStyle& st = s.style;
   st.curl_gain = rng.uniform(v.curl_gain_min, v.curl_gain_max);
-  for (double& o : st.flex_offset_rad) o = rng.clampedNormal(0.0, v.flex_offset_sd_rad, 2.5 * v.flex_offset_sd_rad);
+  for (double& o : st.flex_offset_rad)
+    o = rng.clampedNormal(0.0, v.flex_offset_sd_rad, 2.5 * v.flex_offset_sd_rad);
   st.spread_gain = rng.uniform(v.spread_gain_min, v.spread_gain_max);
   st.dip_ratio = rng.uniform(v.dip_ratio_min, v.dip_ratio_max);
   for (int i = 0; i < 3; ++i)
-    st.thumb_reach_offset_m[i] = rng.clampedNormal(0.0, v.thumb_reach_offset_sd_m, 2.0 * v.thumb_reach_offset_sd_m);
-  st.thumb_angle_offset_rad = rng.clampedNormal(0.0, v.thumb_angle_offset_sd_rad, 2.0 * v.thumb_angle_offset_sd_rad);
+    st.thumb_reach_offset_m[i] =
+        rng.clampedNormal(0.0, v.thumb_reach_offset_sd_m, 2.0 * v.thumb_reach_offset_sd_m);
+  st.thumb_angle_offset_rad =
+      rng.clampedNormal(0.0, v.thumb_angle_offset_sd_rad, 2.0 * v.thumb_angle_offset_sd_rad);
   st.ring_coupling = rng.uniform(v.ring_coupling_min, v.ring_coupling_max);
   st.pinky_coupling = rng.uniform(v.pinky_coupling_min, v.pinky_coupling_max);
   st.middle_coupling = rng.uniform(v.middle_coupling_min, v.middle_coupling_max);
-  st.wrist_roll_offset_rad = rng.clampedNormal(0.0, v.wrist_roll_offset_sd_rad, 2.0 * v.wrist_roll_offset_sd_rad);
+  st.wrist_roll_offset_rad =
+      rng.clampedNormal(0.0, v.wrist_roll_offset_sd_rad, 2.0 * v.wrist_roll_offset_sd_rad);
 
-  s.placement.distance_m = std::clamp(rng.normal(v.distance_mean_m, v.distance_sd_m), v.distance_min_m, v.distance_max_m);
+  s.placement.distance_m = std::clamp(rng.normal(v.distance_mean_m, v.distance_sd_m),
+                                      v.distance_min_m, v.distance_max_m);
   return s;
 }
 
@@ -63,7 +69,7 @@ SubjectParams makeRobotSubject(int index, std::uint64_t seed, double reference_h
   PostureStyle& st = s.style;
   st.curl_gain = 0.85;  // the printed fingers stop short of a tight fist
   st.spread_gain = 0.0;
-  st.dip_ratio = 0.8;   // one tendon per finger bends its joints together
+  st.dip_ratio = 0.8;  // one tendon per finger bends its joints together
   st.ring_coupling = st.pinky_coupling = st.middle_coupling = 0.0;
   st.repeat_sd_rad = 0.015;  // servos repeat better than people
   s.thumb_cmc_flexion_max_rad = 0.45;
@@ -78,7 +84,8 @@ SubjectParams makeRobotSubject(int index, std::uint64_t seed, double reference_h
   return s;
 }
 
-SubjectParams makeSubject(Mode mode, int index, std::uint64_t seed, double reference_hand_length_m) {
+SubjectParams makeSubject(Mode mode, int index, std::uint64_t seed,
+                          double reference_hand_length_m) {
   return mode == Mode::kRri ? makeRobotSubject(index, seed, reference_hand_length_m)
                             : makeHumanSubject(index, seed, reference_hand_length_m);
 }

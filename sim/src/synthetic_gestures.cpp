@@ -28,7 +28,8 @@ struct Prototype {
 }  // namespace
 
 core::GestureDataset makeSyntheticGestures(const SyntheticGestureOptions& o) {
-  if (o.classes < 1 || o.samples_per_class < 1 || o.dims < 1 || o.min_length < 1 || o.max_length < o.min_length)
+  if (o.classes < 1 || o.samples_per_class < 1 || o.dims < 1 || o.min_length < 1 ||
+      o.max_length < o.min_length)
     throw std::invalid_argument("synthetic gestures: invalid options");
   std::mt19937 rng(o.seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -61,7 +62,8 @@ core::GestureDataset makeSyntheticGestures(const SyntheticGestureOptions& o) {
       for (int t = 0; t < n; ++t) {
         const double u = n > 1 ? static_cast<double>(t) / (n - 1) : 0.0;
         const double warped = u + w * std::sin(kPi * u) / kPi;
-        for (int d = 0; d < o.dims; ++d) ts.frame(t)[d] = prototypes[c].at(d, warped) + o.noise * gauss(rng);
+        for (int d = 0; d < o.dims; ++d)
+          ts.frame(t)[d] = prototypes[c].at(d, warped) + o.noise * gauss(rng);
       }
       data.add(std::move(ts), c);
     }

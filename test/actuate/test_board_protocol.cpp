@@ -59,7 +59,8 @@ TEST(BoardProtocol, CalibrationAndStatusPayloadsRoundTrip) {
   EXPECT_EQ(static_cast<int>(f.payload.size()), expectedPayloadSize(f.type));
   std::uint8_t channel = 0;
   ChannelCalibration back;
-  ASSERT_TRUE(parseCalibration(f.payload.data(), static_cast<std::uint8_t>(f.payload.size()), channel, back));
+  ASSERT_TRUE(parseCalibration(f.payload.data(), static_cast<std::uint8_t>(f.payload.size()),
+                               channel, back));
   EXPECT_EQ(channel, 4);
   EXPECT_EQ(back.min_us, 900);
   EXPECT_EQ(back.max_us, 2100);
@@ -127,10 +128,12 @@ TEST(BoardProtocol, CalibrationIsRefusedOutOfRangeAndKeptAcrossReset) {
     return replies(board.receive(bytes.data(), bytes.size(), nullptr)).at(0);
   };
   EXPECT_TRUE(send(makeSetCalibration(0, 1, cal)).ack);
-  EXPECT_EQ(send(makeSetCalibration(1, 5, cal)).status, static_cast<std::uint8_t>(NackError::kBadValue));
+  EXPECT_EQ(send(makeSetCalibration(1, 5, cal)).status,
+            static_cast<std::uint8_t>(NackError::kBadValue));
   ChannelCalibration wide = cal;
   wide.min_us = 400;
-  EXPECT_EQ(send(makeSetCalibration(2, 1, wide)).status, static_cast<std::uint8_t>(NackError::kBadValue));
+  EXPECT_EQ(send(makeSetCalibration(2, 1, wide)).status,
+            static_cast<std::uint8_t>(NackError::kBadValue));
   board.reset();
   EXPECT_EQ(board.settings().channels[1].min_us, 1200) << "the emulated EEPROM survives a reset";
   EXPECT_EQ(board.settings().channels[0].min_us, 1000);

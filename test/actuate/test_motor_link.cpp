@@ -377,10 +377,12 @@ TEST_F(MotorLinkTest, BoardThatStopsAnsweringIsReportedWhileCommandsFlow) {
   emulator_->dropNextFrames(1000000);
   const bool reported = waitUntil([&] { return link_->stats().board_silent; });
   const MotorLinkStats during = link_->stats();
-  std::this_thread::sleep_for(1500ms);  // stays silent: no second "silence", a bounded number of lines
+  std::this_thread::sleep_for(
+      1500ms);  // stays silent: no second "silence", a bounded number of lines
   const MotorLinkStats later = link_->stats();
   emulator_->dropNextFrames(0);
-  const bool recovered = waitUntil([&] { return !link_->stats().board_silent && link_->stats().acks > later.acks; });
+  const bool recovered =
+      waitUntil([&] { return !link_->stats().board_silent && link_->stats().acks > later.acks; });
   feeding = false;
   feeder.join();
   ASSERT_TRUE(reported) << formatStats(link_->stats());

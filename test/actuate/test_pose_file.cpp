@@ -50,21 +50,25 @@ TEST(PoseFile, CommentsQuotesAndBareLabels) {
 
 TEST(PoseFile, ErrorsNameFileLineAndKey) {
   EXPECT_EQ(why("hand:\n  \"1\": [0, x, 0, 0, 0]\n"), "p.yaml:2:12: hand '1': 'x' is not a number");
-  EXPECT_EQ(why("arm:\n  a: 1\n"), "p.yaml:1:1: unknown top-level key 'arm' (expected hand or wrist)");
+  EXPECT_EQ(why("arm:\n  a: 1\n"),
+            "p.yaml:1:1: unknown top-level key 'arm' (expected hand or wrist)");
   EXPECT_EQ(why("wrist:\n  \"1\": 0.5\n  1: 0.6\n"), "p.yaml:3:3: wrist '1' given twice");
   EXPECT_EQ(why("hand:\n  \"1\": [0, 1, 0]\n"), "p.yaml:2:8: hand '1': 3 values, the hand needs 5");
   EXPECT_EQ(why("wrist:\n  C: [0.5, 0.5]\n"), "p.yaml:2:6: wrist 'C': 2 values, the wrist needs 1");
-  EXPECT_EQ(why("wrist:\n  C: {a: 1}\n"), "p.yaml:2:6: wrist 'C': expected a number or a list of numbers");
+  EXPECT_EQ(why("wrist:\n  C: {a: 1}\n"),
+            "p.yaml:2:6: wrist 'C': expected a number or a list of numbers");
   EXPECT_EQ(why("hand: [1, 2]\n"), "p.yaml:1:7: 'hand' must be a map of label: targets");
   EXPECT_EQ(why("- 1\n"), "p.yaml:1:1: expected the maps hand: and wrist:");
   // Non-finite and out-of-range values are refused, by key.
   EXPECT_EQ(why("wrist:\n  C: .nan\n"), "p.yaml:2:6: wrist 'C': .nan is not finite");
   EXPECT_EQ(why("wrist:\n  C: -.inf\n"), "p.yaml:2:6: wrist 'C': -.inf is not finite");
-  EXPECT_EQ(why("hand:\n  \"7\": [0, 1, 1.5, 0, 1]\n"), "p.yaml:2:15: hand '7': 1.5 is outside [0,1]");
+  EXPECT_EQ(why("hand:\n  \"7\": [0, 1, 1.5, 0, 1]\n"),
+            "p.yaml:2:15: hand '7': 1.5 is outside [0,1]");
   EXPECT_EQ(why("wrist:\n  C: -0.1\n"), "p.yaml:2:6: wrist 'C': -0.1 is outside [0,1]");
   // Syntax errors carry yaml-cpp's position too.
   EXPECT_EQ(why("hand:\n  \"1\": [0, 1\n").rfind("p.yaml:", 0), 0u);
-  EXPECT_NE(why("hand:\n  \"1\": [0, 1\n").find("p.yaml:3:"), std::string::npos) << why("hand:\n  \"1\": [0, 1\n");
+  EXPECT_NE(why("hand:\n  \"1\": [0, 1\n").find("p.yaml:3:"), std::string::npos)
+      << why("hand:\n  \"1\": [0, 1\n");
   try {
     readPoseFile("/nonexistent/poses.yaml");
     FAIL();

@@ -95,7 +95,8 @@ TEST(PoseTable, NonFinitePoseIsRefusedNamingLabelAndJoint) {
   LogCapture log;
   EXPECT_EQ(hand.load({{"5", {1, 1, 1, 1, 1}}, {"B", {0, 1, std::nan(""), 1, 1}}}, log.fn()), 1u);
   EXPECT_FALSE(hand.lookup("B"));
-  EXPECT_TRUE(log.contains(LogLevel::kError, "pose 'B': middle = nan is not a finite number")) << log.lines.size();
+  EXPECT_TRUE(log.contains(LogLevel::kError, "pose 'B': middle = nan is not a finite number"))
+      << log.lines.size();
 }
 
 TEST(MotorChannel, NonFiniteOrAbsurdTargetsNeverBecomeACommand) {

@@ -68,15 +68,20 @@ TEST(TrajectoryFile, ErrorsNameFileLineAndKey) {
             "t.yaml:3:27: gesture 'g' wrist keyframe 0 targets: 'x' is not a number");
   EXPECT_EQ(why("g:\n  wrist:\n    - {time: 0, pose: \"5\", targets: 0.5}\n"),
             "t.yaml:3:7: gesture 'g' wrist keyframe 0: give either a pose or targets");
-  EXPECT_EQ(why("g:\n  wrist:\n    - {pose: \"5\"}\n"), "t.yaml:3:7: gesture 'g' wrist keyframe 0: no time");
+  EXPECT_EQ(why("g:\n  wrist:\n    - {pose: \"5\"}\n"),
+            "t.yaml:3:7: gesture 'g' wrist keyframe 0: no time");
   EXPECT_EQ(why("g:\n  wrist:\n    - {time: 0, pose: \"5\", speed: 2}\n"),
-            "t.yaml:3:28: gesture 'g' wrist keyframe 0: unknown key 'speed' (expected time, pose, targets)");
-  EXPECT_EQ(why("g:\n  arm: []\n"), "t.yaml:2:3: gesture 'g': unknown key 'arm' (expected hand or wrist)");
-  EXPECT_EQ(why("g:\n  hand: {time: 0}\n"), "t.yaml:2:9: gesture 'g' hand: expected a list of keyframes");
+            "t.yaml:3:28: gesture 'g' wrist keyframe 0: unknown key 'speed' (expected time, pose, "
+            "targets)");
+  EXPECT_EQ(why("g:\n  arm: []\n"),
+            "t.yaml:2:3: gesture 'g': unknown key 'arm' (expected hand or wrist)");
+  EXPECT_EQ(why("g:\n  hand: {time: 0}\n"),
+            "t.yaml:2:9: gesture 'g' hand: expected a list of keyframes");
   EXPECT_EQ(why("g:\n  hand: []\n"), "t.yaml:2:9: gesture 'g' hand: expected a list of keyframes");
   EXPECT_EQ(why("g: 1\n"), "t.yaml:1:4: gesture 'g': expected a map of hand: and/or wrist:");
-  EXPECT_EQ(why("g:\n  hand: [{time: 0, pose: \"5\"}]\n\"g\":\n  wrist: [{time: 0, pose: \"5\"}]\n"),
-            "t.yaml:3:1: gesture 'g' given twice");
+  EXPECT_EQ(
+      why("g:\n  hand: [{time: 0, pose: \"5\"}]\n\"g\":\n  wrist: [{time: 0, pose: \"5\"}]\n"),
+      "t.yaml:3:1: gesture 'g' given twice");
   try {
     readTrajectoryFile("/nonexistent/trajectories.yaml");
     FAIL();

@@ -8,9 +8,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "sign_hand/classifiers/classifier_registry.h"
 #include "sign_hand/classify/anbc_classifier.h"
 #include "sign_hand/classify/model_file.h"
-#include "sign_hand/classifiers/classifier_registry.h"
 #include "sign_hand/data/posture_dataset.h"
 #include "test_svm_synthetic.h"
 #include "test_util.h"
@@ -270,6 +270,6 @@ TEST(AnbcClassifier, CorruptModelFilesNameFileAndLine) {
                 ": [class_0] weights: at least one weight must be positive");
   EXPECT_EQ(error("[class_1]", "[class_9]"), path + ": missing section [class_1]");
   const int gamma_line = lineOf(text, "gamma ");
-  EXPECT_EQ(error("gamma 2", "gamma x"),
-            path + ":" + std::to_string(gamma_line) + ": [anbc] 'gamma' value 1 'x' is not a finite number");
+  EXPECT_EQ(error("gamma 2", "gamma x"), path + ":" + std::to_string(gamma_line) +
+                                             ": [anbc] 'gamma' value 1 'x' is not a finite number");
 }

@@ -82,7 +82,8 @@ TEST(DiscreteHmm, BaumWelchIncreasesTheLikelihoodMonotonically) {
     const std::vector<double> history = h.train(seqs, 60, 0.0, 0.0);  // pure EM
     ASSERT_GE(history.size(), 10u);
     for (std::size_t i = 1; i < history.size(); ++i)
-      EXPECT_GE(history[i], history[i - 1] - 1e-9 * std::fabs(history[i - 1])) << "delta " << delta << " step " << i;
+      EXPECT_GE(history[i], history[i - 1] - 1e-9 * std::fabs(history[i - 1]))
+          << "delta " << delta << " step " << i;
     EXPECT_GT(history.back(), history.front() + 1.0);
     // The trained model gives each training sequence the likelihood the history reports.
     double total = 0.0;
@@ -184,13 +185,16 @@ TEST(DhmmClassifier, RecognisesSyntheticGestures) {
   // Round trip through the model file: identical likelihoods.
   const std::string path = tempPath("hmm.model");
   hmm.save(path);
-  const core::DhmmClassifier back = core::DhmmClassifier::load(path, {"synthetic", 21, train.class_names, 5});
+  const core::DhmmClassifier back =
+      core::DhmmClassifier::load(path, {"synthetic", 21, train.class_names, 5});
   for (const auto& [s, label] : tests) {
     const core::DhmmPrediction a = hmm.predict(s), b = back.predict(s);
     ASSERT_EQ(a.label, b.label);
-    for (int c = 0; c < a.class_count; ++c) ASSERT_EQ(a.class_log_likelihood[c], b.class_log_likelihood[c]);
+    for (int c = 0; c < a.class_count; ++c)
+      ASSERT_EQ(a.class_log_likelihood[c], b.class_log_likelihood[c]);
   }
-  EXPECT_THROW(core::DhmmClassifier::load(path, {"gesture_directions_21d", 0, {}, 0}), core::ModelFileError);
+  EXPECT_THROW(core::DhmmClassifier::load(path, {"gesture_directions_21d", 0, {}, 0}),
+               core::ModelFileError);
 
   // A transition that breaks the left-right structure is refused, with file and line.
   std::ifstream in(path);
@@ -209,7 +213,8 @@ TEST(DhmmClassifier, RecognisesSyntheticGestures) {
     ADD_FAILURE() << "loaded a broken model";
   } catch (const core::ModelFileError& e) {
     EXPECT_NE(std::string(e.what()).find(path + ":"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("breaks the left-right structure"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("breaks the left-right structure"), std::string::npos)
+        << e.what();
   }
   std::remove(path.c_str());
 }
@@ -229,5 +234,6 @@ TEST(DhmmClassifier, RefusesUnusableInput) {
   so.min_length = so.max_length = 5;
   o = {};
   core::DhmmClassifier small(o);
-  EXPECT_THROW(small.train(sign_hand::sim::makeSyntheticGestures(so)), std::invalid_argument);  // 10 frames, 20 symbols
+  EXPECT_THROW(small.train(sign_hand::sim::makeSyntheticGestures(so)),
+               std::invalid_argument);  // 10 frames, 20 symbols
 }

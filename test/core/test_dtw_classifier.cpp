@@ -34,7 +34,8 @@ core::GestureDataset dataset(int classes, int per_class, std::uint32_t seed, int
 }
 
 // Fresh queries: the same prototypes (same seed) with more samples, the extra ones unseen.
-std::vector<core::TimeSeries> queries(int classes, int per_class, std::uint32_t seed, int dims = 21) {
+std::vector<core::TimeSeries> queries(int classes, int per_class, std::uint32_t seed,
+                                      int dims = 21) {
   const core::GestureDataset more = dataset(classes, per_class + 20, seed, dims);
   std::vector<core::TimeSeries> out;
   std::vector<int> seen(classes, 0);
@@ -52,15 +53,19 @@ std::vector<core::TimeSeries> queries(int classes, int per_class, std::uint32_t 
 }
 
 // Brute-force distance between two series as the classifier defines it.
-double referenceDistance(const core::DtwClassifier& dtw, const core::TimeSeries& query_raw, const core::TimeSeries& tmpl) {
+double referenceDistance(const core::DtwClassifier& dtw, const core::TimeSeries& query_raw,
+                         const core::TimeSeries& tmpl) {
   const core::TimeSeries q = dtw.prepare(query_raw);
   std::vector<double> pq, pt;
   core::padFrames(q.data.data(), q.length(), q.dims, &pq);
   core::padFrames(tmpl.data.data(), tmpl.length(), tmpl.dims, &pt);
   core::DtwRows rows;
-  const double raw = core::dtwDistance(pq.data(), pt.data(), core::paddedStride(q.dims),
-                                       core::sakoeChibaBand(q.length(), tmpl.length(), dtw.options().radius), &rows);
-  return dtw.options().cost_scale == core::DtwCostScale::kTotal ? raw : raw / (q.length() + tmpl.length());
+  const double raw = core::dtwDistance(
+      pq.data(), pt.data(), core::paddedStride(q.dims),
+      core::sakoeChibaBand(q.length(), tmpl.length(), dtw.options().radius), &rows);
+  return dtw.options().cost_scale == core::DtwCostScale::kTotal
+             ? raw
+             : raw / (q.length() + tmpl.length());
 }
 
 void writeText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
@@ -75,11 +80,16 @@ TEST(DtwClassifier, PrunedSearchIsIdenticalToExhaustive) {
     core::DtwCostScale scale;
   };
   const Case cases[] = {
-      {core::DtwTemplateSelection::kClassMedoid, 1, core::SeriesNormalisation::kNone, core::DtwCostScale::kTotalOverLengths},
-      {core::DtwTemplateSelection::kAllSamples, 1, core::SeriesNormalisation::kNone, core::DtwCostScale::kTotalOverLengths},
-      {core::DtwTemplateSelection::kAllSamples, 1, core::SeriesNormalisation::kNone, core::DtwCostScale::kTotal},
-      {core::DtwTemplateSelection::kAllSamples, 5, core::SeriesNormalisation::kOffsetFirstFrame, core::DtwCostScale::kTotalOverLengths},
-      {core::DtwTemplateSelection::kAllSamples, 2, core::SeriesNormalisation::kZNormalise, core::DtwCostScale::kTotal},
+      {core::DtwTemplateSelection::kClassMedoid, 1, core::SeriesNormalisation::kNone,
+       core::DtwCostScale::kTotalOverLengths},
+      {core::DtwTemplateSelection::kAllSamples, 1, core::SeriesNormalisation::kNone,
+       core::DtwCostScale::kTotalOverLengths},
+      {core::DtwTemplateSelection::kAllSamples, 1, core::SeriesNormalisation::kNone,
+       core::DtwCostScale::kTotal},
+      {core::DtwTemplateSelection::kAllSamples, 5, core::SeriesNormalisation::kOffsetFirstFrame,
+       core::DtwCostScale::kTotalOverLengths},
+      {core::DtwTemplateSelection::kAllSamples, 2, core::SeriesNormalisation::kZNormalise,
+       core::DtwCostScale::kTotal},
   };
   const core::GestureDataset train = dataset(10, 10, 21);
   const std::vector<core::TimeSeries> qs = queries(10, 10, 21);
@@ -91,7 +101,8 @@ TEST(DtwClassifier, PrunedSearchIsIdenticalToExhaustive) {
     o.cost_scale = c.scale;
     core::DtwClassifier dtw(o);
     dtw.train(train);
-    EXPECT_EQ(dtw.templateCount(), c.templates == core::DtwTemplateSelection::kClassMedoid ? 10 : 100);
+    EXPECT_EQ(dtw.templateCount(),
+              c.templates == core::DtwTemplateSelection::kClassMedoid ? 10 : 100);
     core::DtwWorkspace ws;
     int pruned = 0;
     for (const core::TimeSeries& q : qs) {
@@ -111,7 +122,8 @@ TEST(DtwClassifier, PrunedSearchIsIdenticalToExhaustive) {
       }
       // The exhaustive distances are the brute-force ones.
       double best = std::numeric_limits<double>::infinity();
-      for (int t = 0; t < dtw.templateCount(); ++t) best = std::min(best, referenceDistance(dtw, q, dtw.templateSeries(t)));
+      for (int t = 0; t < dtw.templateCount(); ++t)
+        best = std::min(best, referenceDistance(dtw, q, dtw.templateSeries(t)));
       ASSERT_NEAR(a.distance, best, 1e-12 * std::max(1.0, best));
     }
     EXPECT_GT(pruned, static_cast<int>(qs.size()));  // the pruning actually prunes
@@ -119,7 +131,8 @@ TEST(DtwClassifier, PrunedSearchIsIdenticalToExhaustive) {
 }
 
 TEST(DtwClassifier, ManyRandomQueriesAgainstTenAndHundredTemplates) {
-  for (auto selection : {core::DtwTemplateSelection::kClassMedoid, core::DtwTemplateSelection::kAllSamples}) {
+  for (auto selection :
+       {core::DtwTemplateSelection::kClassMedoid, core::DtwTemplateSelection::kAllSamples}) {
     core::DtwOptions o;
     o.templates = selection;
     o.smoothing_factor = 1;
@@ -133,7 +146,9 @@ TEST(DtwClassifier, ManyRandomQueriesAgainstTenAndHundredTemplates) {
       // Random walks near a random template: close calls, where pruning mistakes would show.
       core::TimeSeries s = dtw.templateSeries(q % dtw.templateCount());
       for (double& v : s.data) v += g(rng);
-      if (q % 3 == 0) s = core::TimeSeries(len(rng), 21), std::generate(s.data.begin(), s.data.end(), [&] { return g(rng); });
+      if (q % 3 == 0)
+        s = core::TimeSeries(len(rng), 21),
+        std::generate(s.data.begin(), s.data.end(), [&] { return g(rng); });
       const core::DtwPrediction a = dtw.predict(s, &ws, core::DtwSearch::kExhaustive);
       const core::DtwPrediction b = dtw.predict(s, &ws, core::DtwSearch::kPruned);
       ASSERT_EQ(a.label, b.label);
@@ -152,7 +167,8 @@ TEST(DtwClassifier, EveryInstructionSetGivesTheSamePredictions) {
   ASSERT_FALSE(isas.empty());
   const core::GestureDataset train = dataset(10, 10, 77);
   const std::vector<core::TimeSeries> qs = queries(10, 10, 77);
-  for (auto selection : {core::DtwTemplateSelection::kClassMedoid, core::DtwTemplateSelection::kAllSamples}) {
+  for (auto selection :
+       {core::DtwTemplateSelection::kClassMedoid, core::DtwTemplateSelection::kAllSamples}) {
     core::DtwOptions o;
     o.templates = selection;
     o.smoothing_factor = 1;
@@ -247,7 +263,9 @@ TEST(DtwClassifier, AllSamplesThresholdsUseNearestOtherSample) {
     for (int i : members) {
       double best = std::numeric_limits<double>::infinity();
       for (int j : members)
-        if (i != j) best = std::min(best, referenceDistance(dtw, data.samples[i], dtw.prepare(data.samples[j])));
+        if (i != j)
+          best =
+              std::min(best, referenceDistance(dtw, data.samples[i], dtw.prepare(data.samples[j])));
       nearest.push_back(best);
     }
     double mu = 0.0, var = 0.0;
@@ -395,9 +413,11 @@ TEST(DtwClassifier, WorkspaceKeepsSeveralQueryLengths) {
 }
 
 TEST(DtwModelFile, RoundTripGivesIdenticalPredictions) {
-  for (auto selection : {core::DtwTemplateSelection::kClassMedoid, core::DtwTemplateSelection::kAllSamples})
-    for (auto norm : {core::SeriesNormalisation::kNone, core::SeriesNormalisation::kOffsetFirstFrame,
-                      core::SeriesNormalisation::kZNormalise}) {
+  for (auto selection :
+       {core::DtwTemplateSelection::kClassMedoid, core::DtwTemplateSelection::kAllSamples})
+    for (auto norm :
+         {core::SeriesNormalisation::kNone, core::SeriesNormalisation::kOffsetFirstFrame,
+          core::SeriesNormalisation::kZNormalise}) {
       core::DtwOptions o;
       o.templates = selection;
       o.normalisation = norm;
@@ -410,7 +430,8 @@ TEST(DtwModelFile, RoundTripGivesIdenticalPredictions) {
       dtw.train(data);
       const std::string path = tempPath("roundtrip.model");
       dtw.save(path);
-      const core::DtwClassifier back = core::DtwClassifier::load(path, {"gesture_directions_21d", 21, data.class_names, 4});
+      const core::DtwClassifier back =
+          core::DtwClassifier::load(path, {"gesture_directions_21d", 21, data.class_names, 4});
       EXPECT_EQ(back.templateCount(), dtw.templateCount());
       EXPECT_EQ(back.options().smoothing_factor, 3);
       EXPECT_EQ(back.options().normalisation, norm);
@@ -436,7 +457,8 @@ TEST(DtwModelFile, EveryDefectIsReportedWithFileAndLine) {
   const std::string good = readAll(good_path);
 
   // Replaces the first line starting with `key` (after `after`, if given) by `line`.
-  auto edit = [&good](const std::string& key, const std::string& line, const std::string& after = "") {
+  auto edit = [&good](const std::string& key, const std::string& line,
+                      const std::string& after = "") {
     std::istringstream in(good);
     std::string out, l;
     bool armed = after.empty(), done = false;
@@ -463,25 +485,70 @@ TEST(DtwModelFile, EveryDefectIsReportedWithFileAndLine) {
     core::ModelExpectation expect;
   };
   const std::vector<Defect> defects = {
-      {"wrong type", edit("type", "type svm_linear_ovo"), ":5: [model] model type 'svm_linear_ovo' is not nd_dtw", {}},
-      {"bad version", edit("sign_hand_model", "sign_hand_model 2"), ":1: unsupported model file version 2", {}},
+      {"wrong type",
+       edit("type", "type svm_linear_ovo"),
+       ":5: [model] model type 'svm_linear_ovo' is not nd_dtw",
+       {}},
+      {"bad version",
+       edit("sign_hand_model", "sign_hand_model 2"),
+       ":1: unsupported model file version 2",
+       {}},
       {"truncated", good.substr(0, good.rfind("[end]")), "truncated: no [end] line", {}},
-      {"dimension zero", edit("dimension", "dimension 0"), "[feature] 'dimension' = 0 is outside", {}},
-      {"names vs count", edit("names", "names g0 g1"), "[classes] count is 3 but 2 names are listed", {}},
-      {"duplicate names", edit("names", "names g0 g1 g1"), "[classes] a class name is listed twice", {}},
+      {"dimension zero",
+       edit("dimension", "dimension 0"),
+       "[feature] 'dimension' = 0 is outside",
+       {}},
+      {"names vs count",
+       edit("names", "names g0 g1"),
+       "[classes] count is 3 but 2 names are listed",
+       {}},
+      {"duplicate names",
+       edit("names", "names g0 g1 g1"),
+       "[classes] a class name is listed twice",
+       {}},
       {"radius", edit("radius", "radius 1.5"), "[dtw] radius must be within [0, 1]", {}},
-      {"normalisation", edit("normalisation", "normalisation minmax"), "[dtw] unknown series normalisation 'minmax'", {}},
-      {"selection", edit("templates", "templates some"), "[dtw] unknown template selection 'some'", {}},
+      {"normalisation",
+       edit("normalisation", "normalisation minmax"),
+       "[dtw] unknown series normalisation 'minmax'",
+       {}},
+      {"selection",
+       edit("templates", "templates some"),
+       "[dtw] unknown template selection 'some'",
+       {}},
       {"cost scale", edit("cost_scale", "cost_scale mean"), "[dtw] unknown cost scale 'mean'", {}},
-      {"threshold count", edit("threshold", "threshold 1 2"), "[rejection] 'threshold' needs 3 values, has 2", {}},
-      {"threshold value", edit("threshold", "threshold 1 2 3"), "is not mean + gamma * deviation", {}},
-      {"negative deviation", edit("distance_deviation", "distance_deviation -1 0 0"), "must be non-negative", {}},
-      {"missing template", edit("[template_2]", "[template_x]"), "missing section [template_2]", {}},
-      {"template class", edit("class", "class nope", "[template_1]"), "[template_1] unknown class 'nope'", {}},
-      {"medoid twice", edit("class", "class g0", "[template_1]"), "class_medoid models need exactly one template", {}},
-      {"frame count", edit("length", "length 2", "[template_0]"), "[template_0] 'frames' needs 42 values", {}},
+      {"threshold count",
+       edit("threshold", "threshold 1 2"),
+       "[rejection] 'threshold' needs 3 values, has 2",
+       {}},
+      {"threshold value",
+       edit("threshold", "threshold 1 2 3"),
+       "is not mean + gamma * deviation",
+       {}},
+      {"negative deviation",
+       edit("distance_deviation", "distance_deviation -1 0 0"),
+       "must be non-negative",
+       {}},
+      {"missing template",
+       edit("[template_2]", "[template_x]"),
+       "missing section [template_2]",
+       {}},
+      {"template class",
+       edit("class", "class nope", "[template_1]"),
+       "[template_1] unknown class 'nope'",
+       {}},
+      {"medoid twice",
+       edit("class", "class g0", "[template_1]"),
+       "class_medoid models need exactly one template",
+       {}},
+      {"frame count",
+       edit("length", "length 2", "[template_0]"),
+       "[template_0] 'frames' needs 42 values",
+       {}},
       {"nan frame", nanFrame, "[template_0] 'frames' value 1 'nan' is not a finite number", {}},
-      {"feature name", good, "model was trained on feature 'gesture_directions_21d', expected 'other'", {"other", 0, {}, 0}},
+      {"feature name",
+       good,
+       "model was trained on feature 'gesture_directions_21d', expected 'other'",
+       {"other", 0, {}, 0}},
       {"feature dim", good, "model feature dimension 21, expected 9", {"", 9, {}, 0}},
       {"class count", good, "model has 3 classes, expected 10", {"", 0, {}, 10}},
       {"class names", good, "model classes differ", {"", 0, {"a", "b", "c"}, 0}},

@@ -24,13 +24,15 @@ Series randomSeries(std::mt19937& rng, int length, int dims, bool walk) {
   std::normal_distribution<double> g(0.0, 1.0);
   Series s(static_cast<std::size_t>(length) * dims);
   for (int t = 0; t < length; ++t)
-    for (int k = 0; k < dims; ++k) s[t * dims + k] = (walk && t > 0 ? s[(t - 1) * dims + k] : 0.0) + g(rng);
+    for (int k = 0; k < dims; ++k)
+      s[t * dims + k] = (walk && t > 0 ? s[(t - 1) * dims + k] : 0.0) + g(rng);
   return s;
 }
 
 double euclid(const Series& a, int i, const Series& b, int j, int dims) {
   double s = 0.0;
-  for (int k = 0; k < dims; ++k) s += (a[i * dims + k] - b[j * dims + k]) * (a[i * dims + k] - b[j * dims + k]);
+  for (int k = 0; k < dims; ++k)
+    s += (a[i * dims + k] - b[j * dims + k]) * (a[i * dims + k] - b[j * dims + k]);
   return std::sqrt(s);
 }
 
@@ -42,14 +44,16 @@ bool inBand(int i, int j, int m, int n, double radius) {
 }
 
 // Textbook O(MN) DTW (thesis Table 5.1) with cells outside the band at +inf.
-double referenceDtw(const Series& a, int m, const Series& b, int n, int dims, double radius, bool banded = true) {
+double referenceDtw(const Series& a, int m, const Series& b, int n, int dims, double radius,
+                    bool banded = true) {
   std::vector<double> c(static_cast<std::size_t>(m + 1) * (n + 1), kInf);
   auto at = [&](int i, int j) -> double& { return c[static_cast<std::size_t>(i) * (n + 1) + j]; };
   at(0, 0) = 0.0;
   for (int i = 1; i <= m; ++i)
     for (int j = 1; j <= n; ++j) {
       if (banded && !inBand(i - 1, j - 1, m, n, radius)) continue;
-      at(i, j) = euclid(a, i - 1, b, j - 1, dims) + std::min({at(i - 1, j), at(i, j - 1), at(i - 1, j - 1)});
+      at(i, j) = euclid(a, i - 1, b, j - 1, dims) +
+                 std::min({at(i - 1, j), at(i, j - 1), at(i - 1, j - 1)});
     }
   return at(m, n);
 }
@@ -59,7 +63,8 @@ double fastDtw(const Series& a, int m, const Series& b, int n, int dims, double 
   core::padFrames(a.data(), m, dims, &pa);
   core::padFrames(b.data(), n, dims, &pb);
   core::DtwRows rows;
-  return core::dtwDistance(pa.data(), pb.data(), core::paddedStride(dims), core::sakoeChibaBand(m, n, radius), &rows);
+  return core::dtwDistance(pa.data(), pb.data(), core::paddedStride(dims),
+                           core::sakoeChibaBand(m, n, radius), &rows);
 }
 
 void expectClose(double expected, double actual) {
@@ -78,7 +83,8 @@ TEST(DtwBand, WindowsMatchTheDefinitionAndAlwaysAdmitAPath) {
         for (int i = 0; i < m; ++i) {
           ASSERT_LE(band.lo[i], band.hi[i]) << m << "x" << n << " r" << radius << " row " << i;
           for (int j = 0; j < n; ++j)
-            ASSERT_EQ(j >= band.lo[i] && j <= band.hi[i], inBand(i, j, m, n, radius)) << m << "x" << n << " " << i << "," << j;
+            ASSERT_EQ(j >= band.lo[i] && j <= band.hi[i], inBand(i, j, m, n, radius))
+                << m << "x" << n << " " << i << "," << j;
           if (i > 0) {
             // Windows move right and consecutive rows touch: a monotone path exists.
             ASSERT_GE(band.lo[i], band.lo[i - 1]);
@@ -124,7 +130,8 @@ TEST(DtwDistance, MatchesBruteForceOnRandomSeries) {
         const int m = len(rng), n = trial % 4 == 0 ? m : len(rng);
         const Series a = randomSeries(rng, m, dims, trial % 2 == 0);
         const Series b = randomSeries(rng, n, dims, trial % 2 == 0);
-        SCOPED_TRACE(testing::Message() << m << "x" << n << " dims " << dims << " radius " << radius);
+        SCOPED_TRACE(testing::Message()
+                     << m << "x" << n << " dims " << dims << " radius " << radius);
         expectClose(referenceDtw(a, m, b, n, dims, radius), fastDtw(a, m, b, n, dims, radius));
       }
 }
@@ -180,7 +187,8 @@ TEST(DtwLowerBound, NeverExceedsTheDistance) {
     core::templateEnvelope(pb.data(), stride, band, &env);
     std::vector<double> rows(m);
     core::DtwRows dp;
-    const double lb = core::lowerBoundKeogh(pa.data(), env.data(), stride, m, kInf, 1.0, rows.data());
+    const double lb =
+        core::lowerBoundKeogh(pa.data(), env.data(), stride, m, kInf, 1.0, rows.data());
     const double d = core::dtwDistance(pa.data(), pb.data(), stride, band, &dp);
     ASSERT_LE(lb, d) << "trial " << trial;
     double sum = 0.0;
@@ -201,7 +209,8 @@ TEST(DtwLowerBound, StopsSummingOnceTheBestIsBeaten) {
   core::templateEnvelope(pb.data(), 24, band, &env);
   const double full = core::lowerBoundKeogh(pa.data(), env.data(), 24, 30, kInf, 1.0, rows.data());
   const double first = rows[0];
-  const double partial = core::lowerBoundKeogh(pa.data(), env.data(), 24, 30, first * 0.5, 1.0, rows.data());
+  const double partial =
+      core::lowerBoundKeogh(pa.data(), env.data(), 24, 30, first * 0.5, 1.0, rows.data());
   EXPECT_DOUBLE_EQ(partial, first);
   EXPECT_LT(partial, full);
 }
@@ -227,8 +236,9 @@ TEST(DtwAbandoning, EitherExactOrProvablyAboveTheLimit) {
     const double scale = trial % 2 ? 1.0 : m + n;
     const double limit = exact / scale * frac(rng);
     double bound = 0.0;
-    const double r = core::dtwDistanceAbandoning(pa.data(), pb.data(), 24, band, trial % 3 ? suffix.data() : nullptr,
-                                                 limit, scale, &dp, &bound);
+    const double r =
+        core::dtwDistanceAbandoning(pa.data(), pb.data(), 24, band,
+                                    trial % 3 ? suffix.data() : nullptr, limit, scale, &dp, &bound);
     if (r == kInf) {
       ++abandoned;
       ASSERT_GT(exact / scale, limit);
@@ -291,25 +301,29 @@ KernelResults runKernels(const Pair& p) {
   const int ld = core::columnStride(p.n);
   const double d = core::dtwDistance(pa.data(), pb.data(), stride, band, &dp);
   r.values.push_back(d);
-  r.values.push_back(core::dtwDistanceColumns(pa.data(), stride, cols.data(), ld, p.dims, band, &dp));
+  r.values.push_back(
+      core::dtwDistanceColumns(pa.data(), stride, cols.data(), ld, p.dims, band, &dp));
   std::vector<double> rows(p.m), group_rows(p.m), suffix(p.m + 1, 0.0);
-  r.values.push_back(core::lowerBoundKeogh(pa.data(), env.data(), stride, p.m, kInf, 1.0, rows.data()));
-  r.values.push_back(core::lowerBoundKeoghGroups(qg.data(), eg.data(), p.dims, p.m, kInf, 1.0, group_rows.data()));
+  r.values.push_back(
+      core::lowerBoundKeogh(pa.data(), env.data(), stride, p.m, kInf, 1.0, rows.data()));
+  r.values.push_back(
+      core::lowerBoundKeoghGroups(qg.data(), eg.data(), p.dims, p.m, kInf, 1.0, group_rows.data()));
   r.values.insert(r.values.end(), rows.begin(), rows.end());
   r.values.insert(r.values.end(), group_rows.begin(), group_rows.end());
   for (int i = p.m - 1; i >= 0; --i) suffix[i] = suffix[i + 1] + rows[i];
   for (double limit : {d * 0.7, d * 0.95, d, d * 1.2}) {
     double bound = -1.0;
-    r.values.push_back(
-        core::dtwDistanceAbandoning(pa.data(), pb.data(), stride, band, suffix.data(), limit, 1.0, &dp, &bound));
+    r.values.push_back(core::dtwDistanceAbandoning(pa.data(), pb.data(), stride, band,
+                                                   suffix.data(), limit, 1.0, &dp, &bound));
     r.values.push_back(bound);
     bound = -1.0;
-    r.values.push_back(core::dtwDistanceColumnsAbandoning(pa.data(), stride, cols.data(), ld, p.dims, band,
-                                                          suffix.data(), limit, 1.0, &dp, &bound));
+    r.values.push_back(core::dtwDistanceColumnsAbandoning(
+        pa.data(), stride, cols.data(), ld, p.dims, band, suffix.data(), limit, 1.0, &dp, &bound));
     r.values.push_back(bound);
   }
   for (int i = 0; i < p.m; ++i)
-    r.values.push_back(core::frameDistance(pa.data() + i * stride, pb.data() + (i % p.n) * stride, stride));
+    r.values.push_back(
+        core::frameDistance(pa.data() + i * stride, pb.data() + (i % p.n) * stride, stride));
   return r;
 }
 
@@ -328,7 +342,8 @@ std::vector<std::string> supportedInstructionSets() {
 TEST(DtwKernels, ColumnAndGroupLayoutsAreBitIdenticalToTheRowLayout) {
   int abandoned = 0;
   for (const Pair& p : randomPairs(21, 600)) {
-    SCOPED_TRACE(testing::Message() << p.m << "x" << p.n << " dims " << p.dims << " radius " << p.radius);
+    SCOPED_TRACE(testing::Message()
+                 << p.m << "x" << p.n << " dims " << p.dims << " radius " << p.radius);
     const std::vector<double> v = runKernels(p).values;
     ASSERT_EQ(v[0], v[1]);  // DP: row layout (transposed inside) == column layout
     ASSERT_EQ(v[2], v[3]);  // LB_Keogh: rows == row groups, sum and every row
@@ -365,7 +380,8 @@ TEST(DtwKernels, EveryInstructionSetGivesTheSameBits) {
       const std::vector<double> v = runKernels(pairs[i]).values;
       ASSERT_EQ(v.size(), first[i].values.size());
       for (std::size_t k = 0; k < v.size(); ++k)
-        ASSERT_EQ(v[k], first[i].values[k]) << isas[s] << " vs " << isas[0] << ", pair " << i << ", value " << k;
+        ASSERT_EQ(v[k], first[i].values[k])
+            << isas[s] << " vs " << isas[0] << ", pair " << i << ", value " << k;
     }
   }
   core::useDtwInstructionSet("best");
@@ -414,9 +430,11 @@ TEST(DtwKernels, GroupBoundStopsAfterTheGroupThatBeatsTheBest) {
   core::templateEnvelope(pb.data(), 24, band, &env);
   core::groupRows(pa.data(), 30, 24, 21, &qg);
   core::groupEnvelope(env.data(), 30, 24, 21, &eg);
-  const double full = core::lowerBoundKeoghGroups(qg.data(), eg.data(), 21, 30, kInf, 1.0, rows.data());
+  const double full =
+      core::lowerBoundKeoghGroups(qg.data(), eg.data(), 21, 30, kInf, 1.0, rows.data());
   const double first_group = ((rows[0] + rows[1]) + rows[2]) + rows[3];
-  const double partial = core::lowerBoundKeoghGroups(qg.data(), eg.data(), 21, 30, rows[0] * 0.5, 1.0, rows.data());
+  const double partial =
+      core::lowerBoundKeoghGroups(qg.data(), eg.data(), 21, 30, rows[0] * 0.5, 1.0, rows.data());
   EXPECT_EQ(partial, first_group);
   EXPECT_LT(partial, full);
 }

@@ -68,11 +68,11 @@ HandFrame transformed(const HandFrame& in, double scale, const Eigen::Matrix3d& 
 TEST(FlexionAngleFeature, MeasuresTheJointAngles) {
   double v[FlexionAngleFeature::kDimension];
   FlexionAngleFeature().compute(hand(0.3), v);
-  EXPECT_NEAR(v[4 + 0], 0.3, 1e-9);      // index MCP
-  EXPECT_NEAR(v[4 + 1], kPi / 2, 1e-9);  // index PIP
-  EXPECT_NEAR(v[4 + 2], 0.0, 1e-9);      // index DIP straight
-  EXPECT_NEAR(v[4 + 3], 0.0, 1e-9);      // index not spread
-  EXPECT_NEAR(v[8 + 1], 0.0, 1e-9);      // middle PIP straight
+  EXPECT_NEAR(v[4 + 0], 0.3, 1e-9);                 // index MCP
+  EXPECT_NEAR(v[4 + 1], kPi / 2, 1e-9);             // index PIP
+  EXPECT_NEAR(v[4 + 2], 0.0, 1e-9);                 // index DIP straight
+  EXPECT_NEAR(v[4 + 3], 0.0, 1e-9);                 // index not spread
+  EXPECT_NEAR(v[8 + 1], 0.0, 1e-9);                 // middle PIP straight
   EXPECT_NEAR(std::fabs(v[16 + 3]), 0.1745, 1e-3);  // pinky spread
   EXPECT_NEAR(v[0], 0.0, 1e-9);                     // thumb straight
   EXPECT_NEAR(std::fabs(v[2]), 0.6981, 1e-9);       // thumb abduction in the palm plane
@@ -87,7 +87,8 @@ TEST(FlexionAngleFeature, DoesNotChangeWithHandSizePlaceOrTurn) {
       Eigen::AngleAxisd(0.7, Vec3(0.3, 1, -0.2).normalized()).toRotationMatrix();
   for (double scale : {0.7, 0.85, 1.25, 1.6}) {
     FlexionAngleFeature().compute(transformed(base, scale, turn, Vec3(0.05, -0.1, 0.2)), other);
-    for (int i = 0; i < 20; ++i) EXPECT_NEAR(other[i], ref[i], 1e-9) << "scale " << scale << " dim " << i;
+    for (int i = 0; i < 20; ++i)
+      EXPECT_NEAR(other[i], ref[i], 1e-9) << "scale " << scale << " dim " << i;
   }
   // The thesis feature, by contrast, grows with the hand.
   const auto small = ThesisDistanceFeature().compute(transformed(base, 0.7, turn, Vec3::Zero()));

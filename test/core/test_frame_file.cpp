@@ -71,14 +71,14 @@ TEST(FrameFile, MalformedRowsAreDroppedWithFileAndLine) {
   {
     std::ofstream out(path, std::ios::app);
     std::string row = formatFrameRow(sampleFrame(2));
-    out << row.substr(0, row.size() / 2) << "\n";                        // line 3: truncated
+    out << row.substr(0, row.size() / 2) << "\n";  // line 3: truncated
     std::string bad = formatFrameRow(sampleFrame(3));
-    bad.replace(bad.find(",0.01,"), 6, ",abc,");                          // line 4: not a number
+    bad.replace(bad.find(",0.01,"), 6, ",abc,");  // line 4: not a number
     out << bad << "\n";
     std::string nan = formatFrameRow(sampleFrame(4));
-    nan.replace(nan.find(",0.01,"), 6, ",nan,");                          // line 5: NaN
+    nan.replace(nan.find(",0.01,"), 6, ",nan,");  // line 5: NaN
     out << nan << "\n";
-    out << formatFrameRow(sampleFrame(5)) << "\n";                        // line 6: fine
+    out << formatFrameRow(sampleFrame(5)) << "\n";  // line 6: fine
   }
   FrameFileReadResult r = readFrameFile(path);
   EXPECT_EQ(r.rows_read, 5u);
@@ -88,7 +88,8 @@ TEST(FrameFile, MalformedRowsAreDroppedWithFileAndLine) {
   EXPECT_NE(r.errors[0].find(path + ":3:"), std::string::npos) << r.errors[0];
   EXPECT_NE(r.errors[1].find(":4: column 'palm_pos_x_m': not a number 'abc'"), std::string::npos)
       << r.errors[1];
-  EXPECT_NE(r.errors[2].find(":5: column 'palm_pos_x_m': non-finite"), std::string::npos) << r.errors[2];
+  EXPECT_NE(r.errors[2].find(":5: column 'palm_pos_x_m': non-finite"), std::string::npos)
+      << r.errors[2];
 }
 
 TEST(FrameFile, UnknownLabelsAreReported) {

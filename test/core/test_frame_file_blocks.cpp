@@ -21,12 +21,14 @@ using namespace sign_hand::core;
 namespace {
 
 std::string tempPath(const std::string& name) {
-  const std::string p = ::testing::TempDir() + "blocks_" + name + "_" + std::to_string(::getpid()) + ".csv";
+  const std::string p =
+      ::testing::TempDir() + "blocks_" + name + "_" + std::to_string(::getpid()) + ".csv";
   std::remove(p.c_str());
   return p;
 }
 
-std::vector<LabelledFrame> block(const std::string& label, int sample, int n, std::int64_t first_id = 1) {
+std::vector<LabelledFrame> block(const std::string& label, int sample, int n,
+                                 std::int64_t first_id = 1) {
   std::vector<LabelledFrame> out;
   for (int i = 0; i < n; ++i) {
     LabelledFrame lf;
@@ -71,7 +73,8 @@ TEST(FrameFileBlocks, AppendWritesOneCommittedBlockPerCall) {
   EXPECT_NE(text.find("\n#@block-begin static label=3\n"), std::string::npos);
   EXPECT_NE(text.find("\n#@block-end rows=4 crc32="), std::string::npos);
   EXPECT_NE(text.find("\n#@block-end rows=2 crc32="), std::string::npos);
-  EXPECT_EQ(text.find("# recorded by a test", 1), std::string::npos) << "comments only on a new file";
+  EXPECT_EQ(text.find("# recorded by a test", 1), std::string::npos)
+      << "comments only on a new file";
   FrameFileReadResult r = readFrameFile(path);
   EXPECT_EQ(r.frames.size(), 6u);
   EXPECT_EQ(r.rows_dropped, 0u);
@@ -151,7 +154,8 @@ TEST(FrameFileBlocks, CorruptBlockFailsItsChecksum) {
   EXPECT_EQ(r.frames.size(), 2u);
   EXPECT_EQ(r.rows_uncommitted, 2u);
   EXPECT_TRUE(contains(r.errors, "crc32 mismatch")) << ::testing::PrintToString(r.errors);
-  EXPECT_EQ(recoverFrameFile(path).bytes_removed, 0u) << "a complete block is never cut, even a corrupt one";
+  EXPECT_EQ(recoverFrameFile(path).bytes_removed, 0u)
+      << "a complete block is never cut, even a corrupt one";
 }
 
 TEST(FrameFileBlocks, EveryCutPointOfAnAppendReadsAsBeforeOrAfterIt) {
@@ -260,8 +264,10 @@ TEST(FrameFileBlocks, KillNineKeepsEveryAcknowledgedBlock) {
     FrameFileReadResult again = readFrameFile(path);
     EXPECT_EQ(again.frames.size(), r.frames.size() + 1);
     EXPECT_TRUE(again.errors.empty()) << ::testing::PrintToString(again.errors);
-    std::printf("round %d: %d acknowledged, %zu blocks on disk, %zu bytes of an interrupted append removed\n",
-                round, acked, rows_per_sample.size(), rec.bytes_removed);
+    std::printf(
+        "round %d: %d acknowledged, %zu blocks on disk, %zu bytes of an interrupted append "
+        "removed\n",
+        round, acked, rows_per_sample.size(), rec.bytes_removed);
     std::remove(path.c_str());
   }
   std::printf("%d of %d kills interrupted a write\n", torn_rounds, kRounds);
@@ -280,8 +286,8 @@ TEST(FrameFileBlocks, BlockChecksumIsTheIeeeCrc32) {
   for (int i = 6; i < 9; ++i) rows += lines[i] + "\n";
   for (const std::string crc : {"42ebf7b3", "42ebf7b4"}) {
     const std::string path = tempPath("ieee_" + crc);
-    appendRaw(path, lines[5] + "\n#@block-begin static\n" + rows + "#@block-end rows=3 crc32=" +
-                        crc + "\n");
+    appendRaw(path, lines[5] + "\n#@block-begin static\n" + rows +
+                        "#@block-end rows=3 crc32=" + crc + "\n");
     const FrameFileReadResult r = readFrameFile(path);
     if (crc == std::string("42ebf7b3")) {
       EXPECT_EQ(r.frames.size(), 3u);

@@ -33,11 +33,13 @@ core::HandFrame handFrame(double bend, std::int64_t id = 1) {
   return f;
 }
 
-core::RawGesture rawOf(const std::vector<double>& values, int dims, const std::vector<bool>& usable) {
+core::RawGesture rawOf(const std::vector<double>& values, int dims,
+                       const std::vector<bool>& usable) {
   core::RawGesture g;
   g.features.dims = dims;
   g.features.data = values;
-  for (bool u : usable) g.defects.push_back(u ? core::FrameDefect::kNone : core::FrameDefect::kNotValid);
+  for (bool u : usable)
+    g.defects.push_back(u ? core::FrameDefect::kNone : core::FrameDefect::kNotValid);
   return g;
 }
 
@@ -83,7 +85,8 @@ TEST(GestureFeature, RawGestureMarksUnusableFrames) {
 }
 
 TEST(GesturePreprocess, InvalidEndsAreDropped) {
-  core::RawGesture g = rawOf({0, 1, 2, 3, 4, 5, 6}, 1, {false, false, true, true, false, true, false});
+  core::RawGesture g =
+      rawOf({0, 1, 2, 3, 4, 5, 6}, 1, {false, false, true, true, false, true, false});
   ASSERT_TRUE(core::dropInvalidEnds(&g).ok());
   EXPECT_EQ(g.features.data, (std::vector<double>{2, 3, 4, 5}));
   EXPECT_FALSE(g.usable(2));  // the interior one is the next rule's business
@@ -93,7 +96,8 @@ TEST(GesturePreprocess, InvalidEndsAreDropped) {
 
 TEST(GesturePreprocess, InteriorRunsAreInterpolatedExactly) {
   // A = (1, 2, 3), B = (5, 6, 7), three frames missing: A + a/4 (B - A), a = 1..3.
-  core::RawGesture g = rawOf({1, 2, 3, 0, 0, 0, 0, 0, 0, 0, 0, 0, 5, 6, 7}, 3, {true, false, false, false, true});
+  core::RawGesture g =
+      rawOf({1, 2, 3, 0, 0, 0, 0, 0, 0, 0, 0, 0, 5, 6, 7}, 3, {true, false, false, false, true});
   ASSERT_TRUE(core::interpolateInvalidRuns(&g, 5, /*unit_vectors=*/0).ok());
   EXPECT_EQ(g.features.data, (std::vector<double>{1, 2, 3, 2, 3, 4, 3, 4, 5, 4, 5, 6, 5, 6, 7}));
   for (int t = 0; t < 5; ++t) EXPECT_TRUE(g.usable(t));
@@ -127,7 +131,8 @@ TEST(GesturePreprocess, RunOfFiveIsFilledRunOfSixDropsTheSample) {
     const core::GestureCheck c = core::interpolateInvalidRuns(&g, 5, 0);
     if (run == 5) {
       ASSERT_TRUE(c.ok()) << c.reason;
-      for (int t = 0; t < 20; ++t) EXPECT_NEAR(g.features.data[t], t, 1e-12);  // a line stays a line
+      for (int t = 0; t < 20; ++t)
+        EXPECT_NEAR(g.features.data[t], t, 1e-12);  // a line stays a line
     } else {
       EXPECT_EQ(c.drop, core::GestureDrop::kInvalidRunTooLong);
       EXPECT_NE(c.reason.find("run of 6"), std::string::npos) << c.reason;
@@ -144,7 +149,7 @@ TEST(GesturePreprocess, MotionlessEndsAreTrimmedUpToThirtyPercent) {
   EXPECT_EQ(front, 4);
   EXPECT_EQ(back, 5);
   ASSERT_EQ(s.length(), 21);
-  EXPECT_NEAR(s.frame(0)[0], 0.0 - 0.02, 1e-12);   // frame 4: the last still frame before the motion
+  EXPECT_NEAR(s.frame(0)[0], 0.0 - 0.02, 1e-12);  // frame 4: the last still frame before the motion
   EXPECT_NEAR(s.frame(20)[0], 20.0 - 0.02, 1e-12);  // frame 24: the first still frame after it
 
   core::TimeSeries t = rampWithStillEnds(30, 5, 5, 0.02);
@@ -184,7 +189,8 @@ TEST(GesturePreprocess, HandMustPointUp) {
   EXPECT_TRUE(core::checkHandUp(series(40.0), {}, &angle).ok());
   EXPECT_NEAR(angle, 40.0, 1e-9);
   EXPECT_EQ(core::checkHandUp(series(50.0), {}).drop, core::GestureDrop::kHandNotUp);
-  EXPECT_EQ(core::checkHandUp(series(180.0), {}).drop, core::GestureDrop::kHandNotUp);  // pointing down
+  EXPECT_EQ(core::checkHandUp(series(180.0), {}).drop,
+            core::GestureDrop::kHandNotUp);  // pointing down
   core::HandUpOptions wide;
   wide.max_angle_deg = 60.0;
   EXPECT_TRUE(core::checkHandUp(series(50.0), wide).ok());
@@ -196,9 +202,10 @@ TEST(GesturePreprocess, HandMustPointUp) {
 
 TEST(GesturePreprocess, FullPipelineFromHandFrames) {
   std::vector<core::HandFrame> frames;
-  for (int t = 0; t < 30; ++t) frames.push_back(handFrame(t < 3 ? 0.0 : std::min(1.2, 0.05 * (t - 2)), t + 1));
-  frames[0].valid = false;                       // dropped end
-  frames[12].valid = frames[13].valid = false;   // filled
+  for (int t = 0; t < 30; ++t)
+    frames.push_back(handFrame(t < 3 ? 0.0 : std::min(1.2, 0.05 * (t - 2)), t + 1));
+  frames[0].valid = false;                               // dropped end
+  frames[12].valid = frames[13].valid = false;           // filled
   frames[29].fingers[0].direction = core::Vec3::Zero();  // dropped end
   const core::RawGesture raw = core::rawGestureFromFrames(frames);
   core::TimeSeries out;
@@ -216,7 +223,8 @@ TEST(GesturePreprocess, FullPipelineFromHandFrames) {
   // Hand pointing down: refused; and accepted again with the check off.
   std::vector<core::HandFrame> down = frames;
   for (core::HandFrame& f : down) f.hand_direction = core::Vec3(0.0, 0.0, 1.0);
-  EXPECT_EQ(core::preprocessGesture(core::rawGestureFromFrames(down), {}, &out).drop, core::GestureDrop::kHandNotUp);
+  EXPECT_EQ(core::preprocessGesture(core::rawGestureFromFrames(down), {}, &out).drop,
+            core::GestureDrop::kHandNotUp);
   core::GesturePreprocessOptions no_check;
   no_check.check_hand_up = false;
   EXPECT_TRUE(core::preprocessGesture(core::rawGestureFromFrames(down), no_check, &out).ok());
@@ -225,22 +233,27 @@ TEST(GesturePreprocess, FullPipelineFromHandFrames) {
 TEST(GesturePreprocess, MalformedInputIsRefusedWithAReason) {
   core::TimeSeries out;
   const core::GesturePreprocessOptions o;
-  EXPECT_EQ(core::preprocessGesture(core::RawGesture{core::TimeSeries(0, 21), {}}, o, &out).drop, core::GestureDrop::kEmpty);
-  EXPECT_EQ(core::preprocessGesture(rawOf({1, 2}, 1, {true, true}), o, &out).drop, core::GestureDrop::kWrongDimension);
+  EXPECT_EQ(core::preprocessGesture(core::RawGesture{core::TimeSeries(0, 21), {}}, o, &out).drop,
+            core::GestureDrop::kEmpty);
+  EXPECT_EQ(core::preprocessGesture(rawOf({1, 2}, 1, {true, true}), o, &out).drop,
+            core::GestureDrop::kWrongDimension);
   core::RawGesture mismatched{core::TimeSeries(3, 21), {core::FrameDefect::kNone}};
   EXPECT_EQ(core::preprocessGesture(mismatched, o, &out).drop, core::GestureDrop::kWrongDimension);
-  core::RawGesture nan{core::TimeSeries(3, 21), std::vector<core::FrameDefect>(3, core::FrameDefect::kNone)};
+  core::RawGesture nan{core::TimeSeries(3, 21),
+                       std::vector<core::FrameDefect>(3, core::FrameDefect::kNone)};
   nan.features.frame(1)[4] = std::nan("");
   const core::GestureCheck c = core::preprocessGesture(nan, o, &out);
   EXPECT_EQ(c.drop, core::GestureDrop::kNonFinite);
   EXPECT_NE(c.reason.find("frame 1"), std::string::npos);
-  core::RawGesture invalid{core::TimeSeries(3, 21), std::vector<core::FrameDefect>(3, core::FrameDefect::kNotValid)};
+  core::RawGesture invalid{core::TimeSeries(3, 21),
+                           std::vector<core::FrameDefect>(3, core::FrameDefect::kNotValid)};
   invalid.features.frame(1)[4] = std::nan("");  // garbage in unusable frames is fine
   EXPECT_EQ(core::preprocessGesture(invalid, o, &out).drop, core::GestureDrop::kAllInvalid);
 
   std::vector<core::HandFrame> few;
   for (int t = 0; t < 6; ++t) few.push_back(handFrame(0.1 * t, t + 1));
-  const core::GestureCheck short_check = core::preprocessGesture(core::rawGestureFromFrames(few), o, &out);
+  const core::GestureCheck short_check =
+      core::preprocessGesture(core::rawGestureFromFrames(few), o, &out);
   EXPECT_EQ(short_check.drop, core::GestureDrop::kTooShort);
   EXPECT_STREQ(core::gestureDropName(short_check.drop), "too_short");
 }

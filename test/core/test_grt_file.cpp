@@ -101,8 +101,8 @@ TEST(GrtFile, ReadsAClassificationFileAsGrtWritesIt) {
   EXPECT_EQ(d.classes[0].name, "A");
   EXPECT_EQ(d.classes[1].name, "");  // NOT_SET
   EXPECT_EQ(d.labels, (std::vector<unsigned>{1, 2, 1, 2}));
-  EXPECT_EQ(d.features, (std::vector<double>{0.1, 0.2, 0.3, 1.5, -2, 3e-05, 0.11, 0.21, 0.31, 1.4,
-                                             -2.1, 0}));
+  EXPECT_EQ(d.features,
+            (std::vector<double>{0.1, 0.2, 0.3, 1.5, -2, 3e-05, 0.11, 0.21, 0.31, 1.4, -2.1, 0}));
   // Names: the file's, or the label number where it has none.
   const PostureDataset p = toPostureDataset(d, "thesis_distances_9d");
   EXPECT_EQ(p.class_names, (std::vector<std::string>{"A", "2"}));
@@ -129,8 +129,9 @@ TEST(GrtFile, ReadsATimeSeriesFileAsGrtWritesIt) {
 
 TEST(GrtFile, OlderKeysAreAccepted) {
   const std::string path = tempPath("old.grt");
-  writeAll(path, replaced(replaced(kClassificationText, "TotalNumExamples:", "TotalNumTrainingExamples:"),
-                          "Data:", "LabelledTrainingData:"));
+  writeAll(path,
+           replaced(replaced(kClassificationText, "TotalNumExamples:", "TotalNumTrainingExamples:"),
+                    "Data:", "LabelledTrainingData:"));
   EXPECT_EQ(readGrtClassificationFile(path).size(), 4u);
 }
 
@@ -221,7 +222,8 @@ TEST(GrtFile, MalformedClassificationFilesNameFileAndLine) {
   const std::string p = tempPath("bad.grt");
   const std::string text = kClassificationText;
   EXPECT_EQ(classificationError(text), "");
-  EXPECT_EQ(classificationError(replaced(text, "GRT_LABELLED_CLASSIFICATION", "GRT_LABELED_CLASSIFICATION")),
+  EXPECT_EQ(classificationError(
+                replaced(text, "GRT_LABELLED_CLASSIFICATION", "GRT_LABELED_CLASSIFICATION")),
             p + ":1: not a GRT file: expected 'GRT_LABELLED_CLASSIFICATION_DATA_FILE_V1.0', found "
                 "'GRT_LABELED_CLASSIFICATION_DATA_FILE_V1.0'");
   EXPECT_EQ(classificationError(replaced(text, "NumberOfClasses:", "NumClasses:")),
@@ -268,8 +270,9 @@ TEST(GrtFile, MalformedTimeSeriesFilesNameFileAndLine) {
             p + ":18: value 2: 'inf' is not a finite number");
   EXPECT_EQ(timeSeriesError(replaced(text, "ClassID: 1", "ClassId: 1")),
             p + ":20: expected 'ClassID:', found 'ClassId: 1'");
-  EXPECT_EQ(timeSeriesError(replaced(text, "TotalNumTrainingExamples: 2", "TotalNumTrainingExamples: 3")),
-            p + ":24: truncated: 3 time series announced, the file ends after 2");
+  EXPECT_EQ(
+      timeSeriesError(replaced(text, "TotalNumTrainingExamples: 2", "TotalNumTrainingExamples: 3")),
+      p + ":24: truncated: 3 time series announced, the file ends after 2");
   EXPECT_EQ(timeSeriesError(replaced(text, "3\t1\n", "3\t2\n")),
             p + ":9: class 3 announces 2 samples, the data holds 1");
   EXPECT_EQ(timeSeriesError(kClassificationText),
@@ -293,7 +296,8 @@ TEST(GrtFile, MalformedCsvNamesFileAndLine) {
     return "";
   };
   EXPECT_EQ(error("1,0.5,1\n2,0.5\n", false), p + ":2: row has 2 fields, the first row 3");
-  EXPECT_EQ(error("1,0.5,1\nx,0.5,2\n", false), p + ":2: class label 'x' is not an unsigned integer");
+  EXPECT_EQ(error("1,0.5,1\nx,0.5,2\n", false),
+            p + ":2: class label 'x' is not an unsigned integer");
   EXPECT_EQ(error("1,0.5,1\n1,,2\n", false), p + ":2: value 1: '' is not a finite number");
   EXPECT_EQ(error("1,0.5\n1,nan\n", false), p + ":2: value 1: 'nan' is not a finite number");
   EXPECT_EQ(error("\n\n", false), p + ": no data rows");

@@ -7,9 +7,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "sign_hand/classifiers/classifier_registry.h"
 #include "sign_hand/classify/knn_classifier.h"
 #include "sign_hand/classify/model_file.h"
-#include "sign_hand/classifiers/classifier_registry.h"
 #include "sign_hand/data/posture_dataset.h"
 #include "test_svm_synthetic.h"
 #include "test_util.h"
@@ -184,7 +184,8 @@ TEST(KnnClassifier, RecognisesSeparableClusters) {
   const PostureDataset test = test::syntheticDataset(5, 10, 0.1, 11);
   knn.train(train);
   int right = 0;
-  for (std::size_t i = 0; i < test.size(); ++i) right += knn.predictLabel(test.row(i)) == test.labels[i];
+  for (std::size_t i = 0; i < test.size(); ++i)
+    right += knn.predictLabel(test.row(i)) == test.labels[i];
   EXPECT_EQ(right, static_cast<int>(test.size()));
 }
 

@@ -10,9 +10,9 @@
 #include <random>
 #include <sstream>
 
+#include "sign_hand/classifiers/classifier_registry.h"
 #include "sign_hand/classify/model_file.h"
 #include "sign_hand/classify/svm_classifier.h"
-#include "sign_hand/classifiers/classifier_registry.h"
 #include "test_svm_synthetic.h"
 #include "test_util.h"
 
@@ -255,7 +255,8 @@ TEST(ModelFileFormat, DuplicateKeysAndStrayEntriesAreErrors) {
 TEST(ModelFileRead, OnlyRegularFilesAreOpenedAndSizesAreReal) {
   // Issue 15: a FIFO as ~model_path blocked classifier_node in open(); a directory was "a file
   // of 9223372036854775807 bytes". Both are refused before any open, with what they are.
-  const std::string dir = ::testing::TempDir() + "sign_hand_model_dir_" + std::to_string(::getpid());
+  const std::string dir =
+      ::testing::TempDir() + "sign_hand_model_dir_" + std::to_string(::getpid());
   ASSERT_EQ(::mkdir(dir.c_str(), 0700), 0);
   const std::string fifo = dir + "/model.fifo";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);

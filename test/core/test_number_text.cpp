@@ -30,9 +30,29 @@ double fromBits(std::uint64_t bits) {
 // subnormals), short decimals (the common case in model files), powers of ten either side of
 // the fixed/scientific switch, and the extremes.
 std::vector<double> sampleDoubles() {
-  std::vector<double> v = {0.0,     -0.0,    1.0,    -1.0,    0.1,     0.5,     1e-4,  1e-5,
-                           1e6,     1e7,     123456, 1234567, 1e21,    1e22,    1e-7,  3.14159,
-                           100,     1000,    1e15,   1e16,    1e17,    9.5e-5,  2.5e+01,
+  std::vector<double> v = {0.0,
+                           -0.0,
+                           1.0,
+                           -1.0,
+                           0.1,
+                           0.5,
+                           1e-4,
+                           1e-5,
+                           1e6,
+                           1e7,
+                           123456,
+                           1234567,
+                           1e21,
+                           1e22,
+                           1e-7,
+                           3.14159,
+                           100,
+                           1000,
+                           1e15,
+                           1e16,
+                           1e17,
+                           9.5e-5,
+                           2.5e+01,
                            std::numeric_limits<double>::max(),
                            std::numeric_limits<double>::min(),
                            std::numeric_limits<double>::denorm_min(),
@@ -104,7 +124,11 @@ TEST(NumberText, RefusesWhatFromCharsRefuses) {
     EXPECT_EQ(v, 42.0) << "left untouched on failure: '" << t << "'";
   }
   double v = 42.0;
-  EXPECT_FALSE(parseDouble(std::string_view("1\0" "2", 3), &v)) << "embedded NUL";
+  EXPECT_FALSE(parseDouble(std::string_view("1\0"
+                                            "2",
+                                            3),
+                           &v))
+      << "embedded NUL";
   const std::string long_number = "1." + std::string(200, '0') + "1";
   ASSERT_TRUE(parseDouble(long_number, &v));
   EXPECT_EQ(v, 1.0);
@@ -127,13 +151,15 @@ bool selectCommaLocale() {
   if (!mkdtemp(dir)) return false;
   const std::string source = std::string(dir) + "/comma";
   if (FILE* f = std::fopen(source.c_str(), "w")) {
-    std::fputs("LC_NUMERIC\ndecimal_point \"<U002C>\"\nthousands_sep \"\"\ngrouping -1\n"
-               "END LC_NUMERIC\n", f);
+    std::fputs(
+        "LC_NUMERIC\ndecimal_point \"<U002C>\"\nthousands_sep \"\"\ngrouping -1\n"
+        "END LC_NUMERIC\n",
+        f);
     std::fclose(f);
   }
   // -c: write the locale although the other categories are missing (exit status 1 then).
-  const std::string cmd = "localedef -c -f ANSI_X3.4-1968 -i " + source + " " + dir +
-                          "/xx_XX > /dev/null 2>&1";
+  const std::string cmd =
+      "localedef -c -f ANSI_X3.4-1968 -i " + source + " " + dir + "/xx_XX > /dev/null 2>&1";
   (void)std::system(cmd.c_str());
   setenv("LOCPATH", dir, 1);
   return std::setlocale(LC_NUMERIC, "xx_XX") != nullptr;

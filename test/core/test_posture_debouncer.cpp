@@ -56,7 +56,8 @@ TEST(PostureDebouncer, NoisyWindowBelowFractionIsNotReported) {
   PostureDebouncer d(opts());
   double t = 0;
   int events = 0;
-  for (int i = 0; i < 200; ++i, t += kDt) events += d.addAnswer(i % 3 == 0 ? 4 : 5, 0.9).has_value();
+  for (int i = 0; i < 200; ++i, t += kDt)
+    events += d.addAnswer(i % 3 == 0 ? 4 : 5, 0.9).has_value();
   EXPECT_EQ(events, 0);  // 5 holds only two thirds of any window
 }
 
@@ -64,7 +65,8 @@ TEST(PostureDebouncer, SingleOutliersDoNotBreakAHold) {
   PostureDebouncer d(opts());
   double t = 0;
   int events = 0;
-  for (int i = 0; i < 200; ++i, t += kDt) events += d.addAnswer(i % 10 == 0 ? 8 : 7, 0.9).has_value();
+  for (int i = 0; i < 200; ++i, t += kDt)
+    events += d.addAnswer(i % 10 == 0 ? 8 : 7, 0.9).has_value();
   EXPECT_EQ(events, 1);
 }
 
@@ -72,9 +74,11 @@ TEST(PostureDebouncer, ShortBreakDoesNotRearmLongBreakDoes) {
   PostureDebouncer d(opts());
   double t = 0;
   EXPECT_EQ(feed(d, 6, 30, t), 1);
-  for (int i = 0; i < 12; ++i, t += kDt) d.addGap(t, PostureDebouncer::Gap::kMotion);  // 0.1 s of clear motion
+  for (int i = 0; i < 12; ++i, t += kDt)
+    d.addGap(t, PostureDebouncer::Gap::kMotion);  // 0.1 s of clear motion
   EXPECT_EQ(feed(d, 6, 30, t), 0);
-  for (int i = 0; i < 60; ++i, t += kDt) d.addGap(t, PostureDebouncer::Gap::kMotion);  // 0.5 s of clear motion
+  for (int i = 0; i < 60; ++i, t += kDt)
+    d.addGap(t, PostureDebouncer::Gap::kMotion);  // 0.5 s of clear motion
   EXPECT_EQ(feed(d, 6, 30, t), 1);
 }
 
@@ -82,7 +86,8 @@ TEST(PostureDebouncer, DriftDoesNotRearmHowEverLong) {
   PostureDebouncer d(opts());
   double t = 0;
   EXPECT_EQ(feed(d, 6, 30, t), 1);
-  for (int i = 0; i < 240; ++i, t += kDt) d.addGap(t, PostureDebouncer::Gap::kDrift);  // 2 s of drift
+  for (int i = 0; i < 240; ++i, t += kDt)
+    d.addGap(t, PostureDebouncer::Gap::kDrift);  // 2 s of drift
   EXPECT_EQ(feed(d, 6, 30, t), 0);
 }
 
@@ -90,9 +95,11 @@ TEST(PostureDebouncer, AbsenceAloneNeedsLongerToRearm) {
   PostureDebouncer d(opts());  // rearm_after_absence_s: 0.5 (the default)
   double t = 0;
   EXPECT_EQ(feed(d, 4, 30, t), 1);
-  for (int i = 0; i < 36; ++i, t += kDt) d.addGap(t, PostureDebouncer::Gap::kAbsence);  // 0.3 s dropout
+  for (int i = 0; i < 36; ++i, t += kDt)
+    d.addGap(t, PostureDebouncer::Gap::kAbsence);  // 0.3 s dropout
   EXPECT_EQ(feed(d, 4, 30, t), 0);
-  for (int i = 0; i < 72; ++i, t += kDt) d.addGap(t, PostureDebouncer::Gap::kAbsence);  // 0.6 s away
+  for (int i = 0; i < 72; ++i, t += kDt)
+    d.addGap(t, PostureDebouncer::Gap::kAbsence);  // 0.6 s away
   EXPECT_EQ(feed(d, 4, 30, t), 1);
 }
 

@@ -118,8 +118,8 @@ TEST(RecognitionArbiter, AHoldCountsOnceTheHandHasBeenStillForTheHoldTime) {
 TEST(RecognitionArbiter, AHandSlowingBetweenTwoMovementsIsNeverSigned) {
   Timeline t;
   t.transition(60);
-  t.still(22, "5");    // 0.18 s still: the recogniser answered, the hold did not complete
-  t.transition(60);    // and the hand moved on
+  t.still(22, "5");  // 0.18 s still: the recogniser answered, the hold did not complete
+  t.transition(60);  // and the hand moved on
   t.still(10);
   EXPECT_TRUE(t.out.empty());
   EXPECT_EQ(t.arbiter.counters().postures_transitional, 1u);
@@ -147,10 +147,10 @@ TEST(RecognitionArbiter, DriftOfAHeldHandDoesNotLoseThePosture) {
 TEST(RecognitionArbiter, AGesturesHeldHandshapeIsNotAPosture) {
   Timeline t;
   t.transition(60);
-  t.still(10);         // the gesture's first handshape, briefly
-  t.reshape(150);      // 5 -> 1 in place: 1.25 s of finger motion, the palm still
-  t.still(100, "1");   // the held "1" of the gesture "one"
-  t.reshape(150);      // 1 -> 5
+  t.still(10);        // the gesture's first handshape, briefly
+  t.reshape(150);     // 5 -> 1 in place: 1.25 s of finger motion, the palm still
+  t.still(100, "1");  // the held "1" of the gesture "one"
+  t.reshape(150);     // 1 -> 5
   EXPECT_TRUE(t.out.empty());
   EXPECT_EQ(t.arbiter.counters().postures_in_gesture, 1u);
   // The spotter reports the gesture: nothing was waiting, nothing comes out before it.
@@ -183,14 +183,14 @@ TEST(RecognitionArbiter, AMovementStartingInTheHoldKeepsItFromCompleting) {
 TEST(RecognitionArbiter, AGestureRightAfterAPosture) {
   Timeline t;
   t.transition(60);
-  t.still(60, "9");   // the posture goes out at once, not held back for the gesture
+  t.still(60, "9");  // the posture goes out at once, not held back for the gesture
   ASSERT_EQ(t.out.size(), 1u);
   EXPECT_EQ(t.out[0].posture.label, "9");
   const double gesture_start = stampOf(t.id);
   t.reshape(150);
   t.still(100, "4");  // the gesture "four" holds its handshape
   t.reshape(150);
-  t.still(20, "5");   // and ends on its open hand, briefly, before the next transition
+  t.still(20, "5");  // and ends on its open hand, briefly, before the next transition
   t.transition(60);
   EXPECT_EQ(t.out.size(), 1u);
   EXPECT_TRUE(t.arbiter.addGesture(gesture("four", gesture_start, stampOf(t.id - 60))).empty());
@@ -201,8 +201,8 @@ TEST(RecognitionArbiter, AGestureRightAfterAPosture) {
 TEST(RecognitionArbiter, APostureRightAfterAGesture) {
   Timeline t;
   t.transition(60);
-  t.reshape(150);      // the last part of a gesture
-  t.transition(60);    // and the hand goes to the next posture
+  t.reshape(150);    // the last part of a gesture
+  t.transition(60);  // and the hand goes to the next posture
   const std::int64_t first_still = t.id;
   t.still(60, "2");
   ASSERT_EQ(t.out.size(), 1u);
@@ -245,7 +245,8 @@ TEST(RecognitionArbiter, AGestureReleasesThePosturesBeforeItFirst) {
   t.pending = gesture("grab", stampOf(t.id) - 0.1, stampOf(t.id) + 3.0);
   t.still(60, "8");  // covered by the candidate: waits
   EXPECT_EQ(t.out.size(), 1u);
-  const auto before = t.arbiter.addGesture(gesture("grab", stampOf(t.id) + 1.0, stampOf(t.id) + 4.0));
+  const auto before =
+      t.arbiter.addGesture(gesture("grab", stampOf(t.id) + 1.0, stampOf(t.id) + 4.0));
   ASSERT_EQ(before.size(), 1u);  // the real gesture starts later: "8" goes out ahead of it
   EXPECT_EQ(before[0].posture.label, "8");
 }

@@ -26,7 +26,8 @@ PostureSessionConfig smallConfig() {
 // Feeds frames from `*id` on until an event of `kind` appears (or `limit` frames); returns
 // all events seen.
 template <class MakeFrame>
-RecordEvents feedUntil(PostureSession& s, std::int64_t* id, RecordEventKind kind, MakeFrame make, int limit = 1000) {
+RecordEvents feedUntil(PostureSession& s, std::int64_t* id, RecordEventKind kind, MakeFrame make,
+                       int limit = 1000) {
   RecordEvents all;
   for (int i = 0; i < limit; ++i) {
     RecordEvents ev = s.onFrame(make((*id)++));
@@ -54,12 +55,14 @@ TEST(PostureSession, PromptsEveryPostureAtEveryPositionInTheThesisOrder) {
   RecordEvents first = s.begin();
   ASSERT_EQ(first.size(), 1u);
   EXPECT_EQ(first[0].kind, RecordEventKind::kPrompt);
-  EXPECT_NE(first[0].text.find("[1/4] '1' at 'centre': sign '1' at position 'centre', 10 frames"), std::string::npos)
+  EXPECT_NE(first[0].text.find("[1/4] '1' at 'centre': sign '1' at position 'centre', 10 frames"),
+            std::string::npos)
       << first[0].text;
   std::int64_t id = 1;
   std::vector<std::pair<std::string, std::string>> order;
   while (!s.finished()) {
-    RecordEvents ev = feedUntil(s, &id, RecordEventKind::kAccepted, [](std::int64_t i) { return test::stillFrame(i); });
+    RecordEvents ev = feedUntil(s, &id, RecordEventKind::kAccepted,
+                                [](std::int64_t i) { return test::stillFrame(i); });
     const RecordEvent* acc = find(ev, RecordEventKind::kAccepted);
     ASSERT_NE(acc, nullptr);
     ASSERT_EQ(acc->sample.size(), 10u);
@@ -83,7 +86,8 @@ TEST(PostureSession, ReportsProgressAndWaitsThePrepareTimeForAUsableHand) {
   s.begin();
   std::int64_t id = 1;
   // 0.1 s of prepare time = 12 frames at 120 fps; invalid frames after it do not start.
-  for (int i = 0; i < 12; ++i) EXPECT_TRUE(s.onFrame(test::stillFrame(id++)).empty()) << "frame " << i;
+  for (int i = 0; i < 12; ++i)
+    EXPECT_TRUE(s.onFrame(test::stillFrame(id++)).empty()) << "frame " << i;
   for (int i = 0; i < 20; ++i) EXPECT_TRUE(s.onFrame(test::invalidFrame(id++)).empty());
   RecordEvents ev = s.onFrame(test::stillFrame(id++));
   ASSERT_EQ(ev.size(), 1u);
@@ -108,7 +112,8 @@ TEST(PostureSession, RefusesABlockWithTooManyUnusableFramesAndAsksAgain) {
   }
   const RecordEvent* refused = find(ev, RecordEventKind::kRefused);
   ASSERT_NE(refused, nullptr);
-  EXPECT_NE(refused->text.find("refused, 4 of 10 frames unusable (40 %: moving=4) > 30 % allowed; asking again"),
+  EXPECT_NE(refused->text.find(
+                "refused, 4 of 10 frames unusable (40 %: moving=4) > 30 % allowed; asking again"),
             std::string::npos)
       << refused->text;
   EXPECT_EQ(find(ev, RecordEventKind::kAccepted), nullptr);
@@ -118,14 +123,18 @@ TEST(PostureSession, RefusesABlockWithTooManyUnusableFramesAndAsksAgain) {
   EXPECT_EQ(s.refused(), 1u);
 
   // Invalid frames count too, per reason; exactly the threshold (3 of 10) is accepted.
-  ev = feedUntil(s, &id, RecordEventKind::kStarted, [](std::int64_t i) { return test::stillFrame(i); });
+  ev = feedUntil(s, &id, RecordEventKind::kStarted,
+                 [](std::int64_t i) { return test::stillFrame(i); });
   for (int i = 0; i < 9; ++i) {
-    RecordEvents e = s.onFrame(i < 2 ? test::invalidFrame(id++) : (i == 2 ? test::movingFrame(id++) : test::stillFrame(id++)));
+    RecordEvents e = s.onFrame(i < 2 ? test::invalidFrame(id++)
+                                     : (i == 2 ? test::movingFrame(id++) : test::stillFrame(id++)));
     ev.insert(ev.end(), e.begin(), e.end());
   }
   const RecordEvent* acc = find(ev, RecordEventKind::kAccepted);
   ASSERT_NE(acc, nullptr);
-  EXPECT_NE(acc->text.find("3 of 10 frames unusable (30 %: not_valid=2 moving=1)"), std::string::npos) << acc->text;
+  EXPECT_NE(acc->text.find("3 of 10 frames unusable (30 %: not_valid=2 moving=1)"),
+            std::string::npos)
+      << acc->text;
   EXPECT_EQ(acc->sample.size(), 10u) << "the raw frames are kept, invalid ones included";
   EXPECT_EQ(acc->sample[0].sample, 0) << "a refused block does not use up a sample index";
 }
@@ -140,22 +149,25 @@ TEST(PostureSession, OperatorStartsAndStopsBlocks) {
   EXPECT_TRUE(s.onStart().empty());
   EXPECT_EQ(s.onFrame(test::stillFrame(id++)).at(0).kind, RecordEventKind::kStarted);
   s.onFrame(test::stillFrame(id++));
-  EXPECT_EQ(s.onStart().at(0).kind, RecordEventKind::kInfo) << "start while recording is ignored, with a message";
+  EXPECT_EQ(s.onStart().at(0).kind, RecordEventKind::kInfo)
+      << "start while recording is ignored, with a message";
   RecordEvents stop = s.onStop();
   ASSERT_EQ(stop.size(), 2u);
   EXPECT_EQ(stop[0].kind, RecordEventKind::kCancelled);
-  EXPECT_NE(stop[0].text.find("stopped by the operator after 2 of 10 frames"), std::string::npos) << stop[0].text;
+  EXPECT_NE(stop[0].text.find("stopped by the operator after 2 of 10 frames"), std::string::npos)
+      << stop[0].text;
   EXPECT_EQ(stop[1].kind, RecordEventKind::kPrompt);
   EXPECT_TRUE(s.onFrame(test::stillFrame(id++)).empty()) << "waits for the next start";
   s.onStart();
-  RecordEvents ev = feedUntil(s, &id, RecordEventKind::kAccepted, [](std::int64_t i) { return test::stillFrame(i); });
+  RecordEvents ev = feedUntil(s, &id, RecordEventKind::kAccepted,
+                              [](std::int64_t i) { return test::stillFrame(i); });
   EXPECT_EQ(find(ev, RecordEventKind::kAccepted)->sample.size(), 10u);
 }
 
 TEST(PostureSession, ResumesWithWhatTheFileLacks) {
   std::vector<LabelledFrame> in_file;
-  auto add = [&](const std::string& subject, const std::string& label, const std::string& position, int sample,
-                 int n) {
+  auto add = [&](const std::string& subject, const std::string& label, const std::string& position,
+                 int sample, int n) {
     for (int i = 0; i < n; ++i) {
       LabelledFrame lf;
       lf.frame = test::stillFrame(i);
@@ -183,7 +195,8 @@ TEST(PostureSession, ResumesWithWhatTheFileLacks) {
   ASSERT_EQ(first.size(), 2u);
   EXPECT_EQ(first[0].text, "resuming subject 'p01': 1 of 4 blocks already in the file");
   EXPECT_NE(first[1].text.find("[2/4] '1' at 'up'"), std::string::npos) << first[1].text;
-  EXPECT_NE(first[1].text.find("(4 frames already in the file)"), std::string::npos) << first[1].text;
+  EXPECT_NE(first[1].text.find("(4 frames already in the file)"), std::string::npos)
+      << first[1].text;
 
   // Everything recorded: the session is finished from the start.
   add("p01", "1", "up", 1, 6);

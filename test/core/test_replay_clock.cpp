@@ -27,7 +27,7 @@ TEST(ReplayClock, BackwardsOrLongGapReanchorsOneFrameLater) {
   ReplayClock c(1.0, 0.01, 0.5);
   c.due(3.0, 100.0);
   EXPECT_DOUBLE_EQ(c.due(3.1, 0.0), 100.1);
-  EXPECT_NEAR(c.due(1.0, 0.0), 100.11, 1e-12);   // loop back to the start
+  EXPECT_NEAR(c.due(1.0, 0.0), 100.11, 1e-12);  // loop back to the start
   EXPECT_NEAR(c.due(1.02, 0.0), 100.13, 1e-12);
   EXPECT_NEAR(c.due(60.0, 0.0), 100.14, 1e-12);  // a gap longer than max_gap
 }

@@ -28,7 +28,8 @@ class Png {
   int width() const { return cairo_image_surface_get_width(s_); }
   int height() const { return cairo_image_surface_get_height(s_); }
   Rgb at(int x, int y) const {
-    const unsigned char* row = cairo_image_surface_get_data(s_) + y * cairo_image_surface_get_stride(s_);
+    const unsigned char* row =
+        cairo_image_surface_get_data(s_) + y * cairo_image_surface_get_stride(s_);
     std::uint32_t v;
     std::memcpy(&v, row + 4 * x, 4);
     return {static_cast<std::uint8_t>(v >> 16), static_cast<std::uint8_t>(v >> 8),
@@ -71,10 +72,12 @@ TEST(EvalPlots, HeatMapShadesCellsByTheirRowFraction) {
   ASSERT_EQ(png.width(), l.width);
   ASSERT_EQ(png.height(), l.height);
   // A corner of each cell (away from its centred label and the grid lines).
-  auto at = [&](int col, int row) { return png.at(l.left + col * l.cell + 3, l.top + row * l.cell + 3); };
-  EXPECT_EQ(at(0, 0), (Rgb{8, 48, 107}));  // 1.0: the darkest blue
+  auto at = [&](int col, int row) {
+    return png.at(l.left + col * l.cell + 3, l.top + row * l.cell + 3);
+  };
+  EXPECT_EQ(at(0, 0), (Rgb{8, 48, 107}));     // 1.0: the darkest blue
   EXPECT_EQ(at(1, 0), (Rgb{255, 255, 255}));  // 0: white
-  EXPECT_EQ(at(0, 1), heatColour(0.5));  // 0.5: half way
+  EXPECT_EQ(at(0, 1), heatColour(0.5));       // 0.5: half way
   EXPECT_NEAR(at(0, 1).r, (255 + 8) / 2, 1);
   EXPECT_EQ(at(1, 1), at(0, 1));
   // Labelled cells carry text (white on the dark cell), the empty cell none.

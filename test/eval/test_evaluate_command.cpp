@@ -24,7 +24,8 @@ PostureDataset blobs(int per_class, double jitter) {
   const double centre[3][2] = {{0, 1}, {-1, 0}, {1, 0}};
   for (int c = 0; c < 3; ++c)
     for (int i = 0; i < per_class; ++i) {
-      const double x[2] = {centre[c][0] + jitter * ((i % 5) - 2), centre[c][1] + jitter * ((i % 3) - 1)};
+      const double x[2] = {centre[c][0] + jitter * ((i % 5) - 2),
+                           centre[c][1] + jitter * ((i % 3) - 1)};
       d.add(x, c, "grt");
     }
   return d;
@@ -77,9 +78,9 @@ TEST_F(EvaluateCommand, GrtFilesHoldoutEndsWithTheMachineReadableLines) {
   int status = -1;
   const std::string text = runToText(o, &status);
   EXPECT_EQ(status, 0);
-  EXPECT_EQ(lastLines(text, 4), (std::vector<std::string>{"accuracy_percent: 100.00",
-                                                          lastLines(text, 3)[0], "rejected: 0",
-                                                          "n_test: 30"}));
+  EXPECT_EQ(lastLines(text, 4),
+            (std::vector<std::string>{"accuracy_percent: 100.00", lastLines(text, 3)[0],
+                                      "rejected: 0", "n_test: 30"}));
   EXPECT_EQ(lastLines(text, 3)[0].rfind("predict_us_per_sample: ", 0), 0u);
   EXPECT_NE(text.find("GRT classification data, 90 samples of 2 dimensions, 3 classes"),
             std::string::npos)
@@ -90,8 +91,10 @@ TEST_F(EvaluateCommand, GrtFilesHoldoutEndsWithTheMachineReadableLines) {
   std::stringstream md;
   md << report.rdbuf();
   EXPECT_NE(md.str().find("| up | 10 | 100.00 |"), std::string::npos) << md.str();
-  EXPECT_NE(md.str().find("](figures/evaluation_knn_confusion.png)"), std::string::npos) << md.str();
-  for (const char* png : {"/figures/evaluation_knn_confusion.png", "/figures/evaluation_accuracy_time.png"}) {
+  EXPECT_NE(md.str().find("](figures/evaluation_knn_confusion.png)"), std::string::npos)
+      << md.str();
+  for (const char* png :
+       {"/figures/evaluation_knn_confusion.png", "/figures/evaluation_accuracy_time.png"}) {
     std::ifstream f(dir_ + png, std::ios::binary);
     char sig[8] = {};
     f.read(sig, 8);

@@ -24,7 +24,8 @@ struct Png {
   int width() const { return cairo_image_surface_get_width(s); }
   int height() const { return cairo_image_surface_get_height(s); }
   Rgb at(int x, int y) const {
-    const unsigned char* row = cairo_image_surface_get_data(s) + y * cairo_image_surface_get_stride(s);
+    const unsigned char* row =
+        cairo_image_surface_get_data(s) + y * cairo_image_surface_get_stride(s);
     std::uint32_t v;
     std::memcpy(&v, row + 4 * x, 4);
     return {static_cast<std::uint8_t>(v >> 16), static_cast<std::uint8_t>(v >> 8),

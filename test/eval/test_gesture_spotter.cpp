@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "sign_hand/data/gesture_samples.h"
 #include "sign_hand/dynamic/dtw_classifier.h"
 #include "sign_hand/eval/gesture_spotting_score.h"
 #include "sign_hand/pipeline/gesture_spotter.h"
 #include "sign_hand/sim/gesture_library.h"
 #include "sign_hand/sim/gesture_recording.h"
-#include "sign_hand/data/gesture_samples.h"
 #include "sign_hand/sim/session_simulator.h"
 
 using namespace sign_hand::core;
@@ -25,7 +25,8 @@ using namespace sign_hand::sim;
 namespace {
 
 const HandModel& hand() {
-  static const HandModel m = HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
+  static const HandModel m =
+      HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
   return m;
 }
 
@@ -51,8 +52,9 @@ struct SpotRun {
   std::vector<HandFrame> frames;
 };
 
-SpotRun spot(const std::vector<std::string>& sequence, int subject, std::uint64_t seed, GestureSpotter* spotter,
-         std::size_t max_frames = std::numeric_limits<std::size_t>::max()) {
+SpotRun spot(const std::vector<std::string>& sequence, int subject, std::uint64_t seed,
+             GestureSpotter* spotter,
+             std::size_t max_frames = std::numeric_limits<std::size_t>::max()) {
   SessionConfig c;
   c.seed = seed;
   c.subject_index = subject;
@@ -64,7 +66,8 @@ SpotRun spot(const std::vector<std::string>& sequence, int subject, std::uint64_
     r.frames.push_back(sim.next());
     if (sim.spanStarted() && sim.span().kind == GroundTruthSpan::Kind::kDynamic)
       r.truth.push_back({sim.span().first_frame_id, sim.span().last_frame_id, sim.span().label});
-    if (auto g = spotter->process(r.frames.back())) r.reports.push_back({g->first_frame_id, g->last_frame_id, g->label});
+    if (auto g = spotter->process(r.frames.back()))
+      r.reports.push_back({g->first_frame_id, g->last_frame_id, g->label});
   }
   return r;
 }
@@ -75,7 +78,8 @@ TEST(GestureSpotter, FindsEachGestureOnceInOrderWhereverItStarts) {
   GestureSpotter spotter(model(), GestureSpotterOptions{});
   // Postures, pauses and fidgeting between the gestures: the gestures start at arbitrary
   // frames, not on any block boundary.
-  const SpotRun r = spot({"3", "grab", "idle", "no", "5", "one", "idle", "love", "2"}, 15, 41, &spotter);
+  const SpotRun r =
+      spot({"3", "grab", "idle", "no", "5", "one", "idle", "love", "2"}, 15, 41, &spotter);
   if (auto g = spotter.flush()) FAIL() << "nothing should still wait at the end, got " << g->label;
   const SpottingScore s = scoreSpotting(r.truth, r.reports);
   EXPECT_EQ(s.spans, 4);
@@ -90,7 +94,8 @@ TEST(GestureSpotter, FindsEachGestureOnceInOrderWhereverItStarts) {
 TEST(GestureSpotter, ReportsNothingForPosturesPausesAndMeaninglessMovement) {
   GestureSpotter spotter(model(), GestureSpotterOptions{});
   const SpotRun r = spot({"1", "idle", "4", "idle", "idle", "7", "idle", "0"}, 16, 42, &spotter);
-  EXPECT_TRUE(r.reports.empty()) << r.reports.size() << " false alarms, first: " << r.reports.front().label;
+  EXPECT_TRUE(r.reports.empty()) << r.reports.size()
+                                 << " false alarms, first: " << r.reports.front().label;
   EXPECT_FALSE(spotter.flush().has_value());
   EXPECT_GT(spotter.counters().windows_classified, 0u);  // the movement was looked at, and rejected
   EXPECT_EQ(spotter.counters().windows_rejected, spotter.counters().windows_classified);
@@ -117,14 +122,17 @@ TEST(GestureSpotter, UnusableFramesAreCountedPerReasonAndTheStreamGoesOn) {
   while (!sim.finished()) {
     HandFrame f = sim.next();
     ++k;
-    if (k % 97 == 0) f.palm_normal.x() = std::numeric_limits<double>::quiet_NaN();  // a corrupt frame
-    if (k % 89 == 0) f.fingers[2].tip_position.setZero(), f.fingers[2].joints.fill(Vec3::Zero());  // a lost finger
+    if (k % 97 == 0)
+      f.palm_normal.x() = std::numeric_limits<double>::quiet_NaN();  // a corrupt frame
+    if (k % 89 == 0)
+      f.fingers[2].tip_position.setZero(), f.fingers[2].joints.fill(Vec3::Zero());  // a lost finger
     if (auto g = spotter.process(f)) labels.push_back(g->label);
   }
   if (auto g = spotter.flush()) labels.push_back(g->label);
   EXPECT_EQ(labels, (std::vector<std::string>{"grab"}));
   EXPECT_GT(spotter.counters().defects.count(FrameDefect::kNonFinite), 0u);
-  EXPECT_GT(spotter.counters().defects.total(), spotter.counters().defects.count(FrameDefect::kNonFinite));
+  EXPECT_GT(spotter.counters().defects.total(),
+            spotter.counters().defects.count(FrameDefect::kNonFinite));
 }
 
 TEST(GestureSpotter, TimeGoingBackwardsRestartsTheHistory) {
@@ -164,7 +172,8 @@ TEST(GestureSpotter, RefusesAModelOfAnotherFeatureAndBadOptions) {
   other->train(d);
   EXPECT_THROW(GestureSpotter(other, GestureSpotterOptions{}), std::invalid_argument);
   EXPECT_THROW(GestureSpotter(nullptr, GestureSpotterOptions{}), std::invalid_argument);
-  EXPECT_THROW(GestureSpotter(std::make_shared<DtwClassifier>(), GestureSpotterOptions{}), std::invalid_argument);
+  EXPECT_THROW(GestureSpotter(std::make_shared<DtwClassifier>(), GestureSpotterOptions{}),
+               std::invalid_argument);
   GestureSpotterOptions bad;
   bad.max_duration_s = 1.0;  // below min_duration_s
   EXPECT_THROW(GestureSpotter(model(), bad), std::invalid_argument);

@@ -8,11 +8,11 @@ using namespace sign_hand::eval;
 TEST(GestureSpottingScore, CountsCorrectWrongMissedFalseAlarmsAndDuplicates) {
   const std::vector<FrameSpan> truth = {{100, 699, "grab"}, {1000, 1599, "no"}, {2000, 2599, "ok"}};
   const std::vector<FrameSpan> reports = {
-      {150, 650, "grab"},   // 501 frames inside grab: correct
-      {400, 690, "grab"},   // grab again: duplicate
-      {1100, 1500, "good"}, // inside no, wrong label: wrong
-      {1700, 1900, "L"},    // overlaps nothing: false alarm
-      // ok: no report -> missed
+      {150, 650, "grab"},    // 501 frames inside grab: correct
+      {400, 690, "grab"},    // grab again: duplicate
+      {1100, 1500, "good"},  // inside no, wrong label: wrong
+      {1700, 1900, "L"},     // overlaps nothing: false alarm
+                             // ok: no report -> missed
   };
   const SpottingScore s = scoreSpotting(truth, reports);
   EXPECT_EQ(s.spans, 3);

@@ -5,8 +5,8 @@
 using namespace sign_hand::eval;
 
 TEST(SessionScore, CountsEachOutcome) {
-  std::vector<TruthSpan> truth = {
-      {0, 99, "1"}, {100, 149, ""}, {150, 249, "2"}, {250, 299, ""}, {300, 399, "3"}, {400, 499, "4"}, {500, 599, "5"}};
+  std::vector<TruthSpan> truth = {{0, 99, "1"},    {100, 149, ""},  {150, 249, "2"}, {250, 299, ""},
+                                  {300, 399, "3"}, {400, 499, "4"}, {500, 599, "5"}};
   std::vector<RecognitionEvent> events = {
       {20, "1", false},   // correct
       {60, "1", false},   // duplicate in span 1

@@ -6,9 +6,9 @@
 #include <LeapC.h>
 
 #include <atomic>
-#include <cstdarg>
 #include <chrono>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -49,13 +49,16 @@ struct Step {
 int64_t nowUs() {
   // An arbitrary epoch (about 58 days ago), as LeapGetNow()'s is: unmapped stamps stand out.
   using namespace std::chrono;
-  return duration_cast<microseconds>(steady_clock::now().time_since_epoch()).count() + 5000000000000LL;
+  return duration_cast<microseconds>(steady_clock::now().time_since_epoch()).count() +
+         5000000000000LL;
 }
 
 bool parseCode(const std::string& name, eLeapRS* code) {
   static const std::map<std::string, eLeapRS> codes = {
-      {"NotConnected", eLeapRS_NotConnected},         {"NotAvailable", eLeapRS_NotAvailable},
-      {"UnexpectedClosed", eLeapRS_UnexpectedClosed}, {"HandshakeIncomplete", eLeapRS_HandshakeIncomplete},
+      {"NotConnected", eLeapRS_NotConnected},
+      {"NotAvailable", eLeapRS_NotAvailable},
+      {"UnexpectedClosed", eLeapRS_UnexpectedClosed},
+      {"HandshakeIncomplete", eLeapRS_HandshakeIncomplete},
       {"UnknownError", eLeapRS_UnknownError}};
   auto it = codes.find(name);
   if (it == codes.end()) return false;
@@ -87,7 +90,8 @@ bool parseScript(const char* path, std::vector<Step>* steps) {
     } else if (s.op == "device_lost") {
       ok = static_cast<bool>(words >> s.device);
     } else if (s.op == "hand") {
-      ok = static_cast<bool>(words >> s.device >> s.frames >> s.hz >> side >> s.x >> s.y >> s.z >> s.latency_ms) &&
+      ok = static_cast<bool>(words >> s.device >> s.frames >> s.hz >> side >> s.x >> s.y >> s.z >>
+                             s.latency_ms) &&
            (side == "left" || side == "right");
       s.side = side == "left" ? eLeapHandType_Left : eLeapHandType_Right;
     } else if (s.op == "nohand") {
@@ -98,8 +102,9 @@ bool parseScript(const char* path, std::vector<Step>* steps) {
     if (ok && (words >> extra)) ok = false;
     if (ok && (s.op == "hand" || s.op == "nohand") && !(s.hz > 0.0 && s.frames > 0)) ok = false;
     if (!ok) {
-      std::fprintf(stderr, "leapc_double: %s:%d: cannot read step '%s' (see test/leapc_double/README.md)\n", path,
-                   number, line.c_str());
+      std::fprintf(stderr,
+                   "leapc_double: %s:%d: cannot read step '%s' (see test/leapc_double/README.md)\n",
+                   path, number, line.c_str());
       return false;
     }
     steps->push_back(s);
@@ -126,7 +131,7 @@ struct _LEAP_CONNECTION {
   size_t step = 0;
   bool step_started = false;
   int64_t step_start_us = 0;
-  int frame = 0;             // frames of the current hand/nohand step sent so far
+  int frame = 0;              // frames of the current hand/nohand step sent so far
   uint64_t failed_polls = 0;  // polls answered with the current fail step's code
   uint32_t next_hand_id = 1;
   std::map<uint32_t, std::unique_ptr<Device>> attached;
@@ -237,11 +242,12 @@ eLeapRS poll(LEAP_CONNECTION c, uint32_t timeout_ms, LEAP_CONNECTION_MESSAGE* ms
         ++c->failed_polls;
         return s.code;  // at once, as LeapC does without a service
       }
-      c->stat("fail_polls %.3f %llu %.1f", s.seconds, static_cast<unsigned long long>(c->failed_polls),
-              c->failed_polls / s.seconds);
+      c->stat("fail_polls %.3f %llu %.1f", s.seconds,
+              static_cast<unsigned long long>(c->failed_polls), c->failed_polls / s.seconds);
       advance();
     } else if (s.op == "wait") {
-      if (!waitUntil(c->step_start_us + static_cast<int64_t>(s.seconds * 1e6), timeout_ms)) return eLeapRS_Timeout;
+      if (!waitUntil(c->step_start_us + static_cast<int64_t>(s.seconds * 1e6), timeout_ms))
+        return eLeapRS_Timeout;
       advance();
     } else if (s.op == "connect") {
       advance();
@@ -306,7 +312,8 @@ eLeapRS poll(LEAP_CONNECTION c, uint32_t timeout_ms, LEAP_CONNECTION_MESSAGE* ms
       return eLeapRS_Success;
     }
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(timeout_ms));  // script played: an idle service
+  std::this_thread::sleep_for(
+      std::chrono::milliseconds(timeout_ms));  // script played: an idle service
   return eLeapRS_Timeout;
 }
 
@@ -316,7 +323,8 @@ extern "C" {
 
 LEAP_EXPORT int64_t LEAP_CALL LeapGetNow(void) { return nowUs(); }
 
-LEAP_EXPORT eLeapRS LEAP_CALL LeapCreateConnection(const LEAP_CONNECTION_CONFIG* pConfig, LEAP_CONNECTION* phConnection) {
+LEAP_EXPORT eLeapRS LEAP_CALL LeapCreateConnection(const LEAP_CONNECTION_CONFIG* pConfig,
+                                                   LEAP_CONNECTION* phConnection) {
   if (!phConnection) return eLeapRS_InvalidArgument;
   auto c = std::make_unique<_LEAP_CONNECTION>();
   if (pConfig) c->flags = pConfig->flags;
@@ -350,7 +358,8 @@ LEAP_EXPORT eLeapRS LEAP_CALL LeapPollConnection(LEAP_CONNECTION hConnection, ui
   return rs;
 }
 
-LEAP_EXPORT eLeapRS LEAP_CALL LeapSetTrackingMode(LEAP_CONNECTION hConnection, eLeapTrackingMode mode) {
+LEAP_EXPORT eLeapRS LEAP_CALL LeapSetTrackingMode(LEAP_CONNECTION hConnection,
+                                                  eLeapTrackingMode mode) {
   if (!hConnection) return eLeapRS_InvalidArgument;
   hConnection->stat("set_tracking_mode 0 %d", static_cast<int>(mode));
   hConnection->tracking_mode_event.current_tracking_mode = mode;
@@ -358,8 +367,8 @@ LEAP_EXPORT eLeapRS LEAP_CALL LeapSetTrackingMode(LEAP_CONNECTION hConnection, e
   return eLeapRS_Success;
 }
 
-LEAP_EXPORT eLeapRS LEAP_CALL LeapSetTrackingModeEx(LEAP_CONNECTION hConnection, LEAP_DEVICE hDevice,
-                                                    eLeapTrackingMode mode) {
+LEAP_EXPORT eLeapRS LEAP_CALL LeapSetTrackingModeEx(LEAP_CONNECTION hConnection,
+                                                    LEAP_DEVICE hDevice, eLeapTrackingMode mode) {
   if (!hConnection || !hDevice) return eLeapRS_InvalidArgument;
   hConnection->stat("set_tracking_mode %u %d", hDevice->id, static_cast<int>(mode));
   hConnection->tracking_mode_event.current_tracking_mode = mode;
@@ -367,7 +376,8 @@ LEAP_EXPORT eLeapRS LEAP_CALL LeapSetTrackingModeEx(LEAP_CONNECTION hConnection,
   return eLeapRS_Success;
 }
 
-LEAP_EXPORT eLeapRS LEAP_CALL LeapGetDeviceList(LEAP_CONNECTION hConnection, LEAP_DEVICE_REF* pArray, uint32_t* pnArray) {
+LEAP_EXPORT eLeapRS LEAP_CALL LeapGetDeviceList(LEAP_CONNECTION hConnection,
+                                                LEAP_DEVICE_REF* pArray, uint32_t* pnArray) {
   if (!hConnection || !pnArray) return eLeapRS_InvalidArgument;
   const uint32_t n = static_cast<uint32_t>(hConnection->attached.size());
   if (!pArray) {
@@ -397,7 +407,8 @@ LEAP_EXPORT eLeapRS LEAP_CALL LeapOpenDevice(LEAP_DEVICE_REF rDevice, LEAP_DEVIC
   return eLeapRS_Success;
 }
 
-LEAP_EXPORT eLeapRS LEAP_CALL LeapSubscribeEvents(LEAP_CONNECTION hConnection, LEAP_DEVICE hDevice) {
+LEAP_EXPORT eLeapRS LEAP_CALL LeapSubscribeEvents(LEAP_CONNECTION hConnection,
+                                                  LEAP_DEVICE hDevice) {
   if (!hConnection || !hDevice) return eLeapRS_InvalidArgument;
   hConnection->subscribed[hDevice->id] = true;
   hConnection->stat("subscribe %u", hDevice->id);

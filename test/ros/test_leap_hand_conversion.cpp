@@ -6,10 +6,23 @@
 
 namespace {
 
-struct FakeVector { float x, y, z; };
-struct FakeBone { FakeVector prev_joint, next_joint; float width; };
-struct FakeDigit { int finger_id; FakeBone bones[4]; unsigned is_extended; };
-struct FakePalm { FakeVector position, stabilized_position, velocity, normal; float width; FakeVector direction; };
+struct FakeVector {
+  float x, y, z;
+};
+struct FakeBone {
+  FakeVector prev_joint, next_joint;
+  float width;
+};
+struct FakeDigit {
+  int finger_id;
+  FakeBone bones[4];
+  unsigned is_extended;
+};
+struct FakePalm {
+  FakeVector position, stabilized_position, velocity, normal;
+  float width;
+  FakeVector direction;
+};
 struct FakeHand {
   unsigned id, flags, type;
   float confidence;
@@ -20,8 +33,8 @@ struct FakeHand {
 FakeHand makeHand() {
   FakeHand h{};
   h.confidence = 0.8f;
-  h.palm.position = {10.f, 200.f, -30.f};      // mm
-  h.palm.velocity = {5.f, 0.f, -10.f};         // mm/s
+  h.palm.position = {10.f, 200.f, -30.f};  // mm
+  h.palm.velocity = {5.f, 0.f, -10.f};     // mm/s
   h.palm.normal = {0.f, -1.f, 0.f};
   h.palm.direction = {0.f, 0.f, -1.f};
   for (int d = 0; d < 5; ++d) {

@@ -91,7 +91,7 @@ TEST(ParamTables, BadValuesFailByName) {
   ClassifierNodeConfig c;
   ParamTable t = c.params();
   EXPECT_TRUE(t.validate().empty());
-  c.spotter.duration_step_s = 0.0;   // the old symptom: "cannot use gesture model", retried
+  c.spotter.duration_step_s = 0.0;  // the old symptom: "cannot use gesture model", retried
   c.recogniser.debounce.min_fraction = 1.5;
   const std::vector<std::string> errors = t.validate();
   ASSERT_EQ(errors.size(), 2u);

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "command_topics.h"
 #include "sign_hand/GroundTruth.h"
 #include "sign_hand/MotorCommand.h"
 #include "sign_hand/actuate/pose_file.h"
-#include "command_topics.h"
 
 namespace {
 
@@ -99,11 +99,12 @@ TEST(ClosedLoopRri, RobotBsCommandsAreRobotAsInOrder) {
     const Targets a_hand = toTargets(poses.hand.at(label));
     const Targets a_wrist = toTargets(poses.wrist.at(label));
     EXPECT_EQ(hand_written[i].label, label) << "command " << i;
-    EXPECT_TRUE(same(hand_written[i].targets, a_hand)) << "hand command " << i << " for " << label << ":"
-                                                       << describe({hand_written[i]});
-    EXPECT_TRUE(same(hand_received[i].targets, a_hand)) << "hand board, command " << i << " for " << label;
-    EXPECT_TRUE(same(wrist_written[i].targets, a_wrist)) << "wrist command " << i << " for " << label << ":"
-                                                         << describe({wrist_written[i]});
+    EXPECT_TRUE(same(hand_written[i].targets, a_hand))
+        << "hand command " << i << " for " << label << ":" << describe({hand_written[i]});
+    EXPECT_TRUE(same(hand_received[i].targets, a_hand))
+        << "hand board, command " << i << " for " << label;
+    EXPECT_TRUE(same(wrist_written[i].targets, a_wrist))
+        << "wrist command " << i << " for " << label << ":" << describe({wrist_written[i]});
     EXPECT_TRUE(hand_written[i].acknowledged);
   }
 }

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "command_topics.h"
 #include "sign_hand/MotorCommand.h"
 #include "sign_hand/Prediction.h"
-#include "command_topics.h"
 
 namespace {
 
@@ -114,7 +114,8 @@ TEST_F(GestureTrajectories, NoSwingsTheWristBothWaysAndGrabClosesAndOpensTheHand
     if (low >= 0) high = find(msgs, low, [](const Targets& t) { return t[0] > 0.9f; });
     if (high >= 0) end = find(msgs, high, [](const Targets& t) { return same(t, {0.5f}); });
     return end >= 0;
-  })) << "wrist: low " << low << ", high " << high << ", end " << end;
+  })) << "wrist: low "
+      << low << ", high " << high << ", end " << end;
   // The hand: near closed, then fully open again.
   long closed = -1, open = -1;
   ASSERT_TRUE(waitFor([&] {
@@ -123,13 +124,13 @@ TEST_F(GestureTrajectories, NoSwingsTheWristBothWaysAndGrabClosesAndOpensTheHand
     if (closed >= 0)
       open = find(msgs, closed, [](const Targets& t) { return same(t, {1, 1, 1, 1, 1}); });
     return open >= 0;
-  })) << "hand: closed " << closed << ", open " << open;
+  })) << "hand: closed "
+      << closed << ", open " << open;
   // In between the boards saw intermediate samples, not just the keyframes.
   const auto hand_msgs = hand_.copy();
-  EXPECT_TRUE(std::any_of(hand_msgs.begin() + hand_from, hand_msgs.begin() + closed,
-                          [](const sign_hand::MotorCommand& m) {
-                            return m.targets[0] > 0.1f && m.targets[0] < 0.9f;
-                          }))
+  EXPECT_TRUE(std::any_of(
+      hand_msgs.begin() + hand_from, hand_msgs.begin() + closed,
+      [](const sign_hand::MotorCommand& m) { return m.targets[0] > 0.1f && m.targets[0] < 0.9f; }))
       << "the hand jumped from 5 to A: no interpolated sample reached the board";
 
   // Wait until the node has finished (its last write is the final keyframe), then check what

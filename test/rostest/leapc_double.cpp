@@ -28,12 +28,10 @@ struct Received {
 };
 
 std::vector<Received> g_frames;
-std::vector<std::string> g_status;  // distinct consecutive values
+std::vector<std::string> g_status;                   // distinct consecutive values
 std::vector<sign_hand::HandFrame> g_default_frames;  // from default_device/
 
-void onFrame(const sign_hand::HandFrame& m) {
-  g_frames.push_back({m, ros::Time::now().toSec()});
-}
+void onFrame(const sign_hand::HandFrame& m) { g_frames.push_back({m, ros::Time::now().toSec()}); }
 void onDefaultFrame(const sign_hand::HandFrame& m) { g_default_frames.push_back(m); }
 void onStatus(const std_msgs::String& m) {
   if (g_status.empty() || g_status.back() != m.data) g_status.push_back(m.data);
@@ -41,7 +39,7 @@ void onStatus(const std_msgs::String& m) {
 
 // The transitions the script must cause, in order (the first no_service may come before this
 // node subscribes).
-const std::vector<std::string> kExpected = {"no_device", "tracking",  "no_device", "tracking",
+const std::vector<std::string> kExpected = {"no_device",  "tracking",  "no_device", "tracking",
                                             "no_service", "no_device", "tracking"};
 
 bool hasSubsequence(const std::vector<std::string>& seq, const std::vector<std::string>& sub) {
@@ -102,7 +100,8 @@ TEST(LeapcDouble, SessionThroughTheRealSource) {
     ++valid;
     // Units (mm -> m) and axes (the Leap frame as it is: x right, y up, z toward the user).
     const double k = std::round((f.palm_position[0] - kPalmX0) * 1000.0);
-    ASSERT_GE(k, 0.0) << "a frame from the other device (x 999 mm) or a wrong axis: x " << f.palm_position[0];
+    ASSERT_GE(k, 0.0) << "a frame from the other device (x 999 mm) or a wrong axis: x "
+                      << f.palm_position[0];
     ASSERT_LT(k, 60.0) << "x " << f.palm_position[0];
     EXPECT_NEAR(f.palm_position[0], kPalmX0 + k * 1e-3, 1e-6);
     EXPECT_NEAR(f.palm_position[1], kPalmY, 1e-6);
@@ -133,10 +132,13 @@ TEST(LeapcDouble, SessionThroughTheRealSource) {
     last_valid_id = f.leap_frame_id;
   }
   const double mean_delay = valid ? stamp_delay_sum / valid : 0.0;
-  std::printf("leapc_double: %zu valid frames; receipt - stamp: mean %.4f s, min %.4f s, max %.4f s\n", valid,
-              mean_delay, stamp_delay_min, stamp_delay_max);
-  std::printf("leapc_double: invalid frames: %zu with the hand out of view, %zu with no device or service\n",
-              gone_from_view, lost);
+  std::printf(
+      "leapc_double: %zu valid frames; receipt - stamp: mean %.4f s, min %.4f s, max %.4f s\n",
+      valid, mean_delay, stamp_delay_min, stamp_delay_max);
+  std::printf(
+      "leapc_double: invalid frames: %zu with the hand out of view, %zu with no device or "
+      "service\n",
+      gone_from_view, lost);
   EXPECT_EQ(valid, kValidFrames);  // every frame of device 1, none of device 2's
   EXPECT_GT(tip_speed_checked, 100u);
   EXPECT_EQ(gone_from_view, 20u);  // the nohand step
@@ -163,8 +165,9 @@ TEST(LeapcDouble, SessionThroughTheRealSource) {
       double seconds = 0, polls = 0, rate = 0;
       w >> seconds >> polls >> rate;
       fail_rates.push_back(rate);
-      std::printf("leapc_double: %.0f LeapPollConnection calls in %.1f s of fast failures (%.1f /s)\n", polls, seconds,
-                  rate);
+      std::printf(
+          "leapc_double: %.0f LeapPollConnection calls in %.1f s of fast failures (%.1f /s)\n",
+          polls, seconds, rate);
     } else if (key == "connection_flags") {
       unsigned flags = 0;
       w >> flags;
@@ -182,7 +185,8 @@ TEST(LeapcDouble, SessionThroughTheRealSource) {
     }
   }
   ASSERT_EQ(fail_rates.size(), 2u);
-  for (double rate : fail_rates) EXPECT_LT(rate, 20.0) << "LeapPollConnection spins when it fails fast";
+  for (double rate : fail_rates)
+    EXPECT_LT(rate, 20.0) << "LeapPollConnection spins when it fails fast";
   EXPECT_TRUE(multi_device);
   EXPECT_TRUE(subscribed_chosen);
   EXPECT_FALSE(subscribed_other);
@@ -193,7 +197,8 @@ TEST(LeapcDouble, SessionThroughTheRealSource) {
 // the tracking mode through LeapSetTrackingMode, only the preferred (left) hand.
 TEST(LeapcDouble, DefaultDevice) {
   ros::NodeHandle pnh("~");
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(pnh.param("timeout", 40.0));
+  const ros::WallTime deadline =
+      ros::WallTime::now() + ros::WallDuration(pnh.param("timeout", 40.0));
   auto valid = [] {
     size_t n = 0;
     for (const auto& f : g_default_frames) n += f.valid;
@@ -213,7 +218,8 @@ TEST(LeapcDouble, DefaultDevice) {
   ASSERT_TRUE(in.good());
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("connection_flags 0\n"), std::string::npos) << text;
-  EXPECT_NE(text.find("set_tracking_mode 0 0\n"), std::string::npos) << text;  // desktop, the default
+  EXPECT_NE(text.find("set_tracking_mode 0 0\n"), std::string::npos)
+      << text;  // desktop, the default
   EXPECT_EQ(text.find("subscribe"), std::string::npos) << text;
 }
 
@@ -226,6 +232,7 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh;
   ros::Subscriber frames = nh.subscribe("hand_data_static", 1000, onFrame);
   ros::Subscriber status = nh.subscribe("leap_motion/status", 20, onStatus);
-  ros::Subscriber default_frames = nh.subscribe("default_device/hand_data_static", 1000, onDefaultFrame);
+  ros::Subscriber default_frames =
+      nh.subscribe("default_device/hand_data_static", 1000, onDefaultFrame);
   return RUN_ALL_TESTS();
 }

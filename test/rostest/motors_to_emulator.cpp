@@ -10,13 +10,13 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <string>
 #include <mutex>
+#include <string>
 #include <vector>
 
+#include "command_topics.h"
 #include "sign_hand/MotorCommand.h"
 #include "sign_hand/Prediction.h"
-#include "command_topics.h"
 
 namespace {
 
@@ -295,8 +295,9 @@ TEST_F(MotorsToEmulator, ABoardThatStopsAnsweringIsReportedWhileCommandsFlow) {
   off.data = false;
   wrist_silent_pub_.publish(off);
   ASSERT_GE(reported_at, 0.0) << "the silent board was never reported";
-  std::printf("silent board reported %.2f s after the commands started (wall, incl. the log path): %s\n",
-              reported_at - start, line.c_str());
+  std::printf(
+      "silent board reported %.2f s after the commands started (wall, incl. the log path): %s\n",
+      reported_at - start, line.c_str());
   // The node's own measure, in the line: "no answer for 0.10 s".
   const std::size_t at = line.find("no answer for ");
   ASSERT_NE(at, std::string::npos) << line;

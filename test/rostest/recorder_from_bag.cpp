@@ -127,9 +127,11 @@ TEST(RecorderFromBag, RecordsEveryDigitOnceAndRefusesTheEntry) {
     EXPECT_NE(s.find("not_valid="), std::string::npos) << s;
   }
   EXPECT_EQ(refused, 1) << log;
-  const std::vector<std::string> expected_starts = {"(entry)", "0", "1", "2", "3", "4", "5", "6", "7", "8", "9"};
+  const std::vector<std::string> expected_starts = {"(entry)", "0", "1", "2", "3", "4",
+                                                    "5",       "6", "7", "8", "9"};
   EXPECT_EQ(op.started_labels, expected_starts);
-  EXPECT_NE(op.statuses.back().find("finished: subject 'rostest': all 10 blocks are recorded"), std::string::npos)
+  EXPECT_NE(op.statuses.back().find("finished: subject 'rostest': all 10 blocks are recorded"),
+            std::string::npos)
       << op.statuses.back();
 
   // The file: committed blocks only, each inside its label's span of the bag.
@@ -160,12 +162,14 @@ TEST(RecorderFromBag, RecordsEveryDigitOnceAndRefusesTheEntry) {
 
   // What the training tool does with it.
   sign_hand::core::PostureDatasetReport report;
-  const sign_hand::core::PostureDataset data = sign_hand::core::buildPostureDataset(r.frames, {}, {}, &report);
+  const sign_hand::core::PostureDataset data =
+      sign_hand::core::buildPostureDataset(r.frames, {}, {}, &report);
   EXPECT_EQ(data.class_names.size(), 10u);
   const std::vector<std::size_t> counts = data.classCounts();
-  for (std::size_t c = 0; c < counts.size(); ++c) EXPECT_GE(counts[c], 3u) << "class " << data.class_names[c];
-  std::printf("recorder_from_bag: %zu frames in %zu blocks -> %zu training vectors (%s)\n", r.frames.size(),
-              per_label.size(), data.size(), report.summary().c_str());
+  for (std::size_t c = 0; c < counts.size(); ++c)
+    EXPECT_GE(counts[c], 3u) << "class " << data.class_names[c];
+  std::printf("recorder_from_bag: %zu frames in %zu blocks -> %zu training vectors (%s)\n",
+              r.frames.size(), per_label.size(), data.size(), report.summary().c_str());
   if (!pnh.param("keep_file", false)) std::remove(path.c_str());
 }
 

@@ -61,13 +61,15 @@ TEST(RecorderGesturesFromBag, RecordsEachGestureOnce) {
   const std::string path = pnh.param<std::string>("file", "");
   const double timeout = pnh.param("timeout", 150.0);
   ASSERT_FALSE(path.empty());
-  const std::vector<std::string> gestures = {"grab", "click", "one", "four", "come", "no", "good", "ok", "L", "love"};
+  const std::vector<std::string> gestures = {"grab", "click", "one", "four", "come",
+                                             "no",   "good",  "ok",  "L",    "love"};
 
   Operator op;
   op.start = nh.advertise<std_msgs::Empty>("/recorder/start", 10);
   ros::Subscriber s1 = nh.subscribe("/recorder/status", 100, &Operator::onStatus, &op);
   ros::Subscriber s2 = nh.subscribe("/ground_truth", 100, &Operator::onTruth, &op);
-  ros::Subscriber s3 = nh.subscribe("/hand_data_static", 10, &Operator::onFrame, &op);  // starts the replay
+  ros::Subscriber s3 =
+      nh.subscribe("/hand_data_static", 10, &Operator::onFrame, &op);  // starts the replay
   ros::Subscriber s4 = nh.subscribe("/recorder/done", 1, &Operator::onDone, &op);
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
   while (ros::ok() && !op.done && ros::WallTime::now() < deadline) {
@@ -103,8 +105,10 @@ TEST(RecorderGesturesFromBag, RecordsEachGestureOnce) {
       sign_hand::core::prepareGestures(sign_hand::core::groupGestureRecordings(r.frames), gestures);
   EXPECT_EQ(p.recordings, 10u);
   EXPECT_EQ(p.data.size(), 10u) << (p.messages.empty() ? "" : p.messages.front());
-  std::printf("recorder_gestures_from_bag: %zu frames, %zu samples accepted by the gesture pre-processing\n",
-              r.frames.size(), p.data.size());
+  std::printf(
+      "recorder_gestures_from_bag: %zu frames, %zu samples accepted by the gesture "
+      "pre-processing\n",
+      r.frames.size(), p.data.size());
   if (!pnh.param("keep_file", false)) std::remove(path.c_str());
 }
 

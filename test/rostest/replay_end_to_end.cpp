@@ -9,11 +9,11 @@
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
 
+#include "command_topics.h"
 #include "sign_hand/GroundTruth.h"
 #include "sign_hand/MotorCommand.h"
 #include "sign_hand/Prediction.h"
 #include "sign_hand/eval/session_score.h"
-#include "command_topics.h"
 
 namespace {
 
@@ -57,7 +57,8 @@ std::vector<std::vector<float>> distinctTargets(const std::vector<sign_hand::Mot
 }
 
 // Is `sub` a subsequence of `seq`?
-bool inOrder(const std::vector<std::vector<float>>& sub, const std::vector<std::vector<float>>& seq) {
+bool inOrder(const std::vector<std::vector<float>>& sub,
+             const std::vector<std::vector<float>>& seq) {
   std::size_t j = 0;
   for (const auto& s : seq)
     if (j < sub.size() && sign_hand_test::same(sub[j], s)) ++j;
@@ -71,10 +72,18 @@ TEST(ReplayEndToEnd, PosturesComeOutInOrderAndReachTheBoard) {
   std::vector<ros::Subscriber> subs;
   subs.push_back(nh.subscribe("ground_truth", 100, onTruth));
   subs.push_back(nh.subscribe("position_hand", 100, onPrediction));
-  subs.push_back(nh.subscribe(pnh.param<std::string>("hand_written_topic", "/hand_motor_node/commands_written"), 500, onHandWritten));
-  subs.push_back(nh.subscribe(pnh.param<std::string>("wrist_written_topic", "/wrist_motor_node/commands_written"), 500, onWristWritten));
-  subs.push_back(nh.subscribe(pnh.param<std::string>("hand_received_topic", "/hand_servo_emulator/received"), 500, onHandReceived));
-  subs.push_back(nh.subscribe(pnh.param<std::string>("wrist_received_topic", "/wrist_servo_emulator/received"), 500, onWristReceived));
+  subs.push_back(nh.subscribe(
+      pnh.param<std::string>("hand_written_topic", "/hand_motor_node/commands_written"), 500,
+      onHandWritten));
+  subs.push_back(nh.subscribe(
+      pnh.param<std::string>("wrist_written_topic", "/wrist_motor_node/commands_written"), 500,
+      onWristWritten));
+  subs.push_back(
+      nh.subscribe(pnh.param<std::string>("hand_received_topic", "/hand_servo_emulator/received"),
+                   500, onHandReceived));
+  subs.push_back(
+      nh.subscribe(pnh.param<std::string>("wrist_received_topic", "/wrist_servo_emulator/received"),
+                   500, onWristReceived));
   subs.push_back(nh.subscribe("/leap_motion/replay_done", 1, onDone));
 
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
@@ -91,13 +100,15 @@ TEST(ReplayEndToEnd, PosturesComeOutInOrderAndReachTheBoard) {
   }
 
   std::vector<sign_hand::eval::RecognitionEvent> events;
-  for (const auto& p : g.predictions) events.push_back({p.source_frame_id, p.label, static_cast<bool>(p.rejected)});
+  for (const auto& p : g.predictions)
+    events.push_back({p.source_frame_id, p.label, static_cast<bool>(p.rejected)});
   const sign_hand::eval::SessionScore s = sign_hand::eval::scoreSession(g.truth, events);
   ASSERT_GT(s.spans, 0) << "no ground truth arrived";
   std::string expected, recognised;
   for (const auto& l : s.expected) expected += l + " ";
   for (const auto& l : s.recognised) recognised += l + " ";
-  EXPECT_GE(s.accuracyPercent(), min_accuracy) << "expected:   " << expected << "\nrecognised: " << recognised;
+  EXPECT_GE(s.accuracyPercent(), min_accuracy)
+      << "expected:   " << expected << "\nrecognised: " << recognised;
   if (min_accuracy >= 100.0) {
     EXPECT_EQ(s.expected, s.recognised);
   }
@@ -120,7 +131,8 @@ TEST(ReplayEndToEnd, PosturesComeOutInOrderAndReachTheBoard) {
     // ...with the thesis' own examples (3.2: digit 1 -> [0,1,0,0,0], wrist 0.5; 4.1.1: C at
     // +45 deg, X at -45 deg).
     if (p.label == "1") {
-      EXPECT_TRUE(sign_hand_test::same(h->second.targets, {0, 1, 0, 0, 0})) << str(h->second.targets);
+      EXPECT_TRUE(sign_hand_test::same(h->second.targets, {0, 1, 0, 0, 0}))
+          << str(h->second.targets);
       EXPECT_TRUE(sign_hand_test::same(w->second.targets, {0.5f})) << str(w->second.targets);
     }
     if (p.label == "C") {

@@ -15,17 +15,17 @@
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
 
+#include "command_topics.h"
 #include "sign_hand/GroundTruth.h"
 #include "sign_hand/MotorCommand.h"
 #include "sign_hand/Prediction.h"
 #include "sign_hand/eval/gesture_spotting_score.h"
 #include "sign_hand/eval/session_score.h"
-#include "command_topics.h"
 
 namespace {
 
 struct Observed {
-  std::vector<sign_hand::eval::TruthSpan> truth;       // postures ("" elsewhere)
+  std::vector<sign_hand::eval::TruthSpan> truth;  // postures ("" elsewhere)
   std::vector<sign_hand::eval::FrameSpan> gesture_truth;
   std::vector<sign_hand::Prediction> predictions;
   bool done = false;
@@ -37,7 +37,8 @@ sign_hand_test::Topic hand_written, wrist_written, hand_received, wrist_received
 void onTruth(const sign_hand::GroundTruth& m) {
   g.truth.push_back({m.first_frame_id, m.last_frame_id,
                      m.kind == sign_hand::GroundTruth::KIND_STATIC ? m.label : std::string()});
-  if (m.kind == sign_hand::GroundTruth::KIND_DYNAMIC) g.gesture_truth.push_back({m.first_frame_id, m.last_frame_id, m.label});
+  if (m.kind == sign_hand::GroundTruth::KIND_DYNAMIC)
+    g.gesture_truth.push_back({m.first_frame_id, m.last_frame_id, m.label});
 }
 void onPrediction(const sign_hand::Prediction& m) { g.predictions.push_back(m); }
 void onDone(const std_msgs::Bool& m) { g.done = g.done || m.data; }
@@ -52,11 +53,13 @@ std::string join(const std::vector<std::string>& v) {
 std::vector<std::vector<float>> distinct(const std::vector<sign_hand::MotorCommand>& cmds) {
   std::vector<std::vector<float>> out;
   for (const auto& c : cmds)
-    if (!c.targets.empty() && (out.empty() || !sign_hand_test::same(out.back(), c.targets))) out.push_back(c.targets);
+    if (!c.targets.empty() && (out.empty() || !sign_hand_test::same(out.back(), c.targets)))
+      out.push_back(c.targets);
   return out;
 }
 
-bool isSubsequence(const std::vector<std::vector<float>>& sub, const std::vector<std::vector<float>>& seq) {
+bool isSubsequence(const std::vector<std::vector<float>>& sub,
+                   const std::vector<std::vector<float>>& seq) {
   std::size_t j = 0;
   for (const auto& s : seq)
     if (j < sub.size() && sign_hand_test::same(sub[j], s)) ++j;
@@ -71,14 +74,22 @@ TEST(ReplayMixed, PosturesAndGesturesComeOutInOrderAndTheBoardsPlayTheTrajectori
   std::vector<ros::Subscriber> subs;
   subs.push_back(nh.subscribe("ground_truth", 200, onTruth));
   subs.push_back(nh.subscribe("position_hand", 200, onPrediction));
-  subs.push_back(nh.subscribe<sign_hand::MotorCommand>("/hand_motor_node/commands_written", 5000,
-                                                       boost::function<void(const sign_hand::MotorCommand::ConstPtr&)>([](const sign_hand::MotorCommand::ConstPtr& m) { hand_written.add(*m); })));
-  subs.push_back(nh.subscribe<sign_hand::MotorCommand>("/wrist_motor_node/commands_written", 5000,
-                                                       boost::function<void(const sign_hand::MotorCommand::ConstPtr&)>([](const sign_hand::MotorCommand::ConstPtr& m) { wrist_written.add(*m); })));
-  subs.push_back(nh.subscribe<sign_hand::MotorCommand>("/hand_servo_emulator/received", 5000,
-                                                       boost::function<void(const sign_hand::MotorCommand::ConstPtr&)>([](const sign_hand::MotorCommand::ConstPtr& m) { hand_received.add(*m); })));
-  subs.push_back(nh.subscribe<sign_hand::MotorCommand>("/wrist_servo_emulator/received", 5000,
-                                                       boost::function<void(const sign_hand::MotorCommand::ConstPtr&)>([](const sign_hand::MotorCommand::ConstPtr& m) { wrist_received.add(*m); })));
+  subs.push_back(nh.subscribe<sign_hand::MotorCommand>(
+      "/hand_motor_node/commands_written", 5000,
+      boost::function<void(const sign_hand::MotorCommand::ConstPtr&)>(
+          [](const sign_hand::MotorCommand::ConstPtr& m) { hand_written.add(*m); })));
+  subs.push_back(nh.subscribe<sign_hand::MotorCommand>(
+      "/wrist_motor_node/commands_written", 5000,
+      boost::function<void(const sign_hand::MotorCommand::ConstPtr&)>(
+          [](const sign_hand::MotorCommand::ConstPtr& m) { wrist_written.add(*m); })));
+  subs.push_back(nh.subscribe<sign_hand::MotorCommand>(
+      "/hand_servo_emulator/received", 5000,
+      boost::function<void(const sign_hand::MotorCommand::ConstPtr&)>(
+          [](const sign_hand::MotorCommand::ConstPtr& m) { hand_received.add(*m); })));
+  subs.push_back(nh.subscribe<sign_hand::MotorCommand>(
+      "/wrist_servo_emulator/received", 5000,
+      boost::function<void(const sign_hand::MotorCommand::ConstPtr&)>(
+          [](const sign_hand::MotorCommand::ConstPtr& m) { wrist_received.add(*m); })));
   subs.push_back(nh.subscribe("/leap_motion/replay_done", 1, onDone));
 
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
@@ -108,8 +119,10 @@ TEST(ReplayMixed, PosturesAndGesturesComeOutInOrderAndTheBoardsPlayTheTrajectori
       postures.push_back({p.source_frame_id, p.label, static_cast<bool>(p.rejected)});
     }
   }
-  const sign_hand::eval::SpottingScore gs = sign_hand::eval::scoreSpotting(g.gesture_truth, gestures);
-  EXPECT_EQ(gs.correct, gs.spans) << "expected: " << join(gs.expected) << "\nreported: " << join(gs.recognised);
+  const sign_hand::eval::SpottingScore gs =
+      sign_hand::eval::scoreSpotting(g.gesture_truth, gestures);
+  EXPECT_EQ(gs.correct, gs.spans) << "expected: " << join(gs.expected)
+                                  << "\nreported: " << join(gs.recognised);
   EXPECT_EQ(gs.recognised, gs.expected);
   EXPECT_EQ(gs.false_alarms, 0);
   EXPECT_EQ(gs.duplicates, 0);
@@ -118,13 +131,15 @@ TEST(ReplayMixed, PosturesAndGesturesComeOutInOrderAndTheBoardsPlayTheTrajectori
   // seen in passing (a transition, the open hand a gesture starts from, a gesture's held
   // handshape) comes out as a posture.
   const sign_hand::eval::SessionScore ps = sign_hand::eval::scoreSession(g.truth, postures);
-  EXPECT_EQ(ps.correct, ps.spans) << "expected: " << join(ps.expected) << "\nrecognised: " << join(ps.recognised);
+  EXPECT_EQ(ps.correct, ps.spans) << "expected: " << join(ps.expected)
+                                  << "\nrecognised: " << join(ps.recognised);
   EXPECT_EQ(ps.recognised, ps.expected);
   EXPECT_EQ(ps.spurious, 0) << "recognised: " << join(ps.recognised);
   std::vector<std::string> inside;
   for (const auto& e : postures)
     for (const auto& r : gestures)
-      if (!e.rejected && e.source_frame_id >= r.first_frame_id && e.source_frame_id <= r.last_frame_id)
+      if (!e.rejected && e.source_frame_id >= r.first_frame_id &&
+          e.source_frame_id <= r.last_frame_id)
         inside.push_back(e.label + " in " + r.label);
   EXPECT_TRUE(inside.empty()) << "postures published inside reported gestures: " << join(inside);
 
@@ -140,8 +155,10 @@ TEST(ReplayMixed, PosturesAndGesturesComeOutInOrderAndTheBoardsPlayTheTrajectori
       ++posture_commands;
       bool held = false;
       for (const auto& t : g.truth)
-        held = held || (!t.label.empty() && c.source_frame_id >= t.first_frame_id && c.source_frame_id <= t.last_frame_id);
-      EXPECT_TRUE(held) << "a posture command from frame " << c.source_frame_id << " (not a held posture) reached the board";
+        held = held || (!t.label.empty() && c.source_frame_id >= t.first_frame_id &&
+                        c.source_frame_id <= t.last_frame_id);
+      EXPECT_TRUE(held) << "a posture command from frame " << c.source_frame_id
+                        << " (not a held posture) reached the board";
     }
     EXPECT_GE(posture_commands, ps.spans);
   }
@@ -158,9 +175,12 @@ TEST(ReplayMixed, PosturesAndGesturesComeOutInOrderAndTheBoardsPlayTheTrajectori
     // The moving part plays a trajectory (many targets), not a single pose: the fingers for
     // grab/click/one/four/come, the wrist (the handshape held) for the rotation gestures.
     const bool rotation = kRotationGestures.count(p.label) > 0;
-    EXPECT_GE(distinct(rotation ? wrist_of : hand_of).size(), 10u) << "gesture " << p.label << ": no trajectory";
-    EXPECT_GE(distinct(hand_of).size(), 1u) << "gesture " << p.label << ": nothing written for the hand";
-    EXPECT_GE(distinct(wrist_of).size(), 1u) << "gesture " << p.label << ": nothing written for the wrist";
+    EXPECT_GE(distinct(rotation ? wrist_of : hand_of).size(), 10u)
+        << "gesture " << p.label << ": no trajectory";
+    EXPECT_GE(distinct(hand_of).size(), 1u)
+        << "gesture " << p.label << ": nothing written for the hand";
+    EXPECT_GE(distinct(wrist_of).size(), 1u)
+        << "gesture " << p.label << ": nothing written for the wrist";
     if (rotation) {
       float lo = 1.0f;
       for (const auto& c : wrist_of) lo = std::min(lo, c.targets.at(0));

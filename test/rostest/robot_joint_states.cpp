@@ -14,9 +14,9 @@
 
 #include <Eigen/Geometry>
 
+#include "command_topics.h"
 #include "sign_hand/Prediction.h"
 #include "sign_hand/sim/robot_hand.h"
-#include "command_topics.h"
 
 namespace {
 
@@ -100,18 +100,24 @@ TEST(RobotJointStates, FingertipAndWristTfFollowTheCommandsWritten) {
   ros::Subscriber js_sub = nh.subscribe("/joint_states", 50, onJointStates);
   ros::Publisher hand_pub = nh.advertise<sign_hand::Prediction>("/position_hand", 10);
   ros::Publisher wrist_pub = nh.advertise<sign_hand::Prediction>("/position_wrist", 10);
-  ASSERT_TRUE(waitFor([&] { return hand_pub.getNumSubscribers() > 0 && wrist_pub.getNumSubscribers() > 0; }, 30.0));
+  ASSERT_TRUE(waitFor(
+      [&] { return hand_pub.getNumSubscribers() > 0 && wrist_pub.getNumSubscribers() > 0; }, 30.0));
 
   // Before any command: the configured open hand (config/robot_joint_states.yaml).
   const int index = static_cast<int>(sign_hand::core::FingerType::kIndex);
   const int thumb = static_cast<int>(sign_hand::core::FingerType::kThumb);
-  ASSERT_TRUE(waitFor([&] { return tipNear("index", tip({1, 1, 1, 1, 1}, index)); }, 30.0))
+  ASSERT_TRUE(waitFor(
+      [&] {
+        return tipNear("index", tip({1, 1, 1, 1, 1}, index));
+      },
+      30.0))
       << "no tf chain palm -> index_tip for the open hand";
 
   // Index and thumb closed: their tips move to the URDF's closed pose, mimics included.
   hand_pub.publish(manual({0, 0, 1, 1, 1}));
   EXPECT_TRUE(waitFor([&] {
-    return tipNear("index", tip({0, 0, 1, 1, 1}, index)) && tipNear("thumb", tip({0, 0, 1, 1, 1}, thumb));
+    return tipNear("index", tip({0, 0, 1, 1, 1}, index)) &&
+           tipNear("thumb", tip({0, 0, 1, 1, 1}, thumb));
   })) << "index/thumb tip tf did not follow the command";
   const auto open_tip = tip({1, 1, 1, 1, 1}, index);
   EXPECT_GT((tip({0, 0, 1, 1, 1}, index) - open_tip).norm(), 0.05);  // a real move, not noise

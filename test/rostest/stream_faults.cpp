@@ -36,8 +36,8 @@ long g_future_at = 900, g_step_at = 1800;
 void onRaw(const sign_hand::HandFrame::ConstPtr& m) {
   sign_hand::HandFrame f = *m;
   const long n = g_relayed++;
-  if (n == g_future_at) f.header.stamp += ros::Duration(3600.0);          // one frame from the future
-  if (n >= g_step_at) f.header.stamp -= ros::Duration(30.0);              // NTP steps the clock back
+  if (n == g_future_at) f.header.stamp += ros::Duration(3600.0);  // one frame from the future
+  if (n >= g_step_at) f.header.stamp -= ros::Duration(30.0);      // NTP steps the clock back
   {
     std::lock_guard<std::mutex> lock(g_mutex);
     if (f.valid) g_last_valid = f;
@@ -83,7 +83,8 @@ TEST(StreamFaults, RecognitionResumesAfterAFutureStampAndAClockStepAndAbsurdFram
   std::vector<ros::Subscriber> subs;
   // The replay starts when we subscribe to its frames: first the classifier must hear us.
   const ros::WallTime connect_deadline = ros::WallTime::now() + ros::WallDuration(30.0);
-  while (ros::ok() && g_frames_pub.getNumSubscribers() == 0 && ros::WallTime::now() < connect_deadline)
+  while (ros::ok() && g_frames_pub.getNumSubscribers() == 0 &&
+         ros::WallTime::now() < connect_deadline)
     ros::WallDuration(0.05).sleep();
   ASSERT_GT(g_frames_pub.getNumSubscribers(), 0u) << "the classifier never subscribed";
   subs.push_back(nh.subscribe("/ground_truth", 100, onTruth));
@@ -92,7 +93,8 @@ TEST(StreamFaults, RecognitionResumesAfterAFutureStampAndAClockStepAndAbsurdFram
   subs.push_back(nh.subscribe("/wrist_motor_node/commands_written", 500, onWristWritten));
   subs.push_back(nh.subscribe("/rosout", 500, onLog));
   subs.push_back(nh.subscribe("/leap_motion/replay_done", 1, onDone));
-  subs.push_back(nh.subscribe("/raw/hand_data_static", 500, onRaw, ros::TransportHints().tcpNoDelay()));
+  subs.push_back(
+      nh.subscribe("/raw/hand_data_static", 500, onRaw, ros::TransportHints().tcpNoDelay()));
   ros::AsyncSpinner spinner(2);
   spinner.start();
 
@@ -114,11 +116,13 @@ TEST(StreamFaults, RecognitionResumesAfterAFutureStampAndAClockStepAndAbsurdFram
     std::string expected, recognised;
     for (const auto& l : s.expected) expected += l + " ";
     for (const auto& l : s.recognised) recognised += l + " ";
-    std::printf("with a future stamp at frame %ld and a 30 s clock step at frame %ld: %d of %d postures\n",
-                g_future_at, g_step_at, s.correct, static_cast<int>(s.expected.size()));
+    std::printf(
+        "with a future stamp at frame %ld and a 30 s clock step at frame %ld: %d of %d postures\n",
+        g_future_at, g_step_at, s.correct, static_cast<int>(s.expected.size()));
     EXPECT_GE(s.correct, 9) << "expected:   " << expected << "\nrecognised: " << recognised;
     bool warned = false;
-    for (const auto& m : g_classifier_log) warned = warned || m.find("frame stream jumped") != std::string::npos;
+    for (const auto& m : g_classifier_log)
+      warned = warned || m.find("frame stream jumped") != std::string::npos;
     EXPECT_TRUE(warned) << "the discontinuity was not reported";
     hand_written_before = g_hand_written;
     wrist_written_before = g_wrist_written;

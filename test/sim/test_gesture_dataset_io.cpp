@@ -7,10 +7,10 @@
 #include <string>
 
 #include "sign_hand/data/frame_file.h"
+#include "sign_hand/data/gesture_samples.h"
 #include "sign_hand/dynamic/dtw_classifier.h"
 #include "sign_hand/sim/gesture_library.h"
 #include "sign_hand/sim/gesture_recording.h"
-#include "sign_hand/data/gesture_samples.h"
 
 using namespace sign_hand::core;
 using namespace sign_hand::sim;
@@ -18,7 +18,8 @@ using namespace sign_hand::sim;
 namespace {
 
 const HandModel& model() {
-  static const HandModel m = HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
+  static const HandModel m =
+      HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
   return m;
 }
 
@@ -101,10 +102,10 @@ TEST(GestureDatasetIo, PreparedSamplesAndDropReasons) {
 }
 
 TEST(GestureDatasetIo, DtwRecognisesUnseenSubjectsEndToEnd) {
-  const PreparedGestures train =
-      prepareGestures(groupGestureRecordings(generateGestureRecordings(model(), noiseFree(0, 4))), gestureNames());
-  const PreparedGestures test =
-      prepareGestures(groupGestureRecordings(generateGestureRecordings(model(), noiseFree(10, 2))), gestureNames());
+  const PreparedGestures train = prepareGestures(
+      groupGestureRecordings(generateGestureRecordings(model(), noiseFree(0, 4))), gestureNames());
+  const PreparedGestures test = prepareGestures(
+      groupGestureRecordings(generateGestureRecordings(model(), noiseFree(10, 2))), gestureNames());
   // A slow performance can leave too much stillness for the 30 % trimming rule; the thesis
   // re-recorded those. Most recordings must pass.
   ASSERT_GE(train.data.size(), 36u);

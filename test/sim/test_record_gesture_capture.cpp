@@ -5,9 +5,9 @@
 
 #include <cmath>
 
+#include "sign_hand/data/gesture_samples.h"
 #include "sign_hand/record/gesture_capture.h"
 #include "sign_hand/sim/gesture_recording.h"
-#include "sign_hand/data/gesture_samples.h"
 #include "sign_hand/sim/hand_model.h"
 #include "test_record_frames.h"
 
@@ -42,7 +42,9 @@ RecordEvents capture(GestureCapture& s, std::int64_t* id, double still_s, Invali
     const std::int64_t fid = (*id)++;
     const double t = test::stillFrame(fid).stamp - t0;
     const int k = static_cast<int>(std::lround(t / 0.2));
-    HandFrame f = invalid(k) && std::fabs(t - 0.2 * k) < 0.004 ? test::invalidFrame(fid) : test::bentFrame(fid, bend(t, still_s));
+    HandFrame f = invalid(k) && std::fabs(t - 0.2 * k) < 0.004
+                      ? test::invalidFrame(fid)
+                      : test::bentFrame(fid, bend(t, still_s));
     RecordEvents ev = s.onFrame(f);
     bool end = false;
     for (auto& e : ev) {
@@ -68,23 +70,29 @@ TEST(GestureCapture, TakesThirtyFramesOneEveryFifthOfASecondAfterTheStart) {
   GestureCapture s(smallConfig(), RecordedCounts());
   RecordEvents first = s.begin();
   ASSERT_EQ(first.size(), 1u);
-  EXPECT_NE(first[0].text.find("[1/4] 'click' sample 1/2: perform 'click'; publish ~start"), std::string::npos)
+  EXPECT_NE(first[0].text.find("[1/4] 'click' sample 1/2: perform 'click'; publish ~start"),
+            std::string::npos)
       << first[0].text;
   std::int64_t id = 1;
-  for (int i = 0; i < 240; ++i) EXPECT_TRUE(s.onFrame(test::stillFrame(id++)).empty()) << "nothing before ~start";
+  for (int i = 0; i < 240; ++i)
+    EXPECT_TRUE(s.onFrame(test::stillFrame(id++)).empty()) << "nothing before ~start";
   RecordEvents ev = capture(s, &id, 0.0, none);
   ASSERT_NE(find(ev, RecordEventKind::kStarted), nullptr);
   const RecordEvent* acc = find(ev, RecordEventKind::kAccepted);
-  ASSERT_NE(acc, nullptr) << (find(ev, RecordEventKind::kRefused) ? find(ev, RecordEventKind::kRefused)->text : "");
+  ASSERT_NE(acc, nullptr) << (find(ev, RecordEventKind::kRefused)
+                                  ? find(ev, RecordEventKind::kRefused)->text
+                                  : "");
   ASSERT_EQ(acc->sample.size(), 30u);
   for (std::size_t k = 1; k < acc->sample.size(); ++k)
-    EXPECT_NEAR(acc->sample[k].frame.stamp - acc->sample[k - 1].frame.stamp, 0.2, 0.5 / 120.0) << "frame " << k;
+    EXPECT_NEAR(acc->sample[k].frame.stamp - acc->sample[k - 1].frame.stamp, 0.2, 0.5 / 120.0)
+        << "frame " << k;
   for (const auto& f : acc->sample) {
     EXPECT_EQ(f.label, "click");
     EXPECT_EQ(f.position, "free");
     EXPECT_EQ(f.sample, 0);
   }
-  EXPECT_NE(acc->note.find("dynamic subject=p01 label=click sample=0 frames=30"), std::string::npos) << acc->note;
+  EXPECT_NE(acc->note.find("dynamic subject=p01 label=click sample=0 frames=30"), std::string::npos)
+      << acc->note;
   const RecordEvent* next = find(ev, RecordEventKind::kPrompt);
   ASSERT_NE(next, nullptr);
   EXPECT_NE(next->text.find("[2/4] 'click' sample 2/2"), std::string::npos) << next->text;
@@ -97,14 +105,18 @@ TEST(GestureCapture, RefusesTooManyInvalidFramesWithTheCounts) {
   GestureCapture s(smallConfig(), RecordedCounts());
   s.begin();
   std::int64_t id = 1;
-  // Seven of 30 frames lost (23 %), at the ends and in runs of at most 3: only the 20 % check fails.
-  RecordEvents ev = capture(s, &id, 0.0, [](int k) { return k < 2 || k > 27 || (k >= 10 && k < 13); });
+  // Seven of 30 frames lost (23 %), at the ends and in runs of at most 3: only the 20 % check
+  // fails.
+  RecordEvents ev =
+      capture(s, &id, 0.0, [](int k) { return k < 2 || k > 27 || (k >= 10 && k < 13); });
   const RecordEvent* refused = find(ev, RecordEventKind::kRefused);
   ASSERT_NE(refused, nullptr);
-  EXPECT_NE(refused->text.find("refused, 7 of 30 frames invalid (23 %: not_valid=7) > 20 % allowed; asking again"),
+  EXPECT_NE(refused->text.find(
+                "refused, 7 of 30 frames invalid (23 %: not_valid=7) > 20 % allowed; asking again"),
             std::string::npos)
       << refused->text;
-  EXPECT_NE(find(ev, RecordEventKind::kPrompt)->text.find("[1/4] 'click' sample 1/2"), std::string::npos);
+  EXPECT_NE(find(ev, RecordEventKind::kPrompt)->text.find("[1/4] 'click' sample 1/2"),
+            std::string::npos);
   EXPECT_EQ(s.refused(), 1u);
 }
 
@@ -117,18 +129,22 @@ TEST(GestureCapture, RefusesALongInteriorDropoutAndTooMuchStillness) {
   RecordEvents ev = capture(s, &id, 0.0, [](int k) { return k >= 8 && k < 14; });
   const RecordEvent* refused = find(ev, RecordEventKind::kRefused);
   ASSERT_NE(refused, nullptr);
-  EXPECT_NE(refused->text.find("pre-processing: invalid_run_too_long"), std::string::npos) << refused->text;
+  EXPECT_NE(refused->text.find("pre-processing: invalid_run_too_long"), std::string::npos)
+      << refused->text;
 
   // Still for the first 2.4 s of a 5.8 s capture: trimming would remove 12 of 30 frames.
   ev = capture(s, &id, 2.4, none);
   refused = find(ev, RecordEventKind::kRefused);
   ASSERT_NE(refused, nullptr);
-  EXPECT_NE(refused->text.find("pre-processing: trimmed_too_much"), std::string::npos) << refused->text;
+  EXPECT_NE(refused->text.find("pre-processing: trimmed_too_much"), std::string::npos)
+      << refused->text;
 
   // A little stillness is trimmed and accepted.
   ev = capture(s, &id, 0.6, none);
   const RecordEvent* acc = find(ev, RecordEventKind::kAccepted);
-  ASSERT_NE(acc, nullptr) << (find(ev, RecordEventKind::kRefused) ? find(ev, RecordEventKind::kRefused)->text : "");
+  ASSERT_NE(acc, nullptr) << (find(ev, RecordEventKind::kRefused)
+                                  ? find(ev, RecordEventKind::kRefused)->text
+                                  : "");
   EXPECT_EQ(acc->sample.size(), 30u) << "kept raw; the tools pre-process when they read";
   EXPECT_EQ(s.refused(), 2u);
 }
@@ -174,7 +190,8 @@ TEST(GestureCapture, ResumesAfterTheSamplesInTheFile) {
 // Simulated recordings (the simulator's gesture files, already one frame every 0.2 s) fed to
 // the capture: it accepts exactly the samples the training tools keep.
 TEST(GestureCapture, AgreesWithTheTrainingToolsOnSimulatedRecordings) {
-  const sim::HandModel model = sim::HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
+  const sim::HandModel model =
+      sim::HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
   sim::GestureRecordingConfig rc;
   rc.first_subject = 3;
   rc.subjects = 1;
@@ -205,5 +222,6 @@ TEST(GestureCapture, AgreesWithTheTrainingToolsOnSimulatedRecordings) {
     kept_by_tools += tools;
   }
   EXPECT_EQ(accepted, kept_by_tools);
-  EXPECT_GE(accepted, static_cast<int>(recordings.size()) * 8 / 10) << "most simulated samples are usable";
+  EXPECT_GE(accepted, static_cast<int>(recordings.size()) * 8 / 10)
+      << "most simulated samples are usable";
 }

@@ -22,12 +22,14 @@ namespace sim = sign_hand::sim;
 namespace {
 
 std::string tempPath(const std::string& name) {
-  return ::testing::TempDir() + "recording_" + name + "_" + std::to_string(::getpid()) + "/session.csv";
+  return ::testing::TempDir() + "recording_" + name + "_" + std::to_string(::getpid()) +
+         "/session.csv";
 }
 
 // The simulator's recordings of one subject, one group of frames per (label, position).
 std::vector<std::vector<LabelledFrame>> simulatedRecordings() {
-  static const sim::HandModel model = sim::HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
+  static const sim::HandModel model =
+      sim::HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
   sim::StaticDatasetConfig c;
   c.first_subject = 4;
   c.subjects = 1;
@@ -37,7 +39,8 @@ std::vector<std::vector<LabelledFrame>> simulatedRecordings() {
   const std::vector<LabelledFrame> frames = sim::generateStaticDataset(model, c);
   std::vector<std::vector<LabelledFrame>> groups;
   for (const LabelledFrame& f : frames) {
-    if (groups.empty() || groups.back().back().label != f.label || groups.back().back().position != f.position)
+    if (groups.empty() || groups.back().back().label != f.label ||
+        groups.back().back().position != f.position)
       groups.emplace_back();
     groups.back().push_back(f);
   }
@@ -75,7 +78,8 @@ TEST(RecordingFile, InterruptedSessionResumesAndLeavesATrainingFile) {
             return;
           }
     }
-    FAIL() << "the recording of '" << want.label << "' at '" << want.position << "' was never accepted";
+    FAIL() << "the recording of '" << want.label << "' at '" << want.position
+           << "' was never accepted";
   };
 
   std::size_t first_session_bytes = 0;
@@ -97,8 +101,10 @@ TEST(RecordingFile, InterruptedSessionResumesAndLeavesATrainingFile) {
   }
   {
     RecordingFile file(path, "p07", {"test session"});
-    EXPECT_NE(file.recovery().message.find("never ended"), std::string::npos) << file.recovery().message;
-    EXPECT_EQ(std::filesystem::file_size(path), first_session_bytes) << "exactly the torn tail is removed";
+    EXPECT_NE(file.recovery().message.find("never ended"), std::string::npos)
+        << file.recovery().message;
+    EXPECT_EQ(std::filesystem::file_size(path), first_session_bytes)
+        << "exactly the torn tail is removed";
     EXPECT_EQ(file.framesInFile(), 240u);
     PostureSession s(config(), file.counts());
     EXPECT_EQ(s.itemsAlreadyDone(), 2u);

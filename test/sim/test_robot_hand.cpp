@@ -80,11 +80,12 @@ TEST(RobotHand, ClosedThumbCannotReachTheLittleFinger) {
 }
 
 TEST(RobotHand, SoftLimitsNarrowTheCommandRange) {
-  std::string xml = replaced(readFile(kUrdf),
-                             "<limit lower=\"-0.7854\" upper=\"0.7854\" effort=\"1.5\" velocity=\"5.2\"/>",
-                             "<limit lower=\"-0.7854\" upper=\"0.7854\" effort=\"1.5\" velocity=\"5.2\"/>"
-                             "<safety_controller soft_lower_limit=\"0\" soft_upper_limit=\"0.7854\" "
-                             "k_position=\"1\" k_velocity=\"1\"/>");
+  std::string xml =
+      replaced(readFile(kUrdf),
+               "<limit lower=\"-0.7854\" upper=\"0.7854\" effort=\"1.5\" velocity=\"5.2\"/>",
+               "<limit lower=\"-0.7854\" upper=\"0.7854\" effort=\"1.5\" velocity=\"5.2\"/>"
+               "<safety_controller soft_lower_limit=\"0\" soft_upper_limit=\"0.7854\" "
+               "k_position=\"1\" k_velocity=\"1\"/>");
   const RobotHand r = RobotHand::fromXml(xml, "soft.urdf");
   const auto [lo, hi] = r.commandRange(r.wrist());
   EXPECT_NEAR(lo, 0.5, 1e-9);
@@ -94,15 +95,18 @@ TEST(RobotHand, SoftLimitsNarrowTheCommandRange) {
 }
 
 TEST(RobotHand, RejectsAFingerWithTwoActuatedJoints) {
-  const std::string xml = replaced(readFile(kUrdf),
-                                   "<mimic joint=\"ring_mcp_flexion\" multiplier=\"1.00\" offset=\"0\"/>", "");
+  const std::string xml = replaced(
+      readFile(kUrdf), "<mimic joint=\"ring_mcp_flexion\" multiplier=\"1.00\" offset=\"0\"/>", "");
   try {
     RobotHand::fromXml(xml, "bad.urdf");
     FAIL() << "accepted two actuated ring joints";
   } catch (const HandModelError& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.urdf: finger 'ring' has two actuated joints"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("bad.urdf: finger 'ring' has two actuated joints"),
+              std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(RobotHand::fromXml(replaced(readFile(kUrdf), "name=\"wrist_roll\"", "name=\"wrist_yaw\""), "w.urdf"),
-               HandModelError);
+  EXPECT_THROW(
+      RobotHand::fromXml(replaced(readFile(kUrdf), "name=\"wrist_roll\"", "name=\"wrist_yaw\""),
+                         "w.urdf"),
+      HandModelError);
 }

@@ -25,7 +25,8 @@ constexpr int kPinkyF = static_cast<int>(FingerType::kPinky);
 constexpr int kRingF = static_cast<int>(FingerType::kRing);
 
 const HandModel& model() {
-  static const HandModel m = HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
+  static const HandModel m =
+      HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
   return m;
 }
 
@@ -43,8 +44,9 @@ SubjectParams rightHanded(int index = 3) {
 }
 
 // n frames of one subject holding one posture at a nominal placement.
-std::vector<HandFrame> hold(const SubjectParams& subject, const std::string& label, const TrackingParams& tracking,
-                            int n, const std::string& position = "centre", std::uint64_t seed = 5,
+std::vector<HandFrame> hold(const SubjectParams& subject, const std::string& label,
+                            const TrackingParams& tracking, int n,
+                            const std::string& position = "centre", std::uint64_t seed = 5,
                             Mode mode = Mode::kHri) {
   const PostureSolver solver(model());
   const PostureSpec& spec = postureSpec(mode, label);
@@ -100,7 +102,10 @@ TEST(SimFrames, LeftHandIsMirroredAndReportedLeft) {
 
 TEST(SimFrames, RecordingPositionsAre45DegreesOffAxisFacingTheDevice) {
   const SubjectParams s = rightHanded();
-  struct Case { const char* name; Vec3 dir; };
+  struct Case {
+    const char* name;
+    Vec3 dir;
+  };
   const double c = std::sqrt(0.5);
   for (const Case& k : {Case{"up", Vec3(0, c, -c)}, Case{"down", Vec3(0, c, c)},
                         Case{"left", Vec3(-c, c, 0)}, Case{"right", Vec3(c, c, 0)}}) {
@@ -181,7 +186,8 @@ TEST(SimFrames, NoisyHeldPostureIsMostlyButNotAlwaysBelowTheGate) {
   const StaticGate gate;
   int valid = 0, still = 0;
   for (int subject = 0; subject < 6; ++subject) {
-    for (const auto& f : hold(rightHanded(subject), "B", TrackingParams{}, 1200, "centre", 100 + subject)) {
+    for (const auto& f :
+         hold(rightHanded(subject), "B", TrackingParams{}, 1200, "centre", 100 + subject)) {
       if (!f.valid) continue;
       ++valid;
       still += gate.isStill(f);
@@ -278,7 +284,10 @@ TEST(SimFrames, EveryPostureOfBothModesRendersValidFrames) {
 
 TEST(SimFrames, ThumbTouchesTheFingerItShould) {
   const SubjectParams s = rightHanded();
-  const struct { const char* label; int finger; } touches[] = {{"6", 4}, {"7", 3}, {"8", 2}, {"9", 1}, {"F", 1}, {"0", 2}};
+  const struct {
+    const char* label;
+    int finger;
+  } touches[] = {{"6", 4}, {"7", 3}, {"8", 2}, {"9", 1}, {"F", 1}, {"0", 2}};
   for (const auto& t : touches) {
     const HandFrame f = hold(s, t.label, perfect(), 1)[0];
     EXPECT_LT(thumbTo(f, t.finger), 0.016) << t.label;
@@ -336,7 +345,8 @@ TEST(SimFrames, NineDFeatureSeparatesOneFromFive) {
     const auto one = feature9(hold(rightHanded(subject), "1", perfect(), 1)[0]);
     const auto five = feature9(hold(rightHanded(subject), "5", perfect(), 1)[0]);
     // Middle, ring and pinky tips are far nearer the palm in 1 than in 5; the index is not.
-    for (int i : {2, 3, 4}) EXPECT_LT(one[i], five[i] - 0.04) << "subject " << subject << " dim " << i;
+    for (int i : {2, 3, 4})
+      EXPECT_LT(one[i], five[i] - 0.04) << "subject " << subject << " dim " << i;
     EXPECT_NEAR(one[1], five[1], 0.01);
   }
 }

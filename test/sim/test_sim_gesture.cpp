@@ -9,11 +9,11 @@
 #include <set>
 
 #include "sign_hand/data/frame_file.h"
+#include "sign_hand/data/gesture_samples.h"
 #include "sign_hand/dynamic/gesture_feature.h"
 #include "sign_hand/preprocess/frame_validation.h"
 #include "sign_hand/sim/gesture_library.h"
 #include "sign_hand/sim/gesture_recording.h"
-#include "sign_hand/data/gesture_samples.h"
 
 using namespace sign_hand::core;
 using namespace sign_hand::sim;
@@ -21,7 +21,8 @@ using namespace sign_hand::sim;
 namespace {
 
 const HandModel& model() {
-  static const HandModel m = HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
+  static const HandModel m =
+      HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
   return m;
 }
 
@@ -88,7 +89,8 @@ TEST(SimGestureRecording, ThirtyValidFramesEveryFifthOfASecond) {
 }
 
 TEST(SimGestureRecording, RotationGesturesRollAndShapeChangesDoNot) {
-  const auto recordings = groupGestureRecordings(generateGestureRecordings(model(), noiseFree(0, 3)));
+  const auto recordings =
+      groupGestureRecordings(generateGestureRecordings(model(), noiseFree(0, 3)));
   ASSERT_EQ(recordings.size(), 30u);
   for (const auto& r : recordings) {
     const std::vector<Vec3> n = palmNormals(r);
@@ -118,7 +120,8 @@ TEST(SimGestureRecording, SameSeedSameRowsOtherSeedOtherRows) {
   const auto other = generateGestureRecordings(model(), c);
   ASSERT_EQ(other.size(), a.size());
   std::size_t differing = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) differing += formatFrameRow(a[i]) != formatFrameRow(other[i]);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    differing += formatFrameRow(a[i]) != formatFrameRow(other[i]);
   EXPECT_GT(differing, a.size() / 2);
 }
 
@@ -146,7 +149,9 @@ TEST(SimGestureRecording, SubjectRangesNeverShareASigner) {
   ASSERT_EQ(a->frames.size(), b->frames.size());
   for (std::size_t t = 0; t < a->frames.size(); ++t) {
     EXPECT_TRUE(a->frames[t].palm_position.isApprox(b->frames[t].palm_position, 1e-12)) << t;
-    EXPECT_TRUE(a->frames[t].fingers[1].tip_position.isApprox(b->frames[t].fingers[1].tip_position, 1e-12)) << t;
+    EXPECT_TRUE(
+        a->frames[t].fingers[1].tip_position.isApprox(b->frames[t].fingers[1].tip_position, 1e-12))
+        << t;
   }
 }
 

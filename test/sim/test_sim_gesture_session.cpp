@@ -16,7 +16,8 @@ using Kind = GroundTruthSpan::Kind;
 namespace {
 
 const HandModel& model() {
-  static const HandModel m = HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
+  static const HandModel m =
+      HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
   return m;
 }
 
@@ -89,7 +90,8 @@ TEST(SimGestureSession, FiniteMixedSequenceInOrderWithValidGestureFrames) {
       {Kind::kTransition, ""}};
   EXPECT_EQ(order, expected);
   for (std::size_t i = 0; i < r.frames.size(); ++i)
-    if (r.spans[r.span_of[i]].kind == Kind::kDynamic) EXPECT_EQ(validateFrame(r.frames[i]), FrameDefect::kNone) << i;
+    if (r.spans[r.span_of[i]].kind == Kind::kDynamic)
+      EXPECT_EQ(validateFrame(r.frames[i]), FrameDefect::kNone) << i;
 }
 
 TEST(SimGestureSession, UnknownGestureOrBadSharesAreRefused) {

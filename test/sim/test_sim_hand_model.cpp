@@ -78,7 +78,8 @@ TEST(SimHandModel, ShapeScalesLengths) {
   HandShape wide;
   wide.palm_width = 1.1;
   const double narrow_gap = (m.forwardFinger(1, {})[kMcp] - m.forwardFinger(4, {})[kMcp]).norm();
-  const double wide_gap = (m.forwardFinger(1, {}, wide)[kMcp] - m.forwardFinger(4, {}, wide)[kMcp]).norm();
+  const double wide_gap =
+      (m.forwardFinger(1, {}, wide)[kMcp] - m.forwardFinger(4, {}, wide)[kMcp]).norm();
   EXPECT_GT(wide_gap, 1.05 * narrow_gap);
 }
 
@@ -123,6 +124,8 @@ TEST(SimHandModel, FindsTheBundledUrdfOrSaysWhereItLooked) {
   } catch (const HandModelError& e) {
     EXPECT_NE(std::string(e.what()).find("no_such_hand.urdf"), std::string::npos);
   }
-  if (saved) ::setenv("SIGN_HAND_URDF_DIR", restore.c_str(), 1);
-  else ::unsetenv("SIGN_HAND_URDF_DIR");
+  if (saved)
+    ::setenv("SIGN_HAND_URDF_DIR", restore.c_str(), 1);
+  else
+    ::unsetenv("SIGN_HAND_URDF_DIR");
 }

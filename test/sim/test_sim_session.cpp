@@ -14,7 +14,8 @@ using namespace sign_hand::sim;
 namespace {
 
 const HandModel& model() {
-  static const HandModel m = HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
+  static const HandModel m =
+      HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
   return m;
 }
 
@@ -75,7 +76,8 @@ TEST(SimSession, SignsTheSequenceWithTransitionsBetweenHolds) {
       EXPECT_NEAR(r.frames[i].stamp - r.frames[i - 1].stamp, 1.0 / 120.0, 1e-6);
     }
   }
-  for (const auto& s : r.spans) EXPECT_NEAR(s.first_stamp_s, 1.0e9 + (s.first_frame_id - 5000) / 120.0, 1e-5);
+  for (const auto& s : r.spans)
+    EXPECT_NEAR(s.first_stamp_s, 1.0e9 + (s.first_frame_id - 5000) / 120.0, 1e-5);
   // The hand enters and leaves the view: invalid frames at both ends.
   EXPECT_FALSE(r.frames.front().valid);
   EXPECT_FALSE(r.frames.back().valid);

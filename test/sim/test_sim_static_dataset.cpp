@@ -13,7 +13,8 @@ using namespace sign_hand::sim;
 namespace {
 
 const HandModel& model() {
-  static const HandModel m = HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
+  static const HandModel m =
+      HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
   return m;
 }
 
@@ -96,7 +97,8 @@ TEST(SimStaticDataset, RoundTripsThroughAFrameFile) {
   EXPECT_EQ(r.rows_dropped, 0u);
   ASSERT_EQ(r.frames.size(), frames.size());
   EXPECT_EQ(r.frames[7].label, frames[7].label);
-  EXPECT_TRUE(r.frames[7].frame.fingers[0].tip_position.isApprox(frames[7].frame.fingers[0].tip_position, 1e-5));
+  EXPECT_TRUE(r.frames[7].frame.fingers[0].tip_position.isApprox(
+      frames[7].frame.fingers[0].tip_position, 1e-5));
 }
 
 TEST(SimStaticDataset, BadConfigurationNamesTheField) {

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <limits>
 
-#include "sign_hand/classify/posture_classifier.h"
 #include "sign_hand/classifiers/classifier_registry.h"
+#include "sign_hand/classify/posture_classifier.h"
 #include "sign_hand/pipeline/static_posture_recogniser.h"
 #include "sign_hand/sim/hand_model.h"
 #include "sign_hand/sim/session_simulator.h"
@@ -22,7 +22,8 @@ const std::string kSource = SIGN_HAND_SOURCE_DIR;
 
 std::unique_ptr<StaticPostureRecogniser> makeRecogniser() {
   return std::make_unique<StaticPostureRecogniser>(
-      loadPostureClassifier(kSource + "/config/models/hri_digits.model"), StaticRecogniserOptions{});
+      loadPostureClassifier(kSource + "/config/models/hri_digits.model"),
+      StaticRecogniserOptions{});
 }
 
 sim::SessionConfig session(std::vector<std::string> sequence, std::uint64_t seed) {

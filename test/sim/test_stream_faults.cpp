@@ -47,8 +47,9 @@ std::vector<HandFrame> digitSession(sim::Mode mode, std::uint64_t seed, int subj
 
 // Feeds frames through a fresh HRI digits recogniser; returns the postures, and in *resumed_after
 // (if given) the stream time from the fault frame to the next posture event.
-std::vector<std::string> recognise(const std::vector<HandFrame>& frames, StaticRecogniserCounters* counters,
-                                   std::size_t fault_index = 0, double* resumed_after = nullptr) {
+std::vector<std::string> recognise(const std::vector<HandFrame>& frames,
+                                   StaticRecogniserCounters* counters, std::size_t fault_index = 0,
+                                   double* resumed_after = nullptr) {
   StaticPostureRecogniser rec(loadPostureClassifier(kSource + "/config/models/hri_digits.model"),
                               StaticRecogniserOptions{});
   std::vector<std::string> out;
@@ -65,10 +66,12 @@ std::vector<std::string> recognise(const std::vector<HandFrame>& frames, StaticR
 
 std::size_t matches(const std::vector<std::string>& got, const std::vector<std::string>& want) {
   // Longest common subsequence: the postures recognised in order.
-  std::vector<std::vector<std::size_t>> l(got.size() + 1, std::vector<std::size_t>(want.size() + 1, 0));
+  std::vector<std::vector<std::size_t>> l(got.size() + 1,
+                                          std::vector<std::size_t>(want.size() + 1, 0));
   for (std::size_t i = 1; i <= got.size(); ++i)
     for (std::size_t j = 1; j <= want.size(); ++j)
-      l[i][j] = got[i - 1] == want[j - 1] ? l[i - 1][j - 1] + 1 : std::max(l[i - 1][j], l[i][j - 1]);
+      l[i][j] =
+          got[i - 1] == want[j - 1] ? l[i - 1][j - 1] + 1 : std::max(l[i - 1][j], l[i][j - 1]);
   return l[got.size()][want.size()];
 }
 
@@ -85,10 +88,12 @@ std::size_t middleOfAHold(const std::vector<HandFrame>& frames, std::size_t from
 
 TEST(StreamOrder, AFrameStampedInTheFutureCostsTwoDiscontinuitiesAndNoDrops) {
   StreamOrder order;
-  for (int i = 0; i < 100; ++i) ASSERT_EQ(order.check(frameAt(i, i / 120.0)), StreamVerdict::kInOrder);
+  for (int i = 0; i < 100; ++i)
+    ASSERT_EQ(order.check(frameAt(i, i / 120.0)), StreamVerdict::kInOrder);
   EXPECT_EQ(order.check(frameAt(100, 3600.0)), StreamVerdict::kDiscontinuity);  // an hour ahead
   EXPECT_EQ(order.check(frameAt(101, 101 / 120.0)), StreamVerdict::kDiscontinuity);
-  for (int i = 102; i < 200; ++i) EXPECT_EQ(order.check(frameAt(i, i / 120.0)), StreamVerdict::kInOrder) << i;
+  for (int i = 102; i < 200; ++i)
+    EXPECT_EQ(order.check(frameAt(i, i / 120.0)), StreamVerdict::kInOrder) << i;
   EXPECT_EQ(order.discontinuities(), 2u);
 }
 
@@ -96,9 +101,11 @@ TEST(StreamOrder, ClockSteppingBackOrForwardIsOneDiscontinuity) {
   for (double step : {-30.0, +30.0}) {
     StreamOrder order;
     for (int i = 0; i < 100; ++i) order.check(frameAt(i, 1000.0 + i / 120.0));
-    EXPECT_EQ(order.check(frameAt(100, 1000.0 + step + 100 / 120.0)), StreamVerdict::kDiscontinuity);
+    EXPECT_EQ(order.check(frameAt(100, 1000.0 + step + 100 / 120.0)),
+              StreamVerdict::kDiscontinuity);
     for (int i = 101; i < 200; ++i)
-      EXPECT_EQ(order.check(frameAt(i, 1000.0 + step + i / 120.0)), StreamVerdict::kInOrder) << step << " " << i;
+      EXPECT_EQ(order.check(frameAt(i, 1000.0 + step + i / 120.0)), StreamVerdict::kInOrder)
+          << step << " " << i;
     EXPECT_EQ(order.discontinuities(), 1u);
   }
 }
@@ -108,7 +115,8 @@ TEST(StreamOrder, RestartedIdsAndALoopingReplayStartANewStream) {
   for (int i = 0; i < 600; ++i) order.check(frameAt(i, i / 120.0));
   // A replay that loops: the same ids and stamps again.
   EXPECT_EQ(order.check(frameAt(0, 0.0)), StreamVerdict::kDiscontinuity);
-  for (int i = 1; i < 600; ++i) EXPECT_EQ(order.check(frameAt(i, i / 120.0)), StreamVerdict::kInOrder);
+  for (int i = 1; i < 600; ++i)
+    EXPECT_EQ(order.check(frameAt(i, i / 120.0)), StreamVerdict::kInOrder);
   // The device replugged: ids restart at 0 while the clock goes on.
   EXPECT_EQ(order.check(frameAt(0, 600 / 120.0)), StreamVerdict::kDiscontinuity);
   EXPECT_EQ(order.check(frameAt(1, 601 / 120.0)), StreamVerdict::kInOrder);

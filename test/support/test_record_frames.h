@@ -52,7 +52,8 @@ inline HandFrame movingFrame(std::int64_t id, double t0 = 100.0) {
 // as the 21-D gesture feature sees it).
 inline HandFrame bentFrame(std::int64_t id, double angle_rad, double t0 = 100.0) {
   HandFrame f = stillFrame(id, t0);
-  for (int i : {1, 2}) f.fingers[i].direction = Vec3(0.0, -std::sin(angle_rad), -std::cos(angle_rad));
+  for (int i : {1, 2})
+    f.fingers[i].direction = Vec3(0.0, -std::sin(angle_rad), -std::cos(angle_rad));
   return f;
 }
 

@@ -44,12 +44,14 @@ class DemoMonitor {
     exit_when_done_ = pnh.param("exit_when_done", true);
     subs_.push_back(nh.subscribe("ground_truth", 100, &DemoMonitor::onTruth, this));
     subs_.push_back(nh.subscribe("position_hand", 100, &DemoMonitor::onPrediction, this));
-    subs_.push_back(nh.subscribe(pnh.param<std::string>("hand_commands_topic", "/hand_motor_node/commands_written"), 100,
-                                 &DemoMonitor::onHandCommand, this));
-    subs_.push_back(nh.subscribe(pnh.param<std::string>("wrist_commands_topic", "/wrist_motor_node/commands_written"),
-                                 100, &DemoMonitor::onWristCommand, this));
-    subs_.push_back(nh.subscribe(pnh.param<std::string>("done_topic", "/leap_motion/replay_done"), 1,
-                                 &DemoMonitor::onDone, this));
+    subs_.push_back(nh.subscribe(
+        pnh.param<std::string>("hand_commands_topic", "/hand_motor_node/commands_written"), 100,
+        &DemoMonitor::onHandCommand, this));
+    subs_.push_back(nh.subscribe(
+        pnh.param<std::string>("wrist_commands_topic", "/wrist_motor_node/commands_written"), 100,
+        &DemoMonitor::onWristCommand, this));
+    subs_.push_back(nh.subscribe(pnh.param<std::string>("done_topic", "/leap_motion/replay_done"),
+                                 1, &DemoMonitor::onDone, this));
     timer_ = nh.createWallTimer(ros::WallDuration(0.05), &DemoMonitor::onTimer, this);
     std::printf("[demo] waiting for the replay...\n");
     std::fflush(stdout);
@@ -77,15 +79,17 @@ class DemoMonitor {
     }
     events_.push_back({p.source_frame_id, p.label, static_cast<bool>(p.rejected)});
     if (p.rejected) {
-      std::printf("[demo] %8.3f s  (held posture rejected: confidence %.2f below threshold)\n", elapsed(p.header.stamp),
-                  p.confidence);
+      std::printf("[demo] %8.3f s  (held posture rejected: confidence %.2f below threshold)\n",
+                  elapsed(p.header.stamp), p.confidence);
       std::fflush(stdout);
       return;
     }
     pending_.push_back({p, ros::WallTime::now()});
   }
 
-  void onHandCommand(const sign_hand::MotorCommand& c) { onCommand(c, hand_commands_, hand_latency_ms_, hand_played_); }
+  void onHandCommand(const sign_hand::MotorCommand& c) {
+    onCommand(c, hand_commands_, hand_latency_ms_, hand_played_);
+  }
   void onWristCommand(const sign_hand::MotorCommand& c) {
     onCommand(c, wrist_commands_, wrist_latency_ms_, wrist_played_);
   }
@@ -96,7 +100,8 @@ class DemoMonitor {
     float lo = 1.0f, hi = 0.0f;
   };
 
-  void onCommand(const sign_hand::MotorCommand& c, std::map<std::int64_t, sign_hand::MotorCommand>& store,
+  void onCommand(const sign_hand::MotorCommand& c,
+                 std::map<std::int64_t, sign_hand::MotorCommand>& store,
                  std::vector<double>& latency, std::map<std::int64_t, Played>& played) {
     if (c.source_frame_id < 0 || c.source_stamp.isZero()) return;
     Played& pl = played[c.source_frame_id];
@@ -121,7 +126,8 @@ class DemoMonitor {
 
   std::string truthAt(std::int64_t frame_id) const {
     for (const auto& s : truth_)
-      if (frame_id >= s.first_frame_id && frame_id <= s.last_frame_id) return s.label.empty() ? "(transition)" : s.label;
+      if (frame_id >= s.first_frame_id && frame_id <= s.last_frame_id)
+        return s.label.empty() ? "(transition)" : s.label;
     return "?";
   }
 
@@ -137,10 +143,13 @@ class DemoMonitor {
   }
 
   std::string gestureTruth(const sign_hand::Prediction& p) const {
-    const auto s = sign_hand::eval::scoreSpotting(gesture_truth_, {{p.first_frame_id, p.last_frame_id, p.label}});
+    const auto s = sign_hand::eval::scoreSpotting(gesture_truth_,
+                                                  {{p.first_frame_id, p.last_frame_id, p.label}});
     if (s.correct) return p.label;
     for (const auto& t : gesture_truth_)
-      if (std::min(p.last_frame_id, t.last_frame_id) >= std::max(p.first_frame_id, t.first_frame_id)) return t.label;
+      if (std::min(p.last_frame_id, t.last_frame_id) >=
+          std::max(p.first_frame_id, t.first_frame_id))
+        return t.label;
     return "(no gesture)";
   }
 
@@ -152,11 +161,13 @@ class DemoMonitor {
     const Played& hp = h != hand_played_.end() ? h->second : none;
     const Played& wp = w != wrist_played_.end() ? w->second : none;
     const std::string truth = gestureTruth(p);
-    std::printf("[demo] %8.3f s  gesture %-5s conf %.2f  frames %ld..%ld  trajectory: %d hand commands, %d wrist "
-                "commands (wrist %.2f..%.2f)  truth %s %s\n",
-                elapsed(p.header.stamp), p.label.c_str(), p.confidence, static_cast<long>(p.first_frame_id),
-                static_cast<long>(p.last_frame_id), hp.commands, wp.commands, wp.commands ? wp.lo : 0.f,
-                wp.commands ? wp.hi : 0.f, truth.c_str(), truth == p.label ? "ok" : "MISMATCH");
+    std::printf(
+        "[demo] %8.3f s  gesture %-5s conf %.2f  frames %ld..%ld  trajectory: %d hand commands, %d "
+        "wrist "
+        "commands (wrist %.2f..%.2f)  truth %s %s\n",
+        elapsed(p.header.stamp), p.label.c_str(), p.confidence, static_cast<long>(p.first_frame_id),
+        static_cast<long>(p.last_frame_id), hp.commands, wp.commands, wp.commands ? wp.lo : 0.f,
+        wp.commands ? wp.hi : 0.f, truth.c_str(), truth == p.label ? "ok" : "MISMATCH");
   }
 
   void flushLines(bool force) {
@@ -178,11 +189,14 @@ class DemoMonitor {
       const sign_hand::MotorCommand* wc = w != wrist_commands_.end() ? &w->second : nullptr;
       const std::string truth = truthAt(l.prediction.source_frame_id);
       char latency[48] = "latency n/a";
-      if (hc) std::snprintf(latency, sizeof latency, "latency %.1f ms", (hc->header.stamp - hc->source_stamp).toSec() * 1e3);
-      std::printf("[demo] %8.3f s  posture %-3s conf %.2f  fingers [%s]  wrist [%s]  %s  truth %s %s\n",
-                  elapsed(l.prediction.header.stamp), l.prediction.label.c_str(), l.prediction.confidence,
-                  targets(hc).c_str(), targets(wc).c_str(), latency, truth.c_str(),
-                  truth == l.prediction.label ? "ok" : "MISMATCH");
+      if (hc)
+        std::snprintf(latency, sizeof latency, "latency %.1f ms",
+                      (hc->header.stamp - hc->source_stamp).toSec() * 1e3);
+      std::printf(
+          "[demo] %8.3f s  posture %-3s conf %.2f  fingers [%s]  wrist [%s]  %s  truth %s %s\n",
+          elapsed(l.prediction.header.stamp), l.prediction.label.c_str(), l.prediction.confidence,
+          targets(hc).c_str(), targets(wc).c_str(), latency, truth.c_str(),
+          truth == l.prediction.label ? "ok" : "MISMATCH");
       pending_.erase(pending_.begin());
     }
     std::fflush(stdout);
@@ -216,9 +230,11 @@ class DemoMonitor {
     for (std::size_t k = 0; k < truth_.size(); ++k) {
       if (truth_[k].label.empty()) continue;
       for (const auto& e : events_) {
-        if (e.rejected || e.source_frame_id < truth_[k].first_frame_id || e.source_frame_id > truth_[k].last_frame_id)
+        if (e.rejected || e.source_frame_id < truth_[k].first_frame_id ||
+            e.source_frame_id > truth_[k].last_frame_id)
           continue;
-        if (const auto w = firstWrite(e.source_frame_id)) p_ms.push_back((*w - truth_stamps_[k]).toSec() * 1e3);
+        if (const auto w = firstWrite(e.source_frame_id))
+          p_ms.push_back((*w - truth_stamps_[k]).toSec() * 1e3);
         break;
       }
     }
@@ -226,15 +242,17 @@ class DemoMonitor {
       std::int64_t best = 0;
       std::size_t best_k = 0;
       for (std::size_t k = 0; k + 1 < truth_.size(); ++k) {
-        const std::int64_t ov = std::min(gesture_events_[r].last_frame_id, truth_[k].last_frame_id) -
-                                std::max(gesture_events_[r].first_frame_id, truth_[k].first_frame_id);
+        const std::int64_t ov =
+            std::min(gesture_events_[r].last_frame_id, truth_[k].last_frame_id) -
+            std::max(gesture_events_[r].first_frame_id, truth_[k].first_frame_id);
         if (truth_is_gesture_[k] && ov > best) {
           best = ov;
           best_k = k;
         }
       }
       if (best <= 0) continue;
-      if (const auto w = firstWrite(gesture_sources_[r])) g_ms.push_back((*w - truth_stamps_[best_k + 1]).toSec() * 1e3);
+      if (const auto w = firstWrite(gesture_sources_[r]))
+        g_ms.push_back((*w - truth_stamps_[best_k + 1]).toSec() * 1e3);
     }
     *posture = sign_hand::eval::latencyStats(p_ms);
     *gesture = sign_hand::eval::latencyStats(g_ms);
@@ -246,7 +264,8 @@ class DemoMonitor {
     userLatencies(&from_hold, &from_gesture_end);
     const LatencyStats hand = sign_hand::eval::latencyStats(hand_latency_ms_);
     const LatencyStats wrist = sign_hand::eval::latencyStats(wrist_latency_ms_);
-    const sign_hand::eval::SpottingScore g = sign_hand::eval::scoreSpotting(gesture_truth_, gesture_events_);
+    const sign_hand::eval::SpottingScore g =
+        sign_hand::eval::scoreSpotting(gesture_truth_, gesture_events_);
     std::string gesture_lines;
     if (!gesture_truth_.empty() || !gesture_events_.empty()) {
       std::string ge, gr;
@@ -263,39 +282,43 @@ class DemoMonitor {
                     "gestures_correct: %d\n"
                     "gesture end -> serial latency: median %.0f ms, p99 %.0f ms over %zu gestures\n"
                     "gesture_latency_p99_ms: %.1f\n",
-                    ge.c_str(), gr.c_str(), g.spans, g.correct, g.wrong, g.missed, g.false_alarms, g.duplicates,
-                    g.precisionPercent(), g.recallPercent(), g.spans, g.correct, from_gesture_end.median,
-                    from_gesture_end.p99, from_gesture_end.count, from_gesture_end.p99);
+                    ge.c_str(), gr.c_str(), g.spans, g.correct, g.wrong, g.missed, g.false_alarms,
+                    g.duplicates, g.precisionPercent(), g.recallPercent(), g.spans, g.correct,
+                    from_gesture_end.median, from_gesture_end.p99, from_gesture_end.count,
+                    from_gesture_end.p99);
       gesture_lines = gbuf;
     }
     std::string expected, recognised;
     for (const auto& l : s.expected) expected += (expected.empty() ? "" : " ") + l;
     for (const auto& l : s.recognised) recognised += (recognised.empty() ? "" : " ") + l;
     char buf[4096];
-    std::snprintf(buf, sizeof buf,
-                  "==================== demo summary ====================\n"
-                  "expected   : %s\n"
-                  "recognised : %s\n"
-                  "postures %d: correct %d, wrong %d, rejected %d, missed %d; spurious %d, duplicates %d\n"
-                  "frame -> serial latency (hand):  median %.2f ms, p99 %.2f ms, max %.2f ms over %zu commands\n"
-                  "frame -> serial latency (wrist): median %.2f ms, p99 %.2f ms, max %.2f ms over %zu commands\n"
-                  "signed hold start -> serial latency: median %.0f ms, p99 %.0f ms over %zu postures\n"
-                  "accuracy_percent: %.2f\n"
-                  "postures: %d\n"
-                  "correct: %d\n"
-                  "rejected: %d\n"
-                  "latency_median_ms: %.3f\n"
-                  "latency_p99_ms: %.3f\n"
-                  "spurious: %d\n"
-                  "hold_latency_median_ms: %.1f\n"
-                  "hold_latency_p99_ms: %.1f\n"
-                  "%s"
-                  "======================================================\n",
-                  expected.c_str(), recognised.c_str(), s.spans, s.correct, s.wrong, s.rejected, s.missed, s.spurious,
-                  s.duplicates, hand.median, hand.p99, hand.max, hand.count, wrist.median, wrist.p99, wrist.max,
-                  wrist.count, from_hold.median, from_hold.p99, from_hold.count, s.accuracyPercent(), s.spans,
-                  s.correct, s.rejected, hand.median, hand.p99, s.spurious, from_hold.median, from_hold.p99,
-                  gesture_lines.c_str());
+    std::snprintf(
+        buf, sizeof buf,
+        "==================== demo summary ====================\n"
+        "expected   : %s\n"
+        "recognised : %s\n"
+        "postures %d: correct %d, wrong %d, rejected %d, missed %d; spurious %d, duplicates %d\n"
+        "frame -> serial latency (hand):  median %.2f ms, p99 %.2f ms, max %.2f ms over %zu "
+        "commands\n"
+        "frame -> serial latency (wrist): median %.2f ms, p99 %.2f ms, max %.2f ms over %zu "
+        "commands\n"
+        "signed hold start -> serial latency: median %.0f ms, p99 %.0f ms over %zu postures\n"
+        "accuracy_percent: %.2f\n"
+        "postures: %d\n"
+        "correct: %d\n"
+        "rejected: %d\n"
+        "latency_median_ms: %.3f\n"
+        "latency_p99_ms: %.3f\n"
+        "spurious: %d\n"
+        "hold_latency_median_ms: %.1f\n"
+        "hold_latency_p99_ms: %.1f\n"
+        "%s"
+        "======================================================\n",
+        expected.c_str(), recognised.c_str(), s.spans, s.correct, s.wrong, s.rejected, s.missed,
+        s.spurious, s.duplicates, hand.median, hand.p99, hand.max, hand.count, wrist.median,
+        wrist.p99, wrist.max, wrist.count, from_hold.median, from_hold.p99, from_hold.count,
+        s.accuracyPercent(), s.spans, s.correct, s.rejected, hand.median, hand.p99, s.spurious,
+        from_hold.median, from_hold.p99, gesture_lines.c_str());
     // Every line carries the [demo] prefix, so scripts/demo.sh can pick the demo's own output
     // out of roslaunch's.
     std::string text(buf);

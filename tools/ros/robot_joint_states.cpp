@@ -29,8 +29,8 @@ using sign_hand::core::kFingerCount;
 
 class JointStatePublisher {
  public:
-  JointStatePublisher(actuate::RobotJoints robot, std::array<double, kFingerCount> hand, double wrist,
-                      bool only_acknowledged, ros::Publisher pub)
+  JointStatePublisher(actuate::RobotJoints robot, std::array<double, kFingerCount> hand,
+                      double wrist, bool only_acknowledged, ros::Publisher pub)
       : robot_(std::move(robot)),
         hand_(hand),
         wrist_(wrist),
@@ -40,7 +40,8 @@ class JointStatePublisher {
   void onHand(const sign_hand::MotorCommand& msg) {
     if (!moved(msg)) return;
     if (msg.targets.size() != static_cast<std::size_t>(kFingerCount)) {
-      ROS_ERROR_THROTTLE(5.0, "hand command with %zu targets ignored (the hand has 5)", msg.targets.size());
+      ROS_ERROR_THROTTLE(5.0, "hand command with %zu targets ignored (the hand has 5)",
+                         msg.targets.size());
       return;
     }
     std::lock_guard<std::mutex> lock(mutex_);
@@ -51,7 +52,8 @@ class JointStatePublisher {
   void onWrist(const sign_hand::MotorCommand& msg) {
     if (!moved(msg)) return;
     if (msg.targets.size() != 1) {
-      ROS_ERROR_THROTTLE(5.0, "wrist command with %zu targets ignored (the wrist has 1)", msg.targets.size());
+      ROS_ERROR_THROTTLE(5.0, "wrist command with %zu targets ignored (the wrist has 1)",
+                         msg.targets.size());
       return;
     }
     std::lock_guard<std::mutex> lock(mutex_);

@@ -20,8 +20,8 @@
 
 #include <atomic>
 #include <csignal>
-#include <limits>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "sign_hand/MotorCommand.h"
@@ -40,10 +40,18 @@ void requestStop(int) { g_stop_requested = true; }
 
 void rosLog(LogLevel level, const std::string& message) {
   switch (level) {
-    case LogLevel::kDebug: ROS_DEBUG("%s", message.c_str()); break;
-    case LogLevel::kInfo: ROS_INFO("%s", message.c_str()); break;
-    case LogLevel::kWarn: ROS_WARN("%s", message.c_str()); break;
-    case LogLevel::kError: ROS_ERROR("%s", message.c_str()); break;
+    case LogLevel::kDebug:
+      ROS_DEBUG("%s", message.c_str());
+      break;
+    case LogLevel::kInfo:
+      ROS_INFO("%s", message.c_str());
+      break;
+    case LogLevel::kWarn:
+      ROS_WARN("%s", message.c_str());
+      break;
+    case LogLevel::kError:
+      ROS_ERROR("%s", message.c_str());
+      break;
   }
 }
 
@@ -103,10 +111,11 @@ int main(int argc, char** argv) {
     return 1;
   }
   // Fault injection from tests: a board that goes silent while commands flow (issue 15).
-  ros::Subscriber silent_sub = pnh.subscribe<std_msgs::Bool>(
-      "silent", 1, [&](const std_msgs::Bool::ConstPtr& m) {
+  ros::Subscriber silent_sub =
+      pnh.subscribe<std_msgs::Bool>("silent", 1, [&](const std_msgs::Bool::ConstPtr& m) {
         emulator.dropNextFrames(m->data ? std::numeric_limits<int>::max() : 0);
-        ROS_WARN("%s%s", prefix.c_str(), m->data ? "silent: dropping every frame" : "answering again");
+        ROS_WARN("%s%s", prefix.c_str(),
+                 m->data ? "silent: dropping every frame" : "answering again");
       });
   ros::AsyncSpinner spinner(1);
   spinner.start();

@@ -33,7 +33,8 @@ struct Finger {
   bool is_extended = false;
   // m; the thumb's carpal and MCP coincide. Spelled out: Eigen's default constructor leaves a
   // vector uninitialised, and a "missing finger" must read as all zeros.
-  std::array<Vec3, kJointCount> joints{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  std::array<Vec3, kJointCount> joints{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero(),
+                                       Vec3::Zero()};
 };
 
 struct HandFrame {

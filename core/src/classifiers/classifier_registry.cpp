@@ -187,10 +187,11 @@ void bind(ClassifierSpec& s) {
       o.radius = row->number(p, "radius");
       o.smoothing_factor = row->integer(p, "smoothing");
       const std::string n = row->word(p, "normalise");
-      o.normalisation = parseSeriesNormalisation(
-          n == "offset" ? "offset_first_frame" : n == "znorm" ? "z_normalise" : n);
+      o.normalisation = parseSeriesNormalisation(n == "offset"  ? "offset_first_frame"
+                                                 : n == "znorm" ? "z_normalise"
+                                                                : n);
       o.templates = row->word(p, "templates") == "all" ? DtwTemplateSelection::kAllSamples
-                                                        : DtwTemplateSelection::kClassMedoid;
+                                                       : DtwTemplateSelection::kClassMedoid;
       o.rejection_gamma = row->number(p, "gamma");
       o.null_rejection = row->flag(p, "null_rejection");
       return DtwClassifier(o);
@@ -262,8 +263,8 @@ ParamValue ClassifierSpec::value(const ClassifierParams& p, const std::string& k
   if (def->check) {
     const std::string why = def->check(v);
     if (!why.empty())
-      throw std::invalid_argument(name + ": parameter '" + k + "' = " + formatParamValue(v) +
-                                  ": " + why);
+      throw std::invalid_argument(name + ": parameter '" + k + "' = " + formatParamValue(v) + ": " +
+                                  why);
   }
   return v;
 }
@@ -312,8 +313,8 @@ const ClassifierSpec& findClassifier(const std::string& name) {
     for (const std::string& a : s.aliases)
       if (a == name) return s;
   }
-  throw std::invalid_argument("unknown classifier '" + name + "' (known: " +
-                              join(classifierNames()) + ")");
+  throw std::invalid_argument("unknown classifier '" + name +
+                              "' (known: " + join(classifierNames()) + ")");
 }
 
 const ClassifierSpec* findClassifierByModelType(const std::string& model_type) {
@@ -366,8 +367,7 @@ std::vector<std::string> postureClassifierNames() {
 
 std::vector<std::string> postureClassifierParamKeys(const std::string& name) {
   const ClassifierSpec& s = findClassifier(name);
-  if (s.dynamic())
-    throw std::invalid_argument("'" + name + "' classifies gestures, not postures");
+  if (s.dynamic()) throw std::invalid_argument("'" + name + "' classifies gestures, not postures");
   std::vector<std::string> out;
   for (const ClassifierKey& k : s.keys)
     if (!(s.name == "svm" && k.name == "gamma")) out.push_back(k.name);  // rbf: eval only

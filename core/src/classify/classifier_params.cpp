@@ -32,8 +32,7 @@ long long ClassifierParams::integer(const std::string& key, long long fallback) 
   if (it == values.end()) return fallback;
   const double v = number(key, 0.0);
   if (v != std::floor(v) || std::fabs(v) > 9e15)
-    throw std::invalid_argument("parameter '" + key + "': '" + it->second +
-                                "' is not an integer");
+    throw std::invalid_argument("parameter '" + key + "': '" + it->second + "' is not an integer");
   return static_cast<long long>(v);
 }
 

@@ -60,8 +60,7 @@ void KnnClassifier::train(const PostureDataset& data) {
   updateNullThresholds();
 }
 
-int KnnClassifier::vote(const double* query, long skip, double* votes,
-                        double* distance_sum) const {
+int KnnClassifier::vote(const double* query, long skip, double* votes, double* distance_sum) const {
   const int dim = feature_dimension_;
   const int k = options_.k;
   const std::vector<double>& rows = searchRows();
@@ -260,8 +259,7 @@ std::unique_ptr<KnnClassifier> KnnClassifier::load(const ModelFileReader& file,
     out->null_sigma_ = rejection.numbers("null_sigma", classes);
     for (int c = 0; c < classes; ++c)
       if (out->null_mu_[c] < 0.0 || out->null_sigma_[c] < 0.0)
-        rejection.fail(rejection.entry("null_sigma").line,
-                       "null_mu and null_sigma must be >= 0");
+        rejection.fail(rejection.entry("null_sigma").line, "null_mu and null_sigma must be >= 0");
   }
   out->updateNullThresholds();
 

@@ -36,23 +36,28 @@ ModelHeader readModelHeader(const ModelFileReader& file, const std::string& expe
   h.class_names = classes.words("names");
   if (static_cast<int>(h.class_names.size()) != count)
     classes.fail(classes.entry("names").line, "count is " + std::to_string(count) + " but " +
-                                                  std::to_string(h.class_names.size()) + " names are listed");
-  if (std::set<std::string>(h.class_names.begin(), h.class_names.end()).size() != h.class_names.size())
+                                                  std::to_string(h.class_names.size()) +
+                                                  " names are listed");
+  if (std::set<std::string>(h.class_names.begin(), h.class_names.end()).size() !=
+      h.class_names.size())
     classes.fail(classes.entry("names").line, "a class name is listed twice");
 
   if (!expect.feature_name.empty() && expect.feature_name != h.feature_name)
-    feature.fail(feature.entry("name").line,
-                 "model was trained on feature '" + h.feature_name + "', expected '" + expect.feature_name + "'");
+    feature.fail(feature.entry("name").line, "model was trained on feature '" + h.feature_name +
+                                                 "', expected '" + expect.feature_name + "'");
   if (expect.feature_dimension > 0 && expect.feature_dimension != h.feature_dimension)
-    feature.fail(feature.entry("dimension").line, "model feature dimension " + std::to_string(h.feature_dimension) +
-                                                      ", expected " + std::to_string(expect.feature_dimension));
+    feature.fail(feature.entry("dimension").line,
+                 "model feature dimension " + std::to_string(h.feature_dimension) + ", expected " +
+                     std::to_string(expect.feature_dimension));
   if (expect.class_count > 0 && expect.class_count != count)
-    classes.fail(classes.entry("count").line,
-                 "model has " + std::to_string(count) + " classes, expected " + std::to_string(expect.class_count));
+    classes.fail(classes.entry("count").line, "model has " + std::to_string(count) +
+                                                  " classes, expected " +
+                                                  std::to_string(expect.class_count));
   if (!expect.class_names.empty() && expect.class_names != h.class_names) {
     std::string want;
     for (const std::string& n : expect.class_names) want += (want.empty() ? "" : " ") + n;
-    classes.fail(classes.entry("names").line, "model classes differ from the expected '" + want + "'");
+    classes.fail(classes.entry("names").line,
+                 "model classes differ from the expected '" + want + "'");
   }
   return h;
 }

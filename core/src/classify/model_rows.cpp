@@ -21,8 +21,7 @@ std::string formatModelRows(const std::vector<double>& rows, const std::vector<i
 }
 
 void parseModelRows(const ModelSection& section, int dimension, int classes,
-                    long long expected_rows, std::vector<double>* rows,
-                    std::vector<int>* labels) {
+                    long long expected_rows, std::vector<double>* rows, std::vector<int>* labels) {
   const std::vector<std::string>& lines = section.rawLines();
   if (expected_rows >= 0 && static_cast<long long>(lines.size()) != expected_rows)
     section.fail(section.line(), "holds " + std::to_string(lines.size()) + " rows, expected " +

@@ -2,9 +2,9 @@
 
 #include "sign_hand/util/regular_file.h"
 
+#include <fcntl.h>
 #include <sys/file.h>
 #include <sys/stat.h>
-#include <fcntl.h>
 #include <unistd.h>
 #include <zlib.h>
 
@@ -35,8 +35,8 @@ std::uint32_t blockCrc(std::uint32_t crc, std::string_view bytes) {
 }
 
 std::vector<std::string> buildColumns() {
-  std::vector<std::string> c = {"subject", "label", "position", "sample", "frame_id", "stamp_s",
-                                "valid",   "hand_side", "hands_in_view", "confidence"};
+  std::vector<std::string> c = {"subject", "label", "position",  "sample",        "frame_id",
+                                "stamp_s", "valid", "hand_side", "hands_in_view", "confidence"};
   auto vec = [&c](const std::string& prefix, const std::string& unit) {
     for (const char* a : kAxes) c.push_back(prefix + "_" + a + unit);
   };
@@ -86,7 +86,8 @@ void checkName(const std::string& what, const std::string& s) {
 
 // Comment and block-marker text: anything but a line break.
 void checkLine(const std::string& what, const std::string& s) {
-  if (s.find_first_of("\n\r") != std::string::npos) throw FrameFileError(what + " '" + s + "' contains a newline");
+  if (s.find_first_of("\n\r") != std::string::npos)
+    throw FrameFileError(what + " '" + s + "' contains a newline");
 }
 
 void appendNum(std::string& out, double v) {
@@ -175,8 +176,8 @@ FrameFileReadResult readFrameFile(const std::string& path, const FrameFileReadOp
   std::vector<LabelledFrame> pending;
   auto abandonBlock = [&](const std::string& why) {
     result.rows_uncommitted += block_rows;
-    result.errors.push_back(path + ":" + std::to_string(block_line) + ": block of " + std::to_string(block_rows) +
-                            " rows " + why + ": its rows are ignored");
+    result.errors.push_back(path + ":" + std::to_string(block_line) + ": block of " +
+                            std::to_string(block_rows) + " rows " + why + ": its rows are ignored");
     pending.clear();
     in_block = false;
   };
@@ -199,15 +200,17 @@ FrameFileReadResult readFrameFile(const std::string& path, const FrameFileReadOp
     }
     if (line.rfind(kBlockEnd, 0) == 0) {
       if (!in_block) {
-        result.errors.push_back(path + ":" + std::to_string(line_no) + ": block end without a begin: ignored");
+        result.errors.push_back(path + ":" + std::to_string(line_no) +
+                                ": block end without a begin: ignored");
         continue;
       }
       unsigned long rows = 0, crc = 0;
-      const bool parsed =
-          std::sscanf(line.c_str() + std::strlen(kBlockEnd), " rows=%lu crc32=%lx", &rows, &crc) == 2;
+      const bool parsed = std::sscanf(line.c_str() + std::strlen(kBlockEnd), " rows=%lu crc32=%lx",
+                                      &rows, &crc) == 2;
       if (!parsed || rows != block_lines || crc != block_crc) {
-        abandonBlock(std::string("begun here fails its end line at line ") + std::to_string(line_no) +
-                     (parsed ? " (row count or crc32 mismatch: corrupt)" : " (unreadable end line)"));
+        abandonBlock(
+            std::string("begun here fails its end line at line ") + std::to_string(line_no) +
+            (parsed ? " (row count or crc32 mismatch: corrupt)" : " (unreadable end line)"));
         continue;
       }
       for (auto& f : pending) result.frames.push_back(std::move(f));
@@ -225,7 +228,8 @@ FrameFileReadResult readFrameFile(const std::string& path, const FrameFileReadOp
     splitRow(line, fields);
     if (!have_header) {
       std::map<std::string, int> pos;
-      for (std::size_t i = 0; i < fields.size(); ++i) pos[std::string(fields[i])] = static_cast<int>(i);
+      for (std::size_t i = 0; i < fields.size(); ++i)
+        pos[std::string(fields[i])] = static_cast<int>(i);
       for (std::size_t c = 0; c < columns.size(); ++c) {
         auto it = pos.find(columns[c]);
         if (it == pos.end())
@@ -251,22 +255,28 @@ FrameFileReadResult readFrameFile(const std::string& path, const FrameFileReadOp
     auto num = [&](double& v) {
       if (!bad.empty()) return;
       std::string_view s = field(c);
-      if (!parseNumber(s, v)) bad = "column '" + columns[c] + "': not a number '" + std::string(s) + "'";
-      else if (!std::isfinite(v)) bad = "column '" + columns[c] + "': non-finite value";
+      if (!parseNumber(s, v))
+        bad = "column '" + columns[c] + "': not a number '" + std::string(s) + "'";
+      else if (!std::isfinite(v))
+        bad = "column '" + columns[c] + "': non-finite value";
       ++c;
     };
     auto integer = [&](long long& v) {
       if (!bad.empty()) return;
       std::string_view s = field(c);
-      if (!parseInt(s, v)) bad = "column '" + columns[c] + "': not an integer '" + std::string(s) + "'";
+      if (!parseInt(s, v))
+        bad = "column '" + columns[c] + "': not an integer '" + std::string(s) + "'";
       ++c;
     };
     auto flag = [&](bool& v) {
       if (!bad.empty()) return;
       std::string_view s = field(c);
-      if (s == "1") v = true;
-      else if (s == "0") v = false;
-      else bad = "column '" + columns[c] + "': expected 0 or 1, found '" + std::string(s) + "'";
+      if (s == "1")
+        v = true;
+      else if (s == "0")
+        v = false;
+      else
+        bad = "column '" + columns[c] + "': expected 0 or 1, found '" + std::string(s) + "'";
       ++c;
     };
     auto vec = [&](Vec3& v) {
@@ -284,10 +294,15 @@ FrameFileReadResult readFrameFile(const std::string& path, const FrameFileReadOp
     flag(f.valid);
     if (bad.empty()) {
       std::string_view side = field(c);
-      if (side == "left") f.side = HandSide::kLeft;
-      else if (side == "right") f.side = HandSide::kRight;
-      else if (side == "unknown") f.side = HandSide::kUnknown;
-      else bad = "column 'hand_side': expected left, right or unknown, found '" + std::string(side) + "'";
+      if (side == "left")
+        f.side = HandSide::kLeft;
+      else if (side == "right")
+        f.side = HandSide::kRight;
+      else if (side == "unknown")
+        f.side = HandSide::kUnknown;
+      else
+        bad = "column 'hand_side': expected left, right or unknown, found '" + std::string(side) +
+              "'";
       ++c;
     }
     integer(iv);
@@ -367,7 +382,8 @@ std::string parentDirectory(const std::string& path) {
 void syncDirectory(const std::string& path) {
   const std::string dir = parentDirectory(path);
   int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
-  if (fd < 0) throw FrameFileError(dir + ": cannot open directory to sync it: " + std::strerror(errno));
+  if (fd < 0)
+    throw FrameFileError(dir + ": cannot open directory to sync it: " + std::strerror(errno));
   const int rc = ::fsync(fd);
   const int e = errno;
   ::close(fd);
@@ -393,7 +409,8 @@ void appendFrameFile(const std::string& path, const std::vector<LabelledFrame>& 
   auto fail = [&](const std::string& what) {
     const int e = errno;
     ::close(fd);
-    throw FrameFileError(path + ": " + what + (e ? std::string(": ") + std::strerror(e) : std::string()));
+    throw FrameFileError(path + ": " + what +
+                         (e ? std::string(": ") + std::strerror(e) : std::string()));
   };
   // One appender at a time (two recorders on one file would interleave their blocks' bytes).
   if (::flock(fd, LOCK_EX) != 0) fail("cannot lock");
@@ -404,7 +421,9 @@ void appendFrameFile(const std::string& path, const std::vector<LabelledFrame>& 
     if (::pread(fd, &last, 1, size - 1) != 1) fail("cannot read its last byte");
     if (last != '\n') {
       errno = 0;
-      fail("ends in an incomplete line (an interrupted write); recoverFrameFile() or the recorder repairs it");
+      fail(
+          "ends in an incomplete line (an interrupted write); recoverFrameFile() or the recorder "
+          "repairs it");
     }
   }
   std::string data;

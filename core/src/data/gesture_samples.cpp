@@ -24,7 +24,8 @@ std::size_t PreparedGestures::droppedTotal() const {
 
 PreparedGestures prepareGestures(const std::vector<GestureRecording>& recordings,
                                  const std::vector<std::string>& class_names,
-                                 const GesturePreprocessOptions& options, std::size_t max_messages) {
+                                 const GesturePreprocessOptions& options,
+                                 std::size_t max_messages) {
   PreparedGestures p;
   p.data.feature_name = kGestureFeatureName;
   p.data.dimension = kGestureFeatureDimension;
@@ -33,7 +34,8 @@ PreparedGestures prepareGestures(const std::vector<GestureRecording>& recordings
   auto note = [&](const GestureRecording& r, const std::string& reason, const std::string& why) {
     ++p.dropped[reason];
     if (p.messages.size() < max_messages)
-      p.messages.push_back(r.subject + " " + r.label + " #" + std::to_string(r.sample) + ": " + why);
+      p.messages.push_back(r.subject + " " + r.label + " #" + std::to_string(r.sample) + ": " +
+                           why);
   };
   for (const GestureRecording& r : recordings) {
     ++p.recordings;

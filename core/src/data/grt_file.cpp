@@ -62,7 +62,8 @@ std::vector<std::string> words(const std::string& line) {
 }
 
 bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 // The lines of a file, read whole; every error names the file and a 1-based line.
@@ -88,8 +89,8 @@ class LineReader {
   const std::string& next(const std::string& expecting) {
     while (pos_ < lines_.size() && trim(lines_[pos_]).empty()) ++pos_;
     if (pos_ >= lines_.size())
-      fail(static_cast<int>(lines_.size()), "truncated: file ends where " + expecting +
-                                                " was expected");
+      fail(static_cast<int>(lines_.size()),
+           "truncated: file ends where " + expecting + " was expected");
     return lines_[pos_++];
   }
   bool atEnd() {
@@ -153,7 +154,8 @@ Header readHeader(LineReader& r, const std::string& magic,
                   const std::vector<std::string>& data_keys) {
   Header h;
   const std::string first = trim(r.next("the header"));
-  if (first != magic) r.fail(r.line(), "not a GRT file: expected '" + magic + "', found " + echo(first));
+  if (first != magic)
+    r.fail(r.line(), "not a GRT file: expected '" + magic + "', found " + echo(first));
   h.dataset_name = r.keyed({"DatasetName:"});
   if (h.dataset_name.empty()) h.dataset_name = kGrtNotSet;
   // GRT reads the info text word by word up to "NumDimensions:", so it may span lines.
@@ -169,22 +171,21 @@ Header readHeader(LineReader& r, const std::string& magic,
   }
   h.dimension = static_cast<int>(r.integer(dims, 1, 1 << 20, "NumDimensions"));
   h.samples = r.integer(r.keyed(samples_keys), 0, kMaxCount, samples_keys[0]);
-  const int classes = static_cast<int>(r.integer(r.keyed({"NumberOfClasses:"}), 0, 1 << 20,
-                                                 "NumberOfClasses"));
+  const int classes =
+      static_cast<int>(r.integer(r.keyed({"NumberOfClasses:"}), 0, 1 << 20, "NumberOfClasses"));
   if (!r.keyed({"ClassIDsAndCounters:"}).empty())
     r.fail(r.line(), "'ClassIDsAndCounters:' takes no value on its line");
   std::set<unsigned> seen;
   for (int c = 0; c < classes; ++c) {
-    const std::vector<std::string> w = words(r.next("a class line (label, count" +
-                                                    std::string(names_column ? ", name)" : ")")));
+    const std::vector<std::string> w =
+        words(r.next("a class line (label, count" + std::string(names_column ? ", name)" : ")")));
     if (w.size() < 2 || w.size() > 3)
       r.fail(r.line(), "class line needs a label, a count" +
                            std::string(names_column ? " and a name" : "") + ", has " +
                            std::to_string(w.size()) + " words");
     GrtClass k;
     k.label = r.label(w[0]);
-    if (!seen.insert(k.label).second)
-      r.fail(r.line(), "class label " + w[0] + " is listed twice");
+    if (!seen.insert(k.label).second) r.fail(r.line(), "class label " + w[0] + " is listed twice");
     h.counts.push_back(r.integer(w[1], 0, kMaxCount, "class count"));
     h.count_lines.push_back(r.line());
     if (w.size() == 3 && w[2] != kGrtNotSet) k.name = w[2];
@@ -273,8 +274,8 @@ void checkRanges(bool use, const std::vector<GrtRange>& ranges, int dim, const c
       throw std::invalid_argument(std::string(who) + ": external range needs finite min <= max");
 }
 
-std::string headerText(const char* magic, const std::string& name, const std::string& info,
-                       int dim, const char* samples_key, std::size_t samples,
+std::string headerText(const char* magic, const std::string& name, const std::string& info, int dim,
+                       const char* samples_key, std::size_t samples,
                        const std::vector<GrtClass>& classes, const std::vector<unsigned>& labels,
                        bool names_column, bool use_ranges, const std::vector<GrtRange>& ranges,
                        const char* data_key) {
@@ -294,8 +295,7 @@ std::string headerText(const char* magic, const std::string& name, const std::st
   }
   t += std::string("UseExternalRanges: ") + (use_ranges ? "1" : "0") + "\n";
   if (use_ranges)
-    for (const GrtRange& r : ranges)
-      t += formatDouble(r.min) + "\t" + formatDouble(r.max) + "\n";
+    for (const GrtRange& r : ranges) t += formatDouble(r.min) + "\t" + formatDouble(r.max) + "\n";
   t += std::string(data_key) + "\n";
   return t;
 }
@@ -353,9 +353,9 @@ std::vector<std::string> grtClassNames(const std::vector<GrtClass>& classes) {
 GrtClassificationData readGrtClassificationFile(const std::string& path) {
   LineReader r(path);
   if (r.empty()) throw GrtFileError(path + ": empty file (not a GRT data file)");
-  const Header h = readHeader(r, kGrtClassificationHeader,
-                              {"TotalNumExamples:", "TotalNumTrainingExamples:"}, true,
-                              {"Data:", "LabelledTrainingData:"});
+  const Header h =
+      readHeader(r, kGrtClassificationHeader, {"TotalNumExamples:", "TotalNumTrainingExamples:"},
+                 true, {"Data:", "LabelledTrainingData:"});
   GrtClassificationData d;
   d.dataset_name = h.dataset_name;
   d.info_text = h.info_text;
@@ -367,9 +367,9 @@ GrtClassificationData readGrtClassificationFile(const std::string& path) {
   d.features.reserve(static_cast<std::size_t>(h.samples) * h.dimension);
   for (long long i = 0; i < h.samples; ++i) {
     if (r.atEnd())
-      r.fail(static_cast<int>(r.all().size()),
-             "truncated: " + std::to_string(h.samples) + " samples announced, the file ends after " +
-                 std::to_string(i));
+      r.fail(static_cast<int>(r.all().size()), "truncated: " + std::to_string(h.samples) +
+                                                   " samples announced, the file ends after " +
+                                                   std::to_string(i));
     const std::vector<std::string> w = words(r.next("a data row"));
     if (static_cast<int>(w.size()) != h.dimension + 1)
       r.fail(r.line(), "data row needs a label and " + std::to_string(h.dimension) +
@@ -416,8 +416,8 @@ GrtClassificationData readGrtClassificationCsv(const std::string& path) {
     const std::vector<std::string> f = csvFields(raw);
     if (d.dimension == 0) {
       if (f.size() < 2)
-        r.fail(line, "a row needs a label and at least one value, has " +
-                         std::to_string(f.size()) + " fields");
+        r.fail(line, "a row needs a label and at least one value, has " + std::to_string(f.size()) +
+                         " fields");
       d.dimension = static_cast<int>(f.size()) - 1;
     }
     if (static_cast<int>(f.size()) != d.dimension + 1)
@@ -465,9 +465,9 @@ void writeGrtClassificationCsv(const std::string& path, const GrtClassificationD
 GrtTimeSeriesData readGrtTimeSeriesFile(const std::string& path) {
   LineReader r(path);
   if (r.empty()) throw GrtFileError(path + ": empty file (not a GRT data file)");
-  const Header h = readHeader(r, kGrtTimeSeriesHeader,
-                              {"TotalNumTrainingExamples:", "TotalNumExamples:"}, false,
-                              {"LabelledTimeSeriesTrainingData:"});
+  const Header h =
+      readHeader(r, kGrtTimeSeriesHeader, {"TotalNumTrainingExamples:", "TotalNumExamples:"}, false,
+                 {"LabelledTimeSeriesTrainingData:"});
   GrtTimeSeriesData d;
   d.dataset_name = h.dataset_name;
   d.dimension = h.dimension;
@@ -491,9 +491,9 @@ GrtTimeSeriesData readGrtTimeSeriesFile(const std::string& path) {
   }
   for (long long x = 0; x < h.samples; ++x) {
     if (r.atEnd())
-      r.fail(static_cast<int>(r.all().size()),
-             "truncated: " + std::to_string(h.samples) + " time series announced, the file ends after " +
-                 std::to_string(x));
+      r.fail(static_cast<int>(r.all().size()), "truncated: " + std::to_string(h.samples) +
+                                                   " time series announced, the file ends after " +
+                                                   std::to_string(x));
     const std::string marker = trim(r.next(kTimeSeriesMarker));
     if (marker != kTimeSeriesMarker)
       r.fail(r.line(), std::string("expected '") + kTimeSeriesMarker + "', found " + echo(marker));
@@ -506,11 +506,11 @@ GrtTimeSeriesData readGrtTimeSeriesFile(const std::string& path) {
       r.fail(r.line(), "'TimeSeriesData:' takes no value on its line");
     TimeSeries s(length, d.dimension);
     for (int t = 0; t < length; ++t) {
-      const std::vector<std::string> w = words(r.next("time series row " + std::to_string(t + 1) +
-                                                      " of " + std::to_string(length)));
+      const std::vector<std::string> w = words(
+          r.next("time series row " + std::to_string(t + 1) + " of " + std::to_string(length)));
       if (static_cast<int>(w.size()) != d.dimension)
-        r.fail(r.line(), "time series row needs " + std::to_string(d.dimension) +
-                             " values, has " + std::to_string(w.size()) +
+        r.fail(r.line(), "time series row needs " + std::to_string(d.dimension) + " values, has " +
+                             std::to_string(w.size()) +
                              (w.size() == 1 && w[0] == kTimeSeriesMarker
                                   ? " (the series is shorter than its TimeSeriesLength)"
                                   : ""));
@@ -544,10 +544,10 @@ void writeGrtTimeSeriesFile(const std::string& path, const GrtTimeSeriesData& d)
   for (const GrtClass& c : d.classes)
     if (!c.name.empty()) table += " " + std::to_string(c.label) + "=" + c.name;
   if (!table.empty()) info += (info.empty() ? "" : " ") + std::string(kNameTableKey) + table;
-  std::string t = headerText(kGrtTimeSeriesHeader, d.dataset_name, info, d.dimension,
-                             "TotalNumTrainingExamples:", d.size(), d.classes, d.labels, false,
-                             d.use_external_ranges, d.external_ranges,
-                             "LabelledTimeSeriesTrainingData:");
+  std::string t =
+      headerText(kGrtTimeSeriesHeader, d.dataset_name, info, d.dimension,
+                 "TotalNumTrainingExamples:", d.size(), d.classes, d.labels, false,
+                 d.use_external_ranges, d.external_ranges, "LabelledTimeSeriesTrainingData:");
   for (std::size_t x = 0; x < d.size(); ++x) {
     const TimeSeries& s = d.samples[x];
     t += std::string(kTimeSeriesMarker) + "\n";

@@ -23,14 +23,18 @@ DhmmClassifier::DhmmClassifier(DhmmOptions options) : options_(options) { checkO
 
 void DhmmClassifier::checkOptions() const {
   const DhmmOptions& o = options_;
-  if (o.symbols < 1 || o.symbols > kMaxSymbols) throw std::invalid_argument("DHMM: symbols must be within 1..10000");
-  if (o.states < 1 || o.states > kMaxStates) throw std::invalid_argument("DHMM: states must be within 1..1000");
+  if (o.symbols < 1 || o.symbols > kMaxSymbols)
+    throw std::invalid_argument("DHMM: symbols must be within 1..10000");
+  if (o.states < 1 || o.states > kMaxStates)
+    throw std::invalid_argument("DHMM: states must be within 1..1000");
   if (o.left_right && (o.delta < 1 || o.delta >= std::max(2, o.states + 1)))
     throw std::invalid_argument("DHMM: delta must be within 1..states");
   if (o.downsample_factor < 1 || o.downsample_factor > 1000)
     throw std::invalid_argument("DHMM: downsample factor must be within 1..1000");
-  if (o.max_iterations < 0 || o.random_restarts < 1) throw std::invalid_argument("DHMM: bad iteration counts");
-  if (!(o.min_improvement >= 0.0)) throw std::invalid_argument("DHMM: min improvement must be >= 0");
+  if (o.max_iterations < 0 || o.random_restarts < 1)
+    throw std::invalid_argument("DHMM: bad iteration counts");
+  if (!(o.min_improvement >= 0.0))
+    throw std::invalid_argument("DHMM: min improvement must be >= 0");
   if (!(o.emission_floor >= 0.0 && o.emission_floor * o.symbols < 1.0))
     throw std::invalid_argument("DHMM: emission floor must be within [0, 1 / symbols)");
   if (!(o.rejection_threshold >= 0.0 && o.rejection_threshold <= 1.0))
@@ -38,7 +42,8 @@ void DhmmClassifier::checkOptions() const {
 }
 
 void DhmmClassifier::setRejectionThreshold(double threshold) {
-  if (!(threshold >= 0.0 && threshold <= 1.0)) throw std::invalid_argument("DHMM: rejection threshold must be within [0, 1]");
+  if (!(threshold >= 0.0 && threshold <= 1.0))
+    throw std::invalid_argument("DHMM: rejection threshold must be within [0, 1]");
   options_.rejection_threshold = threshold;
 }
 
@@ -51,7 +56,8 @@ std::vector<int> DhmmClassifier::symbolise(const TimeSeries& series) const {
 
 void DhmmClassifier::train(const GestureDataset& data) {
   checkGestureDataset(data, "DHMM", 1);
-  if (data.dimension > kMaxDimension) throw std::invalid_argument("DHMM training: feature dimension too large");
+  if (data.dimension > kMaxDimension)
+    throw std::invalid_argument("DHMM training: feature dimension too large");
   const int classes = static_cast<int>(data.class_names.size());
   std::vector<TimeSeries> smoothed(data.size());
   std::vector<double> frames;
@@ -63,7 +69,8 @@ void DhmmClassifier::train(const GestureDataset& data) {
   if (count < options_.symbols)
     throw std::invalid_argument("DHMM training: " + std::to_string(count) + " frames cannot fit " +
                                 std::to_string(options_.symbols) + " symbols");
-  KMeansQuantiser quantiser = KMeansQuantiser::train(frames.data(), count, data.dimension, options_.symbols, options_.seed);
+  KMeansQuantiser quantiser =
+      KMeansQuantiser::train(frames.data(), count, data.dimension, options_.symbols, options_.seed);
 
   std::mt19937 rng(options_.seed);
   const int delta = options_.left_right ? options_.delta : 0;
@@ -72,7 +79,8 @@ void DhmmClassifier::train(const GestureDataset& data) {
     std::vector<std::vector<int>> sequences;
     for (int i : data.classSamples(c)) {
       std::vector<int> seq(smoothed[i].length());
-      for (int t = 0; t < smoothed[i].length(); ++t) seq[t] = quantiser.quantise(smoothed[i].frame(t));
+      for (int t = 0; t < smoothed[i].length(); ++t)
+        seq[t] = quantiser.quantise(smoothed[i].frame(t));
       sequences.push_back(std::move(seq));
     }
     DiscreteHmm best;
@@ -80,14 +88,15 @@ void DhmmClassifier::train(const GestureDataset& data) {
     for (int r = 0; r < options_.random_restarts; ++r) {
       DiscreteHmm h = DiscreteHmm::random(options_.states, options_.symbols, delta, rng);
       const std::vector<double> history =
-          h.train(sequences, std::min(kRestartIterations, options_.max_iterations), options_.min_improvement,
-                  options_.emission_floor);
+          h.train(sequences, std::min(kRestartIterations, options_.max_iterations),
+                  options_.min_improvement, options_.emission_floor);
       if (r == 0 || history.back() > best_ll) {
         best_ll = history.back();
         best = h;
       }
     }
-    best.train(sequences, options_.max_iterations, options_.min_improvement, options_.emission_floor);
+    best.train(sequences, options_.max_iterations, options_.min_improvement,
+               options_.emission_floor);
     models.push_back(std::move(best));
   }
   class_names_ = data.class_names;
@@ -105,8 +114,8 @@ DhmmPrediction DhmmClassifier::predict(const TimeSeries& query) const {
 DhmmPrediction DhmmClassifier::predict(const TimeSeries& query, DhmmWorkspace* ws) const {
   if (!trained()) throw std::logic_error("DHMM: predict() before train() or load()");
   if (query.dims != dims_)
-    throw std::invalid_argument("DHMM predict: query has " + std::to_string(query.dims) + " values per frame, model " +
-                                std::to_string(dims_));
+    throw std::invalid_argument("DHMM predict: query has " + std::to_string(query.dims) +
+                                " values per frame, model " + std::to_string(dims_));
   if (query.length() == 0) throw std::invalid_argument("DHMM predict: empty query");
   if (!query.finite()) throw std::invalid_argument("DHMM predict: query has a non-finite value");
   blockAverage(query, options_.downsample_factor, &ws->smoothed_);
@@ -125,7 +134,9 @@ DhmmPrediction DhmmClassifier::predict(const TimeSeries& query, DhmmWorkspace* w
   const double top = p.class_log_likelihood[best];
   double sum = 0.0;
   for (int c = 0; c < p.class_count; ++c) {
-    p.class_posterior[c] = top == -std::numeric_limits<double>::infinity() ? 1.0 : std::exp(p.class_log_likelihood[c] - top);
+    p.class_posterior[c] = top == -std::numeric_limits<double>::infinity()
+                               ? 1.0
+                               : std::exp(p.class_log_likelihood[c] - top);
     sum += p.class_posterior[c];
   }
   for (int c = 0; c < p.class_count; ++c) p.class_posterior[c] /= sum;
@@ -138,8 +149,9 @@ DhmmPrediction DhmmClassifier::predict(const TimeSeries& query, DhmmWorkspace* w
 
 void DhmmClassifier::save(const std::string& path) const {
   if (!trained()) throw std::logic_error("DHMM: save() before train()");
-  ModelFileWriter w({"sign_hand dynamic gesture model: discrete HMMs, one per class (thesis 5.4.1)",
-                     "frames are block-averaged, quantised to the nearest [quantiser] centroid, then scored"});
+  ModelFileWriter w(
+      {"sign_hand dynamic gesture model: discrete HMMs, one per class (thesis 5.4.1)",
+       "frames are block-averaged, quantised to the nearest [quantiser] centroid, then scored"});
   writeModelHeader(w, {kType, feature_name_, dims_, "", class_names_});
   w.beginSection("hmm");
   w.addInteger("states", options_.states);
@@ -197,7 +209,8 @@ DhmmClassifier DhmmClassifier::load(const ModelFileReader& file, const ModelExpe
   o.symbols = static_cast<int>(hmm.integer("symbols", 1, kMaxSymbols));
   const std::string topology = hmm.word("topology");
   if (topology != "left_right" && topology != "ergodic")
-    hmm.fail(hmm.entry("topology").line, "topology must be left_right or ergodic, is '" + topology + "'");
+    hmm.fail(hmm.entry("topology").line,
+             "topology must be left_right or ergodic, is '" + topology + "'");
   o.left_right = topology == "left_right";
   o.delta = static_cast<int>(hmm.integer("delta", o.left_right ? 1 : 0, std::max(1, o.states)));
   o.downsample_factor = static_cast<int>(hmm.integer("downsample_factor", 1, 1000));
@@ -227,13 +240,15 @@ DhmmClassifier DhmmClassifier::load(const ModelFileReader& file, const ModelExpe
     q.fail(q.entry("centroid_" + std::to_string(o.symbols)).line,
            "more centroids than the " + std::to_string(o.symbols) + " symbols");
 
-  auto checkDistribution = [](const ModelSection& s, const std::string& key, const std::vector<double>& v) {
+  auto checkDistribution = [](const ModelSection& s, const std::string& key,
+                              const std::vector<double>& v) {
     double sum = 0.0;
     for (double x : v) {
       if (x < 0.0) s.fail(s.entry(key).line, "'" + key + "' has a negative probability");
       sum += x;
     }
-    if (std::fabs(sum - 1.0) > kRowTolerance) s.fail(s.entry(key).line, "'" + key + "' does not sum to 1");
+    if (std::fabs(sum - 1.0) > kRowTolerance)
+      s.fail(s.entry(key).line, "'" + key + "' does not sum to 1");
   };
   std::vector<DiscreteHmm> models;
   for (int c = 0; c < count; ++c) {
@@ -242,7 +257,8 @@ DhmmClassifier DhmmClassifier::load(const ModelFileReader& file, const ModelExpe
     const std::vector<double> pi = s.numbers("pi", o.states);
     checkDistribution(s, "pi", pi);
     for (int i = 0; i < o.states; ++i) h.setPi(i, pi[i]);
-    if (o.left_right && pi[0] != 1.0) s.fail(s.entry("pi").line, "a left-right model must start in state 0");
+    if (o.left_right && pi[0] != 1.0)
+      s.fail(s.entry("pi").line, "a left-right model must start in state 0");
     for (int i = 0; i < o.states; ++i) {
       const std::string ak = "a_" + std::to_string(i), bk = "b_" + std::to_string(i);
       const std::vector<double> a = s.numbers(ak, o.states), b = s.numbers(bk, o.symbols);
@@ -251,14 +267,14 @@ DhmmClassifier DhmmClassifier::load(const ModelFileReader& file, const ModelExpe
       for (int j = 0; j < o.states; ++j) {
         if (o.left_right && (j < i || j > i + o.delta) && a[j] != 0.0)
           s.fail(s.entry(ak).line, "transition " + std::to_string(i) + " -> " + std::to_string(j) +
-                                       " breaks the left-right structure (delta " + std::to_string(o.delta) + ")");
+                                       " breaks the left-right structure (delta " +
+                                       std::to_string(o.delta) + ")");
         h.setA(i, j, a[j]);
       }
       for (int k = 0; k < o.symbols; ++k) h.setB(i, k, b[k]);
     }
     models.push_back(std::move(h));
   }
-
 
   out.class_names_ = names;
   out.feature_name_ = feature_name;

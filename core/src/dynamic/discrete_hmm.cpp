@@ -23,7 +23,8 @@ void normaliseRows(std::vector<double>* m, int rows, int cols) {
 }  // namespace
 
 DiscreteHmm::DiscreteHmm(int states, int symbols) : states_(states), symbols_(symbols) {
-  if (states < 1 || symbols < 1) throw std::invalid_argument("HMM: states and symbols must be >= 1");
+  if (states < 1 || symbols < 1)
+    throw std::invalid_argument("HMM: states and symbols must be >= 1");
   a_.assign(static_cast<std::size_t>(states) * states, 0.0);
   b_.assign(static_cast<std::size_t>(states) * symbols, 0.0);
   pi_.assign(states, 0.0);
@@ -54,7 +55,8 @@ double DiscreteHmm::logLikelihood(const int* obs, int length, std::vector<double
   double log_p = 0.0;
   for (int t = 0; t < length; ++t) {
     const int o = obs[t];
-    if (o < 0 || o >= symbols_) throw std::invalid_argument("HMM: symbol " + std::to_string(o) + " out of range");
+    if (o < 0 || o >= symbols_)
+      throw std::invalid_argument("HMM: symbol " + std::to_string(o) + " out of range");
     double sum = 0.0;
     for (int j = 0; j < n; ++j) {
       double in = 0.0;
@@ -78,8 +80,9 @@ double DiscreteHmm::logLikelihood(const std::vector<int>& observations) const {
   return logLikelihood(observations.data(), static_cast<int>(observations.size()), &scratch);
 }
 
-std::vector<double> DiscreteHmm::train(const std::vector<std::vector<int>>& sequences, int max_iterations,
-                                       double min_improvement, double emission_floor) {
+std::vector<double> DiscreteHmm::train(const std::vector<std::vector<int>>& sequences,
+                                       int max_iterations, double min_improvement,
+                                       double emission_floor) {
   if (sequences.empty()) throw std::invalid_argument("HMM training: no sequences");
   for (const auto& s : sequences) {
     if (s.empty()) throw std::invalid_argument("HMM training: an empty sequence");
@@ -112,7 +115,8 @@ std::vector<double> DiscreteHmm::train(const std::vector<std::vector<int>>& sequ
           if (t == 0)
             in = pi_[j];
           else
-            for (int i = 0; i < n; ++i) in += alpha[static_cast<std::size_t>(t - 1) * n + i] * a(i, j);
+            for (int i = 0; i < n; ++i)
+              in += alpha[static_cast<std::size_t>(t - 1) * n + i] * a(i, j);
           alpha[static_cast<std::size_t>(t) * n + j] = in * b(j, o[t]);
           sum += alpha[static_cast<std::size_t>(t) * n + j];
         }
@@ -131,21 +135,23 @@ std::vector<double> DiscreteHmm::train(const std::vector<std::vector<int>>& sequ
       for (int t = T - 2; t >= 0; --t)
         for (int i = 0; i < n; ++i) {
           double s = 0.0;
-          for (int j = 0; j < n; ++j) s += a(i, j) * b(j, o[t + 1]) * beta[static_cast<std::size_t>(t + 1) * n + j];
+          for (int j = 0; j < n; ++j)
+            s += a(i, j) * b(j, o[t + 1]) * beta[static_cast<std::size_t>(t + 1) * n + j];
           beta[static_cast<std::size_t>(t) * n + i] = s / c[t + 1];
         }
       for (int t = 0; t < T; ++t)
         for (int i = 0; i < n; ++i) {
-          const double gamma = alpha[static_cast<std::size_t>(t) * n + i] * beta[static_cast<std::size_t>(t) * n + i];
+          const double gamma = alpha[static_cast<std::size_t>(t) * n + i] *
+                               beta[static_cast<std::size_t>(t) * n + i];
           if (t == 0) pi_num[i] += gamma;
           b_num[static_cast<std::size_t>(i) * m + o[t]] += gamma;
           b_den[i] += gamma;
           if (t + 1 < T) {
             a_den[i] += gamma;
             for (int j = 0; j < n; ++j)
-              a_num[static_cast<std::size_t>(i) * n + j] += alpha[static_cast<std::size_t>(t) * n + i] * a(i, j) *
-                                                           b(j, o[t + 1]) *
-                                                           beta[static_cast<std::size_t>(t + 1) * n + j] / c[t + 1];
+              a_num[static_cast<std::size_t>(i) * n + j] +=
+                  alpha[static_cast<std::size_t>(t) * n + i] * a(i, j) * b(j, o[t + 1]) *
+                  beta[static_cast<std::size_t>(t + 1) * n + j] / c[t + 1];
           }
         }
     }
@@ -156,12 +162,14 @@ std::vector<double> DiscreteHmm::train(const std::vector<std::vector<int>>& sequ
     // M-step. A state never visited (zero expected count) keeps its old row.
     for (int i = 0; i < n; ++i) {
       if (a_den[i] > 0.0)
-        for (int j = 0; j < n; ++j) setA(i, j, a_num[static_cast<std::size_t>(i) * n + j] / a_den[i]);
+        for (int j = 0; j < n; ++j)
+          setA(i, j, a_num[static_cast<std::size_t>(i) * n + j] / a_den[i]);
       if (b_den[i] > 0.0) {
         // floor + (1 - symbols * floor) * estimate: every entry >= floor, the row sums to 1.
         const double keep = 1.0 - m * emission_floor;
         for (int k = 0; k < m; ++k)
-          setB(i, k, emission_floor + keep * (b_num[static_cast<std::size_t>(i) * m + k] / b_den[i]));
+          setB(i, k,
+               emission_floor + keep * (b_num[static_cast<std::size_t>(i) * m + k] / b_den[i]));
       }
     }
     normaliseRows(&a_, n, n);

@@ -29,9 +29,10 @@ int DtwBand::cells() const {
 
 void makeSakoeChibaBand(int rows, int cols, double radius, DtwBand* band) {
   if (rows < 1 || cols < 1)
-    throw std::invalid_argument("DTW band: series lengths must be >= 1 (" + std::to_string(rows) + " x " +
-                                std::to_string(cols) + ")");
-  if (!(radius >= 0.0 && radius <= 1.0)) throw std::invalid_argument("DTW band: radius must be within [0, 1]");
+    throw std::invalid_argument("DTW band: series lengths must be >= 1 (" + std::to_string(rows) +
+                                " x " + std::to_string(cols) + ")");
+  if (!(radius >= 0.0 && radius <= 1.0))
+    throw std::invalid_argument("DTW band: radius must be within [0, 1]");
   band->rows = rows;
   band->cols = cols;
   band->lo.resize(rows);

@@ -37,18 +37,23 @@ const char* dtwTemplateSelectionName(DtwTemplateSelection s) {
   return s == DtwTemplateSelection::kClassMedoid ? "class_medoid" : "all_samples";
 }
 
-const char* dtwCostScaleName(DtwCostScale s) { return s == DtwCostScale::kTotal ? "total" : "total_over_lengths"; }
+const char* dtwCostScaleName(DtwCostScale s) {
+  return s == DtwCostScale::kTotal ? "total" : "total_over_lengths";
+}
 
 DtwClassifier::DtwClassifier(DtwOptions options) : options_(options) { checkOptions(); }
 
 void DtwClassifier::checkOptions() const {
-  if (!(options_.radius >= 0.0 && options_.radius <= 1.0)) throw std::invalid_argument("DTW: radius must be within [0, 1]");
+  if (!(options_.radius >= 0.0 && options_.radius <= 1.0))
+    throw std::invalid_argument("DTW: radius must be within [0, 1]");
   if (options_.smoothing_factor < 1 || options_.smoothing_factor > 1000)
     throw std::invalid_argument("DTW: smoothing factor must be within 1..1000");
-  if (!std::isfinite(options_.rejection_gamma)) throw std::invalid_argument("DTW: rejection gamma must be finite");
+  if (!std::isfinite(options_.rejection_gamma))
+    throw std::invalid_argument("DTW: rejection gamma must be finite");
 }
 
-void DtwClassifier::prepareInto(const TimeSeries& series, TimeSeries* normalised, TimeSeries* smoothed) const {
+void DtwClassifier::prepareInto(const TimeSeries& series, TimeSeries* normalised,
+                                TimeSeries* smoothed) const {
   normalised->dims = series.dims;
   normalised->data.assign(series.data.begin(), series.data.end());
   if (options_.normalisation == SeriesNormalisation::kZNormalise)
@@ -65,7 +70,9 @@ TimeSeries DtwClassifier::prepare(const TimeSeries& series) const {
 }
 
 double DtwClassifier::scaleFor(int query_length, int t) const {
-  return options_.cost_scale == DtwCostScale::kTotal ? 1.0 : static_cast<double>(query_length + length_[t]);
+  return options_.cost_scale == DtwCostScale::kTotal
+             ? 1.0
+             : static_cast<double>(query_length + length_[t]);
 }
 
 void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std::vector<int> labels,
@@ -96,7 +103,8 @@ void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std:
 TimeSeries DtwClassifier::templateSeries(int t) const {
   TimeSeries s(length_[t], dims_);
   for (int i = 0; i < length_[t]; ++i)
-    std::copy_n(frames_.data() + static_cast<std::size_t>(offset_[t] + i) * stride_, dims_, s.frame(i));
+    std::copy_n(frames_.data() + static_cast<std::size_t>(offset_[t] + i) * stride_, dims_,
+                s.frame(i));
   return s;
 }
 
@@ -114,9 +122,11 @@ void DtwClassifier::setRejectionGamma(double gamma) {
 
 void DtwClassifier::train(const GestureDataset& data) {
   checkGestureDataset(data, "DTW", 2);
-  if (data.dimension > kMaxDimension) throw std::invalid_argument("DTW training: feature dimension too large");
+  if (data.dimension > kMaxDimension)
+    throw std::invalid_argument("DTW training: feature dimension too large");
   for (const TimeSeries& s : data.samples)
-    if (s.length() > kMaxFrames) throw std::invalid_argument("DTW training: a sample is longer than 100000 frames");
+    if (s.length() > kMaxFrames)
+      throw std::invalid_argument("DTW training: a sample is longer than 100000 frames");
   const int dims = data.dimension;
   const int stride = paddedStride(dims);
   const int classes = static_cast<int>(data.class_names.size());
@@ -231,8 +241,8 @@ void DtwClassifier::refreshWorkspace(DtwWorkspace* ws, int m) const {
   std::vector<double> grouped;
   for (int t = 0; t < templates; ++t) {
     makeSakoeChibaBand(m, length_[t], options_.radius, &l.bands[t]);
-    templateEnvelope(frames_.data() + static_cast<std::size_t>(offset_[t]) * stride_, stride_, l.bands[t],
-                     &ws->scratch_);
+    templateEnvelope(frames_.data() + static_cast<std::size_t>(offset_[t]) * stride_, stride_,
+                     l.bands[t], &ws->scratch_);
     groupEnvelope(ws->scratch_.data(), m, stride_, dims_, &grouped);
     std::copy(grouped.begin(), grouped.end(), l.envelopes.begin() + env_size * t);
     // Block envelope: the union of its rows' boxes.
@@ -253,7 +263,8 @@ void DtwClassifier::refreshWorkspace(DtwWorkspace* ws, int m) const {
     }
   }
   l.block_counts.resize(blocks);
-  for (int b = 0; b < blocks; ++b) l.block_counts[b] = std::min(m, (b + 1) * kOrderBlockRows) - b * kOrderBlockRows;
+  for (int b = 0; b < blocks; ++b)
+    l.block_counts[b] = std::min(m, (b + 1) * kOrderBlockRows) - b * kOrderBlockRows;
 }
 
 DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwSearch search) const {
@@ -261,13 +272,15 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwSearch search) 
   return predict(query, &ws, search);
 }
 
-DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws, DtwSearch search) const {
+DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
+                                     DtwSearch search) const {
   if (!trained()) throw std::logic_error("DTW: predict() before train() or load()");
   if (query.dims != dims_)
-    throw std::invalid_argument("DTW predict: query has " + std::to_string(query.dims) + " values per frame, model " +
-                                std::to_string(dims_));
+    throw std::invalid_argument("DTW predict: query has " + std::to_string(query.dims) +
+                                " values per frame, model " + std::to_string(dims_));
   if (query.length() == 0) throw std::invalid_argument("DTW predict: empty query");
-  if (query.length() > kMaxFrames) throw std::invalid_argument("DTW predict: query longer than 100000 frames");
+  if (query.length() > kMaxFrames)
+    throw std::invalid_argument("DTW predict: query longer than 100000 frames");
   if (!query.finite()) throw std::invalid_argument("DTW predict: query has a non-finite value");
 
   prepareInto(query, &ws->normalised_, &ws->smoothed_);
@@ -316,8 +329,8 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws, 
   const int templates = templateCount();
   if (search == DtwSearch::kExhaustive) {
     for (int t = 0; t < templates; ++t) {
-      const double raw =
-          dtwDistanceColumns(q, stride_, columns(t), columnStride(length_[t]), dims_, l.bands[t], &ws->rows_);
+      const double raw = dtwDistanceColumns(q, stride_, columns(t), columnStride(length_[t]), dims_,
+                                            l.bands[t], &ws->rows_);
       consider_exact(t, raw / scaleFor(m, t));
     }
   } else {
@@ -335,8 +348,9 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws, 
     }
     const std::size_t block_size = static_cast<std::size_t>(blocks) * 2 * stride_;
     for (int t = 0; t < templates; ++t) {
-      const double key = blockBoundKey(ws->block_means_.data(), l.block_envelopes.data() + block_size * t,
-                                       l.block_counts.data(), blocks, stride_);
+      const double key =
+          blockBoundKey(ws->block_means_.data(), l.block_envelopes.data() + block_size * t,
+                        l.block_counts.data(), blocks, stride_);
       ws->order_[t] = {key / scaleFor(m, t), t};
     }
     // Only the head of the order matters: once the nearest templates have set `best`, the
@@ -350,8 +364,9 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws, 
     for (const auto& [key, t] : ws->order_) {
       (void)key;
       const double scale = scaleFor(m, t);
-      const double lb = lowerBoundKeoghGroups(ws->query_groups_.data(), l.envelopes.data() + env_size * t, dims_,
-                                              m, best, scale, ws->row_bounds_.data());
+      const double lb =
+          lowerBoundKeoghGroups(ws->query_groups_.data(), l.envelopes.data() + env_size * t, dims_,
+                                m, best, scale, ws->row_bounds_.data());
       if (provablyWorse(lb, best, scale)) {
         ++p.templates_pruned;
         consider_bound(t, lb / scale);
@@ -362,8 +377,8 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws, 
       suffix[m] = 0.0;
       for (int i = m - 1; i >= 0; --i) suffix[i] = suffix[i + 1] + ws->row_bounds_[i];
       double bound = 0.0;
-      const double raw = dtwDistanceColumnsAbandoning(q, stride_, columns(t), ld, dims_, l.bands[t], suffix, best,
-                                                      scale, &ws->rows_, &bound);
+      const double raw = dtwDistanceColumnsAbandoning(q, stride_, columns(t), ld, dims_, l.bands[t],
+                                                      suffix, best, scale, &ws->rows_, &bound);
       if (raw == kInf) {
         ++p.templates_abandoned;
         consider_bound(t, bound / scale);
@@ -386,8 +401,9 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws, 
 
 void DtwClassifier::save(const std::string& path) const {
   if (!trained()) throw std::logic_error("DTW: save() before train()");
-  ModelFileWriter w({"sign_hand dynamic gesture model: N-dimensional DTW (thesis 5.4.2)",
-                     "templates are stored as matched: normalised, then smoothed (block-averaged)"});
+  ModelFileWriter w(
+      {"sign_hand dynamic gesture model: N-dimensional DTW (thesis 5.4.2)",
+       "templates are stored as matched: normalised, then smoothed (block-averaged)"});
   writeModelHeader(w, {kType, feature_name_, dims_, "", class_names_});
   w.beginSection("dtw");
   w.addNumber("radius", options_.radius);
@@ -430,7 +446,8 @@ DtwClassifier DtwClassifier::load(const ModelFileReader& file, const ModelExpect
   const ModelSection& dtw = file.section("dtw");
   DtwOptions options;
   options.radius = dtw.number("radius");
-  if (!(options.radius >= 0.0 && options.radius <= 1.0)) dtw.fail(dtw.entry("radius").line, "radius must be within [0, 1]");
+  if (!(options.radius >= 0.0 && options.radius <= 1.0))
+    dtw.fail(dtw.entry("radius").line, "radius must be within [0, 1]");
   options.smoothing_factor = static_cast<int>(dtw.integer("smoothing_factor", 1, 1000));
   try {
     options.normalisation = parseSeriesNormalisation(dtw.word("normalisation"));
@@ -460,7 +477,8 @@ DtwClassifier DtwClassifier::load(const ModelFileReader& file, const ModelExpect
   const std::vector<double> threshold = rejection.numbers("threshold", count);
   for (int c = 0; c < count; ++c) {
     if (mu[c] < 0.0 || sigma[c] < 0.0)
-      rejection.fail(rejection.entry("mean_distance").line, "distances and deviations must be non-negative");
+      rejection.fail(rejection.entry("mean_distance").line,
+                     "distances and deviations must be non-negative");
     const double expected = std::max(0.0, mu[c] + options.rejection_gamma * sigma[c]);
     if (std::fabs(threshold[c] - expected) > 1e-9 * std::max(1.0, std::fabs(expected)))
       rejection.fail(rejection.entry("threshold").line,
@@ -489,12 +507,13 @@ DtwClassifier DtwClassifier::load(const ModelFileReader& file, const ModelExpect
     ++per_class[label];
   }
   for (int c = 0; c < count; ++c) {
-    if (per_class[c] == 0) templates.fail(templates.line(), "class '" + names[c] + "' has no template");
+    if (per_class[c] == 0)
+      templates.fail(templates.line(), "class '" + names[c] + "' has no template");
     if (options.templates == DtwTemplateSelection::kClassMedoid && per_class[c] != 1)
-      templates.fail(templates.line(), "class_medoid models need exactly one template per class; '" + names[c] +
-                                           "' has " + std::to_string(per_class[c]));
+      templates.fail(templates.line(),
+                     "class_medoid models need exactly one template per class; '" + names[c] +
+                         "' has " + std::to_string(per_class[c]));
   }
-
 
   DtwClassifier out(options);
   out.class_names_ = names;

@@ -143,7 +143,8 @@ __attribute__((always_inline)) inline void squaredDistances(int dims, A&& at, B&
 // Squared box distances of four points at once: value k of the four points at x[4 k], of
 // their boxes' lower and upper corners at e[8 k] and e[8 k + 4] (the row-group layout).
 template <int kDims>
-__attribute__((always_inline)) inline Lanes squaredGap4(int dims, const double* x, const double* e) {
+__attribute__((always_inline)) inline Lanes squaredGap4(int dims, const double* x,
+                                                        const double* e) {
   if (kDims > 0) dims = kDims;
   Lanes s[4];
   s[0] = s[1] = s[2] = s[3] = Lanes{0.0, 0.0, 0.0, 0.0};
@@ -166,8 +167,9 @@ struct Kernels {
   // Local costs (eq. 16) of query frame q against template columns lo..hi, 2 x 8 or 2 x 4
   // columns at a time, then 8 or 4 (the last group may run up to seven columns past hi:
   // columnStride() leaves room).
-  static __attribute__((always_inline)) inline void rowCosts(const double* q, const double* cols, int ld, int dims,
-                                                             int lo, int hi, double* out) {
+  static __attribute__((always_inline)) inline void rowCosts(const double* q, const double* cols,
+                                                             int ld, int dims, int lo, int hi,
+                                                             double* out) {
     auto other = [&](int k) { return q[k]; };
     int j = lo;
     if constexpr (Isa::kWide) {
@@ -197,7 +199,10 @@ struct Kernels {
       for (; j + kDtwLanes <= hi; j += 2 * kDtwLanes) {
         Lanes s[2];
         squaredDistances<kDims, 2>(
-            dims, [&](int g, int k) { return load(cols + static_cast<std::size_t>(k) * ld + j + g * kDtwLanes); },
+            dims,
+            [&](int g, int k) {
+              return load(cols + static_cast<std::size_t>(k) * ld + j + g * kDtwLanes);
+            },
             other, s);
         Isa::sqrt4(&s[0]);
         Isa::sqrt4(&s[1]);
@@ -208,7 +213,8 @@ struct Kernels {
     if (j <= hi) {
       Lanes s[1];
       squaredDistances<kDims, 1>(
-          dims, [&](int, int k) { return load(cols + static_cast<std::size_t>(k) * ld + j); }, other, s);
+          dims, [&](int, int k) { return load(cols + static_cast<std::size_t>(k) * ld + j); },
+          other, s);
       Isa::sqrt4(&s[0]);
       store(out + j, s[0]);
     }
@@ -225,10 +231,11 @@ struct Kernels {
   // so before a buffer takes a new row the stale cells left of the new window are reset, and
   // cells right of it were never written.
   template <bool kAbandon>
-  static __attribute__((always_inline)) inline double dtw(const double* q, int stride, const double* t, int ld,
-                                                          int dims, const DtwBand& band, const double* suffix,
-                                                          double abandon_above, double scale, DtwRows* rows,
-                                                          double* bound_at_abandon) {
+  static __attribute__((always_inline)) inline double dtw(const double* q, int stride,
+                                                          const double* t, int ld, int dims,
+                                                          const DtwBand& band, const double* suffix,
+                                                          double abandon_above, double scale,
+                                                          DtwRows* rows, double* bound_at_abandon) {
     const int m = band.rows;
     const int n = band.cols;
     rows->a.assign(n + 1, kInf);
@@ -321,9 +328,10 @@ struct Kernels {
   // LB_Keogh on row groups: four query rows against their four envelope boxes per vector.
   // Rows are summed one by one, in order (a left fold, see dtw_distance.h); the sum is tested
   // after every group.
-  static __attribute__((always_inline)) inline double keoghGroups(const double* qg, const double* eg, int dims,
-                                                                  int rows, double best, double scale,
-                                                                  double* row_bound) {
+  static __attribute__((always_inline)) inline double keoghGroups(const double* qg,
+                                                                  const double* eg, int dims,
+                                                                  int rows, double best,
+                                                                  double scale, double* row_bound) {
     if (kDims > 0) dims = kDims;
     double sum = 0.0;
     const int groups = (rows + kDtwGroupRows - 1) / kDtwGroupRows;
@@ -342,15 +350,16 @@ struct Kernels {
     return sum;
   }
 
-
   // blockBoundKey(), kDims standing for the stride.
-  static __attribute__((always_inline)) inline double blockKey(const double* means, const double* boxes,
-                                                               const int* count, int blocks, int stride) {
+  static __attribute__((always_inline)) inline double blockKey(const double* means,
+                                                               const double* boxes,
+                                                               const int* count, int blocks,
+                                                               int stride) {
     double key = 0.0;
     for (int b = 0; b < blocks; ++b) {
       const double* lo = boxes + static_cast<std::size_t>(b) * 2 * stride;
-      key += count[b] * __builtin_sqrt(squaredBoxDistance<kDims>(means + static_cast<std::size_t>(b) * stride, lo,
-                                                                 lo + stride, stride));
+      key += count[b] * __builtin_sqrt(squaredBoxDistance<kDims>(
+                            means + static_cast<std::size_t>(b) * stride, lo, lo + stride, stride));
     }
     return key;
   }
@@ -362,36 +371,42 @@ struct Kernels {
 // the instruction set of its caller.
 #define SIGN_HAND_WITH_DIMS(dims, call) \
   switch (dims) {                       \
-    case 21: return call(21);           \
-    case 24: return call(24);           \
-    default: return call(0);            \
+    case 21:                            \
+      return call(21);                  \
+    case 24:                            \
+      return call(24);                  \
+    default:                            \
+      return call(0);                   \
   }
 
 // The entry points of one instruction set, inside namespace `ns` with `Isa`.
-#define SIGN_HAND_DTW_ENTRY_POINTS                                                                                 \
-  double dtwColumns(const double* q, int stride, const double* t, int ld, int dims, const DtwBand& band,          \
-                    DtwRows* rows) {                                                                               \
-    SIGN_HAND_WITH_DIMS(dims, SIGN_HAND_DTW_CALL_PLAIN)                                                            \
-  }                                                                                                                \
-  double dtwColumnsAbandoning(const double* q, int stride, const double* t, int ld, int dims, const DtwBand& band, \
-                              const double* suffix, double abandon_above, double scale, DtwRows* rows,            \
-                              double* bound_at_abandon) {                                                          \
-    SIGN_HAND_WITH_DIMS(dims, SIGN_HAND_DTW_CALL_ABANDON)                                                          \
-  }                                                                                                                \
-  double keoghGroups(const double* qg, const double* eg, int dims, int rows, double best, double scale,           \
-                     double* row_bound) {                                                                          \
-    SIGN_HAND_WITH_DIMS(dims, SIGN_HAND_DTW_CALL_GROUPS)                                                           \
-  }                                                                                                                \
-  double blockKey(const double* means, const double* boxes, const int* count, int blocks, int stride) {            \
-    if (stride == 24) return Kernels<Isa, 24>::blockKey(means, boxes, count, blocks, stride);                      \
-    return Kernels<Isa, 0>::blockKey(means, boxes, count, blocks, stride);                                         \
+#define SIGN_HAND_DTW_ENTRY_POINTS                                                             \
+  double dtwColumns(const double* q, int stride, const double* t, int ld, int dims,            \
+                    const DtwBand& band, DtwRows* rows) {                                      \
+    SIGN_HAND_WITH_DIMS(dims, SIGN_HAND_DTW_CALL_PLAIN)                                        \
+  }                                                                                            \
+  double dtwColumnsAbandoning(const double* q, int stride, const double* t, int ld, int dims,  \
+                              const DtwBand& band, const double* suffix, double abandon_above, \
+                              double scale, DtwRows* rows, double* bound_at_abandon) {         \
+    SIGN_HAND_WITH_DIMS(dims, SIGN_HAND_DTW_CALL_ABANDON)                                      \
+  }                                                                                            \
+  double keoghGroups(const double* qg, const double* eg, int dims, int rows, double best,      \
+                     double scale, double* row_bound) {                                        \
+    SIGN_HAND_WITH_DIMS(dims, SIGN_HAND_DTW_CALL_GROUPS)                                       \
+  }                                                                                            \
+  double blockKey(const double* means, const double* boxes, const int* count, int blocks,      \
+                  int stride) {                                                                \
+    if (stride == 24) return Kernels<Isa, 24>::blockKey(means, boxes, count, blocks, stride);  \
+    return Kernels<Isa, 0>::blockKey(means, boxes, count, blocks, stride);                     \
   }
 
 #define SIGN_HAND_DTW_CALL_PLAIN(D) \
   Kernels<Isa, D>::dtw<false>(q, stride, t, ld, dims, band, nullptr, kInf, 1.0, rows, nullptr)
-#define SIGN_HAND_DTW_CALL_ABANDON(D) \
-  Kernels<Isa, D>::template dtw<true>(q, stride, t, ld, dims, band, suffix, abandon_above, scale, rows, bound_at_abandon)
-#define SIGN_HAND_DTW_CALL_GROUPS(D) Kernels<Isa, D>::keoghGroups(qg, eg, dims, rows, best, scale, row_bound)
+#define SIGN_HAND_DTW_CALL_ABANDON(D)                                                             \
+  Kernels<Isa, D>::template dtw<true>(q, stride, t, ld, dims, band, suffix, abandon_above, scale, \
+                                      rows, bound_at_abandon)
+#define SIGN_HAND_DTW_CALL_GROUPS(D) \
+  Kernels<Isa, D>::keoghGroups(qg, eg, dims, rows, best, scale, row_bound)
 
 namespace base {
 using Isa = BaseIsa;
@@ -404,7 +419,9 @@ SIGN_HAND_DTW_ENTRY_POINTS
 struct Avx2Isa {
   static constexpr bool kWide = false;
   typedef Lanes Wide;
-  static inline void sqrt4(Lanes* x) { *x = reinterpret_cast<Lanes>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(*x))); }
+  static inline void sqrt4(Lanes* x) {
+    *x = reinterpret_cast<Lanes>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(*x)));
+  }
   static inline void sqrtWide(Lanes* x) { sqrt4(x); }
 };
 namespace avx2 {
@@ -428,7 +445,9 @@ typedef double Lanes8 __attribute__((vector_size(64)));
 struct Avx512Isa {
   static constexpr bool kWide = true;
   typedef Lanes8 Wide;
-  static inline void sqrt4(Lanes* x) { *x = reinterpret_cast<Lanes>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(*x))); }
+  static inline void sqrt4(Lanes* x) {
+    *x = reinterpret_cast<Lanes>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(*x)));
+  }
   static inline void sqrtWide(Lanes8* x) {
     *x = reinterpret_cast<Lanes8>(_mm512_sqrt_pd(reinterpret_cast<__m512d>(*x)));
   }
@@ -452,11 +471,14 @@ std::atomic<Target>& chosen() {
   return t;
 }
 Target target() { return chosen().load(std::memory_order_relaxed); }
-#define SIGN_HAND_DISPATCH(fn, ...)                                       \
-  switch (target()) {                                                     \
-    case Target::kAvx512: return avx512::fn(__VA_ARGS__);                 \
-    case Target::kAvx2: return avx2::fn(__VA_ARGS__);                     \
-    default: return base::fn(__VA_ARGS__);                                \
+#define SIGN_HAND_DISPATCH(fn, ...)   \
+  switch (target()) {                 \
+    case Target::kAvx512:             \
+      return avx512::fn(__VA_ARGS__); \
+    case Target::kAvx2:               \
+      return avx2::fn(__VA_ARGS__);   \
+    default:                          \
+      return base::fn(__VA_ARGS__);   \
   }
 #else
 #define SIGN_HAND_DISPATCH(fn, ...) return base::fn(__VA_ARGS__)
@@ -471,33 +493,39 @@ void padFrames(const double* frames, int length, int dims, std::vector<double>* 
   const int stride = paddedStride(dims);
   out->assign(static_cast<std::size_t>(length) * stride, 0.0);
   for (int t = 0; t < length; ++t)
-    std::memcpy(out->data() + static_cast<std::size_t>(t) * stride, frames + static_cast<std::size_t>(t) * dims,
-                sizeof(double) * dims);
+    std::memcpy(out->data() + static_cast<std::size_t>(t) * stride,
+                frames + static_cast<std::size_t>(t) * dims, sizeof(double) * dims);
 }
 
-void columnFrames(const double* frames, int length, int stride, int dims, std::vector<double>* out) {
+void columnFrames(const double* frames, int length, int stride, int dims,
+                  std::vector<double>* out) {
   const int ld = columnStride(length);
   out->assign(static_cast<std::size_t>(dims) * ld, 0.0);
   for (int j = 0; j < length; ++j)
     for (int k = 0; k < dims; ++k)
-      (*out)[static_cast<std::size_t>(k) * ld + j] = frames[static_cast<std::size_t>(j) * stride + k];
+      (*out)[static_cast<std::size_t>(k) * ld + j] =
+          frames[static_cast<std::size_t>(j) * stride + k];
 }
 
 void groupRows(const double* frames, int rows, int stride, int dims, std::vector<double>* out) {
   const int groups = (rows + kDtwGroupRows - 1) / kDtwGroupRows;
   out->assign(static_cast<std::size_t>(groups) * dims * kDtwGroupRows, 0.0);
   for (int i = 0; i < rows; ++i) {
-    double* g = out->data() + static_cast<std::size_t>(i / kDtwGroupRows) * dims * kDtwGroupRows + i % kDtwGroupRows;
-    for (int k = 0; k < dims; ++k) g[k * kDtwGroupRows] = frames[static_cast<std::size_t>(i) * stride + k];
+    double* g = out->data() + static_cast<std::size_t>(i / kDtwGroupRows) * dims * kDtwGroupRows +
+                i % kDtwGroupRows;
+    for (int k = 0; k < dims; ++k)
+      g[k * kDtwGroupRows] = frames[static_cast<std::size_t>(i) * stride + k];
   }
 }
 
-void groupEnvelope(const double* envelope, int rows, int stride, int dims, std::vector<double>* out) {
+void groupEnvelope(const double* envelope, int rows, int stride, int dims,
+                   std::vector<double>* out) {
   const int groups = (rows + kDtwGroupRows - 1) / kDtwGroupRows;
   out->assign(static_cast<std::size_t>(groups) * dims * 2 * kDtwGroupRows, 0.0);
   for (int i = 0; i < rows; ++i) {
-    double* g =
-        out->data() + static_cast<std::size_t>(i / kDtwGroupRows) * dims * 2 * kDtwGroupRows + i % kDtwGroupRows;
+    double* g = out->data() +
+                static_cast<std::size_t>(i / kDtwGroupRows) * dims * 2 * kDtwGroupRows +
+                i % kDtwGroupRows;
     const double* lo = envelope + static_cast<std::size_t>(i) * 2 * stride;
     for (int k = 0; k < dims; ++k) {
       g[k * 2 * kDtwGroupRows] = lo[k];
@@ -522,28 +550,33 @@ double dtwDistanceColumns(const double* query, int stride, const double* columns
   SIGN_HAND_DISPATCH(dtwColumns, query, stride, columns, ld, dims, band, rows);
 }
 
-double dtwDistanceColumnsAbandoning(const double* query, int stride, const double* columns, int ld, int dims,
-                                    const DtwBand& band, const double* suffix_bound, double abandon_above,
-                                    double scale, DtwRows* rows, double* bound_at_abandon) {
-  SIGN_HAND_DISPATCH(dtwColumnsAbandoning, query, stride, columns, ld, dims, band, suffix_bound, abandon_above,
-                     scale, rows, bound_at_abandon);
+double dtwDistanceColumnsAbandoning(const double* query, int stride, const double* columns, int ld,
+                                    int dims, const DtwBand& band, const double* suffix_bound,
+                                    double abandon_above, double scale, DtwRows* rows,
+                                    double* bound_at_abandon) {
+  SIGN_HAND_DISPATCH(dtwColumnsAbandoning, query, stride, columns, ld, dims, band, suffix_bound,
+                     abandon_above, scale, rows, bound_at_abandon);
 }
 
 // The row-layout forms transpose the template (the padding values only add +0, see above).
-double dtwDistance(const double* query, const double* tmpl, int stride, const DtwBand& band, DtwRows* rows) {
+double dtwDistance(const double* query, const double* tmpl, int stride, const DtwBand& band,
+                   DtwRows* rows) {
   columnFrames(tmpl, band.cols, stride, stride, &rows->columns);
-  return dtwDistanceColumns(query, stride, rows->columns.data(), columnStride(band.cols), stride, band, rows);
+  return dtwDistanceColumns(query, stride, rows->columns.data(), columnStride(band.cols), stride,
+                            band, rows);
 }
 
-double dtwDistanceAbandoning(const double* query, const double* tmpl, int stride, const DtwBand& band,
-                             const double* suffix_bound, double abandon_above, double scale, DtwRows* rows,
-                             double* bound_at_abandon) {
+double dtwDistanceAbandoning(const double* query, const double* tmpl, int stride,
+                             const DtwBand& band, const double* suffix_bound, double abandon_above,
+                             double scale, DtwRows* rows, double* bound_at_abandon) {
   columnFrames(tmpl, band.cols, stride, stride, &rows->columns);
-  return dtwDistanceColumnsAbandoning(query, stride, rows->columns.data(), columnStride(band.cols), stride, band,
-                                      suffix_bound, abandon_above, scale, rows, bound_at_abandon);
+  return dtwDistanceColumnsAbandoning(query, stride, rows->columns.data(), columnStride(band.cols),
+                                      stride, band, suffix_bound, abandon_above, scale, rows,
+                                      bound_at_abandon);
 }
 
-void templateEnvelope(const double* tmpl, int stride, const DtwBand& band, std::vector<double>* out) {
+void templateEnvelope(const double* tmpl, int stride, const DtwBand& band,
+                      std::vector<double>* out) {
   out->resize(static_cast<std::size_t>(band.rows) * 2 * stride);
   for (int i = 0; i < band.rows; ++i) {
     double* lo = out->data() + static_cast<std::size_t>(i) * 2 * stride;
@@ -561,8 +594,8 @@ void templateEnvelope(const double* tmpl, int stride, const DtwBand& band, std::
   }
 }
 
-double lowerBoundKeogh(const double* query, const double* envelope, int stride, int rows, double best, double scale,
-                       double* row_bound) {
+double lowerBoundKeogh(const double* query, const double* envelope, int stride, int rows,
+                       double best, double scale, double* row_bound) {
   double sum = 0.0;
   for (int i = 0; i < rows; ++i) {
     const double* lo = envelope + static_cast<std::size_t>(i) * 2 * stride;
@@ -575,21 +608,26 @@ double lowerBoundKeogh(const double* query, const double* envelope, int stride, 
   return sum;
 }
 
-double lowerBoundKeoghGroups(const double* query_groups, const double* envelope_groups, int dims, int rows,
-                             double best, double scale, double* row_bound) {
-  SIGN_HAND_DISPATCH(keoghGroups, query_groups, envelope_groups, dims, rows, best, scale, row_bound);
+double lowerBoundKeoghGroups(const double* query_groups, const double* envelope_groups, int dims,
+                             int rows, double best, double scale, double* row_bound) {
+  SIGN_HAND_DISPATCH(keoghGroups, query_groups, envelope_groups, dims, rows, best, scale,
+                     row_bound);
 }
 
-double blockBoundKey(const double* means, const double* boxes, const int* count, int blocks, int stride) {
+double blockBoundKey(const double* means, const double* boxes, const int* count, int blocks,
+                     int stride) {
   SIGN_HAND_DISPATCH(blockKey, means, boxes, count, blocks, stride);
 }
 
 const char* dtwInstructionSet() {
 #ifdef SIGN_HAND_DTW_X86
   switch (target()) {
-    case Target::kAvx512: return "avx512";
-    case Target::kAvx2: return "avx2";
-    default: return "sse2";
+    case Target::kAvx512:
+      return "avx512";
+    case Target::kAvx2:
+      return "avx2";
+    default:
+      return "sse2";
   }
 #else
   return "portable";
@@ -600,11 +638,16 @@ bool useDtwInstructionSet(const std::string& name) {
 #ifdef SIGN_HAND_DTW_X86
   const Target have = best();
   Target want;
-  if (name == "avx512") want = Target::kAvx512;
-  else if (name == "avx2") want = Target::kAvx2;
-  else if (name == "sse2") want = Target::kBase;
-  else if (name == "best") want = have;
-  else return false;
+  if (name == "avx512")
+    want = Target::kAvx512;
+  else if (name == "avx2")
+    want = Target::kAvx2;
+  else if (name == "sse2")
+    want = Target::kBase;
+  else if (name == "best")
+    want = have;
+  else
+    return false;
   if (static_cast<int>(want) > static_cast<int>(have)) return false;
   chosen().store(want);
   return true;

@@ -11,13 +11,15 @@ void gestureFeature(const HandFrame& frame, double* out) {
   }
 }
 
-RawGesture rawGestureFromFrames(const std::vector<HandFrame>& frames, const ValidationOptions& options) {
+RawGesture rawGestureFromFrames(const std::vector<HandFrame>& frames,
+                                const ValidationOptions& options) {
   RawGesture g;
   g.features = TimeSeries(static_cast<int>(frames.size()), kGestureFeatureDimension);
   g.defects.resize(frames.size());
   for (std::size_t t = 0; t < frames.size(); ++t) {
     g.defects[t] = validateFrame(frames[t], options);
-    if (g.defects[t] == FrameDefect::kNone) gestureFeature(frames[t], g.features.frame(static_cast<int>(t)));
+    if (g.defects[t] == FrameDefect::kNone)
+      gestureFeature(frames[t], g.features.frame(static_cast<int>(t)));
   }
   return g;
 }

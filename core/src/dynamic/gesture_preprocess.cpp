@@ -14,8 +14,10 @@ GestureCheck drop(GestureDrop d, std::string reason) { return GestureCheck{d, st
 // Keeps frames [first, last] of a raw gesture.
 void keepRange(RawGesture* g, int first, int last) {
   const int d = g->features.dims;
-  g->features.data.erase(g->features.data.begin() + static_cast<std::ptrdiff_t>(last + 1) * d, g->features.data.end());
-  g->features.data.erase(g->features.data.begin(), g->features.data.begin() + static_cast<std::ptrdiff_t>(first) * d);
+  g->features.data.erase(g->features.data.begin() + static_cast<std::ptrdiff_t>(last + 1) * d,
+                         g->features.data.end());
+  g->features.data.erase(g->features.data.begin(),
+                         g->features.data.begin() + static_cast<std::ptrdiff_t>(first) * d);
   g->defects.erase(g->defects.begin() + last + 1, g->defects.end());
   g->defects.erase(g->defects.begin(), g->defects.begin() + first);
 }
@@ -24,33 +26,46 @@ void keepRange(RawGesture* g, int first, int last) {
 
 const char* gestureDropName(GestureDrop d) {
   switch (d) {
-    case GestureDrop::kNone: return "none";
-    case GestureDrop::kWrongDimension: return "wrong_dimension";
-    case GestureDrop::kEmpty: return "empty";
-    case GestureDrop::kNonFinite: return "non_finite";
-    case GestureDrop::kAllInvalid: return "all_invalid";
-    case GestureDrop::kInvalidRunTooLong: return "invalid_run_too_long";
-    case GestureDrop::kNoMotion: return "no_motion";
-    case GestureDrop::kTrimmedTooMuch: return "trimmed_too_much";
-    case GestureDrop::kTooShort: return "too_short";
-    case GestureDrop::kHandNotUp: return "hand_not_up";
+    case GestureDrop::kNone:
+      return "none";
+    case GestureDrop::kWrongDimension:
+      return "wrong_dimension";
+    case GestureDrop::kEmpty:
+      return "empty";
+    case GestureDrop::kNonFinite:
+      return "non_finite";
+    case GestureDrop::kAllInvalid:
+      return "all_invalid";
+    case GestureDrop::kInvalidRunTooLong:
+      return "invalid_run_too_long";
+    case GestureDrop::kNoMotion:
+      return "no_motion";
+    case GestureDrop::kTrimmedTooMuch:
+      return "trimmed_too_much";
+    case GestureDrop::kTooShort:
+      return "too_short";
+    case GestureDrop::kHandNotUp:
+      return "hand_not_up";
   }
   return "unknown";
 }
 
 GestureCheck checkRawGesture(const RawGesture& g, int dims) {
   if (g.features.dims != dims)
-    return drop(GestureDrop::kWrongDimension, std::to_string(g.features.dims) + " values per frame, expected " +
-                                                  std::to_string(dims));
+    return drop(
+        GestureDrop::kWrongDimension,
+        std::to_string(g.features.dims) + " values per frame, expected " + std::to_string(dims));
   if (g.features.length() != g.length() ||
-      g.features.data.size() != static_cast<std::size_t>(g.length()) * static_cast<std::size_t>(dims))
+      g.features.data.size() !=
+          static_cast<std::size_t>(g.length()) * static_cast<std::size_t>(dims))
     return drop(GestureDrop::kWrongDimension, "feature frames and validity flags differ in number");
   if (g.length() == 0) return drop(GestureDrop::kEmpty, "no frames");
   for (int t = 0; t < g.length(); ++t) {
     if (!g.usable(t)) continue;
     const double* f = g.features.frame(t);
     for (int k = 0; k < dims; ++k)
-      if (!std::isfinite(f[k])) return drop(GestureDrop::kNonFinite, "non-finite value in frame " + std::to_string(t));
+      if (!std::isfinite(f[k]))
+        return drop(GestureDrop::kNonFinite, "non-finite value in frame " + std::to_string(t));
   }
   return {};
 }
@@ -59,7 +74,9 @@ GestureCheck dropInvalidEnds(RawGesture* g) {
   int first = 0, last = g->length() - 1;
   while (first <= last && !g->usable(first)) ++first;
   while (last >= first && !g->usable(last)) --last;
-  if (first > last) return drop(GestureDrop::kAllInvalid, "none of " + std::to_string(g->length()) + " frames is usable");
+  if (first > last)
+    return drop(GestureDrop::kAllInvalid,
+                "none of " + std::to_string(g->length()) + " frames is usable");
   keepRange(g, first, last);
   return {};
 }
@@ -68,7 +85,8 @@ GestureCheck interpolateInvalidRuns(RawGesture* g, int max_run, int unit_vectors
   const int n = g->length();
   const int d = g->features.dims;
   if (n == 0 || !g->usable(0) || !g->usable(n - 1))
-    return drop(GestureDrop::kAllInvalid, "the first or last frame is unusable (drop the ends first)");
+    return drop(GestureDrop::kAllInvalid,
+                "the first or last frame is unusable (drop the ends first)");
   int t = 1;
   while (t < n) {
     if (g->usable(t)) {
@@ -79,9 +97,10 @@ GestureCheck interpolateInvalidRuns(RawGesture* g, int max_run, int unit_vectors
     while (!g->usable(t)) ++t;  // stops: the last frame is usable
     const int run = t - start;
     if (run > max_run)
-      return drop(GestureDrop::kInvalidRunTooLong, "interior run of " + std::to_string(run) + " unusable frames at " +
-                                                       std::to_string(start) + ".." + std::to_string(t - 1) + " > " +
-                                                       std::to_string(max_run));
+      return drop(GestureDrop::kInvalidRunTooLong,
+                  "interior run of " + std::to_string(run) + " unusable frames at " +
+                      std::to_string(start) + ".." + std::to_string(t - 1) + " > " +
+                      std::to_string(max_run));
     const double* a = g->features.frame(start - 1);
     const double* b = g->features.frame(t);
     for (int i = 1; i <= run; ++i) {
@@ -100,7 +119,8 @@ GestureCheck interpolateInvalidRuns(RawGesture* g, int max_run, int unit_vectors
   return {};
 }
 
-GestureCheck trimMotionless(TimeSeries* s, const TrimOptions& o, int* trimmed_front, int* trimmed_back) {
+GestureCheck trimMotionless(TimeSeries* s, const TrimOptions& o, int* trimmed_front,
+                            int* trimmed_back) {
   const int n = s->length();
   const int d = s->dims;
   if (trimmed_front) *trimmed_front = 0;
@@ -123,8 +143,9 @@ GestureCheck trimMotionless(TimeSeries* s, const TrimOptions& o, int* trimmed_fr
   if (trimmed_back) *trimmed_back = back;
   const int allowed = static_cast<int>(std::floor(o.max_trim_fraction * n + 1e-9));
   if (front + back > allowed)
-    return drop(GestureDrop::kTrimmedTooMuch, "trimming " + std::to_string(front + back) + " of " + std::to_string(n) +
-                                                  " motionless frames exceeds the allowed " + std::to_string(allowed));
+    return drop(GestureDrop::kTrimmedTooMuch,
+                "trimming " + std::to_string(front + back) + " of " + std::to_string(n) +
+                    " motionless frames exceeds the allowed " + std::to_string(allowed));
   s->data.erase(s->data.begin() + static_cast<std::ptrdiff_t>(last + 1) * d, s->data.end());
   s->data.erase(s->data.begin(), s->data.begin() + static_cast<std::ptrdiff_t>(front) * d);
   return {};
@@ -132,8 +153,8 @@ GestureCheck trimMotionless(TimeSeries* s, const TrimOptions& o, int* trimmed_fr
 
 GestureCheck checkMinLength(const TimeSeries& s, int min_length) {
   if (s.length() < min_length)
-    return drop(GestureDrop::kTooShort,
-                std::to_string(s.length()) + " frames, at least " + std::to_string(min_length) + " needed");
+    return drop(GestureDrop::kTooShort, std::to_string(s.length()) + " frames, at least " +
+                                            std::to_string(min_length) + " needed");
   return {};
 }
 
@@ -152,12 +173,14 @@ GestureCheck checkHandUp(const TimeSeries& s, const HandUpOptions& o, double* an
   const double angle = std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / kPi;
   if (angle_deg) *angle_deg = angle;
   if (angle > o.max_angle_deg)
-    return drop(GestureDrop::kHandNotUp, "mean hand direction is " + std::to_string(angle) + " deg from up, more than " +
+    return drop(GestureDrop::kHandNotUp, "mean hand direction is " + std::to_string(angle) +
+                                             " deg from up, more than " +
                                              std::to_string(o.max_angle_deg));
   return {};
 }
 
-GestureCheck preprocessGesture(const RawGesture& raw, const GesturePreprocessOptions& o, TimeSeries* out) {
+GestureCheck preprocessGesture(const RawGesture& raw, const GesturePreprocessOptions& o,
+                               TimeSeries* out) {
   GestureCheck c = checkRawGesture(raw);
   if (!c.ok()) return c;
   RawGesture g = raw;

@@ -18,11 +18,14 @@ double squaredDistance(const double* a, const double* b, int dims) {
 
 }  // namespace
 
-KMeansQuantiser::KMeansQuantiser(int dims, std::vector<double> centroids) : dims_(dims), centroids_(std::move(centroids)) {
+KMeansQuantiser::KMeansQuantiser(int dims, std::vector<double> centroids)
+    : dims_(dims), centroids_(std::move(centroids)) {
   if (dims_ < 1 || centroids_.empty() || centroids_.size() % static_cast<std::size_t>(dims_) != 0)
-    throw std::invalid_argument("k-means quantiser: centroids do not form whole rows of the dimension");
+    throw std::invalid_argument(
+        "k-means quantiser: centroids do not form whole rows of the dimension");
   for (double v : centroids_)
-    if (!std::isfinite(v)) throw std::invalid_argument("k-means quantiser: non-finite centroid value");
+    if (!std::isfinite(v))
+      throw std::invalid_argument("k-means quantiser: non-finite centroid value");
 }
 
 int KMeansQuantiser::quantise(const double* frame) const {
@@ -38,11 +41,12 @@ int KMeansQuantiser::quantise(const double* frame) const {
   return best;
 }
 
-KMeansQuantiser KMeansQuantiser::train(const double* points, int count, int dims, int k, std::uint32_t seed,
-                                       int max_iterations) {
+KMeansQuantiser KMeansQuantiser::train(const double* points, int count, int dims, int k,
+                                       std::uint32_t seed, int max_iterations) {
   if (dims < 1) throw std::invalid_argument("k-means: dimension must be positive");
   if (k < 1 || k > count)
-    throw std::invalid_argument("k-means: " + std::to_string(k) + " clusters need at least as many points, have " +
+    throw std::invalid_argument("k-means: " + std::to_string(k) +
+                                " clusters need at least as many points, have " +
                                 std::to_string(count));
   for (std::size_t i = 0; i < static_cast<std::size_t>(count) * dims; ++i)
     if (!std::isfinite(points[i])) throw std::invalid_argument("k-means: non-finite point value");
@@ -95,12 +99,14 @@ KMeansQuantiser KMeansQuantiser::train(const double* points, int count, int dims
     std::fill(sizes.begin(), sizes.end(), 0);
     for (int i = 0; i < count; ++i) {
       ++sizes[assignment[i]];
-      for (int d = 0; d < dims; ++d) sums[static_cast<std::size_t>(assignment[i]) * dims + d] += point(i)[d];
+      for (int d = 0; d < dims; ++d)
+        sums[static_cast<std::size_t>(assignment[i]) * dims + d] += point(i)[d];
     }
     for (int c = 0; c < k; ++c) {
       double* centre = q.centroids_.data() + static_cast<std::size_t>(c) * dims;
       if (sizes[c] > 0) {
-        for (int d = 0; d < dims; ++d) centre[d] = sums[static_cast<std::size_t>(c) * dims + d] / sizes[c];
+        for (int d = 0; d < dims; ++d)
+          centre[d] = sums[static_cast<std::size_t>(c) * dims + d] / sizes[c];
         continue;
       }
       // Empty cluster: move it to the point worst served by its current centroid.

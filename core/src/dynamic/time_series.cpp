@@ -7,7 +7,8 @@
 namespace sign_hand::core {
 
 TimeSeries::TimeSeries(int length, int dims_in) : dims(dims_in) {
-  if (length < 0 || dims_in < 0) throw std::invalid_argument("TimeSeries: negative length or dimension");
+  if (length < 0 || dims_in < 0)
+    throw std::invalid_argument("TimeSeries: negative length or dimension");
   data.assign(static_cast<std::size_t>(length) * static_cast<std::size_t>(dims_in), 0.0);
 }
 
@@ -21,7 +22,8 @@ bool TimeSeries::finite() const {
 }
 
 void blockAverage(const TimeSeries& series, int factor, TimeSeries* out) {
-  if (factor < 1) throw std::invalid_argument("block average factor must be >= 1, is " + std::to_string(factor));
+  if (factor < 1)
+    throw std::invalid_argument("block average factor must be >= 1, is " + std::to_string(factor));
   const int m = series.length();
   const int d = series.dims;
   out->dims = d;
@@ -52,9 +54,12 @@ TimeSeries blockAverage(const TimeSeries& series, int factor) {
 
 const char* seriesNormalisationName(SeriesNormalisation n) {
   switch (n) {
-    case SeriesNormalisation::kNone: return "none";
-    case SeriesNormalisation::kOffsetFirstFrame: return "offset_first_frame";
-    case SeriesNormalisation::kZNormalise: return "z_normalise";
+    case SeriesNormalisation::kNone:
+      return "none";
+    case SeriesNormalisation::kOffsetFirstFrame:
+      return "offset_first_frame";
+    case SeriesNormalisation::kZNormalise:
+      return "z_normalise";
   }
   return "unknown";
 }

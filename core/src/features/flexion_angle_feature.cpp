@@ -17,7 +17,9 @@ Vec3 unit(const Vec3& v) {
 }
 
 // Unsigned angle between two directions, robust near 0 and pi (atan2 of |a x b| and a.b).
-double angleBetween(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
+double angleBetween(const Vec3& a, const Vec3& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
 
 // Signed angle from a to b about axis n, after projecting both onto the plane normal to n.
 double signedAngleAbout(const Vec3& a, const Vec3& b, const Vec3& n) {

@@ -7,7 +7,8 @@
 namespace sign_hand::core {
 
 void ThesisDistanceFeature::compute(const HandFrame& f, double* out) const {
-  for (int i = 0; i < kFingerCount; ++i) out[i] = (f.palm_position - f.fingers[i].tip_position).norm();
+  for (int i = 0; i < kFingerCount; ++i)
+    out[i] = (f.palm_position - f.fingers[i].tip_position).norm();
   for (int i = 0; i + 1 < kFingerCount; ++i)
     out[kFingerCount + i] = (f.fingers[i].tip_position - f.fingers[i + 1].tip_position).norm();
 }

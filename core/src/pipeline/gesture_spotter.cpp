@@ -22,16 +22,19 @@ bool overlaps(const SpottedGesture& a, const SpottedGesture& b, double slack) {
 
 }  // namespace
 
-GestureSpotter::GestureSpotter(std::shared_ptr<const DtwClassifier> model, const GestureSpotterOptions& options)
+GestureSpotter::GestureSpotter(std::shared_ptr<const DtwClassifier> model,
+                               const GestureSpotterOptions& options)
     : model_(std::move(model)), options_(options), order_(options.order) {
   require(model_ && model_->trained(), "the DTW model is not trained");
-  require(model_->featureName() == kGestureFeatureName && model_->featureDimension() == kGestureFeatureDimension,
-          ("the model's feature is '" + (model_ ? model_->featureName() : std::string()) + "', expected " +
-           kGestureFeatureName)
+  require(model_->featureName() == kGestureFeatureName &&
+              model_->featureDimension() == kGestureFeatureDimension,
+          ("the model's feature is '" + (model_ ? model_->featureName() : std::string()) +
+           "', expected " + kGestureFeatureName)
               .c_str());
   const auto& o = options_;
   require(o.moving_speed >= 0.0, "moving_speed < 0");
-  require(o.min_moving_fraction >= 0.0 && o.min_moving_fraction <= 1.0, "min_moving_fraction outside 0..1");
+  require(o.min_moving_fraction >= 0.0 && o.min_moving_fraction <= 1.0,
+          "min_moving_fraction outside 0..1");
   require(o.sample_period_s > 0.0, "sample_period_s <= 0");
   require(o.min_duration_s >= 2.0 * o.sample_period_s, "min_duration_s shorter than two samples");
   require(o.max_duration_s >= o.min_duration_s, "max_duration_s < min_duration_s");
@@ -42,7 +45,8 @@ GestureSpotter::GestureSpotter(std::shared_ptr<const DtwClassifier> model, const
   require(o.end_still_s >= 0.0, "end_still_s < 0");
   require(o.end_palm_travel_m >= 0.0, "end_palm_travel_m < 0");
   require(o.max_gap_s > 0.0, "max_gap_s <= 0");
-  const int max_samples = static_cast<int>(std::floor(o.max_duration_s / o.sample_period_s + 1e-9)) + 1;
+  const int max_samples =
+      static_cast<int>(std::floor(o.max_duration_s / o.sample_period_s + 1e-9)) + 1;
   window_entries_.reserve(max_samples);
   raw_.features = TimeSeries(0, kGestureFeatureDimension);
   raw_.features.data.reserve(static_cast<std::size_t>(max_samples) * kGestureFeatureDimension);
@@ -63,7 +67,8 @@ std::optional<SpottedGesture> GestureSpotter::process(const HandFrame& frame) {
   ++counters_.frames;
   std::optional<SpottedGesture> flushed;
   switch (order_.check(frame)) {
-    case StreamVerdict::kInOrder: break;
+    case StreamVerdict::kInOrder:
+      break;
     case StreamVerdict::kOutOfOrder:
       counters_.defects.add(FrameDefect::kTimeBackwards);
       return std::nullopt;
@@ -92,10 +97,13 @@ std::optional<SpottedGesture> GestureSpotter::process(const HandFrame& frame) {
     e.palm = frame.palm_position;
     if (e.moving) ++counters_.moving;
   }
-  if (!e.usable || e.moving) still_since_ = std::numeric_limits<double>::infinity();
-  else if (!std::isfinite(still_since_)) still_since_ = e.stamp;
+  if (!e.usable || e.moving)
+    still_since_ = std::numeric_limits<double>::infinity();
+  else if (!std::isfinite(still_since_))
+    still_since_ = e.stamp;
   // The oldest window needs max_duration_s plus the gap tolerance of its first instant.
-  while (!history_.empty() && history_.front().stamp < e.stamp - options_.max_duration_s - options_.max_gap_s)
+  while (!history_.empty() &&
+         history_.front().stamp < e.stamp - options_.max_duration_s - options_.max_gap_s)
     history_.pop_front();
   history_.push_back(e);
 
@@ -125,7 +133,8 @@ void GestureSpotter::evaluate(const Entry& newest) {
   ++counters_.evaluations;
   matching_from_ = std::numeric_limits<double>::infinity();
   const double span = newest.stamp - history_.front().stamp;
-  for (double d = options_.min_duration_s; d <= options_.max_duration_s + 1e-9; d += options_.duration_step_s) {
+  for (double d = options_.min_duration_s; d <= options_.max_duration_s + 1e-9;
+       d += options_.duration_step_s) {
     if (d > span + options_.max_gap_s) break;  // not enough history yet
     if (!buildWindow(newest.stamp, d)) continue;
     std::optional<SpottedGesture> c = classifyWindow();
@@ -214,7 +223,8 @@ std::optional<SpottedGesture> GestureSpotter::classifyWindow() {
     return std::nullopt;
   }
   ++counters_.windows_classified;
-  if (const Entry* start = window_entries_[first]) matching_from_ = std::min(matching_from_, start->stamp);
+  if (const Entry* start = window_entries_[first])
+    matching_from_ = std::min(matching_from_, start->stamp);
   const DtwPrediction p = model_->predict(series_, &workspace_);
   if (p.rejected || p.label < 0) {
     ++counters_.windows_rejected;
@@ -244,7 +254,8 @@ double GestureSpotter::pendingPalmTravel() const {
   // The palm's largest distance, after the candidate's end, from where it was at the end.
   const Entry* end = nullptr;
   double travel = 0.0;
-  for (auto it = history_.rbegin(); it != history_.rend() && it->stamp >= pending_->last_stamp; ++it)
+  for (auto it = history_.rbegin(); it != history_.rend() && it->stamp >= pending_->last_stamp;
+       ++it)
     if (it->usable) end = &*it;
   if (!end) return 0.0;
   for (auto it = history_.rbegin(); it != history_.rend() && it->stamp > end->stamp; ++it)

@@ -9,12 +9,17 @@ namespace sign_hand::core {
 
 RecognitionArbiter::RecognitionArbiter(const ArbiterOptions& options) : options_(options) {
   const auto& o = options_;
-  if (!(o.hold_s >= 0.0) || !(o.slack_s >= 0.0) || !(o.onset_frames >= 2) || !(o.min_moving_parts >= 0) || !(o.onset_rise >= 0.0) || !(o.onset_monotony >= 0.0) ||
+  if (!(o.hold_s >= 0.0) || !(o.slack_s >= 0.0) || !(o.onset_frames >= 2) ||
+      !(o.min_moving_parts >= 0) || !(o.onset_rise >= 0.0) || !(o.onset_monotony >= 0.0) ||
       !(o.onset_speed >= 0.0) || !(o.gesture_motion_s > 0.0) || !(o.gesture_palm_travel_m >= 0.0) ||
-       !(o.motion_break_s >= 0.0) || !(o.absence_break_s >= 0.0) || !(o.drift_break_max_s >= 0.0) || !(o.fast_break_s >= 0.0) || !(o.max_palm_distance_m > 0.0) || !(o.max_palm_angle_rad > 0.0) || !(o.wobble_speed >= 0.0) || !(o.wobble_max_s >= 0.0))
+      !(o.motion_break_s >= 0.0) || !(o.absence_break_s >= 0.0) || !(o.drift_break_max_s >= 0.0) ||
+      !(o.fast_break_s >= 0.0) || !(o.max_palm_distance_m > 0.0) || !(o.max_palm_angle_rad > 0.0) ||
+      !(o.wobble_speed >= 0.0) || !(o.wobble_max_s >= 0.0))
     throw std::invalid_argument(
-        "RecognitionArbiter: hold_s, slack_s, onset_rise, onset_monotony, onset_speed, gesture_palm_travel_m and "
-        "motion_break_s, wobble_speed and wobble_max_s must be >= 0, gesture_motion_s, max_palm_distance_m and max_palm_angle_rad > 0, onset_frames >= 2");
+        "RecognitionArbiter: hold_s, slack_s, onset_rise, onset_monotony, onset_speed, "
+        "gesture_palm_travel_m and "
+        "motion_break_s, wobble_speed and wobble_max_s must be >= 0, gesture_motion_s, "
+        "max_palm_distance_m and max_palm_angle_rad > 0, onset_frames >= 2");
 }
 
 bool RecognitionArbiter::covers(const SpottedGesture& g, double stamp) const {
@@ -76,12 +81,14 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
       fast_since_ = -1.0;
     }
     int fast_parts = frame.palm_velocity.norm() >= options_.wobble_speed ? 1 : 0;
-    for (const Finger& fi : frame.fingers) fast_parts += fi.tip_velocity.norm() >= options_.wobble_speed ? 1 : 0;
+    for (const Finger& fi : frame.fingers)
+      fast_parts += fi.tip_velocity.norm() >= options_.wobble_speed ? 1 : 0;
     movement_parts_ = std::max(movement_parts_, fast_parts);
     if (motion_last_ < -1e299) motion_start_ = frame.stamp;
     motion_last_ = frame.stamp;
     motion_.push_back({frame.stamp, frame.palm_position});
-    while (!motion_.empty() && motion_.front().stamp < frame.stamp - options_.gesture_motion_s) motion_.pop_front();
+    while (!motion_.empty() && motion_.front().stamp < frame.stamp - options_.gesture_motion_s)
+      motion_.pop_front();
     updateEntries();
     return;
   }
@@ -96,7 +103,8 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
     // An answer whose hold was interrupted by drift only (the static recogniser does not answer
     // again for the same posture then): its hold starts over with this run.
     for (Entry& e : queue_)
-      if (!e.complete && !e.broken && frame.stamp - e.run_start < options_.drift_break_max_s + options_.hold_s) {
+      if (!e.complete && !e.broken &&
+          frame.stamp - e.run_start < options_.drift_break_max_s + options_.hold_s) {
         e.run = run_;
         e.run_start = still_since_;
         e.in_gesture = e.in_gesture || run_in_gesture_;
@@ -109,7 +117,8 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
   // few frames.
   PartSpeeds now{};
   now[0] = frame.palm_velocity.norm();
-  for (std::size_t k = 0; k < frame.fingers.size() && k + 1 < now.size(); ++k) now[k + 1] = frame.fingers[k].tip_velocity.norm();
+  for (std::size_t k = 0; k < frame.fingers.size() && k + 1 < now.size(); ++k)
+    now[k + 1] = frame.fingers[k].tip_velocity.norm();
   run_speeds_.push_back(now);
   while (static_cast<int>(run_speeds_.size()) > options_.onset_frames) run_speeds_.pop_front();
   run_onset_ = speed >= options_.gate.max_speed;  // a wobble frame never completes a hold
@@ -118,7 +127,8 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
       const double last = run_speeds_.back()[part], first = run_speeds_.front()[part];
       if (last < options_.onset_speed || last - first < options_.onset_rise) continue;
       int rising = 0;
-      for (std::size_t k = 1; k < run_speeds_.size(); ++k) rising += run_speeds_[k][part] >= run_speeds_[k - 1][part];
+      for (std::size_t k = 1; k < run_speeds_.size(); ++k)
+        rising += run_speeds_[k][part] >= run_speeds_[k - 1][part];
       run_onset_ = rising >= options_.onset_monotony * (options_.onset_frames - 1);
     }
   }
@@ -129,7 +139,8 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
 bool RecognitionArbiter::inSigningSpace(const HandFrame& frame) const {
   const double d = frame.palm_position.norm();
   if (!(d > 0.0) || d > options_.max_palm_distance_m) return false;
-  return frame.palm_position.y() / d >= std::cos(options_.max_palm_angle_rad);  // +y: the device's axis, up
+  return frame.palm_position.y() / d >=
+         std::cos(options_.max_palm_angle_rad);  // +y: the device's axis, up
 }
 
 void RecognitionArbiter::breakWaitingHolds() {
@@ -160,7 +171,8 @@ void RecognitionArbiter::addPosture(const RecognisedPosture& posture) {
     e.in_gesture = run_in_gesture_;
     // Back from a glitch to the posture answered before it, which has not gone out (the glitch
     // broke its hold): that is the posture, not a glitch.
-    e.after_glitch = run_after_glitch_ && !(posture.label == last_answer_label_ && !last_answer_emitted_);
+    e.after_glitch =
+        run_after_glitch_ && !(posture.label == last_answer_label_ && !last_answer_emitted_);
     e.out.hold_first_frame_id = still_first_id_;
     e.out.hold_first_stamp = still_since_;
     e.run_start = still_since_;
@@ -189,10 +201,14 @@ std::vector<ArbitratedPosture> RecognitionArbiter::addGesture(const SpottedGestu
       ++counters_.postures_superseded;
       it = queue_.erase(it);
     } else if (it->complete && it->out.hold_first_stamp < gesture.first_stamp) {
-      if (it->in_gesture) ++counters_.postures_in_gesture;
-      else if (it->outside_space) ++counters_.postures_outside_space;
-      else if (it->after_glitch) ++counters_.postures_after_glitch;
-      else before.push_back(it->out);
+      if (it->in_gesture)
+        ++counters_.postures_in_gesture;
+      else if (it->outside_space)
+        ++counters_.postures_outside_space;
+      else if (it->after_glitch)
+        ++counters_.postures_after_glitch;
+      else
+        before.push_back(it->out);
       it = queue_.erase(it);
     } else {
       ++it;
@@ -202,7 +218,8 @@ std::vector<ArbitratedPosture> RecognitionArbiter::addGesture(const SpottedGestu
   return before;
 }
 
-std::vector<ArbitratedPosture> RecognitionArbiter::release(const std::optional<SpottedGesture>& pending) {
+std::vector<ArbitratedPosture> RecognitionArbiter::release(
+    const std::optional<SpottedGesture>& pending) {
   std::vector<ArbitratedPosture> out;
   while (!queue_.empty()) {
     Entry& e = queue_.front();
@@ -239,11 +256,16 @@ std::vector<ArbitratedPosture> RecognitionArbiter::release(const std::optional<S
 std::vector<ArbitratedPosture> RecognitionArbiter::flush() {
   std::vector<ArbitratedPosture> out;
   for (const Entry& e : queue_) {
-    if (!e.complete) ++counters_.postures_transitional;
-    else if (e.in_gesture) ++counters_.postures_in_gesture;
-    else if (e.outside_space) ++counters_.postures_outside_space;
-    else if (e.after_glitch) ++counters_.postures_after_glitch;
-    else out.push_back(e.out);
+    if (!e.complete)
+      ++counters_.postures_transitional;
+    else if (e.in_gesture)
+      ++counters_.postures_in_gesture;
+    else if (e.outside_space)
+      ++counters_.postures_outside_space;
+    else if (e.after_glitch)
+      ++counters_.postures_after_glitch;
+    else
+      out.push_back(e.out);
   }
   queue_.clear();
   counters_.postures_released += out.size();

@@ -12,12 +12,14 @@ StaticPostureRecogniser::StaticPostureRecogniser(std::unique_ptr<PostureClassifi
       order_(options.order),
       averager_(static_cast<std::size_t>(std::max(1, options.average_window))),
       debouncer_(options.debounce) {
-  if (!classifier_ || !classifier_->trained()) throw std::invalid_argument("static recogniser needs a trained classifier");
+  if (!classifier_ || !classifier_->trained())
+    throw std::invalid_argument("static recogniser needs a trained classifier");
   feature_ = makePostureFeature(classifier_->featureName());
   if (feature_->dimension() != classifier_->featureDimension())
-    throw std::invalid_argument("model feature '" + classifier_->featureName() + "' has dimension " +
-                                std::to_string(classifier_->featureDimension()) + ", the feature computes " +
-                                std::to_string(feature_->dimension()));
+    throw std::invalid_argument("model feature '" + classifier_->featureName() +
+                                "' has dimension " +
+                                std::to_string(classifier_->featureDimension()) +
+                                ", the feature computes " + std::to_string(feature_->dimension()));
   features_.resize(static_cast<std::size_t>(feature_->dimension()));
 }
 
@@ -85,12 +87,15 @@ std::optional<RecognisedPosture> StaticPostureRecogniser::process(const HandFram
   RecognisedPosture out;
   out.rejected = ev->rejected;
   out.label_index = ev->label;
-  out.label = ev->rejected ? std::string() : classifier_->classNames()[static_cast<std::size_t>(ev->label)];
+  out.label =
+      ev->rejected ? std::string() : classifier_->classNames()[static_cast<std::size_t>(ev->label)];
   out.confidence = ev->confidence;
   out.frame_id = frame.frame_id;
   out.stamp = frame.stamp;
-  if (out.rejected) ++counters_.rejected_events;
-  else ++counters_.events;
+  if (out.rejected)
+    ++counters_.rejected_events;
+  else
+    ++counters_.events;
   return out;
 }
 

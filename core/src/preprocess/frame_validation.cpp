@@ -18,21 +18,33 @@ bool inBox(const Vec3& v, const ValidationOptions& o) {
 
 const char* frameDefectName(FrameDefect d) {
   switch (d) {
-    case FrameDefect::kNone: return "none";
-    case FrameDefect::kNotValid: return "not_valid";
-    case FrameDefect::kNonFinite: return "non_finite";
-    case FrameDefect::kZeroVector: return "zero_vector";
-    case FrameDefect::kMissingFinger: return "missing_finger";
-    case FrameDefect::kMultipleHands: return "multiple_hands";
-    case FrameDefect::kTimeBackwards: return "time_backwards";
-    case FrameDefect::kOutOfRange: return "out_of_range";
-    case FrameDefect::kImplausibleHand: return "implausible_hand";
-    case FrameDefect::kTooFast: return "too_fast";
-    default: return "unknown";
+    case FrameDefect::kNone:
+      return "none";
+    case FrameDefect::kNotValid:
+      return "not_valid";
+    case FrameDefect::kNonFinite:
+      return "non_finite";
+    case FrameDefect::kZeroVector:
+      return "zero_vector";
+    case FrameDefect::kMissingFinger:
+      return "missing_finger";
+    case FrameDefect::kMultipleHands:
+      return "multiple_hands";
+    case FrameDefect::kTimeBackwards:
+      return "time_backwards";
+    case FrameDefect::kOutOfRange:
+      return "out_of_range";
+    case FrameDefect::kImplausibleHand:
+      return "implausible_hand";
+    case FrameDefect::kTooFast:
+      return "too_fast";
+    default:
+      return "unknown";
   }
 }
 
-FrameDefect validateFrame(const HandFrame& f, const ValidationOptions& options, std::string* field) {
+FrameDefect validateFrame(const HandFrame& f, const ValidationOptions& options,
+                          std::string* field) {
   auto fail = [field](FrameDefect d, const std::string& name) {
     if (field) *field = name;
     return d;
@@ -46,7 +58,8 @@ FrameDefect validateFrame(const HandFrame& f, const ValidationOptions& options, 
   if (!finite(f.palm_normal)) return fail(FrameDefect::kNonFinite, "palm_normal");
   if (!finite(f.hand_direction)) return fail(FrameDefect::kNonFinite, "hand_direction");
   if (f.palm_normal.norm() < kMinUnitNorm) return fail(FrameDefect::kZeroVector, "palm_normal");
-  if (f.hand_direction.norm() < kMinUnitNorm) return fail(FrameDefect::kZeroVector, "hand_direction");
+  if (f.hand_direction.norm() < kMinUnitNorm)
+    return fail(FrameDefect::kZeroVector, "hand_direction");
   for (int i = 0; i < kFingerCount; ++i) {
     const Finger& fi = f.fingers[i];
     const std::string n = fingerName(i);
@@ -63,21 +76,25 @@ FrameDefect validateFrame(const HandFrame& f, const ValidationOptions& options, 
   }
   // Plausibility, after every value is known to be finite.
   if (f.palm_normal.norm() > kMaxUnitNorm) return fail(FrameDefect::kOutOfRange, "palm_normal");
-  if (f.hand_direction.norm() > kMaxUnitNorm) return fail(FrameDefect::kOutOfRange, "hand_direction");
+  if (f.hand_direction.norm() > kMaxUnitNorm)
+    return fail(FrameDefect::kOutOfRange, "hand_direction");
   if (!inBox(f.palm_position, options)) return fail(FrameDefect::kOutOfRange, "palm_position");
   const double max_speed2 = options.max_speed * options.max_speed;
-  if (f.palm_velocity.squaredNorm() > max_speed2) return fail(FrameDefect::kTooFast, "palm_velocity");
+  if (f.palm_velocity.squaredNorm() > max_speed2)
+    return fail(FrameDefect::kTooFast, "palm_velocity");
   for (int i = 0; i < kFingerCount; ++i) {
     const Finger& fi = f.fingers[i];
     const std::string n = fingerName(i);
-    if (!inBox(fi.tip_position, options)) return fail(FrameDefect::kOutOfRange, n + ".tip_position");
+    if (!inBox(fi.tip_position, options))
+      return fail(FrameDefect::kOutOfRange, n + ".tip_position");
     if (fi.direction.norm() > kMaxUnitNorm) return fail(FrameDefect::kOutOfRange, n + ".direction");
     for (int j = 0; j < kJointCount; ++j)
       if (!inBox(fi.joints[j], options)) return fail(FrameDefect::kOutOfRange, n + ".joints");
     for (int j = 0; j + 1 < kJointCount; ++j)
       if ((fi.joints[j + 1] - fi.joints[j]).norm() > options.max_bone_length)
         return fail(FrameDefect::kImplausibleHand, n + ".bone" + std::to_string(j));
-    if (fi.tip_velocity.squaredNorm() > max_speed2) return fail(FrameDefect::kTooFast, n + ".tip_velocity");
+    if (fi.tip_velocity.squaredNorm() > max_speed2)
+      return fail(FrameDefect::kTooFast, n + ".tip_velocity");
   }
   const double palm_width = (f.fingers[1].joints[kMcp] - f.fingers[4].joints[kMcp]).norm();
   if (palm_width < options.min_palm_width || palm_width > options.max_palm_width)
@@ -109,8 +126,8 @@ StreamVerdict StreamOrder::check(const HandFrame& f) {
   const double expected = static_cast<double>(did) * period_s_;
   // A late frame is late by a few frame periods, never by seconds: a frame from further back
   // (a replay that looped, ids and stamps restarting together) starts a new stream.
-  const bool jump = !(std::abs(dt - expected) <= options_.max_jump_s) || dt < -options_.max_jump_s ||
-                    did < -options_.max_id_back;
+  const bool jump = !(std::abs(dt - expected) <= options_.max_jump_s) ||
+                    dt < -options_.max_jump_s || did < -options_.max_id_back;
   if (!jump && did > 0 && dt >= 0.0) {
     const double period = dt / static_cast<double>(did);
     period_s_ = period_s_ > 0.0 ? period_s_ + 0.05 * (period - period_s_) : period;

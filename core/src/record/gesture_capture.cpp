@@ -37,29 +37,33 @@ GestureCapture::GestureCapture(GestureCaptureConfig config, const RecordedCounts
 
 std::string GestureCapture::where() const {
   const GestureItem& it = plan_[next_];
-  return "[" + std::to_string(done_before_ + next_ + 1) + "/" + std::to_string(total_items_) + "] '" + it.label +
-         "' sample " + std::to_string(it.number) + "/" + std::to_string(config_.samples_per_gesture);
+  return "[" + std::to_string(done_before_ + next_ + 1) + "/" + std::to_string(total_items_) +
+         "] '" + it.label + "' sample " + std::to_string(it.number) + "/" +
+         std::to_string(config_.samples_per_gesture);
 }
 
 RecordEvent GestureCapture::prompt() const {
   char how[160];
-  std::snprintf(how, sizeof how, "publish ~start, then perform it: %d frames, one every %.2f s (%.1f s)",
+  std::snprintf(how, sizeof how,
+                "publish ~start, then perform it: %d frames, one every %.2f s (%.1f s)",
                 config_.frames_per_sample, config_.frame_interval_s,
                 (config_.frames_per_sample - 1) * config_.frame_interval_s);
-  return {RecordEventKind::kPrompt, where() + ": perform '" + plan_[next_].label + "'; " + how, {}, {}};
+  return {
+      RecordEventKind::kPrompt, where() + ": perform '" + plan_[next_].label + "'; " + how, {}, {}};
 }
 
 RecordEvents GestureCapture::begin() {
   RecordEvents out;
   if (done_before_ > 0)
     out.push_back({RecordEventKind::kInfo,
-                   "resuming subject '" + config_.subject + "': " + std::to_string(done_before_) + " of " +
-                       std::to_string(total_items_) + " samples already in the file",
+                   "resuming subject '" + config_.subject + "': " + std::to_string(done_before_) +
+                       " of " + std::to_string(total_items_) + " samples already in the file",
                    {},
                    {}});
   if (finished())
     out.push_back({RecordEventKind::kFinished,
-                   "subject '" + config_.subject + "': all " + std::to_string(total_items_) + " samples are recorded",
+                   "subject '" + config_.subject + "': all " + std::to_string(total_items_) +
+                       " samples are recorded",
                    {},
                    {}});
   else
@@ -71,7 +75,8 @@ RecordEvents GestureCapture::onStart() {
   RecordEvents out;
   if (finished()) return out;
   if (capturing_) {
-    out.push_back({RecordEventKind::kInfo, "start ignored: " + where() + " is already recording", {}, {}});
+    out.push_back(
+        {RecordEventKind::kInfo, "start ignored: " + where() + " is already recording", {}, {}});
     return out;
   }
   start_requested_ = true;
@@ -85,8 +90,9 @@ RecordEvents GestureCapture::onStop() {
     return out;
   }
   out.push_back({RecordEventKind::kCancelled,
-                 where() + ": stopped by the operator after " + std::to_string(frames_.size()) + " of " +
-                     std::to_string(config_.frames_per_sample) + " frames; discarded, asking again",
+                 where() + ": stopped by the operator after " + std::to_string(frames_.size()) +
+                     " of " + std::to_string(config_.frames_per_sample) +
+                     " frames; discarded, asking again",
                  {},
                  {}});
   capturing_ = false;
@@ -140,17 +146,19 @@ void GestureCapture::finishCapture(RecordEvents& out) {
   DefectCounter defects;
   for (FrameDefect d : raw.defects)
     if (d != FrameDefect::kNone) defects.add(d);
-  const double invalid_fraction = static_cast<double>(defects.total()) / static_cast<double>(raw.length());
+  const double invalid_fraction =
+      static_cast<double>(defects.total()) / static_cast<double>(raw.length());
   auto refuse = [&](const std::string& why) {
     ++refused_;
-    out.push_back({RecordEventKind::kRefused, where() + ": refused, " + why + "; asking again", {}, {}});
+    out.push_back(
+        {RecordEventKind::kRefused, where() + ": refused, " + why + "; asking again", {}, {}});
     frames_.clear();
     out.push_back(prompt());
   };
   if (invalid_fraction > config_.max_invalid_fraction) {
-    refuse(std::to_string(defects.total()) + " of " + std::to_string(raw.length()) + " frames invalid (" +
-           detail::percent(invalid_fraction) + ": " + defects.summary() + ") > " +
-           detail::percent(config_.max_invalid_fraction) + " allowed");
+    refuse(std::to_string(defects.total()) + " of " + std::to_string(raw.length()) +
+           " frames invalid (" + detail::percent(invalid_fraction) + ": " + defects.summary() +
+           ") > " + detail::percent(config_.max_invalid_fraction) + " allowed");
     return;
   }
   TimeSeries series;
@@ -163,12 +171,14 @@ void GestureCapture::finishCapture(RecordEvents& out) {
   ++accepted_;
   RecordEvent ev{RecordEventKind::kAccepted,
                  where() + ": accepted, " + std::to_string(raw.length()) + " frames (" +
-                     std::to_string(defects.total()) + " invalid), " + std::to_string(series.length()) +
-                     " after pre-processing, sample " + std::to_string(it.sample),
+                     std::to_string(defects.total()) + " invalid), " +
+                     std::to_string(series.length()) + " after pre-processing, sample " +
+                     std::to_string(it.sample),
                  std::move(frames_),
                  {}};
   char note[256];
-  std::snprintf(note, sizeof note, "dynamic subject=%s label=%s sample=%d frames=%zu invalid=%zu preprocessed=%d",
+  std::snprintf(note, sizeof note,
+                "dynamic subject=%s label=%s sample=%d frames=%zu invalid=%zu preprocessed=%d",
                 config_.subject.c_str(), it.label.c_str(), it.sample, ev.sample.size(),
                 static_cast<std::size_t>(defects.total()), series.length());
   ev.note = note;
@@ -182,9 +192,9 @@ void GestureCapture::advance(RecordEvents& out) {
   start_requested_ = false;
   if (finished()) {
     out.push_back({RecordEventKind::kFinished,
-                   "subject '" + config_.subject + "': all " + std::to_string(total_items_) + " samples are recorded (" +
-                       std::to_string(accepted_) + " this session, " + std::to_string(refused_) +
-                       " refused and asked again)",
+                   "subject '" + config_.subject + "': all " + std::to_string(total_items_) +
+                       " samples are recorded (" + std::to_string(accepted_) + " this session, " +
+                       std::to_string(refused_) + " refused and asked again)",
                    {},
                    {}});
     return;

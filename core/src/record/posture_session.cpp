@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "sign_hand/preprocess/static_gate.h"
 #include "session_names.h"
+#include "sign_hand/preprocess/static_gate.h"
 
 namespace sign_hand::core {
 
@@ -18,7 +18,8 @@ void checkPostureSessionConfig(const PostureSessionConfig& c) {
   detail::checkNames("labels", c.labels);
   if (!c.positions.empty()) detail::checkNames("positions", c.positions);
   if (c.frames_per_position < 1)
-    throw std::invalid_argument("frames_per_position: " + std::to_string(c.frames_per_position) + " < 1");
+    throw std::invalid_argument("frames_per_position: " + std::to_string(c.frames_per_position) +
+                                " < 1");
   if (!(c.prepare_s >= 0.0)) throw std::invalid_argument("prepare_s: must be >= 0");
   detail::checkFraction("max_unusable_fraction", c.max_unusable_fraction);
   if (!(c.max_speed > 0.0)) throw std::invalid_argument("max_speed: must be > 0 m/s");
@@ -38,15 +39,16 @@ PostureSession::PostureSession(PostureSessionConfig config, const RecordedCounts
         ++done_before_;
         continue;
       }
-      plan_.push_back({label, position, config_.frames_per_position - g.frames, g.nextSample(), g.frames});
+      plan_.push_back(
+          {label, position, config_.frames_per_position - g.frames, g.nextSample(), g.frames});
     }
   }
 }
 
 std::string PostureSession::where() const {
   const PostureItem& it = plan_[next_];
-  return "[" + std::to_string(done_before_ + next_ + 1) + "/" + std::to_string(total_items_) + "] '" + it.label +
-         "' at '" + it.position + "'";
+  return "[" + std::to_string(done_before_ + next_ + 1) + "/" + std::to_string(total_items_) +
+         "] '" + it.label + "' at '" + it.position + "'";
 }
 
 RecordEvent PostureSession::prompt() const {
@@ -55,7 +57,8 @@ RecordEvent PostureSession::prompt() const {
   if (config_.operator_start)
     std::snprintf(when, sizeof when, "publish ~start when ready");
   else
-    std::snprintf(when, sizeof when, "recording starts %.1f s from now, once the hand is seen", config_.prepare_s);
+    std::snprintf(when, sizeof when, "recording starts %.1f s from now, once the hand is seen",
+                  config_.prepare_s);
   std::string text = where() + ": sign '" + it.label + "' at position '" + it.position + "', " +
                      std::to_string(it.frames) + " frames; " + when;
   if (it.already > 0) text += " (" + std::to_string(it.already) + " frames already in the file)";
@@ -66,15 +69,16 @@ RecordEvents PostureSession::begin() {
   RecordEvents out;
   if (done_before_ > 0)
     out.push_back({RecordEventKind::kInfo,
-                   "resuming subject '" + config_.subject + "': " + std::to_string(done_before_) + " of " +
-                       std::to_string(total_items_) + " blocks already in the file",
+                   "resuming subject '" + config_.subject + "': " + std::to_string(done_before_) +
+                       " of " + std::to_string(total_items_) + " blocks already in the file",
                    {},
                    {}});
   state_ = State::kWaiting;
   if (finished()) {
     state_ = State::kFinished;
     out.push_back({RecordEventKind::kFinished,
-                   "subject '" + config_.subject + "': all " + std::to_string(total_items_) + " blocks are recorded",
+                   "subject '" + config_.subject + "': all " + std::to_string(total_items_) +
+                       " blocks are recorded",
                    {},
                    {}});
   } else {
@@ -88,9 +92,13 @@ RecordEvents PostureSession::onStart() {
   if (state_ == State::kWaiting && config_.operator_start) {
     start_requested_ = true;
   } else if (state_ == State::kCapturing) {
-    out.push_back({RecordEventKind::kInfo, "start ignored: " + where() + " is already recording", {}, {}});
+    out.push_back(
+        {RecordEventKind::kInfo, "start ignored: " + where() + " is already recording", {}, {}});
   } else if (state_ == State::kWaiting) {
-    out.push_back({RecordEventKind::kInfo, "start ignored: recording starts by itself (operator_start is off)", {}, {}});
+    out.push_back({RecordEventKind::kInfo,
+                   "start ignored: recording starts by itself (operator_start is off)",
+                   {},
+                   {}});
   }
   return out;
 }
@@ -99,8 +107,9 @@ RecordEvents PostureSession::onStop() {
   RecordEvents out;
   if (state_ != State::kCapturing) return out;
   out.push_back({RecordEventKind::kCancelled,
-                 where() + ": stopped by the operator after " + std::to_string(block_.size()) + " of " +
-                     std::to_string(plan_[next_].frames) + " frames; discarded, asking again",
+                 where() + ": stopped by the operator after " + std::to_string(block_.size()) +
+                     " of " + std::to_string(plan_[next_].frames) +
+                     " frames; discarded, asking again",
                  {},
                  {}});
   state_ = State::kWaiting;
@@ -159,8 +168,8 @@ RecordEvents PostureSession::onFrame(const HandFrame& frame) {
     finishCapture(out);
   } else if (n % config_.progress_every == 0) {
     out.push_back({RecordEventKind::kProgress,
-                   "Sign '" + it.label + "' at position '" + it.position + "' - hold still; " + std::to_string(n) +
-                       "/" + std::to_string(it.frames) + " frames",
+                   "Sign '" + it.label + "' at position '" + it.position + "' - hold still; " +
+                       std::to_string(n) + "/" + std::to_string(it.frames) + " frames",
                    {},
                    {}});
   }
@@ -171,16 +180,18 @@ void PostureSession::finishCapture(RecordEvents& out) {
   const PostureItem& it = plan_[next_];
   const std::size_t unusable = defects_.total() + moving_;
   const double fraction = static_cast<double>(unusable) / static_cast<double>(block_.size());
-  std::string reasons = defects_.total() > 0 ? defects_.summary() : std::string();  // summary() says "none"
-  if (moving_ > 0) reasons += std::string(reasons.empty() ? "" : " ") + "moving=" + std::to_string(moving_);
+  std::string reasons =
+      defects_.total() > 0 ? defects_.summary() : std::string();  // summary() says "none"
+  if (moving_ > 0)
+    reasons += std::string(reasons.empty() ? "" : " ") + "moving=" + std::to_string(moving_);
   const std::string counts = std::to_string(unusable) + " of " + std::to_string(block_.size()) +
                              " frames unusable (" + detail::percent(fraction) +
                              (reasons.empty() ? "" : ": " + reasons) + ")";
   if (fraction > config_.max_unusable_fraction) {
     ++refused_;
     out.push_back({RecordEventKind::kRefused,
-                   where() + ": refused, " + counts + " > " + detail::percent(config_.max_unusable_fraction) +
-                       " allowed; asking again",
+                   where() + ": refused, " + counts + " > " +
+                       detail::percent(config_.max_unusable_fraction) + " allowed; asking again",
                    {},
                    {}});
     state_ = State::kWaiting;
@@ -190,12 +201,15 @@ void PostureSession::finishCapture(RecordEvents& out) {
     return;
   }
   ++accepted_;
-  RecordEvent ev{RecordEventKind::kAccepted, where() + ": accepted, " + counts + ", sample " + std::to_string(it.sample),
-                 std::move(block_), {}};
+  RecordEvent ev{RecordEventKind::kAccepted,
+                 where() + ": accepted, " + counts + ", sample " + std::to_string(it.sample),
+                 std::move(block_),
+                 {}};
   char note[256];
-  std::snprintf(note, sizeof note, "static subject=%s label=%s position=%s sample=%d frames=%zu unusable=%zu",
-                config_.subject.c_str(), it.label.c_str(), it.position.c_str(), it.sample, ev.sample.size(),
-                unusable);
+  std::snprintf(note, sizeof note,
+                "static subject=%s label=%s position=%s sample=%d frames=%zu unusable=%zu",
+                config_.subject.c_str(), it.label.c_str(), it.position.c_str(), it.sample,
+                ev.sample.size(), unusable);
   ev.note = note;
   block_.clear();
   out.push_back(std::move(ev));
@@ -209,9 +223,9 @@ void PostureSession::advance(RecordEvents& out) {
   if (finished()) {
     state_ = State::kFinished;
     out.push_back({RecordEventKind::kFinished,
-                   "subject '" + config_.subject + "': all " + std::to_string(total_items_) + " blocks are recorded (" +
-                       std::to_string(accepted_) + " this session, " + std::to_string(refused_) +
-                       " refused and asked again)",
+                   "subject '" + config_.subject + "': all " + std::to_string(total_items_) +
+                       " blocks are recorded (" + std::to_string(accepted_) + " this session, " +
+                       std::to_string(refused_) + " refused and asked again)",
                    {},
                    {}});
     return;

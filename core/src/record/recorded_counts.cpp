@@ -2,7 +2,8 @@
 
 namespace sign_hand::core {
 
-RecordedCounts::RecordedCounts(const std::vector<LabelledFrame>& frames, const std::string& subject) {
+RecordedCounts::RecordedCounts(const std::vector<LabelledFrame>& frames,
+                               const std::string& subject) {
   for (const LabelledFrame& f : frames) {
     if (f.subject != subject) continue;
     RecordedGroup& g = groups_[{f.label, f.position}];
@@ -11,7 +12,8 @@ RecordedCounts::RecordedCounts(const std::vector<LabelledFrame>& frames, const s
   }
 }
 
-const RecordedGroup& RecordedCounts::group(const std::string& label, const std::string& position) const {
+const RecordedGroup& RecordedCounts::group(const std::string& label,
+                                           const std::string& position) const {
   static const RecordedGroup kEmpty;
   auto it = groups_.find({label, position});
   return it == groups_.end() ? kEmpty : it->second;

@@ -5,7 +5,8 @@
 
 namespace sign_hand::core {
 
-RecordingFile::RecordingFile(std::string path, const std::string& subject, std::vector<std::string> comments_if_new)
+RecordingFile::RecordingFile(std::string path, const std::string& subject,
+                             std::vector<std::string> comments_if_new)
     : path_(std::move(path)), comments_if_new_(std::move(comments_if_new)) {
   if (path_.empty()) throw FrameFileError("recording file: no path given");
   const std::filesystem::path parent = std::filesystem::path(path_).parent_path();

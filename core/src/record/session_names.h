@@ -20,7 +20,8 @@ inline void checkNames(const std::string& field, const std::vector<std::string>&
   std::set<std::string> seen;
   for (const std::string& n : names) {
     checkName(field, n);
-    if (!seen.insert(n).second) throw std::invalid_argument(field + ": '" + n + "' is listed twice");
+    if (!seen.insert(n).second)
+      throw std::invalid_argument(field + ": '" + n + "' is listed twice");
   }
 }
 
@@ -29,6 +30,8 @@ inline void checkFraction(const std::string& field, double v) {
     throw std::invalid_argument(field + ": " + std::to_string(v) + " is not a fraction in [0, 1]");
 }
 
-inline std::string percent(double fraction) { return std::to_string(static_cast<int>(fraction * 100.0 + 0.5)) + " %"; }
+inline std::string percent(double fraction) {
+  return std::to_string(static_cast<int>(fraction * 100.0 + 0.5)) + " %";
+}
 
 }  // namespace sign_hand::core::detail

@@ -38,7 +38,8 @@ void writeFileAtomically(const std::string& path, std::string_view data) {
     fail(path, tmp, "fsync failed", err);
   }
   if (::close(fd) != 0) fail(path, tmp, "close failed", errno);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) fail(path, tmp, "cannot rename the temporary file into place", errno);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    fail(path, tmp, "cannot rename the temporary file into place", errno);
 }
 
 }  // namespace sign_hand::core

@@ -1,11 +1,11 @@
 #include "sign_hand/util/number_text.h"
 
+#include <locale.h>
 #include <cerrno>
 #include <clocale>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <locale.h>
 
 namespace sign_hand::core {
 namespace {
@@ -34,8 +34,8 @@ bool isDigit(char c) { return c >= '0' && c <= '9'; }
 void cDecimalPoint(char* text) {
   for (char* p = text; *p; ++p) {
     const char c = *p;
-    const bool c_syntax = isDigit(c) || c == '-' || c == '+' || c == 'e' || c == 'E' ||
-                          c == 'i' || c == 'n' || c == 'f' || c == 'a';
+    const bool c_syntax = isDigit(c) || c == '-' || c == '+' || c == 'e' || c == 'E' || c == 'i' ||
+                          c == 'n' || c == 'f' || c == 'a';
     if (!c_syntax) *p = '.';
   }
 }

@@ -116,7 +116,8 @@ std::vector<std::string> ParamTable::validate() const {
   std::vector<std::string> out;
   for (const ParamSpec& s : specs_) {
     const std::string why = s.why();
-    if (!why.empty()) out.push_back("~" + s.name + " = " + formatParamValue(s.value()) + ": " + why);
+    if (!why.empty())
+      out.push_back("~" + s.name + " = " + formatParamValue(s.value()) + ": " + why);
   }
   if (out.empty())  // rules compare valid values only
     for (const auto& rule : rules_) {

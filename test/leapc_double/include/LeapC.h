@@ -12,22 +12,22 @@
 #define _LEAP_C_H
 
 #ifndef LEAP_EXPORT
-#  ifdef _MSC_VER
-#    define LEAP_EXPORT __declspec(dllimport)
-#  else
-#    define LEAP_EXPORT
-#  endif
+#ifdef _MSC_VER
+#define LEAP_EXPORT __declspec(dllimport)
+#else
+#define LEAP_EXPORT
+#endif
 #endif
 
 #ifdef _MSC_VER
-#  define LEAP_CALL __stdcall
+#define LEAP_CALL __stdcall
 #else
-#  define LEAP_CALL
+#define LEAP_CALL
 #endif
 
-#include <stdint.h>
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
 
 #pragma pack(1)
 
@@ -37,41 +37,41 @@ extern "C" {
 
 /* Result codes (all of SDK 5.x's, with their values). */
 typedef enum _eLeapRS {
-  eLeapRS_Success                  = 0x00000000,
-  eLeapRS_UnknownError             = 0xE2010000,
-  eLeapRS_InvalidArgument          = 0xE2010001,
-  eLeapRS_InsufficientResources    = 0xE2010002,
-  eLeapRS_InsufficientBuffer       = 0xE2010003,
-  eLeapRS_Timeout                  = 0xE2010004,
-  eLeapRS_NotConnected             = 0xE2010005,
-  eLeapRS_HandshakeIncomplete      = 0xE2010006,
-  eLeapRS_BufferSizeOverflow       = 0xE2010007,
-  eLeapRS_ProtocolError            = 0xE2010008,
-  eLeapRS_InvalidClientID          = 0xE2010009,
-  eLeapRS_UnexpectedClosed         = 0xE201000A,
+  eLeapRS_Success = 0x00000000,
+  eLeapRS_UnknownError = 0xE2010000,
+  eLeapRS_InvalidArgument = 0xE2010001,
+  eLeapRS_InsufficientResources = 0xE2010002,
+  eLeapRS_InsufficientBuffer = 0xE2010003,
+  eLeapRS_Timeout = 0xE2010004,
+  eLeapRS_NotConnected = 0xE2010005,
+  eLeapRS_HandshakeIncomplete = 0xE2010006,
+  eLeapRS_BufferSizeOverflow = 0xE2010007,
+  eLeapRS_ProtocolError = 0xE2010008,
+  eLeapRS_InvalidClientID = 0xE2010009,
+  eLeapRS_UnexpectedClosed = 0xE201000A,
   eLeapRS_UnknownImageFrameRequest = 0xE201000B,
-  eLeapRS_UnknownTrackingFrameID   = 0xE201000C,
-  eLeapRS_RoutineIsNotSeer         = 0xE201000D,
-  eLeapRS_TimestampTooEarly        = 0xE201000E,
-  eLeapRS_ConcurrentPoll           = 0xE201000F,
-  eLeapRS_NotAvailable             = 0xE7010002,
-  eLeapRS_NotStreaming             = 0xE7010004,
-  eLeapRS_CannotOpenDevice         = 0xE7010005,
-  eLeapRS_Unsupported              = 0xE7010006,
+  eLeapRS_UnknownTrackingFrameID = 0xE201000C,
+  eLeapRS_RoutineIsNotSeer = 0xE201000D,
+  eLeapRS_TimestampTooEarly = 0xE201000E,
+  eLeapRS_ConcurrentPoll = 0xE201000F,
+  eLeapRS_NotAvailable = 0xE7010002,
+  eLeapRS_NotStreaming = 0xE7010004,
+  eLeapRS_CannotOpenDevice = 0xE7010005,
+  eLeapRS_Unsupported = 0xE7010006,
 } eLeapRS;
 
 typedef enum _eLeapTrackingMode {
-  eLeapTrackingMode_Desktop   = 0,
-  eLeapTrackingMode_HMD       = 1,
+  eLeapTrackingMode_Desktop = 0,
+  eLeapTrackingMode_HMD = 1,
   eLeapTrackingMode_ScreenTop = 2,
-  eLeapTrackingMode_Unknown   = 3
+  eLeapTrackingMode_Unknown = 3
 } eLeapTrackingMode;
 
 #define LEAP_SUCCEEDED(rs) ((rs & 0x80000000) == 0)
 #define LEAP_FAILED(rs) ((rs & 0x80000000) != 0)
 
-typedef struct _LEAP_CONNECTION *LEAP_CONNECTION;
-typedef struct _LEAP_DEVICE *LEAP_DEVICE;
+typedef struct _LEAP_CONNECTION* LEAP_CONNECTION;
+typedef struct _LEAP_DEVICE* LEAP_DEVICE;
 
 typedef struct _LEAP_DEVICE_REF {
   void* handle;
@@ -95,7 +95,8 @@ typedef struct _LEAP_CONNECTION_CONFIG {
 } LEAP_CONNECTION_CONFIG;
 
 LEAP_EXPORT int64_t LEAP_CALL LeapGetNow(void);
-LEAP_EXPORT eLeapRS LEAP_CALL LeapCreateConnection(const LEAP_CONNECTION_CONFIG* pConfig, LEAP_CONNECTION* phConnection);
+LEAP_EXPORT eLeapRS LEAP_CALL LeapCreateConnection(const LEAP_CONNECTION_CONFIG* pConfig,
+                                                   LEAP_CONNECTION* phConnection);
 LEAP_EXPORT eLeapRS LEAP_CALL LeapOpenConnection(LEAP_CONNECTION hConnection);
 
 typedef struct _LEAP_CONNECTION_EVENT {
@@ -111,18 +112,21 @@ typedef struct _LEAP_TRACKING_MODE_EVENT {
   eLeapTrackingMode current_tracking_mode;
 } LEAP_TRACKING_MODE_EVENT;
 
-LEAP_EXPORT eLeapRS LEAP_CALL LeapSetTrackingMode(LEAP_CONNECTION hConnection, eLeapTrackingMode mode);
-LEAP_EXPORT eLeapRS LEAP_CALL LeapSetTrackingModeEx(LEAP_CONNECTION hConnection, LEAP_DEVICE hDevice, eLeapTrackingMode mode);
+LEAP_EXPORT eLeapRS LEAP_CALL LeapSetTrackingMode(LEAP_CONNECTION hConnection,
+                                                  eLeapTrackingMode mode);
+LEAP_EXPORT eLeapRS LEAP_CALL LeapSetTrackingModeEx(LEAP_CONNECTION hConnection,
+                                                    LEAP_DEVICE hDevice, eLeapTrackingMode mode);
 
-LEAP_EXPORT eLeapRS LEAP_CALL LeapGetDeviceList(LEAP_CONNECTION hConnection, LEAP_DEVICE_REF* pArray, uint32_t* pnArray);
+LEAP_EXPORT eLeapRS LEAP_CALL LeapGetDeviceList(LEAP_CONNECTION hConnection,
+                                                LEAP_DEVICE_REF* pArray, uint32_t* pnArray);
 LEAP_EXPORT eLeapRS LEAP_CALL LeapOpenDevice(LEAP_DEVICE_REF rDevice, LEAP_DEVICE* phDevice);
 LEAP_EXPORT eLeapRS LEAP_CALL LeapSubscribeEvents(LEAP_CONNECTION hConnection, LEAP_DEVICE hDevice);
 
 typedef enum _eLeapDevicePID {
-  eLeapDevicePID_Unknown    = 0x0000,
+  eLeapDevicePID_Unknown = 0x0000,
   eLeapDevicePID_Peripheral = 0x0003,
-  eLeapDevicePID_LMC2       = 0x1206,
-  eLeapDevicePID_Invalid    = 0xFFFFFFFF
+  eLeapDevicePID_LMC2 = 0x1206,
+  eLeapDevicePID_Invalid = 0xFFFFFFFF
 } eLeapDevicePID;
 
 typedef struct _LEAP_DEVICE_INFO {
@@ -147,22 +151,22 @@ typedef struct _LEAP_DEVICE_EVENT {
 } LEAP_DEVICE_EVENT;
 
 typedef enum _eLeapDeviceStatus {
-  eLeapDeviceStatus_Streaming      = 0x00000001,
-  eLeapDeviceStatus_Paused         = 0x00000002,
-  eLeapDeviceStatus_Robust         = 0x00000004,
-  eLeapDeviceStatus_Smudged        = 0x00000008,
-  eLeapDeviceStatus_LowResource    = 0x00000010,
+  eLeapDeviceStatus_Streaming = 0x00000001,
+  eLeapDeviceStatus_Paused = 0x00000002,
+  eLeapDeviceStatus_Robust = 0x00000004,
+  eLeapDeviceStatus_Smudged = 0x00000008,
+  eLeapDeviceStatus_LowResource = 0x00000010,
   eLeapDeviceStatus_UnknownFailure = 0xE8010000,
   eLeapDeviceStatus_BadCalibration = 0xE8010001,
-  eLeapDeviceStatus_BadFirmware    = 0xE8010002,
-  eLeapDeviceStatus_BadTransport   = 0xE8010003,
-  eLeapDeviceStatus_BadControl     = 0xE8010004,
+  eLeapDeviceStatus_BadFirmware = 0xE8010002,
+  eLeapDeviceStatus_BadTransport = 0xE8010003,
+  eLeapDeviceStatus_BadControl = 0xE8010004,
 } eLeapDeviceStatus;
 
 typedef struct _LEAP_FRAME_HEADER {
   void* reserved;
   int64_t frame_id;
-  int64_t timestamp;  /* microseconds, referenced against LeapGetNow() */
+  int64_t timestamp; /* microseconds, referenced against LeapGetNow() */
 } LEAP_FRAME_HEADER;
 
 typedef struct _LEAP_VECTOR {
@@ -219,16 +223,13 @@ typedef struct _LEAP_PALM {
   LEAP_QUATERNION orientation;
 } LEAP_PALM;
 
-typedef enum _eLeapHandType {
-  eLeapHandType_Left,
-  eLeapHandType_Right
-} eLeapHandType;
+typedef enum _eLeapHandType { eLeapHandType_Left, eLeapHandType_Right } eLeapHandType;
 
 typedef struct _LEAP_HAND {
   uint32_t id;
   uint32_t flags;
   eLeapHandType type;
-  float confidence;  /* the SDK documents it as not currently used (always 1.0) */
+  float confidence; /* the SDK documents it as not currently used (always 1.0) */
   uint64_t visible_time;
   float pinch_distance;
   float grab_angle;
@@ -296,7 +297,8 @@ typedef struct _LEAP_CONNECTION_MESSAGE {
   uint32_t device_id;
 } LEAP_CONNECTION_MESSAGE;
 
-LEAP_EXPORT eLeapRS LEAP_CALL LeapPollConnection(LEAP_CONNECTION hConnection, uint32_t timeout, LEAP_CONNECTION_MESSAGE* evt);
+LEAP_EXPORT eLeapRS LEAP_CALL LeapPollConnection(LEAP_CONNECTION hConnection, uint32_t timeout,
+                                                 LEAP_CONNECTION_MESSAGE* evt);
 LEAP_EXPORT void LEAP_CALL LeapCloseDevice(LEAP_DEVICE hDevice);
 LEAP_EXPORT void LEAP_CALL LeapCloseConnection(LEAP_CONNECTION hConnection);
 LEAP_EXPORT void LEAP_CALL LeapDestroyConnection(LEAP_CONNECTION hConnection);

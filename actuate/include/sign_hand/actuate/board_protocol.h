@@ -141,7 +141,7 @@ class StreamDecoder {
 // ---------------------------------------------------------------------------------------------
 // Calibration and pulses
 
-constexpr uint16_t kMinPulseUs = 500;   // widest range any hobby servo accepts
+constexpr uint16_t kMinPulseUs = 500;  // widest range any hobby servo accepts
 constexpr uint16_t kMaxPulseUs = 2500;
 constexpr uint16_t kFramePeriodUs = 20000;  // 50 Hz
 constexpr uint8_t kCalInverted = 0x01;
@@ -212,11 +212,12 @@ struct FrameOutcome {
 
 // kStatus payload.
 struct StatusReport {
-  uint8_t seq = 0;           // the get_status frame answered
-  uint8_t flags = 0;         // BoardFlags
-  uint8_t reset_cause = 0;   // the AVR's MCUSR at boot: 1 power-on, 2 external, 4 brown-out, 8 watchdog
+  uint8_t seq = 0;    // the get_status frame answered
+  uint8_t flags = 0;  // BoardFlags
+  uint8_t reset_cause =
+      0;  // the AVR's MCUSR at boot: 1 power-on, 2 external, 4 brown-out, 8 watchdog
   uint16_t link_timeout_ms = 0;
-  uint16_t frames = 0;       // good frames received (wraps)
+  uint16_t frames = 0;  // good frames received (wraps)
   uint16_t bad_crc = 0;
   uint16_t bad_length = 0;
   uint16_t garbage_bytes = 0;

@@ -1,7 +1,7 @@
 // Everything hand_motor_node and wrist_motor_node do, minus ROS: turning predictions into
 // targets (pose table, gesture trajectories or manual targets), the enable switch, counters,
-// status text, and the MotorLink that owns the serial port. The two nodes differ only in their JointGroup, so both
-// mains are thin wiring over this class.
+// status text, and the MotorLink that owns the serial port. The two nodes differ only in their
+// JointGroup, so both mains are thin wiring over this class.
 #pragma once
 
 #include <cstdint>
@@ -26,7 +26,7 @@ struct MotorNodeConfig {
   JointGroup group = JointGroup::kHand;
   std::string port;  // device path (a symlink is fine)
   int baud_rate = 115200;
-  double status_period = 10.0;  // s between status lines; <= 0: none
+  double status_period = 10.0;    // s between status lines; <= 0: none
   double trajectory_rate = 50.0;  // Hz, samples of a gesture trajectory sent to the link
   // The robot's URDF (joint limits, setCommandRanges()); "": the robot_description parameter.
   std::string robot_description_file;
@@ -71,11 +71,12 @@ struct ChannelStats {
   std::size_t bad_target_count = 0;  // manual targets of the wrong length: nothing sent
   std::size_t clamped = 0;           // manual targets clamped into [0,1]
   std::size_t non_finite = 0;        // manual targets with NaN or inf: nothing sent
-  std::size_t refused_out_of_range = 0;  // commands with a target outside [0,1] at the link: dropped
-  std::size_t gesture_as_pose = 0;   // dynamic labels without a trajectory, sent as a pose
-  std::size_t unknown_gesture = 0;   // dynamic labels with neither trajectory nor pose
-  std::size_t joint_limited = 0;     // commands narrowed into the robot's joint limits
-  PlayerStats trajectories;          // gesture playback (started, interrupted, samples, ...)
+  std::size_t refused_out_of_range =
+      0;                            // commands with a target outside [0,1] at the link: dropped
+  std::size_t gesture_as_pose = 0;  // dynamic labels without a trajectory, sent as a pose
+  std::size_t unknown_gesture = 0;  // dynamic labels with neither trajectory nor pose
+  std::size_t joint_limited = 0;    // commands narrowed into the robot's joint limits
+  PlayerStats trajectories;         // gesture playback (started, interrupted, samples, ...)
 };
 
 // Topics, shared with the classifier and documented in msg/Prediction.msg.

@@ -82,11 +82,11 @@ struct MotorLinkStats {
   std::size_t disconnects = 0;  // port lost while open
   std::size_t reconnects = 0;   // successful opens after the first
   std::size_t open_failures = 0;
-  std::size_t stale_replies = 0;  // replies to a seq we were not waiting for
+  std::size_t stale_replies = 0;   // replies to a seq we were not waiting for
   std::size_t board_silences = 0;  // times the board went silent (no answer for ack_timeout)
   bool board_silent = false;       // it is silent now (reported within one ack_timeout)
   double silent_for = 0.0;         // s since the first unanswered frame, while silent
-  DecoderStats rx;                // the board's bytes as decoded
+  DecoderStats rx;                 // the board's bytes as decoded
 };
 
 // "written 12 acked 12 nack 0 timeouts 0 ..." for status lines.

@@ -49,9 +49,9 @@ struct MimicJoint {
 
 struct ActuatedJoint {
   std::string name;
-  int dof = 0;             // index in the finger's chain (fingers); unused for the wrist
-  JointRange limit;        // rad: the whole command scale
-  JointRange soft;         // rad: where the motors may go (= limit without a safety_controller)
+  int dof = 0;                // index in the finger's chain (fingers); unused for the wrist
+  JointRange limit;           // rad: the whole command scale
+  JointRange soft;            // rad: where the motors may go (= limit without a safety_controller)
   bool open_at_lower = true;  // fingers: command 1 -> lower; wrist: command 1 -> upper
   std::vector<MimicJoint> mimics;
   // Command in [0,1] (clamped) -> angle, and back (not clamped).

@@ -87,7 +87,7 @@ class ServoBoard : private BoardIo, private FrameSink {
   StreamDecoder decoder_;
   BoardSettings stored_;  // the "EEPROM": survives reset()
   std::vector<double> targets_;
-  std::vector<std::uint8_t>* reply_ = nullptr;      // during receive()
+  std::vector<std::uint8_t>* reply_ = nullptr;     // during receive()
   std::vector<BoardCommand>* accepted_ = nullptr;  // during receive()
   std::uint32_t now_ms_ = 0;
   int drop_next_ = 0;

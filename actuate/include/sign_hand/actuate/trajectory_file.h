@@ -23,10 +23,12 @@
 namespace sign_hand::actuate {
 
 struct TrajectoryFile {
-  TrajectorySpecs hand, wrist;  // gesture -> keyframes, for the gestures that give the group
+  TrajectorySpecs hand, wrist;        // gesture -> keyframes, for the gestures that give the group
   std::vector<std::string> gestures;  // every gesture of the file
 
-  const TrajectorySpecs& group(JointGroup g) const { return g == JointGroup::kWrist ? wrist : hand; }
+  const TrajectorySpecs& group(JointGroup g) const {
+    return g == JointGroup::kWrist ? wrist : hand;
+  }
 };
 
 TrajectoryFile readTrajectoryFile(const std::string& path);

@@ -46,10 +46,10 @@ using AnyClassifier =
     std::variant<std::unique_ptr<PostureClassifier>, DtwClassifier, DhmmClassifier>;
 
 struct ClassifierSpec {
-  std::string name;                       // the CLI name
-  std::vector<std::string> aliases;       // old spellings still accepted
-  std::string model_type;                 // [model] type of its model files
-  std::string report_name;                // in tables and reports
+  std::string name;                  // the CLI name
+  std::vector<std::string> aliases;  // old spellings still accepted
+  std::string model_type;            // [model] type of its model files
+  std::string report_name;           // in tables and reports
   ClassifierKind kind = ClassifierKind::kPosture;
   std::vector<ClassifierKey> keys;
   std::vector<std::string> raw_sections;  // raw blocks of its model file

@@ -82,15 +82,13 @@ class KnnClassifier : public PostureClassifier {
   void updateNullThresholds();
   Prediction classify(const double* features, double* winner_distance) const;
 
-  const std::vector<double>& searchRows() const {
-    return options_.scaling ? scaled_rows_ : rows_;
-  }
+  const std::vector<double>& searchRows() const { return options_.scaling ? scaled_rows_ : rows_; }
 
   KnnOptions options_;
-  FeatureScaling scaling_;            // used only when options_.scaling
-  std::vector<double> rows_;          // training rows as given, row-major (saved)
-  std::vector<double> scaled_rows_;   // the same, scaled (only when options_.scaling)
-  std::vector<int> labels_;           // per row, class index
+  FeatureScaling scaling_;                    // used only when options_.scaling
+  std::vector<double> rows_;                  // training rows as given, row-major (saved)
+  std::vector<double> scaled_rows_;           // the same, scaled (only when options_.scaling)
+  std::vector<int> labels_;                   // per row, class index
   std::vector<double> null_mu_, null_sigma_;  // per class, leave-one-out statistics
   std::vector<double> null_thresholds_;       // null_mu_ + null_coeff * null_sigma_
 };

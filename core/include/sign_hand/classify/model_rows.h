@@ -15,7 +15,7 @@ std::string formatModelRows(const std::vector<double>& rows, const std::vector<i
 // Parses a raw section written by formatModelRows; `expected_rows` < 0 accepts any count.
 // Throws ModelFileError "<file>:<line>: [section] why" for a wrong value count, a class
 // index outside [0, classes), a non-finite value or a row count that differs.
-void parseModelRows(const ModelSection& section, int dimension, int classes, long long expected_rows,
-                    std::vector<double>* rows, std::vector<int>* labels);
+void parseModelRows(const ModelSection& section, int dimension, int classes,
+                    long long expected_rows, std::vector<double>* rows, std::vector<int>* labels);
 
 }  // namespace sign_hand::core

@@ -36,10 +36,10 @@ class FrameFileError : public std::runtime_error {
 
 struct FrameFileReadResult {
   std::vector<LabelledFrame> frames;
-  std::size_t rows_read = 0;               // data rows seen (comments and header excluded)
-  std::size_t rows_dropped = 0;            // rows rejected as malformed or with unknown labels
-  std::size_t rows_uncommitted = 0;        // rows of interrupted or corrupt appended blocks, ignored
-  bool torn_last_line = false;             // the file ended in a line without its newline, ignored
+  std::size_t rows_read = 0;         // data rows seen (comments and header excluded)
+  std::size_t rows_dropped = 0;      // rows rejected as malformed or with unknown labels
+  std::size_t rows_uncommitted = 0;  // rows of interrupted or corrupt appended blocks, ignored
+  bool torn_last_line = false;       // the file ended in a line without its newline, ignored
   // First max_errors row messages, "file:line: ...", plus (always) one per interrupted block
   // and for a torn last line.
   std::vector<std::string> errors;
@@ -54,7 +54,8 @@ struct FrameFileReadOptions {
 // The column names, in the order the writer emits them.
 const std::vector<std::string>& frameFileColumns();
 
-FrameFileReadResult readFrameFile(const std::string& path, const FrameFileReadOptions& options = {});
+FrameFileReadResult readFrameFile(const std::string& path,
+                                  const FrameFileReadOptions& options = {});
 
 // Writes a whole file atomically (temporary file + rename), with a header and optional
 // '#'-comment lines (provenance: generator, seed, units).
@@ -80,7 +81,7 @@ struct FrameFileRecovery {
   std::size_t bytes_removed = 0;  // the interrupted tail cut off (0: the file was clean)
   std::size_t lines_removed = 0;  // complete lines in it (the rest is one torn line)
   std::size_t first_line_removed = 0;
-  std::string message;            // "" when clean, else what was removed and why
+  std::string message;  // "" when clean, else what was removed and why
 };
 
 // Truncates an interrupted tail: an incomplete last line, and a block begun but never ended.

@@ -30,11 +30,11 @@ struct GestureRecording {
 std::vector<GestureRecording> groupGestureRecordings(const std::vector<LabelledFrame>& rows);
 
 struct PreparedGestures {
-  GestureDataset data;                     // the samples that passed pre-processing
-  std::vector<std::string> subjects;       // per sample in `data`
-  std::size_t recordings = 0;              // seen
+  GestureDataset data;                         // the samples that passed pre-processing
+  std::vector<std::string> subjects;           // per sample in `data`
+  std::size_t recordings = 0;                  // seen
   std::map<std::string, std::size_t> dropped;  // per gestureDropName, plus "unknown_class"
-  std::vector<std::string> messages;       // first max_messages: "s03 grab #0: reason"
+  std::vector<std::string> messages;           // first max_messages: "s03 grab #0: reason"
   std::size_t droppedTotal() const;
 };
 
@@ -42,6 +42,7 @@ struct PreparedGestures {
 // Recordings of other labels are dropped as "unknown_class".
 PreparedGestures prepareGestures(const std::vector<GestureRecording>& recordings,
                                  const std::vector<std::string>& class_names,
-                                 const GesturePreprocessOptions& options = {}, std::size_t max_messages = 10);
+                                 const GesturePreprocessOptions& options = {},
+                                 std::size_t max_messages = 10);
 
 }  // namespace sign_hand::core

@@ -40,14 +40,14 @@
 namespace sign_hand::core {
 
 struct DhmmOptions {
-  int symbols = 20;            // k-means clusters (GRT numSymbols)
-  int states = 10;             // per class (GRT numStates)
-  bool left_right = true;      // thesis: left-right
-  int delta = 1;               // thesis: 1; furthest forward jump of a left-right model
-  int downsample_factor = 1;   // block averaging before quantisation (see above)
-  int max_iterations = 100;    // Baum-Welch (GRT maxNumEpochs)
+  int symbols = 20;               // k-means clusters (GRT numSymbols)
+  int states = 10;                // per class (GRT numStates)
+  bool left_right = true;         // thesis: left-right
+  int delta = 1;                  // thesis: 1; furthest forward jump of a left-right model
+  int downsample_factor = 1;      // block averaging before quantisation (see above)
+  int max_iterations = 100;       // Baum-Welch (GRT maxNumEpochs)
   double min_improvement = 1e-5;  // of the total log-likelihood (GRT minChange)
-  int random_restarts = 5;     // GRT numRandomTrainingIterations
+  int random_restarts = 5;        // GRT numRandomTrainingIterations
   double emission_floor = 1e-4;   // no symbol is impossible in any state
   bool null_rejection = true;
   double rejection_threshold = 0.2;  // on the best class posterior (thesis 0.2)
@@ -55,7 +55,7 @@ struct DhmmOptions {
 };
 
 struct DhmmPrediction {
-  int label = -1;  // set even when rejected
+  int label = -1;                                                    // set even when rejected
   double log_likelihood = -std::numeric_limits<double>::infinity();  // of `label`'s model
   double confidence = 0.0;  // posterior of `label` among the classes (equal priors)
   bool rejected = true;     // confidence <= rejection threshold (and null rejection on)

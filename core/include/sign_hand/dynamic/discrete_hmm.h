@@ -43,8 +43,9 @@ class DiscreteHmm {
   // total log-likelihood improves by less than min_improvement or max_iterations pass.
   // Each re-estimated emission row b is replaced by floor + (1 - symbols * floor) b, so every
   // probability is at least emission_floor and a symbol unseen in training does not make a
-  // gesture impossible; 0 disables the floor (pure EM, monotone). Returns the total log-likelihood before each iteration and
-  // after the last. Throws std::invalid_argument for an empty set or a bad symbol.
+  // gesture impossible; 0 disables the floor (pure EM, monotone). Returns the total log-likelihood
+  // before each iteration and after the last. Throws std::invalid_argument for an empty set or a
+  // bad symbol.
   std::vector<double> train(const std::vector<std::vector<int>>& sequences, int max_iterations,
                             double min_improvement, double emission_floor);
 

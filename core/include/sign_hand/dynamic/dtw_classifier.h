@@ -113,8 +113,8 @@ class DtwWorkspace {
   std::vector<LengthData> lengths_;
   std::size_t current_ = 0;  // index into lengths_ of the current query's length
   TimeSeries normalised_, smoothed_;
-  std::vector<double> query_;       // padded prepared query
-  std::vector<double> block_means_; // padded, one per block of query rows
+  std::vector<double> query_;         // padded prepared query
+  std::vector<double> block_means_;   // padded, one per block of query rows
   std::vector<double> query_groups_;  // the padded query in row groups (dtw_distance.h)
   std::vector<double> row_bounds_, suffix_bounds_;
   std::vector<std::pair<double, int>> order_;
@@ -135,7 +135,8 @@ class DtwClassifier {
 
   // query: query.dims == featureDimension(), at least one frame, finite (else
   // std::invalid_argument). Throws std::logic_error before training.
-  DtwPrediction predict(const TimeSeries& query, DtwWorkspace* workspace, DtwSearch search = DtwSearch::kPruned) const;
+  DtwPrediction predict(const TimeSeries& query, DtwWorkspace* workspace,
+                        DtwSearch search = DtwSearch::kPruned) const;
   // Convenience: a temporary workspace (allocates).
   DtwPrediction predict(const TimeSeries& query, DtwSearch search = DtwSearch::kPruned) const;
 
@@ -172,7 +173,8 @@ class DtwClassifier {
 
  private:
   void prepareInto(const TimeSeries& series, TimeSeries* normalised, TimeSeries* smoothed) const;
-  void adoptTemplates(const std::vector<TimeSeries>& prepared, std::vector<int> labels, std::vector<int> sources);
+  void adoptTemplates(const std::vector<TimeSeries>& prepared, std::vector<int> labels,
+                      std::vector<int> sources);
   void recomputeThresholds();
   void refreshWorkspace(DtwWorkspace* ws, int query_length) const;
   double scaleFor(int query_length, int t) const;

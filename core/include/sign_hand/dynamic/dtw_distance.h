@@ -58,7 +58,8 @@ void columnFrames(const double* frames, int length, int stride, int dims, std::v
 void groupRows(const double* frames, int rows, int stride, int dims, std::vector<double>* out);
 // A templateEnvelope() (row layout, stride) in row groups; padding rows get the box [0, 0],
 // which the zero padding rows of groupRows() lie in.
-void groupEnvelope(const double* envelope, int rows, int stride, int dims, std::vector<double>* out);
+void groupEnvelope(const double* envelope, int rows, int stride, int dims,
+                   std::vector<double>* out);
 
 // "avx512", "avx2", "sse2" or "portable": the kernels in use (by default the best the
 // machine has).
@@ -95,48 +96,52 @@ struct DtwRows {
 // Sum of frame distances along the cheapest warping path inside the band (steps (1,0),
 // (0,1), (1,1); starts at (0,0), ends at (M-1, N-1)). query: band.rows padded frames,
 // tmpl: band.cols padded frames.
-double dtwDistance(const double* query, const double* tmpl, int stride, const DtwBand& band, DtwRows* rows);
+double dtwDistance(const double* query, const double* tmpl, int stride, const DtwBand& band,
+                   DtwRows* rows);
 
 // As dtwDistance(), but gives up (returns +inf) as soon as a row proves the total exceeds
 // `abandon_above * scale` in the sense of provablyWorse(): the row's minimum accumulated cost
 // plus suffix_bound[i + 1], a lower bound of the cost still to come (suffix_bound has
 // band.rows + 1 entries, suffix_bound[rows] = 0; pass nullptr to use the row minimum alone).
 // When it does not give up, the result is bit-identical to dtwDistance().
-double dtwDistanceAbandoning(const double* query, const double* tmpl, int stride, const DtwBand& band,
-                             const double* suffix_bound, double abandon_above, double scale, DtwRows* rows,
-                             double* bound_at_abandon = nullptr);
+double dtwDistanceAbandoning(const double* query, const double* tmpl, int stride,
+                             const DtwBand& band, const double* suffix_bound, double abandon_above,
+                             double scale, DtwRows* rows, double* bound_at_abandon = nullptr);
 
 // The same on a template in the column layout (ld = columnStride(band.cols)), of which the
 // first `dims` values are used (the query's padding beyond them is ignored): the classifier's
 // form, without the transposition. Bit-identical to the row-layout forms.
 double dtwDistanceColumns(const double* query, int stride, const double* columns, int ld, int dims,
                           const DtwBand& band, DtwRows* rows);
-double dtwDistanceColumnsAbandoning(const double* query, int stride, const double* columns, int ld, int dims,
-                                    const DtwBand& band, const double* suffix_bound, double abandon_above,
-                                    double scale, DtwRows* rows, double* bound_at_abandon = nullptr);
+double dtwDistanceColumnsAbandoning(const double* query, int stride, const double* columns, int ld,
+                                    int dims, const DtwBand& band, const double* suffix_bound,
+                                    double abandon_above, double scale, DtwRows* rows,
+                                    double* bound_at_abandon = nullptr);
 
 // The per-row envelope of a template under a band: for query row i, the per-dimension min
 // and max of the template frames in columns [lo_i, hi_i]. Layout: row i at
 // out[i * 2 * stride], lower corner then upper corner.
-void templateEnvelope(const double* tmpl, int stride, const DtwBand& band, std::vector<double>* out);
+void templateEnvelope(const double* tmpl, int stride, const DtwBand& band,
+                      std::vector<double>* out);
 
 // LB_Keogh for N-dimensional Euclidean DTW: every query row is matched at least once, to a
 // template frame inside its window, hence inside its envelope box; the box distance is a
 // lower bound of that local cost. Writes the per-row bounds to row_bound (band.rows values)
 // and returns their left-fold sum; stops summing and returns the partial sum (still a lower
 // bound) once provablyWorse(partial, best, scale).
-double lowerBoundKeogh(const double* query, const double* envelope, int stride, int rows, double best, double scale,
-                       double* row_bound);
+double lowerBoundKeogh(const double* query, const double* envelope, int stride, int rows,
+                       double best, double scale, double* row_bound);
 
 // lowerBoundKeogh() on row groups (groupRows() of the query, groupEnvelope() of the
 // envelope): the same per-row bounds, bit-identical, written to row_bound; the partial sum is
 // tested against `best` after every group of four rows instead of every row.
-double lowerBoundKeoghGroups(const double* query_groups, const double* envelope_groups, int dims, int rows,
-                             double best, double scale, double* row_bound);
+double lowerBoundKeoghGroups(const double* query_groups, const double* envelope_groups, int dims,
+                             int rows, double best, double scale, double* row_bound);
 
 // Sum over blocks of count[b] * boxDistance(means[b], box[b]): a coarse LB_Keogh on
 // block-averaged query rows (valid in exact arithmetic by convexity of the distance to a
 // box), for ordering a search only. boxes: per block, lower corner then upper corner.
-double blockBoundKey(const double* means, const double* boxes, const int* count, int blocks, int stride);
+double blockBoundKey(const double* means, const double* boxes, const int* count, int blocks,
+                     int stride);
 
 }  // namespace sign_hand::core

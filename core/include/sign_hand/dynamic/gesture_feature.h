@@ -14,9 +14,9 @@ namespace sign_hand::core {
 
 constexpr const char* kGestureFeatureName = "gesture_directions_21d";
 constexpr int kGestureFeatureDimension = 21;
-constexpr int kGestureUnitVectors = 7;       // the feature is seven 3-D unit vectors
-constexpr int kPalmNormalOffset = 15;        // values 15..17
-constexpr int kHandDirectionOffset = 18;     // values 18..20
+constexpr int kGestureUnitVectors = 7;    // the feature is seven 3-D unit vectors
+constexpr int kPalmNormalOffset = 15;     // values 15..17
+constexpr int kHandDirectionOffset = 18;  // values 18..20
 
 // Writes kGestureFeatureDimension values.
 void gestureFeature(const HandFrame& frame, double* out);
@@ -32,6 +32,7 @@ struct RawGesture {
 };
 
 // Frames in recording order. A frame is usable when validateFrame finds no defect.
-RawGesture rawGestureFromFrames(const std::vector<HandFrame>& frames, const ValidationOptions& options = {});
+RawGesture rawGestureFromFrames(const std::vector<HandFrame>& frames,
+                                const ValidationOptions& options = {});
 
 }  // namespace sign_hand::core

@@ -46,7 +46,8 @@ const char* gestureDropName(GestureDrop d);  // "invalid_run_too_long", ...
 
 struct GestureCheck {
   GestureDrop drop = GestureDrop::kNone;
-  std::string reason;  // human-readable, with the numbers ("interior run of 6 invalid frames at 12..17 > 5")
+  std::string reason;  // human-readable, with the numbers ("interior run of 6 invalid frames
+                       // at 12..17 > 5")
   bool ok() const { return drop == GestureDrop::kNone; }
 };
 
@@ -75,18 +76,21 @@ GestureCheck dropInvalidEnds(RawGesture* gesture);
 // Rule 2. Expects usable end frames (rule 1 first; otherwise the runs at the ends are
 // reported as kAllInvalid). unit_vectors: how many leading 3-D blocks of a frame are unit
 // vectors to re-normalise after interpolation (kGestureUnitVectors for the 21-D feature).
-GestureCheck interpolateInvalidRuns(RawGesture* gesture, int max_run, int unit_vectors = kGestureUnitVectors);
+GestureCheck interpolateInvalidRuns(RawGesture* gesture, int max_run,
+                                    int unit_vectors = kGestureUnitVectors);
 // Rule 3. trimmed_front / trimmed_back (optional) receive the frames removed at each end,
 // also when the sample is dropped (what trimming would have removed).
-GestureCheck trimMotionless(TimeSeries* series, const TrimOptions& options, int* trimmed_front = nullptr,
-                            int* trimmed_back = nullptr);
+GestureCheck trimMotionless(TimeSeries* series, const TrimOptions& options,
+                            int* trimmed_front = nullptr, int* trimmed_back = nullptr);
 // Rule 4.
 GestureCheck checkMinLength(const TimeSeries& series, int min_length);
 // Rule 5, on the 21-D feature's hand-direction values. angle_deg (optional) receives the
 // angle between the mean hand direction and `up`.
-GestureCheck checkHandUp(const TimeSeries& series, const HandUpOptions& options, double* angle_deg = nullptr);
+GestureCheck checkHandUp(const TimeSeries& series, const HandUpOptions& options,
+                         double* angle_deg = nullptr);
 
 // All rules; on success *out is the pre-processed sample (left untouched on a drop).
-GestureCheck preprocessGesture(const RawGesture& raw, const GesturePreprocessOptions& options, TimeSeries* out);
+GestureCheck preprocessGesture(const RawGesture& raw, const GesturePreprocessOptions& options,
+                               TimeSeries* out);
 
 }  // namespace sign_hand::core

@@ -28,7 +28,9 @@ class KMeansQuantiser {
 
   int clusters() const { return dims_ > 0 ? static_cast<int>(centroids_.size() / dims_) : 0; }
   int dims() const { return dims_; }
-  const double* centroid(int c) const { return centroids_.data() + static_cast<std::size_t>(c) * dims_; }
+  const double* centroid(int c) const {
+    return centroids_.data() + static_cast<std::size_t>(c) * dims_;
+  }
   const std::vector<double>& centroids() const { return centroids_; }
   // Iterations Lloyd's algorithm ran before the assignment stopped changing.
   int iterations() const { return iterations_; }

@@ -18,7 +18,9 @@ struct TimeSeries {
   // `length` frames of `dims` zeros.
   TimeSeries(int length, int dims);
 
-  int length() const { return dims > 0 ? static_cast<int>(data.size() / static_cast<std::size_t>(dims)) : 0; }
+  int length() const {
+    return dims > 0 ? static_cast<int>(data.size() / static_cast<std::size_t>(dims)) : 0;
+  }
   bool empty() const { return data.empty(); }
   const double* frame(int t) const { return data.data() + static_cast<std::size_t>(t) * dims; }
   double* frame(int t) { return data.data() + static_cast<std::size_t>(t) * dims; }

@@ -10,7 +10,7 @@
 namespace sign_hand::core {
 
 struct RecognisedPosture {
-  std::string label;        // class name ("" when rejected)
+  std::string label;  // class name ("" when rejected)
   int label_index = -1;
   double confidence = 0.0;
   bool rejected = false;
@@ -23,8 +23,8 @@ struct SpottedGesture {
   int label_index = -1;
   double distance = 0.0;
   double threshold = 0.0;
-  double confidence = 0.0;     // DtwPrediction::confidence: 1 perfect, 0.5 at the threshold
-  double score = 0.0;          // distance / threshold (lower is better; < 1)
+  double confidence = 0.0;          // DtwPrediction::confidence: 1 perfect, 0.5 at the threshold
+  double score = 0.0;               // distance / threshold (lower is better; < 1)
   std::int64_t first_frame_id = 0;  // the gesture as trimmed
   std::int64_t last_frame_id = 0;
   double first_stamp = 0.0, last_stamp = 0.0;

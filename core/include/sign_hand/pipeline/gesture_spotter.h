@@ -51,18 +51,18 @@ namespace sign_hand::core {
 struct GestureSpotterOptions {
   ValidationOptions validation;
   StreamOrderOptions order;
-  double moving_speed = 0.010;        // m/s: a frame moves when a part is this fast (thesis 10 mm/s)
-  double min_moving_fraction = 0.5;   // of a window's resampled usable frames, after trimming
-  double sample_period_s = 0.2;       // the thesis' recording step (5 frames per second)
-  double min_duration_s = 2.6;        // shortest window tried (gestures take 4-6 s; trimmed ~3+)
-  double max_duration_s = 6.6;        // longest window tried (30 frames x 0.2 s plus margin)
-  double duration_step_s = 0.4;       // window lengths tried: min, min + step, ..., max
-  double evaluate_period_s = 0.05;    // how often windows ending at the newest frame are tried
-  double confirm_after_s = 0.2;       // a candidate is reported after this long unbeaten ...
-  double end_settle_s = 0.2;          // ... and once its end lies this far in the past,
-  double end_still_s = 0.5;           // ... and the hand has been still this long (s), or
-  double end_palm_travel_m = 0.015;   // ... the palm has moved this far since (m): gone elsewhere
-  double max_gap_s = 0.1;             // a resampled instant with no frame this close is invalid
+  double moving_speed = 0.010;       // m/s: a frame moves when a part is this fast (thesis 10 mm/s)
+  double min_moving_fraction = 0.5;  // of a window's resampled usable frames, after trimming
+  double sample_period_s = 0.2;      // the thesis' recording step (5 frames per second)
+  double min_duration_s = 2.6;       // shortest window tried (gestures take 4-6 s; trimmed ~3+)
+  double max_duration_s = 6.6;       // longest window tried (30 frames x 0.2 s plus margin)
+  double duration_step_s = 0.4;      // window lengths tried: min, min + step, ..., max
+  double evaluate_period_s = 0.05;   // how often windows ending at the newest frame are tried
+  double confirm_after_s = 0.2;      // a candidate is reported after this long unbeaten ...
+  double end_settle_s = 0.2;         // ... and once its end lies this far in the past,
+  double end_still_s = 0.5;          // ... and the hand has been still this long (s), or
+  double end_palm_travel_m = 0.015;  // ... the palm has moved this far since (m): gone elsewhere
+  double max_gap_s = 0.1;            // a resampled instant with no frame this close is invalid
   double refractory_overlap_s = 0.4;  // a later window may overlap a reported one by this much
   GesturePreprocessOptions preprocess;
 };

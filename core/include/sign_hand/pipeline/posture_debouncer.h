@@ -17,8 +17,8 @@
 namespace sign_hand::core {
 
 struct DebouncerOptions {
-  int window_frames = 12;      // answers considered (12 frames = 0.1 s at 120 fps)
-  double min_fraction = 0.75;  // share of the window one label must hold
+  int window_frames = 12;              // answers considered (12 frames = 0.1 s at 120 fps)
+  double min_fraction = 0.75;          // share of the window one label must hold
   double rearm_after_s = 0.2;          // transition-like motion that lets a posture count again
   double rearm_after_absence_s = 0.5;  // the hand out of view (or unusable) that does the same
 };
@@ -57,7 +57,7 @@ class PostureDebouncer {
   std::deque<Answer> window_;
   bool have_reported_ = false;
   int reported_label_ = -2;  // -2: none; -1: a rejected event was the last report
-  bool in_break_ = false;        // inside a run of kMotion / kAbsence frames
+  bool in_break_ = false;    // inside a run of kMotion / kAbsence frames
   bool break_has_motion_ = false;
   double break_start_ = 0.0;
 };

@@ -21,11 +21,11 @@
 //               handshape in place, the fingers moving for a second or more while the palm stays
 //               put; a transition between postures is short (0.4-0.8 s) and carries the palm
 //               across the workspace (simulated signers: the palm moves a few mm in a gesture,
-//               moves 18 mm or more in a transition). A hold after at least gesture_motion_s of movement in which
-//               the palm moved less than gesture_palm_travel_m is a gesture's handshape: it is
-//               never emitted (counted as in_gesture). The rotation gestures (no, good, ok, L,
-//               love) keep their handshape while the forearm rolls, which the gate sees as
-//               motion, so they never complete a hold at all.
+//               moves 18 mm or more in a transition). A hold after at least gesture_motion_s of
+//               movement in which the palm moved less than gesture_palm_travel_m is a gesture's
+//               handshape: it is never emitted (counted as in_gesture). The rotation gestures (no,
+//               good, ok, L, love) keep their handshape while the forearm rolls, which the gate
+//               sees as motion, so they never complete a hold at all.
 //   entry       A hold entered by a movement of one part alone (a tracking glitch: a finger
 //               jumps and stays) is no posture; postures are entered by transitions (or the
 //               glitch ends and the hand shows again the posture whose hold it broke).
@@ -55,8 +55,8 @@ namespace sign_hand::core {
 
 struct ArbiterOptions {
   ValidationOptions validation;
-  StaticGate gate;                      // still: palm and fingertips under 10 mm/s
-  double hold_s = 0.25;                 // still this long (s) before a posture counts
+  StaticGate gate;       // still: palm and fingertips under 10 mm/s
+  double hold_s = 0.25;  // still this long (s) before a posture counts
   // A movement is starting when one part's speed has risen over the last onset_frames frames
   // (0.1 s at 120 frames/s) in at least onset_monotony of the steps, by onset_rise (m/s) in
   // all, to at least onset_speed (m/s).
@@ -65,8 +65,8 @@ struct ArbiterOptions {
   double onset_rise = 0.002;
   double onset_speed = 0.006;
   double gesture_motion_s = 1.0;        // movement at least this long before the hold ...
-  double gesture_palm_travel_m = 0.02;   // ... with the palm within this distance: a gesture
-  double motion_break_s = 0.3;          // a still run this long ends a movement (shorter: a pause in it)
+  double gesture_palm_travel_m = 0.02;  // ... with the palm within this distance: a gesture
+  double motion_break_s = 0.3;  // a still run this long ends a movement (shorter: a pause in it)
   // A held hand drifts: a few frames over the gate but under wobble_speed (m/s), for at most
   // wobble_max_s, do not break a hold (the static recogniser's "drift"; a transition is faster).
   double wobble_speed = 0.05;
@@ -76,7 +76,8 @@ struct ArbiterOptions {
   // recogniser does not answer twice for one held posture (its re-arming rules are the same).
   double absence_break_s = 0.5;
   double drift_break_max_s = 0.5;  // ... and only within this long of its previous start
-  double fast_break_s = 0.2;       // movement over wobble_speed this long ends it (as it re-arms the recogniser)
+  double fast_break_s =
+      0.2;  // movement over wobble_speed this long ends it (as it re-arms the recogniser)
   // A hold must be entered the way a posture is: by the hand arriving (out of view since the
   // recogniser's previous answer) or by a movement since that answer in which at least
   // min_moving_parts of the six parts went over wobble_speed together.
@@ -97,18 +98,18 @@ struct ArbiterOptions {
 
 struct ArbiterCounters {
   std::uint64_t frames = 0;
-  std::uint64_t postures_in = 0;           // answers of the static recogniser
+  std::uint64_t postures_in = 0;  // answers of the static recogniser
   std::uint64_t postures_released = 0;
-  std::uint64_t postures_transitional = 0; // the hold broke before hold_s: dropped
-  std::uint64_t postures_in_gesture = 0;   // held handshape of a gesture (motion): dropped
-  std::uint64_t postures_superseded = 0;   // inside a reported gesture: dropped
-  std::uint64_t postures_outside_space = 0; // held outside the signing space: dropped
-  std::uint64_t postures_after_glitch = 0;  // entered by a one-part movement: dropped
+  std::uint64_t postures_transitional = 0;   // the hold broke before hold_s: dropped
+  std::uint64_t postures_in_gesture = 0;     // held handshape of a gesture (motion): dropped
+  std::uint64_t postures_superseded = 0;     // inside a reported gesture: dropped
+  std::uint64_t postures_outside_space = 0;  // held outside the signing space: dropped
+  std::uint64_t postures_after_glitch = 0;   // entered by a one-part movement: dropped
 };
 
 // A released posture with the timing of its hold (for latency figures).
 struct ArbitratedPosture {
-  RecognisedPosture posture;   // frame_id / stamp: the frame that completed the hold
+  RecognisedPosture posture;  // frame_id / stamp: the frame that completed the hold
   std::int64_t hold_first_frame_id = 0;
   double hold_first_stamp = 0.0;  // the first still frame of the hold
   double hold_complete_stamp = 0.0;
@@ -140,11 +141,11 @@ class RecognitionArbiter {
  private:
   struct Entry {
     ArbitratedPosture out;
-    std::uint64_t run = 0;   // the still run it was answered in
-    bool complete = false;   // the hold reached hold_s
-    bool broken = false;     // the hand moved on (or left) before: a transitional handshape
-    double run_start = 0.0;  // the hold is counted from here (the latest still run)
-    bool in_gesture = false; // the movement before the hold was a gesture's
+    std::uint64_t run = 0;       // the still run it was answered in
+    bool complete = false;       // the hold reached hold_s
+    bool broken = false;         // the hand moved on (or left) before: a transitional handshape
+    double run_start = 0.0;      // the hold is counted from here (the latest still run)
+    bool in_gesture = false;     // the movement before the hold was a gesture's
     bool outside_space = false;  // the hold completed outside the signing space
     bool after_glitch = false;   // the hold was entered by a one-part movement
   };
@@ -166,12 +167,14 @@ class RecognitionArbiter {
   std::int64_t newest_id_ = 0;
   double newest_stamp_ = 0.0;
   bool still_ = false;
-  std::uint64_t run_ = 0;          // increments with every new still run
+  std::uint64_t run_ = 0;  // increments with every new still run
   std::int64_t still_first_id_ = 0;
   double still_since_ = 0.0;
   double wobble_since_ = -1.0;
   double absent_since_ = -1.0;
-  double fast_since_ = -1.0;       // first frame of the current run of frames over wobble_speed     // first frame of the current dropout (< 0: none)     // first frame of the current wobble (< 0: none)
+  double fast_since_ =
+      -1.0;  // first frame of the current run of frames over wobble_speed     // first frame of the
+             // current dropout (< 0: none)     // first frame of the current wobble (< 0: none)
   bool run_onset_ = false;         // the current run shows a movement starting
   bool in_space_ = false;          // the newest frame's palm is in the signing space
   bool run_in_gesture_ = false;    // the movement before the current run was a gesture's
@@ -179,12 +182,12 @@ class RecognitionArbiter {
   int movement_parts_ = 0;         // most parts over wobble_speed in a frame since the last answer
   bool movement_absent_ = true;    // the hand was out of view since the last answer
   std::string last_answer_label_;  // the newest answer of the recogniser ...
-  bool last_answer_emitted_ = false;  // ... and whether it went out
+  bool last_answer_emitted_ = false;         // ... and whether it went out
   using PartSpeeds = std::array<double, 6>;  // palm, five fingertips, m/s
-  std::deque<PartSpeeds> run_speeds_;          // the newest onset_frames frames of the run
-  double motion_start_ = 0.0;      // first moving frame of the current movement
-  double motion_last_ = -1e300;    // its latest moving frame
-  std::deque<Moving> motion_;      // moving frames of the current movement, last gesture_motion_s
+  std::deque<PartSpeeds> run_speeds_;        // the newest onset_frames frames of the run
+  double motion_start_ = 0.0;                // first moving frame of the current movement
+  double motion_last_ = -1e300;              // its latest moving frame
+  std::deque<Moving> motion_;  // moving frames of the current movement, last gesture_motion_s
 };
 
 }  // namespace sign_hand::core

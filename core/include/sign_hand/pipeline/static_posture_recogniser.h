@@ -29,8 +29,8 @@ namespace sign_hand::core {
 struct StaticRecogniserOptions {
   ValidationOptions validation;
   StreamOrderOptions order;
-  StaticGate gate;              // max_speed 0.010 m/s
-  int average_window = 6;       // still frames averaged before classification (50 ms)
+  StaticGate gate;         // max_speed 0.010 m/s
+  int average_window = 6;  // still frames averaged before classification (50 ms)
   DebouncerOptions debounce;
   // A frame moves "like a transition" when at least rearm_moving_parts of the six tracked
   // parts (palm, five fingertips) move at rearm_speed (m/s) or faster. Slower motion is the
@@ -54,7 +54,8 @@ struct StaticRecogniserCounters {
 class StaticPostureRecogniser {
  public:
   // Throws std::invalid_argument if the feature is not the one the classifier was trained on.
-  StaticPostureRecogniser(std::unique_ptr<PostureClassifier> classifier, const StaticRecogniserOptions& options);
+  StaticPostureRecogniser(std::unique_ptr<PostureClassifier> classifier,
+                          const StaticRecogniserOptions& options);
 
   std::optional<RecognisedPosture> process(const HandFrame& frame);
   void reset();

@@ -13,15 +13,15 @@ namespace sign_hand::core {
 
 enum class FrameDefect : std::uint8_t {
   kNone = 0,
-  kNotValid,        // the device flagged the frame invalid (no hand, tracking lost)
-  kNonFinite,       // NaN or inf in some field
-  kZeroVector,      // a direction or normal of (near) zero length
-  kMissingFinger,   // a finger with no data (all joints at the origin)
-  kMultipleHands,   // more than one hand in view and the policy refuses them
-  kTimeBackwards,   // stamp or frame id not increasing (checked by StreamOrder)
-  kOutOfRange,      // a position outside the device's range (ValidationOptions::range_*)
-  kImplausibleHand, // a bone or the palm longer/wider (or narrower) than a human hand's
-  kTooFast,         // a palm or fingertip speed beyond a human hand's
+  kNotValid,         // the device flagged the frame invalid (no hand, tracking lost)
+  kNonFinite,        // NaN or inf in some field
+  kZeroVector,       // a direction or normal of (near) zero length
+  kMissingFinger,    // a finger with no data (all joints at the origin)
+  kMultipleHands,    // more than one hand in view and the policy refuses them
+  kTimeBackwards,    // stamp or frame id not increasing (checked by StreamOrder)
+  kOutOfRange,       // a position outside the device's range (ValidationOptions::range_*)
+  kImplausibleHand,  // a bone or the palm longer/wider (or narrower) than a human hand's
+  kTooFast,          // a palm or fingertip speed beyond a human hand's
   kCount
 };
 const char* frameDefectName(FrameDefect d);
@@ -35,10 +35,10 @@ struct ValidationOptions {
   bool reject_multiple_hands = false;  // default: keep the carried (first) hand
   Vec3 range_min{-1.0, -0.2, -1.0};    // m, device frame: every position must lie in the box
   Vec3 range_max{1.0, 1.2, 1.0};
-  double max_bone_length = 0.15;       // m, any of a finger's four bones (a metacarpal ~0.07-0.1)
-  double min_palm_width = 0.02;        // m, index MCP to pinky MCP (adults ~0.05-0.08)
+  double max_bone_length = 0.15;  // m, any of a finger's four bones (a metacarpal ~0.07-0.1)
+  double min_palm_width = 0.02;   // m, index MCP to pinky MCP (adults ~0.05-0.08)
   double max_palm_width = 0.15;
-  double max_speed = 10.0;             // m/s, palm and fingertips (fast signing ~2-3 m/s)
+  double max_speed = 10.0;  // m/s, palm and fingertips (fast signing ~2-3 m/s)
 };
 
 // Returns the first defect found, and in *field (if given) the name of the field at fault.

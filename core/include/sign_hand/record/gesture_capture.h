@@ -43,8 +43,8 @@ void checkGestureCaptureConfig(const GestureCaptureConfig& config);
 
 struct GestureItem {
   std::string label;
-  int sample = 0;    // the sample index the capture is written with
-  int number = 0;    // 1-based, of samples_per_gesture
+  int sample = 0;  // the sample index the capture is written with
+  int number = 0;  // 1-based, of samples_per_gesture
 };
 
 class GestureCapture : public RecordingSession {

@@ -37,9 +37,9 @@ struct PostureSessionConfig {
   bool operator_start = false;  // wait for onStart() instead of the prepare countdown
   double prepare_s = 3.0;       // s of frames between a prompt and an automatic start
   double max_unusable_fraction = 0.3;
-  double max_speed = 0.010;    // m/s, the static gate (thesis: 10 mm/s)
+  double max_speed = 0.010;  // m/s, the static gate (thesis: 10 mm/s)
   ValidationOptions validation;
-  int progress_every = 60;     // frames between progress events
+  int progress_every = 60;  // frames between progress events
 };
 
 // Throws std::invalid_argument naming the field: empty subject or labels, duplicate or
@@ -49,9 +49,9 @@ void checkPostureSessionConfig(const PostureSessionConfig& config);
 struct PostureItem {
   std::string label;
   std::string position;
-  int frames = 0;      // to record now
-  int sample = 0;      // the sample index the block is written with
-  int already = 0;     // frames already in the file
+  int frames = 0;   // to record now
+  int sample = 0;   // the sample index the block is written with
+  int already = 0;  // frames already in the file
 };
 
 class PostureSession : public RecordingSession {

@@ -25,7 +25,7 @@ const char* recordEventKindName(RecordEventKind kind);  // "prompt", "refused", 
 
 struct RecordEvent {
   RecordEventKind kind = RecordEventKind::kInfo;
-  std::string text;                  // one line for the operator
+  std::string text;                   // one line for the operator
   std::vector<LabelledFrame> sample;  // kAccepted only
   std::string note;                   // kAccepted only: the block's provenance (frame_file.h)
 };

@@ -19,7 +19,8 @@ class RecordingFile {
   // Creates the parent directory if needed. Throws FrameFileError when an existing file cannot
   // be read (no header, a missing column): appending to a file the training tools cannot read
   // would only hide the problem.
-  RecordingFile(std::string path, const std::string& subject, std::vector<std::string> comments_if_new);
+  RecordingFile(std::string path, const std::string& subject,
+                std::vector<std::string> comments_if_new);
 
   const std::string& path() const { return path_; }
   const FrameFileRecovery& recovery() const { return recovery_; }

@@ -34,9 +34,9 @@ struct ParamSpec {
   ParamCheck check;  // empty: any value of the type
   std::string doc;
 
-  ParamValue value() const;          // the field's current value
-  void set(const ParamValue& v);     // of the field's type (int -> double converts)
-  std::string why() const;           // check(value()), "" when fine
+  ParamValue value() const;       // the field's current value
+  void set(const ParamValue& v);  // of the field's type (int -> double converts)
+  std::string why() const;        // check(value()), "" when fine
 };
 
 class ParamTable {
@@ -84,12 +84,12 @@ std::string formatParamValue(const ParamValue& value);
 bool sameParamValue(const ParamValue& a, const ParamValue& b);
 
 // Checks for add().
-ParamCheck positive();                          // > 0 (finite)
-ParamCheck nonNegative();                       // >= 0 (finite)
-ParamCheck atLeast(double min);                 // >= min
-ParamCheck inRange(double min, double max);     // within [min, max]
-ParamCheck negativeOrInRange(double min, double max);  // < 0 (unset) or within [min, max]
-ParamCheck notEmpty();                          // a non-empty string
+ParamCheck positive();                                       // > 0 (finite)
+ParamCheck nonNegative();                                    // >= 0 (finite)
+ParamCheck atLeast(double min);                              // >= min
+ParamCheck inRange(double min, double max);                  // within [min, max]
+ParamCheck negativeOrInRange(double min, double max);        // < 0 (unset) or within [min, max]
+ParamCheck notEmpty();                                       // a non-empty string
 ParamCheck oneOf(std::initializer_list<const char*> words);  // a string among these
 
 }  // namespace sign_hand::core

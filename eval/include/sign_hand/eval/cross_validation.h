@@ -40,9 +40,9 @@ std::vector<std::string> distinctSubjects(const std::vector<std::string>& subjec
 // The rows `indices` of a dataset (in that order), with the same classes and feature.
 // Throws std::out_of_range for an index past the end.
 core::PostureDataset subsetPostureDataset(const core::PostureDataset& data,
-                                    const std::vector<std::size_t>& indices);
+                                          const std::vector<std::size_t>& indices);
 core::GestureDataset subsetGestureDataset(const core::GestureDataset& data,
-                                    const std::vector<std::size_t>& indices);
+                                          const std::vector<std::size_t>& indices);
 // Picks indices of a per-row vector (e.g. PreparedGestures::subjects).
 template <typename T>
 std::vector<T> subsetOf(const std::vector<T>& values, const std::vector<std::size_t>& indices) {

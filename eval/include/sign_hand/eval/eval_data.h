@@ -18,8 +18,8 @@ namespace sign_hand::eval {
 
 struct EvalData {
   bool dynamic = false;
-  core::PostureDataset postures;            // !dynamic
-  core::GestureDataset gestures;            // dynamic
+  core::PostureDataset postures;      // !dynamic
+  core::GestureDataset gestures;      // dynamic
   std::vector<std::string> subjects;  // per sample
 
   static EvalData fromPostures(core::PostureDataset data);

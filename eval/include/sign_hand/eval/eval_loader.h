@@ -22,10 +22,10 @@ enum class EvalFileFormat { kAuto, kFrames, kGrt, kGrtCsv };
 EvalFileFormat parseEvalFileFormat(const std::string& name);
 
 struct EvalLoadOptions {
-  bool dynamic = false;             // gesture samples (dtw, hmm) instead of posture vectors
+  bool dynamic = false;  // gesture samples (dtw, hmm) instead of posture vectors
   EvalFileFormat format = EvalFileFormat::kAuto;
-  core::PostureDatasetOptions postures;   // static frame files: feature, block size, gate
-  std::size_t max_messages = 10;    // dropped-row messages kept per file
+  core::PostureDatasetOptions postures;  // static frame files: feature, block size, gate
+  std::size_t max_messages = 10;         // dropped-row messages kept per file
 };
 
 struct EvalLoadResult {

@@ -1,7 +1,7 @@
 // One interface over every classifier the evaluation compares (thesis Tables 4.5-4.16 and
 // 5.2-5.4): static svm / knn / anbc (PostureClassifier) and dynamic dtw / hmm
-// (DtwClassifier, DhmmClassifier), all made through the classifier registry, so that the protocols, the parameter search and
-// the rejection calibration are written once.
+// (DtwClassifier, DhmmClassifier), all made through the classifier registry, so that the protocols,
+// the parameter search and the rejection calibration are written once.
 //
 // Parameters are text (ClassifierParams, "key=value"); their keys, defaults and checks are the
 // registry's (classifiers/classifier_registry.h, `--help` lists them):
@@ -36,10 +36,10 @@ struct EvalOutcome {
 };
 
 struct RejectionKnob {
-  std::string key;               // the parameter it sets ("reject", "gamma", ...)
-  std::string meaning;           // for tables: "SVM probability threshold"
+  std::string key;      // the parameter it sets ("reject", "gamma", ...)
+  std::string meaning;  // for tables: "SVM probability threshold"
   bool higher_rejects_more = true;
-  std::vector<double> grid;      // the calibration's default sweep, ascending
+  std::vector<double> grid;  // the calibration's default sweep, ascending
 };
 
 class EvalModel {

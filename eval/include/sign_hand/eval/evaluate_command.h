@@ -28,14 +28,14 @@
 namespace sign_hand::eval {
 
 struct EvaluateOptions {
-  std::vector<std::string> train, test;   // data files (frame files or GRT files)
+  std::vector<std::string> train, test;  // data files (frame files or GRT files)
   EvalFileFormat format = EvalFileFormat::kAuto;
   std::vector<std::string> classifiers = {"svm"};
   // Parameters per classifier ("" applies to every classifier).
   std::vector<std::pair<std::string, core::ClassifierParams>> params;
-  core::PostureDatasetOptions postures;         // feature, block size, static gate
-  std::string set = "all";                // digits | letters | all (static postures)
-  std::vector<std::string> classes;       // explicit classes (overrides set)
+  core::PostureDatasetOptions postures;  // feature, block size, static gate
+  std::string set = "all";               // digits | letters | all (static postures)
+  std::vector<std::string> classes;      // explicit classes (overrides set)
   ProtocolOptions protocol;
   // Parameter search (parameter_search.h); empty grids: the classifier's default grid.
   bool search = false;
@@ -43,16 +43,16 @@ struct EvaluateOptions {
   int search_folds = 5;
   // Rejection calibration (rejection_calibration.h), hold-out only.
   bool calibrate = false;
-  std::vector<std::string> unknown;       // classes presented as unknowns (default: see .cpp)
-  int validation_folds = 3;               // 1/N of the training subjects validate
-  double max_far = -1.0;                  // < 0: the balanced operating point
-  std::vector<double> rejection_grid;     // empty: the knob's default sweep
+  std::vector<std::string> unknown;    // classes presented as unknowns (default: see .cpp)
+  int validation_folds = 3;            // 1/N of the training subjects validate
+  double max_far = -1.0;               // < 0: the balanced operating point
+  std::vector<double> rejection_grid;  // empty: the knob's default sweep
   // Output.
-  std::string name;                       // experiment name (file names); default from thesis
-  std::string thesis = "auto";            // thesis experiment key, "auto" or "none"
-  std::string report;                     // Markdown file to write ("" none)
-  std::string figures;                    // directory for PNGs ("" none)
-  std::string summary;                    // TSV to append one line per classifier ("" none)
+  std::string name;             // experiment name (file names); default from thesis
+  std::string thesis = "auto";  // thesis experiment key, "auto" or "none"
+  std::string report;           // Markdown file to write ("" none)
+  std::string figures;          // directory for PNGs ("" none)
+  std::string summary;          // TSV to append one line per classifier ("" none)
   std::size_t max_messages = 10;
 };
 

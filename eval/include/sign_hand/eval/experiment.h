@@ -15,26 +15,26 @@
 #include <string>
 #include <vector>
 
-#include "sign_hand/eval/evaluation.h"
 #include "sign_hand/eval/eval_data.h"
 #include "sign_hand/eval/eval_model.h"
+#include "sign_hand/eval/evaluation.h"
 
 namespace sign_hand::eval {
 
 struct TestResult {
   std::string classifier;
-  std::string description;                // parameters in effect (EvalModel::describe)
-  ConfusionMatrix matrix{{}};             // rows: the model's classes
-  std::vector<double> class_us;           // per class: microseconds per sample
-  std::vector<std::size_t> class_timed;   // per class: samples timed
-  std::vector<EvalOutcome> outcomes;      // per test sample, in order
-  std::vector<int> truth;                 // per test sample, its class
+  std::string description;               // parameters in effect (EvalModel::describe)
+  ConfusionMatrix matrix{{}};            // rows: the model's classes
+  std::vector<double> class_us;          // per class: microseconds per sample
+  std::vector<std::size_t> class_timed;  // per class: samples timed
+  std::vector<EvalOutcome> outcomes;     // per test sample, in order
+  std::vector<int> truth;                // per test sample, its class
 
   // Samples whose predicted label is their class, rejected or not, in percent: what the
   // classifier knows apart from whether its rejection (calibrated separately) fires.
   double labelAccuracyPercent() const;
 
-  double usPerSample() const;             // over all timed samples
+  double usPerSample() const;  // over all timed samples
   // Adds another result over the same classes (a further fold).
   void pool(const TestResult& other);
 };
@@ -43,8 +43,8 @@ struct TestResult {
 TestResult testModel(EvalModel& model, const EvalData& test, int passes = 3);
 
 enum class Protocol { kHoldout, kLeaveSubjectsOut, kKFold };
-const char* protocolName(Protocol p);                // "holdout", "loso", "kfold"
-Protocol parseProtocol(const std::string& name);     // throws std::invalid_argument
+const char* protocolName(Protocol p);             // "holdout", "loso", "kfold"
+Protocol parseProtocol(const std::string& name);  // throws std::invalid_argument
 
 struct ProtocolOptions {
   Protocol protocol = Protocol::kHoldout;
@@ -59,10 +59,10 @@ using ModelMaker = std::function<std::unique_ptr<EvalModel>(const EvalData& trai
 
 // Hold-out: trains on `train`, tests on `test`. loso / kfold: pools `train` and `test` (test
 // may be empty) and cross-validates over the union. `on_fold` (optional) hears each fold.
-TestResult runProtocol(const ModelMaker& make, const EvalData& train, const EvalData& test,
-                       const ProtocolOptions& options,
-                       const std::function<void(int fold, int folds, const TestResult&)>&
-                           on_fold = nullptr);
+TestResult runProtocol(
+    const ModelMaker& make, const EvalData& train, const EvalData& test,
+    const ProtocolOptions& options,
+    const std::function<void(int fold, int folds, const TestResult&)>& on_fold = nullptr);
 
 // The per-class table of thesis Tables 4.5 / 4.9 / 4.13 / 4.15 / 5.2 for several
 // classifiers side by side: per class, accuracy % and microseconds per sample each.

@@ -39,7 +39,7 @@ struct SpottingScore {
 };
 
 // truth: the gesture spans, in order; reports: in the order they were made.
-SpottingScore scoreSpotting(const std::vector<FrameSpan>& truth, const std::vector<FrameSpan>& reports,
-                            double min_overlap = 0.5);
+SpottingScore scoreSpotting(const std::vector<FrameSpan>& truth,
+                            const std::vector<FrameSpan>& reports, double min_overlap = 0.5);
 
 }  // namespace sign_hand::eval

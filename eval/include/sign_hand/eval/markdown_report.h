@@ -27,11 +27,11 @@ std::string markdownConfusion(const ConfusionMatrix& matrix);
 std::string markdownTable(const std::vector<std::vector<std::string>>& rows);
 
 struct ReportSection {
-  std::string heading;                // "HRI digits (thesis Tables 4.5-4.8)"
-  std::string experiment;             // thesis experiment key, or ""
-  std::vector<std::string> notes;     // paragraphs before the tables (data, protocol)
-  std::vector<TestResult> results;    // one per classifier
-  std::vector<std::string> figures;   // image paths relative to the report
+  std::string heading;               // "HRI digits (thesis Tables 4.5-4.8)"
+  std::string experiment;            // thesis experiment key, or ""
+  std::vector<std::string> notes;    // paragraphs before the tables (data, protocol)
+  std::vector<TestResult> results;   // one per classifier
+  std::vector<std::string> figures;  // image paths relative to the report
   std::vector<std::pair<std::string, std::string>> blocks;  // (caption, preformatted text)
 };
 

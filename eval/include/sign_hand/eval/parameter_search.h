@@ -34,24 +34,25 @@ ParamGrid defaultParamGrid(const std::string& classifier);
 // "k=1,3,5;scaling=0,1" -> one product. Throws std::invalid_argument for a malformed item.
 GridProduct parseGridProduct(const std::string& text);
 // Every grid point, each on top of `base` (grid values override base values).
-std::vector<core::ClassifierParams> expandGrid(const core::ClassifierParams& base, const ParamGrid& grid);
+std::vector<core::ClassifierParams> expandGrid(const core::ClassifierParams& base,
+                                               const ParamGrid& grid);
 
 struct SearchRow {
-  core::ClassifierParams params;     // the grid point (base included)
+  core::ClassifierParams params;      // the grid point (base included)
   double label_accuracy_percent = 0;  // the score
   double accuracy_percent = 0;        // rejected samples count as wrong
   double us_per_sample = 0;
   std::size_t rejected = 0;
   std::size_t tested = 0;
-  std::string error;           // non-empty if this point could not be trained
+  std::string error;  // non-empty if this point could not be trained
 };
 
 struct SearchResult {
   std::string classifier;
-  std::string validation;      // e.g. "leave-subjects-out, 5 folds of 10 subjects"
+  std::string validation;         // e.g. "leave-subjects-out, 5 folds of 10 subjects"
   std::vector<std::string> keys;  // every key the grid varies, in first-seen order
   std::vector<SearchRow> rows;
-  std::size_t best = 0;           // index into rows
+  std::size_t best = 0;  // index into rows
   const core::ClassifierParams& bestParams() const { return rows.at(best).params; }
 };
 

@@ -29,11 +29,11 @@ Rgb heatColour(double fraction);
 Figure plotConfusionHeatMap(const ConfusionMatrix& matrix, const std::string& title);
 
 struct ScatterPoint {
-  std::string label;      // drawn beside the marker
-  double us_per_sample;   // x, > 0 (log axis)
+  std::string label;        // drawn beside the marker
+  double us_per_sample;     // x, > 0 (log axis)
   double accuracy_percent;  // y
-  bool hollow = false;    // e.g. the thesis' figures beside the project's
-  int series = 0;         // colour index (same classifier, same colour)
+  bool hollow = false;      // e.g. the thesis' figures beside the project's
+  int series = 0;           // colour index (same classifier, same colour)
 };
 
 // The marker colour of a series (colour-blind-safe Okabe-Ito hues, repeating after 7).

@@ -54,8 +54,8 @@ struct CalibrationResult {
 };
 
 // Picks the operating point among rows (see above). Rows must not be empty.
-std::size_t chooseOperatingPoint(const std::vector<CalibrationRow>& rows,
-                                 bool higher_rejects_more, double max_far);
+std::size_t chooseOperatingPoint(const std::vector<CalibrationRow>& rows, bool higher_rejects_more,
+                                 double max_far);
 
 // Sweeps `grid` (the knob's default grid if empty) on a trained model, leaves the model at
 // the chosen value. Throws std::invalid_argument if either set is empty.

@@ -31,14 +31,15 @@ struct SessionScore {
   int wrong = 0;
   int rejected = 0;
   int missed = 0;
-  int spurious = 0;   // events in transitions or outside every span
-  int duplicates = 0; // further accepted events inside an already-answered span
+  int spurious = 0;                     // events in transitions or outside every span
+  int duplicates = 0;                   // further accepted events inside an already-answered span
   std::vector<std::string> expected;    // posture labels in order
   std::vector<std::string> recognised;  // accepted event labels in order
   double accuracyPercent() const { return spans ? 100.0 * correct / spans : 0.0; }
 };
 
-SessionScore scoreSession(const std::vector<TruthSpan>& truth, const std::vector<RecognitionEvent>& events);
+SessionScore scoreSession(const std::vector<TruthSpan>& truth,
+                          const std::vector<RecognitionEvent>& events);
 
 // Latency statistics, in the unit given (the caller's: the demo uses milliseconds).
 struct LatencyStats {

@@ -6,25 +6,25 @@
 #include <string>
 
 #include "sign_hand/pipeline/gesture_spotter.h"
-#include "sign_hand/pipeline/static_posture_recogniser.h"
 #include "sign_hand/pipeline/recognition_arbiter.h"
+#include "sign_hand/pipeline/static_posture_recogniser.h"
 #include "sign_hand/util/param_table.h"
 
 namespace sign_hand {
 
 struct ClassifierNodeConfig {
-  std::string model_path;               // "": no posture model (an error, retried)
-  double model_retry_period = 5.0;      // s between attempts to load a model file
-  double rejection_threshold = -1.0;    // < 0: the model's own
+  std::string model_path;             // "": no posture model (an error, retried)
+  double model_retry_period = 5.0;    // s between attempts to load a model file
+  double rejection_threshold = -1.0;  // < 0: the model's own
   core::StaticRecogniserOptions recogniser;
   // The table holds ints; the stream order keeps an int64 (deriveShared copies it).
   int stream_max_id_back = static_cast<int>(core::StreamOrderOptions().max_id_back);
   int queue_size = 500;
   double status_period = 30.0;
   bool verbose = true;
-  std::string gesture_model_path;       // "": static postures only
+  std::string gesture_model_path;         // "": static postures only
   double gesture_rejection_gamma = -1.0;  // < 0: the model's own
-  core::GestureSpotterOptions spotter;  // moving_speed and validation follow the static path
+  core::GestureSpotterOptions spotter;    // moving_speed and validation follow the static path
   core::ArbiterOptions arbiter;
   std::string source_done_topic = "/leap_motion/replay_done";
 

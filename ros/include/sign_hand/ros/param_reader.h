@@ -29,7 +29,6 @@ ParamReadReport readParams(const ros::NodeHandle& pnh, core::ParamTable& table,
 
 // readParams() then table.validate(), for the nodes that refuse to start on a bad value: throws
 // std::invalid_argument("bad parameters: <every wrong type and failed check, by name>").
-void readParamsOrThrow(const ros::NodeHandle& pnh, core::ParamTable& table,
-                       const std::string& who);
+void readParamsOrThrow(const ros::NodeHandle& pnh, core::ParamTable& table, const std::string& who);
 
 }  // namespace sign_hand

@@ -27,11 +27,11 @@ class FingerFaults {
 
  private:
   struct Occlusion {
-    double start = -1.0;     // s; < 0: none active
+    double start = -1.0;  // s; < 0: none active
     double duration = 0.0;
     bool swap = false;
     int neighbour = 0;
-    FingerAngles snap{};     // the shape a snap reports
+    FingerAngles snap{};  // the shape a snap reports
   };
   struct Jitter {
     double start = -1.0;

@@ -24,7 +24,7 @@ struct GestureKeyframe {
 struct GestureSpec {
   std::string name;
   std::string description;
-  bool rotation = false;  // the wrist rolls; the handshape stays
+  bool rotation = false;              // the wrist rolls; the handshape stays
   std::vector<GestureKeyframe> keys;  // first at 0, last at 1
 };
 
@@ -36,7 +36,8 @@ const GestureSpec& gestureSpec(const std::string& name);
 
 // The handshapes the keyframes use: HRI postures 5 A 1 4 Y 9 L, plus "click" (5 with the index
 // a little bent), "open_thumb_out" / "fist_thumb_out" (four fingers open / closed, the thumb held
-// out to the side: come) and "ILY" (thumb, index and pinky extended). Throws std::invalid_argument for an unknown name.
+// out to the side: come) and "ILY" (thumb, index and pinky extended). Throws std::invalid_argument
+// for an unknown name.
 const PostureSpec& gestureHandshape(const std::string& shape);
 
 }  // namespace sign_hand::sim

@@ -19,14 +19,14 @@
 namespace sign_hand::sim {
 
 struct GestureStyle {
-  double duration_mean_s = 5.0;     // the subject's tempo
-  double duration_sd_s = 0.25;      // performance to performance
+  double duration_mean_s = 5.0;  // the subject's tempo
+  double duration_sd_s = 0.25;   // performance to performance
   double duration_min_s = 4.0, duration_max_s = 6.0;
-  double amplitude = 1.0;           // fraction of the shape change reached (partial closure)
+  double amplitude = 1.0;  // fraction of the shape change reached (partial closure)
   double amplitude_sd = 0.05;
-  double roll_extreme_deg = 45.0;   // how far the wrist rolls at the extremes
+  double roll_extreme_deg = 45.0;  // how far the wrist rolls at the extremes
   double roll_sd_deg = 3.0;
-  double timing_jitter = 0.03;      // sd of the interior keyframes' times, fraction of duration
+  double timing_jitter = 0.03;  // sd of the interior keyframes' times, fraction of duration
 };
 
 // Deterministic in (seed, subject id).
@@ -40,8 +40,8 @@ HandPlacement rolledPlacement(const HandPlacement& base, double roll_rad, core::
 class GesturePerformance {
  public:
   // Draws this performance's variation from rng.
-  GesturePerformance(const GestureSpec& spec, const PostureSolver& solver, const SubjectParams& subject,
-                     const GestureStyle& style, Rng& rng);
+  GesturePerformance(const GestureSpec& spec, const PostureSolver& solver,
+                     const SubjectParams& subject, const GestureStyle& style, Rng& rng);
 
   double duration() const { return duration_s_; }
   // At t seconds from the gesture's start; before 0 the first keyframe, after duration() the
@@ -55,9 +55,9 @@ class GesturePerformance {
   void locate(double t, int* segment, double* s) const;
   double duration_s_ = 5.0;
   double roll_offset_rad_ = 0.0;
-  std::vector<double> times_;     // s, keyframe times
+  std::vector<double> times_;  // s, keyframe times
   std::vector<HandPose> poses_;
-  std::vector<double> rolls_;     // rad
+  std::vector<double> rolls_;  // rad
 };
 
 }  // namespace sign_hand::sim

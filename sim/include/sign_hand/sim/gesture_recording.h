@@ -19,14 +19,14 @@
 namespace sign_hand::sim {
 
 struct GestureRecordingConfig {
-  int first_subject = 0;            // subjects first_subject .. first_subject + subjects - 1
+  int first_subject = 0;  // subjects first_subject .. first_subject + subjects - 1
   int subjects = 10;
-  int samples_per_subject = 1;      // per gesture; the frame files' "sample" index
+  int samples_per_subject = 1;        // per gesture; the frame files' "sample" index
   std::vector<std::string> gestures;  // empty: all ten
   std::uint64_t seed = 1;
   TrackingParams tracking;
-  int frames_per_sample = 30;       // thesis: 30 frames ...
-  int frame_step = 24;              // ... one every 24 device frames (0.2 s at 120 fps)
+  int frames_per_sample = 30;  // thesis: 30 frames ...
+  int frame_step = 24;         // ... one every 24 device frames (0.2 s at 120 fps)
   // Stillness recorded before the gesture starts, s (the recording then runs a fixed 30
   // frames, so a slow gesture is cut a little short and a quick one ends in stillness).
   double lead_in_min_s = 0.0, lead_in_max_s = 0.5;
@@ -41,7 +41,8 @@ struct GestureRecordingConfig {
 std::vector<std::string> recordingGestures(const GestureRecordingConfig& config);
 
 // Frames in recording order: subject, gesture, sample; label = gesture, position "free".
-std::vector<core::LabelledFrame> generateGestureRecordings(const HandModel& model, const GestureRecordingConfig& config);
+std::vector<core::LabelledFrame> generateGestureRecordings(const HandModel& model,
+                                                           const GestureRecordingConfig& config);
 
 // Provenance lines for the frame file's '#' header.
 std::vector<std::string> describeGestureRecordings(const GestureRecordingConfig& config);

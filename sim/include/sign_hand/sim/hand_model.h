@@ -40,9 +40,9 @@ using HandJoints = std::array<FingerJoints, core::kFingerCount>;
 
 // How one subject's hand differs from the URDF's reference hand.
 struct HandShape {
-  double scale = 1.0;                               // uniform, all lengths
+  double scale = 1.0;                                                   // uniform, all lengths
   std::array<double, core::kFingerCount> finger_length{1, 1, 1, 1, 1};  // extra factor per finger
-  double palm_width = 1.0;                          // extra factor on the palm's y offsets
+  double palm_width = 1.0;  // extra factor on the palm's y offsets
 };
 
 struct JointLimit {

@@ -29,7 +29,8 @@ class LeapSimulator {
   void beginRecording(int frames = 0);
   // The next frame of a hand meant to be in `pose` at `placement` (wrist_roll_rad: the
   // forearm rotation already in the placement; occlusion grows with it).
-  core::HandFrame step(const HandPose& pose, const HandPlacement& placement, double wrist_roll_rad = 0.0);
+  core::HandFrame step(const HandPose& pose, const HandPlacement& placement,
+                       double wrist_roll_rad = 0.0);
   // Time passes with no hand in view and nothing recorded (between two recordings).
   void idle(double seconds);
   // The hand leaves the field of view for the next `frames` frames.
@@ -41,8 +42,8 @@ class LeapSimulator {
   const TrackingParams& params() const { return params_; }
 
  private:
-  core::HandFrame render(const HandJoints& joints, const HandPlacement& placement, const core::Vec3& palm,
-                   double occlusion);
+  core::HandFrame render(const HandJoints& joints, const HandPlacement& placement,
+                         const core::Vec3& palm, double occlusion);
   void estimateVelocities(core::HandFrame& frame);
 
   const HandModel& model_;

@@ -33,8 +33,8 @@ bool isPosition(const std::string& name);
 // rotated by wrist_roll_rad about the hand direction: + turns the little-finger edge of the
 // hand toward the camera, for either hand (the sign is mirrored for a left hand).
 // Throws std::invalid_argument naming the positions if `position` is not one of them.
-HandPlacement nominalPlacement(const std::string& position, double distance_m, double wrist_roll_rad,
-                               core::HandSide side = core::HandSide::kRight);
+HandPlacement nominalPlacement(const std::string& position, double distance_m,
+                               double wrist_roll_rad, core::HandSide side = core::HandSide::kRight);
 
 // A placement facing the device from an arbitrary direction (unit vector from the device to
 // the palm), used for a session's free movement between the named positions.
@@ -51,7 +51,8 @@ double offAxisAngle(const core::Vec3& palm_position);
 
 // Small rigid motion of a placement: translation (device frame) and rotation vector
 // (axis * angle, device frame) applied about the palm centre.
-HandPlacement perturbed(const HandPlacement& p, const core::Vec3& translation, const core::Vec3& rotation);
+HandPlacement perturbed(const HandPlacement& p, const core::Vec3& translation,
+                        const core::Vec3& rotation);
 
 // Blend two placements (positions linearly, orientations by slerp), s in [0, 1].
 HandPlacement interpolate(const HandPlacement& a, const HandPlacement& b, double s);

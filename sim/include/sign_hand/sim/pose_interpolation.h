@@ -19,7 +19,8 @@ inline double minimumJerk(double u) {
 inline HandPose blendPoses(const HandPose& a, const HandPose& b, double s) {
   HandPose out;
   for (int f = 0; f < core::kFingerCount; ++f)
-    for (int d = 0; d < kDofCount; ++d) out.fingers[f][d] = (1.0 - s) * a.fingers[f][d] + s * b.fingers[f][d];
+    for (int d = 0; d < kDofCount; ++d)
+      out.fingers[f][d] = (1.0 - s) * a.fingers[f][d] + s * b.fingers[f][d];
   return out;
 }
 

@@ -30,10 +30,10 @@ struct FingerTarget {
 struct ThumbTarget {
   enum class Goal { kAngles, kReach };
   Goal goal = Goal::kAngles;
-  FingerAngles angles_deg{};  // kAngles: the angles; kReach: where the solver starts
-  int finger = 0;             // kReach: which finger (FingerType)
-  int joint = core::kTip;           // kReach: which joint of it (FingerJoint) ...
-  double along = 0.0;         // ... and how far toward the next joint, 0..1
+  FingerAngles angles_deg{};                 // kAngles: the angles; kReach: where the solver starts
+  int finger = 0;                            // kReach: which finger (FingerType)
+  int joint = core::kTip;                    // kReach: which joint of it (FingerJoint) ...
+  double along = 0.0;                        // ... and how far toward the next joint, 0..1
   core::Vec3 offset_m = core::Vec3::Zero();  // kReach: palm-frame offset at the reference hand size
 };
 

@@ -13,7 +13,7 @@ namespace sign_hand::sim {
 struct ThumbIkParams {
   int max_iterations = 60;
   double tolerance_m = 0.0005;
-  double damping = 1e-4;            // Levenberg-Marquardt, m^2
+  double damping = 1e-4;                 // Levenberg-Marquardt, m^2
   double rest_weight_m_per_rad = 0.004;  // pull toward the start angles: picks the natural of
                                          // the many thumb poses that reach a point
 };
@@ -24,14 +24,17 @@ class PostureSolver {
 
   // variation: draws the recording's own deviation (subject.style.repeat_sd_rad); nullptr
   // gives the subject's mean posture.
-  HandPose solve(const PostureSpec& spec, const SubjectParams& subject, Rng* variation = nullptr) const;
+  HandPose solve(const PostureSpec& spec, const SubjectParams& subject,
+                 Rng* variation = nullptr) const;
 
   // Forearm rotation for one recording, radians (posture's range, subject's habit; the robot's
   // wrist stops at +-45 deg).
-  double wristRoll(const PostureSpec& spec, const SubjectParams& subject, Rng* variation = nullptr) const;
+  double wristRoll(const PostureSpec& spec, const SubjectParams& subject,
+                   Rng* variation = nullptr) const;
 
   // The thumb angles that put its tip nearest to target (palm frame), within limits.
-  FingerAngles reach(const core::Vec3& target, const FingerAngles& start, const SubjectParams& subject) const;
+  FingerAngles reach(const core::Vec3& target, const FingerAngles& start,
+                     const SubjectParams& subject) const;
 
  private:
   FingerAngles limited(int finger, FingerAngles q, const SubjectParams& subject) const;

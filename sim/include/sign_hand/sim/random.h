@@ -18,14 +18,14 @@ class Rng {
   static Rng derive(std::uint64_t seed, const std::string& stream, std::uint64_t index = 0);
 
   std::uint64_t bits();
-  double uniform();                        // [0, 1)
-  double uniform(double lo, double hi);    // [lo, hi)
-  double normal();                         // mean 0, sd 1
+  double uniform();                      // [0, 1)
+  double uniform(double lo, double hi);  // [lo, hi)
+  double normal();                       // mean 0, sd 1
   double normal(double mean, double sd);
   // Normal, clamped to mean +- limit (for "about X, never beyond Y" parameters).
   double clampedNormal(double mean, double sd, double limit);
   bool chance(double probability);
-  int uniformInt(int lo, int hi);          // [lo, hi]
+  int uniformInt(int lo, int hi);  // [lo, hi]
   // Geometric count >= 1 with the given mean (run lengths).
   int geometric(double mean);
 

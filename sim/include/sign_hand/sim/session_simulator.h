@@ -49,8 +49,8 @@ struct SessionConfig {
   std::vector<std::string> sequence;
   double hold_min_s = 1.2, hold_max_s = 2.0;
   double transition_min_s = 0.4, transition_max_s = 0.8;
-  double lead_in_s = 0.8;    // the hand enters the view (the first ~40 % with no hand)
-  double lead_out_s = 0.6;   // ... and leaves it after the last posture
+  double lead_in_s = 0.8;   // the hand enters the view (the first ~40 % with no hand)
+  double lead_out_s = 0.6;  // ... and leaves it after the last posture
   // How far from the device axis a held posture may be, rad, and the distance spread, m.
   double workspace_half_angle_rad = 0.45;
   double distance_spread_m = 0.03;

@@ -18,12 +18,12 @@ namespace sign_hand::sim {
 
 struct StaticDatasetConfig {
   Mode mode = Mode::kHri;
-  int first_subject = 0;              // subjects first_subject .. first_subject + subjects - 1
+  int first_subject = 0;  // subjects first_subject .. first_subject + subjects - 1
   int subjects = 10;
-  int frames_per_position = 240;      // per recording (2 s at 120 fps)
-  int recordings_per_position = 1;    // the frame files' "sample" index runs over these
-  std::vector<std::string> labels;    // empty: all of the mode's postures
-  std::vector<std::string> positions; // empty: HRI the five of thesis 4.1.2, RRI centre only
+  int frames_per_position = 240;       // per recording (2 s at 120 fps)
+  int recordings_per_position = 1;     // the frame files' "sample" index runs over these
+  std::vector<std::string> labels;     // empty: all of the mode's postures
+  std::vector<std::string> positions;  // empty: HRI the five of thesis 4.1.2, RRI centre only
   std::uint64_t seed = 1;
   TrackingParams tracking;
   double gap_between_recordings_s = 2.0;  // stamps and frame ids jump by this between recordings
@@ -38,7 +38,8 @@ std::vector<std::string> datasetLabels(const StaticDatasetConfig& config);
 std::vector<std::string> datasetPositions(const StaticDatasetConfig& config);
 
 // `model`: the human hand (HRI); RRI renders config.robot's hand instead.
-std::vector<core::LabelledFrame> generateStaticDataset(const HandModel& model, const StaticDatasetConfig& config);
+std::vector<core::LabelledFrame> generateStaticDataset(const HandModel& model,
+                                                       const StaticDatasetConfig& config);
 
 // Provenance lines for the frame file's '#' header: generator, seed, subjects, units.
 std::vector<std::string> describeDataset(const StaticDatasetConfig& config);

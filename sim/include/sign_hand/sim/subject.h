@@ -22,32 +22,33 @@ Mode parseMode(const std::string& name);
 
 // How a subject forms postures, on top of the library's targets.
 struct PostureStyle {
-  double curl_gain = 1.0;             // how far curled fingers close (fist tightness), x targets
+  double curl_gain = 1.0;  // how far curled fingers close (fist tightness), x targets
   std::array<double, core::kFingerCount> flex_offset_rad{};  // habitual flexion of extended fingers
-  double spread_gain = 1.0;           // x the targets' abduction (finger spread)
-  double dip_ratio = 2.0 / 3.0;       // DIP = ratio x PIP where a posture leaves DIP coupled
-  core::Vec3 thumb_reach_offset_m = core::Vec3::Zero();  // where the thumb lands on its target, palm frame
-  double thumb_angle_offset_rad = 0.0;       // on free (not reaching) thumb angles
+  double spread_gain = 1.0;      // x the targets' abduction (finger spread)
+  double dip_ratio = 2.0 / 3.0;  // DIP = ratio x PIP where a posture leaves DIP coupled
+  core::Vec3 thumb_reach_offset_m =
+      core::Vec3::Zero();               // where the thumb lands on its target, palm frame
+  double thumb_angle_offset_rad = 0.0;  // on free (not reaching) thumb angles
   // Enslaving of neighbouring fingers (thesis 4.1: the ring finger bends when the middle or
   // the little finger bends): a finger that should be straight flexes by this fraction of
   // its flexing neighbour's flexion.
-  double ring_coupling = 0.35;        // ring <- max(middle, pinky)
-  double pinky_coupling = 0.12;       // pinky <- ring
-  double middle_coupling = 0.08;      // middle <- ring
-  double wrist_roll_offset_rad = 0.0; // habitual forearm rotation
-  double repeat_sd_rad = 0.035;       // joint-angle spread between two recordings of a posture
+  double ring_coupling = 0.35;         // ring <- max(middle, pinky)
+  double pinky_coupling = 0.12;        // pinky <- ring
+  double middle_coupling = 0.08;       // middle <- ring
+  double wrist_roll_offset_rad = 0.0;  // habitual forearm rotation
+  double repeat_sd_rad = 0.035;        // joint-angle spread between two recordings of a posture
 };
 
 // Where a subject habitually holds the hand relative to the thesis' nominal 0.35 m.
 struct PlacementHabit {
   double distance_m = 0.35;
-  double distance_sd_m = 0.012;       // recording to recording
-  double direction_sd_rad = 0.04;     // of the palm position about the nominal direction
-  double orientation_sd_rad = 0.06;   // tilt of the palm away from facing the device
+  double distance_sd_m = 0.012;      // recording to recording
+  double direction_sd_rad = 0.04;    // of the palm position about the nominal direction
+  double orientation_sd_rad = 0.06;  // tilt of the palm away from facing the device
 };
 
 struct SubjectParams {
-  std::string id;                     // "s03", "robot00"; the frame files' subject column
+  std::string id;  // "s03", "robot00"; the frame files' subject column
   core::HandSide side = core::HandSide::kRight;
   HandShape shape;
   PostureStyle style;
@@ -56,9 +57,9 @@ struct SubjectParams {
   // other the way soft ones do), no abduction, and the thumb's reach limited as the thesis'
   // 3D-printed hand's is (digit 6: thumb and pinky fail to meet).
   bool robot = false;
-  double thumb_cmc_flexion_max_rad = 1e9;   // below the URDF limit for a robot
+  double thumb_cmc_flexion_max_rad = 1e9;  // below the URDF limit for a robot
   double thumb_cmc_abduction_max_rad = 1e9;
-  double finger_flexion_max_rad = 1e9;      // per joint, long fingers
+  double finger_flexion_max_rad = 1e9;  // per joint, long fingers
 };
 
 // The population human subjects are drawn from. Defaults: adult and child hands (hand length
@@ -68,9 +69,9 @@ struct SubjectVariation {
   double hand_length_sd_m = 0.013;
   double hand_length_min_m = 0.160;
   double hand_length_max_m = 0.210;
-  double finger_length_sd = 0.025;        // relative
-  double finger_length_limit = 0.06;      // relative, +-
-  double palm_width_sd = 0.04;            // relative
+  double finger_length_sd = 0.025;    // relative
+  double finger_length_limit = 0.06;  // relative, +-
+  double palm_width_sd = 0.04;        // relative
   double palm_width_limit = 0.10;
   double left_handed_probability = 0.15;
   double curl_gain_min = 0.85, curl_gain_max = 1.08;

@@ -31,10 +31,10 @@ struct TrackingParams {
   double joint_noise_share = 0.3;
 
   // --- The signer's own motion while "holding still" ------------------------------------
-  double drift_sd_m = 0.0020;          // slow wander of the palm
+  double drift_sd_m = 0.0020;  // slow wander of the palm
   double drift_tau_s = 2.0;
   double drift_rotation_sd_rad = 0.010;
-  double tremor_amplitude_m = 0.00005; // physiological tremor
+  double tremor_amplitude_m = 0.00005;  // physiological tremor
   double tremor_frequency_hz = 9.0;
   // Now and then the signer re-positions the hand: a quick shift that breaks the velocity gate.
   double adjustment_rate_hz = 0.10;
@@ -42,14 +42,14 @@ struct TrackingParams {
   double adjustment_duration_s = 0.35;
 
   // --- Distal-phalanx jitter (thesis 4.2): bursts of fingertip vibration -----------------
-  double jitter_rate_hz = 0.12;        // per finger
+  double jitter_rate_hz = 0.12;  // per finger
   double jitter_duration_min_s = 0.08;
   double jitter_duration_max_s = 0.35;
   double jitter_amplitude_m = 0.0018;
   double jitter_frequency_hz = 7.0;
 
   // --- Dropouts (thesis 3.3.2: interruptions, mostly at the start or end of a recording) --
-  double dropout_rate_hz = 0.03;           // starts of a run inside a recording
+  double dropout_rate_hz = 0.03;  // starts of a run inside a recording
   double dropout_mean_frames = 10.0;
   double edge_dropout_probability = 0.30;  // each of the recording's start and end
   double edge_window_s = 0.4;              // an edge run starts within this of the edge
@@ -63,15 +63,15 @@ struct TrackingParams {
   double occlusion_rate_hz = 0.06;
   double occlusion_base = 0.35;
   double occlusion_roll_gain = 1.2;
-  double extended_snap_rate_hz = 0.01;   // an extended finger snapped curled (per finger)
+  double extended_snap_rate_hz = 0.01;  // an extended finger snapped curled (per finger)
   double occlusion_duration_min_s = 0.15;
   double occlusion_duration_max_s = 0.9;
-  double swap_probability = 0.5;         // swap rather than snap
-  double fault_ramp_s = 0.05;            // how fast the SDK's model jumps to the wrong finger
+  double swap_probability = 0.5;  // swap rather than snap
+  double fault_ramp_s = 0.05;     // how fast the SDK's model jumps to the wrong finger
 
   // --- What the SDK derives ------------------------------------------------------------
-  double velocity_smoothing_s = 0.06;    // the SDK's velocity filter (exponential)
-  double extended_max_bend_deg = 60.0;   // a finger is "extended" below this total bend
+  double velocity_smoothing_s = 0.06;   // the SDK's velocity filter (exponential)
+  double extended_max_bend_deg = 60.0;  // a finger is "extended" below this total bend
   double confidence_noise_sd = 0.02;
 };
 
