@@ -18,7 +18,7 @@ SIGN_HAND_DEBS=(
   libsvm-dev liburdfdom-dev libeigen3-dev libgtest-dev socat g++ cmake
   libsensor-msgs-dev ros-robot-state-publisher libtf2-msgs-dev
   pkg-config libcairo2-dev fonts-dejavu-core zlib1g-dev libyaml-cpp-dev libcli11-dev
-  gcc-avr avr-libc make simavr libsimavr-dev
+  gcc-avr avr-libc make simavr libsimavr-dev clang-format
 )
 
 # pyenv's python3 shadows the system one, which is the one with the ROS Python modules.

@@ -37,6 +37,9 @@ endforeach()
 catkin_run_tests_target(include_layers check check_includes.xml
   COMMAND "${PROJECT_SOURCE_DIR}/scripts/check_includes.sh --xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/check_includes.xml"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# Every C/C++ source is as clang-format makes it (.clang-format; scripts/check_format.sh).
+catkin_run_tests_target(style check check_format.xml
+  COMMAND "${PROJECT_SOURCE_DIR}/scripts/check_format.sh --xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/check_format.xml")
 
 # The LeapC test double and leap_motion_node built against it (test/leapc_double/README.md).
 add_subdirectory(leapc_double)
