@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sign_hand/util/regular_file.h"
+
 namespace sign_hand::actuate::yaml_table {
 
 std::string where(const std::string& source, const YAML::Node& node) {
@@ -34,6 +36,9 @@ YAML::Node parseText(const std::string& text, const std::string& source) {
 }
 
 YAML::Node loadFile(const std::string& path) {
+  // stat() first: yaml-cpp would block on a FIFO and read a directory as an empty table.
+  if (const std::string problem = core::regularFileProblem(path); !problem.empty())
+    throw TableFileError(path + ": cannot open: " + problem);
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {

@@ -10,26 +10,21 @@
 #include "sign_hand/HandFrame.h"
 #include "sign_hand/data/frame_file.h"
 #include "sign_hand/ros/frame_conversion.h"
+#include "sign_hand/util/regular_file.h"
 
 namespace sign_hand {
+namespace {
 
-std::unique_ptr<RecordedSource> RecordedSource::fromBag(const std::string& path,
-                                                        const std::string& frame_topic,
-                                                        const std::string& truth_topic) {
-  auto src = std::make_unique<RecordedSource>();
-  rosbag::Bag bag;
-  try {
-    bag.open(path, rosbag::bagmode::Read);
-  } catch (const rosbag::BagException& e) {
-    throw std::runtime_error(path + ": cannot open bag: " + e.what());
-  }
+// Every HandFrame on `frame_topic` with the ground truth that starts on it; `wrong_type` counts
+// messages of another type on that topic. Throws what rosbag and the deserialiser throw.
+void readBag(rosbag::Bag& bag, const std::string& frame_topic, const std::string& truth_topic,
+             std::vector<SourceEvent>& events, std::size_t& wrong_type, std::size_t& spans) {
   // Ground truth first, keyed by the first frame of its span, so each span can ride on the
   // frame it starts with.
   std::map<std::int64_t, sign_hand::GroundTruth> truth_by_frame;
   for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(truth_topic))) {
     if (auto gt = m.instantiate<sign_hand::GroundTruth>()) truth_by_frame[gt->first_frame_id] = *gt;
   }
-  std::size_t wrong_type = 0;
   for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(frame_topic))) {
     auto msg = m.instantiate<sign_hand::HandFrame>();
     if (!msg) {
@@ -40,15 +35,45 @@ std::unique_ptr<RecordedSource> RecordedSource::fromBag(const std::string& path,
     fromMsg(*msg, ev.frame);
     auto it = truth_by_frame.find(msg->leap_frame_id);
     if (it != truth_by_frame.end()) ev.truth = it->second;
-    src->events_.push_back(std::move(ev));
+    events.push_back(std::move(ev));
+  }
+  spans = truth_by_frame.size();
+}
+
+}  // namespace
+
+std::unique_ptr<RecordedSource> RecordedSource::fromBag(const std::string& path,
+                                                        const std::string& frame_topic,
+                                                        const std::string& truth_topic) {
+  auto src = std::make_unique<RecordedSource>();
+  // stat() first: rosbag would block on a FIFO and report a directory as an I/O error.
+  if (const std::string problem = core::regularFileProblem(path); !problem.empty())
+    throw std::runtime_error(path + ": cannot open bag: " + problem);
+  rosbag::Bag bag;
+  std::size_t wrong_type = 0;
+  std::size_t spans = 0;
+  try {
+    bag.open(path, rosbag::bagmode::Read);
+  } catch (const rosbag::BagException& e) {
+    throw std::runtime_error(path + ": cannot open bag: " + e.what());
+  }
+  try {
+    readBag(bag, frame_topic, truth_topic, src->events_, wrong_type, spans);
+  } catch (const rosbag::BagException& e) {
+    // A damaged chunk or index is found only while reading (BagFormatException,
+    // BagIOException, BagUnindexedException are BagExceptions); the message alone would not
+    // say which bag.
+    throw std::runtime_error(path + ": corrupt bag: " + e.what());
+  } catch (const ros::Exception& e) {
+    // A message whose bytes do not deserialise (ros::serialization::StreamOverrunException).
+    throw std::runtime_error(path + ": corrupt bag: a message does not deserialise: " + e.what());
   }
   if (src->events_.empty())
     throw std::runtime_error(
         path + ": no sign_hand/HandFrame messages on topic '" + frame_topic + "'" +
         (wrong_type ? " (" + std::to_string(wrong_type) + " of another type)" : ""));
   src->description_ = "bag " + path + " (" + std::to_string(src->events_.size()) + " frames on " +
-                      frame_topic + ", " + std::to_string(truth_by_frame.size()) +
-                      " ground-truth spans)";
+                      frame_topic + ", " + std::to_string(spans) + " ground-truth spans)";
   return src;
 }
 

@@ -73,6 +73,14 @@ TEST(PoseFile, ErrorsNameFileLineAndKey) {
     readPoseFile("/nonexistent/poses.yaml");
     FAIL();
   } catch (const TableFileError& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/poses.yaml: cannot open");
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/poses.yaml: cannot open: does not exist");
+  }
+  // A directory or a FIFO is refused by stat(), before yaml-cpp could read a directory as an
+  // empty table or block on the FIFO (issue 15).
+  try {
+    readPoseFile("/tmp");
+    FAIL();
+  } catch (const TableFileError& e) {
+    EXPECT_EQ(std::string(e.what()), "/tmp: cannot open: is a directory, not a file");
   }
 }

@@ -86,6 +86,6 @@ TEST(TrajectoryFile, ErrorsNameFileLineAndKey) {
     readTrajectoryFile("/nonexistent/trajectories.yaml");
     FAIL();
   } catch (const TableFileError& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/trajectories.yaml: cannot open");
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/trajectories.yaml: cannot open: does not exist");
   }
 }

@@ -3,14 +3,20 @@
 #include "sign_hand/util/regular_file.h"
 
 #include <unistd.h>
+#include <zlib.h>
 
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <iostream>
+#include <iterator>
+#include <mutex>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <system_error>
 
 #include "sign_hand/util/atomic_write.h"
@@ -63,6 +69,36 @@ std::string sectionName(const std::string& line) {
   return w[0].substr(1, w[0].size() - 2);
 }
 
+// The body checksum: zlib's CRC-32 (as the frame files' blocks) over every byte of the file
+// before the [end] line, the magic and version line included.
+std::uint32_t bodyCrc(std::string_view body) {
+  return static_cast<std::uint32_t>(
+      ::crc32_z(0L, reinterpret_cast<const Bytef*>(body.data()), body.size()));
+}
+
+std::string hex8(std::uint32_t v) {
+  char buf[9];
+  std::snprintf(buf, sizeof buf, "%08x", static_cast<unsigned>(v));
+  return buf;
+}
+
+std::mutex& noteMutex() {
+  static std::mutex m;
+  return m;
+}
+
+ModelFileNoteSink& noteSink() {
+  static ModelFileNoteSink sink = [](const std::string& note) {
+    std::cerr << "note: " << note << std::endl;
+  };
+  return sink;
+}
+
+void emitNote(const std::string& note) {
+  std::lock_guard<std::mutex> lock(noteMutex());
+  if (noteSink()) noteSink()(note);
+}
+
 bool validWord(const std::string& w) {
   if (w.empty()) return false;
   for (char c : w) {
@@ -73,6 +109,13 @@ bool validWord(const std::string& w) {
 }
 
 }  // namespace
+
+ModelFileNoteSink setModelFileNoteSink(ModelFileNoteSink sink) {
+  std::lock_guard<std::mutex> lock(noteMutex());
+  ModelFileNoteSink old = std::move(noteSink());
+  noteSink() = std::move(sink);
+  return old;
+}
 
 std::string formatModelNumber(double value) { return formatDouble(value); }
 
@@ -173,8 +216,14 @@ ModelFileReader ModelFileReader::read(const std::string& path,
   if (size == 0) r.fail("empty file (not a model)");
   if (size > static_cast<std::uintmax_t>(kMaxModelFileBytes))
     r.fail("file of " + std::to_string(size) + " bytes is too large for a model");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) r.fail("cannot open model file");
+  std::string bytes;
+  {
+    std::ifstream file(path, std::ios::binary);
+    if (!file) r.fail("cannot open model file");
+    bytes.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+    if (file.bad()) r.fail("read error");
+  }
+  std::istringstream in(bytes);
 
   const std::set<std::string> raw(raw_sections.begin(), raw_sections.end());
   auto at = [&path](int line, const std::string& m) {
@@ -197,15 +246,17 @@ ModelFileReader ModelFileReader::read(const std::string& path,
     const auto res = std::from_chars(w[1].data(), w[1].data() + w[1].size(), version);
     if (res.ec != std::errc() || res.ptr != w[1].data() + w[1].size())
       at(1, "version " + echo(w[1]) + " is not an integer");
-    if (version != kModelFileVersion)
+    if (version < kModelFileOldestVersion || version > kModelFileVersion)
       at(1, "unsupported model file version " + std::to_string(version) +
-                " (this build reads version " + std::to_string(kModelFileVersion) + ")");
+                " (this build reads versions " + std::to_string(kModelFileOldestVersion) + " to " +
+                std::to_string(kModelFileVersion) + ")");
     r.version_ = version;
   }
 
   bool ended = false;
+  bool checked = false;  // the [end] line carried a CRC and it matched
   ModelSection* current = nullptr;
-  while (std::getline(in, line)) {
+  for (std::streamoff line_start = in.tellg(); std::getline(in, line); line_start = in.tellg()) {
     ++n;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (ended) {
@@ -213,13 +264,36 @@ ModelFileReader ModelFileReader::read(const std::string& path,
       continue;
     }
     if (blankOrComment(line)) continue;
-    const std::string name = sectionName(line);
-    if (!name.empty()) {
-      if (name == "end") {
-        ended = true;
-        current = nullptr;
+    if (const std::vector<std::string> w = splitWords(line); w[0] == "[end]") {
+      // "[end]" (version 1) or "[end] crc32 <8 hex digits>" (version 2 and later). A CRC that
+      // is present is checked whatever the version says: a damaged version digit must not
+      // switch the check off.
+      ended = true;
+      current = nullptr;
+      if (w.size() == 1) {
+        if (r.version_ >= 2)
+          at(n, "the [end] line has no body CRC ('[end] crc32 <hex>'), which version " +
+                    std::to_string(r.version_) + " requires: the file is damaged or truncated");
         continue;
       }
+      std::uint32_t stated = 0;
+      const std::string& hex = w.size() == 3 ? w[2] : std::string();
+      const auto res = std::from_chars(hex.data(), hex.data() + hex.size(), stated, 16);
+      if (w.size() != 3 || w[1] != "crc32" || hex.size() != 8 || res.ec != std::errc() ||
+          res.ptr != hex.data() + hex.size())
+        at(n,
+           "the [end] line must be '[end]' or '[end] crc32 <8 hex digits>', found " + echo(line));
+      const std::uint32_t actual =
+          bodyCrc(std::string_view(bytes).substr(0, static_cast<std::size_t>(line_start)));
+      if (actual != stated)
+        at(n, "body CRC mismatch: the [end] line says crc32 " + hex + ", the " +
+                  std::to_string(n - 1) + " lines before it give " + hex8(actual) +
+                  " (the file was changed or damaged; retrain or restore it)");
+      checked = true;
+      continue;
+    }
+    const std::string name = sectionName(line);
+    if (!name.empty()) {
       if (r.has(name)) at(n, "section [" + name + "] appears twice");
       r.sections_.emplace_back(path, name, n);
       current = &r.sections_.back();
@@ -260,8 +334,12 @@ ModelFileReader ModelFileReader::read(const std::string& path,
     current->entries_.emplace(key, std::move(e));
     current->keys_.push_back(key);
   }
-  if (in.bad()) r.fail("read error");
   if (!ended) r.fail("truncated: no [end] line (the file ends at line " + std::to_string(n) + ")");
+  r.checksummed_ = checked;
+  if (!checked)
+    emitNote(path + ": model file version " + std::to_string(r.version_) +
+             " has no body CRC, so damage cannot be detected; it loads unchecked (saving it again "
+             "with this build's tools adds the CRC)");
   return r;
 }
 
@@ -320,7 +398,9 @@ void ModelFileWriter::addRawSection(const std::string& name, const std::string& 
   for (const std::string& l : lines) body_ += l + "\n";
 }
 
-std::string ModelFileWriter::text() const { return body_ + "[end]\n"; }
+std::string ModelFileWriter::text() const {
+  return body_ + "[end] crc32 " + hex8(bodyCrc(body_)) + "\n";
+}
 
 void ModelFileWriter::write(const std::string& path) const {
   try {

@@ -1,14 +1,19 @@
 // The model file container: a small line-oriented text format, readable in a text editor and
 // diffable in git, that every classifier stores itself in.
 //
-//   sign_hand_model 1                  <- magic and format version (this is version 1)
+//   sign_hand_model 2                  <- magic and format version (this is version 2)
 //   # comments anywhere
 //   [section]                          <- sections, each name once
 //   key value value ...                <- entries, each key once per section
 //   [libsvm]
 //   lines 42                           <- a raw block: "lines N" then N verbatim lines
 //   ...
-//   [end]                              <- required last line: a truncated file lacks it
+//   [end] crc32 89abcdef               <- required last line: a truncated file lacks it; the
+//                                         CRC-32 (zlib) of every byte before this line
+//
+// Version 1 files end in a bare "[end]": they still load, with a note (setModelFileNoteSink),
+// but unchecked. From version 2 the CRC is required and a mismatch is refused, naming the file
+// and the [end] line: a changed digit anywhere in the body no longer loads as another model.
 //
 // Reading validates the structure completely and reports "<file>:<line>: why"; typed
 // accessors (number, integer, numbers) reject garbage, NaN and infinities. The reader never
@@ -16,6 +21,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -30,7 +36,14 @@ class ModelFileError : public std::runtime_error {
 };
 
 constexpr const char* kModelFileMagic = "sign_hand_model";
-constexpr int kModelFileVersion = 1;
+constexpr int kModelFileVersion = 2;        // what the writer writes
+constexpr int kModelFileOldestVersion = 1;  // what the reader still reads (no body CRC)
+
+// Where the reader's notes go (a version 1 file loaded without a CRC); the default prints
+// "note: ..." on stderr. A node sets its logger, a test may silence it (nullptr). Returns the
+// previous sink.
+using ModelFileNoteSink = std::function<void(const std::string&)>;
+ModelFileNoteSink setModelFileNoteSink(ModelFileNoteSink sink);
 
 class ModelSection {
  public:
@@ -84,6 +97,8 @@ class ModelFileReader {
 
   const std::string& path() const { return path_; }
   int version() const { return version_; }
+  // The [end] line carried a body CRC and it matched (false only for version 1 files).
+  bool checksummed() const { return checksummed_; }
   bool has(const std::string& section) const;
   // Throws ModelFileError "<file>: missing section [name]".
   const ModelSection& section(const std::string& name) const;
@@ -92,6 +107,7 @@ class ModelFileReader {
  private:
   std::string path_;
   int version_ = 0;
+  bool checksummed_ = false;
   std::vector<ModelSection> sections_;
 };
 
