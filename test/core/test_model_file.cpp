@@ -6,6 +6,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -55,12 +57,32 @@ class ModelFileTest : public ::testing::Test {
     return "";
   }
 
+  // The text with its [end] line's CRC recomputed: an edit that passes the body CRC, so that
+  // the checks behind it (numbers, shapes, consistency) are what the test sees.
+  static std::string sealed(const std::string& text) {
+    const std::size_t end = text.rfind("\n[end]");
+    EXPECT_NE(end, std::string::npos);
+    char crc[9];
+    std::snprintf(
+        crc, sizeof crc, "%08x",
+        static_cast<unsigned>(modelFileBodyCrc(std::string_view(text).substr(0, end + 1))));
+    return text.substr(0, end + 1) + "[end] crc32 " + crc + "\n";
+  }
+
+  // One line replaced, the CRC resealed (see sealed()).
   static std::string replaceLine(const std::string& text, const std::string& prefix,
                                  const std::string& line) {
     const std::size_t at = text.find("\n" + prefix);
     EXPECT_NE(at, std::string::npos) << prefix;
     const std::size_t end = text.find('\n', at + 1);
-    return text.substr(0, at + 1) + line + text.substr(end);
+    return sealed(text.substr(0, at + 1) + line + text.substr(end));
+  }
+
+  // The same model as a version 1 file: no CRC on the [end] line.
+  static std::string asVersion1(const std::string& text) {
+    const std::size_t end = text.rfind("\n[end]");
+    return "sign_hand_model 1" + text.substr(text.find('\n'), end + 1 - text.find('\n')) +
+           "[end]\n";
   }
 
   static PostureDataset* data_;
@@ -135,9 +157,9 @@ TEST_F(ModelFileTest, TruncatedFilesAreDetected) {
 TEST_F(ModelFileTest, BadMagicAndVersion) {
   EXPECT_ERROR_CONTAINS(loadError("magic.model", "grt_model 1" + text_.substr(text_.find('\n'))),
                         "not a sign_hand model");
-  const std::string v2 = "sign_hand_model 2" + text_.substr(text_.find('\n'));
-  const std::string m = loadError("version.model", v2);
-  EXPECT_ERROR_CONTAINS(m, "unsupported model file version 2");
+  const std::string v3 = "sign_hand_model 3" + text_.substr(text_.find('\n'));
+  const std::string m = loadError("version.model", v3);
+  EXPECT_ERROR_CONTAINS(m, "unsupported model file version 3");
   EXPECT_ERROR_CONTAINS(m, ":1:");  // line number
   EXPECT_ERROR_CONTAINS(
       loadError("version_x.model", "sign_hand_model one" + text_.substr(text_.find('\n'))),
@@ -147,8 +169,9 @@ TEST_F(ModelFileTest, BadMagicAndVersion) {
 TEST_F(ModelFileTest, MissingSection) {
   const std::size_t a = text_.find("[rejection]");
   const std::size_t b = text_.find("[training]");
-  EXPECT_ERROR_CONTAINS(loadError("no_rejection.model", text_.substr(0, a) + text_.substr(b)),
-                        "missing section [rejection]");
+  EXPECT_ERROR_CONTAINS(
+      loadError("no_rejection.model", sealed(text_.substr(0, a) + text_.substr(b))),
+      "missing section [rejection]");
 }
 
 TEST_F(ModelFileTest, FeatureAndClassMismatch) {
@@ -185,19 +208,66 @@ TEST_F(ModelFileTest, CorruptedAndNonFiniteNumbers) {
   std::string rho = text_;
   const std::size_t r = rho.find("\nrho ") + 5;
   rho.replace(r, rho.find(' ', r) - r, "nan");
-  EXPECT_ERROR_CONTAINS(loadError("rho.model", rho), "[libsvm]");
+  EXPECT_ERROR_CONTAINS(loadError("rho.model", sealed(rho)), "[libsvm]");
   const std::size_t sv = text_.find("\nSV\n") + 4;
   std::string bad_coef = text_;
   bad_coef.replace(sv, bad_coef.find(' ', sv) - sv, "1.0e");
-  m = loadError("coef.model", bad_coef);
+  m = loadError("coef.model", sealed(bad_coef));
   EXPECT_ERROR_CONTAINS(m, "coefficient");
   std::string bad_index = text_;
   const std::size_t colon = bad_index.find("1:", sv);
   bad_index.replace(colon, 2, "99:");
-  EXPECT_ERROR_CONTAINS(loadError("index.model", bad_index), "index 99");
+  EXPECT_ERROR_CONTAINS(loadError("index.model", sealed(bad_index)), "index 99");
   std::string bad_scale = text_;
   bad_scale = replaceLine(bad_scale, "min", "min 1 2 3 4 5 6 7 8 9");
   EXPECT_ERROR_CONTAINS(loadError("minmax.model", bad_scale), "max < min");
+}
+
+TEST_F(ModelFileTest, BodyCrcRefusesAnyChangedByte) {
+  // Issue 15: without a checksum about 10 % of random mutations loaded as another model. A
+  // changed digit in a support vector coefficient now fails at the [end] line, naming it.
+  ASSERT_NE(text_.find("\n[end] crc32 "), std::string::npos) << "the writer seals the body";
+  const int end_line = static_cast<int>(std::count(text_.begin(), text_.end(), '\n'));
+  const std::size_t sv = text_.find("\nSV\n") + 4;
+  std::string t = text_;
+  const std::size_t digit = t.find_first_of("123456789", sv);
+  t[digit] = t[digit] == '9' ? '8' : static_cast<char>(t[digit] + 1);
+  std::string m = loadError("crc.model", t);
+  EXPECT_ERROR_CONTAINS(m, ":" + std::to_string(end_line) + ": body CRC mismatch");
+  // A version 2 file whose [end] lost its CRC, and a malformed CRC word.
+  const std::string bare = text_.substr(0, text_.rfind("[end]")) + "[end]\n";
+  EXPECT_ERROR_CONTAINS(loadError("bare.model", bare), "has no body CRC");
+  const std::string bad_word = text_.substr(0, text_.rfind("[end]")) + "[end] crc32 12x45678\n";
+  EXPECT_ERROR_CONTAINS(loadError("word.model", bad_word), "8 hex digits");
+  // A damaged version digit does not switch the check off: a version 1 header over a sealed
+  // body still has its CRC checked (and fails, since the header is part of the body).
+  const std::string v1_header = "sign_hand_model 1" + text_.substr(text_.find('\n'));
+  EXPECT_ERROR_CONTAINS(loadError("v1_header.model", v1_header), "body CRC mismatch");
+}
+
+TEST_F(ModelFileTest, Version1FilesLoadWithANote) {
+  // The models shipped before version 2 have a bare [end]: they load, predicting as before,
+  // and the reader says once per load that they are unchecked.
+  std::vector<std::string> notes;
+  const ModelFileNoteSink old =
+      setModelFileNoteSink([&notes](const std::string& n) { notes.push_back(n); });
+  const std::string path = tempPath("v1.model");
+  writeAll(path, asVersion1(text_));
+  const std::unique_ptr<PostureClassifier> c = loadPostureClassifier(path);
+  const ModelFileReader r = ModelFileReader::read(path, {"libsvm"});
+  EXPECT_EQ(r.version(), 1);
+  EXPECT_FALSE(r.checksummed());
+  EXPECT_TRUE(ModelFileReader::read(path_, {"libsvm"}).checksummed());
+  setModelFileNoteSink(old);
+  EXPECT_EQ(c->predict(data_->row(0)).label, svm_->predict(data_->row(0)).label);
+  ASSERT_EQ(notes.size(), 2u);  // the two reads of the version 1 file, none for version 2
+  EXPECT_EQ(notes[0].rfind(path + ": model file version 1 has no body CRC", 0), 0u) << notes[0];
+  // The shipped models load whichever version they are (retraining gives them the CRC).
+  for (const char* name : {"hri_digits", "rri_letters"}) {
+    const std::string shipped =
+        std::string(SIGN_HAND_SOURCE_DIR) + "/config/models/" + name + ".model";
+    EXPECT_NO_THROW(ModelFileReader::read(shipped, {"libsvm"})) << shipped;
+  }
 }
 
 TEST_F(ModelFileTest, RandomBytesNeverCrash) {

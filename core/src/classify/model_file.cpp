@@ -69,13 +69,6 @@ std::string sectionName(const std::string& line) {
   return w[0].substr(1, w[0].size() - 2);
 }
 
-// The body checksum: zlib's CRC-32 (as the frame files' blocks) over every byte of the file
-// before the [end] line, the magic and version line included.
-std::uint32_t bodyCrc(std::string_view body) {
-  return static_cast<std::uint32_t>(
-      ::crc32_z(0L, reinterpret_cast<const Bytef*>(body.data()), body.size()));
-}
-
 std::string hex8(std::uint32_t v) {
   char buf[9];
   std::snprintf(buf, sizeof buf, "%08x", static_cast<unsigned>(v));
@@ -109,6 +102,13 @@ bool validWord(const std::string& w) {
 }
 
 }  // namespace
+
+// The body checksum: zlib's CRC-32 (as the frame files' blocks) over every byte of the file
+// before the [end] line, the magic and version line included.
+std::uint32_t modelFileBodyCrc(std::string_view body) {
+  return static_cast<std::uint32_t>(
+      ::crc32_z(0L, reinterpret_cast<const Bytef*>(body.data()), body.size()));
+}
 
 ModelFileNoteSink setModelFileNoteSink(ModelFileNoteSink sink) {
   std::lock_guard<std::mutex> lock(noteMutex());
@@ -284,7 +284,7 @@ ModelFileReader ModelFileReader::read(const std::string& path,
         at(n,
            "the [end] line must be '[end]' or '[end] crc32 <8 hex digits>', found " + echo(line));
       const std::uint32_t actual =
-          bodyCrc(std::string_view(bytes).substr(0, static_cast<std::size_t>(line_start)));
+          modelFileBodyCrc(std::string_view(bytes).substr(0, static_cast<std::size_t>(line_start)));
       if (actual != stated)
         at(n, "body CRC mismatch: the [end] line says crc32 " + hex + ", the " +
                   std::to_string(n - 1) + " lines before it give " + hex8(actual) +
@@ -399,7 +399,7 @@ void ModelFileWriter::addRawSection(const std::string& name, const std::string& 
 }
 
 std::string ModelFileWriter::text() const {
-  return body_ + "[end] crc32 " + hex8(bodyCrc(body_)) + "\n";
+  return body_ + "[end] crc32 " + hex8(modelFileBodyCrc(body_)) + "\n";
 }
 
 void ModelFileWriter::write(const std::string& path) const {

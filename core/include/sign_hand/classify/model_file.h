@@ -21,10 +21,12 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -132,6 +134,9 @@ class ModelFileWriter {
  private:
   std::string body_;
 };
+
+// The body CRC of the [end] line: zlib's CRC-32 of `body`, every byte before the [end] line.
+std::uint32_t modelFileBodyCrc(std::string_view body);
 
 // Shortest text that reads back to exactly the same double (util/number_text.h).
 std::string formatModelNumber(double value);
