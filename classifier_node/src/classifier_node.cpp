@@ -110,7 +110,19 @@ bool ClassifierNode::loadGestureModel() {
   return true;
 }
 
+void ClassifierNode::countGaps(core::FrameGapCounter& gaps, std::int64_t frame_id,
+                               const char* topic) {
+  const std::uint64_t before = gaps.missing();
+  gaps.observe(frame_id);
+  if (gaps.missing() != before)
+    ROS_WARN_THROTTLE(5.0,
+                      "classifier: %lu frames on %s never arrived (frame-id gaps: the "
+                      "subscription queue of ~queue_size %d overflowed, or the source lost them)",
+                      static_cast<unsigned long>(gaps.missing()), topic, config_.queue_size);
+}
+
 void ClassifierNode::onFrame(const sign_hand::HandFrame::ConstPtr& msg) {
+  countGaps(static_gaps_, msg->leap_frame_id, "hand_data_static");
   if (!recogniser_) {
     ++dropped_without_model_;
     ROS_ERROR_THROTTLE(10.0, "classifier: no usable model; %lu frames dropped so far",
@@ -142,6 +154,7 @@ void ClassifierNode::onFrame(const sign_hand::HandFrame::ConstPtr& msg) {
 }
 
 void ClassifierNode::onDynamicFrame(const sign_hand::HandFrame::ConstPtr& msg) {
+  countGaps(dynamic_gaps_, msg->leap_frame_id, "hand_data_dynamic");
   if (!spotter_) {
     ++dynamic_dropped_without_model_;
     return;
@@ -219,8 +232,11 @@ void ClassifierNode::publishGesture(const core::SpottedGesture& g) {
 }
 
 std::string ClassifierNode::statusLine() const {
+  std::string lost = "; never arrived (frame-id gaps): " + std::to_string(static_gaps_.missing());
+  if (!gesture_model_path_.empty())
+    lost += " static, " + std::to_string(dynamic_gaps_.missing()) + " dynamic";
   if (!recogniser_)
-    return "no model, " + std::to_string(dropped_without_model_) + " frames dropped";
+    return "no model, " + std::to_string(dropped_without_model_) + " frames dropped" + lost;
   const auto& c = recogniser_->counters();
   char buf[512];
   int n = std::snprintf(
@@ -254,7 +270,7 @@ std::string ClassifierNode::statusLine() const {
     line += "; dynamic frames dropped without a gesture model: " +
             std::to_string(dynamic_dropped_without_model_);
   }
-  return line;
+  return line + lost;
 }
 
 void ClassifierNode::onStatusTimer(const ros::WallTimerEvent&) {

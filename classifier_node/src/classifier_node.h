@@ -20,6 +20,7 @@
 #include "sign_hand/pipeline/recognition_arbiter.h"
 #include "sign_hand/pipeline/static_posture_recogniser.h"
 #include "sign_hand/ros/classifier_params.h"
+#include "sign_hand/source/frame_gaps.h"
 
 namespace sign_hand {
 
@@ -70,6 +71,11 @@ class ClassifierNode {
   ros::WallTimer retry_timer_;
   std::uint64_t dropped_without_model_ = 0;
   std::uint64_t dynamic_dropped_without_model_ = 0;
+  // Frames that never reached a callback (subscription queue overflow in a flood, or lost
+  // upstream), from frame-id gaps on each topic.
+  core::FrameGapCounter static_gaps_;
+  core::FrameGapCounter dynamic_gaps_;
+  void countGaps(core::FrameGapCounter& gaps, std::int64_t frame_id, const char* topic);
   bool verbose_ = true;
 };
 
