@@ -11,8 +11,9 @@ add_dependencies(sign_hand_ros ${PROJECT_NAME}_generate_messages_cpp)
 sign_hand_warnings(sign_hand_ros)
 
 # sign_hand_ros_params: reads a node's parameter table from its private namespace
-# (ros::NodeHandle, so roscpp); every node links it, no offline tool does.
-add_library(sign_hand_ros_params src/param_reader.cpp)
+# (ros::NodeHandle, so roscpp), and the logger-service guard (logger_services.h); every node
+# links it, no offline tool does.
+add_library(sign_hand_ros_params src/param_reader.cpp src/logger_services.cpp)
 target_link_libraries(sign_hand_ros_params PUBLIC sign_hand_ros ${catkin_LIBRARIES})
 sign_hand_warnings(sign_hand_ros_params)
 

@@ -5,11 +5,13 @@
 #include <stdexcept>
 
 #include "classifier_node.h"
+#include "sign_hand/ros/logger_services.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "classifier");
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
+  sign_hand::guardLoggerServices();  // Debian 12: ~get_loggers crashes the node (logger_services.h)
   try {
     sign_hand::ClassifierNode node(nh, pnh);
     ros::spin();

@@ -4,11 +4,13 @@
 #include <ros/ros.h>
 
 #include "leap_motion_node.h"
+#include "sign_hand/ros/logger_services.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "leap_motion");
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
+  sign_hand::guardLoggerServices();  // Debian 12: ~get_loggers crashes the node (logger_services.h)
   try {
     sign_hand::LeapMotionNode node(nh, pnh);
     return node.run();

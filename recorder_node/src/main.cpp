@@ -7,6 +7,7 @@
 #include <ros/ros.h>
 
 #include "recorder_node.h"
+#include "sign_hand/ros/logger_services.h"
 
 int main(int argc, char** argv) {
   // Prompts are for a person waiting to sign: show each line at once, also through a pipe.
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "recorder");
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
+  sign_hand::guardLoggerServices();  // Debian 12: ~get_loggers crashes the node (logger_services.h)
   try {
     sign_hand::RecorderNode node(nh, pnh);
     if (!node.finished()) ros::spin();

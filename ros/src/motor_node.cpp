@@ -26,6 +26,7 @@
 #include "sign_hand/actuate/pose_file.h"
 #include "sign_hand/actuate/robot_joints.h"
 #include "sign_hand/actuate/trajectory_file.h"
+#include "sign_hand/ros/logger_services.h"
 #include "sign_hand/ros/param_reader.h"
 
 namespace sign_hand {
@@ -166,6 +167,7 @@ int runMotorNode(int argc, char** argv, const char* node_name, actuate::JointGro
   std::signal(SIGTERM, requestStop);
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
+  guardLoggerServices();  // Debian 12: ~get_loggers crashes the node (logger_services.h)
 
   actuate::MotorNodeConfig config = actuate::MotorNodeConfig::defaults(group);
   core::ParamTable table = config.params();
