@@ -73,3 +73,17 @@ endforeach()
 # Every README `name:=value` is an argument of its launch file; every argument has a doc=.
 catkin_run_tests_target("pyunit" "launch_args" "pyunit-launch_args.xml"
   COMMAND "${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/launch_args_test.py --gtest_output=xml:${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-launch_args.xml")
+
+# The replay source's bag reader, built from leap_motion_node's own source (it is not a
+# library): damaged bags are refused naming the bag (test/nodes/test_recorded_source.cpp).
+catkin_add_gtest(test_recorded_source ${CMAKE_CURRENT_SOURCE_DIR}/nodes/test_recorded_source.cpp
+  ${PROJECT_SOURCE_DIR}/leap_motion_node/src/recorded_source.cpp
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+if(TARGET test_recorded_source)
+  target_compile_definitions(test_recorded_source PRIVATE SIGN_HAND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(test_recorded_source PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support
+    ${PROJECT_SOURCE_DIR}/leap_motion_node/src)
+  target_link_libraries(test_recorded_source sign_hand_ros ${catkin_LIBRARIES} gtest_main)
+  add_dependencies(test_recorded_source ${PROJECT_NAME}_generate_messages_cpp)
+  target_compile_options(test_recorded_source PRIVATE -Wall -Wextra)
+endif()
