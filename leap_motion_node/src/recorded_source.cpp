@@ -1,8 +1,16 @@
 #include "recorded_source.h"
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstring>
 #include <map>
 #include <stdexcept>
+#include <thread>
 
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
@@ -40,6 +48,50 @@ void readBag(rosbag::Bag& bag, const std::string& frame_topic, const std::string
   spans = truth_by_frame.size();
 }
 
+// rosbag trusts the offsets and lengths in a bag's index and record headers: a bag with bytes
+// overwritten there makes it read outside its buffers (SIGSEGV in Bag::readHeaderFromBuffer,
+// test/nodes/test_recorded_source.cpp) - which would take leap_motion_node down with it. So the
+// bag is read once in a child process first; only when that child ends normally (having
+// loaded it, or with an exception that the real read below reports) is it read here. Returns
+// why the child did not end normally, "" if it did.
+std::string probeBag(const std::string& path, const std::string& frame_topic,
+                     const std::string& truth_topic) {
+  const pid_t child = ::fork();
+  if (child < 0) return "";  // cannot probe: read it directly, as before
+  if (child == 0) {
+    const rlimit no_core{0, 0};
+    ::setrlimit(RLIMIT_CORE, &no_core);  // a crash here is expected, not worth a core file
+    int code = 0;
+    try {
+      rosbag::Bag bag;
+      bag.open(path, rosbag::bagmode::Read);
+      std::vector<SourceEvent> events;
+      std::size_t wrong_type = 0, spans = 0;
+      readBag(bag, frame_topic, truth_topic, events, wrong_type, spans);
+    } catch (...) {
+      code = 3;  // an exception: the read in the parent reports it
+    }
+    ::_exit(code);  // no atexit handlers, no ROS shutdown in the child
+  }
+  // A damaged index may also send rosbag round in circles: give up after a minute.
+  int status = 0;
+  for (int waited_ms = 0;; waited_ms += 10) {
+    const pid_t done = ::waitpid(child, &status, WNOHANG);
+    if (done == child) break;
+    if (done < 0) return "";
+    if (waited_ms > 60'000) {
+      ::kill(child, SIGKILL);
+      ::waitpid(child, &status, 0);
+      return "reading it did not finish within 60 s";
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (WIFSIGNALED(status))
+    return std::string("rosbag crashed reading it (") + ::strsignal(WTERMSIG(status)) +
+           "): a damaged record header or index";
+  return "";
+}
+
 }  // namespace
 
 std::unique_ptr<RecordedSource> RecordedSource::fromBag(const std::string& path,
@@ -57,6 +109,8 @@ std::unique_ptr<RecordedSource> RecordedSource::fromBag(const std::string& path,
   } catch (const rosbag::BagException& e) {
     throw std::runtime_error(path + ": cannot open bag: " + e.what());
   }
+  if (const std::string crash = probeBag(path, frame_topic, truth_topic); !crash.empty())
+    throw std::runtime_error(path + ": corrupt bag: " + crash);
   try {
     readBag(bag, frame_topic, truth_topic, src->events_, wrong_type, spans);
   } catch (const rosbag::BagException& e) {

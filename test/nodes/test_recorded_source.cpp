@@ -26,7 +26,7 @@ const std::string kBag = std::string(SIGN_HAND_SOURCE_DIR) + "/datasets/demo_hri
 // "" if the bag loaded, else the error (which must start with the bag's path).
 std::string loadError(const std::string& path) {
   try {
-    RecordedSource::fromBag(path, "hand_data_static", "ground_truth");
+    RecordedSource::fromBag(path, "/hand_data_static", "/ground_truth");
   } catch (const std::runtime_error& e) {
     const std::string m = e.what();
     EXPECT_EQ(m.rfind(path + ": ", 0), 0u) << "error does not name the bag: " << m;
@@ -38,8 +38,8 @@ std::string loadError(const std::string& path) {
 }  // namespace
 
 TEST(RecordedSourceBag, TheBundledBagLoads) {
-  const auto src = RecordedSource::fromBag(kBag, "hand_data_static", "ground_truth");
-  EXPECT_GT(src->size(), 1000u);
+  const auto src = RecordedSource::fromBag(kBag, "/hand_data_static", "/ground_truth");
+  EXPECT_EQ(src->size(), 2768u);  // rosbag info: 2768 HandFrames on /hand_data_static
 }
 
 TEST(RecordedSourceBag, DamagedBagsAreRefusedNamingTheBag) {
@@ -58,16 +58,21 @@ TEST(RecordedSourceBag, DamagedBagsAreRefusedNamingTheBag) {
   // each is refused naming the bag, or - where the damage fell inside a message's payload of
   // numbers - loads; it never crashes.
   std::mt19937 rng(15);
-  int refused = 0;
+  int refused = 0, crashed = 0;
   for (int trial = 0; trial < 40; ++trial) {
     std::string damaged = bytes;
     const std::size_t at = rng() % damaged.size();
     for (std::size_t i = at; i < std::min(damaged.size(), at + 1 + rng() % 64); ++i)
       damaged[i] = static_cast<char>(rng() & 0xff);
     writeAll(path, damaged);
-    if (!loadError(path).empty()) ++refused;
+    const std::string m = loadError(path);
+    if (!m.empty()) ++refused;
+    if (m.find("rosbag crashed") != std::string::npos) ++crashed;
   }
-  std::printf("overwritten runs: %d of 40 damaged bags refused (the rest loaded)\n", refused);
+  std::printf(
+      "overwritten runs: %d of 40 damaged bags refused (the rest loaded); %d of them had crashed "
+      "rosbag in the probe process\n",
+      refused, crashed);
   EXPECT_GT(refused, 0);
 }
 
