@@ -10,6 +10,8 @@
 // and keeps the offending file for replay.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -39,6 +41,14 @@ namespace {
 unsigned envNumber(const char* name, unsigned fallback) {
   const char* v = std::getenv(name);
   return v && *v ? static_cast<unsigned>(std::strtoul(v, nullptr, 10)) : fallback;
+}
+
+// The mutated files are written and read 50,000 times: in memory (/dev/shm) where there is
+// one, since on a loaded disk the writes, not the readers, would set the test's duration.
+std::string scratchPath(const std::string& name) {
+  static const std::string dir = ::access("/dev/shm", W_OK) == 0 ? "/dev/shm/" : "";
+  if (dir.empty()) return tempPath(name);
+  return dir + "sign_hand_fuzz_" + std::to_string(::getpid()) + "_" + name;
 }
 
 const unsigned kSeed = envNumber("SIGN_HAND_FUZZ_SEED", 15);
@@ -187,7 +197,7 @@ FuzzCounts fuzz(const std::string& name, const std::string& valid, std::size_t b
                 unsigned seed, const std::function<void(const std::string&)>& read) {
   Mutator mutate(seed);
   FuzzCounts counts;
-  const std::string path = tempPath("fuzz_" + name);
+  const std::string path = scratchPath(name);
   for (int i = 0; i < kIterations; ++i) {
     const Mutation m = mutate(valid, body_end);
     writeAll(path, m.text);
