@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "classifier_node.h"
+#include "sign_hand/classify/model_file.h"
 #include "sign_hand/ros/logger_services.h"
 
 int main(int argc, char** argv) {
@@ -12,6 +13,9 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
   sign_hand::guardLoggerServices();  // Debian 12: ~get_loggers crashes the node (logger_services.h)
+  // The model reader's notes (a version 1 file without a body CRC) in the node's log.
+  sign_hand::core::setModelFileNoteSink(
+      [](const std::string& note) { ROS_INFO("classifier: note: %s", note.c_str()); });
   try {
     sign_hand::ClassifierNode node(nh, pnh);
     ros::spin();
