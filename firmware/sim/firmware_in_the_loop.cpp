@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include <ros/package.h>
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
 #include <std_msgs/Empty.h>
@@ -24,6 +25,7 @@
 #include "sign_hand/MotorCommand.h"
 #include "sign_hand/Prediction.h"
 #include "sign_hand/ServoPulses.h"
+#include "sign_hand/actuate/pose_file.h"
 
 namespace {
 
@@ -44,23 +46,13 @@ void onDone(const std_msgs::Bool& m) { g.done = g.done || m.data; }
 
 double expectedUs(double target) { return 1000.0 + 1000.0 * target; }
 
-std::map<std::string, std::vector<double>> poseTable(const std::string& param) {
-  std::map<std::string, std::vector<double>> out;
-  XmlRpc::XmlRpcValue v;
-  if (!ros::param::get(param, v) || v.getType() != XmlRpc::XmlRpcValue::TypeStruct) return out;
-  for (auto it = v.begin(); it != v.end(); ++it) {
-    std::vector<double> t;
-    auto& x = it->second;
-    auto num = [](XmlRpc::XmlRpcValue& e) {
-      return e.getType() == XmlRpc::XmlRpcValue::TypeInt ? double(int(e)) : double(e);
-    };
-    if (x.getType() == XmlRpc::XmlRpcValue::TypeArray)
-      for (int i = 0; i < x.size(); ++i) t.push_back(num(x[i]));
-    else
-      t.push_back(num(x));
-    out[it->first] = t;
-  }
-  return out;
+// The pose table the motor node read: the file its ~poses_file names (launch/motors.launch).
+std::map<std::string, std::vector<double>> poseTable(const std::string& node,
+                                                     sign_hand::actuate::JointGroup group) {
+  std::string path;
+  if (!ros::param::get(node + "/poses_file", path) || path.empty())
+    path = ros::package::getPath("sign_hand") + "/config/poses.yaml";
+  return sign_hand::actuate::readPoseFile(path).group(group);
 }
 
 void spinFor(double seconds) {
@@ -152,9 +144,10 @@ TEST(FirmwareInTheLoop, PosturesOnThePinsAndFaults) {
   spinFor(1.5);  // the last posture settles
 
   // 1. The recording's postures, on the pins.
-  checkPostures(g.hand_written, g.hand_pulses, poseTable("/hand_motor_node/poses/hand"), "hand");
-  checkPostures(g.wrist_written, g.wrist_pulses, poseTable("/wrist_motor_node/poses/wrist"),
-                "wrist");
+  checkPostures(g.hand_written, g.hand_pulses,
+                poseTable("/hand_motor_node", sign_hand::actuate::JointGroup::kHand), "hand");
+  checkPostures(g.wrist_written, g.wrist_pulses,
+                poseTable("/wrist_motor_node", sign_hand::actuate::JointGroup::kWrist), "wrist");
 
   auto manual = [](const std::vector<double>& t) {
     sign_hand::Prediction p;

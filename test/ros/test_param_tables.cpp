@@ -108,12 +108,19 @@ TEST(ParamTables, KnowsItsKeysAndNamespaces) {
   actuate::MotorNodeConfig hand = actuate::MotorNodeConfig::defaults(actuate::JointGroup::kHand);
   const ParamTable t = hand.params();
   EXPECT_TRUE(t.knows("port"));
-  EXPECT_TRUE(t.knows("poses/hand/A"));
-  EXPECT_TRUE(t.knows("trajectories"));
+  EXPECT_TRUE(t.knows("poses_file"));  // the pose and trajectory tables are files, not parameters
+  EXPECT_FALSE(t.knows("poses/hand/A"));
   EXPECT_FALSE(t.knows("prot"));
   EXPECT_FALSE(t.knows("port/x"));
   ClassifierNodeConfig c;
   EXPECT_FALSE(c.params().knows("static_max_sped"));
+  // A namespace the table allows: every key below it is known, nothing beside it.
+  double x = 0.0;
+  ParamTable ns;
+  ns.add("x", &x, "a number").allowNamespace("tree", "a parameter tree");
+  EXPECT_TRUE(ns.knows("tree"));
+  EXPECT_TRUE(ns.knows("tree/a/b"));
+  EXPECT_FALSE(ns.knows("treetop"));
 }
 
 TEST(ParamTables, RestoreInvalidKeepsTheRest) {
