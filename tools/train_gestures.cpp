@@ -4,7 +4,7 @@
 //   rosrun sign_hand train_gestures --train train.csv[,more.csv] --test test.csv [--out FILE]
 //       [--classifier dtw|hmm] [--normalise none|offset|znorm] [--templates medoid|all]
 //       [--radius 0.25] [--smoothing 5] [--gamma 0.25]                      (DTW)
-//       [--symbols 20] [--states 10] [--dhmm-threshold 0.2] [--seed 1]     (DHMM)
+//       [--symbols 20] [--states 10] [--threshold 0.2] [--seed 1]     (DHMM)
 //       [--no-rejection] [--max-messages 10]
 //
 // Defaults are the thesis' parameters (5.6; dtw_classifier.h, dhmm_classifier.h). Prints what
@@ -99,7 +99,7 @@ void addOptions(CLI::App& app, Args& a) {
       ->capture_default_str()
       ->group(dhmm);
   app.add_option("--states", a.dhmm.states, "hidden states")->capture_default_str()->group(dhmm);
-  app.add_option("--dhmm-threshold", a.dhmm.rejection_threshold, "rejection threshold")
+  app.add_option("--threshold,--dhmm-threshold", a.dhmm.rejection_threshold, "rejection threshold")
       ->capture_default_str()
       ->group(dhmm);
   app.add_option("--seed", a.dhmm.seed, "k-means and training seed")
