@@ -12,6 +12,7 @@
 #include "sign_hand/classify/anbc_classifier.h"
 #include "sign_hand/classify/model_file.h"
 #include "sign_hand/data/posture_dataset.h"
+#include "test_model_text.h"
 #include "test_svm_synthetic.h"
 #include "test_util.h"
 
@@ -247,7 +248,7 @@ TEST(AnbcClassifier, CorruptModelFilesNameFileAndLine) {
     std::string t = text;
     const std::size_t at = t.find(from);
     EXPECT_NE(at, std::string::npos) << from;
-    writeAll(path, t.replace(at, from.size(), to));
+    writeAll(path, sign_hand::test::resealedModel(t.replace(at, from.size(), to)));
     try {
       AnbcClassifier::load(path);
     } catch (const ModelFileError& e) {

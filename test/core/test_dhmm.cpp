@@ -14,6 +14,7 @@
 #include "sign_hand/dynamic/discrete_hmm.h"
 #include "sign_hand/dynamic/kmeans_quantiser.h"
 #include "sign_hand/sim/synthetic_gestures.h"
+#include "test_model_text.h"
 #include "test_util.h"
 
 namespace core = sign_hand::core;
@@ -207,7 +208,7 @@ TEST(DhmmClassifier, RecognisesSyntheticGestures) {
   std::string row = "\na_0 0.5 0 0.5";
   for (int j = 3; j < 10; ++j) row += " 0";
   t.replace(at, end - at, row);
-  std::ofstream(path) << t;
+  std::ofstream(path) << sign_hand::test::resealedModel(t);
   try {
     core::DhmmClassifier::load(path);
     ADD_FAILURE() << "loaded a broken model";

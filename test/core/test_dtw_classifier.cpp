@@ -15,6 +15,7 @@
 #include "sign_hand/dynamic/dtw_classifier.h"
 #include "sign_hand/dynamic/dtw_distance.h"
 #include "sign_hand/sim/synthetic_gestures.h"
+#include "test_model_text.h"
 #include "test_util.h"
 
 namespace core = sign_hand::core;
@@ -472,13 +473,14 @@ TEST(DtwModelFile, EveryDefectIsReportedWithFileAndLine) {
       out += l + "\n";
     }
     EXPECT_TRUE(done) << key;
-    return out;
+    return sign_hand::test::resealedModel(out);
   };
   // The first template value replaced by "nan", the count kept.
   std::string nanFrame = good;
   {
     const std::size_t at = nanFrame.find("\nframes ") + 8;
     nanFrame.replace(at, nanFrame.find(' ', at) - at, "nan");
+    nanFrame = sign_hand::test::resealedModel(nanFrame);
   }
   struct Defect {
     std::string name, text, message;
@@ -490,8 +492,8 @@ TEST(DtwModelFile, EveryDefectIsReportedWithFileAndLine) {
        ":5: [model] model type 'svm_linear_ovo' is not nd_dtw",
        {}},
       {"bad version",
-       edit("sign_hand_model", "sign_hand_model 2"),
-       ":1: unsupported model file version 2",
+       edit("sign_hand_model", "sign_hand_model 3"),
+       ":1: unsupported model file version 3",
        {}},
       {"truncated", good.substr(0, good.rfind("[end]")), "truncated: no [end] line", {}},
       {"dimension zero",

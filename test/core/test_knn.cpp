@@ -11,6 +11,7 @@
 #include "sign_hand/classify/knn_classifier.h"
 #include "sign_hand/classify/model_file.h"
 #include "sign_hand/data/posture_dataset.h"
+#include "test_model_text.h"
 #include "test_svm_synthetic.h"
 #include "test_util.h"
 
@@ -248,7 +249,7 @@ TEST(KnnClassifier, CorruptModelFilesNameFileAndLine) {
     std::string t = text;
     const std::size_t at = t.find(from);
     EXPECT_NE(at, std::string::npos) << from;
-    return t.replace(at, from.size(), to);
+    return sign_hand::test::resealedModel(t.replace(at, from.size(), to));
   };
   const std::string p = tempPath("bad.model");
   const int k_line = lineOf(text, "k 3");
@@ -264,7 +265,7 @@ TEST(KnnClassifier, CorruptModelFilesNameFileAndLine) {
   EXPECT_EQ(loadError("bad.model", replaced("1 4 3\n", "2 4 3\n")),
             p + ":" + std::to_string(row_line) + ": [rows] class index '2' is not in 0..1");
   // Truncated: the [end] line missing.
-  EXPECT_NE(loadError("bad.model", text.substr(0, text.size() - 6)).find("truncated"),
+  EXPECT_NE(loadError("bad.model", text.substr(0, text.rfind("[end]"))).find("truncated"),
             std::string::npos);
   // A sample count that disagrees with the rows.
   const int rows_line = lineOf(text, "[rows]");
