@@ -10,16 +10,22 @@
 # two ways: the separate subset model, and the full model scored on the subset's test samples.
 # Logs (pre-processing drops, per-class tables, confusion matrices) go to config/models/*.log.
 #
-#   scripts/train_models.sh [--block N]      (default 10: see posture_dataset.h)
+#   scripts/train_models.sh [--block N] [--rejection calibrated|thesis] [--target-frr F]
+#       (defaults: blocks of 0.08 s, 10 frames at 120 fps, and the rejection threshold
+#       calibrated on held-out training subjects at a 2 % false-reject rate: see
+#       posture_dataset.h and eval/frr_calibration.h; --block N counts N frames instead)
 #
 # Generates the datasets first (scripts/generate_datasets.sh) if they are missing; builds the
 # workspace if `train` is missing.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
-block=10
+block_args=()
+rejection_args=()
+block_text="0.08 s"
 while [ $# -gt 0 ]; do
   case "$1" in
-    --block) block="$2"; shift 2 ;;
+    --block) block_args=(--block "$2"); block_text="$2 frames"; shift 2 ;;
+    --rejection|--target-frr) rejection_args+=("$1" "$2"); shift 2 ;;
     -h|--help) sed -n '2,15p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "train_models.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
   esac
@@ -57,7 +63,7 @@ train_one() {
   shift 5
   sign_hand_log "training $mode $name ($classes) -> $out"
   "$TRAIN" --train "$DATA/${mode}_train.csv" --test "$DATA/${mode}_test.csv" --out "$out" \
-    --classes "$classes" --block "$block" "$@" > "$log"
+    --classes "$classes" "${block_args[@]}" "${rejection_args[@]}" "$@" > "$log"
 }
 
 results=()
@@ -78,7 +84,7 @@ for mode in hri rri; do
   done
 done
 
-sign_hand_log "results (unseen test subjects; rejected samples count as wrong; block $block)"
+sign_hand_log "results (unseen test subjects; rejected samples count as wrong; blocks of $block_text)"
 for r in "${results[@]}"; do echo "  $r"; done
 echo "  thesis SVM (Tables 4.5, 4.9, 4.13, 4.15): HRI digits 98.25 %, HRI letters 98.44 %, RRI digits 100 %, RRI letters 99.83 %"
 

@@ -178,9 +178,14 @@ int main(int argc, char** argv) {
   app.add_option("--test", a.test, "test frame file");
   app.add_option("MODEL", model_pos, "model file (instead of --model)");
   app.add_option("TEST", test_pos, "test frame file (instead of --test)");
-  app.add_option("--block", a.dataset.block_size, "frames averaged into one sample")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  app.add_option_function<std::size_t>(
+         "--block",
+         [&a](std::size_t frames) {
+           a.dataset.block_size = frames;
+           a.dataset.block_seconds = 0.0;
+         },
+         "frames averaged into one sample (default: 0.08 s of frames)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--max-speed", a.dataset.max_speed, "static gate, m/s")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -9,7 +9,8 @@
 //       [--set digits|letters|all] [--classes c1,c2,...]
 //       [--params [CLASSIFIER:]k=v,...]              e.g. C=10  knn:k=5  dtw:radius=0.5
 //       [--protocol holdout|loso|kfold] [--folds K] [--seed N] [--passes N]
-//       [--search] [--grid 'k=v1,v2;k2=...'] [--search-folds K]
+//       [--search] [--grid 'k=v1,v2;k2=...'] [--search-folds K] [--search-kfold]
+//       [--rejection calibrated|thesis] [--target-frr F]      every classifier's rejection
 //       [--calibrate] [--unknown c1,c2] [--validation-folds N] [--max-far PERCENT]
 //       [--rejection-grid v1,v2,...]
 //       [--name NAME] [--thesis auto|none|hri_digits|...] [--report out.md]
@@ -45,6 +46,7 @@ namespace {
 
 // What CLI11 reads as text, converted by the evaluation code's own parsers in check().
 struct Text {
+  tools::RejectionOptions rejection;
   std::string format, protocol;
   std::vector<std::string> params, grid, rejection_grid;
 };
@@ -81,9 +83,14 @@ void addOptions(CLI::App& app, EvaluateOptions& o, tools::DataFiles& files, Text
   app.add_option("--grid", t.grid, "'k=v1,v2;k2=...' (a product; may be repeated)")
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
       ->group(search);
-  app.add_option("--search-folds", o.search_folds, "cross-validation folds of the search")
+  app.add_option("--search-folds", o.search_folds,
+                 "subject groups of the search's leave-subjects-out (k with --search-kfold)")
       ->capture_default_str()
       ->group(search);
+  app.add_flag("--search-kfold", o.search_kfold,
+               "validate the search by stratified k-fold instead of by subjects")
+      ->group(search);
+  tools::addRejectionOptions(app, &t.rejection);
   const std::string calibration = "Rejection calibration";
   app.add_flag("--calibrate", o.calibrate, "calibrate the rejection threshold (hold-out)")
       ->group(calibration);
@@ -113,6 +120,8 @@ void check(EvaluateOptions& o, const tools::DataFiles& files, const Text& t) {
   if (o.classifiers.empty()) o.classifiers = {"svm"};
   if (!t.format.empty()) o.format = parseEvalFileFormat(t.format);
   if (!t.protocol.empty()) o.protocol.protocol = parseProtocol(t.protocol);
+  // --rejection / --target-frr first: --params may still override them per classifier.
+  if (!t.rejection.params().values.empty()) o.params.emplace_back("", t.rejection.params());
   for (const std::string& v : t.params) {
     // "svm:C=10,kernel=rbf" applies to svm only; "C=10" to every classifier.
     const std::size_t colon = v.find(':');

@@ -3,7 +3,9 @@
 //
 //   rosrun sign_hand train --train a.csv[,b.csv] --test c.csv --out hri.model
 //       [--classifier svm|knn|anbc] [--params key=value,...]
-//       [--feature thesis_distances_9d] [--classes 0,1,...,9,A,B] [--block 10]
+//       [--feature thesis_distances_9d] [--classes 0,1,...,9,A,B]
+//       [--block-seconds 0.08 | --block N] [--min-partial-block 0.5]
+//       [--rejection calibrated|thesis] [--target-frr 0.02]
 //       [--max-speed 0.010] [--C 1] [--k 10] [--reject 0.8] [--seed 1]
 //       [--subset digits=0,1,2,3,4,5,6,7,8,9 ...] [--max-messages 10] [--reject-multiple-hands]
 //       [--adaptive]
@@ -11,6 +13,11 @@
 // --classifier picks the model (thesis 4.4: the multi-class SVM, k-NN or ANBC; default svm);
 // --params passes any classifier parameter of the classifier registry (k=5,scaling=1 ...);
 // --C, --k, --reject and --seed are shorthands for C=, k=, reject=, seed=.
+// Rejection (issue 10): by default the threshold is calibrated on the training data, whole
+// training subjects held out in turn, so that --target-frr of their known samples are
+// rejected; it is saved with the target in the model's [rejection] section. --rejection
+// thesis keeps the thesis' fixed threshold (SVM 0.8); --reject P sets one.
+// A class with too few training rows for the classifier (anbc: 2) is skipped, named.
 // --adaptive (anbc with buffer=N): the test set is predicted in file order with the ANBC's
 // adaptive mode (predictAndAdapt), as the live system would meet the new signer; the model
 // file is the one trained, before adaptation.
@@ -41,7 +48,9 @@
 #include "sign_hand/classify/svm_classifier.h"
 #include "sign_hand/data/frame_file.h"
 #include "sign_hand/data/posture_dataset.h"
+#include "sign_hand/eval/eval_data.h"
 #include "sign_hand/eval/evaluation.h"
+#include "sign_hand/eval/frr_calibration.h"
 #include "tool_cli.h"
 
 using namespace sign_hand::core;
@@ -56,6 +65,7 @@ struct Args {
   std::vector<std::string> classes;
   PostureDatasetOptions dataset;
   std::string classifier = "svm";
+  tools::RejectionOptions rejection;
   std::vector<std::string> params_text;                         // --params, in order
   std::vector<std::pair<std::string, std::string>> shorthands;  // --C --k --reject --seed
   ClassifierParams params;
@@ -73,6 +83,7 @@ std::string joinList(const std::vector<std::string>& v, const char* sep = ",") {
 void addOptions(CLI::App& app, Args& a) {
   tools::addDataFiles(app, &a.files);
   tools::addPostureOptions(app, &a.dataset);
+  tools::addRejectionOptions(app, &a.rejection);
   app.add_option("--out", a.out, "model file to write")->required();
   tools::addList(app, "--classes", &a.classes,
                  "classes to train (default: every label of the training files)");
@@ -97,6 +108,7 @@ void addOptions(CLI::App& app, Args& a) {
 
 // The values CLI11 cannot check: parameters (by the classifier factory), subsets, --adaptive.
 void checkArgs(Args& a) {
+  a.params = a.rejection.params();
   for (const std::string& text : a.params_text)
     for (const auto& [key, value] : ClassifierParams::parse(text).values) a.params.set(key, value);
   for (const auto& [key, value] : a.shorthands) a.params.set(key, value);
@@ -135,8 +147,9 @@ void printReport(const char* role, const PostureDatasetReport& r) {
               r.frames_in, r.groups, r.rows);
   std::printf("  dropped invalid: %s\n", r.defects.summary().c_str());
   std::printf(
-      "  dropped moving (velocity gate): %zu, unknown label: %zu, incomplete last block: %zu\n",
-      r.frames_moving, r.frames_unknown_label, r.frames_incomplete_block);
+      "  dropped moving (velocity gate): %zu, unknown label: %zu, incomplete last block: %zu "
+      "(partial last blocks kept: %zu)\n",
+      r.frames_moving, r.frames_unknown_label, r.frames_incomplete_block, r.partial_blocks_kept);
 }
 
 std::vector<int> indicesOf(const std::vector<std::string>& names,
@@ -157,9 +170,13 @@ int run(const Args& a) {
   const std::vector<LabelledFrame> train_frames =
       readFrames(a.files.train, "train", a.files.max_messages);
   PostureDatasetReport train_report;
-  const PostureDataset train =
-      buildPostureDataset(train_frames, a.classes, a.dataset, &train_report);
+  PostureDataset train = buildPostureDataset(train_frames, a.classes, a.dataset, &train_report);
   printReport("train", train_report);
+  {
+    std::vector<std::string> skipped;
+    train = skipSparseClasses(train, minRowsPerClass(a.classifier), a.classifier, &skipped);
+    for (const std::string& s : skipped) std::printf("%s\n", s.c_str());
+  }
   std::printf("classes (%zu): %s\n", train.class_names.size(),
               joinList(train.class_names, " ").c_str());
   {
@@ -170,18 +187,33 @@ int run(const Args& a) {
     std::printf("\n");
   }
 
-  const std::unique_ptr<PostureClassifier> model = makePostureClassifier(a.classifier, a.params);
+  // The rejection threshold: calibrated on held-out training subjects, or as given.
+  ClassifierParams params = a.params;
+  RejectionCalibration calibration;
+  const RejectionPolicy policy = rejectionPolicy(a.classifier, a.params);
+  if (policy.calibrated) {
+    const FrrCalibration c = calibrateToTargetFrr(a.classifier, a.params,
+                                                  EvalData::fromPostures(train), policy.target_frr);
+    std::printf("%s\n", c.summary().c_str());
+    params.set(c.key, c.value);
+    calibration = c.record();
+  }
+  const std::unique_ptr<PostureClassifier> model = makePostureClassifier(a.classifier, params);
+  model->setRejectionCalibration(calibration);
   if (auto* svm = dynamic_cast<SvmPostureClassifier*>(model.get()))
     svm->setProvenance({{"train_files", joinList(a.files.train, " ")},
+                        {"block_seconds", formatModelNumber(a.dataset.block_seconds)},
                         {"block_size", std::to_string(a.dataset.block_size)},
+                        {"min_partial_block", formatModelNumber(a.dataset.min_partial_block)},
                         {"max_speed", formatModelNumber(a.dataset.max_speed)},
                         {"train_rows", std::to_string(train.size())}});
   const PostureClassifier& classifier = *model;
   model->train(train);
   model->save(a.out);
-  std::printf("model: %s (%s, parameters '%s', reject below %.2f, %zu training rows)\n",
-              a.out.c_str(), classifier.type().c_str(), a.params.str().c_str(),
-              classifier.rejectionThreshold(), train.size());
+  std::printf("model: %s (%s, parameters '%s', reject below %.4g%s, %zu training rows)\n",
+              a.out.c_str(), classifier.type().c_str(), params.str().c_str(),
+              classifier.rejectionThreshold(), calibration.calibrated() ? " (calibrated)" : "",
+              train.size());
   if (auto* svm = dynamic_cast<const SvmPostureClassifier*>(model.get()))
     std::printf("  %d support vectors\n", svm->libsvmModel().l);
 

@@ -15,6 +15,7 @@
 #include "sign_hand/classify/libsvm_model.h"
 #include "sign_hand/dynamic/dhmm_classifier.h"
 #include "sign_hand/dynamic/dtw_classifier.h"
+#include "sign_hand/eval/frr_calibration.h"
 
 namespace sign_hand::eval {
 namespace {
@@ -45,14 +46,30 @@ class PostureModel : public EvalModel {
   }
   void train(const EvalData& data) override {
     requireKind(data, false, classifier_);
-    model_ = core::makePostureClassifier(classifier_, factory_params_);
-    model_->train(data.postures);
+    notes_.clear();
+    // A class with too few rows is skipped (named in notes()), not the whole run; the
+    // model's labels are mapped back to the data's classes.
+    const core::PostureDataset fit = core::skipSparseClasses(
+        data.postures, core::minRowsPerClass(classifier_), classifier_, &notes_);
+    core::ClassifierParams p = trainingParams(data);
+    p.values.erase("kernel");
+    model_ = core::makePostureClassifier(classifier_, p);
+    model_->train(fit);
+    names_ = data.postures.class_names;
+    to_data_.clear();
+    for (const std::string& n : model_->classNames())
+      to_data_.push_back(
+          static_cast<int>(std::find(names_.begin(), names_.end(), n) - names_.begin()));
   }
   EvalOutcome predict(const EvalData& data, std::size_t i) override {
     const core::Prediction p = model_->predict(data.postures.row(i));
-    return {p.label, p.confidence, p.rejected};
+    const int label = p.label >= 0 ? to_data_[p.label] : -1;
+    // Rejected although confident enough: another test (null rejection) refused it.
+    const bool other = p.rejected && p.confidence >= model_->rejectionThreshold();
+    return {label, p.confidence, p.rejected,
+            label >= 0 && !other ? p.confidence : std::numeric_limits<double>::quiet_NaN()};
   }
-  std::vector<std::string> classNames() const override { return model_->classNames(); }
+  std::vector<std::string> classNames() const override { return names_; }
   RejectionKnob rejectionKnob() const override {
     if (classifier_ == "svm")
       return {"reject",
@@ -88,6 +105,8 @@ class PostureModel : public EvalModel {
  private:
   core::ClassifierParams factory_params_;
   std::unique_ptr<core::PostureClassifier> model_;
+  std::vector<std::string> names_;  // the training data's classes
+  std::vector<int> to_data_;        // model class -> index into names_
 };
 
 // ---- libsvm with an RBF kernel: the search's alternative to the thesis' linear kernel.
@@ -107,6 +126,7 @@ class RbfSvmModel : public EvalModel {
   ~RbfSvmModel() override { release(); }
   void train(const EvalData& data) override {
     requireKind(data, false, "svm");
+    reject_ = core::findClassifier("svm").number(trainingParams(data), "reject");
     const core::PostureDataset& d = data.postures;
     if (d.size() == 0) throw std::invalid_argument("svm: empty training set");
     release();
@@ -154,7 +174,7 @@ class RbfSvmModel : public EvalModel {
     double confidence = 0.0;
     for (int k = 0; k < model_->nr_class; ++k)
       if (model_->label[k] == label) confidence = probability_[k];
-    return {label, confidence, confidence < reject_};
+    return {label, confidence, confidence < reject_, confidence};
   }
   std::vector<std::string> classNames() const override { return names_; }
   RejectionKnob rejectionKnob() const override {
@@ -209,12 +229,22 @@ class DtwModel : public EvalModel {
   }
   void train(const EvalData& data) override {
     requireKind(data, true, "dtw");
-    model_ = makeDtw(params_);
+    model_ = makeDtw(trainingParams(data));
     model_.train(data.gestures);
   }
   EvalOutcome predict(const EvalData& data, std::size_t i) override {
     const core::DtwPrediction p = model_.predict(data.gestures.samples[i], &ws_);
-    return {p.label, p.confidence, p.rejected};
+    // Accepted while distance <= mu + gamma sigma of the predicted class.
+    double accept_at = std::numeric_limits<double>::quiet_NaN();
+    if (p.label >= 0 && std::isfinite(p.distance)) {
+      const double mu = model_.classMeanDistance(p.label);
+      const double sigma = model_.classDistanceDeviation(p.label);
+      if (sigma > 0.0)
+        accept_at = (p.distance - mu) / sigma;
+      else if (p.distance <= mu)
+        accept_at = 0.0;
+    }
+    return {p.label, p.confidence, p.rejected, accept_at};
   }
   std::vector<std::string> classNames() const override { return model_.classNames(); }
   RejectionKnob rejectionKnob() const override {
@@ -250,12 +280,16 @@ class DhmmModel : public EvalModel {
   }
   void train(const EvalData& data) override {
     requireKind(data, true, "hmm");
-    model_ = makeDhmm(params_);
+    model_ = makeDhmm(trainingParams(data));
     model_.train(data.gestures);
   }
   EvalOutcome predict(const EvalData& data, std::size_t i) override {
     const core::DhmmPrediction p = model_.predict(data.gestures.samples[i], &ws_);
-    return {p.label, p.confidence, p.rejected};
+    // Accepted while confidence > threshold: just below the confidence.
+    const double accept_at = p.label >= 0 && p.confidence > 0.0
+                                 ? std::nextafter(p.confidence, 0.0)
+                                 : std::numeric_limits<double>::quiet_NaN();
+    return {p.label, p.confidence, p.rejected, accept_at};
   }
   std::vector<std::string> classNames() const override { return model_.classNames(); }
   RejectionKnob rejectionKnob() const override {
@@ -283,6 +317,18 @@ class DhmmModel : public EvalModel {
 }  // namespace
 
 bool EvalModel::dynamic() const { return isDynamicClassifier(classifier_); }
+
+core::ClassifierParams EvalModel::trainingParams(const EvalData& data) {
+  calibration_.reset();
+  const core::RejectionPolicy policy = core::rejectionPolicy(classifier_, params_);
+  if (!policy.calibrated) return params_;
+  auto c = std::make_shared<FrrCalibration>(
+      calibrateToTargetFrr(classifier_, params_, data, policy.target_frr));
+  core::ClassifierParams p = params_;
+  p.set(policy.key, c->value);
+  calibration_ = std::move(c);
+  return p;
+}
 
 std::vector<std::string> evalClassifierNames() { return core::classifierNames(); }
 

@@ -8,6 +8,7 @@
 
 #include "sign_hand/classifiers/classifier_registry.h"
 #include "sign_hand/eval/cross_validation.h"
+#include "sign_hand/eval/frr_calibration.h"
 #include "sign_hand/eval/markdown_report.h"
 #include "sign_hand/eval/plots.h"
 #include "sign_hand/eval/rejection_calibration.h"
@@ -76,9 +77,16 @@ std::vector<std::string> unknownClasses(const EvaluateOptions& o, const EvalData
 }
 
 std::unique_ptr<EvalModel> trainModel(const std::string& classifier,
-                                      const core::ClassifierParams& p, const EvalData& data) {
+                                      const core::ClassifierParams& p, const EvalData& data,
+                                      FILE* out = nullptr, const std::string& where = "") {
   std::unique_ptr<EvalModel> m = makeEvalModel(classifier, p);
   m->train(data);
+  if (out) {
+    for (const std::string& n : m->notes())
+      std::fprintf(out, "%s%s: %s\n", where.c_str(), classifier.c_str(), n.c_str());
+    if (const FrrCalibration* c = m->calibration())
+      std::fprintf(out, "%s%s\n", where.c_str(), c->summary().c_str());
+  }
   return m;
 }
 
@@ -95,6 +103,8 @@ void printLog(FILE* out, const char* role, const std::vector<std::string>& log) 
 std::string classTitle(const std::string& c) { return core::classifierReportName(c); }
 
 struct ClassifierRun {
+  std::string classifier;
+  std::string error;  // non-empty: this classifier failed (the others still run)
   TestResult result;
   std::vector<std::pair<std::string, std::string>> blocks;  // for the report
   std::string chosen;  // parameters chosen by the search / calibration
@@ -190,115 +200,134 @@ int runEvaluate(const EvaluateOptions& o, FILE* out) {
   std::vector<ClassifierRun> runs;
   for (const std::string& classifier : o.classifiers) {
     ClassifierRun run;
-    core::ClassifierParams base = paramsFor(o, classifier);
-    std::fprintf(out, "\n==== %s\n", classTitle(classifier).c_str());
-    ParamGrid grid = o.grid.empty() ? defaultParamGrid(classifier) : o.grid;
+    run.classifier = classifier;
+    try {
+      core::ClassifierParams base = paramsFor(o, classifier);
+      std::fprintf(out, "\n==== %s\n", classTitle(classifier).c_str());
+      ParamGrid grid = o.grid.empty() ? defaultParamGrid(classifier) : o.grid;
 
-    // Parameters for one set of training data: fixed, or searched on it.
-    auto choose = [&](const EvalData& fold_train, int fold) {
-      if (!o.search) return base;
-      const SearchResult s =
-          searchParameters(classifier, base, grid, fold_train, o.search_folds, o.protocol.seed, 1);
-      const std::string table = formatSearchTable(s);
-      std::fprintf(out, "parameter search (fold %d, %s training samples):\n%s", fold + 1,
-                   std::to_string(fold_train.size()).c_str(), table.c_str());
-      std::fprintf(out, "chosen: %s\n", s.bestParams().str().c_str());
-      run.blocks.emplace_back(
-          "Parameter search for " + classTitle(classifier) +
-              (o.protocol.protocol == Protocol::kHoldout ? std::string(" on the training set")
-                                                         : " in fold " + std::to_string(fold + 1)) +
-              ":",
-          table);
-      run.chosen += (run.chosen.empty() ? "" : "; ") + s.bestParams().str();
-      return s.bestParams();
-    };
+      // Parameters for one set of training data: fixed, or searched on it.
+      auto choose = [&](const EvalData& fold_train, int fold) {
+        if (!o.search) return base;
+        const SearchResult s = searchParameters(classifier, base, grid, fold_train, o.search_folds,
+                                                o.protocol.seed, 1, o.search_kfold);
+        const std::string table = formatSearchTable(s);
+        std::fprintf(out, "parameter search (fold %d, %s training samples):\n%s", fold + 1,
+                     std::to_string(fold_train.size()).c_str(), table.c_str());
+        std::fprintf(out, "chosen: %s\n", s.bestParams().str().c_str());
+        run.blocks.emplace_back("Parameter search for " + classTitle(classifier) +
+                                    (o.protocol.protocol == Protocol::kHoldout
+                                         ? std::string(" on the training set")
+                                         : " in fold " + std::to_string(fold + 1)) +
+                                    ":",
+                                table);
+        run.chosen += (run.chosen.empty() ? "" : "; ") + s.bestParams().str();
+        return s.bestParams();
+      };
 
-    if (o.calibrate) {
-      // Validation split of the training subjects (or samples, without subjects).
-      core::ClassifierParams p = choose(train, 0);
-      if (classifier == "knn") p.set("null_rejection", "1");
-      const bool by_subject = distinctSubjects(train.subjects).size() >= 2;
-      const Fold split =
-          by_subject
-              ? leaveSubjectsOutFolds(train.subjects, o.validation_folds).front()
-              : stratifiedKFolds(train.labels(), o.validation_folds, o.protocol.seed).front();
-      const EvalData fit = train.subset(split.train), validation = train.subset(split.test);
-      const EvalData unknown_all = train_all.data.selectClasses(unknown);
-      std::vector<std::string> val_subjects = distinctSubjects(validation.subjects);
-      std::vector<std::size_t> unk_idx;
-      for (std::size_t i = 0; i < unknown_all.size(); ++i)
-        if (!by_subject || std::find(val_subjects.begin(), val_subjects.end(),
-                                     unknown_all.subjects[i]) != val_subjects.end())
-          unk_idx.push_back(i);
-      const EvalData unknown_val = unknown_all.subset(unk_idx);
-      std::unique_ptr<EvalModel> m = trainModel(classifier, p, fit);
-      const CalibrationResult cal =
-          calibrateRejection(*m, validation, unknown_val, o.rejection_grid, o.max_far);
-      const std::string table = formatCalibrationTable(cal);
+      if (o.calibrate) {
+        // Validation split of the training subjects (or samples, without subjects).
+        core::ClassifierParams p = choose(train, 0);
+        if (classifier == "knn") p.set("null_rejection", "1");
+        const bool by_subject = distinctSubjects(train.subjects).size() >= 2;
+        const Fold split =
+            by_subject
+                ? leaveSubjectsOutFolds(train.subjects, o.validation_folds).front()
+                : stratifiedKFolds(train.labels(), o.validation_folds, o.protocol.seed).front();
+        const EvalData fit = train.subset(split.train), validation = train.subset(split.test);
+        const EvalData unknown_all = train_all.data.selectClasses(unknown);
+        std::vector<std::string> val_subjects = distinctSubjects(validation.subjects);
+        std::vector<std::size_t> unk_idx;
+        for (std::size_t i = 0; i < unknown_all.size(); ++i)
+          if (!by_subject || std::find(val_subjects.begin(), val_subjects.end(),
+                                       unknown_all.subjects[i]) != val_subjects.end())
+            unk_idx.push_back(i);
+        const EvalData unknown_val = unknown_all.subset(unk_idx);
+        std::unique_ptr<EvalModel> m = trainModel(classifier, p, fit);
+        const CalibrationResult cal =
+            calibrateRejection(*m, validation, unknown_val, o.rejection_grid, o.max_far);
+        const std::string table = formatCalibrationTable(cal);
+        std::fprintf(
+            out,
+            "rejection calibration (trained on %zu samples of %zu subjects, validated on %s):\n%s",
+            fit.size(), distinctSubjects(fit.subjects).size(),
+            (by_subject ? join(val_subjects, ",") : std::string("a sample fold")).c_str(),
+            table.c_str());
+        p.set(cal.knob.key, cal.chosenValue());
+        std::fprintf(out, "chosen operating point: %s = %g\n", cal.knob.key.c_str(),
+                     cal.chosenValue());
+        run.blocks.emplace_back("Rejection calibration for " + classTitle(classifier) +
+                                    " (known: " + join(known, ",") +
+                                    "; unknown: " + join(unknown, ",") + "), validation subjects " +
+                                    join(val_subjects, ",") + ":",
+                                table);
+        run.chosen +=
+            (run.chosen.empty() ? "" : "; ") + cal.knob.key + "=" + fmt("%g", cal.chosenValue());
+        // The final model: every training sample, the chosen threshold; tested on the test
+        // set's known and unknown classes.
+        std::unique_ptr<EvalModel> final_model = trainModel(classifier, p, train);
+        run.result = testModel(*final_model, test, o.protocol.passes);
+        const EvalData unknown_test = test_all.data.selectClasses(unknown, true);
+        if (unknown_test.size() > 0) {
+          const OpenSetRates r = measureOpenSet(*final_model, test, unknown_test);
+          const std::string line =
+              "test set at " + cal.knob.key + " = " + fmt("%g", cal.chosenValue()) + ": FAR " +
+              fmt("%.2f", r.farPercent()) + " % of " + std::to_string(r.unknown) +
+              " unknown samples, FRR " + fmt("%.2f", r.frrPercent()) + " %, error " +
+              fmt("%.2f", r.errorPercent()) + " %, accuracy " + fmt("%.2f", r.accuracyPercent()) +
+              " % of " + std::to_string(r.known) + " known samples\n";
+          std::fprintf(out, "%s", line.c_str());
+          run.blocks.emplace_back("Open-set rates on the test subjects:", line);
+        }
+      } else {
+        const ModelMaker make = [&](const EvalData& fold_train, int fold) {
+          return trainModel(classifier, choose(fold_train, fold), fold_train, out,
+                            "fold " + std::to_string(fold + 1) + ": ");
+        };
+        run.result = runProtocol(
+            make, train, test, o.protocol, [&](int fold, int folds, const TestResult& r) {
+              if (folds > 1)
+                std::fprintf(out, "fold %d/%d: %.2f %% of %zu\n", fold + 1, folds,
+                             r.matrix.accuracyPercent(), r.matrix.total());
+            });
+      }
+      if (!run.chosen.empty()) run.result.description += " [chosen: " + run.chosen + "]";
+      const TestResult& r = run.result;
+      std::fprintf(out, "model: %s\n", r.description.c_str());
+      std::fprintf(out,
+                   "\n== accuracy (%%) and prediction time per class (cf. thesis Tables "
+                   "4.5/4.9/4.13/4.15/5.2)\n%s",
+                   formatAccuracyTimeTable({r}).c_str());
+      if (const ThesisResult* t =
+              experiment.empty() ? nullptr : findThesisResult(experiment, classifier)) {
+        std::fprintf(out, "thesis %s %s: average %.2f %%, %.1f us per sample\n", t->table.c_str(),
+                     classTitle(classifier).c_str(), t->average_percent, t->averageUsPerSample());
+        std::fprintf(out, "  per class (accuracy %%):");
+        for (const ThesisClassResult& c : t->classes)
+          std::fprintf(out, " %s=%g", c.label.c_str(), c.accuracy_percent);
+        std::fprintf(out, "\n");
+      }
       std::fprintf(
           out,
-          "rejection calibration (trained on %zu samples of %zu subjects, validated on %s):\n%s",
-          fit.size(), distinctSubjects(fit.subjects).size(),
-          (by_subject ? join(val_subjects, ",") : std::string("a sample fold")).c_str(),
-          table.c_str());
-      p.set(cal.knob.key, cal.chosenValue());
-      std::fprintf(out, "chosen operating point: %s = %g\n", cal.knob.key.c_str(),
-                   cal.chosenValue());
-      run.blocks.emplace_back("Rejection calibration for " + classTitle(classifier) + " (known: " +
-                                  join(known, ",") + "; unknown: " + join(unknown, ",") +
-                                  "), validation subjects " + join(val_subjects, ",") + ":",
-                              table);
-      run.chosen +=
-          (run.chosen.empty() ? "" : "; ") + cal.knob.key + "=" + fmt("%g", cal.chosenValue());
-      // The final model: every training sample, the chosen threshold; tested on the test
-      // set's known and unknown classes.
-      std::unique_ptr<EvalModel> final_model = trainModel(classifier, p, train);
-      run.result = testModel(*final_model, test, o.protocol.passes);
-      const EvalData unknown_test = test_all.data.selectClasses(unknown, true);
-      if (unknown_test.size() > 0) {
-        const OpenSetRates r = measureOpenSet(*final_model, test, unknown_test);
-        const std::string line =
-            "test set at " + cal.knob.key + " = " + fmt("%g", cal.chosenValue()) + ": FAR " +
-            fmt("%.2f", r.farPercent()) + " % of " + std::to_string(r.unknown) +
-            " unknown samples, FRR " + fmt("%.2f", r.frrPercent()) + " %, error " +
-            fmt("%.2f", r.errorPercent()) + " %, accuracy " + fmt("%.2f", r.accuracyPercent()) +
-            " % of " + std::to_string(r.known) + " known samples\n";
-        std::fprintf(out, "%s", line.c_str());
-        run.blocks.emplace_back("Open-set rates on the test subjects:", line);
-      }
-    } else {
-      const ModelMaker make = [&](const EvalData& fold_train, int fold) {
-        return trainModel(classifier, choose(fold_train, fold), fold_train);
-      };
-      run.result =
-          runProtocol(make, train, test, o.protocol, [&](int fold, int folds, const TestResult& r) {
-            if (folds > 1)
-              std::fprintf(out, "fold %d/%d: %.2f %% of %zu\n", fold + 1, folds,
-                           r.matrix.accuracyPercent(), r.matrix.total());
-          });
+          "\n== confusion matrix, rows original class, columns predicted (cf. thesis Tables "
+          "4.6-4.12/5.3-5.4)\n%s",
+          r.matrix.formatConfusion().c_str());
+    } catch (const std::exception& e) {
+      // One classifier's failure (e.g. too little data for it) is reported; the others' runs
+      // and results go on.
+      run.error = e.what();
+      std::fprintf(out, "%s FAILED: %s\n", classTitle(classifier).c_str(), e.what());
     }
-    if (!run.chosen.empty()) run.result.description += " [chosen: " + run.chosen + "]";
-    const TestResult& r = run.result;
-    std::fprintf(out, "model: %s\n", r.description.c_str());
-    std::fprintf(out,
-                 "\n== accuracy (%%) and prediction time per class (cf. thesis Tables "
-                 "4.5/4.9/4.13/4.15/5.2)\n%s",
-                 formatAccuracyTimeTable({r}).c_str());
-    if (const ThesisResult* t =
-            experiment.empty() ? nullptr : findThesisResult(experiment, classifier)) {
-      std::fprintf(out, "thesis %s %s: average %.2f %%, %.1f us per sample\n", t->table.c_str(),
-                   classTitle(classifier).c_str(), t->average_percent, t->averageUsPerSample());
-      std::fprintf(out, "  per class (accuracy %%):");
-      for (const ThesisClassResult& c : t->classes)
-        std::fprintf(out, " %s=%g", c.label.c_str(), c.accuracy_percent);
-      std::fprintf(out, "\n");
-    }
-    std::fprintf(out,
-                 "\n== confusion matrix, rows original class, columns predicted (cf. thesis Tables "
-                 "4.6-4.12/5.3-5.4)\n%s",
-                 r.matrix.formatConfusion().c_str());
     runs.push_back(std::move(run));
   }
+  std::vector<ClassifierRun> failed;
+  for (auto it = runs.begin(); it != runs.end();)
+    if (!it->error.empty()) {
+      failed.push_back(std::move(*it));
+      it = runs.erase(it);
+    } else {
+      ++it;
+    }
 
   // Figures.
   std::vector<std::string> figures;
@@ -367,16 +396,27 @@ int runEvaluate(const EvaluateOptions& o, FILE* out) {
     if (!f) throw std::runtime_error(o.summary + ": cannot append the summary");
   }
 
-  // Machine-readable lines, last.
+  // Machine-readable lines, last; a failed classifier as "failed: why", in the order given.
   std::fprintf(out, "\n");
-  for (const ClassifierRun& run : runs) {
-    const TestResult& r = run.result;
-    if (runs.size() > 1) std::fprintf(out, "classifier: %s\n", r.classifier.c_str());
-    std::fprintf(out, "accuracy_percent: %.2f\n", r.matrix.accuracyPercent());
-    std::fprintf(out, "predict_us_per_sample: %.3f\n", r.usPerSample());
-    std::fprintf(out, "rejected: %zu\n", r.matrix.rejected());
-    std::fprintf(out, "n_test: %zu\n", r.matrix.total());
+  const bool several = o.classifiers.size() > 1;
+  for (const std::string& classifier : o.classifiers) {
+    const std::string name = core::findClassifier(classifier).name;
+    for (const ClassifierRun& run : failed)
+      if (run.classifier == classifier) {
+        if (several) std::fprintf(out, "classifier: %s\n", name.c_str());
+        std::fprintf(out, "failed: %s\n", run.error.c_str());
+      }
+    for (const ClassifierRun& run : runs) {
+      if (run.classifier != classifier) continue;
+      const TestResult& r = run.result;
+      if (several) std::fprintf(out, "classifier: %s\n", r.classifier.c_str());
+      std::fprintf(out, "accuracy_percent: %.2f\n", r.matrix.accuracyPercent());
+      std::fprintf(out, "predict_us_per_sample: %.3f\n", r.usPerSample());
+      std::fprintf(out, "rejected: %zu\n", r.matrix.rejected());
+      std::fprintf(out, "n_test: %zu\n", r.matrix.total());
+    }
   }
+  if (runs.empty()) throw std::invalid_argument("every classifier failed: " + failed.front().error);
   return 0;
 }
 

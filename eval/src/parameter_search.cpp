@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sign_hand/classifiers/classifier_registry.h"
 #include "sign_hand/eval/cross_validation.h"
 #include "sign_hand/eval/experiment.h"
 
@@ -30,7 +31,34 @@ std::string fmt(const char* f, double v) {
   return buf;
 }
 
+// How simple a grid point is, compared key by key: a linear kernel before RBF, more
+// neighbours before fewer, a smaller C (a softer margin) and a smaller RBF gamma before
+// larger ones. <0: a is simpler, >0: b is, 0: neither.
+int compareSimplicity(const core::ClassifierParams& a, const core::ClassifierParams& b) {
+  const std::string ka = a.text("kernel", "linear"), kb = b.text("kernel", "linear");
+  if (ka != kb) return ka == "linear" ? -1 : kb == "linear" ? 1 : 0;
+  auto cmp = [&](const char* key, bool larger_is_simpler) {
+    if (!a.has(key) || !b.has(key)) return 0;
+    const double x = a.number(key, 0.0), y = b.number(key, 0.0);
+    if (x == y) return 0;
+    return (x > y) == larger_is_simpler ? -1 : 1;
+  };
+  for (const auto& [key, larger] : {std::pair<const char*, bool>{"k", true}, {"C", false}})
+    if (const int c = cmp(key, larger)) return c;
+  if (ka == "rbf")
+    if (const int c = cmp("gamma", false)) return c;
+  return 0;
+}
+
 }  // namespace
+
+bool betterSearchRow(const SearchRow& a, const SearchRow& b) {
+  constexpr double kTie = 1e-9;
+  if (a.label_accuracy_percent > b.label_accuracy_percent + kTie) return true;
+  if (a.label_accuracy_percent < b.label_accuracy_percent - kTie) return false;
+  if (const int c = compareSimplicity(a.params, b.params)) return c < 0;
+  return a.accuracy_percent > b.accuracy_percent + kTie;  // else the earlier point stays
+}
 
 ParamGrid defaultParamGrid(const std::string& c) {
   if (c == "svm")
@@ -82,7 +110,7 @@ std::vector<core::ClassifierParams> expandGrid(const core::ClassifierParams& bas
 
 SearchResult searchParameters(const std::string& classifier, const core::ClassifierParams& base,
                               const ParamGrid& grid, const EvalData& train, int folds,
-                              unsigned seed, int timing_passes) {
+                              unsigned seed, int timing_passes, bool kfold) {
   SearchResult result;
   result.classifier = classifier;
   for (const GridProduct& product : grid)
@@ -94,25 +122,35 @@ SearchResult searchParameters(const std::string& classifier, const core::Classif
   protocol.passes = timing_passes;
   protocol.seed = seed;
   const std::size_t subjects = distinctSubjects(train.subjects).size();
-  if (subjects >= 3) {
+  if (!kfold) {
+    // Validation on people the fold never trained on, even with two of them (two folds): a
+    // k-fold over one person's samples rewards memorising settings (k = 1, large C).
+    if (subjects < 2)
+      throw std::invalid_argument(
+          classifier +
+          " parameter search: leave-subjects-out needs at least 2 training subjects (the "
+          "training data have " +
+          std::to_string(subjects) + "); ask for stratified k-fold explicitly");
     protocol.protocol = Protocol::kLeaveSubjectsOut;
-    protocol.folds = static_cast<int>(std::min<std::size_t>(folds, subjects));
+    protocol.folds = static_cast<int>(std::min<std::size_t>(std::max(folds, 2), subjects));
     result.validation = "leave-subjects-out, " + std::to_string(protocol.folds) + " folds of " +
                         std::to_string(subjects) + " training subjects";
   } else {
     protocol.protocol = Protocol::kKFold;
     protocol.folds = folds;
-    result.validation = "stratified " + std::to_string(folds) + "-fold (fewer than 3 subjects)";
+    result.validation = "stratified " + std::to_string(folds) + "-fold (asked for)";
   }
 
   bool any = false;
-  double best = -1.0;
   for (const core::ClassifierParams& point : expandGrid(base, grid)) {
     SearchRow row;
     row.params = point;
     try {
+      // The score ignores rejection: the fold models skip its calibration.
+      core::ClassifierParams fit_point = point;
+      fit_point.set("rejection", core::kRejectionThesis);
       const ModelMaker make = [&](const EvalData& fold_train, int) {
-        std::unique_ptr<EvalModel> m = makeEvalModel(classifier, point);
+        std::unique_ptr<EvalModel> m = makeEvalModel(classifier, fit_point);
         m->train(fold_train);
         return m;
       };
@@ -124,13 +162,7 @@ SearchResult searchParameters(const std::string& classifier, const core::Classif
       row.us_per_sample = r.usPerSample();
       row.rejected = r.matrix.rejected();
       row.tested = r.matrix.total();
-      constexpr double kTie = 1e-9;
-      if (!any || row.label_accuracy_percent > best + kTie ||
-          (row.label_accuracy_percent > best - kTie &&
-           row.accuracy_percent > result.rows[result.best].accuracy_percent + kTie)) {
-        best = row.label_accuracy_percent;
-        result.best = result.rows.size();
-      }
+      if (!any || betterSearchRow(row, result.rows[result.best])) result.best = result.rows.size();
       any = true;
     } catch (const std::exception& e) {
       row.error = e.what();

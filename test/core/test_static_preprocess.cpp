@@ -287,6 +287,7 @@ TEST(PostureDataset, DropsCountsAndAveragesAsThesis42) {
   frames.push_back(labelled("Z", ++id));
 
   PostureDatasetOptions options;
+  options.block_seconds = 0.0;  // blocks in frames
   options.block_size = 10;
   PostureDatasetReport report;
   const PostureDataset d = buildPostureDataset(frames, {"5", "A"}, options, &report);
@@ -328,7 +329,9 @@ TEST(PostureDataset, BlocksDoNotSpanGroupsAndLeftoversAreCounted) {
   for (LabelledFrame& f : frames)
     if (f.position == "down") f.frame.fingers[1].tip_position.y() += 0.02;
   PostureDatasetOptions options;
+  options.block_seconds = 0.0;
   options.block_size = 4;
+  options.min_partial_block = 1.0;  // a partial block is never kept
   PostureDatasetReport report;
   const PostureDataset d = buildPostureDataset(frames, {}, options, &report);
   EXPECT_EQ(report.groups, 2u);
@@ -348,6 +351,7 @@ TEST(PostureDataset, AveragingIsTheMeanOfTheBlock) {
     frames.back().frame.fingers[0].tip_position.x() += 0.001 * i;  // jitter 0..3 mm
   }
   PostureDatasetOptions options;
+  options.block_seconds = 0.0;
   options.block_size = 4;
   const PostureDataset d = buildPostureDataset(frames, {}, options);
   ASSERT_EQ(d.size(), 1u);
@@ -364,4 +368,35 @@ TEST(PostureDataset, BadOptionsAreRefused) {
   EXPECT_THROW(buildPostureDataset(frames, {}, options), std::invalid_argument);
   EXPECT_THROW(buildPostureDataset(frames, {"1", "1"}), std::invalid_argument);
   EXPECT_THROW(buildPostureDataset(frames, {"two words"}), std::invalid_argument);
+}
+
+TEST(PostureDataset, BlocksInSecondsKeepALongEnoughPartialLastBlock) {
+  // 120 fps: 0.08 s blocks hold 10 frames. 25 frames -> 2 full blocks and 5 frames left
+  // (0.0417 s, 52 % of a block): kept at min_partial_block 0.5, dropped at 0.6.
+  std::vector<LabelledFrame> frames;
+  for (int i = 0; i < 25; ++i) frames.push_back(labelled("2", i + 1));
+  // A short recording of another subject: 4 frames (42 % of a block), never a full block.
+  for (int i = 0; i < 4; ++i) frames.push_back(labelled("2", 100 + i, "s02"));
+  PostureDatasetOptions options;  // block_seconds 0.08, min_partial_block 0.5
+  PostureDatasetReport report;
+  PostureDataset d = buildPostureDataset(frames, {}, options, &report);
+  EXPECT_EQ(d.size(), 3u);
+  EXPECT_EQ(report.partial_blocks_kept, 1u);
+  EXPECT_EQ(report.frames_averaged, 25u);
+  EXPECT_EQ(report.frames_incomplete_block, 4u);  // s02: 4 frames
+  options.min_partial_block = 0.3;
+  d = buildPostureDataset(frames, {}, options, &report);
+  EXPECT_EQ(d.size(), 4u);  // now s02's short recording yields a row too
+  EXPECT_EQ(d.subjects.back(), "s02");
+  options.min_partial_block = 0.6;
+  d = buildPostureDataset(frames, {}, options, &report);
+  EXPECT_EQ(d.size(), 2u);
+  EXPECT_EQ(report.frames_incomplete_block, 9u);
+  // The same frames at 60 fps (stamps twice as far apart): 0.08 s is 5 frames a block.
+  for (LabelledFrame& f : frames) f.frame.stamp = 10.0 + 2.0 * (f.frame.stamp - 10.0);
+  options.min_partial_block = 0.5;
+  d = buildPostureDataset(frames, {}, options, &report);
+  EXPECT_EQ(d.size(), 5u + 1u);  // 25 frames: 5 blocks; s02's 4 frames: 80 % of a block
+  options.block_seconds = -1.0;
+  EXPECT_THROW(buildPostureDataset(frames, {}, options), std::invalid_argument);
 }

@@ -45,8 +45,23 @@ void addPostureOptions(CLI::App& app, core::PostureDatasetOptions* o) {
   app.add_option("--feature", o->feature, "posture feature (features/posture_feature.h)")
       ->capture_default_str()
       ->group(group);
-  app.add_option("--block", o->block_size, "frames averaged into one refined sample")
+  app.add_option("--block-seconds", o->block_seconds,
+                 "seconds of still frames averaged into one refined sample (0: --block frames)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str()
+      ->group(group);
+  app.add_option_function<std::size_t>(
+         "--block",
+         [o](std::size_t frames) {
+           o->block_size = frames;
+           o->block_seconds = 0.0;  // a block in frames replaces the one in seconds
+         },
+         "frames averaged into one refined sample (instead of --block-seconds)")
       ->check(CLI::PositiveNumber)
+      ->group(group);
+  app.add_option("--min-partial-block", o->min_partial_block,
+                 "a recording's last, partial block is kept when it fills this fraction")
+      ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str()
       ->group(group);
   app.add_option("--max-speed", o->max_speed, "static gate: fastest palm or fingertip, m/s")
@@ -54,6 +69,26 @@ void addPostureOptions(CLI::App& app, core::PostureDatasetOptions* o) {
       ->group(group);
   app.add_flag("--reject-multiple-hands", o->validation.reject_multiple_hands,
                "drop frames with more than one hand in view")
+      ->group(group);
+}
+
+core::ClassifierParams RejectionOptions::params() const {
+  core::ClassifierParams p;
+  if (!preset.empty()) p.set("rejection", preset);
+  if (target_frr >= 0) p.set("target_frr", target_frr);
+  return p;
+}
+
+void addRejectionOptions(CLI::App& app, RejectionOptions* o) {
+  const std::string group = "Rejection";
+  app.add_option("--rejection", o->preset,
+                 "calibrated (default: the threshold from held-out subjects of the training "
+                 "data, at --target-frr) or thesis (the thesis' fixed thresholds)")
+      ->check(CLI::IsMember({"calibrated", "thesis"}))
+      ->group(group);
+  app.add_option("--target-frr", o->target_frr,
+                 "false-reject rate the calibration aims at, a fraction (default 0.02)")
+      ->check(CLI::Range(0.0, 0.5))
       ->group(group);
 }
 

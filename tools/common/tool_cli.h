@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "sign_hand/classify/classifier_params.h"
 #include "sign_hand/data/posture_dataset.h"
 
 namespace sign_hand::tools {
@@ -40,9 +41,20 @@ std::vector<std::string> splitList(const std::string& text);
 CLI::Option* addList(CLI::App& app, const std::string& name, std::vector<std::string>* out,
                      const std::string& help);
 
-// The static-posture pre-processing (data/posture_dataset.h): --feature, --block,
-// --max-speed, --reject-multiple-hands, in the help section "Pre-processing".
+// The static-posture pre-processing (data/posture_dataset.h): --feature, --block-seconds,
+// --block (frames; sets --block-seconds 0), --min-partial-block, --max-speed,
+// --reject-multiple-hands, in the help section "Pre-processing".
 void addPostureOptions(CLI::App& app, core::PostureDatasetOptions* options);
+
+// The rejection every classifier's training picks (classifiers/classifier_registry.h):
+// --rejection calibrated|thesis and --target-frr, in the help section "Rejection"; as
+// classifier parameters (rejection=..., target_frr=...; empty when not given).
+struct RejectionOptions {
+  std::string preset;      // "" (the registry's default: calibrated), calibrated or thesis
+  double target_frr = -1;  // < 0: the registry's default
+  core::ClassifierParams params() const;
+};
+void addRejectionOptions(CLI::App& app, RejectionOptions* options);
 
 // The data set: --train (required) and --test file lists, --max-messages, in the help section
 // "Data set".

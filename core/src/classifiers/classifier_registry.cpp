@@ -21,6 +21,26 @@ std::unique_ptr<PostureClassifier> posture(AnyClassifier&& c) {
   return std::move(std::get<std::unique_ptr<PostureClassifier>>(c));
 }
 
+// The keys every row takes for the self-calibrating rejection (calibrated training lives in
+// eval/frr_calibration.h; the factory's make() ignores them).
+std::string calibrationKeyOf(const std::string& row) {
+  return row == "dtw" ? "gamma" : row == "hmm" ? "threshold" : "reject";
+}
+
+void addCalibrationKeys(ClassifierSpec& s) {
+  const std::string key = calibrationKeyOf(s.name);  // not through the table: it is being built
+  s.keys.push_back({"rejection", std::string(kRejectionCalibrated),
+                    oneOf({kRejectionCalibrated, kRejectionThesis}),
+                    "calibrated: the rejection threshold (" + key +
+                        ") from held-out predictions on the training data (whole subjects held "
+                        "out), aiming at target_frr; thesis: the thesis' fixed threshold. A "
+                        "value given for " +
+                        key + " is used as it is"});
+  s.keys.push_back({"target_frr", kDefaultTargetFrr, inRange(0.0, 0.5),
+                    "false-reject rate (fraction of known held-out samples) the calibration "
+                    "aims at"});
+}
+
 // ---- the rows. Defaults are the option structs' (the thesis'/GRT's), never restated here.
 
 ClassifierSpec svmRow() {
@@ -41,6 +61,7 @@ ClassifierSpec svmRow() {
        "libsvm's probability cross-validation folds"},
   };
   s.raw_sections = {"libsvm"};
+  addCalibrationKeys(s);
   return s;
 }
 
@@ -60,6 +81,7 @@ ClassifierSpec knnRow() {
        "vote fraction below which a prediction is rejected"},
   };
   s.raw_sections = {"rows"};
+  addCalibrationKeys(s);
   return s;
 }
 
@@ -80,6 +102,7 @@ ClassifierSpec anbcRow() {
        "posterior below which a prediction is rejected"},
   };
   s.raw_sections = {"rows"};
+  addCalibrationKeys(s);
   return s;
 }
 
@@ -101,6 +124,7 @@ ClassifierSpec dtwRow() {
       {"gamma", d.rejection_gamma, nonNegative(), "null rejection beyond mu + gamma sigma"},
       {"null_rejection", d.null_rejection, {}, "reject beyond the class threshold"},
   };
+  addCalibrationKeys(s);
   return s;
 }
 
@@ -123,6 +147,7 @@ ClassifierSpec hmmRow() {
       {"seed", static_cast<int>(d.seed), nonNegative(), "random initialisation"},
       {"null_rejection", d.null_rejection, {}, "reject below the threshold"},
   };
+  addCalibrationKeys(s);
   return s;
 }
 
@@ -359,6 +384,23 @@ std::string classifierReportName(const std::string& name) {
   for (const ClassifierSpec& s : classifierRegistry())
     if (s.name == name) return s.report_name;
   return name;
+}
+
+std::string rejectionCalibrationKey(const std::string& classifier) {
+  return calibrationKeyOf(findClassifier(classifier).name);
+}
+
+RejectionPolicy rejectionPolicy(const std::string& classifier, const ClassifierParams& params) {
+  const ClassifierSpec& s = findClassifier(classifier);
+  RejectionPolicy p;
+  p.key = rejectionCalibrationKey(s.name);
+  p.target_frr = s.number(params, "target_frr");
+  p.calibrated = s.word(params, "rejection") == kRejectionCalibrated && !params.has(p.key);
+  return p;
+}
+
+std::size_t minRowsPerClass(const std::string& classifier) {
+  return findClassifier(classifier).name == "anbc" ? 2 : 1;
 }
 
 std::vector<std::string> postureClassifierNames() {

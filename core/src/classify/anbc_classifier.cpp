@@ -275,6 +275,7 @@ void AnbcClassifier::save(const std::string& path) const {
   w.addInteger("adapt_every", options_.adapt_every);
   if (options_.scaling) writeScalingSection(w, scaling_);
   writeRejectionSection(w, rejection_threshold_);
+  writeRejectionCalibration(w, rejection_calibration_);
   for (int c = 0; c < classCount(); ++c) {
     w.beginSection(classSection(c));
     w.addNumbers("mean", mu_[c]);
@@ -315,6 +316,7 @@ std::unique_ptr<AnbcClassifier> AnbcClassifier::load(const ModelFileReader& file
 
   auto out = std::make_unique<AnbcClassifier>(options);
   out->class_names_ = header.class_names;
+  out->rejection_calibration_ = readRejectionCalibration(file);
   out->feature_name_ = header.feature_name;
   out->feature_dimension_ = dim;
   out->feature_units_ = header.feature_units.empty() ? "unknown" : header.feature_units;

@@ -210,6 +210,7 @@ void KnnClassifier::save(const std::string& path) const {
   w.addNumber("null_coeff", options_.null_coeff);
   if (options_.scaling) writeScalingSection(w, scaling_);
   writeRejectionSection(w, rejection_threshold_);
+  writeRejectionCalibration(w, rejection_calibration_);
   if (options_.null_rejection) {
     w.addNumbers("null_mu", null_mu_);
     w.addNumbers("null_sigma", null_sigma_);
@@ -249,6 +250,7 @@ std::unique_ptr<KnnClassifier> KnnClassifier::load(const ModelFileReader& file,
 
   auto out = std::make_unique<KnnClassifier>(options);
   out->class_names_ = header.class_names;
+  out->rejection_calibration_ = readRejectionCalibration(file);
   out->feature_name_ = header.feature_name;
   out->feature_dimension_ = dim;
   out->feature_units_ = header.feature_units.empty() ? "unknown" : header.feature_units;

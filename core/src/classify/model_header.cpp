@@ -1,6 +1,7 @@
 #include "sign_hand/classify/model_header.h"
 
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 
@@ -98,6 +99,39 @@ double readRejectionThreshold(const ModelFileReader& file) {
   if (threshold < 0.0 || threshold > 1.0)
     rejection.fail(rejection.entry("threshold").line, "threshold must be within [0, 1]");
   return threshold;
+}
+
+void writeRejectionCalibration(ModelFileWriter& w, const RejectionCalibration& c) {
+  w.add("method", c.calibrated() ? "calibrated" : "fixed");
+  if (!c.calibrated()) return;
+  w.addNumber("target_frr", c.target_frr);
+  w.addNumber("heldout_frr", c.heldout_frr);
+  std::vector<std::string> words;
+  std::istringstream in(c.validation);
+  for (std::string word; in >> word;) words.push_back(word);
+  if (!words.empty()) w.add("validation", words);
+}
+
+RejectionCalibration readRejectionCalibration(const ModelFileReader& file) {
+  const ModelSection& rejection = file.section("rejection");
+  RejectionCalibration c;
+  if (!rejection.has("method")) return c;
+  c.method = rejection.word("method");
+  if (c.method != "calibrated" && c.method != "fixed")
+    rejection.fail(rejection.entry("method").line,
+                   "method '" + c.method + "' unknown (known: calibrated, fixed)");
+  if (!c.calibrated()) return c;
+  for (const char* key : {"target_frr", "heldout_frr"}) {
+    const double v = rejection.number(key);
+    if (v < 0.0 || v > 1.0)
+      rejection.fail(rejection.entry(key).line, std::string(key) + " must be within [0, 1]");
+    (std::string(key) == "target_frr" ? c.target_frr : c.heldout_frr) = v;
+  }
+  if (rejection.has("validation")) {
+    for (const std::string& word : rejection.words("validation"))
+      c.validation += (c.validation.empty() ? "" : " ") + word;
+  }
+  return c;
 }
 
 }  // namespace sign_hand::core

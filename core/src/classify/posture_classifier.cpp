@@ -43,3 +43,33 @@ void checkPostureTrainingData(const PostureDataset& data, const std::string& who
 }
 
 }  // namespace sign_hand::core
+
+namespace sign_hand::core {
+
+PostureDataset skipSparseClasses(const PostureDataset& data, std::size_t min_rows,
+                                 const std::string& who, std::vector<std::string>* skipped) {
+  const std::vector<std::size_t> counts = data.classCounts();
+  std::vector<int> renumber(counts.size(), -1);
+  PostureDataset out;
+  out.feature_name = data.feature_name;
+  out.feature_units = data.feature_units;
+  out.dimension = data.dimension;
+  for (std::size_t c = 0; c < counts.size(); ++c) {
+    if (counts[c] >= min_rows) {
+      renumber[c] = static_cast<int>(out.class_names.size());
+      out.class_names.push_back(data.class_names[c]);
+    } else if (skipped) {
+      skipped->push_back("class " + data.class_names[c] + " skipped: " + std::to_string(counts[c]) +
+                         (counts[c] == 1 ? " row" : " rows") + ", " + who + " needs at least " +
+                         std::to_string(min_rows));
+    }
+  }
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    const int l = data.labels[i];
+    if (l < 0 || static_cast<std::size_t>(l) >= renumber.size() || renumber[l] < 0) continue;
+    out.add(data.row(i), renumber[l], i < data.subjects.size() ? data.subjects[i] : "");
+  }
+  return out;
+}
+
+}  // namespace sign_hand::core

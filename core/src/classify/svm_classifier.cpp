@@ -195,6 +195,7 @@ void SvmPostureClassifier::save(const std::string& path) const {
   writeModelHeader(w, {kType, feature_name_, feature_dimension_, feature_units_, class_names_});
   writeScalingSection(w, scaling_);
   writeRejectionSection(w, rejection_threshold_);
+  writeRejectionCalibration(w, rejection_calibration_);
   w.beginSection("training");
   w.add("svm_type", "c_svc");
   w.add("kernel", "linear");
@@ -260,6 +261,7 @@ std::unique_ptr<SvmPostureClassifier> SvmPostureClassifier::load(const ModelFile
   out->feature_dimension_ = dim;
   out->feature_units_ = units;
   out->rejection_threshold_ = threshold;
+  out->rejection_calibration_ = readRejectionCalibration(file);
   out->training_samples_ = static_cast<std::size_t>(samples);
   out->scaling_ = std::move(scaling);
   if (file.has("provenance")) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -55,6 +56,7 @@ std::string PostureDatasetReport::summary() const {
          " moving=" + std::to_string(frames_moving) +
          " averaged=" + std::to_string(frames_averaged) +
          " incomplete_block=" + std::to_string(frames_incomplete_block) +
+         " partial_blocks_kept=" + std::to_string(partial_blocks_kept) +
          " rows=" + std::to_string(rows);
 }
 
@@ -115,13 +117,26 @@ RefinedPostureFrames refinePostureFrames(const std::vector<LabelledFrame>& frame
   }
   rep.groups = groups.size();
 
+  if (!(options.block_seconds >= 0.0) || !std::isfinite(options.block_seconds))
+    throw std::invalid_argument("block_seconds must be finite and >= 0");
+  if (!(options.min_partial_block >= 0.0 && options.min_partial_block <= 1.0))
+    throw std::invalid_argument("min_partial_block must be within [0, 1]");
+  const bool by_time = options.block_seconds > 0.0;
+  const std::size_t block_frames = std::max<std::size_t>(options.block_size, 1);
   const StaticGate gate{options.max_speed};
+  std::vector<HandFrame> block;
   for (const auto& group : groups) {
     StreamOrder order;
-    BlockAverager averager(options.block_size);
-    std::size_t pending = 0;
+    block.clear();
     const int label = index.at(group.front()->label);
     const std::string& subject = group.front()->subject;
+    auto emit = [&] {
+      out.frames.push_back(averageFrames(block.begin(), block.end()));
+      out.labels.push_back(label);
+      out.subjects.push_back(subject);
+      rep.frames_averaged += block.size();
+      block.clear();
+    };
     for (const LabelledFrame* lf : group) {
       // Validation first: an invalid frame (a NaN stamp) must not become the stream's "last".
       const FrameDefect defect = validateFrame(lf->frame, options.validation);
@@ -137,16 +152,28 @@ RefinedPostureFrames refinePostureFrames(const std::vector<LabelledFrame>& frame
         ++rep.frames_moving;
         continue;
       }
-      ++pending;
-      if (std::optional<HandFrame> refined = averager.add(lf->frame)) {
-        out.frames.push_back(std::move(*refined));
-        out.labels.push_back(label);
-        out.subjects.push_back(subject);
-        rep.frames_averaged += pending;
-        pending = 0;
-      }
+      // By time, a frame beyond the block's span closes the block and opens the next.
+      if (by_time && !block.empty() &&
+          lf->frame.stamp - block.front().stamp >= options.block_seconds * (1.0 - 1e-9))
+        emit();
+      block.push_back(lf->frame);
+      if (!by_time && block.size() >= block_frames) emit();
     }
-    rep.frames_incomplete_block += pending;
+    if (block.empty()) continue;
+    double filled;
+    if (by_time) {
+      const double span = block.back().stamp - block.front().stamp;
+      const double interval = block.size() > 1 ? span / static_cast<double>(block.size() - 1) : 0.0;
+      filled = (span + interval) / options.block_seconds;
+    } else {
+      filled = static_cast<double>(block.size()) / static_cast<double>(block_frames);
+    }
+    if (filled >= options.min_partial_block && filled > 0.0) {
+      ++rep.partial_blocks_kept;
+      emit();
+    } else {
+      rep.frames_incomplete_block += block.size();
+    }
   }
   rep.rows = out.frames.size();
   return out;

@@ -13,6 +13,8 @@
 //   dtw       nd_dtw          ND-DTW   radius smoothing normalise templates gamma null_rejection
 //   hmm       discrete_hmm    DHMM     states symbols threshold delta downsample restarts seed
 //                                      null_rejection                (alias: dhmm)
+//   every row also: rejection=calibrated|thesis target_frr=0.02 (the self-calibrating
+//   rejection, eval/frr_calibration.h; calibrated is the default)
 #pragma once
 
 #include <functional>
@@ -71,6 +73,27 @@ struct ClassifierSpec {
   // ("knn: unknown parameter 'C' (known: k, null_coeff, ...)").
   void checkKeys(const ClassifierParams& params) const;
 };
+
+// The self-calibrating rejection (issue 10): with rejection=calibrated (the default) the
+// training picks the row's calibration key (svm, knn, anbc: reject; dtw: gamma; hmm:
+// threshold) from held-out predictions on the training data so that target_frr of the
+// known held-out samples are rejected; rejection=thesis keeps the thesis' fixed value. A
+// value given for the calibration key itself is used as it is (no calibration).
+inline constexpr const char* kRejectionCalibrated = "calibrated";
+inline constexpr const char* kRejectionThesis = "thesis";
+inline constexpr double kDefaultTargetFrr = 0.02;
+// "reject", "gamma" (dtw), "threshold" (hmm).
+std::string rejectionCalibrationKey(const std::string& classifier);
+struct RejectionPolicy {
+  bool calibrated = true;
+  double target_frr = kDefaultTargetFrr;
+  std::string key;  // rejectionCalibrationKey
+};
+// Throws std::invalid_argument for an unknown classifier or a bad value.
+RejectionPolicy rejectionPolicy(const std::string& classifier, const ClassifierParams& params);
+// The fewest training rows a class needs (anbc: 2, a variance; the others: 1). A class with
+// fewer is skipped by the training (skipSparseClasses, classify/posture_classifier.h).
+std::size_t minRowsPerClass(const std::string& classifier);
 
 // Every row, in the order above.
 const std::vector<ClassifierSpec>& classifierRegistry();

@@ -63,4 +63,22 @@ void writeRejectionSection(ModelFileWriter& writer, double threshold);
 // [rejection] threshold, checked to be within [0, 1]; ModelFileError otherwise.
 double readRejectionThreshold(const ModelFileReader& file);
 
+// How a model's rejection threshold was chosen (issue 10), written into [rejection] after the
+// threshold as `method calibrated|fixed`, and for calibrated thresholds `target_frr F`
+// (the false-reject rate aimed at, a fraction), `heldout_frr F` (what the held-out
+// predictions gave) and `validation WORDS`. Files written before carry none of these keys
+// and read as method "fixed".
+struct RejectionCalibration {
+  std::string method = "fixed";  // "calibrated" or "fixed"
+  double target_frr = -1.0;      // < 0: not recorded
+  double heldout_frr = -1.0;
+  std::string validation;  // e.g. "leave-subjects-out 3 folds of 3 subjects"
+  bool calibrated() const { return method == "calibrated"; }
+};
+// Adds the keys above to the section being written (call right after writeRejectionSection).
+void writeRejectionCalibration(ModelFileWriter& writer, const RejectionCalibration& calibration);
+// Reads them (absent: method "fixed"); ModelFileError for an unknown method or a rate
+// outside [0, 1].
+RejectionCalibration readRejectionCalibration(const ModelFileReader& file);
+
 }  // namespace sign_hand::core

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sign_hand/classify/model_header.h"  // ModelExpectation
@@ -48,6 +49,9 @@ class PostureClassifier {
   double rejectionThreshold() const { return rejection_threshold_; }
   // Throws std::invalid_argument unless 0 <= threshold <= 1.
   void setRejectionThreshold(double threshold);
+  // How the threshold was chosen (saved with the model; model_header.h).
+  const RejectionCalibration& rejectionCalibration() const { return rejection_calibration_; }
+  void setRejectionCalibration(RejectionCalibration c) { rejection_calibration_ = std::move(c); }
 
  protected:
   std::vector<std::string> class_names_;
@@ -55,7 +59,14 @@ class PostureClassifier {
   int feature_dimension_ = 0;
   std::string feature_units_;
   double rejection_threshold_ = 0.8;
+  RejectionCalibration rejection_calibration_;
 };
+
+// The training set without the classes that have fewer than `min_rows` rows (anbc needs 2
+// for a variance): classes and their order otherwise kept, labels renumbered. `skipped`
+// gets one message per class left out ("class c skipped: 1 row, anbc needs at least 2").
+PostureDataset skipSparseClasses(const PostureDataset& data, std::size_t min_rows,
+                                 const std::string& who, std::vector<std::string>* skipped);
 
 // Checks a training set for `who` ("k-NN training"): rows, 2..kMaxPostureClasses classes,
 // labels in range, a finite row-major matrix of the stated dimension (1..1024), and at least

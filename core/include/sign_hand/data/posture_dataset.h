@@ -6,13 +6,20 @@
 //   1. must pass validateFrame (else dropped, counted per defect),
 //   2. must continue the stream in time (StreamOrder; else dropped as time_backwards),
 //   3. must be still: palm and fingertips under the velocity gate (thesis: 10 mm/s),
-// and the surviving frames are averaged in non-overlapping blocks (BlockAverager); each
-// block's average yields one feature vector. A group's last, incomplete block is discarded.
+// and the surviving frames are averaged in non-overlapping blocks; each block's average yields
+// one feature vector.
 //
-// Block size: the thesis averaged every 100 frames (2,000 frames -> 20 refined frames per
-// position). Our recordings hold about 240 frames per position, so the default is 10: it
-// keeps the thesis' jitter suppression at the scale the averaging needs (about 0.1 s of a
-// 100+ Hz stream) while leaving ~24 training vectors per position instead of 2.
+// Blocks are in seconds (issue 10: a device's frame rate varies, and short real recordings
+// never fill a block counted in frames): a block takes the still frames whose stamps lie
+// within block_seconds of its first frame. block_seconds = 0 counts block_size frames
+// instead. A group's last, partial block is kept when it covers at least min_partial_block
+// of a block (its frames' span plus one mean frame interval, or its frame count), else
+// dropped and counted.
+//
+// Block length: the thesis averaged every 100 frames (2,000 frames -> 20 refined frames per
+// position). Our recordings hold about 240 frames per position at the Leap's 120 fps, so the
+// default is 0.08 s (10 frames at 120 fps): it keeps the thesis' jitter suppression at the
+// scale the averaging needs while leaving ~24 training vectors per position instead of 2.
 #pragma once
 
 #include <cstddef>
@@ -26,9 +33,11 @@ namespace sign_hand::core {
 
 struct PostureDatasetOptions {
   std::string feature = "thesis_distances_9d";  // makePostureFeature name
-  std::size_t block_size = 10;   // frames averaged into one training vector (thesis: 100)
-  double max_speed = 0.010;      // m/s, the static gate (thesis: 10 mm/s)
-  ValidationOptions validation;  // what validateFrame refuses
+  double block_seconds = 0.08;     // s of still frames averaged into one vector; 0: block_size
+  std::size_t block_size = 10;     // frames per block when block_seconds = 0 (thesis: 100)
+  double min_partial_block = 0.5;  // a last partial block filling this fraction is kept
+  double max_speed = 0.010;        // m/s, the static gate (thesis: 10 mm/s)
+  ValidationOptions validation;    // what validateFrame refuses
 };
 
 // A feature matrix with labels. Rows are row-major in `features` (size() * dimension).
@@ -58,7 +67,8 @@ struct PostureDatasetReport {
   std::size_t frames_unknown_label = 0;     // label not among the requested classes
   std::size_t frames_moving = 0;            // failed the velocity gate
   std::size_t frames_averaged = 0;          // went into a refined frame
-  std::size_t frames_incomplete_block = 0;  // a group's unfinished last block
+  std::size_t frames_incomplete_block = 0;  // a group's unfinished last block, dropped
+  std::size_t partial_blocks_kept = 0;      // last blocks kept though partial
   std::size_t groups = 0;
   std::size_t rows = 0;  // refined frames = feature vectors produced
 

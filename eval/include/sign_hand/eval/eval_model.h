@@ -20,7 +20,9 @@
 // dtw its gamma, hmm its posterior threshold. Other rejection tests stay as configured.
 #pragma once
 
+#include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,7 +35,12 @@ struct EvalOutcome {
   int label = -1;  // index into the model's classes; -1 for no answer
   double confidence = 0.0;
   bool rejected = true;
+  // The value of the model's calibration key (frr_calibration.h) at which this prediction is
+  // just accepted; NaN if no value would accept it (another rejection test, no label).
+  double accept_at = std::numeric_limits<double>::quiet_NaN();
 };
+
+struct FrrCalibration;
 
 struct RejectionKnob {
   std::string key;      // the parameter it sets ("reject", "gamma", ...)
@@ -58,8 +65,18 @@ class EvalModel {
   virtual void setRejection(double value) = 0;
   // One line: classifier and every parameter in effect.
   virtual std::string describe() const = 0;
+  // After train(): the self-calibrated rejection (rejection=calibrated, the default), and
+  // what the training skipped (a class with too few rows), one message each.
+  const FrrCalibration* calibration() const { return calibration_.get(); }
+  const std::vector<std::string>& notes() const { return notes_; }
 
  protected:
+  // The parameters to train with on `data`: params() with the calibration key set to the
+  // value calibrated on `data` when the policy says so (records calibration()).
+  core::ClassifierParams trainingParams(const EvalData& data);
+  std::shared_ptr<const FrrCalibration> calibration_;
+  std::vector<std::string> notes_;
+
   std::string classifier_;
   core::ClassifierParams params_;
 };

@@ -12,7 +12,9 @@
 //   rejected: N
 //   n_test: M
 // With several classifiers, one such block per classifier, each preceded by
-// "classifier: NAME", in the order given.
+// "classifier: NAME", in the order given. A classifier that fails (too little data for it,
+// ...) is reported ("NAME FAILED: why"; in the last lines "failed: why" instead of its
+// block) and the others run on; runEvaluate throws only when every classifier failed.
 #pragma once
 
 #include <cstdio>
@@ -41,6 +43,7 @@ struct EvaluateOptions {
   bool search = false;
   std::vector<GridProduct> grid;
   int search_folds = 5;
+  bool search_kfold = false;  // validate the search by stratified k-fold, not by subjects
   // Rejection calibration (rejection_calibration.h), hold-out only.
   bool calibrate = false;
   std::vector<std::string> unknown;    // classes presented as unknowns (default: see .cpp)

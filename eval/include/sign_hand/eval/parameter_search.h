@@ -5,13 +5,17 @@
 // A grid is a union of products: each product lists, per key, the values to try, and every
 // combination of them is one grid point (the SVM's RBF gamma exists only in the rbf product).
 // Every point is scored by the same cross-validation of the training set: leave-subjects-out
-// in `folds` subject groups when the set has at least 3 subjects, else stratified k-fold.
+// in `folds` subject groups (at most one per subject; two subjects give two folds), so that
+// the score is always on people the fold did not train on; stratified k-fold only when asked
+// (kfold), and a set of one subject without it is refused.
 // The score is the pooled label accuracy: the fraction of samples given their own class,
 // whether or not the rejection fired, because the rejection threshold is a separate choice
 // (calibrated on held-out unknowns, rejection_calibration.h) and would otherwise dominate the
 // search (a DTW template of 8 training samples sits behind a tight threshold). Ties go to
-// the higher accuracy with rejected samples counting as wrong (the thesis' measure), then to
-// the earlier point (grids list the simpler or cheaper values first).
+// the simpler model (a linear kernel over RBF, a larger k, a smaller C, a smaller RBF gamma),
+// then to the higher accuracy with rejected samples counting as wrong (the thesis' measure),
+// then to the earlier point. The fold models skip the rejection calibration (the score does
+// not depend on it); the final model calibrates.
 #pragma once
 
 #include <string>
@@ -56,10 +60,14 @@ struct SearchResult {
   const core::ClassifierParams& bestParams() const { return rows.at(best).params; }
 };
 
-// Throws std::invalid_argument if no grid point could be trained.
+// The order above: true if `a` is to be chosen over `b`.
+bool betterSearchRow(const SearchRow& a, const SearchRow& b);
+
+// Throws std::invalid_argument if no grid point could be trained, or (without kfold) for
+// fewer than 2 training subjects.
 SearchResult searchParameters(const std::string& classifier, const core::ClassifierParams& base,
                               const ParamGrid& grid, const EvalData& train, int folds = 5,
-                              unsigned seed = 1, int timing_passes = 1);
+                              unsigned seed = 1, int timing_passes = 1, bool kfold = false);
 
 // Plain-text table: one row per grid point, the varied keys, label accuracy, accuracy, us,
 // rejected; the chosen row marked with '*'.
