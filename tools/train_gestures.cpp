@@ -32,7 +32,9 @@
 #include "sign_hand/data/gesture_samples.h"
 #include "sign_hand/dynamic/dhmm_classifier.h"
 #include "sign_hand/dynamic/dtw_classifier.h"
+#include "sign_hand/eval/eval_data.h"
 #include "sign_hand/eval/evaluation.h"
+#include "sign_hand/eval/frr_calibration.h"
 #include "tool_cli.h"
 
 using namespace sign_hand::core;
@@ -48,6 +50,8 @@ struct Args {
   DtwOptions dtw;
   DhmmOptions dhmm;
   bool no_rejection = false;
+  tools::RejectionOptions rejection;
+  bool knob_given = false;  // --gamma (dtw) / --threshold (hmm) on the command line
 };
 
 void addOptions(CLI::App& app, Args& a) {
@@ -106,6 +110,49 @@ void addOptions(CLI::App& app, Args& a) {
       ->capture_default_str()
       ->group(dhmm);
   app.add_flag("--no-rejection", a.no_rejection, "no null rejection (either classifier)");
+  tools::addRejectionOptions(app, &a.rejection);
+}
+
+// The model's parameters as the registry's keys, for the calibration's fold models.
+ClassifierParams registryParams(const Args& a) {
+  ClassifierParams p = a.rejection.params();
+  if (a.classifier == "dtw") {
+    p.set("radius", a.dtw.radius);
+    p.set("smoothing", std::to_string(a.dtw.smoothing_factor));
+    const SeriesNormalisation n = a.dtw.normalisation;
+    p.set("normalise", n == SeriesNormalisation::kOffsetFirstFrame ? "offset"
+                       : n == SeriesNormalisation::kZNormalise     ? "znorm"
+                                                                   : "none");
+    p.set("templates", a.dtw.templates == DtwTemplateSelection::kAllSamples ? "all" : "medoid");
+    p.set("null_rejection", a.dtw.null_rejection ? "1" : "0");
+    if (a.knob_given) p.set("gamma", a.dtw.rejection_gamma);
+  } else {
+    p.set("states", std::to_string(a.dhmm.states));
+    p.set("symbols", std::to_string(a.dhmm.symbols));
+    p.set("delta", std::to_string(a.dhmm.delta));
+    p.set("downsample", std::to_string(a.dhmm.downsample_factor));
+    p.set("restarts", std::to_string(a.dhmm.random_restarts));
+    p.set("seed", std::to_string(a.dhmm.seed));
+    p.set("null_rejection", a.dhmm.null_rejection ? "1" : "0");
+    if (a.knob_given) p.set("threshold", a.dhmm.rejection_threshold);
+  }
+  return p;
+}
+
+// Self-calibrating rejection (issue 10; eval/frr_calibration.h): the knob from held-out
+// training subjects, unless given, switched off or --rejection thesis.
+void calibrate(Args& a, const PreparedGestures& train) {
+  if (a.no_rejection) return;
+  const ClassifierParams p = registryParams(a);
+  const RejectionPolicy policy = rejectionPolicy(a.classifier, p);
+  if (!policy.calibrated) return;
+  const FrrCalibration c = calibrateToTargetFrr(
+      a.classifier, p, EvalData::fromGestures(train.data, train.subjects), policy.target_frr);
+  std::printf("%s\n", c.summary().c_str());
+  if (a.classifier == "dtw")
+    a.dtw.rejection_gamma = c.value;
+  else
+    a.dhmm.rejection_threshold = c.value;
 }
 
 PreparedGestures load(const char* role, const std::vector<std::string>& paths,
@@ -170,7 +217,7 @@ std::string describe(const Args& a) {
   return buf;
 }
 
-int run(const Args& a) {
+int run(Args& a) {
   const PreparedGestures train = load("train", a.files.train, {}, a.files.max_messages);
   const PreparedGestures test =
       load("test", a.files.test, train.data.class_names, a.files.max_messages);
@@ -179,7 +226,9 @@ int run(const Args& a) {
   const auto counts = train.data.classCounts();
   for (std::size_t c = 0; c < counts.size(); ++c)
     std::printf(" %s=%d", train.data.class_names[c].c_str(), counts[c]);
-  std::printf(" (training samples)\nmodel: %s\n", describe(a).c_str());
+  std::printf(" (training samples)\n");
+  calibrate(a, train);
+  std::printf("model: %s\n", describe(a).c_str());
 
   ConfusionMatrix cm(train.data.class_names);
   std::vector<double> class_us(train.data.class_names.size(), 0.0);
@@ -231,6 +280,7 @@ int main(int argc, char** argv) {
   addOptions(app, args);
   auto check = [&] {
     if (args.no_rejection) args.dtw.null_rejection = args.dhmm.null_rejection = false;
+    args.knob_given = app.count(args.classifier == "dtw" ? "--gamma" : "--threshold") > 0;
   };
   return tools::runTool(app, argc, argv, check, [&] { return run(args); });
 }
