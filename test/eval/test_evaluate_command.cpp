@@ -174,3 +174,55 @@ TEST(EvalData, SelectClassesRelabelsAndAppendPools) {
   EXPECT_EQ(pooled.size(), 8u);
   EXPECT_THROW(pooled.append(e), std::invalid_argument);  // other classes
 }
+
+TEST_F(EvaluateCommand, OneFailingClassifierDoesNotLoseTheOthers) {
+  EvaluateOptions o;
+  o.train = {train_};
+  o.test = {test_};
+  o.classifiers = {"svm", "knn", "anbc"};
+  // k = 100 neighbours: more than the 90 training rows, k-NN refuses to train.
+  o.params = {{"knn", ClassifierParams{{"k", "100"}}}};
+  int status = -1;
+  const std::string text = runToText(o, &status);
+  EXPECT_EQ(status, 0);
+  EXPECT_NE(text.find("k-NN FAILED: "), std::string::npos) << text;
+  const std::vector<std::string> tail = lastLines(text, 12);
+  ASSERT_EQ(tail.size(), 12u) << text;
+  EXPECT_EQ(tail[0], "classifier: svm");
+  EXPECT_EQ(tail[1].rfind("accuracy_percent: ", 0), 0u) << tail[1];
+  EXPECT_EQ(tail[5], "classifier: knn");
+  EXPECT_EQ(tail[6].rfind("failed: ", 0), 0u) << tail[6];
+  EXPECT_EQ(tail[7], "classifier: anbc");
+  EXPECT_EQ(tail[8].rfind("accuracy_percent: ", 0), 0u) << tail[8];
+  // Every classifier failing is a failure of the run.
+  o.classifiers = {"knn"};
+  EXPECT_THROW(runToText(o, &status), std::invalid_argument);
+}
+
+TEST_F(EvaluateCommand, AClassTooSmallForAnbcIsSkippedByName) {
+  // "right" has one training row: ANBC needs two (a variance) and skips it; k-NN keeps it.
+  PostureDataset d = blobs(30, 0.05);
+  PostureDataset sparse = d;
+  sparse.features.clear();
+  sparse.labels.clear();
+  sparse.subjects.clear();
+  bool kept = false;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    if (d.labels[i] == 2 && kept) continue;
+    if (d.labels[i] == 2) kept = true;
+    sparse.add(d.row(i), d.labels[i], d.subjects[i]);
+  }
+  writeGrtClassificationFile(train_, fromPostureDataset(sparse));
+  EvaluateOptions o;
+  o.train = {train_};
+  o.test = {test_};
+  o.classifiers = {"anbc", "knn"};
+  o.params = {{"", ClassifierParams{{"rejection", "thesis"}}},
+              {"knn", ClassifierParams{{"k", "1"}}}};
+  int status = -1;
+  const std::string text = runToText(o, &status);
+  EXPECT_EQ(status, 0) << text;
+  EXPECT_NE(text.find("anbc: class right skipped: 1 row, anbc needs at least 2"), std::string::npos)
+      << text;
+  EXPECT_EQ(text.find("FAILED"), std::string::npos) << text;
+}

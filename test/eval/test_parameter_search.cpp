@@ -71,15 +71,49 @@ TEST(ParameterSearch, PicksTheBestGridPointByLeaveSubjectsOut) {
   EXPECT_NE(table.find("*           9"), std::string::npos) << table;
 }
 
-TEST(ParameterSearch, FailedPointsAreReportedAndFewSubjectsUseKFold) {
+TEST(ParameterSearch, FailedPointsAreReportedAndKFoldOnlyWhenAsked) {
   const EvalData one_subject = problem(1);
+  // One subject: no leave-subjects-out; refused unless k-fold is asked for.
+  EXPECT_THROW(searchParameters("knn", {}, {parseGridProduct("k=1")}, one_subject, 3),
+               std::invalid_argument);
   // k = 500 exceeds the training rows: that point fails, the others still count.
-  const SearchResult r =
-      searchParameters("knn", {{"reject", "0"}}, {parseGridProduct("k=500,1")}, one_subject, 3);
+  const SearchResult r = searchParameters("knn", {{"reject", "0"}}, {parseGridProduct("k=500,1")},
+                                          one_subject, 3, 1, 1, /*kfold=*/true);
   EXPECT_NE(r.validation.find("stratified 3-fold"), std::string::npos) << r.validation;
   EXPECT_FALSE(r.rows[0].error.empty());
   EXPECT_EQ(r.best, 1u);
   EXPECT_NE(formatSearchTable(r).find("failed"), std::string::npos);
-  EXPECT_THROW(searchParameters("knn", {}, {parseGridProduct("k=500")}, one_subject, 3),
+  EXPECT_THROW(searchParameters("knn", {}, {parseGridProduct("k=500")}, one_subject, 3, 1, 1, true),
                std::invalid_argument);
+}
+
+TEST(ParameterSearch, TwoSubjectsAreTwoLeaveSubjectsOutFolds) {
+  const EvalData two = problem(2);
+  const SearchResult r =
+      searchParameters("knn", {{"reject", "0"}}, {parseGridProduct("k=1,3")}, two, 5);
+  EXPECT_NE(r.validation.find("leave-subjects-out, 2 folds of 2 training subjects"),
+            std::string::npos)
+      << r.validation;
+  EXPECT_EQ(r.rows[0].tested, two.size());  // each sample tested once, by the other subject
+  // Both k score 100 %: the tie goes to the simpler model, the larger k.
+  EXPECT_DOUBLE_EQ(r.rows[0].label_accuracy_percent, r.rows[1].label_accuracy_percent);
+  EXPECT_EQ(r.bestParams().text("k", ""), "3");
+}
+
+TEST(ParameterSearch, TiesPreferTheSimplerModel) {
+  auto row = [](const std::string& params, double label_acc) {
+    SearchRow r;
+    r.params = ClassifierParams::parse(params);
+    r.label_accuracy_percent = label_acc;
+    r.accuracy_percent = label_acc;
+    return r;
+  };
+  EXPECT_TRUE(betterSearchRow(row("kernel=linear,C=100", 90), row("kernel=rbf,C=1,gamma=0.1", 90)));
+  EXPECT_FALSE(
+      betterSearchRow(row("kernel=rbf,C=1,gamma=0.1", 90), row("kernel=linear,C=100", 90)));
+  EXPECT_TRUE(betterSearchRow(row("kernel=rbf,C=1,gamma=0.1", 91), row("kernel=linear,C=1", 90)));
+  EXPECT_TRUE(betterSearchRow(row("kernel=linear,C=0.1", 90), row("kernel=linear,C=10", 90)));
+  EXPECT_TRUE(betterSearchRow(row("k=20", 80), row("k=1", 80)));
+  EXPECT_TRUE(
+      betterSearchRow(row("kernel=rbf,C=1,gamma=0.1", 80), row("kernel=rbf,C=1,gamma=1", 80)));
 }

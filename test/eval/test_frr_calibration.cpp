@@ -1,0 +1,208 @@
+// The self-calibrating rejection (issue 10, eval/frr_calibration.h): on people the model has
+// not seen, the thesis' fixed threshold rejects most; the calibrated one meets its target.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "sign_hand/classifiers/classifier_registry.h"
+#include "sign_hand/eval/eval_data.h"
+#include "sign_hand/eval/eval_model.h"
+#include "sign_hand/eval/frr_calibration.h"
+#include "sign_hand/sim/synthetic_gestures.h"
+
+using namespace sign_hand::core;
+using namespace sign_hand::eval;
+
+namespace {
+
+// Three overlapping classes in 2-D, each subject's samples shifted a little (a signer's
+// style): the SVM's probabilities are mostly well below the thesis' 0.8.
+EvalData overlapping(int first_subject, int subjects, int per_class, unsigned seed) {
+  PostureDataset d;
+  d.feature_name = "blobs";
+  d.dimension = 2;
+  d.class_names = {"a", "b", "c"};
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, 0.55), shift(0.0, 0.1);
+  const double centre[3][2] = {{0, 0}, {1, 0}, {0.5, 0.87}};
+  for (int s = first_subject; s < first_subject + subjects; ++s) {
+    const std::string who = "s" + std::to_string(s);
+    const double dx = shift(rng), dy = shift(rng);
+    for (int c = 0; c < 3; ++c)
+      for (int i = 0; i < per_class; ++i) {
+        const double x[2] = {centre[c][0] + dx + noise(rng), centre[c][1] + dy + noise(rng)};
+        d.add(x, c, who);
+      }
+  }
+  return EvalData::fromPostures(d);
+}
+
+double rejectedFraction(EvalModel& m, const EvalData& test) {
+  std::size_t rejected = 0;
+  for (std::size_t i = 0; i < test.size(); ++i)
+    if (m.predict(test, i).rejected) ++rejected;
+  return static_cast<double>(rejected) / static_cast<double>(test.size());
+}
+
+}  // namespace
+
+TEST(FrrCalibration, ThesisThresholdRejectsMostCalibratedMeetsItsRateOnNewSubjects) {
+  const EvalData train = overlapping(0, 6, 60, 1);
+  const EvalData test = overlapping(10, 3, 200, 2);  // subjects never trained on
+
+  std::unique_ptr<EvalModel> thesis = makeEvalModel("svm", {{"rejection", "thesis"}});
+  thesis->train(train);
+  EXPECT_EQ(thesis->calibration(), nullptr);
+  const double thesis_frr = rejectedFraction(*thesis, test);
+  EXPECT_GT(thesis_frr, 0.5) << "the fixed 0.8 should reject most of these";
+
+  std::unique_ptr<EvalModel> calibrated = makeEvalModel("svm");  // the default
+  calibrated->train(train);
+  ASSERT_NE(calibrated->calibration(), nullptr);
+  const FrrCalibration& c = *calibrated->calibration();
+  EXPECT_EQ(c.key, "reject");
+  EXPECT_DOUBLE_EQ(c.target_frr, 0.02);
+  EXPECT_NE(c.validation.find("leave-subjects-out 5 folds of 6 subjects"), std::string::npos)
+      << c.validation;
+  EXPECT_EQ(c.samples, train.size());  // every training sample predicted once, held out
+  EXPECT_LE(c.heldout_frr, 0.02);
+  EXPECT_GT(c.heldout_frr, 0.01);
+  EXPECT_LT(c.value, 0.8);
+  const double frr = rejectedFraction(*calibrated, test);
+  EXPECT_LE(frr, 0.04) << "calibrated threshold " << c.value;
+  EXPECT_GE(frr, 0.005);
+  // A stated target is met the same way.
+  std::unique_ptr<EvalModel> ten = makeEvalModel("svm", {{"target_frr", "0.1"}});
+  ten->train(train);
+  ASSERT_NE(ten->calibration(), nullptr);
+  EXPECT_GT(ten->calibration()->value, c.value);
+  EXPECT_NEAR(rejectedFraction(*ten, test), 0.1, 0.04);
+  // A threshold given is used as it is.
+  std::unique_ptr<EvalModel> fixed = makeEvalModel("svm", {{"reject", "0.5"}});
+  fixed->train(train);
+  EXPECT_EQ(fixed->calibration(), nullptr);
+}
+
+TEST(FrrCalibration, EveryPostureClassifierCalibratesThroughTheSameCode) {
+  const EvalData train = overlapping(0, 4, 40, 3);
+  for (const std::string& name : {"knn", "anbc"}) {
+    std::unique_ptr<EvalModel> m = makeEvalModel(name);
+    m->train(train);
+    ASSERT_NE(m->calibration(), nullptr) << name;
+    EXPECT_EQ(m->calibration()->key, "reject") << name;
+    EXPECT_LE(m->calibration()->heldout_frr, 0.02 + 1e-12) << name;
+  }
+  // One subject: stratified folds over the samples.
+  const EvalData one = overlapping(0, 1, 60, 4);
+  const FrrCalibration c = calibrateToTargetFrr("svm", {}, one, 0.05);
+  EXPECT_NE(c.validation.find("stratified 5-fold"), std::string::npos) << c.validation;
+  EXPECT_LE(c.heldout_frr, 0.05 + 1e-12);
+}
+
+TEST(FrrCalibration, ChoosesTheStrictestValueWithinTheBudget) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  // Confidence thresholds: 10 samples, 20 % may be rejected: the value is the third lowest.
+  EXPECT_DOUBLE_EQ(
+      chooseTargetFrrValue({0.9, 0.3, 0.5, 0.95, 0.7, 0.8, 0.6, 0.99, 0.4, 0.85}, true, 0.2), 0.5);
+  // A sample no value accepts spends the budget first.
+  EXPECT_DOUBLE_EQ(
+      chooseTargetFrrValue({nan, 0.3, 0.5, 0.95, 0.7, 0.8, 0.6, 0.99, 0.4, 0.85}, true, 0.2), 0.4);
+  EXPECT_DOUBLE_EQ(chooseTargetFrrValue({nan, nan, nan, 0.5}, true, 0.2), 0.0);
+  EXPECT_DOUBLE_EQ(chooseTargetFrrValue({0.5, 0.6}, true, 1.0), 1.0);
+  // DTW's gamma (lower rejects more): accepted at gamma >= accept_at; 10 % of 10 rejected.
+  EXPECT_DOUBLE_EQ(chooseTargetFrrValue({0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, false, 0.1), 8.0);
+  EXPECT_DOUBLE_EQ(chooseTargetFrrValue({-1, -2}, false, 0.0), 0.0);
+  EXPECT_THROW(chooseTargetFrrValue({}, true, 0.1), std::invalid_argument);
+}
+
+TEST(FrrCalibration, TheCalibratedThresholdRoundTripsThroughTheModelFile) {
+  const EvalData train = overlapping(0, 3, 40, 5);
+  const FrrCalibration c = calibrateToTargetFrr("svm", {}, train, 0.02);
+  std::unique_ptr<PostureClassifier> svm =
+      makePostureClassifier("svm", {{"reject", std::to_string(c.value)}});
+  svm->setRejectionCalibration(c.record());
+  svm->train(train.postures);
+  const std::string path = ::testing::TempDir() + "/sign_hand_frr_calibrated.model";
+  svm->save(path);
+  const std::unique_ptr<PostureClassifier> back = loadPostureClassifier(path);
+  EXPECT_DOUBLE_EQ(back->rejectionThreshold(), svm->rejectionThreshold());
+  const RejectionCalibration& r = back->rejectionCalibration();
+  EXPECT_TRUE(r.calibrated());
+  EXPECT_DOUBLE_EQ(r.target_frr, 0.02);
+  EXPECT_DOUBLE_EQ(r.heldout_frr, c.heldout_frr);
+  EXPECT_EQ(r.validation, c.validation);
+
+  // A model file written before the calibration existed (no method/target keys) still loads,
+  // as a fixed threshold.
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string old, line;
+  while (std::getline(text, line))
+    if (line.rfind("method", 0) != 0 && line.rfind("target_frr", 0) != 0 &&
+        line.rfind("heldout_frr", 0) != 0 && line.rfind("validation", 0) != 0)
+      old += line + "\n";
+  const std::string old_path = ::testing::TempDir() + "/sign_hand_frr_old.model";
+  std::ofstream(old_path) << old;
+  const std::unique_ptr<PostureClassifier> legacy = loadPostureClassifier(old_path);
+  EXPECT_FALSE(legacy->rejectionCalibration().calibrated());
+  EXPECT_DOUBLE_EQ(legacy->rejectionThreshold(), svm->rejectionThreshold());
+  // An unknown method is refused, naming the line.
+  std::string bad = old;
+  bad.replace(bad.find("threshold "), 0, "method guessed\n");
+  const std::string bad_path = ::testing::TempDir() + "/sign_hand_frr_bad.model";
+  std::ofstream(bad_path) << bad;
+  try {
+    loadPostureClassifier(bad_path);
+    ADD_FAILURE() << "an unknown method loaded";
+  } catch (const ModelFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("method 'guessed'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FrrCalibration, TheRegistryListsTheKeysWithDefaults) {
+  for (const ClassifierSpec& s : classifierRegistry()) {
+    ASSERT_NE(s.key("rejection"), nullptr) << s.name;
+    ASSERT_NE(s.key("target_frr"), nullptr) << s.name;
+    EXPECT_EQ(formatParamValue(s.key("rejection")->default_value), "calibrated") << s.name;
+    EXPECT_THROW(s.value({{"rejection", "fixed"}}, "rejection"), std::invalid_argument);
+    EXPECT_THROW(s.value({{"target_frr", "0.9"}}, "target_frr"), std::invalid_argument);
+  }
+  EXPECT_TRUE(rejectionPolicy("svm", {}).calibrated);
+  EXPECT_FALSE(rejectionPolicy("svm", {{"rejection", "thesis"}}).calibrated);
+  EXPECT_FALSE(rejectionPolicy("svm", {{"reject", "0.3"}}).calibrated);
+  EXPECT_EQ(rejectionPolicy("dtw", {}).key, "gamma");
+  EXPECT_EQ(rejectionPolicy("hmm", {}).key, "threshold");
+  EXPECT_NE(describeClassifierKeys("knn").find("target_frr=0.02"), std::string::npos);
+}
+
+TEST(FrrCalibration, GestureClassifiersCalibrateTheirKnob) {
+  sign_hand::sim::SyntheticGestureOptions o;
+  o.classes = 4;
+  o.samples_per_class = 12;
+  o.dims = 3;
+  o.noise = 0.2;
+  const GestureDataset g = sign_hand::sim::makeSyntheticGestures(o);
+  std::vector<std::string> subjects;
+  for (std::size_t i = 0; i < g.size(); ++i) subjects.push_back("s" + std::to_string(i % 4));
+  const EvalData train = EvalData::fromGestures(g, subjects);
+  std::unique_ptr<EvalModel> dtw = makeEvalModel("dtw", {{"target_frr", "0.1"}});
+  dtw->train(train);
+  ASSERT_NE(dtw->calibration(), nullptr);
+  EXPECT_EQ(dtw->calibration()->key, "gamma");
+  EXPECT_LE(dtw->calibration()->heldout_frr, 0.1 + 1e-12);
+  EXPECT_GE(dtw->calibration()->value, 0.0);
+  EXPECT_NE(dtw->calibration()->validation.find("leave-subjects-out 4 folds"), std::string::npos);
+  std::unique_ptr<EvalModel> hmm = makeEvalModel("hmm", {{"target_frr", "0.1"}});
+  hmm->train(train);
+  ASSERT_NE(hmm->calibration(), nullptr);
+  EXPECT_EQ(hmm->calibration()->key, "threshold");
+  EXPECT_LE(hmm->calibration()->heldout_frr, 0.1 + 1e-12);
+}
