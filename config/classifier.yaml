@@ -6,7 +6,7 @@
 # that its feature is one it can compute; a missing or corrupt file is reported and retried.
 model_path: ""               # set by the launch files from the mode (hri / rri)
 model_retry_period: 5.0      # s between attempts to load a model that failed to load
-rejection_threshold: -1.0    # < 0: the model's own (thesis 4.4.3: 0.8); else 0..1
+rejection_threshold: -1.0    # < 0: the model's own (calibrated at training; thesis 4.4.3: 0.8); else 0..1
 
 # Pre-processing (thesis 4.2 / 4.5)
 static_max_speed: 0.010      # m/s: palm and every fingertip below this count as a held posture
