@@ -21,13 +21,18 @@
 // every query. Within one run of the tool, the ratio of the two is what to compare across
 // builds on a shared machine.
 //
-// Usage: bench_dtw [--runs N] [--queries N] [--train FILE.csv --test FILE.csv]
+// The large case (2000 templates x 66-D x 30 and 100 frames, makeLargeData()) is what issue
+// 10 asks of the search: within 200 us per query on one core.
+//
+// Usage: bench_dtw [--runs N] [--queries N] [--large-runs N] [--large-queries N]
+//                  [--train FILE.csv --test FILE.csv]
 //                  [--isa avx512|avx2|sse2|best]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -74,6 +79,48 @@ Split makeData(int train_per_class, int queries_per_class) {
     else
       s.queries.push_back(all.samples[i]);
   }
+  return s;
+}
+
+// The large case (issue 10: a skeleton gesture set has ~2000 templates of 66 values, 22
+// joints x 3, and its samples 30..100 frames): `classes` x `per_class` training samples of
+// `length` frames, every one a template, and fresh queries of the same prototypes at that
+// length: one length, as after resampling (DtwOptions::resample_length, what the issue's
+// reference does), so the templates' envelopes are built once. The prototypes' amplitude and each
+// sample's noise and warp are the generator's defaults; each value is offset per sample by a random
+// subject-like shift (sd 0.1), so that templates of one class differ by more than white noise, as
+// recordings of different people do.
+Split makeLargeData(int classes, int per_class, int queries_per_class, int length,
+                    std::uint32_t seed) {
+  sign_hand::sim::SyntheticGestureOptions o;
+  o.classes = classes;
+  o.samples_per_class = per_class + queries_per_class;
+  o.dims = 66;
+  o.min_length = length;
+  o.max_length = length;
+  o.seed = seed;
+  core::GestureDataset all = sign_hand::sim::makeSyntheticGestures(o);
+  std::mt19937 rng(seed + 1);
+  std::normal_distribution<double> shift(0.0, 0.1);
+  for (core::TimeSeries& sample : all.samples) {
+    std::vector<double> offset(sample.dims);
+    for (double& v : offset) v = shift(rng);
+    for (int t = 0; t < sample.length(); ++t)
+      for (int k = 0; k < sample.dims; ++k) sample.frame(t)[k] += offset[k];
+  }
+  Split s;
+  s.train.feature_name = all.feature_name;
+  s.train.dimension = all.dimension;
+  s.train.class_names = all.class_names;
+  std::vector<int> seen(all.class_names.size(), 0);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const int c = all.labels[i];
+    if (seen[c]++ < per_class)
+      s.train.add(all.samples[i], c);
+    else
+      s.queries.push_back(all.samples[i]);
+  }
+  std::shuffle(s.queries.begin(), s.queries.end(), rng);  // every class among the first few
   return s;
 }
 
@@ -167,11 +214,11 @@ void benchDhmm(const Split& data, int runs, int queries) {
 
 }  // namespace
 
-int bench(int runs, int queries, const std::string& train, const std::string& test,
-          const std::string& isa);
+int bench(int runs, int queries, int large_runs, int large_queries, const std::string& train,
+          const std::string& test, const std::string& isa);
 
 int main(int argc, char** argv) {
-  int runs = 21, queries = 1000;
+  int runs = 21, queries = 1000, large_runs = 3, large_queries = 50;
   std::string train, test, isa = "best";
   CLI::App app("bench_dtw: DTW and discrete-HMM prediction time on synthetic or recorded gestures",
                "bench_dtw");
@@ -182,18 +229,26 @@ int main(int argc, char** argv) {
   app.add_option("--queries", queries, "predictions per run")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--large-runs", large_runs, "timed runs of the large case (median)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--large-queries", large_queries, "predictions per run of the large case")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   CLI::Option* train_opt =
       app.add_option("--train", train, "recorded training gestures (frame file)");
   CLI::Option* test_opt = app.add_option("--test", test, "recorded test gestures (frame file)");
   train_opt->needs(test_opt);
   test_opt->needs(train_opt);
   app.add_option("--isa", isa, "DTW kernels: avx512, avx2, sse2 or best")->capture_default_str();
-  return tools::runTool(app, argc, argv, {}, [&] { return bench(runs, queries, train, test, isa); },
-                        {/*usage=*/2, /*failure=*/2});
+  return tools::runTool(
+      app, argc, argv, {},
+      [&] { return bench(runs, queries, large_runs, large_queries, train, test, isa); },
+      {/*usage=*/2, /*failure=*/2});
 }
 
-int bench(int runs, int queries, const std::string& train, const std::string& test,
-          const std::string& isa) {
+int bench(int runs, int queries, int large_runs, int large_queries, const std::string& train,
+          const std::string& test, const std::string& isa) {
   if (!core::useDtwInstructionSet(isa)) {
     std::fprintf(stderr, "bench_dtw: --isa %s: unknown or not supported by this machine\n",
                  isa.c_str());
@@ -219,6 +274,21 @@ int bench(int runs, int queries, const std::string& train, const std::string& te
   benchDtw(data, options, "_smoothing_5", runs, queries);
 
   benchDhmm(data, runs, queries);
+
+  // The large case: 2000 templates x 66-D at 30 and 100 frames, every sample a template, no
+  // smoothing (the case the fast search is for; fewer runs, each query is costly exhaustively).
+  for (int length : {30, 100}) {
+    const Split large = makeLargeData(20, 100, 10, length, 66);
+    std::printf(
+        "# large case: %zu templates x 66 dims x %d frames, 20 classes, %zu distinct "
+        "queries, median of %d runs of %d predictions\n",
+        large.train.size(), length, large.queries.size(), large_runs, large_queries);
+    core::DtwOptions big;
+    big.radius = 0.25;
+    big.smoothing_factor = 1;
+    big.templates = core::DtwTemplateSelection::kAllSamples;
+    benchDtw(large, big, "_66d_" + std::to_string(length) + "_frames", large_runs, large_queries);
+  }
 
   if (!train.empty()) {
     Split sim;

@@ -2,12 +2,16 @@
 // frame files (simulate gestures) to a model file and the tables of thesis 5.6.
 //
 //   rosrun sign_hand train_gestures --train train.csv[,more.csv] --test test.csv [--out FILE]
-//       [--classifier dtw|hmm] [--normalise none|offset|znorm] [--templates medoid|all]
-//       [--radius 0.25] [--smoothing 5] [--gamma 0.25]                      (DTW)
+//       [--classifier dtw|hmm] [--normalise auto|none|offset|znorm|centre_extent]
+//       [--resample -1|0|N] [--templates medoid|all] [--radius 0.25] [--smoothing 5]
+//       [--gamma 0.25]                                                      (DTW)
 //       [--symbols 20] [--states 10] [--dhmm-threshold 0.2] [--seed 1]     (DHMM)
 //       [--no-rejection] [--max-messages 10]
 //
-// Defaults are the thesis' parameters (5.6; dtw_classifier.h, dhmm_classifier.h). Prints what
+// Defaults are the thesis' parameters (5.6; dtw_classifier.h, dhmm_classifier.h), except the
+// DTW's normalisation and resampling: unless given, they are chosen by cross-validation on
+// the training set (subject-wise; dtw_model_selection.h), printed with every candidate's
+// score, and stored in the model. Prints what
 // the pre-processing dropped and why, per-class accuracy and prediction time as thesis Table
 // 5.2, the confusion matrix as Tables 5.3/5.4 (rows original, columns predicted), and ends
 // with machine-readable lines:
@@ -46,6 +50,8 @@ struct Args {
   std::string out;
   std::string classifier = "dtw";
   DtwOptions dtw;
+  std::string normalise = "auto";
+  int resample = -1;
   DhmmOptions dhmm;
   bool no_rejection = false;
 };
@@ -71,13 +77,17 @@ void addOptions(CLI::App& app, Args& a) {
           "NAME"))
       ->capture_default_str();
   const std::string dtw = "ND-DTW (dtw_classifier.h)", dhmm = "Discrete HMM (dhmm_classifier.h)";
-  app.add_option("--normalise", a.dtw.normalisation, "series normalisation: none, offset or znorm")
-      ->transform(CLI::CheckedTransformer(
-          std::map<std::string, SeriesNormalisation>{
-              {"none", SeriesNormalisation::kNone},
-              {"offset", SeriesNormalisation::kOffsetFirstFrame},
-              {"znorm", SeriesNormalisation::kZNormalise}},
-          CLI::ignore_case))
+  app.add_option("--normalise", a.normalise,
+                 "series normalisation: none, offset, znorm, centre_extent, or auto (chosen by "
+                 "cross-validation on the training set)")
+      ->check(CLI::IsMember({"auto", "none", "offset", "znorm", "centre_extent"}, CLI::ignore_case))
+      ->capture_default_str()
+      ->group(dtw);
+  app.add_option("--resample", a.resample,
+                 "resample every sample to N frames first; 0: off; -1: chosen by "
+                 "cross-validation (0 or 40)")
+      ->check(CLI::Range(-1, 100000))
+      ->capture_default_str()
       ->group(dtw);
   app.add_option("--templates", a.dtw.templates, "templates per class: medoid or all")
       ->transform(CLI::CheckedTransformer(
@@ -155,13 +165,15 @@ void evaluate(const Classifier& model, const GestureDataset& test, ConfusionMatr
 std::string describe(const Args& a) {
   char buf[256];
   if (a.classifier == "dtw")
-    std::snprintf(buf, sizeof buf,
-                  "ND-DTW (radius %.2f, smoothing %d, normalisation %s, templates %s, rejection %s "
-                  "gamma %.2f)",
-                  a.dtw.radius, a.dtw.smoothing_factor,
-                  seriesNormalisationName(a.dtw.normalisation),
-                  dtwTemplateSelectionName(a.dtw.templates), a.dtw.null_rejection ? "on" : "off",
-                  a.dtw.rejection_gamma);
+    std::snprintf(
+        buf, sizeof buf,
+        "ND-DTW (radius %.2f, smoothing %d, normalisation %s, resample %s, templates "
+        "%s, rejection %s gamma %.2f)",
+        a.dtw.radius, a.dtw.smoothing_factor,
+        a.dtw.choose_normalisation ? "auto" : seriesNormalisationName(a.dtw.normalisation),
+        a.dtw.choose_resampling ? "auto" : std::to_string(a.dtw.resample_length).c_str(),
+        dtwTemplateSelectionName(a.dtw.templates), a.dtw.null_rejection ? "on" : "off",
+        a.dtw.rejection_gamma);
   else
     std::snprintf(buf, sizeof buf,
                   "discrete HMM (%d symbols, %d states, %s, delta %d, rejection %s below %.2f)",
@@ -185,7 +197,22 @@ int run(const Args& a) {
   std::vector<double> class_us(train.data.class_names.size(), 0.0);
   if (a.classifier == "dtw") {
     DtwClassifier model(a.dtw);
-    model.train(train.data);
+    model.train(train.data, train.subjects);
+    if (!model.selection().empty()) {
+      const DtwSelection& sel = model.selection();
+      std::printf("pre-processing chosen by cross-validation (%s, %d samples, no rejection):\n",
+                  sel.folds.c_str(), sel.samples);
+      for (std::size_t i = 0; i < sel.scores.size(); ++i)
+        std::printf("  normalise=%-18s resample=%-4d cv_accuracy %.3f%s\n",
+                    seriesNormalisationName(sel.scores[i].normalisation),
+                    sel.scores[i].resample_length, sel.scores[i].accuracy,
+                    static_cast<int>(i) == sel.chosen ? "  <- chosen" : "");
+    } else if (a.dtw.choose_normalisation || a.dtw.choose_resampling) {
+      std::printf("pre-processing: too few samples per class to cross-validate; options kept\n");
+    }
+    std::printf("dtw_normalisation: %s\ndtw_resample: %d\n",
+                seriesNormalisationName(model.options().normalisation),
+                model.options().resample_length);
     if (!a.out.empty()) model.save(a.out);
     std::printf("%d templates\n", model.templateCount());
     evaluate<DtwClassifier, DtwWorkspace>(model, test.data, &cm, &class_us);
@@ -231,6 +258,17 @@ int main(int argc, char** argv) {
   addOptions(app, args);
   auto check = [&] {
     if (args.no_rejection) args.dtw.null_rejection = args.dhmm.null_rejection = false;
+    // Explicit options win; what is left open is chosen by cross-validation at training.
+    std::string& n = args.normalise;
+    std::transform(n.begin(), n.end(), n.begin(), ::tolower);
+    args.dtw.choose_normalisation = n == "auto";
+    if (n != "auto")
+      args.dtw.normalisation = parseSeriesNormalisation(n == "offset"  ? "offset_first_frame"
+                                                        : n == "znorm" ? "z_normalise"
+                                                                       : n);
+    if (args.resample == 1) throw CLI::ValidationError("--resample", "must be 0, -1 or >= 2");
+    args.dtw.choose_resampling = args.resample < 0;
+    args.dtw.resample_length = std::max(0, args.resample);
   };
   return tools::runTool(app, argc, argv, check, [&] { return run(args); });
 }

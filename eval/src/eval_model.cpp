@@ -210,7 +210,10 @@ class DtwModel : public EvalModel {
   void train(const EvalData& data) override {
     requireKind(data, true, "dtw");
     model_ = makeDtw(params_);
-    model_.train(data.gestures);
+    // Subject-wise cross-validation of normalise=auto / resample=-1 where subjects are known.
+    model_.train(data.gestures, data.subjects.size() == data.gestures.size()
+                                    ? data.subjects
+                                    : std::vector<std::string>{});
   }
   EvalOutcome predict(const EvalData& data, std::size_t i) override {
     const core::DtwPrediction p = model_.predict(data.gestures.samples[i], &ws_);
@@ -232,9 +235,13 @@ class DtwModel : public EvalModel {
     return "dtw (radius=" + fmt("%g", o.radius) +
            ",smoothing=" + std::to_string(o.smoothing_factor) +
            ",normalise=" + core::seriesNormalisationName(o.normalisation) +
+           ",resample=" + std::to_string(o.resample_length) +
            ",templates=" + core::dtwTemplateSelectionName(o.templates) +
            ",gamma=" + fmt("%g", o.rejection_gamma) +
-           ",null_rejection=" + (o.null_rejection ? "1" : "0") + ")";
+           ",null_rejection=" + (o.null_rejection ? "1" : "0") + ")" +
+           (model_.selection().empty()
+                ? std::string()
+                : "; chosen by cross-validation: " + model_.selection().str());
   }
 
  private:

@@ -93,9 +93,14 @@ ClassifierSpec dtwRow() {
   s.keys = {
       {"radius", d.radius, nonNegative(), "Sakoe-Chiba band, fraction of the length"},
       {"smoothing", d.smoothing_factor, atLeast(1), "block averaging factor; 1: off"},
-      {"normalise", std::string("none"),
-       oneOf({"none", "offset", "znorm", "offset_first_frame", "z_normalise"}),
-       "per-sample normalisation: none, offset (first frame) or znorm"},
+      {"normalise", std::string("auto"),
+       oneOf({"auto", "none", "offset", "znorm", "centre_extent", "offset_first_frame",
+              "z_normalise"}),
+       "per-sample normalisation: none, offset (first frame), znorm, centre_extent (mean and "
+       "extent), or auto: chosen by cross-validation on the training set"},
+      {"resample", -1, inRange(-1, 100000),
+       "resample every sample to this many frames first; 0: off; -1: chosen by "
+       "cross-validation (0 or 40)"},
       {"templates", std::string("medoid"), oneOf({"medoid", "all"}),
        "one medoid per class, or every training sample"},
       {"gamma", d.rejection_gamma, nonNegative(), "null rejection beyond mu + gamma sigma"},
@@ -187,9 +192,16 @@ void bind(ClassifierSpec& s) {
       o.radius = row->number(p, "radius");
       o.smoothing_factor = row->integer(p, "smoothing");
       const std::string n = row->word(p, "normalise");
-      o.normalisation = parseSeriesNormalisation(n == "offset"  ? "offset_first_frame"
-                                                 : n == "znorm" ? "z_normalise"
-                                                                : n);
+      o.choose_normalisation = n == "auto";
+      if (!o.choose_normalisation)
+        o.normalisation = parseSeriesNormalisation(n == "offset"  ? "offset_first_frame"
+                                                   : n == "znorm" ? "z_normalise"
+                                                                  : n);
+      const int resample = row->integer(p, "resample");
+      o.choose_resampling = resample < 0;
+      o.resample_length = std::max(0, resample);
+      if (o.resample_length == 1)
+        throw std::invalid_argument("dtw: parameter 'resample' = 1: must be 0 (off) or >= 2");
       o.templates = row->word(p, "templates") == "all" ? DtwTemplateSelection::kAllSamples
                                                        : DtwTemplateSelection::kClassMedoid;
       o.rejection_gamma = row->number(p, "gamma");

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "sign_hand/classify/model_file.h"
 #include "sign_hand/classify/model_header.h"
+#include "sign_hand/dynamic/dtw_model_selection.h"
 
 namespace sign_hand::core {
 namespace {
@@ -20,6 +22,10 @@ constexpr int kMaxFrames = 100000;
 constexpr int kOrderBlockRows = 15;
 // Templates visited in key order; the others follow in any order.
 constexpr std::size_t kOrderedHead = 16;
+// Models with at least this many templates are searched group by group (dtw_classifier.h).
+// Below it the per-template keys are cheap enough and the groups would not pay for themselves.
+constexpr int kGroupSearchTemplates = 256;
+constexpr std::size_t kGroupSize = 32;
 
 std::uint64_t nextModelId() {
   static std::atomic<std::uint64_t> counter{0};
@@ -50,14 +56,37 @@ void DtwClassifier::checkOptions() const {
     throw std::invalid_argument("DTW: smoothing factor must be within 1..1000");
   if (!std::isfinite(options_.rejection_gamma))
     throw std::invalid_argument("DTW: rejection gamma must be finite");
+  if (options_.resample_length != 0 &&
+      (options_.resample_length < 2 || options_.resample_length > kMaxFrames))
+    throw std::invalid_argument("DTW: resample length must be 0 (off) or within 2..100000");
+}
+
+std::string DtwSelection::str() const {
+  if (empty()) return "";
+  const DtwSelectionScore& c = scores[chosen];
+  std::string s = std::string("normalise=") + seriesNormalisationName(c.normalisation) +
+                  " resample=" + std::to_string(c.resample_length) + " (cv " + folds + ", " +
+                  std::to_string(samples) + " samples:";
+  char buf[32];
+  for (const DtwSelectionScore& x : scores) {
+    std::snprintf(buf, sizeof buf, " %.3f", x.accuracy);
+    s += std::string(" ") + seriesNormalisationName(x.normalisation) + "/" +
+         std::to_string(x.resample_length) + buf;
+  }
+  return s + ")";
 }
 
 void DtwClassifier::prepareInto(const TimeSeries& series, TimeSeries* normalised,
                                 TimeSeries* smoothed) const {
-  normalised->dims = series.dims;
-  normalised->data.assign(series.data.begin(), series.data.end());
-  if (options_.normalisation == SeriesNormalisation::kZNormalise)
-    normaliseSeries(SeriesNormalisation::kZNormalise, normalised);
+  if (options_.resample_length > 0) {
+    resampleSeries(series, options_.resample_length, normalised);
+  } else {
+    normalised->dims = series.dims;
+    normalised->data.assign(series.data.begin(), series.data.end());
+  }
+  if (options_.normalisation == SeriesNormalisation::kZNormalise ||
+      options_.normalisation == SeriesNormalisation::kCentreExtent)
+    normaliseSeries(options_.normalisation, normalised);
   blockAverage(*normalised, options_.smoothing_factor, smoothed);
   if (options_.normalisation == SeriesNormalisation::kOffsetFirstFrame)
     normaliseSeries(SeriesNormalisation::kOffsetFirstFrame, smoothed);
@@ -97,6 +126,27 @@ void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std:
   }
   template_labels_ = std::move(labels);
   template_sources_ = std::move(sources);
+  groups_.clear();
+  means_.clear();
+  if (templateCount() >= kGroupSearchTemplates) {
+    // Per class, its templates in groups of up to kGroupSize, in template order.
+    for (int c = 0; c < classCount(); ++c) {
+      std::vector<int> members;
+      for (int t = 0; t < templateCount(); ++t)
+        if (template_labels_[t] == c) members.push_back(t);
+      for (std::size_t first = 0; first < members.size(); first += kGroupSize)
+        groups_.emplace_back(members.begin() + first,
+                             members.begin() + std::min(members.size(), first + kGroupSize));
+    }
+    means_.assign(static_cast<std::size_t>(templateCount()) * stride_, 0.0);
+    for (int t = 0; t < templateCount(); ++t) {
+      double* mean = means_.data() + static_cast<std::size_t>(t) * stride_;
+      for (int i = 0; i < length_[t]; ++i)
+        for (int k = 0; k < dims_; ++k)
+          mean[k] += frames_[static_cast<std::size_t>(offset_[t] + i) * stride_ + k];
+      for (int k = 0; k < dims_; ++k) mean[k] /= length_[t];
+    }
+  }
   id_ = nextModelId();
 }
 
@@ -120,8 +170,19 @@ void DtwClassifier::setRejectionGamma(double gamma) {
   recomputeThresholds();
 }
 
-void DtwClassifier::train(const GestureDataset& data) {
+void DtwClassifier::train(const GestureDataset& data, const std::vector<std::string>& subjects) {
   checkGestureDataset(data, "DTW", 2);
+  if (!subjects.empty() && subjects.size() != data.size())
+    throw std::invalid_argument("DTW training: " + std::to_string(subjects.size()) +
+                                " subject names for " + std::to_string(data.size()) + " samples");
+  selection_ = {};
+  if (options_.choose_normalisation || options_.choose_resampling) {
+    selection_ = selectDtwPreprocessing(data, subjects, options_);
+    if (!selection_.empty()) {
+      options_.normalisation = selection_.scores[selection_.chosen].normalisation;
+      options_.resample_length = selection_.scores[selection_.chosen].resample_length;
+    }
+  }
   if (data.dimension > kMaxDimension)
     throw std::invalid_argument("DTW training: feature dimension too large");
   for (const TimeSeries& s : data.samples)
@@ -238,11 +299,32 @@ void DtwClassifier::refreshWorkspace(DtwWorkspace* ws, int m) const {
   l.bands.resize(templates);
   l.envelopes.resize(env_size * templates);
   l.block_envelopes.resize(block_size * templates);
+  // Groups (large models): the per-row union of the members' envelopes, in the row layout
+  // while it is gathered.
+  const std::size_t row_env_size = static_cast<std::size_t>(m) * 2 * stride_;
+  std::vector<double> group_rows(row_env_size * groups_.size());
+  std::vector<int> group_of(templates, -1);
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    for (int t : groups_[g]) group_of[t] = static_cast<int>(g);
+    for (int i = 0; i < m; ++i) {
+      double* lo = group_rows.data() + row_env_size * g + static_cast<std::size_t>(i) * 2 * stride_;
+      std::fill(lo, lo + stride_, kInf);
+      std::fill(lo + stride_, lo + 2 * stride_, -kInf);
+    }
+  }
   std::vector<double> grouped;
   for (int t = 0; t < templates; ++t) {
     makeSakoeChibaBand(m, length_[t], options_.radius, &l.bands[t]);
     templateEnvelope(frames_.data() + static_cast<std::size_t>(offset_[t]) * stride_, stride_,
                      l.bands[t], &ws->scratch_);
+    if (group_of[t] >= 0) {
+      double* u = group_rows.data() + row_env_size * group_of[t];
+      for (std::size_t i = 0; i < row_env_size; i += 2 * stride_)
+        for (int k = 0; k < stride_; ++k) {
+          u[i + k] = std::min(u[i + k], ws->scratch_[i + k]);
+          u[i + stride_ + k] = std::max(u[i + stride_ + k], ws->scratch_[i + stride_ + k]);
+        }
+    }
     groupEnvelope(ws->scratch_.data(), m, stride_, dims_, &grouped);
     std::copy(grouped.begin(), grouped.end(), l.envelopes.begin() + env_size * t);
     // Block envelope: the union of its rows' boxes.
@@ -265,6 +347,11 @@ void DtwClassifier::refreshWorkspace(DtwWorkspace* ws, int m) const {
   l.block_counts.resize(blocks);
   for (int b = 0; b < blocks; ++b)
     l.block_counts[b] = std::min(m, (b + 1) * kOrderBlockRows) - b * kOrderBlockRows;
+  l.group_envelopes.resize(env_size * groups_.size());
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    groupEnvelope(group_rows.data() + row_env_size * g, m, stride_, dims_, &grouped);
+    std::copy(grouped.begin(), grouped.end(), l.group_envelopes.begin() + env_size * g);
+  }
 }
 
 DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwSearch search) const {
@@ -326,8 +413,81 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
     }
   };
 
+  // One template of the pruned search: its LB_Keogh, then the DP, abandoned when it cannot win.
+  auto visit = [&](int t) {
+    const double scale = scaleFor(m, t);
+    const double lb =
+        lowerBoundKeoghGroups(ws->query_groups_.data(), l.envelopes.data() + env_size * t, dims_, m,
+                              best, scale, ws->row_bounds_.data());
+    if (provablyWorse(lb, best, scale)) {
+      ++p.templates_pruned;
+      consider_bound(t, lb / scale);
+      return;
+    }
+    const int ld = columnStride(length_[t]);
+    double* suffix = ws->suffix_bounds_.data();
+    suffix[m] = 0.0;
+    for (int i = m - 1; i >= 0; --i) suffix[i] = suffix[i + 1] + ws->row_bounds_[i];
+    double bound = 0.0;
+    const double raw = dtwDistanceColumnsAbandoning(q, stride_, columns(t), ld, dims_, l.bands[t],
+                                                    suffix, best, scale, &ws->rows_, &bound);
+    if (raw == kInf) {
+      ++p.templates_abandoned;
+      consider_bound(t, bound / scale);
+      return;
+    }
+    consider_exact(t, raw / scale);
+  };
+
   const int templates = templateCount();
-  if (search == DtwSearch::kExhaustive) {
+  if (search == DtwSearch::kPruned && !groups_.empty()) {
+    groupRows(q, m, stride_, dims_, &ws->query_groups_);
+    // Every group's bound (no early exit: it orders the groups), smallest first.
+    const std::size_t groups = groups_.size();
+    ws->group_order_.resize(groups);
+    ws->group_bounds_.resize(groups);
+    for (std::size_t g = 0; g < groups; ++g) {
+      const double lb =
+          lowerBoundKeoghGroups(ws->query_groups_.data(), l.group_envelopes.data() + env_size * g,
+                                dims_, m, kInf, 1.0, ws->row_bounds_.data());
+      ws->group_bounds_[g] = lb;
+      double scale = 0.0;
+      for (int t : groups_[g]) scale = std::max(scale, scaleFor(m, t));
+      ws->group_order_[g] = {lb / scale, static_cast<int>(g)};
+    }
+    std::sort(ws->group_order_.begin(), ws->group_order_.end());
+    ws->query_mean_.assign(stride_, 0.0);
+    for (int i = 0; i < m; ++i)
+      for (int k = 0; k < dims_; ++k)
+        ws->query_mean_[k] += q[static_cast<std::size_t>(i) * stride_ + k];
+    for (int k = 0; k < dims_; ++k) ws->query_mean_[k] /= m;
+    for (const auto& [key, g] : ws->group_order_) {
+      (void)key;
+      const double lb = ws->group_bounds_[g];
+      const std::vector<int>& members = groups_[g];
+      // Skipped whole only if the bound beats `best` at every member's scale.
+      bool all_worse = true;
+      for (int t : members) all_worse = all_worse && provablyWorse(lb, best, scaleFor(m, t));
+      if (all_worse) {
+        for (int t : members) {
+          ++p.templates_pruned;
+          consider_bound(t, lb / scaleFor(m, t));
+        }
+        continue;
+      }
+      // Members nearest mean frame first (an ordering only).
+      ws->order_.resize(members.size());
+      for (std::size_t k = 0; k < members.size(); ++k) {
+        const double* a = means_.data() + static_cast<std::size_t>(members[k]) * stride_;
+        ws->order_[k] = {frameDistance(a, ws->query_mean_.data(), stride_), members[k]};
+      }
+      std::sort(ws->order_.begin(), ws->order_.end());
+      for (const auto& [mean_key, t] : ws->order_) {
+        (void)mean_key;
+        visit(t);
+      }
+    }
+  } else if (search == DtwSearch::kExhaustive) {
     for (int t = 0; t < templates; ++t) {
       const double raw = dtwDistanceColumns(q, stride_, columns(t), columnStride(length_[t]), dims_,
                                             l.bands[t], &ws->rows_);
@@ -363,28 +523,7 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
     groupRows(q, m, stride_, dims_, &ws->query_groups_);
     for (const auto& [key, t] : ws->order_) {
       (void)key;
-      const double scale = scaleFor(m, t);
-      const double lb =
-          lowerBoundKeoghGroups(ws->query_groups_.data(), l.envelopes.data() + env_size * t, dims_,
-                                m, best, scale, ws->row_bounds_.data());
-      if (provablyWorse(lb, best, scale)) {
-        ++p.templates_pruned;
-        consider_bound(t, lb / scale);
-        continue;
-      }
-      const int ld = columnStride(length_[t]);
-      double* suffix = ws->suffix_bounds_.data();
-      suffix[m] = 0.0;
-      for (int i = m - 1; i >= 0; --i) suffix[i] = suffix[i + 1] + ws->row_bounds_[i];
-      double bound = 0.0;
-      const double raw = dtwDistanceColumnsAbandoning(q, stride_, columns(t), ld, dims_, l.bands[t],
-                                                      suffix, best, scale, &ws->rows_, &bound);
-      if (raw == kInf) {
-        ++p.templates_abandoned;
-        consider_bound(t, bound / scale);
-        continue;
-      }
-      consider_exact(t, raw / scale);
+      visit(t);
     }
   }
 
@@ -409,6 +548,7 @@ void DtwClassifier::save(const std::string& path) const {
   w.addNumber("radius", options_.radius);
   w.addInteger("smoothing_factor", options_.smoothing_factor);
   w.add("normalisation", seriesNormalisationName(options_.normalisation));
+  w.addInteger("resample", options_.resample_length);
   w.add("templates", dtwTemplateSelectionName(options_.templates));
   w.add("cost_scale", dtwCostScaleName(options_.cost_scale));
   w.beginSection("rejection");
@@ -453,6 +593,12 @@ DtwClassifier DtwClassifier::load(const ModelFileReader& file, const ModelExpect
     options.normalisation = parseSeriesNormalisation(dtw.word("normalisation"));
   } catch (const std::invalid_argument& e) {
     dtw.fail(dtw.entry("normalisation").line, e.what());
+  }
+  // Files written before resampling existed have no key: no resampling.
+  if (dtw.has("resample")) {
+    options.resample_length = static_cast<int>(dtw.integer("resample", 0, kMaxFrames));
+    if (options.resample_length == 1)
+      dtw.fail(dtw.entry("resample").line, "resample must be 0 (off) or at least 2 frames");
   }
   const std::string selection = dtw.word("templates");
   if (selection == dtwTemplateSelectionName(DtwTemplateSelection::kClassMedoid))

@@ -366,7 +366,8 @@ struct Kernels {
 };
 
 // Runs `call` with the dimension as a compile-time constant for the common widths (the 21-D
-// gesture feature; 24 = its padded stride, what the row-layout API passes), else with 0
+// gesture feature; 24 = its padded stride, what the row-layout API passes; 66 = a 22-joint
+// hand skeleton, the large case of bench_dtw), else with 0
 // (dimension read at run time). A macro, not a lambda: a lambda would be compiled outside
 // the instruction set of its caller.
 #define SIGN_HAND_WITH_DIMS(dims, call) \
@@ -375,6 +376,8 @@ struct Kernels {
       return call(21);                  \
     case 24:                            \
       return call(24);                  \
+    case 66:                            \
+      return call(66);                  \
     default:                            \
       return call(0);                   \
   }

@@ -1,5 +1,6 @@
 #include "sign_hand/dynamic/time_series.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -60,16 +61,19 @@ const char* seriesNormalisationName(SeriesNormalisation n) {
       return "offset_first_frame";
     case SeriesNormalisation::kZNormalise:
       return "z_normalise";
+    case SeriesNormalisation::kCentreExtent:
+      return "centre_extent";
   }
   return "unknown";
 }
 
 SeriesNormalisation parseSeriesNormalisation(const std::string& name) {
-  for (SeriesNormalisation n : {SeriesNormalisation::kNone, SeriesNormalisation::kOffsetFirstFrame,
-                                SeriesNormalisation::kZNormalise})
+  for (SeriesNormalisation n :
+       {SeriesNormalisation::kNone, SeriesNormalisation::kOffsetFirstFrame,
+        SeriesNormalisation::kZNormalise, SeriesNormalisation::kCentreExtent})
     if (name == seriesNormalisationName(n)) return n;
   throw std::invalid_argument("unknown series normalisation '" + name +
-                              "' (known: none, offset_first_frame, z_normalise)");
+                              "' (known: none, offset_first_frame, z_normalise, centre_extent)");
 }
 
 void normaliseSeries(SeriesNormalisation n, TimeSeries* s, double min_std) {
@@ -101,7 +105,60 @@ void normaliseSeries(SeriesNormalisation n, TimeSeries* s, double min_std) {
       }
       return;
     }
+    case SeriesNormalisation::kCentreExtent: {
+      double extent = 0.0;
+      for (int k = 0; k < d; ++k) {
+        double mean = 0.0, lo = s->frame(0)[k], hi = lo;
+        for (int t = 0; t < m; ++t) {
+          const double v = s->frame(t)[k];
+          mean += v;
+          lo = v < lo ? v : lo;
+          hi = v > hi ? v : hi;
+        }
+        mean /= m;
+        for (int t = 0; t < m; ++t) s->frame(t)[k] -= mean;
+        extent = std::max(extent, hi - lo);
+      }
+      if (extent < min_std) return;
+      const double scale = 1.0 / extent;
+      for (double& v : s->data) v *= scale;
+      return;
+    }
   }
+}
+
+void resampleSeries(const TimeSeries& series, int length, TimeSeries* out) {
+  if (length < 2)
+    throw std::invalid_argument("resample length must be >= 2, is " + std::to_string(length));
+  const int m = series.length();
+  const int d = series.dims;
+  if (m == 0) throw std::invalid_argument("resample: empty series");
+  out->dims = d;
+  out->data.resize(static_cast<std::size_t>(length) * d);
+  for (int i = 0; i < length; ++i) {
+    double* o = out->frame(i);
+    if (m == 1) {
+      std::copy_n(series.frame(0), d, o);
+      continue;
+    }
+    // Position in the input, in exact integer steps: i (m - 1) / (length - 1).
+    const long long num = static_cast<long long>(i) * (m - 1);
+    const int j = static_cast<int>(num / (length - 1));
+    const double w = static_cast<double>(num % (length - 1)) / (length - 1);
+    const double* a = series.frame(j);
+    if (w == 0.0) {
+      std::copy_n(a, d, o);
+      continue;
+    }
+    const double* b = series.frame(j + 1);
+    for (int k = 0; k < d; ++k) o[k] = a[k] + w * (b[k] - a[k]);
+  }
+}
+
+TimeSeries resampleSeries(const TimeSeries& series, int length) {
+  TimeSeries out;
+  resampleSeries(series, length, &out);
+  return out;
 }
 
 }  // namespace sign_hand::core

@@ -10,7 +10,9 @@
 //   svm       svm_linear_ovo  SVM      C kernel gamma reject seed
 //   knn       knn             k-NN     k scaling null_rejection null_coeff reject
 //   anbc      anbc            ANBC     gamma null_rejection scaling buffer adapt_every reject
-//   dtw       nd_dtw          ND-DTW   radius smoothing normalise templates gamma null_rejection
+//   dtw       nd_dtw          ND-DTW   radius smoothing normalise resample templates gamma
+//                                      null_rejection  (normalise=auto, resample=-1: chosen
+//                                      by cross-validation, dtw_model_selection.h)
 //   hmm       discrete_hmm    DHMM     states symbols threshold delta downsample restarts seed
 //                                      null_rejection                (alias: dhmm)
 #pragma once

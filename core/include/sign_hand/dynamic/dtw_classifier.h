@@ -15,8 +15,14 @@
 // consecutive frames become their mean (time_series.h blockAverage), applied to templates
 // and queries before matching. A 30-frame sample becomes 6 frames.
 //
-// Order of the per-sample transforms, as GRT: z-normalisation, then smoothing, then
+// Order of the per-sample transforms: resampling to a fixed length (resample_length > 0),
+// then, as GRT, z-normalisation (or centring and scaling by the extent), then smoothing, then
 // offsetting by the first (smoothed) frame.
+//
+// Pre-processing chosen from the data (choose_preprocessing): train() first picks the
+// normalisation and the resampling length by cross-validation on its own training data
+// (dtw_model_selection.h) among the candidates the options leave open, then trains with the
+// pick. The model file stores the pick; the choice and its scores are kept (selection()).
 //
 // Rejection (thesis 5.6: "rejection threshold 0.25"). GRT computes, per class, the mean mu and
 // standard deviation sigma of the training distances to the class template and rejects a
@@ -33,6 +39,14 @@
 // in floating point). The label and the distance
 // are bit-identical to DtwSearch::kExhaustive; ties go to the lowest template index in both.
 // Per-class distances of classes that never got close are lower bounds there (flagged).
+//
+// Large models (2000 templates x 66-D: a skeleton gesture set with every sample a template)
+// first bound whole groups: the templates of one class in groups of up to 32, each group's
+// envelope the per-row union of its members' envelopes, so one LB_Keogh bounds every member
+// (a box containing the member's box is never farther, also in floating point). Groups are
+// visited in the order of their bounds; a group whose bound proves it cannot win is skipped
+// whole; inside a group the members are visited nearest mean frame first, each then by its
+// own LB_Keogh and the abandoning DP. Still exact, and bit-identical to the exhaustive search.
 #pragma once
 
 #include <array>
@@ -54,6 +68,22 @@ enum class DtwTemplateSelection { kClassMedoid, kAllSamples };
 enum class DtwCostScale { kTotal, kTotalOverLengths };
 enum class DtwSearch { kExhaustive, kPruned };
 
+// One candidate of the pre-processing choice and its cross-validated accuracy.
+struct DtwSelectionScore {
+  SeriesNormalisation normalisation = SeriesNormalisation::kNone;
+  int resample_length = 0;
+  double accuracy = 0.0;  // fraction of held-out samples right (no rejection)
+};
+struct DtwSelection {
+  std::string folds;  // "subject-wise, 5 folds" or "stratified 5-fold"; empty: no choice made
+  int samples = 0;    // samples the cross-validation used
+  std::vector<DtwSelectionScore> scores;  // every candidate, in the order tried
+  int chosen = -1;                        // index into scores
+  bool empty() const { return scores.empty(); }
+  // "normalise=centre_extent resample=40 (cv subject-wise, 5 folds: none/0 0.812 ...)"
+  std::string str() const;
+};
+
 const char* dtwTemplateSelectionName(DtwTemplateSelection s);  // "class_medoid", "all_samples"
 const char* dtwCostScaleName(DtwCostScale s);                  // "total", "total_over_lengths"
 
@@ -61,6 +91,11 @@ struct DtwOptions {
   double radius = 0.25;      // Sakoe-Chiba radius, fraction of the length (thesis 0.25)
   int smoothing_factor = 5;  // GRT block averaging before matching (thesis 5); 1 = off
   SeriesNormalisation normalisation = SeriesNormalisation::kNone;
+  int resample_length = 0;  // frames every sample is resampled to first; 0 = off, else >= 2
+  // train() picks normalisation / resample_length by cross-validation (dtw_model_selection.h)
+  // where choose_normalisation / choose_resampling are set; the fields above are then ignored.
+  bool choose_normalisation = false;
+  bool choose_resampling = false;
   DtwTemplateSelection templates = DtwTemplateSelection::kClassMedoid;
   DtwCostScale cost_scale = DtwCostScale::kTotalOverLengths;
   bool null_rejection = true;
@@ -102,6 +137,7 @@ class DtwWorkspace {
     std::vector<DtwBand> bands;           // per template
     std::vector<double> envelopes;        // per template: its envelope in row groups
     std::vector<double> block_envelopes;  // per template: blocks x (lower, upper)
+    std::vector<double> group_envelopes;  // per template group: the union of its envelopes
   };
   // Queries of real data vary in length (21..30 frames after pre-processing trims up to 30 %
   // of 30; any length on a spotting stream), and rebuilding cost more than the search: the
@@ -118,6 +154,9 @@ class DtwWorkspace {
   std::vector<double> query_groups_;  // the padded query in row groups (dtw_distance.h)
   std::vector<double> row_bounds_, suffix_bounds_;
   std::vector<std::pair<double, int>> order_;
+  std::vector<std::pair<double, int>> group_order_;  // (group bound, group)
+  std::vector<double> group_bounds_;
+  std::vector<double> query_mean_;
   DtwRows rows_;
   std::vector<double> scratch_;
 };
@@ -131,7 +170,8 @@ class DtwClassifier {
 
   // Replaces any previous model. Throws std::invalid_argument for unusable data (see
   // checkGestureDataset; every class needs at least 2 samples, to learn a threshold).
-  void train(const GestureDataset& data);
+  // subjects (empty, or one per sample) makes the cross-validation of choose_* subject-wise.
+  void train(const GestureDataset& data, const std::vector<std::string>& subjects = {});
 
   // query: query.dims == featureDimension(), at least one frame, finite (else
   // std::invalid_argument). Throws std::logic_error before training.
@@ -153,6 +193,8 @@ class DtwClassifier {
   void setNullRejection(bool on) { options_.null_rejection = on; }
 
   bool trained() const { return !class_names_.empty(); }
+  // What the last train() chose by cross-validation (empty when nothing was chosen).
+  const DtwSelection& selection() const { return selection_; }
   const DtwOptions& options() const { return options_; }
   const std::vector<std::string>& classNames() const { return class_names_; }
   int classCount() const { return static_cast<int>(class_names_.size()); }
@@ -194,7 +236,13 @@ class DtwClassifier {
   std::vector<double> columns_;
   std::vector<std::size_t> column_offset_;
   std::vector<int> template_labels_, template_sources_;
+  // Large models (kGroupSearchTemplates or more): templates in groups of one class, each
+  // searched as a whole first (see the top of this file); per template its mean
+  // frame (padded), the key that orders a group's members.
+  std::vector<std::vector<int>> groups_;
+  std::vector<double> means_;
   std::vector<double> class_mu_, class_sigma_, thresholds_;
+  DtwSelection selection_;
 };
 
 }  // namespace sign_hand::core

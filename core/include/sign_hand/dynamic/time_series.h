@@ -43,14 +43,28 @@ enum class SeriesNormalisation {
   kNone = 0,
   kOffsetFirstFrame,  // subtract the first frame (GRT offsetUsingFirstSample): position-free
   kZNormalise,        // per dimension: subtract the mean, divide by the standard deviation
+  // Subtract the sample's mean frame, then divide every value by the sample's spatial extent
+  // (the largest max - min over time of any one dimension): free of where the movement
+  // happens and how large it is, with its shape (the ratios between dimensions) kept. What
+  // data from elsewhere needs (issue 10: other people, other devices, other units).
+  kCentreExtent,
 };
 const char* seriesNormalisationName(SeriesNormalisation n);
 // Throws std::invalid_argument for an unknown name.
 SeriesNormalisation parseSeriesNormalisation(const std::string& name);
 
-// Normalises in place. z-normalisation uses the sample standard deviation (n - 1, as GRT) and
-// only centres a dimension whose deviation is below `min_std` (constant dimensions, e.g. a
-// palm normal that does not rotate, would otherwise be divided by ~0 and turn into noise).
+// Normalises in place. centre_extent leaves a sample whose extent is below `min_std`
+// centred only (a motionless sample has no shape to scale). z-normalisation uses the sample
+// standard deviation (n - 1, as GRT) and only centres a dimension whose deviation is below
+// `min_std` (constant dimensions, e.g. a palm normal that does not rotate, would otherwise be
+// divided by ~0 and turn into noise).
 void normaliseSeries(SeriesNormalisation n, TimeSeries* series, double min_std = 1e-6);
+
+// The series resampled to `length` frames by linear interpolation in time, first and last
+// frames kept (frame i of the result is at position i (M-1)/(length-1) of the input). A
+// one-frame input is repeated. Throws std::invalid_argument for length < 2 or an empty
+// series. Allocation-free form: writes into *out (reuses its capacity; out != &series).
+TimeSeries resampleSeries(const TimeSeries& series, int length);
+void resampleSeries(const TimeSeries& series, int length, TimeSeries* out);
 
 }  // namespace sign_hand::core
