@@ -12,6 +12,8 @@ set(SIGN_HAND_TEST_LIBS_ros sign_hand_ros sign_hand_actuate ${YAML_CPP_LIBRARIES
 # The dynamic classifiers' tests train on the simulator's synthetic gestures (a test fixture).
 set(SIGN_HAND_TEST_EXTRA_test_dhmm sign_hand_sim)
 set(SIGN_HAND_TEST_EXTRA_test_dtw_classifier sign_hand_sim)
+set(SIGN_HAND_TEST_EXTRA_test_dtw_preprocessing sign_hand_sim)
+set(SIGN_HAND_TEST_EXTRA_test_dtw_large_search sign_hand_sim)
 # The figure tests decode the PNGs they wrote with cairo.
 set(SIGN_HAND_TEST_EXTRA_test_figure PkgConfig::CAIRO)
 set(SIGN_HAND_TEST_EXTRA_test_eval_plots PkgConfig::CAIRO)

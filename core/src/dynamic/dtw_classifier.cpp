@@ -26,6 +26,8 @@ constexpr std::size_t kOrderedHead = 16;
 // Below it the per-template keys are cheap enough and the groups would not pay for themselves.
 constexpr int kGroupSearchTemplates = 256;
 constexpr std::size_t kGroupSize = 32;
+// Envelope memory a workspace keeps for the query lengths it has seen (refreshWorkspace()).
+constexpr std::size_t kCacheBytes = std::size_t{256} << 20;
 
 std::uint64_t nextModelId() {
   static std::atomic<std::uint64_t> counter{0};
@@ -281,9 +283,17 @@ void DtwClassifier::refreshWorkspace(DtwWorkspace* ws, int m) const {
       ws->lengths_[i].last_use = ws->uses_;
       return;
     }
-  // A new length: a free slot, else the least recently used one.
+  // A new length: a free slot, else the least recently used one. Large models keep fewer
+  // lengths: at most kCacheBytes of envelopes (2000 templates x 66-D x 30 frames take ~65 MB
+  // a length), at least one.
+  const std::size_t length_bytes =
+      sizeof(double) * (static_cast<std::size_t>(rowGroups(m)) * dims_ * 2 * kDtwGroupRows *
+                            (templates + groups_.size()) +
+                        static_cast<std::size_t>(blocks) * 2 * stride_ * templates);
+  const std::size_t max_slots = std::clamp<std::size_t>(
+      kCacheBytes / std::max<std::size_t>(1, length_bytes), 1, DtwWorkspace::kCachedLengths);
   std::size_t slot = ws->lengths_.size();
-  if (slot < DtwWorkspace::kCachedLengths) {
+  if (slot < max_slots) {
     ws->lengths_.emplace_back();
   } else {
     slot = 0;

@@ -66,6 +66,7 @@ DtwSelection selectDtwPreprocessing(const GestureDataset& data,
     std::vector<int> held_out;  // indices into picked
   };
   std::vector<Fold> usable;
+  int nonempty = 0;
   for (int f = 0; f < options.folds; ++f) {
     Fold x;
     x.train.feature_name = data.feature_name;
@@ -78,6 +79,7 @@ DtwSelection selectDtwPreprocessing(const GestureDataset& data,
         x.train.add(data.samples[picked[k]], labels[k]);
     }
     if (x.held_out.empty()) continue;
+    ++nonempty;
     const std::vector<int> counts = x.train.classCounts();
     if (*std::min_element(counts.begin(), counts.end()) < 2) continue;
     usable.push_back(std::move(x));
@@ -111,7 +113,7 @@ DtwSelection selectDtwPreprocessing(const GestureDataset& data,
   out.chosen = 0;
   for (std::size_t i = 1; i < out.scores.size(); ++i)
     if (out.scores[i].accuracy > out.scores[out.chosen].accuracy) out.chosen = static_cast<int>(i);
-  out.folds = how + (static_cast<int>(usable.size()) < options.folds
+  out.folds = how + (static_cast<int>(usable.size()) < nonempty
                          ? " (" + std::to_string(usable.size()) + " usable)"
                          : std::string());
   out.samples = static_cast<int>(picked.size());

@@ -1,0 +1,242 @@
+// The DTW's per-sample pre-processing for data from elsewhere (issue 10, item 5): centring
+// and scaling by the extent, z-normalisation, resampling to a fixed length, both in the model
+// file, and their choice by cross-validation when no option is given.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+
+#include "sign_hand/classifiers/classifier_registry.h"
+#include "sign_hand/dynamic/dtw_classifier.h"
+#include "sign_hand/dynamic/dtw_model_selection.h"
+#include "sign_hand/dynamic/time_series.h"
+#include "sign_hand/sim/synthetic_gestures.h"
+#include "test_util.h"
+
+namespace core = sign_hand::core;
+
+using sign_hand::test::tempPath;
+
+namespace {
+
+core::TimeSeries randomSeries(int length, int dims, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  core::TimeSeries s(length, dims);
+  for (double& v : s.data) v = g(rng);
+  return s;
+}
+
+// Every value v -> scale * v + shift[k] (k the dimension).
+core::TimeSeries moved(const core::TimeSeries& s, double scale, const std::vector<double>& shift) {
+  core::TimeSeries out = s;
+  for (int t = 0; t < s.length(); ++t)
+    for (int k = 0; k < s.dims; ++k) out.frame(t)[k] = scale * s.frame(t)[k] + shift[k];
+  return out;
+}
+
+core::GestureDataset dataset(int classes, int per_class, std::uint32_t seed) {
+  sign_hand::sim::SyntheticGestureOptions o;
+  o.classes = classes;
+  o.samples_per_class = per_class;
+  o.dims = 3;
+  o.seed = seed;
+  return sign_hand::sim::makeSyntheticGestures(o);
+}
+
+}  // namespace
+
+TEST(DtwPreprocessing, CentreExtentIsFreeOfPositionAndSize) {
+  const core::TimeSeries s = randomSeries(25, 3, 1);
+  core::TimeSeries a = s;
+  core::normaliseSeries(core::SeriesNormalisation::kCentreExtent, &a);
+  // Mean 0 in every dimension; the largest range is exactly 1; the shape (ratios) is kept.
+  double widest = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    double mean = 0.0, lo = 1e300, hi = -1e300;
+    for (int t = 0; t < a.length(); ++t) {
+      mean += a.frame(t)[k];
+      lo = std::min(lo, a.frame(t)[k]);
+      hi = std::max(hi, a.frame(t)[k]);
+    }
+    EXPECT_NEAR(mean / a.length(), 0.0, 1e-14);
+    widest = std::max(widest, hi - lo);
+  }
+  EXPECT_NEAR(widest, 1.0, 1e-14);
+  const double ratio = (s.frame(3)[1] - s.frame(7)[1]) / (s.frame(3)[0] - s.frame(7)[0]);
+  EXPECT_NEAR((a.frame(3)[1] - a.frame(7)[1]) / (a.frame(3)[0] - a.frame(7)[0]), ratio, 1e-9);
+  // Translated and scaled (millimetres instead of metres, elsewhere in the room): the same.
+  for (double scale : {1000.0, 0.01, 3.5}) {
+    core::TimeSeries b = moved(s, scale, {0.3, -250.0, 12.0});
+    core::normaliseSeries(core::SeriesNormalisation::kCentreExtent, &b);
+    for (std::size_t i = 0; i < a.data.size(); ++i) ASSERT_NEAR(b.data[i], a.data[i], 1e-9);
+  }
+  // A motionless sample is only centred.
+  core::TimeSeries still(5, 2);
+  for (int t = 0; t < 5; ++t) still.frame(t)[0] = 4.0, still.frame(t)[1] = -1.0;
+  core::normaliseSeries(core::SeriesNormalisation::kCentreExtent, &still);
+  for (double v : still.data) EXPECT_EQ(v, 0.0);
+}
+
+TEST(DtwPreprocessing, ZNormaliseIsFreeOfPerDimensionOffsetAndScale) {
+  const core::TimeSeries s = randomSeries(30, 4, 2);
+  core::TimeSeries a = s;
+  core::normaliseSeries(core::SeriesNormalisation::kZNormalise, &a);
+  for (int k = 0; k < 4; ++k) {
+    double mean = 0.0, var = 0.0;
+    for (int t = 0; t < 30; ++t) mean += a.frame(t)[k];
+    mean /= 30;
+    for (int t = 0; t < 30; ++t) var += (a.frame(t)[k] - mean) * (a.frame(t)[k] - mean);
+    EXPECT_NEAR(mean, 0.0, 1e-14);
+    EXPECT_NEAR(var / 29, 1.0, 1e-12);
+  }
+  // Per-dimension scales differ here (z-normalisation removes them, centre_extent keeps them).
+  core::TimeSeries b = moved(s, 1.0, {5, 6, 7, 8});
+  for (int t = 0; t < 30; ++t) b.frame(t)[2] *= 40.0;
+  core::normaliseSeries(core::SeriesNormalisation::kZNormalise, &b);
+  for (std::size_t i = 0; i < a.data.size(); ++i) ASSERT_NEAR(b.data[i], a.data[i], 1e-9);
+  for (auto n : {core::SeriesNormalisation::kZNormalise, core::SeriesNormalisation::kCentreExtent})
+    EXPECT_EQ(core::parseSeriesNormalisation(core::seriesNormalisationName(n)), n);
+  EXPECT_STREQ(core::seriesNormalisationName(core::SeriesNormalisation::kCentreExtent),
+               "centre_extent");
+}
+
+TEST(DtwPreprocessing, ResampleInterpolatesLinearlyKeepingTheEnds) {
+  core::TimeSeries s(5, 2);  // value = 10 t in dimension 0, t^2 in dimension 1
+  for (int t = 0; t < 5; ++t) s.frame(t)[0] = 10.0 * t, s.frame(t)[1] = t * t;
+  const core::TimeSeries r = core::resampleSeries(s, 9);
+  ASSERT_EQ(r.length(), 9);
+  ASSERT_EQ(r.dims, 2);
+  for (int i = 0; i < 9; ++i) EXPECT_DOUBLE_EQ(r.frame(i)[0], 5.0 * i);  // linear: exact
+  EXPECT_EQ(r.frame(0)[1], 0.0);
+  EXPECT_EQ(r.frame(8)[1], 16.0);
+  EXPECT_DOUBLE_EQ(r.frame(1)[1], 0.5);  // halfway between 0 and 1
+  EXPECT_DOUBLE_EQ(r.frame(3)[1], 2.5);  // halfway between 1 and 4
+  EXPECT_EQ(r.frame(4)[1], 4.0);         // on an input frame
+  const core::TimeSeries down = core::resampleSeries(s, 3);
+  EXPECT_EQ(down.data, (std::vector<double>{0, 0, 20, 4, 40, 16}));
+  const core::TimeSeries same = core::resampleSeries(s, 5);
+  EXPECT_EQ(same.data, s.data);
+  core::TimeSeries one(1, 2);
+  one.frame(0)[0] = 3.0;
+  EXPECT_EQ(core::resampleSeries(one, 4).length(), 4);
+  EXPECT_EQ(core::resampleSeries(one, 4).frame(3)[0], 3.0);
+  EXPECT_THROW(core::resampleSeries(s, 1), std::invalid_argument);
+  EXPECT_THROW(core::resampleSeries(core::TimeSeries(), 4), std::invalid_argument);
+}
+
+TEST(DtwPreprocessing, ClassifierAppliesResamplingAndNormalisation) {
+  core::DtwOptions o;
+  o.resample_length = 40;
+  o.normalisation = core::SeriesNormalisation::kCentreExtent;
+  o.smoothing_factor = 1;
+  core::DtwClassifier dtw(o);
+  const core::TimeSeries s = randomSeries(23, 3, 5);
+  const core::TimeSeries p = dtw.prepare(s);
+  EXPECT_EQ(p.length(), 40);
+  // A translated, scaled, re-timed copy is prepared to nearly the same series.
+  const core::TimeSeries p2 = dtw.prepare(core::resampleSeries(moved(s, 7.0, {1, 2, 3}), 23));
+  for (std::size_t i = 0; i < p.data.size(); ++i) ASSERT_NEAR(p2.data[i], p.data[i], 1e-9);
+  o.resample_length = 1;
+  EXPECT_THROW(core::DtwClassifier{o}, std::invalid_argument);
+}
+
+TEST(DtwPreprocessing, ModelFileKeepsNormalisationAndResampling) {
+  core::DtwOptions o;
+  o.resample_length = 20;
+  o.normalisation = core::SeriesNormalisation::kCentreExtent;
+  o.templates = core::DtwTemplateSelection::kAllSamples;
+  core::DtwClassifier dtw(o);
+  const core::GestureDataset data = dataset(4, 6, 3);
+  dtw.train(data);
+  const std::string path = tempPath("preprocessing.model");
+  dtw.save(path);
+  const core::DtwClassifier back = core::DtwClassifier::load(path);
+  EXPECT_EQ(back.options().resample_length, 20);
+  EXPECT_EQ(back.options().normalisation, core::SeriesNormalisation::kCentreExtent);
+  const core::GestureDataset more = dataset(4, 9, 3);
+  for (const core::TimeSeries& q : more.samples) {
+    const core::DtwPrediction a = dtw.predict(q), b = back.predict(q);
+    ASSERT_EQ(a.label, b.label);
+    ASSERT_EQ(a.distance, b.distance);
+    ASSERT_EQ(a.rejected, b.rejected);
+  }
+  std::remove(path.c_str());
+}
+
+// Samples whose class is their shape, each drawn at a random position and size (as people
+// and devices differ): only a normalisation free of both can tell the classes apart, and the
+// cross-validation must find it. Classes 0 and 1 differ only in the ratio of two dimensions'
+// ranges (1 is 0 three times as tall), which z-normalisation erases and centre_extent keeps.
+TEST(DtwPreprocessing, CrossValidationChoosesWhatTheDataNeeds) {
+  const core::GestureDataset base = dataset(2, 24, 8);
+  core::GestureDataset data;
+  data.feature_name = base.feature_name;
+  data.dimension = base.dimension;
+  data.class_names = {"flat", "tall", "other"};
+  int a = 0;
+  for (std::size_t i = 0; i < base.size(); ++i) {
+    core::TimeSeries s = base.samples[i];
+    if (base.labels[i] == 1) {
+      if (data.classCounts()[2] < 12) data.add(s, 2);
+      continue;
+    }
+    if (a++ % 2 == 1) {
+      for (int t = 0; t < s.length(); ++t) s.frame(t)[1] *= 3.0;
+      data.add(s, 1);
+    } else {
+      data.add(s, 0);
+    }
+  }
+  std::vector<std::string> subjects;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> scale(0.2, 5.0), shift(-20.0, 20.0);
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    data.samples[i] = moved(data.samples[i], scale(rng), {shift(rng), shift(rng), shift(rng)});
+    subjects.push_back("s" + std::to_string(i % 4));
+  }
+  core::DtwOptions o;
+  o.choose_normalisation = true;
+  o.choose_resampling = true;
+  const core::DtwSelection sel = core::selectDtwPreprocessing(data, subjects, o);
+  ASSERT_FALSE(sel.empty());
+  EXPECT_EQ(sel.scores.size(), 8u);  // 4 normalisations x {off, 40 frames}
+  EXPECT_NE(sel.folds.find("subject-wise"), std::string::npos) << sel.folds;
+  const core::DtwSelectionScore& chosen = sel.scores[sel.chosen];
+  EXPECT_EQ(chosen.normalisation, core::SeriesNormalisation::kCentreExtent) << sel.str();
+  for (const core::DtwSelectionScore& s : sel.scores) EXPECT_LE(s.accuracy, chosen.accuracy);
+  EXPECT_LT(sel.scores[0].accuracy, chosen.accuracy);  // none/0 is worse here
+
+  // train() applies the choice and the model file keeps it; explicit options are not chosen.
+  core::DtwClassifier dtw(o);
+  dtw.train(data, subjects);
+  EXPECT_EQ(dtw.options().normalisation, core::SeriesNormalisation::kCentreExtent);
+  EXPECT_EQ(dtw.selection().chosen, sel.chosen);
+  core::DtwOptions fixed = o;
+  fixed.choose_normalisation = false;
+  fixed.normalisation = core::SeriesNormalisation::kZNormalise;
+  const core::DtwSelection only_resampling = core::selectDtwPreprocessing(data, {}, fixed);
+  ASSERT_EQ(only_resampling.scores.size(), 2u);
+  EXPECT_NE(only_resampling.folds.find("stratified"), std::string::npos);
+  for (const auto& s : only_resampling.scores)
+    EXPECT_EQ(s.normalisation, core::SeriesNormalisation::kZNormalise);
+
+  // The registry: no option means chosen; an explicit one is kept.
+  auto made = std::get<core::DtwClassifier>(core::findClassifier("dtw").make({}));
+  EXPECT_TRUE(made.options().choose_normalisation);
+  EXPECT_TRUE(made.options().choose_resampling);
+  core::ClassifierParams p;
+  p.set("normalise", std::string("centre_extent"));
+  p.set("resample", 30.0);
+  made = std::get<core::DtwClassifier>(core::findClassifier("dtw").make(p));
+  EXPECT_FALSE(made.options().choose_normalisation);
+  EXPECT_FALSE(made.options().choose_resampling);
+  EXPECT_EQ(made.options().normalisation, core::SeriesNormalisation::kCentreExtent);
+  EXPECT_EQ(made.options().resample_length, 30);
+
+  // Too few samples to cross-validate: nothing chosen, the options stay.
+  const core::DtwSelection none = core::selectDtwPreprocessing(dataset(2, 2, 1), {}, o);
+  EXPECT_TRUE(none.empty());
+}
