@@ -200,8 +200,10 @@ int run(const Args& a) {
     model.train(train.data, train.subjects);
     if (!model.selection().empty()) {
       const DtwSelection& sel = model.selection();
-      std::printf("pre-processing chosen by cross-validation (%s, %d samples, no rejection):\n",
-                  sel.folds.c_str(), sel.samples);
+      std::printf(
+          "pre-processing chosen by cross-validation (%s, %d samples, no rejection; the first "
+          "within %.3f of the best):\n",
+          sel.folds.c_str(), sel.samples, sel.margin);
       for (std::size_t i = 0; i < sel.scores.size(); ++i)
         std::printf("  normalise=%-18s resample=%-4d cv_accuracy %.3f%s\n",
                     seriesNormalisationName(sel.scores[i].normalisation),

@@ -63,12 +63,19 @@ void DtwClassifier::checkOptions() const {
     throw std::invalid_argument("DTW: resample length must be 0 (off) or within 2..100000");
 }
 
+static std::string fmtScore(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
 std::string DtwSelection::str() const {
   if (empty()) return "";
   const DtwSelectionScore& c = scores[chosen];
   std::string s = std::string("normalise=") + seriesNormalisationName(c.normalisation) +
                   " resample=" + std::to_string(c.resample_length) + " (cv " + folds + ", " +
-                  std::to_string(samples) + " samples:";
+                  std::to_string(samples) + " samples, within " + fmtScore(margin) +
+                  " of the best:";
   char buf[32];
   for (const DtwSelectionScore& x : scores) {
     std::snprintf(buf, sizeof buf, " %.3f", x.accuracy);

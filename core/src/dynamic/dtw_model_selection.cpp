@@ -1,6 +1,7 @@
 #include "sign_hand/dynamic/dtw_model_selection.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
@@ -110,9 +111,16 @@ DtwSelection selectDtwPreprocessing(const GestureDataset& data,
       }
       out.scores.push_back({n, length, static_cast<double>(right) / held_out_total});
     }
+  // The one-standard-error rule: the first candidate (the simplest) whose accuracy is within
+  // one standard error of the best (at least one held-out sample), so that one lucky sample
+  // does not change the pre-processing.
+  double best = 0.0;
+  for (const DtwSelectionScore& x : out.scores) best = std::max(best, x.accuracy);
+  const double n = held_out_total;
+  const double se = std::max(std::sqrt(best * (1.0 - best) / n), 1.0 / n);
   out.chosen = 0;
-  for (std::size_t i = 1; i < out.scores.size(); ++i)
-    if (out.scores[i].accuracy > out.scores[out.chosen].accuracy) out.chosen = static_cast<int>(i);
+  while (out.scores[out.chosen].accuracy < best - se * (1.0 + 1e-9)) ++out.chosen;
+  out.margin = se;
   out.folds = how + (static_cast<int>(usable.size()) < nonempty
                          ? " (" + std::to_string(usable.size()) + " usable)"
                          : std::string());

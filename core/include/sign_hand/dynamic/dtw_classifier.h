@@ -79,6 +79,7 @@ struct DtwSelection {
   int samples = 0;    // samples the cross-validation used
   std::vector<DtwSelectionScore> scores;  // every candidate, in the order tried
   int chosen = -1;                        // index into scores
+  double margin = 0.0;  // how far below the best score the choice may be (one standard error)
   bool empty() const { return scores.empty(); }
   // "normalise=centre_extent resample=40 (cv subject-wise, 5 folds: none/0 0.812 ...)"
   std::string str() const;
