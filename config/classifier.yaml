@@ -11,6 +11,8 @@ rejection_threshold: -1.0    # < 0: the model's own (thesis 4.4.3: 0.8); else 0.
 # Pre-processing (thesis 4.2 / 4.5)
 static_max_speed: 0.010      # m/s: palm and every fingertip below this count as a held posture
 average_window: 6            # still frames averaged before classifying (jitter of the distal phalanges)
+average_drift_ride_out: 0.1  # s of drift (over static_max_speed, every part under rearm_speed) inside a
+                             #   still run that is skipped instead of restarting the averaging (0: none)
 reject_multiple_hands: false # true: drop frames in which the device sees more than one hand
 # Plausibility (issue 15): finite but impossible frames are invalid, counted per reason
 # (out_of_range, implausible_hand, too_fast) and never classified. Generous defaults: the box is
@@ -74,7 +76,7 @@ posture_hold: 0.25                # s the hand must be still (static_max_speed) 
 hold_wobble_max: 0.1              # s of drift (over static_max_speed, under rearm_speed) a hold rides out
 hold_drift_break_max: 0.5         # s a hold broken by drift only may restart (else: transitional)
 onset_frames: 12                  # frames (0.1 s) over which a part's rising speed ...
-onset_monotony: 0.75              # ... rises in this share of the steps ...
+onset_monotony: 0.6               # ... rises in this share of the steps (tracking noise breaks a few) ...
 onset_rise: 0.002                 # ... by this much in all (m/s) ...
 onset_speed: 0.006                # ... to at least this (m/s): a movement is starting, the hold is not complete
 gesture_motion: 1.0               # s of movement before a hold ...
@@ -87,3 +89,5 @@ gesture_cover_slack: 0.3          # s around a reported gesture within which pos
 #  a hold must be entered by a movement of rearm_moving_parts parts at rearm_speed, or the hand
 #  arriving: after one part alone, a tracking glitch, it is dropped.)
 source_done_topic: /leap_motion/replay_done  # latched true at the end of a recording: flush what waits
+silence_timeout: 0.5              # s (wall clock) without a frame: the stream stopped, flush what waits
+                                  #   (a held posture, a pending gesture) as at the end of a recording; <= 0: off

@@ -19,7 +19,8 @@ sign_hand_add_tool(bench_spotter sign_hand_sim sign_hand_tool_cli)
 sign_hand_add_tool(bench_static sign_hand_core sign_hand_tool_cli)
 sign_hand_add_tool(evaluate sign_hand_eval sign_hand_tool_cli)
 sign_hand_add_tool(export_grt sign_hand_core sign_hand_tool_cli)
-sign_hand_add_tool(score_sessions sign_hand_eval sign_hand_sim sign_hand_tool_cli)
+# score_sessions runs classifier_node's parameter table (sign_hand_ros; no roscpp).
+sign_hand_add_tool(score_sessions sign_hand_eval sign_hand_sim sign_hand_ros sign_hand_tool_cli)
 # Reads and writes a servo board's calibration over its serial port.
 sign_hand_add_tool(servo_config sign_hand_actuate CLI11::CLI11)
 # Writes bags: rosbag_storage and the message conversions, no roscpp.

@@ -8,7 +8,10 @@
 //   score_sessions ... --gesture-model config/models/gestures.model [--gestures G,G,..]
 //                  [--idle N] [--gamma G] [--confirm S] [--settle S] [--end-still S] [--end-travel
 //                  M] [--hold S]
-//                  [--gesture-motion S] [--palm-travel M]
+//                  [--gesture-motion S] [--palm-travel M] [--param KEY=VALUE ...]
+// Every option of the chain is classifier_node's (its parameter table, ros/classifier_params.cpp,
+// with config/classifier.yaml's defaults): --param sets any of them by its name, as the node's
+// private parameter, e.g. --param posture_hold=0.2 --param gesture_end_still=0.3.
 // With a gesture model the sessions are mixed (postures, the dynamic gestures, N pauses or
 // meaningless movements a round) and core::GestureSpotter and core::RecognitionArbiter, as
 // classifier_node runs them, spot the gestures on the same stream: spotting precision and
@@ -29,6 +32,7 @@
 #include "sign_hand/pipeline/gesture_spotter.h"
 #include "sign_hand/pipeline/recognition_arbiter.h"
 #include "sign_hand/pipeline/static_posture_recogniser.h"
+#include "sign_hand/ros/classifier_params.h"
 #include "sign_hand/sim/hand_model.h"
 #include "sign_hand/sim/random.h"
 #include "sign_hand/sim/session_simulator.h"
@@ -43,7 +47,7 @@ namespace {
 
 struct Args {
   std::string model_path, urdf, mode_name = "hri", subjects = "10-19", gesture_model_path;
-  std::vector<std::string> labels, gestures, fixed_sequence;
+  std::vector<std::string> labels, gestures, fixed_sequence, params;
   int repeats = 2, idle = 2;
   bool verbose = false;
   // < 0: the spotter's or the arbiter's own default.
@@ -85,6 +89,40 @@ void addOptions(CLI::App& app, Args& a) {
   app.add_option("--gesture-motion", a.gesture_motion, "arbiter: motion that marks a gesture, s")
       ->group(g);
   app.add_option("--palm-travel", a.palm_travel, "arbiter: palm travel of a gesture, m")->group(g);
+  app.add_option("--param", a.params,
+                 "KEY=VALUE: any classifier_node parameter (config/classifier.yaml), repeatable");
+}
+
+// classifier_node's configuration: the table's defaults (config/classifier.yaml's), then the
+// --param values, checked as the node checks them.
+sign_hand::ClassifierNodeConfig nodeConfig(const std::vector<std::string>& params) {
+  sign_hand::ClassifierNodeConfig config;
+  ParamTable table = config.params();
+  for (const std::string& kv : params) {
+    const std::size_t eq = kv.find('=');
+    ParamSpec* spec = eq == std::string::npos ? nullptr : table.find(kv.substr(0, eq));
+    if (!spec) throw tools::UsageError("--param " + kv + ": not KEY=VALUE of a known parameter");
+    const std::string v = kv.substr(eq + 1);
+    try {
+      std::size_t used = 0;
+      if (std::holds_alternative<double*>(spec->field))
+        spec->set(std::stod(v, &used));
+      else if (std::holds_alternative<int*>(spec->field))
+        spec->set(std::stoi(v, &used));
+      else if (std::holds_alternative<bool*>(spec->field))
+        spec->set(v == "true" || v == "1"), used = v.size();
+      else
+        spec->set(v), used = v.size();
+      if (used != v.size()) throw std::invalid_argument(v);
+    } catch (const std::logic_error&) {
+      throw tools::UsageError("--param " + kv + ": not a value of the parameter's type");
+    }
+  }
+  std::string errors;
+  for (const std::string& e : table.validate()) errors += " " + e;
+  if (!errors.empty()) throw tools::UsageError("--param:" + errors);
+  config.deriveShared();
+  return config;
 }
 
 void check(Args& a) {
@@ -129,18 +167,20 @@ int run(Args args) {
   try {
     const sim::HandModel hand = sim::HandModel::load(urdf.empty() ? sim::findUrdf() : urdf);
     const sim::Mode mode = sim::parseMode(mode_name);
+    const sign_hand::ClassifierNodeConfig node = nodeConfig(args.params);
     std::shared_ptr<const DtwClassifier> gesture_model;
-    GestureSpotterOptions spot_options;
+    GestureSpotterOptions spot_options = node.spotter;
     if (confirm >= 0.0) spot_options.confirm_after_s = confirm;
     if (settle >= 0.0) spot_options.end_settle_s = settle;
     if (end_still >= 0.0) spot_options.end_still_s = end_still;
     if (end_travel >= 0.0) spot_options.end_palm_travel_m = end_travel;
-    ArbiterOptions arbiter_options;
+    ArbiterOptions arbiter_options = node.arbiter;
     if (hold >= 0.0) arbiter_options.hold_s = hold;
     if (gesture_motion >= 0.0) arbiter_options.gesture_motion_s = gesture_motion;
     if (palm_travel >= 0.0) arbiter_options.gesture_palm_travel_m = palm_travel;
     if (!gesture_model_path.empty()) {
       auto m = std::make_shared<DtwClassifier>(DtwClassifier::load(gesture_model_path));
+      if (node.gesture_rejection_gamma >= 0.0) m->setRejectionGamma(node.gesture_rejection_gamma);
       if (gamma >= 0.0) m->setRejectionGamma(gamma);
       if (gestures.empty()) gestures = m->classNames();
       gesture_model = m;
@@ -148,9 +188,11 @@ int run(Args args) {
     SessionScore total;
     SpottingScore spot_total;
     double spot_seconds = 0.0, spot_max_us = 0.0;
+    std::vector<double> spot_us;  // per frame, for the p99
     std::uint64_t spot_frames = 0;
     int static_in_gestures = 0, superseded = 0, transitional_dropped = 0, in_gesture_dropped = 0,
         outside_dropped = 0, glitch_dropped = 0;
+    std::vector<double> posture_from_stable_ms;  // from the still run the hold completed in
     std::vector<double> posture_from_truth_ms, posture_from_hold_ms, posture_from_complete_ms,
         gesture_from_end_ms;
     int sessions = 0;
@@ -182,8 +224,10 @@ int run(Args args) {
         config.sequence.insert(config.sequence.end(), round.begin(), round.end());
       }
       sim::SessionSimulator simulator(hand, config);
-      StaticPostureRecogniser recogniser(loadPostureClassifier(model_path),
-                                         StaticRecogniserOptions{});
+      std::unique_ptr<PostureClassifier> classifier = loadPostureClassifier(model_path);
+      if (node.rejection_threshold >= 0.0)
+        classifier->setRejectionThreshold(node.rejection_threshold);
+      StaticPostureRecogniser recogniser(std::move(classifier), node.recogniser);
       std::unique_ptr<GestureSpotter> spotter;
       if (gesture_model) spotter = std::make_unique<GestureSpotter>(gesture_model, spot_options);
       RecognitionArbiter arbiter(arbiter_options);
@@ -194,12 +238,13 @@ int run(Args args) {
       std::vector<double> truth_first_stamp, truth_last_stamp;  // per truth span
       std::vector<bool> truth_is_gesture;
       // Per event: when it came out and when its hold completed (static chain alone: the same).
-      std::vector<double> event_stamp, event_complete, event_hold_first;
+      std::vector<double> event_stamp, event_complete, event_hold_first, event_stable;
       auto emit = [&](const ArbitratedPosture& a, double now) {
         events.push_back({a.posture.frame_id, a.posture.label, a.posture.rejected});
         event_stamp.push_back(now);
         event_complete.push_back(a.hold_complete_stamp);
         event_hold_first.push_back(a.hold_first_stamp);
+        event_stable.push_back(a.hold_stable_stamp);
       };
       auto report = [&](const SpottedGesture& g) {
         gesture_reports.push_back({g.first_frame_id, g.last_frame_id, g.label});
@@ -228,6 +273,7 @@ int run(Args args) {
             event_complete.push_back(f.stamp);
             event_hold_first.push_back(
                 f.stamp);  // the static chain alone: no arbiter's view of the hold
+            event_stable.push_back(f.stamp);
           }
         } else {
           arbiter.observe(f);
@@ -239,6 +285,7 @@ int run(Args args) {
                   .count();
           spot_seconds += us * 1e-6;
           spot_max_us = std::max(spot_max_us, us);
+          spot_us.push_back(us);
           ++spot_frames;
           if (g) {
             for (const auto& p : arbiter.addGesture(*g)) emit(p, f.stamp);
@@ -272,6 +319,7 @@ int run(Args args) {
           posture_from_truth_ms.push_back(1e3 * (event_stamp[e] - truth_first_stamp[k]));
           posture_from_hold_ms.push_back(1e3 * (event_stamp[e] - event_hold_first[e]));
           posture_from_complete_ms.push_back(1e3 * (event_stamp[e] - event_complete[e]));
+          posture_from_stable_ms.push_back(1e3 * (event_stamp[e] - event_stable[e]));
           answered = true;
           if (verbose && event_stamp[e] - event_hold_first[e] > 0.3)
             std::printf(
@@ -390,16 +438,20 @@ int run(Args args) {
     const LatencyStats hold_lat = latencyStats(posture_from_hold_ms);
     const LatencyStats complete_lat = latencyStats(posture_from_complete_ms);
     const LatencyStats truth_lat = latencyStats(posture_from_truth_ms);
+    const LatencyStats stable_lat = latencyStats(posture_from_stable_ms);
     std::printf(
         "spurious_per_100_postures: %.2f\n"
         "posture_latency_from_hold_start_ms: median %.1f p99 %.1f max %.1f (n %zu)\n"
+        "posture_latency_from_stable_still_run_ms: median %.1f p99 %.1f max %.1f\n"
         "posture_latency_from_hold_complete_ms: median %.1f p99 %.1f max %.1f\n"
         "posture_latency_from_signed_span_start_ms: median %.1f p99 %.1f max %.1f\n",
         total.spans ? 100.0 * total.spurious / total.spans : 0.0, hold_lat.median, hold_lat.p99,
-        hold_lat.max, hold_lat.count, complete_lat.median, complete_lat.p99, complete_lat.max,
-        truth_lat.median, truth_lat.p99, truth_lat.max);
+        hold_lat.max, hold_lat.count, stable_lat.median, stable_lat.p99, stable_lat.max,
+        complete_lat.median, complete_lat.p99, complete_lat.max, truth_lat.median, truth_lat.p99,
+        truth_lat.max);
     if (gesture_model) {
       const LatencyStats g_lat = latencyStats(gesture_from_end_ms);
+      const LatencyStats cost = latencyStats(spot_us);
       std::printf(
           "postures_reported_during_gestures: %d\npostures_superseded_by_gestures: %d\n"
           "postures_dropped_transitional: %d\npostures_dropped_in_gesture_motion: %d\n"
@@ -412,11 +464,12 @@ int run(Args args) {
           "gesture_false_alarms: %d\ngesture_duplicates: %d\nspotting_precision_percent: %.2f\n"
           "spotting_recall_percent: %.2f\n"
           "gesture_latency_from_last_frame_ms: median %.1f p99 %.1f max %.1f (n %zu)\n"
-          "spotter_us_per_frame_mean: %.2f\nspotter_us_per_frame_max: %.1f\n",
+          "spotter_us_per_frame_mean: %.2f\nspotter_us_per_frame_p99: %.1f\n"
+          "spotter_us_per_frame_max: %.1f (wall clock, this machine; tools/bench_spotter)\n",
           spot_total.spans, spot_total.correct, spot_total.wrong, spot_total.missed,
           spot_total.false_alarms, spot_total.duplicates, spot_total.precisionPercent(),
           spot_total.recallPercent(), g_lat.median, g_lat.p99, g_lat.max, g_lat.count,
-          spot_frames ? spot_seconds * 1e6 / spot_frames : 0.0, spot_max_us);
+          spot_frames ? spot_seconds * 1e6 / spot_frames : 0.0, cost.p99, spot_max_us);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "score_sessions: %s\n", e.what());

@@ -53,6 +53,12 @@ ClassifierNode::ClassifierNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     done_sub_ = nh.subscribe(config_.source_done_topic, 1, &ClassifierNode::onSourceDone, this);
   status_timer_ = nh.createWallTimer(ros::WallDuration(config_.status_period),
                                      &ClassifierNode::onStatusTimer, this);
+  if (!gesture_model_path_.empty() && config_.silence_timeout > 0.0) {
+    // Checked four times per timeout: a stopped stream is flushed within 1.25 timeouts.
+    silence_ = core::StreamSilence(config_.silence_timeout);
+    silence_timer_ = nh.createWallTimer(ros::WallDuration(config_.silence_timeout / 4.0),
+                                        &ClassifierNode::onSilenceTimer, this);
+  }
 }
 
 ClassifierNode::~ClassifierNode() {
@@ -146,6 +152,7 @@ void ClassifierNode::onDynamicFrame(const sign_hand::HandFrame::ConstPtr& msg) {
     ++dynamic_dropped_without_model_;
     return;
   }
+  silence_.frameArrived(ros::WallTime::now().toSec());
   fromMsg(*msg, dynamic_frame_);
   const std::uint64_t breaks_before = spotter_->counters().discontinuities;
   std::optional<core::SpottedGesture> g = spotter_->process(dynamic_frame_);
@@ -172,6 +179,22 @@ void ClassifierNode::releasePostures() {
 
 void ClassifierNode::onSourceDone(const std_msgs::Bool::ConstPtr& done) {
   if (!done->data || !spotter_) return;
+  flushWaiting();
+}
+
+void ClassifierNode::onSilenceTimer(const ros::WallTimerEvent&) {
+  if (!spotter_ || !silence_.becameSilent(ros::WallTime::now().toSec())) return;
+  const std::size_t waiting = arbiter_->waiting();
+  const bool pending = spotter_->pending().has_value();
+  if (waiting == 0 && !pending) return;
+  ROS_INFO(
+      "classifier: no frame for %.2f s: the stream stopped; reporting what waits (%zu "
+      "postures%s)",
+      silence_.timeout(), waiting, pending ? ", a gesture candidate" : "");
+  flushWaiting();
+}
+
+void ClassifierNode::flushWaiting() {
   if (std::optional<core::SpottedGesture> g = spotter_->flush()) {
     for (const auto& p : arbiter_->addGesture(*g)) publishPosture(p.posture);
     publishGesture(*g);

@@ -19,6 +19,7 @@
 #include "sign_hand/pipeline/gesture_spotter.h"
 #include "sign_hand/pipeline/recognition_arbiter.h"
 #include "sign_hand/pipeline/static_posture_recogniser.h"
+#include "sign_hand/pipeline/stream_silence.h"
 #include "sign_hand/ros/classifier_params.h"
 
 namespace sign_hand {
@@ -41,6 +42,9 @@ class ClassifierNode {
   void releasePostures();
   // The recording has been played: report what still waits (a pending gesture, held postures).
   void onSourceDone(const std_msgs::Bool::ConstPtr& done);
+  // No frame for ~silence_timeout: the stream stopped; report what waits, as at its end.
+  void onSilenceTimer(const ros::WallTimerEvent&);
+  void flushWaiting();
   void onStatusTimer(const ros::WallTimerEvent&);
   std::string statusLine() const;
 
@@ -68,6 +72,8 @@ class ClassifierNode {
   ros::Publisher wrist_pub_;
   ros::WallTimer status_timer_;
   ros::WallTimer retry_timer_;
+  ros::WallTimer silence_timer_;
+  core::StreamSilence silence_{0.0};
   std::uint64_t dropped_without_model_ = 0;
   std::uint64_t dynamic_dropped_without_model_ = 0;
   bool verbose_ = true;

@@ -18,6 +18,8 @@ core::ParamTable ClassifierNodeConfig::params() {
            positive())
       .add("average_window", &r.average_window, "still frames averaged before classifying",
            atLeast(1))
+      .add("average_drift_ride_out", &r.drift_ride_out_s,
+           "s of drift (under rearm_speed) a still run's averaging rides out", nonNegative())
       .add("reject_multiple_hands", &r.validation.reject_multiple_hands,
            "drop frames with more than one hand")
       // Post-processing: one event per held posture.
@@ -97,6 +99,8 @@ core::ParamTable ClassifierNodeConfig::params() {
       .add("gesture_cover_slack", &arbiter.slack_s,
            "s around a reported gesture within which postures are superseded", nonNegative())
       .add("source_done_topic", &source_done_topic, "latched end-of-recording topic")
+      .add("silence_timeout", &silence_timeout,
+           "s without a frame after which what waits is published (<= 0: off)")
       // The spotter's own cross-checks (GestureSpotter's constructor), by parameter name.
       .addRule([&s]() -> std::string {
         if (s.min_duration_s < 2.0 * s.sample_period_s)

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "sign_hand/pipeline/recognition_arbiter.h"
+#include "sign_hand/pipeline/stream_silence.h"
 #include "test_record_frames.h"
 
 using namespace sign_hand::core;
@@ -307,4 +308,51 @@ TEST(RecognitionArbiter, AHoldEnteredByOneFingerJumpingIsNoPosture) {
   t.still(60, "2");
   ASSERT_EQ(t.out.size(), 2u);
   EXPECT_EQ(t.out[1].posture.label, "2");
+}
+
+TEST(StreamSilence, SaysOnceThatTheStreamStoppedAndRearmsWhenFramesReturn) {
+  StreamSilence s(0.5);
+  EXPECT_FALSE(s.becameSilent(10.0));  // no frame yet: nothing has stopped
+  s.frameArrived(10.0);
+  EXPECT_FALSE(s.becameSilent(10.4));
+  EXPECT_TRUE(s.becameSilent(10.5));
+  EXPECT_FALSE(s.becameSilent(11.0));  // once per silence
+  EXPECT_FALSE(s.becameSilent(20.0));
+  s.frameArrived(20.0);
+  EXPECT_FALSE(s.becameSilent(20.2));
+  EXPECT_TRUE(s.becameSilent(20.6));
+  EXPECT_EQ(s.silences(), 2u);
+  StreamSilence off(0.0);
+  off.frameArrived(0.0);
+  EXPECT_FALSE(off.becameSilent(100.0));
+}
+
+// The stream stops while a posture waits behind the spotter's pending candidate: on silence
+// the node flushes the arbiter (classifier_node's ~silence_timeout), and the held posture
+// goes out instead of waiting for frames that may never come; a hold still building up is
+// dropped, not published.
+TEST(RecognitionArbiter, FlushOnSilencePublishesTheCompletedHoldThatWaits) {
+  Timeline t;
+  StreamSilence silence(0.5);
+  t.transition(60);
+  t.pending = gesture("one", stampOf(t.id) - 1.0, stampOf(t.id) + 2.0);
+  t.still(60, "1");  // complete, but inside the candidate: waits
+  silence.frameArrived(100.0);
+  EXPECT_TRUE(t.out.empty());
+  ASSERT_EQ(t.arbiter.waiting(), 1u);
+  EXPECT_FALSE(silence.becameSilent(100.3));
+  ASSERT_TRUE(silence.becameSilent(100.6));
+  const auto out = t.arbiter.flush();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].posture.label, "1");
+  EXPECT_EQ(t.arbiter.waiting(), 0u);
+
+  // The stream comes back, a posture is answered and the stream stops before its hold completes.
+  t.pending.reset();
+  t.transition(60);
+  t.still(20, "7");  // answered at its 18th frame; 20 frames (0.17 s) is no complete hold
+  silence.frameArrived(200.0);
+  ASSERT_TRUE(silence.becameSilent(201.0));
+  EXPECT_TRUE(t.arbiter.flush().empty());
+  EXPECT_EQ(t.arbiter.counters().postures_transitional, 1u);
 }

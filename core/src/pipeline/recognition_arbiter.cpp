@@ -106,7 +106,9 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
       if (!e.complete && !e.broken &&
           frame.stamp - e.run_start < options_.drift_break_max_s + options_.hold_s) {
         e.run = run_;
-        e.run_start = still_since_;
+        // The stillness before the drift counts: the hold needs hold_s of still time in all
+        // (restarting from zero kept drifting holds waiting 0.5-0.8 s).
+        e.run_start = still_since_ - std::max(0.0, still_last_ - e.run_start);
         e.in_gesture = e.in_gesture || run_in_gesture_;
       } else if (!e.complete) {
         e.broken = true;
@@ -133,6 +135,7 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
     }
   }
   in_space_ = inSigningSpace(frame);
+  still_last_ = frame.stamp;
   updateEntries();
 }
 
@@ -158,6 +161,7 @@ void RecognitionArbiter::updateEntries() {
       e.out.posture.frame_id = newest_id_;
       e.out.posture.stamp = newest_stamp_;
       e.out.hold_complete_stamp = newest_stamp_;
+      e.out.hold_stable_stamp = still_since_;
     }
   }
 }

@@ -35,6 +35,8 @@ void StaticPostureRecogniser::reset() {
   averager_.reset();
   debouncer_.reset();
   last_answer_.reset();
+  in_still_run_ = false;
+  drift_since_ = -1.0;
 }
 
 std::optional<RecognisedPosture> StaticPostureRecogniser::process(const HandFrame& frame) {
@@ -49,12 +51,14 @@ std::optional<RecognisedPosture> StaticPostureRecogniser::process(const HandFram
       ++counters_.discontinuities;
       averager_.reset();
       debouncer_.reset();
+      in_still_run_ = false;
     }
   }
   if (defect != FrameDefect::kNone) {
     counters_.defects.add(defect);
     // An out-of-order frame says nothing about the hand; a missing hand breaks the hold.
     if (defect != FrameDefect::kTimeBackwards) {
+      in_still_run_ = false;
       averager_.reset();
       debouncer_.addGap(frame.stamp, PostureDebouncer::Gap::kAbsence);
     }
@@ -62,11 +66,24 @@ std::optional<RecognisedPosture> StaticPostureRecogniser::process(const HandFram
   }
   if (!options_.gate.isStill(frame)) {
     ++counters_.moving;
+    // The drift of a held hand (every part slower than a transition, briefly): skipped.
+    if (in_still_run_ && options_.drift_ride_out_s > 0.0 &&
+        StaticGate::maxSpeed(frame) < options_.rearm_speed) {
+      if (drift_since_ < 0.0) drift_since_ = frame.stamp;
+      if (frame.stamp - drift_since_ <= options_.drift_ride_out_s) {
+        ++counters_.drift_ridden_out;
+        return std::nullopt;
+      }
+    }
+    in_still_run_ = false;
+    drift_since_ = -1.0;
     averager_.reset();
     debouncer_.addGap(frame.stamp, movesLikeATransition(frame) ? PostureDebouncer::Gap::kMotion
                                                                : PostureDebouncer::Gap::kDrift);
     return std::nullopt;
   }
+  in_still_run_ = true;
+  drift_since_ = -1.0;
   std::optional<HandFrame> averaged = averager_.add(frame);
   if (!averaged) return std::nullopt;
 

@@ -10,7 +10,8 @@
 //               run (drift under wobble_speed for up to wobble_max_s does not break it)
 //               ended by movement faster than wobble_speed before hold_s was a transitional
 //               handshape (the hand slowing between two movements): its answer is dropped,
-//               never emitted. Ended by slower drift, the hold starts over with the next run.
+//               never emitted. Ended by slower drift, the hold goes on with the next run (the still
+//               time before the drift counts towards hold_s).
 //   onset       While the hold builds up, the speeds must not be rising: a hand that has just
 //               come to rest and is starting the next movement (a gesture leaving its first
 //               handshape: minimum-jerk motion starts slowly, under the gate for a while) shows
@@ -61,7 +62,7 @@ struct ArbiterOptions {
   // (0.1 s at 120 frames/s) in at least onset_monotony of the steps, by onset_rise (m/s) in
   // all, to at least onset_speed (m/s).
   int onset_frames = 12;
-  double onset_monotony = 0.75;
+  double onset_monotony = 0.6;  // 0.75 missed a third of the slow starts (the click gesture)
   double onset_rise = 0.002;
   double onset_speed = 0.006;
   double gesture_motion_s = 1.0;        // movement at least this long before the hold ...
@@ -113,6 +114,9 @@ struct ArbitratedPosture {
   std::int64_t hold_first_frame_id = 0;
   double hold_first_stamp = 0.0;  // the first still frame of the hold
   double hold_complete_stamp = 0.0;
+  // The first frame of the still run the hold completed in: later than hold_first_stamp when
+  // drift (over the gate for more than wobble_max_s) interrupted the hold.
+  double hold_stable_stamp = 0.0;
 };
 
 class RecognitionArbiter {
@@ -170,6 +174,7 @@ class RecognitionArbiter {
   std::uint64_t run_ = 0;  // increments with every new still run
   std::int64_t still_first_id_ = 0;
   double still_since_ = 0.0;
+  double still_last_ = 0.0;  // the latest frame of the latest still run
   double wobble_since_ = -1.0;
   double absent_since_ = -1.0;
   double fast_since_ =

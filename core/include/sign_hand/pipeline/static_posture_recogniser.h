@@ -38,6 +38,11 @@ struct StaticRecogniserOptions {
   // neighbour jumps). Only transitions (or the hand leaving) let a posture count again.
   double rearm_speed = 0.05;
   int rearm_moving_parts = 2;
+  // A held hand drifts: a few frames over the gate with every part under rearm_speed. Up to
+  // drift_ride_out_s of such drift inside a still run is skipped (neither averaged nor
+  // classified) instead of restarting the averaging and debounce windows, which delayed the
+  // answer to a drifting hold by 0.1-0.3 s (0: every frame over the gate restarts them).
+  double drift_ride_out_s = 0.1;
 };
 
 struct StaticRecogniserCounters {
@@ -45,6 +50,7 @@ struct StaticRecogniserCounters {
   DefectCounter defects;               // frames dropped by validation / ordering, per reason
   std::uint64_t discontinuities = 0;   // new streams (clock steps, restarts): state was reset
   std::uint64_t moving = 0;            // valid frames above the velocity gate
+  std::uint64_t drift_ridden_out = 0;  // of those, the drift of a held hand, skipped
   std::uint64_t classified = 0;        // averaged still frames given to the classifier
   std::uint64_t rejected_answers = 0;  // of those, below the rejection threshold
   std::uint64_t events = 0;            // accepted posture events
@@ -76,6 +82,8 @@ class StaticPostureRecogniser {
   PostureDebouncer debouncer_;
   std::vector<double> features_;
   std::optional<Prediction> last_answer_;
+  bool in_still_run_ = false;  // the previous usable frame was under the gate (or ridden out)
+  double drift_since_ = -1.0;  // first frame of the current drift (< 0: none)
   StaticRecogniserCounters counters_;
 };
 

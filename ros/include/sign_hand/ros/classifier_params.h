@@ -27,6 +27,9 @@ struct ClassifierNodeConfig {
   core::GestureSpotterOptions spotter;    // moving_speed and validation follow the static path
   core::ArbiterOptions arbiter;
   std::string source_done_topic = "/leap_motion/replay_done";
+  // Flush on silence (gestures on): no frame for this long (s, wall clock), and what the
+  // arbiter and the spotter hold goes out (pipeline/stream_silence.h). <= 0: off.
+  double silence_timeout = 0.5;
 
   // The table over this config's fields (documented in config/classifier.yaml). Adding a
   // parameter is one add() line in classifier_params.cpp plus its line in the YAML.
