@@ -52,8 +52,8 @@ for r in "${runs[@]}"; do
 done
 
 echo
-printf '%-6s %-8s %9s %8s %9s %9s %10s %12s %10s %11s %9s %10s %8s %11s\n' mode set postures correct rejected spurious \
-  accuracy "latency p50" "p99" "hold p99" gestures precision recall "gest. p99"
+printf '%-6s %-8s %9s %8s %9s %9s %10s %12s %10s %11s %10s %9s %10s %8s %11s\n' mode set postures correct rejected spurious \
+  accuracy "latency p50" "p99" "hold p50" "hold p99" gestures precision recall "gest. p99"
 for r in "${runs[@]}"; do
   set -- $r
   s="$out_dir/$1_$2.summary"
@@ -65,12 +65,15 @@ for r in "${runs[@]}"; do
     rc="$(field "$s" spotting_recall_percent)%"
     gl="$(field "$s" gesture_latency_p99_ms) ms"
   fi
-  printf '%-6s %-8s %9s %8s %9s %9s %9s%% %9s ms %7s ms %8s ms %9s %10s %8s %11s\n' "$1" "$2" "$(field "$s" postures)" \
+  printf '%-6s %-8s %9s %8s %9s %9s %9s%% %9s ms %7s ms %8s ms %7s ms %9s %10s %8s %11s\n' "$1" "$2" "$(field "$s" postures)" \
     "$(field "$s" correct)" "$(field "$s" rejected)" "$(field "$s" spurious)" "$(field "$s" accuracy_percent)" \
-    "$(field "$s" latency_median_ms)" "$(field "$s" latency_p99_ms)" "$(field "$s" hold_latency_p99_ms)" "$g" "$p" "$rc" "$gl"
+    "$(field "$s" latency_median_ms)" "$(field "$s" latency_p99_ms)" "$(field "$s" hold_latency_median_ms)" \
+    "$(field "$s" hold_latency_p99_ms)" "$g" "$p" "$rc" "$gl"
 done
-echo "(latency: the frame that completed the recognition -> serial port; hold p99: the first frame of the signed"
-echo " hold (ground truth) -> serial port; gest. p99: a gesture's last frame -> its first trajectory command."
+echo "(latency: the frame that completed the recognition (mixed: the frame the hold completed) -> serial port;"
+echo " hold p50/p99: the first frame of the signed hold (ground truth) -> serial port; spurious: postures"
+echo " signed where none was held (transitions, gestures); gest. p99: a gesture's last frame -> its first"
+echo " trajectory command."
 echo " Mixed: a posture counts after config/classifier.yaml's posture_hold of stillness unless the motion"
 echo " before it was a gesture's. Full logs and summaries: $out_dir)"
 exit $status

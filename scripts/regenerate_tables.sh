@@ -108,36 +108,66 @@ if [ "$quick" -eq 0 ]; then
 fi
 
 # Live: postures and gestures together on mixed sessions of unseen signers (the static chain,
-# the spotter and the arbiter exactly as classifier_node runs them; tools/score_sessions).
+# the spotter and the arbiter exactly as classifier_node runs them, with its shipped parameters;
+# tools/score_sessions). Two signer groups: s20-s29 (seed 400), on which the defaults were
+# tuned, and s10-s19 (seed 300), which they were checked on.
 live() {
-  local args=(--model config/models/hri_digits.model --labels 0,1,2,3,4,5,6,7,8,9 --subjects 10-19
-              --repeats 3 --seed 300 --gesture-model config/models/gestures.model)
-  sign_hand_log "live_mixed: score_sessions ${args[*]}"
-  "$SIGN_HAND_WS/devel/lib/sign_hand/score_sessions" "${args[@]}" > "$WORK/live_mixed.log" 2>&1 || {
-    tail -n 30 "$WORK/live_mixed.log"
-    exit 1
+  local common=(--model config/models/hri_digits.model --labels 0,1,2,3,4,5,6,7,8,9 --repeats 3
+                --gesture-model config/models/gestures.model)
+  local check=("${common[@]}" --subjects 10-19 --seed 300) tune=("${common[@]}" --subjects 20-29 --seed 400)
+  local run_args
+  for name in check tune; do
+    declare -n run_args=$name
+    sign_hand_log "live_mixed ($name): score_sessions ${run_args[*]}"
+    "$SIGN_HAND_WS/devel/lib/sign_hand/score_sessions" "${run_args[@]}" > "$WORK/live_mixed_$name.log" 2>&1 || {
+      tail -n 30 "$WORK/live_mixed_$name.log"
+      exit 1
+    }
+  done
+  v() { sed -n "s/^$2: //p" "$WORK/live_mixed_$1.log"; }
+  row() {  # row LABEL TARGET FORMAT-FUNCTION
+    echo "| $1 | $($3 check) | $($3 tune) | $2 |"
   }
-  local f="$WORK/live_mixed.log"
-  v() { sed -n "s/^$1: //p" "$f"; }
+  postures() { echo "$(v "$1" postures) (correct $(v "$1" correct), wrong $(v "$1" wrong), rejected $(v "$1" rejected), missed $(v "$1" missed))"; }
+  accuracy() { echo "$(v "$1" accuracy_percent) %"; }
+  spurious() { echo "$(v "$1" spurious) = $(v "$1" spurious_per_100_postures) per 100"; }
+  from_hold() { v "$1" posture_latency_from_hold_start_ms; }
+  from_stable() { v "$1" posture_latency_from_stable_still_run_ms; }
+  from_complete() { v "$1" posture_latency_from_hold_complete_ms; }
+  from_span() { v "$1" posture_latency_from_signed_span_start_ms; }
+  gestures() { echo "$(v "$1" gestures) (correct $(v "$1" gestures_correct), missed $(v "$1" gestures_missed), false alarms $(v "$1" gesture_false_alarms), duplicates $(v "$1" gesture_duplicates))"; }
+  pr() { echo "$(v "$1" spotting_precision_percent) % / $(v "$1" spotting_recall_percent) %"; }
+  g_lat() { v "$1" gesture_latency_from_last_frame_ms; }
+  cost() { echo "mean $(v "$1" spotter_us_per_frame_mean) p99 $(v "$1" spotter_us_per_frame_p99) µs"; }
+  dropped() { echo "transitional $(v "$1" postures_dropped_transitional), a gesture's handshape $(v "$1" postures_dropped_in_gesture_motion), outside the signing space $(v "$1" postures_dropped_outside_signing_space), after a one-part movement $(v "$1" postures_dropped_after_one_part_movement), superseded $(v "$1" postures_superseded_by_gestures)"; }
   {
     echo "## live_mixed (issue 11: postures and gestures together, live)"
     echo
-    echo "\`score_sessions ${args[*]}\`: 10 unseen signers (s10-s19), each"
-    echo "signing the ten digits, the ten gestures and two pauses or meaningless movements three times"
-    echo "in random order; latencies in simulated time, from the stamps of the frames involved."
+    echo "\`score_sessions ${check[*]}\` (checked on: s10-s19) and the same with"
+    echo "\`--subjects 20-29 --seed 400\` (tuned on: s20-s29): 10 unseen signers each, signing the ten"
+    echo "digits, the ten gestures and two pauses or meaningless movements three times in random"
+    echo "order, through classifier_node's chain with config/classifier.yaml's defaults; latencies in"
+    echo "simulated time, from the stamps of the frames involved."
     echo
-    echo "| figure | value | target |"
-    echo "|---|---|---|"
-    echo "| postures | $(v postures) (correct $(v correct), rejected $(v rejected), missed $(v missed)) | |"
-    echo "| posture accuracy | $(v accuracy_percent) % | |"
-    echo "| spurious postures (transitions, gestures, pauses) | $(v spurious) = $(v spurious_per_100_postures) per 100 postures | <= 1 per 100 |"
-    echo "| posture latency from the first still frame of the hold | $(v posture_latency_from_hold_start_ms) | p99 <= 300 ms |"
-    echo "| posture latency from the frame the hold completed | $(v posture_latency_from_hold_complete_ms) | |"
-    echo "| posture latency from the signed span's first frame (ground truth) | $(v posture_latency_from_signed_span_start_ms) | |"
-    echo "| gestures | $(v gestures) (correct $(v gestures_correct), missed $(v gestures_missed), false alarms $(v gesture_false_alarms), duplicates $(v gesture_duplicates)) | |"
-    echo "| gesture precision / recall | $(v spotting_precision_percent) % / $(v spotting_recall_percent) % | >= 98 % each |"
-    echo "| gesture latency from its last frame | $(v gesture_latency_from_last_frame_ms) | p99 <= 500 ms |"
-    echo "| answers dropped by the arbiter | transitional $(v postures_dropped_transitional), a gesture's handshape $(v postures_dropped_in_gesture_motion), outside the signing space $(v postures_dropped_outside_signing_space), after a one-part movement $(v postures_dropped_after_one_part_movement), superseded $(v postures_superseded_by_gestures) | |"
+    echo "| figure | s10-s19 (check) | s20-s29 (tuning) | target |"
+    echo "|---|---|---|---|"
+    row "postures" "" postures
+    row "posture accuracy" "" accuracy
+    row "spurious postures (transitions, gestures, pauses)" "<= 1 per 100" spurious
+    row "posture latency from the first still frame after the movement" "p99 <= 300 ms" from_hold
+    row "posture latency from the first frame of the still run the hold completed in" "" from_stable
+    row "posture latency from the frame the hold completed" "" from_complete
+    row "posture latency from the signed span's first frame (ground truth)" "" from_span
+    row "gestures" "" gestures
+    row "gesture precision / recall" ">= 98 % each" pr
+    row "gesture latency from its last frame" "p99 <= 500 ms" g_lat
+    row "spotter cost per frame (wall clock; frame period 8333 µs)" "a fraction of 8333 µs" cost
+    row "answers dropped by the arbiter" "" dropped
+    echo
+    echo "The first posture-latency row counts from the first still frame after the movement, also"
+    echo "when the hand then drifted (over static_max_speed for longer than hold_wobble_max) before"
+    echo "holding still: the second counts from the still run in which the hold completed. The"
+    echo "demo's mixed run reports the same figures through the ROS graph (scripts/demo.sh)."
     echo
   } > "$WORK/live_mixed.md"
   sections+=(live_mixed)
