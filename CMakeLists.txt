@@ -35,7 +35,10 @@ endfunction()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
 find_package(catkin REQUIRED COMPONENTS roscpp roslib rosbag rosbag_storage roscpp_serialization rostime
-  std_msgs sensor_msgs message_generation)
+  std_msgs sensor_msgs message_generation
+  # Fitting into a larger graph (README "In your own robot's graph"): /diagnostics, ~enable and
+  # ~reload services, the device frame in TF, the tracked hand as rviz markers, live tuning.
+  diagnostic_updater std_srvs geometry_msgs tf2_ros visualization_msgs dynamic_reconfigure)
 find_package(Eigen3 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
@@ -72,13 +75,17 @@ add_message_files(FILES
   ServoPulses.msg
 )
 generate_messages(DEPENDENCIES std_msgs)
+# Live tuning (dynamic_reconfigure): the classifier's rejection, gate, hold and debounce, the
+# motor nodes' trajectory rate. Headers <sign_hand/ClassifierConfig.h>, <sign_hand/MotorConfig.h>.
+generate_dynamic_reconfigure_options(cfg/Classifier.cfg cfg/Motor.cfg)
 
 set(SIGN_HAND_LIBRARIES sign_hand_core sign_hand_actuate sign_hand_sim sign_hand_eval sign_hand_ros
   sign_hand_ros_params sign_hand_ros_motors)
 catkin_package(
   INCLUDE_DIRS core/include actuate/include sim/include eval/include ros/include
   LIBRARIES ${SIGN_HAND_LIBRARIES}
-  CATKIN_DEPENDS roscpp roslib rosbag std_msgs sensor_msgs message_runtime
+  CATKIN_DEPENDS roscpp roslib rosbag std_msgs sensor_msgs message_runtime diagnostic_updater
+    std_srvs geometry_msgs tf2_ros visualization_msgs dynamic_reconfigure
   DEPENDS EIGEN3 LIBSVM urdfdom
 )
 

@@ -20,6 +20,7 @@ sign_hand_warnings(sign_hand_ros_params)
 add_library(sign_hand_ros_motors src/motor_node.cpp)
 target_link_libraries(sign_hand_ros_motors PUBLIC sign_hand_ros_params sign_hand_actuate
   ${catkin_LIBRARIES})
+add_dependencies(sign_hand_ros_motors ${PROJECT_NAME}_gencfg)
 sign_hand_warnings(sign_hand_ros_motors)
 
 install(TARGETS sign_hand_ros sign_hand_ros_params sign_hand_ros_motors

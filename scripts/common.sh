@@ -19,6 +19,8 @@ SIGN_HAND_DEBS=(
   libsensor-msgs-dev ros-robot-state-publisher libtf2-msgs-dev
   pkg-config libcairo2-dev fonts-dejavu-core zlib1g-dev libyaml-cpp-dev libcli11-dev
   gcc-avr avr-libc make simavr libsimavr-dev clang-format
+  libdiagnostic-updater-dev libstd-srvs-dev libgeometry-msgs-dev libtf2-ros-dev
+  libvisualization-msgs-dev libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
 )
 
 # pyenv's python3 shadows the system one, which is the one with the ROS Python modules.

@@ -94,11 +94,12 @@ std::vector<std::string> MotorNodeConfig::sanitize() {
 }
 
 std::string predictionTopic(JointGroup group) {
-  return std::string("/position_") + jointGroupName(group);
+  // Relative: resolved in the node's namespace (ROS_NAMESPACE, <group ns>), remappable.
+  return std::string("position_") + jointGroupName(group);
 }
 
 std::string enableTopic(JointGroup group) {
-  return std::string("/enable_motors_") + jointGroupName(group);
+  return std::string("enable_motors_") + jointGroupName(group);
 }
 
 MotorChannel::MotorChannel(MotorNodeConfig config, PoseTable poses,
@@ -246,6 +247,13 @@ void MotorChannel::setEnabled(bool enabled) {
     player_.interrupt();
   }
   link_.setEnabled(enabled);
+}
+
+bool MotorChannel::setTrajectoryRate(double rate) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!player_.setRate(rate)) return false;
+  config_.trajectory_rate = rate;
+  return true;
 }
 
 bool MotorChannel::tick() {

@@ -107,6 +107,11 @@ void MotorLink::setEnabled(bool enabled) {
   wake_.notify_all();
 }
 
+bool MotorLink::boardEnabled() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return board_enabled_;
+}
+
 bool MotorLink::enabled() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return desired_enabled_;

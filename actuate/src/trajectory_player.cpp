@@ -21,6 +21,7 @@ void TrajectoryPlayer::start(const Trajectory& trajectory, CommandSource source,
   trajectory_ = trajectory;
   source_ = std::move(source);
   start_time_ = now;
+  playing_rate_ = rate_;
   last_index_ = static_cast<long>(std::ceil(trajectory_.duration() * rate_ - kIndexEpsilon));
   last_index_ = std::max(0L, last_index_);
   next_index_ = 0;
@@ -33,7 +34,7 @@ bool TrajectoryPlayer::tick(double now) {
   if (!playing_) return false;
   const double elapsed = std::max(0.0, now - start_time_);
   const long due =
-      std::min(last_index_, static_cast<long>(std::floor(elapsed * rate_ + kIndexEpsilon)));
+      std::min(last_index_, static_cast<long>(std::floor(elapsed * playing_rate_ + kIndexEpsilon)));
   if (due >= next_index_) {
     stats_.skipped += static_cast<std::size_t>(due - next_index_);
     submitSample(due);
@@ -46,6 +47,12 @@ bool TrajectoryPlayer::tick(double now) {
   return playing_;
 }
 
+bool TrajectoryPlayer::setRate(double rate) {
+  if (!(rate > 0.0 && std::isfinite(rate))) return false;
+  rate_ = rate;
+  return true;
+}
+
 bool TrajectoryPlayer::interrupt() {
   if (!playing_) return false;
   playing_ = false;
@@ -54,7 +61,7 @@ bool TrajectoryPlayer::interrupt() {
 }
 
 void TrajectoryPlayer::submitSample(long index) {
-  const double t = std::min(static_cast<double>(index) / rate_, trajectory_.duration());
+  const double t = std::min(static_cast<double>(index) / playing_rate_, trajectory_.duration());
   TargetCommand command;
   command.targets = trajectory_.sample(t);
   command.source = source_;

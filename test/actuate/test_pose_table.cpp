@@ -192,8 +192,8 @@ TEST(MotorNodeConfig, DefaultsAndSanitize) {
   EXPECT_EQ(hand.port, "/dev/ttyACM0");
   EXPECT_EQ(wrist.port, "/dev/ttyACM1");
   EXPECT_EQ(hand.baud_rate, 115200);
-  EXPECT_EQ(predictionTopic(JointGroup::kHand), "/position_hand");
-  EXPECT_EQ(enableTopic(JointGroup::kWrist), "/enable_motors_wrist");
+  EXPECT_EQ(predictionTopic(JointGroup::kHand), "position_hand");  // relative: namespaces
+  EXPECT_EQ(enableTopic(JointGroup::kWrist), "enable_motors_wrist");
   EXPECT_TRUE(hand.sanitize().empty());
   hand.link.ack_timeout = -1.0;
   hand.link.retries = -2;

@@ -80,8 +80,9 @@ struct ChannelStats {
 };
 
 // Topics, shared with the classifier and documented in msg/Prediction.msg.
-std::string predictionTopic(JointGroup group);  // "/position_hand" / "/position_wrist"
-std::string enableTopic(JointGroup group);      // "/enable_motors_hand" / "/enable_motors_wrist"
+// Relative names, resolved in the node's namespace and remappable.
+std::string predictionTopic(JointGroup group);  // "position_hand" / "position_wrist"
+std::string enableTopic(JointGroup group);      // "enable_motors_hand" / "enable_motors_wrist"
 
 class MotorChannel {
  public:
@@ -110,6 +111,15 @@ class MotorChannel {
   // Submits the trajectory sample now due, if any; call at config().trajectory_rate (a timer).
   // Returns whether a trajectory is playing. Never blocks.
   bool tick();
+
+  // Live tuning (dynamic_reconfigure): the sample rate of the next gesture started (Hz, > 0;
+  // false and unchanged otherwise). The caller re-times the timer that calls tick().
+  bool setTrajectoryRate(double rate);
+  // The torque state the board last acknowledged (false before the first answer), as against
+  // the requested one (MotorLink::enabled()).
+  bool boardEnabled() const { return link_.boardEnabled(); }
+  bool enabled() const { return link_.enabled(); }  // the requested torque state
+  bool linkConnected() const { return link_.connected(); }
 
   ChannelStats stats() const;
   MotorLinkStats linkStats() const { return link_.stats(); }

@@ -110,7 +110,8 @@ class MotorLink {
   void submit(TargetCommand command);
   void setEnabled(bool enabled);
 
-  bool enabled() const;  // the requested torque state
+  bool enabled() const;       // the requested torque state
+  bool boardEnabled() const;  // the state the board last acknowledged
   bool connected() const { return connected_; }
   MotorLinkStats stats() const;
   const MotorLinkConfig& config() const { return config_; }

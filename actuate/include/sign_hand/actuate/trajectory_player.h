@@ -47,12 +47,16 @@ class TrajectoryPlayer {
   bool playing() const { return playing_; }
   const std::string& gesture() const { return source_.label; }
   double rate() const { return rate_; }
+  // Live tuning: the rate of the next start(); a trajectory playing keeps its own (false and
+  // unchanged for a rate that is not finite and > 0).
+  bool setRate(double rate);
   const PlayerStats& stats() const { return stats_; }
 
  private:
   void submitSample(long index);
 
   double rate_;
+  double playing_rate_ = 0.0;  // the rate the running trajectory was started with
   SubmitFn submit_;
   bool playing_ = false;
   Trajectory trajectory_;  // a copy: the table may be reloaded while a gesture plays
