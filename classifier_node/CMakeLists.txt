@@ -1,1 +1,2 @@
 sign_hand_add_node(classifier_node sign_hand_ros_params)
+add_dependencies(sign_hand_classifier_node ${PROJECT_NAME}_gencfg)

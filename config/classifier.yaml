@@ -43,6 +43,7 @@ rearm_speed: 0.05            # m/s: a part moving this fast is moving like a tra
 rearm_moving_parts: 2        # ... when at least this many of palm + 5 fingertips do (one alone is a glitch)
 
 queue_size: 500              # frames buffered on /hand_data_static
+diagnostic_period: 1.0       # s between /diagnostics updates ("classifier: recognition": model, rates, rejections, drops)
 status_period: 30.0          # s between status lines (counts of frames, drops, postures)
 verbose: true                # log each recognised posture
 
@@ -86,4 +87,7 @@ gesture_cover_slack: 0.3          # s around a reported gesture within which pos
 # (rearm_after and rearm_after_absence above also end a hold waiting to complete, as they re-arm;
 #  a hold must be entered by a movement of rearm_moving_parts parts at rearm_speed, or the hand
 #  arriving: after one part alone, a tracking glitch, it is dropped.)
-source_done_topic: /leap_motion/replay_done  # latched true at the end of a recording: flush what waits
+# Topic names are relative (resolved in the node's namespace: ROS_NAMESPACE, <group ns>) and
+# remappable; the subscriptions are hand_data_static and hand_data_dynamic, the publications
+# position_hand and position_wrist.
+source_done_topic: leap_motion/replay_done  # latched true at the end of a recording: flush what waits

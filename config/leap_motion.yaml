@@ -44,3 +44,8 @@ queue_size: 200               # publisher queue (frames)
 wait_for_subscribers: 0       # recordings: wait until this many nodes subscribe to /hand_data_static
 wait_timeout: 10.0            # s, then start anyway (with a warning)
 start_delay: 0.0              # s to wait after that, so every node has connected
+# /diagnostics "leap_motion: frames": device attached (LeapC: ~status), frame rate and the share
+# of invalid frames (no hand, tracking lost) over each period; ERROR without service or device,
+# WARN when no frame came or more than max_invalid_fraction were invalid.
+diagnostic_period: 1.0        # s between /diagnostics updates
+max_invalid_fraction: 0.5     # share of a period's frames that may be invalid before WARN

@@ -7,10 +7,10 @@
 
 robot_description_file: ""
 
-# What the motor nodes wrote (robot B's commands); remap to a servo emulator's ~received to
+# What the motor nodes wrote (robot B's commands; relative names, resolved in the node's namespace); remap to a servo emulator's ~received to
 # show what the board decoded instead.
-hand_topic: /hand_motor_node/commands_written
-wrist_topic: /wrist_motor_node/commands_written
+hand_topic: hand_motor_node/commands_written
+wrist_topic: wrist_motor_node/commands_written
 
 # Hz: the latest state is published again at this rate (and at once on every command), so an
 # rviz started later still sees the hand. 0: only on commands.

@@ -1,8 +1,12 @@
 # wrist_motor_node parameters (private, ~). Loaded by launch/motors.launch; the launch file's
 # arguments (port, baud_rate, enabled_on_start) override the values here.
 #
-# Topics: subscribes /position_wrist (sign_hand/Prediction) and /enable_motors_wrist
-# (std_msgs/Bool); publishes ~commands_written (sign_hand/MotorCommand), one message per
+# Topics (relative names: resolved in the node's namespace, remappable): subscribes
+# position_wrist (sign_hand/Prediction) and enable_motors_wrist (std_msgs/Bool, the thesis' switch);
+# service ~enable (std_srvs/SetBool: answers with the torque state the board acknowledged);
+# /diagnostics "wrist_motor_node: board" (ERROR while the port is gone, WARN while the board is
+# silent or gives frames up; the link's counters and latency); dynamic_reconfigure
+# ~trajectory_rate (cfg/Motor.cfg); rosconsole logger ros.sign_hand.motor; publishes ~commands_written (sign_hand/MotorCommand), one message per
 # wrist-target frame written to the board. The pose table comes from config/poses.yaml
 # (~poses_file, its `wrist:` map), gesture trajectories from config/trajectories.yaml
 # (~trajectories_file). Protocol and timing: docs/serial_protocol.md.
@@ -43,13 +47,16 @@ reconnect_period_max: 5.0
 heartbeat_period: 1.0
 
 # Torque state sent to the board at start-up and after every reconnect, until a message on
-# /enable_motors_wrist changes it. While disabled, targets are remembered, not sent; the latest
+# enable_motors_wrist or ~enable changes it. While disabled, targets are remembered, not sent; the latest
 # goes out when the motors are enabled again.
 enabled_on_start: true
 
 # Seconds between status lines (connection, counters) in the log; 0 turns them off. A summary
 # is printed at shutdown regardless.
 status_period: 10.0
+
+# Seconds between /diagnostics updates (read by diagnostic_updater).
+diagnostic_period: 1.0
 
 # Samples per second of a dynamic gesture's trajectory (config/trajectories.yaml,
 # ~trajectories_file): each is one target command to the link, whose latest-wins mailbox drops a

@@ -17,9 +17,9 @@
        doc="Serial device of the real hand board (used unless emulate)."/>
   <arg name="wrist_port" default="/dev/ttyACM1"
        doc="Serial device of the real wrist board (used unless emulate)."/>
-  <arg name="hand_link" default="/tmp/sign_hand_servo_hand"
+  <arg name="hand_link" default="/tmp/$(anon sign_hand_servo_hand)"
        doc="Where the hand emulator links its pty slave (used when emulate); unique per graph when several emulated graphs share a machine."/>
-  <arg name="wrist_link" default="/tmp/sign_hand_servo_wrist"
+  <arg name="wrist_link" default="/tmp/$(anon sign_hand_servo_wrist)"
        doc="Where the wrist emulator links its pty slave (used when emulate); unique per graph when several emulated graphs share a machine."/>
   <arg name="baud_rate" default="115200"
        doc="Serial baud rate of both boards."/>

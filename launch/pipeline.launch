@@ -33,10 +33,10 @@
        doc="Serial device of the hand board (used unless emulate)."/>
   <arg name="wrist_port" default="/dev/ttyACM1"
        doc="Serial device of the wrist board (used unless emulate)."/>
-  <arg name="hand_link" default="/tmp/sign_hand_servo_hand"
-       doc="Where the emulated hand board links its pty (used when emulate)."/>
-  <arg name="wrist_link" default="/tmp/sign_hand_servo_wrist"
-       doc="Where the emulated wrist board links its pty (used when emulate)."/>
+  <arg name="hand_link" default="/tmp/$(anon sign_hand_servo_hand)"
+       doc="Where the emulated hand board links its pty (used when emulate); by default a name unique to this launch, so graphs on one machine never share a board."/>
+  <arg name="wrist_link" default="/tmp/$(anon sign_hand_servo_wrist)"
+       doc="Where the emulated wrist board links its pty (used when emulate); by default a name unique to this launch."/>
   <arg name="enabled_on_start" default="true"
        doc="Motors torqued at start-up; /enable_motors_hand and /enable_motors_wrist switch them later."/>
   <arg name="monitor" default="false"
@@ -49,6 +49,18 @@
        doc="Replay and simulator: seconds to wait before the first frame."/>
   <arg name="output" default="screen"
        doc="Where node output goes: screen or log."/>
+  <arg name="tf" default="true"
+       doc="Publish the Leap device's mounting pose in TF (leap_frame_publisher, config/leap_frame.yaml)."/>
+  <arg name="parent_frame" default="world"
+       doc="TF: the frame the Leap is mounted in (world, or the robot's base)."/>
+  <arg name="frame_id" default="leap_hands"
+       doc="TF: the Leap device frame stamped on every HandFrame (x right, y up, z toward the user); unique per hand when several graphs share a TF tree."/>
+  <arg name="leap_xyz" default="0 0 0"
+       doc="TF: the device's origin in parent_frame, 'x y z' in m."/>
+  <arg name="leap_rpy" default="0 0 0"
+       doc="TF: 'roll pitch yaw' in rad of the device's REP 103-aligned frame (x away from the user, y to the user's left, z up) in parent_frame; 0 0 0 = flat, looking up, the user on the parent's -x side."/>
+  <arg name="markers" default="false"
+       doc="Publish the tracked hand as visualization_msgs/MarkerArray on hand_markers (hand_markers node, config/hand_markers.yaml) for rviz."/>
 
   <node name="leap_motion" pkg="sign_hand" type="leap_motion_node" output="$(arg output)" required="false">
     <rosparam command="load" file="$(find sign_hand)/config/leap_motion.yaml"/>
@@ -62,6 +74,20 @@
     <param name="sim_sequence" value="$(arg sim_sequence)"/>
     <param name="wait_for_subscribers" value="$(arg wait_for_subscribers)"/>
     <param name="start_delay" value="$(arg start_delay)"/>
+    <param name="frame_id" value="$(arg frame_id)"/>
+  </node>
+
+  <node if="$(arg markers)" name="hand_markers" pkg="sign_hand" type="hand_markers" output="$(arg output)">
+    <rosparam command="load" file="$(find sign_hand)/config/hand_markers.yaml"/>
+  </node>
+
+  <node if="$(arg tf)" name="leap_frame" pkg="sign_hand" type="leap_frame_publisher" output="$(arg output)">
+    <rosparam command="load" file="$(find sign_hand)/config/leap_frame.yaml"/>
+    <param name="parent_frame" value="$(arg parent_frame)"/>
+    <param name="frame_id" value="$(arg frame_id)"/>
+    <param name="rep103_frame" value="$(arg frame_id)_rep103"/>
+    <param name="xyz" type="str" value="$(arg leap_xyz)"/>
+    <param name="rpy" type="str" value="$(arg leap_rpy)"/>
   </node>
 
   <node name="classifier" pkg="sign_hand" type="classifier_node" output="$(arg output)">

@@ -23,6 +23,10 @@
        doc="The classifier's model file."/>
   <arg name="summary_file" default=""
        doc="Also write the summary to this file (empty = none)."/>
+  <arg name="hand_link" default="/tmp/$(anon sign_hand_servo_hand)"
+       doc="Where the emulated hand board links its pty (scripts/demo.sh: in the run's own directory); by default a name unique to this launch."/>
+  <arg name="wrist_link" default="/tmp/$(anon sign_hand_servo_wrist)"
+       doc="Where the emulated wrist board links its pty; by default a name unique to this launch."/>
 
   <include file="$(find sign_hand)/launch/pipeline.launch">
     <arg name="mode" value="$(arg mode)"/>
@@ -33,6 +37,8 @@
     <arg name="model" value="$(arg model)"/>
     <arg name="gestures" value="$(arg gestures)"/>
     <arg name="emulate" value="true"/>
+    <arg name="hand_link" value="$(arg hand_link)"/>
+    <arg name="wrist_link" value="$(arg wrist_link)"/>
     <arg name="monitor" value="$(eval source == 'replay')"/>
     <arg name="summary_file" value="$(arg summary_file)"/>
     <arg name="output" value="log"/>

@@ -24,7 +24,10 @@ run_one() {  # run_one NAME roslaunch-args...
   # roslaunch's own chatter goes to the log; the demo's lines and any warning or error show,
   # up to the end of the summary (after it, the graph shuts down and the motor nodes report
   # their boards' ptys vanishing, which is expected then and only noise here).
-  roslaunch sign_hand replay.launch summary_file:="$summary" "$@" 2>&1 | tee "$log" |
+  # The emulated boards' ptys live in this run's directory: two demos (or a demo and CI) on one
+  # machine never take each other's ports.
+  roslaunch sign_hand replay.launch summary_file:="$summary" hand_link:="$out_dir/$name.hand.pty" \
+    wrist_link:="$out_dir/$name.wrist.pty" "$@" 2>&1 | tee "$log" |
     awk '!done && /^\[demo\]|\[ WARN\]|\[ERROR\]|\[FATAL\]|ERROR:|RLException/ { print; fflush() }
          /^\[demo\] =+$/ { done = 1 }' || true
   if [ ! -s "$summary" ]; then

@@ -63,6 +63,7 @@ core::ParamTable MotorNodeConfig::params() {
       .add("heartbeat_period", &link.heartbeat_period, "s of idle link before a ping; 0: none")
       .add("enabled_on_start", &link.enabled_on_start, "torque state at start and reconnect")
       .add("status_period", &status_period, "s between status lines; <= 0: none")
+      .add("diagnostic_period", &diagnostic_period, "s between /diagnostics updates", positive())
       .add("trajectory_rate", &trajectory_rate, "Hz, samples of a gesture trajectory", positive())
       .add("robot_description_file", &robot_description_file,
            "the robot's URDF (joint limits); \"\": the robot_description parameter")

@@ -8,12 +8,12 @@
 #include "sign_hand/ros/frame_conversion.h"
 #include "sign_hand/ros/param_reader.h"
 
+#include <algorithm>
 #include <cmath>
-#include <vector>
 
 namespace sign_hand {
 
-ClassifierNode::ClassifierNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+ClassifierNode::ClassifierNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : updater_(nh, pnh) {
   // Every option is read and checked before any model is loaded: a bad value stops the node
   // once, by name, instead of surfacing as an unusable model retried forever.
   core::ParamTable table = config_.params();
@@ -53,15 +53,110 @@ ClassifierNode::ClassifierNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     done_sub_ = nh.subscribe(config_.source_done_topic, 1, &ClassifierNode::onSourceDone, this);
   status_timer_ = nh.createWallTimer(ros::WallDuration(config_.status_period),
                                      &ClassifierNode::onStatusTimer, this);
+
+  updater_.setHardwareID("none");
+  diag_time_ = ros::WallTime::now();
+  updater_.add("recognition", this, &ClassifierNode::diagnose);
+  diagnostics_timer_ = nh.createWallTimer(
+      ros::WallDuration(0.1), [this](const ros::WallTimerEvent&) { updater_.update(); });
+  // Starts from the ~parameters just read (the first callback changes nothing).
+  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<ClassifierConfig>>(pnh);
+  reconfigure_->setCallback(
+      [this](ClassifierConfig& c, std::uint32_t level) { onReconfigure(c, level); });
+}
+
+void ClassifierNode::onReconfigure(ClassifierConfig& c, std::uint32_t) {
+  const bool same = c.rejection_threshold == config_.rejection_threshold &&
+                    c.static_max_speed == config_.recogniser.gate.max_speed &&
+                    c.posture_hold == config_.arbiter.hold_s &&
+                    c.debounce_window == config_.recogniser.debounce.window_frames &&
+                    c.debounce_min_fraction == config_.recogniser.debounce.min_fraction &&
+                    c.gesture_rejection_gamma == config_.gesture_rejection_gamma;
+  if (!same) pending_ = c;  // the frame callbacks run on this thread too: no lock needed
+}
+
+// Between two frames: the new values go into the parameter table's config, the shared values
+// are derived again, and the recogniser, spotter and arbiter are rebuilt from them (what they
+// held, a half-debounced posture or a pending gesture, starts over).
+void ClassifierNode::applyReconfigure() {
+  if (!pending_) return;
+  const ClassifierConfig c = *pending_;
+  pending_.reset();
+  config_.rejection_threshold = c.rejection_threshold;
+  config_.recogniser.gate.max_speed = c.static_max_speed;
+  config_.arbiter.hold_s = c.posture_hold;
+  config_.recogniser.debounce.window_frames = c.debounce_window;
+  config_.recogniser.debounce.min_fraction = c.debounce_min_fraction;
+  config_.gesture_rejection_gamma = c.gesture_rejection_gamma;
+  config_.deriveShared();
+  options_ = config_.recogniser;
+  rejection_threshold_ = config_.rejection_threshold;
+  spot_options_ = config_.spotter;
+  gesture_rejection_gamma_ = config_.gesture_rejection_gamma;
+  arbiter_options_ = config_.arbiter;
+  ++reconfigures_;
+  ROS_INFO_NAMED("classifier",
+                 "classifier: reconfigured: rejection_threshold %.3f, static_max_speed %.4f m/s, "
+                 "posture_hold %.3f s, debounce %d frames / %.2f, gesture_rejection_gamma %.2f",
+                 c.rejection_threshold, c.static_max_speed, c.posture_hold, c.debounce_window,
+                 c.debounce_min_fraction, c.gesture_rejection_gamma);
+  if (recogniser_) loadModel();
+  if (spotter_) loadGestureModel();
+}
+
+void ClassifierNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+  using diagnostic_msgs::DiagnosticStatus;
+  const ros::WallTime now = ros::WallTime::now();
+  const double dt = std::max(1e-3, (now - diag_time_).toSec());
+  diag_time_ = now;
+  const std::uint64_t frames = recogniser_ ? recogniser_->counters().frames : 0;
+  const double rate = static_cast<double>(frames - std::min(frames, diag_frames_)) / dt;
+  diag_frames_ = frames;
+  stat.add("model", model_path_);
+  stat.add("gesture model", gesture_model_path_.empty() ? "(none)" : gesture_model_path_);
+  stat.add("frames dropped without a model", dropped_without_model_);
+  stat.add("reconfigured", reconfigures_);
+  if (!recogniser_) {
+    stat.summaryf(DiagnosticStatus::ERROR, "no usable model (%s); frames are dropped",
+                  model_path_.c_str());
+    return;
+  }
+  if (!gesture_model_path_.empty() && !spotter_)
+    stat.summaryf(DiagnosticStatus::ERROR, "no usable gesture model (%s)",
+                  gesture_model_path_.c_str());
+  else
+    stat.summaryf(DiagnosticStatus::OK, "%s model, %.1f frames/s",
+                  recogniser_->classifier().type().c_str(), rate);
+  const auto& c = recogniser_->counters();
+  stat.add("classifier", recogniser_->classifier().type());
+  stat.add("classes", recogniser_->classifier().classCount());
+  stat.add("rejection threshold", recogniser_->classifier().rejectionThreshold());
+  stat.add("frame rate (frames/s)", rate);
+  stat.add("frames", c.frames);
+  stat.add("moving", c.moving);
+  stat.add("classified", c.classified);
+  stat.add("below threshold", c.rejected_answers);
+  stat.add("postures", c.events);
+  stat.add("postures rejected", c.rejected_events);
+  stat.add("dropped", c.defects.total());
+  stat.add("dropped by reason", c.defects.summary());
+  stat.add("stream discontinuities", c.discontinuities);
+  if (spotter_) {
+    const auto& d = spotter_->counters();
+    stat.add("gestures", d.gestures);
+    stat.add("gesture windows rejected", d.windows_rejected);
+    stat.add("dynamic frames dropped", d.defects.total());
+  }
 }
 
 ClassifierNode::~ClassifierNode() {
-  ROS_INFO("classifier: final counts: %s", statusLine().c_str());
+  ROS_INFO_NAMED("classifier", "classifier: final counts: %s", statusLine().c_str());
 }
 
 bool ClassifierNode::loadModel() {
   if (model_path_.empty()) {
-    ROS_ERROR("classifier: ~model_path is not set; frames are dropped until it is");
+    ROS_ERROR_NAMED("classifier",
+                    "classifier: ~model_path is not set; frames are dropped until it is");
     return false;
   }
   try {
@@ -69,21 +164,23 @@ bool ClassifierNode::loadModel() {
     if (rejection_threshold_ >= 0.0) classifier->setRejectionThreshold(rejection_threshold_);
     recogniser_ = std::make_unique<core::StaticPostureRecogniser>(std::move(classifier), options_);
   } catch (const std::exception& e) {
-    ROS_ERROR("classifier: cannot use model: %s (frames are dropped; retrying)", e.what());
+    ROS_ERROR_NAMED("classifier", "classifier: cannot use model: %s (frames are dropped; retrying)",
+                    e.what());
     return false;
   }
   const auto& c = recogniser_->classifier();
   std::string classes;
   for (const auto& n : c.classNames()) classes += (classes.empty() ? "" : " ") + n;
-  ROS_INFO("classifier: model %s (%s, feature %s/%d, %d classes: %s; reject below %.2f)",
-           model_path_.c_str(), c.type().c_str(), c.featureName().c_str(), c.featureDimension(),
-           c.classCount(), classes.c_str(), c.rejectionThreshold());
+  ROS_INFO_NAMED("classifier",
+                 "classifier: model %s (%s, feature %s/%d, %d classes: %s; reject below %.2f)",
+                 model_path_.c_str(), c.type().c_str(), c.featureName().c_str(),
+                 c.featureDimension(), c.classCount(), classes.c_str(), c.rejectionThreshold());
   return true;
 }
 
 bool ClassifierNode::loadGestureModel() {
   if (gesture_model_path_.empty()) {
-    ROS_INFO("classifier: no ~gesture_model_path: static postures only");
+    ROS_INFO_NAMED("classifier", "classifier: no ~gesture_model_path: static postures only");
     return true;
   }
   try {
@@ -94,14 +191,17 @@ bool ClassifierNode::loadGestureModel() {
     spotter_ = std::make_unique<core::GestureSpotter>(model, spot_options_);
     arbiter_ = std::make_unique<core::RecognitionArbiter>(arbiter_options_);
   } catch (const std::exception& e) {
-    ROS_ERROR("classifier: cannot use gesture model: %s (dynamic frames are dropped; retrying)",
-              e.what());
+    ROS_ERROR_NAMED(
+        "classifier",
+        "classifier: cannot use gesture model: %s (dynamic frames are dropped; retrying)",
+        e.what());
     return false;
   }
   const auto& m = spotter_->model();
   std::string classes;
   for (const auto& n : m.classNames()) classes += (classes.empty() ? "" : " ") + n;
-  ROS_INFO(
+  ROS_INFO_NAMED(
+      "classifier",
       "classifier: gesture model %s (%s, %d templates, %d classes: %s); a posture counts after a "
       "%.2f s "
       "hold unless the motion before it was a gesture's",
@@ -111,10 +211,12 @@ bool ClassifierNode::loadGestureModel() {
 }
 
 void ClassifierNode::onFrame(const sign_hand::HandFrame::ConstPtr& msg) {
+  applyReconfigure();
   if (!recogniser_) {
     ++dropped_without_model_;
-    ROS_ERROR_THROTTLE(10.0, "classifier: no usable model; %lu frames dropped so far",
-                       static_cast<unsigned long>(dropped_without_model_));
+    ROS_ERROR_THROTTLE_NAMED(10.0, "classifier",
+                             "classifier: no usable model; %lu frames dropped so far",
+                             static_cast<unsigned long>(dropped_without_model_));
     return;
   }
   frame_id_ = msg->header.frame_id;
@@ -123,11 +225,11 @@ void ClassifierNode::onFrame(const sign_hand::HandFrame::ConstPtr& msg) {
   const std::uint64_t breaks_before = recogniser_->counters().discontinuities;
   std::optional<core::RecognisedPosture> posture = recogniser_->process(frame_);
   if (recogniser_->counters().defects.total() != defects_before)
-    ROS_WARN_THROTTLE(5.0, "classifier: dropping unusable frames (%s)",
-                      recogniser_->counters().defects.summary().c_str());
+    ROS_WARN_THROTTLE_NAMED(5.0, "classifier", "classifier: dropping unusable frames (%s)",
+                            recogniser_->counters().defects.summary().c_str());
   if (recogniser_->counters().discontinuities != breaks_before)
-    ROS_WARN_THROTTLE(
-        1.0,
+    ROS_WARN_THROTTLE_NAMED(
+        1.0, "classifier",
         "classifier: the frame stream jumped (frame %ld at %.3f s; clock step, restart or "
         "loop): filters reset, going on (%lu discontinuities so far)",
         static_cast<long>(frame_.frame_id), frame_.stamp,
@@ -142,6 +244,7 @@ void ClassifierNode::onFrame(const sign_hand::HandFrame::ConstPtr& msg) {
 }
 
 void ClassifierNode::onDynamicFrame(const sign_hand::HandFrame::ConstPtr& msg) {
+  applyReconfigure();
   if (!spotter_) {
     ++dynamic_dropped_without_model_;
     return;
@@ -192,10 +295,11 @@ void ClassifierNode::publishPosture(const core::RecognisedPosture& posture) {
   wrist_pub_.publish(out);
   if (verbose_) {
     if (posture.rejected)
-      ROS_INFO("classifier: held posture rejected (confidence %.2f)", posture.confidence);
+      ROS_INFO_NAMED("classifier", "classifier: held posture rejected (confidence %.2f)",
+                     posture.confidence);
     else
-      ROS_INFO("classifier: posture %s (confidence %.2f)", posture.label.c_str(),
-               posture.confidence);
+      ROS_INFO_NAMED("classifier", "classifier: posture %s (confidence %.2f)",
+                     posture.label.c_str(), posture.confidence);
   }
 }
 
@@ -213,7 +317,8 @@ void ClassifierNode::publishGesture(const core::SpottedGesture& g) {
   hand_pub_.publish(out);
   wrist_pub_.publish(out);
   if (verbose_)
-    ROS_INFO(
+    ROS_INFO_NAMED(
+        "classifier",
         "classifier: gesture %s (confidence %.2f, DTW distance %.3f of threshold %.3f, %.1f s)",
         g.label.c_str(), g.confidence, g.distance, g.threshold, g.last_stamp - g.first_stamp);
 }
@@ -258,7 +363,7 @@ std::string ClassifierNode::statusLine() const {
 }
 
 void ClassifierNode::onStatusTimer(const ros::WallTimerEvent&) {
-  ROS_INFO("classifier: %s", statusLine().c_str());
+  ROS_INFO_NAMED("classifier", "classifier: %s", statusLine().c_str());
 }
 
 }  // namespace sign_hand

@@ -5,16 +5,22 @@
 // Both paths feed RecognitionArbiter, which lets a posture out once the hand has held still for
 // a short hold, unless the motion before it shows a gesture, and the results go out as
 // sign_hand/Prediction on /position_hand and /position_wrist (kind STATIC or DYNAMIC). Parameters:
-// config/classifier.yaml.
+// config/classifier.yaml. Topic names are relative (the node's namespace). Beside the topics:
+// /diagnostics "classifier: recognition" (model, rates, rejections, drops), live tuning of the
+// rejection, gate, hold and debounce through dynamic_reconfigure (cfg/Classifier.cfg), applied
+// before the next frame; logger ros.sign_hand.classifier.
 #pragma once
 
 #include <memory>
 #include <optional>
 #include <string>
 
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <dynamic_reconfigure/server.h>
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
 
+#include "sign_hand/ClassifierConfig.h"
 #include "sign_hand/HandFrame.h"
 #include "sign_hand/pipeline/gesture_spotter.h"
 #include "sign_hand/pipeline/recognition_arbiter.h"
@@ -43,6 +49,10 @@ class ClassifierNode {
   void onSourceDone(const std_msgs::Bool::ConstPtr& done);
   void onStatusTimer(const ros::WallTimerEvent&);
   std::string statusLine() const;
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
+  // dynamic_reconfigure: keeps the change; applyReconfigure() makes it effective between frames.
+  void onReconfigure(ClassifierConfig& config, std::uint32_t level);
+  void applyReconfigure();
 
   ClassifierNodeConfig config_;  // the parameters, read and checked once
   std::string model_path_;
@@ -68,6 +78,13 @@ class ClassifierNode {
   ros::Publisher wrist_pub_;
   ros::WallTimer status_timer_;
   ros::WallTimer retry_timer_;
+  diagnostic_updater::Updater updater_;
+  ros::WallTimer diagnostics_timer_;
+  ros::WallTime diag_time_;
+  std::uint64_t diag_frames_ = 0;  // frames at the last diagnostics update
+  std::unique_ptr<dynamic_reconfigure::Server<ClassifierConfig>> reconfigure_;
+  std::optional<ClassifierConfig> pending_;  // a change not applied yet
+  std::uint64_t reconfigures_ = 0;
   std::uint64_t dropped_without_model_ = 0;
   std::uint64_t dynamic_dropped_without_model_ = 0;
   bool verbose_ = true;

@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
     sign_hand::ClassifierNode node(nh, pnh);
     ros::spin();
   } catch (const std::invalid_argument& e) {  // bad parameters: fail once, by name
-    ROS_FATAL("classifier: %s", e.what());
+    ROS_FATAL_NAMED("classifier", "classifier: %s", e.what());
     return 2;
   }
   return 0;

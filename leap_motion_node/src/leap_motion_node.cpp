@@ -3,6 +3,7 @@
 #include <std_msgs/Bool.h>
 #include <std_msgs/String.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
@@ -14,7 +15,8 @@
 
 namespace sign_hand {
 
-LeapMotionNode::LeapMotionNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : pnh_(pnh) {
+LeapMotionNode::LeapMotionNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+    : pnh_(pnh), updater_(nh, pnh) {
   LeapMotionNodeConfig config;
   core::ParamTable table = config.params();
   readParamsOrThrow(pnh, table, "leap_motion");
@@ -26,9 +28,10 @@ LeapMotionNode::LeapMotionNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : pnh_
   wait_for_subscribers_ = config.wait_for_subscribers;
   wait_timeout_ = config.wait_timeout;
   const int queue = config.queue_size;
+  max_invalid_fraction_ = config.max_invalid_fraction;
 
   source_ = makeFrameSource(config);
-  ROS_INFO("leap_motion: source is %s", source_->describe().c_str());
+  ROS_INFO_NAMED("leap", "leap_motion: source is %s", source_->describe().c_str());
   if (source_->needsPacing()) clock_ = std::make_unique<core::ReplayClock>(rate_);
 
   static_pub_ = nh.advertise<sign_hand::HandFrame>("hand_data_static", queue);
@@ -39,6 +42,47 @@ LeapMotionNode::LeapMotionNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : pnh_
   // A live device's state (no_service / no_device / tracking), latched; sources without one
   // (recordings, simulator) never publish it.
   status_pub_ = pnh.advertise<std_msgs::String>("status", 10, /*latch=*/true);
+
+  updater_.setHardwareID(source_->describe());
+  diag_time_ = ros::WallTime::now();
+  updater_.add("frames", this, &LeapMotionNode::diagnose);
+}
+
+// From the counters the node keeps, per diagnostics period (wall time: a paused replay is not
+// a fast one).
+void LeapMotionNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+  using diagnostic_msgs::DiagnosticStatus;
+  const ros::WallTime now = ros::WallTime::now();
+  const double dt = std::max(1e-3, (now - diag_time_).toSec());
+  const std::uint64_t frames = published_ - diag_published_;
+  const std::uint64_t invalid = invalid_ - diag_invalid_;
+  const double rate = static_cast<double>(frames) / dt;
+  const double invalid_share = frames ? static_cast<double>(invalid) / frames : 0.0;
+  diag_time_ = now;
+  diag_published_ = published_;
+  diag_invalid_ = invalid_;
+  const std::string device = status_.empty() ? "n/a (" + source_->describe() + ")" : status_;
+  if (status_ == "no_service" || status_ == "no_device")
+    stat.summaryf(DiagnosticStatus::ERROR, "no device (%s)", status_.c_str());
+  else if (finished_)
+    stat.summary(DiagnosticStatus::OK, "recording played to its end");
+  else if (frames == 0)
+    stat.summary(DiagnosticStatus::WARN, "no frames");
+  else if (invalid_share > max_invalid_fraction_)
+    stat.summaryf(DiagnosticStatus::WARN, "%.0f %% of the frames invalid (no hand, tracking lost)",
+                  100.0 * invalid_share);
+  else
+    stat.summaryf(DiagnosticStatus::OK, "%.1f frames/s", rate);
+  stat.add("device", device);
+  stat.add("device attached", status_.empty()         ? std::string("n/a")
+                              : status_ == "tracking" ? "yes"
+                                                      : "no");
+  stat.add("frame rate (frames/s)", rate);
+  stat.add("invalid fraction", invalid_share);
+  stat.add("frames published", published_);
+  stat.add("invalid frames", invalid_);
+  stat.add("tracking losses", losses_);
+  stat.add("frame_id", frame_id_);
 }
 
 void LeapMotionNode::publishStatus() {
@@ -56,8 +100,8 @@ bool LeapMotionNode::waitForSubscribers() {
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(wait_timeout_);
   while (ros::ok() && static_cast<int>(static_pub_.getNumSubscribers()) < wait_for_subscribers_) {
     if (ros::WallTime::now() > deadline) {
-      ROS_WARN("leap_motion: only %u of %d subscribers after %.1f s; starting anyway",
-               static_pub_.getNumSubscribers(), wait_for_subscribers_, wait_timeout_);
+      ROS_WARN_NAMED("leap", "leap_motion: only %u of %d subscribers after %.1f s; starting anyway",
+                     static_pub_.getNumSubscribers(), wait_for_subscribers_, wait_timeout_);
       return true;
     }
     ros::WallDuration(0.05).sleep();
@@ -94,8 +138,8 @@ void LeapMotionNode::publish(SourceEvent& ev) {
 }
 
 void LeapMotionNode::finishRecording() {
-  ROS_INFO("leap_motion: end of recording after %lu frames (%lu invalid)",
-           static_cast<unsigned long>(published_), static_cast<unsigned long>(invalid_));
+  ROS_INFO_NAMED("leap", "leap_motion: end of recording after %lu frames (%lu invalid)",
+                 static_cast<unsigned long>(published_), static_cast<unsigned long>(invalid_));
   std_msgs::Bool done;
   done.data = true;
   done_pub_.publish(done);
@@ -113,12 +157,13 @@ int LeapMotionNode::run() {
     } else if (source_->finished()) {
       if (loop_ && source_->rewind()) continue;
       if (!announced_end) finishRecording();
-      announced_end = true;
+      announced_end = finished_ = true;
       ros::WallDuration(0.1).sleep();  // stay up (latched "done") until shut down
     }
     ros::spinOnce();
-    ROS_INFO_THROTTLE(
-        30.0, "leap_motion: %lu frames published (%lu invalid)%s",
+    updater_.update();  // rate-limited to ~diagnostic_period
+    ROS_INFO_THROTTLE_NAMED(
+        30.0, "leap", "leap_motion: %lu frames published (%lu invalid)%s",
         static_cast<unsigned long>(published_), static_cast<unsigned long>(invalid_),
         status_.empty()
             ? ""

@@ -1,10 +1,13 @@
-// leap_motion_node: frames from a FrameSource onto /hand_data_static (and, for the dynamic
-// path, /hand_data_dynamic), plus /ground_truth when the source knows it.
+// leap_motion_node: frames from a FrameSource onto hand_data_static (and, for the dynamic
+// path, hand_data_dynamic), plus ground_truth when the source knows it (relative names: the
+// node's namespace). /diagnostics "leap_motion: frames": device, frame rate, invalid share.
+// Logger ros.sign_hand.leap.
 #pragma once
 
 #include <memory>
 #include <string>
 
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
 
 #include "frame_source.h"
@@ -23,6 +26,7 @@ class LeapMotionNode {
   void publish(SourceEvent& event);
   void finishRecording();
   void publishStatus();
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
 
   ros::NodeHandle& pnh_;
   std::unique_ptr<FrameSource> source_;
@@ -45,6 +49,13 @@ class LeapMotionNode {
   std::uint64_t invalid_ = 0;
   std::string status_;        // last published ~status ("" until the source reports one)
   std::uint64_t losses_ = 0;  // times the device went from tracking to lost
+  bool finished_ = false;     // the recording has been played
+
+  diagnostic_updater::Updater updater_;
+  double max_invalid_fraction_ = 0.5;
+  std::uint64_t diag_published_ = 0;  // published_ and invalid_ at the last update
+  std::uint64_t diag_invalid_ = 0;
+  ros::WallTime diag_time_;
 };
 
 }  // namespace sign_hand

@@ -176,7 +176,7 @@ class LeapcSource : public FrameSource {
         onDeviceLost(msg.device_event->device);
         break;
       case eLeapEventType_DeviceFailure:
-        ROS_ERROR("leap_motion: Leap device failure");
+        ROS_ERROR_NAMED("leap", "leap_motion: Leap device failure");
         break;  // not sent by 5.x
       case eLeapEventType_TrackingMode:
         onTrackingMode(msg.tracking_mode_event->current_tracking_mode);
@@ -196,10 +196,11 @@ class LeapcSource : public FrameSource {
     retry_at_ = wallNow() + backoff_s_;
     closeDevice();
     setState(State::kNoService, std::string("LeapPollConnection: ") + resultName(rs));
-    ROS_WARN_THROTTLE(5.0,
-                      "leap_motion: LeapPollConnection: %s (is the tracking service running?); "
-                      "next try in %.2f s",
-                      resultName(rs), backoff_s_);
+    ROS_WARN_THROTTLE_NAMED(
+        5.0, "leap",
+        "leap_motion: LeapPollConnection: %s (is the tracking service running?); "
+        "next try in %.2f s",
+        resultName(rs), backoff_s_);
   }
 
   void onConnection() {
@@ -234,7 +235,7 @@ class LeapcSource : public FrameSource {
     std::vector<LEAP_DEVICE_REF> refs(n);
     if (LEAP_SUCCEEDED(rs) && n > 0) rs = LeapGetDeviceList(connection_, refs.data(), &n);
     if (LEAP_FAILED(rs)) {
-      ROS_WARN("leap_motion: LeapGetDeviceList: %s", resultName(rs));
+      ROS_WARN_NAMED("leap", "leap_motion: LeapGetDeviceList: %s", resultName(rs));
       return;
     }
     refs.resize(n);
@@ -250,7 +251,8 @@ class LeapcSource : public FrameSource {
       }
       rs = LeapSubscribeEvents(connection_, handle);
       if (LEAP_FAILED(rs)) {
-        ROS_ERROR("leap_motion: LeapSubscribeEvents(%s): %s", serial.c_str(), resultName(rs));
+        ROS_ERROR_NAMED("leap", "leap_motion: LeapSubscribeEvents(%s): %s", serial.c_str(),
+                        resultName(rs));
         LeapCloseDevice(handle);
         return;
       }
@@ -260,8 +262,8 @@ class LeapcSource : public FrameSource {
       setState(State::kTracking, "device " + serial + " attached");
       return;
     }
-    ROS_WARN("leap_motion: no attached device has serial '%s' (attached: %s)",
-             options_.device_serial.c_str(), seen.empty() ? "none" : seen.c_str());
+    ROS_WARN_NAMED("leap", "leap_motion: no attached device has serial '%s' (attached: %s)",
+                   options_.device_serial.c_str(), seen.empty() ? "none" : seen.c_str());
   }
 
   void onDeviceLost(const LEAP_DEVICE_REF& ref) {
@@ -277,16 +279,17 @@ class LeapcSource : public FrameSource {
     const eLeapRS rs = device ? LeapSetTrackingModeEx(connection_, device, mode_)
                               : LeapSetTrackingMode(connection_, mode_);
     if (LEAP_FAILED(rs))
-      ROS_WARN("leap_motion: setting tracking mode %s: %s", trackingModeName(mode_),
-               resultName(rs));
+      ROS_WARN_NAMED("leap", "leap_motion: setting tracking mode %s: %s", trackingModeName(mode_),
+                     resultName(rs));
   }
 
   void onTrackingMode(eLeapTrackingMode current) {
     if (!options_.tracking_mode.empty() && current != mode_)
-      ROS_WARN("leap_motion: the service reports tracking mode %s, not the requested %s",
-               trackingModeName(current), trackingModeName(mode_));
+      ROS_WARN_NAMED("leap",
+                     "leap_motion: the service reports tracking mode %s, not the requested %s",
+                     trackingModeName(current), trackingModeName(mode_));
     else
-      ROS_INFO("leap_motion: tracking mode %s", trackingModeName(current));
+      ROS_INFO_NAMED("leap", "leap_motion: tracking mode %s", trackingModeName(current));
   }
 
   static std::string readSerial(LEAP_DEVICE handle) {
@@ -312,10 +315,10 @@ class LeapcSource : public FrameSource {
     if (s == state_) return;
     if (state_ == State::kTracking) {
       ++losses_;
-      ROS_WARN("leap_motion: %s: now %s (loss %lu); publishing invalid frames", why.c_str(),
-               stateName(s), static_cast<unsigned long>(losses_));
+      ROS_WARN_NAMED("leap", "leap_motion: %s: now %s (loss %lu); publishing invalid frames",
+                     why.c_str(), stateName(s), static_cast<unsigned long>(losses_));
     } else {
-      ROS_INFO("leap_motion: %s: now %s", why.c_str(), stateName(s));
+      ROS_INFO_NAMED("leap", "leap_motion: %s: now %s", why.c_str(), stateName(s));
     }
     state_ = s;
     have_previous_ = false;
@@ -353,8 +356,8 @@ class LeapcSource : public FrameSource {
     SourceEvent out;
     core::HandFrame& f = out.frame;
     if (ev.tracking_frame_id <= last_frame_id_) {
-      ROS_INFO("leap_motion: tracking frame ids restarted (%ld after %ld)",
-               static_cast<long>(ev.tracking_frame_id), static_cast<long>(last_frame_id_));
+      ROS_INFO_NAMED("leap", "leap_motion: tracking frame ids restarted (%ld after %ld)",
+                     static_cast<long>(ev.tracking_frame_id), static_cast<long>(last_frame_id_));
       have_previous_ = false;
     }
     f.frame_id = ev.tracking_frame_id;

@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
     sign_hand::LeapMotionNode node(nh, pnh);
     return node.run();
   } catch (const std::exception& e) {
-    ROS_FATAL("leap_motion: %s", e.what());
+    ROS_FATAL_NAMED("leap", "leap_motion: %s", e.what());
     return 1;
   }
 }

@@ -24,7 +24,7 @@ std::unique_ptr<FrameSource> makeFrameSource(const LeapMotionNodeConfig& config)
       throw std::runtime_error("~source replay needs exactly one of ~bag and ~frame_file");
     if (!bag.empty()) return RecordedSource::fromBag(bag, config.bag_topic, config.truth_topic);
     auto src = RecordedSource::fromFrameFile(frame_file);
-    for (const auto& e : src->loadErrors()) ROS_WARN("%s", e.c_str());
+    for (const auto& e : src->loadErrors()) ROS_WARN_NAMED("leap", "%s", e.c_str());
     return src;
   }
   if (kind == "simulator") return makeSimulatorSource(config);

@@ -53,6 +53,7 @@ core::ParamTable ClassifierNodeConfig::params() {
            "parts (palm + 5 fingertips) that must move so", inRange(1, 6))
       .add("queue_size", &queue_size, "frames buffered on each subscription", atLeast(1))
       .add("status_period", &status_period, "s between status lines", positive())
+      .add("diagnostic_period", &diagnostic_period, "s between /diagnostics updates", positive())
       .add("verbose", &verbose, "log each recognised posture and gesture")
       // Dynamic gestures (thesis ch. 5).
       .add("gesture_model_path", &gesture_model_path, "ND-DTW model; \"\": postures only")

@@ -41,7 +41,10 @@ core::ParamTable LeapMotionNodeConfig::params() {
       .add("wait_for_subscribers", &wait_for_subscribers,
            "recordings: wait for this many subscribers to /hand_data_static", nonNegative())
       .add("wait_timeout", &wait_timeout, "s, then start anyway", nonNegative())
-      .add("start_delay", &start_delay, "s to wait after that", nonNegative());
+      .add("start_delay", &start_delay, "s to wait after that", nonNegative())
+      .add("diagnostic_period", &diagnostic_period, "s between /diagnostics updates", positive())
+      .add("max_invalid_fraction", &max_invalid_fraction,
+           "/diagnostics: WARN when more of a period's frames are invalid", nonNegative());
   return t;
 }
 

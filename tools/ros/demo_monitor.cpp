@@ -45,12 +45,12 @@ class DemoMonitor {
     subs_.push_back(nh.subscribe("ground_truth", 100, &DemoMonitor::onTruth, this));
     subs_.push_back(nh.subscribe("position_hand", 100, &DemoMonitor::onPrediction, this));
     subs_.push_back(nh.subscribe(
-        pnh.param<std::string>("hand_commands_topic", "/hand_motor_node/commands_written"), 100,
+        pnh.param<std::string>("hand_commands_topic", "hand_motor_node/commands_written"), 100,
         &DemoMonitor::onHandCommand, this));
     subs_.push_back(nh.subscribe(
-        pnh.param<std::string>("wrist_commands_topic", "/wrist_motor_node/commands_written"), 100,
+        pnh.param<std::string>("wrist_commands_topic", "wrist_motor_node/commands_written"), 100,
         &DemoMonitor::onWristCommand, this));
-    subs_.push_back(nh.subscribe(pnh.param<std::string>("done_topic", "/leap_motion/replay_done"),
+    subs_.push_back(nh.subscribe(pnh.param<std::string>("done_topic", "leap_motion/replay_done"),
                                  1, &DemoMonitor::onDone, this));
     timer_ = nh.createWallTimer(ros::WallDuration(0.05), &DemoMonitor::onTimer, this);
     std::printf("[demo] waiting for the replay...\n");

@@ -98,8 +98,8 @@ int main(int argc, char** argv) {
 
   std::string file, xml, hand_topic, wrist_topic;
   pnh.param<std::string>("robot_description_file", file, "");
-  pnh.param<std::string>("hand_topic", hand_topic, "/hand_motor_node/commands_written");
-  pnh.param<std::string>("wrist_topic", wrist_topic, "/wrist_motor_node/commands_written");
+  pnh.param<std::string>("hand_topic", hand_topic, "hand_motor_node/commands_written");
+  pnh.param<std::string>("wrist_topic", wrist_topic, "wrist_motor_node/commands_written");
   double rate = 10.0, wrist = 0.5;
   pnh.param("publish_rate", rate, rate);
   pnh.param("initial_wrist", wrist, wrist);

@@ -21,12 +21,13 @@ struct ClassifierNodeConfig {
   int stream_max_id_back = static_cast<int>(core::StreamOrderOptions().max_id_back);
   int queue_size = 500;
   double status_period = 30.0;
+  double diagnostic_period = 1.0;  // s between /diagnostics updates (diagnostic_updater reads it)
   bool verbose = true;
   std::string gesture_model_path;         // "": static postures only
   double gesture_rejection_gamma = -1.0;  // < 0: the model's own
   core::GestureSpotterOptions spotter;    // moving_speed and validation follow the static path
   core::ArbiterOptions arbiter;
-  std::string source_done_topic = "/leap_motion/replay_done";
+  std::string source_done_topic = "leap_motion/replay_done";
 
   // The table over this config's fields (documented in config/classifier.yaml). Adding a
   // parameter is one add() line in classifier_params.cpp plus its line in the YAML.
