@@ -19,6 +19,14 @@
        doc="Motors start disabled unless true; /enable_motors_hand and /enable_motors_wrist switch them."/>
   <arg name="emulate" default="false"
        doc="Stand-in boards on ptys instead of the real ports (bench testing without the hand)."/>
+  <arg name="parent_frame" default="world"
+       doc="TF: the frame the Leap is mounted in (world, or the robot's base)."/>
+  <arg name="leap_xyz" default="0 0 0"
+       doc="TF: the device's origin in parent_frame, 'x y z' in m."/>
+  <arg name="leap_rpy" default="0 0 0"
+       doc="TF: 'roll pitch yaw' in rad of the device's REP 103-aligned frame (x away from the user, y to the user's left, z up) in parent_frame."/>
+  <arg name="markers" default="false"
+       doc="Publish the tracked hand as rviz markers on hand_markers."/>
 
   <include file="$(find sign_hand)/launch/pipeline.launch">
     <arg name="mode" value="$(arg mode)"/>
@@ -32,5 +40,9 @@
     <arg name="enabled_on_start" value="$(arg enabled_on_start)"/>
     <arg name="wait_for_subscribers" value="0"/>
     <arg name="start_delay" value="0.0"/>
+    <arg name="parent_frame" value="$(arg parent_frame)"/>
+    <arg name="leap_xyz" value="$(arg leap_xyz)"/>
+    <arg name="leap_rpy" value="$(arg leap_rpy)"/>
+    <arg name="markers" value="$(arg markers)"/>
   </include>
 </launch>

@@ -3,12 +3,15 @@
      servo board over USB serial (docs/serial_protocol.md), and with emulate:=true two
      servo_emulator nodes standing in for the boards on pseudo-terminals.
 
-     Include it from a pipeline launch file, or run it alone and publish by hand:
+     Topic names are relative (push the nodes into a namespace with <group ns> or ROS_NAMESPACE);
+     each motor node also offers ~enable (std_srvs/SetBool), /diagnostics and dynamic_reconfigure
+     ~trajectory_rate. Include it from a pipeline launch file, or run it alone and publish by hand:
        roslaunch sign_hand motors.launch emulate:=true
        rostopic pub -1 /position_hand sign_hand/Prediction '{label: "1"}'
        rostopic pub -1 /position_wrist sign_hand/Prediction '{label: "C"}'
        rostopic pub -1 /position_wrist sign_hand/Prediction '{label: "no", kind: 1}'
        rostopic pub -1 /enable_motors_hand std_msgs/Bool false
+       rosservice call /hand_motor_node/enable true
 -->
 <launch>
   <arg name="emulate" default="false"

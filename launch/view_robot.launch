@@ -1,5 +1,6 @@
 <?xml version="1.0"?>
-<!-- Robot B in rviz: the robot hand's URDF (urdf/robot_hand.urdf) on robot_description,
+<!-- Robot B in rviz beside the tracked hand (with replay: hand_markers on /hand_markers, the Leap
+     frame placed in robot B's tree by leap_frame_publisher): the robot hand's URDF (urdf/robot_hand.urdf) on robot_description,
      robot_state_publisher, and robot_joint_states turning the commands the motor nodes wrote
      into joint angles. The motor nodes are not started here; start them (or the whole
      pipeline) beside it, or pass replay:=true to run the replay pipeline so robot B moves with
@@ -27,6 +28,8 @@
        doc="With replay: start the recording again at the end."/>
   <arg name="output" default="screen"
        doc="Where node output goes: screen or log."/>
+  <arg name="leap_xyz" default="0 0.35 0"
+       doc="With replay: where the Leap frame (and so the tracked hand's markers) sits relative to robot B's forearm, 'x y z' in m."/>
 
   <param name="robot_description" textfile="$(arg urdf)"/>
   <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher"
@@ -45,5 +48,8 @@
     <arg name="loop" value="$(arg loop)"/>
     <arg name="emulate" value="true"/>
     <arg name="output" value="$(arg output)"/>
+    <arg name="markers" value="true"/>
+    <arg name="parent_frame" value="forearm"/>
+    <arg name="leap_xyz" value="$(arg leap_xyz)"/>
   </include>
 </launch>

@@ -1,5 +1,6 @@
-# One tracked finger, in the frame of the enclosing HandFrame (the Leap device frame), SI units.
-# The Leap SDK reports millimetres; leap_motion_node converts once, at the source (REP 103).
+# One tracked finger, in the frame of the enclosing HandFrame (the Leap device frame: x right,
+# y up, z toward the user; see HandFrame.msg), SI units. The Leap SDK reports millimetres;
+# leap_motion_node converts once, at the source.
 uint8 THUMB=0
 uint8 INDEX=1
 uint8 MIDDLE=2

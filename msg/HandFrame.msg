@@ -1,12 +1,15 @@
-# One Leap Motion tracking frame of one hand, as published on /hand_data_static and
-# /hand_data_dynamic.
+# One Leap Motion tracking frame of one hand, as published on hand_data_static and
+# hand_data_dynamic (relative to leap_motion_node's namespace).
 #
 # Frame (header.frame_id, default "leap_hands"): the Leap device frame. Right-handed, origin at
 # the centre of the device's top surface, +y up out of the device, +z toward the user, +x to the
 # user's right. The thesis mounts the device facing the signer, so a hand held "up, palm to the
 # camera" has hand_direction ~ -z and palm_normal ~ -y in this frame.
-# Units: metres, metres per second, unit vectors (REP 103). The SDK's millimetres are converted
-# at the source (leap_motion_node), nowhere else.
+# Units: metres, metres per second, unit vectors (SI, as REP 103 asks). The axes are the Leap's
+# (x right, y up, z toward the user), NOT REP 103's body axes (x forward, y left, z up):
+# leap_frame_publisher puts this frame into TF under the robot's world or base, and publishes the
+# REP 103-aligned child <frame_id>_rep103 (x away from the user, y to the user's left, z up).
+# The SDK's millimetres are converted at the source (leap_motion_node), nowhere else.
 Header header             # stamp: the tracking time of the frame. Live: the LeapC frame timestamp
                           # mapped to ROS time (so latency figures include the tracking service's
                           # own delay); replay/simulator: when the node publishes it, paced.

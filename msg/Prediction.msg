@@ -1,5 +1,5 @@
-# A recognised posture or gesture, as published by classifier_node on /position_hand and
-# /position_wrist, and consumed by hand_motor_node and wrist_motor_node.
+# A recognised posture or gesture, as published by classifier_node on position_hand and
+# position_wrist (relative to its namespace), and consumed by hand_motor_node and wrist_motor_node.
 Header header             # stamp: the stamp of the HandFrame that completed the recognition
 int64 source_frame_id     # leap_frame_id of that frame (-1 for manual commands)
 # Dynamic gestures: the frames the gesture was matched over (as trimmed), first to last;

@@ -21,6 +21,7 @@ SIGN_HAND_DEBS=(
   gcc-avr avr-libc make simavr libsimavr-dev clang-format
   libdiagnostic-updater-dev libstd-srvs-dev libgeometry-msgs-dev libtf2-ros-dev
   libvisualization-msgs-dev libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
+  python3-tf2-msgs python3-diagnostic-msgs
 )
 
 # pyenv's python3 shadows the system one, which is the one with the ROS Python modules.
