@@ -50,8 +50,8 @@ class DemoMonitor {
     subs_.push_back(nh.subscribe(
         pnh.param<std::string>("wrist_commands_topic", "wrist_motor_node/commands_written"), 100,
         &DemoMonitor::onWristCommand, this));
-    subs_.push_back(nh.subscribe(pnh.param<std::string>("done_topic", "leap_motion/replay_done"),
-                                 1, &DemoMonitor::onDone, this));
+    subs_.push_back(nh.subscribe(pnh.param<std::string>("done_topic", "leap_motion/replay_done"), 1,
+                                 &DemoMonitor::onDone, this));
     timer_ = nh.createWallTimer(ros::WallDuration(0.05), &DemoMonitor::onTimer, this);
     std::printf("[demo] waiting for the replay...\n");
     std::fflush(stdout);

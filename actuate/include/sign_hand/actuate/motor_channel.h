@@ -26,9 +26,9 @@ struct MotorNodeConfig {
   JointGroup group = JointGroup::kHand;
   std::string port;  // device path (a symlink is fine)
   int baud_rate = 115200;
-  double status_period = 10.0;    // s between status lines; <= 0: none
+  double status_period = 10.0;     // s between status lines; <= 0: none
   double diagnostic_period = 1.0;  // s between /diagnostics updates (diagnostic_updater reads it)
-  double trajectory_rate = 50.0;  // Hz, samples of a gesture trajectory sent to the link
+  double trajectory_rate = 50.0;   // Hz, samples of a gesture trajectory sent to the link
   // The robot's URDF (joint limits, setCommandRanges()); "": the robot_description parameter.
   std::string robot_description_file;
   // The pose table and gesture trajectories (pose_file.h, trajectory_file.h); "": the

@@ -44,7 +44,7 @@ struct LeapMotionNodeConfig {
   int wait_for_subscribers = 0;
   double wait_timeout = 10.0;
   double start_delay = 0.0;
-  double diagnostic_period = 1.0;     // s between /diagnostics updates (diagnostic_updater reads it)
+  double diagnostic_period = 1.0;  // s between /diagnostics updates (diagnostic_updater reads it)
   double max_invalid_fraction = 0.5;  // /diagnostics: WARN when more of the frames are invalid
 
   // The table over this config's fields. Adding a parameter: one add() line in
