@@ -3,12 +3,15 @@
      servo board over USB serial (docs/serial_protocol.md), and with emulate:=true two
      servo_emulator nodes standing in for the boards on pseudo-terminals.
 
-     Include it from a pipeline launch file, or run it alone and publish by hand:
+     Topic names are relative (push the nodes into a namespace with <group ns> or ROS_NAMESPACE);
+     each motor node also offers ~enable (std_srvs/SetBool), /diagnostics and dynamic_reconfigure
+     ~trajectory_rate. Include it from a pipeline launch file, or run it alone and publish by hand:
        roslaunch sign_hand motors.launch emulate:=true
        rostopic pub -1 /position_hand sign_hand/Prediction '{label: "1"}'
        rostopic pub -1 /position_wrist sign_hand/Prediction '{label: "C"}'
        rostopic pub -1 /position_wrist sign_hand/Prediction '{label: "no", kind: 1}'
        rostopic pub -1 /enable_motors_hand std_msgs/Bool false
+       rosservice call /hand_motor_node/enable true
 -->
 <launch>
   <arg name="emulate" default="false"
@@ -17,9 +20,9 @@
        doc="Serial device of the real hand board (used unless emulate)."/>
   <arg name="wrist_port" default="/dev/ttyACM1"
        doc="Serial device of the real wrist board (used unless emulate)."/>
-  <arg name="hand_link" default="/tmp/sign_hand_servo_hand"
+  <arg name="hand_link" default="/tmp/$(anon sign_hand_servo_hand)"
        doc="Where the hand emulator links its pty slave (used when emulate); unique per graph when several emulated graphs share a machine."/>
-  <arg name="wrist_link" default="/tmp/sign_hand_servo_wrist"
+  <arg name="wrist_link" default="/tmp/$(anon sign_hand_servo_wrist)"
        doc="Where the wrist emulator links its pty slave (used when emulate); unique per graph when several emulated graphs share a machine."/>
   <arg name="baud_rate" default="115200"
        doc="Serial baud rate of both boards."/>

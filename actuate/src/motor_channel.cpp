@@ -63,6 +63,7 @@ core::ParamTable MotorNodeConfig::params() {
       .add("heartbeat_period", &link.heartbeat_period, "s of idle link before a ping; 0: none")
       .add("enabled_on_start", &link.enabled_on_start, "torque state at start and reconnect")
       .add("status_period", &status_period, "s between status lines; <= 0: none")
+      .add("diagnostic_period", &diagnostic_period, "s between /diagnostics updates", positive())
       .add("trajectory_rate", &trajectory_rate, "Hz, samples of a gesture trajectory", positive())
       .add("robot_description_file", &robot_description_file,
            "the robot's URDF (joint limits); \"\": the robot_description parameter")
@@ -94,11 +95,12 @@ std::vector<std::string> MotorNodeConfig::sanitize() {
 }
 
 std::string predictionTopic(JointGroup group) {
-  return std::string("/position_") + jointGroupName(group);
+  // Relative: resolved in the node's namespace (ROS_NAMESPACE, <group ns>), remappable.
+  return std::string("position_") + jointGroupName(group);
 }
 
 std::string enableTopic(JointGroup group) {
-  return std::string("/enable_motors_") + jointGroupName(group);
+  return std::string("enable_motors_") + jointGroupName(group);
 }
 
 MotorChannel::MotorChannel(MotorNodeConfig config, PoseTable poses,
@@ -246,6 +248,13 @@ void MotorChannel::setEnabled(bool enabled) {
     player_.interrupt();
   }
   link_.setEnabled(enabled);
+}
+
+bool MotorChannel::setTrajectoryRate(double rate) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!player_.setRate(rate)) return false;
+  config_.trajectory_rate = rate;
+  return true;
 }
 
 bool MotorChannel::tick() {

@@ -26,8 +26,9 @@ struct MotorNodeConfig {
   JointGroup group = JointGroup::kHand;
   std::string port;  // device path (a symlink is fine)
   int baud_rate = 115200;
-  double status_period = 10.0;    // s between status lines; <= 0: none
-  double trajectory_rate = 50.0;  // Hz, samples of a gesture trajectory sent to the link
+  double status_period = 10.0;     // s between status lines; <= 0: none
+  double diagnostic_period = 1.0;  // s between /diagnostics updates (diagnostic_updater reads it)
+  double trajectory_rate = 50.0;   // Hz, samples of a gesture trajectory sent to the link
   // The robot's URDF (joint limits, setCommandRanges()); "": the robot_description parameter.
   std::string robot_description_file;
   // The pose table and gesture trajectories (pose_file.h, trajectory_file.h); "": the
@@ -80,8 +81,9 @@ struct ChannelStats {
 };
 
 // Topics, shared with the classifier and documented in msg/Prediction.msg.
-std::string predictionTopic(JointGroup group);  // "/position_hand" / "/position_wrist"
-std::string enableTopic(JointGroup group);      // "/enable_motors_hand" / "/enable_motors_wrist"
+// Relative names, resolved in the node's namespace and remappable.
+std::string predictionTopic(JointGroup group);  // "position_hand" / "position_wrist"
+std::string enableTopic(JointGroup group);      // "enable_motors_hand" / "enable_motors_wrist"
 
 class MotorChannel {
  public:
@@ -110,6 +112,15 @@ class MotorChannel {
   // Submits the trajectory sample now due, if any; call at config().trajectory_rate (a timer).
   // Returns whether a trajectory is playing. Never blocks.
   bool tick();
+
+  // Live tuning (dynamic_reconfigure): the sample rate of the next gesture started (Hz, > 0;
+  // false and unchanged otherwise). The caller re-times the timer that calls tick().
+  bool setTrajectoryRate(double rate);
+  // The torque state the board last acknowledged (false before the first answer), as against
+  // the requested one (MotorLink::enabled()).
+  bool boardEnabled() const { return link_.boardEnabled(); }
+  bool enabled() const { return link_.enabled(); }  // the requested torque state
+  bool linkConnected() const { return link_.connected(); }
 
   ChannelStats stats() const;
   MotorLinkStats linkStats() const { return link_.stats(); }

@@ -21,12 +21,13 @@ struct ClassifierNodeConfig {
   int stream_max_id_back = static_cast<int>(core::StreamOrderOptions().max_id_back);
   int queue_size = 500;
   double status_period = 30.0;
+  double diagnostic_period = 1.0;  // s between /diagnostics updates (diagnostic_updater reads it)
   bool verbose = true;
   std::string gesture_model_path;         // "": static postures only
   double gesture_rejection_gamma = -1.0;  // < 0: the model's own
   core::GestureSpotterOptions spotter;    // moving_speed and validation follow the static path
   core::ArbiterOptions arbiter;
-  std::string source_done_topic = "/leap_motion/replay_done";
+  std::string source_done_topic = "leap_motion/replay_done";
   // Flush on silence (gestures on): no frame for this long (s, wall clock), and what the
   // arbiter and the spotter hold goes out (pipeline/stream_silence.h). <= 0: off.
   double silence_timeout = 0.5;
