@@ -5,7 +5,7 @@
 //       [--classifier dtw|hmm] [--normalise auto|none|offset|znorm|centre_extent]
 //       [--resample -1|0|N] [--templates medoid|all] [--radius 0.25] [--smoothing 5]
 //       [--gamma 0.25]                                                      (DTW)
-//       [--symbols 20] [--states 10] [--threshold 0.2] [--seed 1]     (DHMM)
+//       [--symbols 20] [--states 10] [--threshold 0.2] [--seed 1]          (DHMM)
 //       [--no-rejection] [--max-messages 10]
 //
 // Defaults are the thesis' parameters (5.6; dtw_classifier.h, dhmm_classifier.h), except the
