@@ -16,6 +16,7 @@
 #include "sign_hand/eval/eval_model.h"
 #include "sign_hand/eval/frr_calibration.h"
 #include "sign_hand/sim/synthetic_gestures.h"
+#include "test_model_text.h"
 
 using namespace sign_hand::core;
 using namespace sign_hand::eval;
@@ -150,6 +151,7 @@ TEST(FrrCalibration, TheCalibratedThresholdRoundTripsThroughTheModelFile) {
         line.rfind("heldout_frr", 0) != 0 && line.rfind("validation", 0) != 0)
       old += line + "\n";
   const std::string old_path = ::testing::TempDir() + "/sign_hand_frr_old.model";
+  old = sign_hand::test::resealedModel(old);  // the edit changed the body its CRC covers
   std::ofstream(old_path) << old;
   const std::unique_ptr<PostureClassifier> legacy = loadPostureClassifier(old_path);
   EXPECT_FALSE(legacy->rejectionCalibration().calibrated());
@@ -158,7 +160,7 @@ TEST(FrrCalibration, TheCalibratedThresholdRoundTripsThroughTheModelFile) {
   std::string bad = old;
   bad.replace(bad.find("threshold "), 0, "method guessed\n");
   const std::string bad_path = ::testing::TempDir() + "/sign_hand_frr_bad.model";
-  std::ofstream(bad_path) << bad;
+  std::ofstream(bad_path) << sign_hand::test::resealedModel(bad);
   try {
     loadPostureClassifier(bad_path);
     ADD_FAILURE() << "an unknown method loaded";
