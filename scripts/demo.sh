@@ -9,11 +9,25 @@
 #   ./scripts/demo.sh                     all five bundled recordings (HRI/RRI x digits/letters,
 #                                         and HRI digits mixed with the ten dynamic gestures)
 #   ./scripts/demo.sh mode:=rri set:=letters [rate:=2] [bag:=...]   one run, roslaunch arguments
+user_master_uri="${ROS_MASTER_URI:-}"  # before setup.bash sets its default
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 sign_hand_setup
 
 out_dir="$SIGN_HAND_WS/demo"
 mkdir -p "$out_dir"
+
+# Its own ROS master: 11311 unless something already listens there (a roscore, another demo,
+# CI), then a free port of its own, so two runs on one machine never share a graph. A master
+# the user chose (ROS_MASTER_URI set) is used as it is.
+port_in_use() { (exec 3<> "/dev/tcp/127.0.0.1/$1") 2> /dev/null; }
+master_args=()
+if [ -z "$user_master_uri" ]; then
+  master_port=11311
+  while port_in_use "$master_port"; do master_port=$((20000 + RANDOM % 20000)); done
+  export ROS_MASTER_URI="http://localhost:$master_port"
+  master_args=(-p "$master_port")
+  [ "$master_port" = 11311 ] || sign_hand_log "port 11311 is taken: this demo's master is $ROS_MASTER_URI"
+fi
 
 run_one() {  # run_one NAME roslaunch-args...
   local name="$1"
@@ -26,7 +40,7 @@ run_one() {  # run_one NAME roslaunch-args...
   # their boards' ptys vanishing, which is expected then and only noise here).
   # The emulated boards' ptys live in this run's directory: two demos (or a demo and CI) on one
   # machine never take each other's ports.
-  roslaunch sign_hand replay.launch summary_file:="$summary" hand_link:="$out_dir/$name.hand.pty" \
+  roslaunch "${master_args[@]}" sign_hand replay.launch summary_file:="$summary" hand_link:="$out_dir/$name.hand.pty" \
     wrist_link:="$out_dir/$name.wrist.pty" "$@" 2>&1 | tee "$log" |
     awk '!done && /^\[demo\]|\[ WARN\]|\[ERROR\]|\[FATAL\]|ERROR:|RLException/ { print; fflush() }
          /^\[demo\] =+$/ { done = 1 }' || true
