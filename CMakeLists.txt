@@ -143,6 +143,11 @@ endif()
 # The install space: each library installs its headers (sign_hand_add_library, ros/); here is
 # what the launch files load. The generated datasets are build products of
 # scripts/generate_datasets.sh, not part of the package.
-install(DIRECTORY launch config urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(DIRECTORY datasets DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
+# Each folder is installed by its contents ("dir/"): the test workspace reaches the sources
+# through symlinks (scripts/common.sh), and "dir" would install the link itself, an install
+# space that points back into the checkout (and takes datasets/generated with it).
+foreach(dir launch config urdf)
+  install(DIRECTORY ${dir}/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/${dir})
+endforeach()
+install(DIRECTORY datasets/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/datasets
   PATTERN generated EXCLUDE)

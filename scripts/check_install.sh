@@ -26,6 +26,11 @@ else
 fi
 rm -rf "$ws/install"
 sign_hand_log "catkin_make install in $ws"
+# An install space of earlier builds held these folders as links into the checkout; installing
+# through such a link would write into the sources.
+for dir in launch config urdf datasets; do
+  [ -L "$ws/install/share/sign_hand/$dir" ] && rm -f "$ws/install/share/sign_hand/$dir"
+done
 (cd "$ws" && catkin_make install "${cmake_args[@]}" -j"$(nproc)" > "$ws/install.log" 2>&1) || {
   tail -n 60 "$ws/install.log"
   sign_hand_log "install build failed; full log: $ws/install.log"
@@ -52,7 +57,8 @@ for src in "$SIGN_HAND_ROOT"/*_node "$SIGN_HAND_ROOT"/tools/*.cpp; do
   check "executable $name" test -x "$inst/lib/sign_hand/$name"
 done
 for dir in launch config urdf datasets; do
-  check "share/sign_hand/$dir" test -d "$inst/share/sign_hand/$dir"
+  # A folder of its own, not a link back into the checkout.
+  check "share/sign_hand/$dir" test -d "$inst/share/sign_hand/$dir" -a ! -L "$inst/share/sign_hand/$dir"
 done
 check "no datasets/generated" test ! -e "$inst/share/sign_hand/datasets/generated"
 
