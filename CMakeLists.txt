@@ -143,11 +143,13 @@ endif()
 # The install space: each library installs its headers (sign_hand_add_library, ros/); here is
 # what the launch files load. The generated datasets are build products of
 # scripts/generate_datasets.sh, not part of the package.
-# Each folder is installed by its contents ("dir/"): the test workspace reaches the sources
-# through symlinks (scripts/common.sh), and "dir" would install the link itself, an install
-# space that points back into the checkout (and takes datasets/generated with it).
-foreach(dir launch config urdf)
-  install(DIRECTORY ${dir}/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/${dir})
+# Each folder is installed by its contents: the test workspace reaches the sources through
+# symlinks (scripts/common.sh), and installing the link would leave an install space that
+# points back into the checkout (and takes datasets/generated with it). Only datasets/ has a
+# generated/ to leave out.
+foreach(dir launch config urdf datasets)
+  # The folder's real path: CMake installs a linked folder as the link, even as "dir/".
+  get_filename_component(real_dir ${CMAKE_CURRENT_SOURCE_DIR}/${dir} REALPATH)
+  install(DIRECTORY ${real_dir}/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/${dir}
+    PATTERN generated EXCLUDE)
 endforeach()
-install(DIRECTORY datasets/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/datasets
-  PATTERN generated EXCLUDE)
