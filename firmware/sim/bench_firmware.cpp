@@ -55,6 +55,25 @@ bool load(AvrBoard& board, const std::string& elf, int channels) {
   return board.runSeconds(0.01);
 }
 
+// One simulated board and its link, loaded and running, as every part of the bench uses it.
+struct BenchBoard {
+  AvrBoard board;
+  SimLink link{board};
+  std::uint8_t seq = 0;
+  Reply reply;
+
+  bool open(const std::string& elf, int channels) { return load(board, elf, channels); }
+  bool transact(const Frame& frame) { return link.transact(frame, reply); }
+  void enable() { transact(makeEnable(seq++, true)); }
+  // Pulses jump straight to a new width, so a latency measures the firmware, not the slew.
+  void slewOff(int channels) {
+    ChannelCalibration fast;
+    fast.slew_us_per_s = 0;
+    for (int c = 0; c < channels; ++c)
+      transact(makeSetCalibration(seq++, static_cast<std::uint8_t>(c), fast));
+  }
+};
+
 // Cycles from the last byte's receive interrupt to the first reply byte, for `frames`.
 std::vector<double> handlingCycles(AvrBoard& board, SimLink& link,
                                    const std::function<std::vector<std::uint8_t>(int)>& make,
@@ -105,10 +124,11 @@ int main(int argc, char** argv) {
               wrist_elf.c_str(), kF / 1e6);
   std::printf("1. cycles from the last byte's RX interrupt to the first reply byte:\n");
   {
-    AvrBoard board;
-    if (!load(board, hand_elf, 5)) return 1;
-    SimLink link(board);
-    std::uint8_t seq = 0;
+    BenchBoard b;
+    if (!b.open(hand_elf, 5)) return 1;
+    AvrBoard& board = b.board;
+    SimLink& link = b.link;
+    std::uint8_t& seq = b.seq;
     printCycles(
         "enable (hand board)",
         handlingCycles(
@@ -151,12 +171,12 @@ int main(int argc, char** argv) {
             20, 9));
   }
   {
-    AvrBoard board;
-    if (!load(board, wrist_elf, 1)) return 1;
-    SimLink link(board);
-    std::uint8_t seq = 0;
-    Reply r;
-    link.transact(makeEnable(seq++, true), r);
+    BenchBoard b;
+    if (!b.open(wrist_elf, 1)) return 1;
+    b.enable();
+    AvrBoard& board = b.board;
+    SimLink& link = b.link;
+    std::uint8_t& seq = b.seq;
     printCycles("set_wrist (wrist board)",
                 handlingCycles(
                     board, link,
@@ -168,14 +188,12 @@ int main(int argc, char** argv) {
 
   std::printf("2. 120 set_fingers per second for 10 s (simulated), each waiting for its ACK:\n");
   {
-    AvrBoard board;
-    if (!load(board, hand_elf, 5)) return 1;
-    SimLink link(board);
-    std::uint8_t seq = 0;
-    Reply r;
-    link.transact(makeEnable(seq++, true), r);
+    BenchBoard b;
+    if (!b.open(hand_elf, 5)) return 1;
+    b.enable();
+    AvrBoard& board = b.board;
     const std::vector<double> hold = {0.1, 0.3, 0.5, 0.7, 0.9};
-    link.transact(makeSetTargets(seq++, JointGroup::kHand, hold), r);
+    b.transact(makeSetTargets(b.seq++, JointGroup::kHand, hold));
     board.runSeconds(1.0);  // slew settles
     double worst_err = 0;
     std::uint64_t pulses = 0;
@@ -191,7 +209,7 @@ int main(int argc, char** argv) {
       const double slot_end = (board.cycle() - c0) / kF + period;
       ++sent;
       // The same targets every time: the pulses must not move while frames arrive.
-      if (link.transact(makeSetTargets(seq++, JointGroup::kHand, hold), r) && r.ack) ++acked;
+      if (b.transact(makeSetTargets(b.seq++, JointGroup::kHand, hold)) && b.reply.ack) ++acked;
       const double left = (c0 / kF + slot_end) - board.seconds();
       if (left > 0) board.runSeconds(left);
     }
@@ -206,15 +224,12 @@ int main(int argc, char** argv) {
 
   std::printf("3. command -> first pulse with the new width (slew limit off):\n");
   {
-    AvrBoard board;
-    if (!load(board, hand_elf, 5)) return 1;
-    SimLink link(board);
-    std::uint8_t seq = 0;
-    Reply r;
-    ChannelCalibration fast;
-    fast.slew_us_per_s = 0;
-    for (std::uint8_t c = 0; c < 5; ++c) link.transact(makeSetCalibration(seq++, c, fast), r);
-    link.transact(makeEnable(seq++, true), r);
+    BenchBoard b;
+    if (!b.open(hand_elf, 5)) return 1;
+    b.slewOff(5);
+    b.enable();
+    AvrBoard& board = b.board;
+    std::uint8_t& seq = b.seq;
     std::vector<double> sim_ms, last_ms;
     std::uniform_real_distribution<double> phase(0, 0.02);
     for (int i = 0; i < 200; ++i) {
@@ -235,31 +250,28 @@ int main(int argc, char** argv) {
         want[c] = 0;
         if (++got == 5) all = p.rise;
       });
-      link.transact(makeSetTargets(seq++, JointGroup::kHand, t), r);
+      b.transact(makeSetTargets(seq++, JointGroup::kHand, t));
       board.runSeconds(0.05);
       board.onPulse({});
       if (first) sim_ms.push_back((first - sent_at) / kF * 1e3);
       if (all) last_ms.push_back((all - sent_at) / kF * 1e3);
     }
-    const Summary a = summarise(sim_ms), b = summarise(last_ms);
+    const Summary first_ch = summarise(sim_ms), all_ch = summarise(last_ms);
     std::printf(
         "  simulated time, n=%zu: first channel median %.2f ms, max %.2f ms; all five channels "
         "median %.2f ms, max %.2f ms\n",
-        sim_ms.size(), a.median, a.max, b.median, b.max);
+        sim_ms.size(), first_ch.median, first_ch.max, all_ch.median, all_ch.max);
     std::printf(
         "  (the frame takes 17 bytes x 93.5 us = 1.59 ms in simavr, which times 11 bits a byte; "
         "pulses repeat every 20 ms)\n");
   }
   {
-    AvrBoard board;
-    if (!load(board, hand_elf, 5)) return 1;
-    SimLink link(board);
-    std::uint8_t seq = 0;
-    Reply r;
-    ChannelCalibration fast;
-    fast.slew_us_per_s = 0;
-    for (std::uint8_t c = 0; c < 5; ++c) link.transact(makeSetCalibration(seq++, c, fast), r);
-    link.transact(makeEnable(seq++, true), r);
+    BenchBoard b;
+    if (!b.open(hand_elf, 5)) return 1;
+    b.slewOff(5);
+    b.enable();
+    AvrBoard& board = b.board;
+    std::uint8_t& seq = b.seq;
     PtyBridge bridge(board, "");
     using Clock = std::chrono::steady_clock;
     std::atomic<std::uint64_t> want{0};
@@ -279,7 +291,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%s\n", error.c_str());
       return 1;
     }
-    const int fd = ::open(bridge.slavePath().c_str(), O_RDWR | O_NOCTTY);
+    const int fd = ::open(bridge.slavePath().c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
     termios tio{};
     ::tcgetattr(fd, &tio);
     ::cfmakeraw(&tio);
@@ -299,7 +311,8 @@ int main(int argc, char** argv) {
       while (!seen && Clock::now() < until)
         std::this_thread::sleep_for(std::chrono::microseconds(200));
       std::uint8_t drain[64];
-      while (::read(fd, drain, sizeof(drain)) > 0 && false) {
+      // The board's ACKs are not measured here; drain them so the pty never fills.
+      while (::read(fd, drain, sizeof(drain)) > 0) {
       }
       if (seen) wall_ms.push_back((edge_wall - written) * 1e3);
     }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "command_topics.h"
+#include "diagnostics_log.h"
 #include "sign_hand/Prediction.h"
 
 namespace {
@@ -22,36 +23,11 @@ namespace {
 using sign_hand_test::Topic;
 using sign_hand_test::waitFor;
 
-struct StatusLog {
-  std::mutex mutex;
-  std::vector<diagnostic_msgs::DiagnosticStatus> statuses;
-  // The levels of the statuses named "<node>: ..<task>..", in arrival order.
-  std::vector<int> levels(const std::string& node, const std::string& task) {
-    std::lock_guard<std::mutex> lock(mutex);
-    std::vector<int> out;
-    for (const auto& s : statuses)
-      if (s.name.rfind(node, 0) == 0 && s.name.find(task) != std::string::npos)
-        out.push_back(s.level);
-    return out;
-  }
-  std::string value(const std::string& node, const std::string& key) {
-    std::lock_guard<std::mutex> lock(mutex);
-    for (auto it = statuses.rbegin(); it != statuses.rend(); ++it)
-      if (it->name.rfind(node, 0) == 0)
-        for (const auto& kv : it->values)
-          if (kv.key == key) return kv.value;
-    return "";
-  }
-};
-
-StatusLog g_diagnostics;
+sign_hand_test::DiagnosticsLog g_diagnostics;
 Topic g_written;
 std::atomic<int> g_board_enabled{-1};
 
-void onDiagnostics(const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
-  std::lock_guard<std::mutex> lock(g_diagnostics.mutex);
-  for (const auto& s : m->status) g_diagnostics.statuses.push_back(s);
-}
+void onDiagnostics(const diagnostic_msgs::DiagnosticArray::ConstPtr& m) { g_diagnostics.add(*m); }
 
 void onWritten(const sign_hand::MotorCommand::ConstPtr& m) { g_written.add(*m); }
 void onBoardEnabled(const std_msgs::Bool::ConstPtr& m) { g_board_enabled = m->data ? 1 : 0; }

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "command_topics.h"
+#include "diagnostics_log.h"
 #include "sign_hand/HandFrame.h"
 #include "sign_hand/Prediction.h"
 
@@ -29,7 +30,7 @@ std::mutex g_mutex;
 std::map<double, sign_hand::HandFrame> g_frames;  // by stamp
 std::vector<visualization_msgs::MarkerArray> g_markers;
 std::vector<sign_hand::Prediction> g_predictions;
-std::map<std::string, std::set<int>> g_levels;  // diagnostics status name -> levels seen
+sign_hand_test::DiagnosticsLog g_diagnostics;
 std::size_t g_written = 0;
 
 void onFrame(const sign_hand::HandFrame::ConstPtr& f) {
@@ -44,20 +45,14 @@ void onPrediction(const sign_hand::Prediction::ConstPtr& p) {
   std::lock_guard<std::mutex> lock(g_mutex);
   g_predictions.push_back(*p);
 }
-void onDiagnostics(const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
-  std::lock_guard<std::mutex> lock(g_mutex);
-  for (const auto& s : m->status) g_levels[s.name].insert(s.level);
-}
+void onDiagnostics(const diagnostic_msgs::DiagnosticArray::ConstPtr& m) { g_diagnostics.add(*m); }
 void onWritten(const sign_hand::MotorCommand::ConstPtr&) {
   std::lock_guard<std::mutex> lock(g_mutex);
   ++g_written;
 }
 
 bool okSeen(const std::string& part) {
-  std::lock_guard<std::mutex> lock(g_mutex);
-  for (const auto& [name, levels] : g_levels)
-    if (name.find(part) != std::string::npos && levels.count(0)) return true;
-  return false;
+  return g_diagnostics.seen(part, diagnostic_msgs::DiagnosticStatus::OK);
 }
 
 TEST(NamespacedGraph, LeapMountInTf) {
