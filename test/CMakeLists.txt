@@ -28,8 +28,9 @@ foreach(library core actuate sim eval ros)
       # Unit tests use gtest_main; they need no ROS.
       target_link_libraries(${name} ${SIGN_HAND_TEST_LIBS_${library}} ${SIGN_HAND_TEST_EXTRA_${name}}
         gtest_main)
-      # Warnings, but not -Werror: gtest's macros trip -Wdangling-else in unbraced ifs.
-      target_compile_options(${name} PRIVATE -Wall -Wextra)
+      # Warnings as for the libraries (-Werror too when asked): an EXPECT in an unbraced if
+      # trips -Wdangling-else, so such ifs take braces.
+      sign_hand_warnings(${name})
     endif()
   endforeach()
 endforeach()
@@ -55,7 +56,7 @@ foreach(launch ${ROS_TESTS})
     add_rostest_gtest(${name}_node ${launch} ${CMAKE_CURRENT_SOURCE_DIR}/rostest/${name}.cpp)
     target_link_libraries(${name}_node sign_hand_ros sign_hand_actuate sign_hand_sim sign_hand_eval
       ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
-    target_compile_options(${name}_node PRIVATE -Wall -Wextra)
+    sign_hand_warnings(${name}_node)
   else()
     add_rostest(${launch})
   endif()
@@ -87,5 +88,5 @@ if(TARGET test_recorded_source)
     ${PROJECT_SOURCE_DIR}/leap_motion_node/src)
   target_link_libraries(test_recorded_source sign_hand_ros ${catkin_LIBRARIES} gtest_main)
   add_dependencies(test_recorded_source ${PROJECT_NAME}_generate_messages_cpp)
-  target_compile_options(test_recorded_source PRIVATE -Wall -Wextra)
+  sign_hand_warnings(test_recorded_source)
 endif()

@@ -108,14 +108,18 @@ TEST(DiscreteHmm, LeftRightZerosStayZero) {
   for (int i = 0; i < 6; ++i) {
     double row = 0.0, emit = 0.0;
     for (int j = 0; j < 6; ++j) {
-      if (j < i || j > i + 1) EXPECT_EQ(h.a(i, j), 0.0) << i << " -> " << j;
+      if (j < i || j > i + 1) {
+        EXPECT_EQ(h.a(i, j), 0.0) << i << " -> " << j;
+      }
       row += h.a(i, j);
     }
     for (int k = 0; k < 5; ++k) {
       EXPECT_GE(h.b(i, k), 1e-3 * (1 - 1e-9));  // the floor holds
       emit += h.b(i, k);
     }
-    if (i > 0) EXPECT_EQ(h.pi(i), 0.0);
+    if (i > 0) {
+      EXPECT_EQ(h.pi(i), 0.0);
+    }
     EXPECT_NEAR(row, 1.0, 1e-12);
     EXPECT_NEAR(emit, 1.0, 1e-12);
   }

@@ -93,7 +93,7 @@ TEST(FrrCalibration, ThesisThresholdRejectsMostCalibratedMeetsItsRateOnNewSubjec
 
 TEST(FrrCalibration, EveryPostureClassifierCalibratesThroughTheSameCode) {
   const EvalData train = overlapping(0, 4, 40, 3);
-  for (const std::string& name : {"knn", "anbc"}) {
+  for (const char* name : {"knn", "anbc"}) {
     std::unique_ptr<EvalModel> m = makeEvalModel(name);
     m->train(train);
     ASSERT_NE(m->calibration(), nullptr) << name;

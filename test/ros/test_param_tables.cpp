@@ -58,8 +58,9 @@ void expectFileMatches(const std::string& file, const ParamTable& table) {
     EXPECT_TRUE(core::sameParamValue(v, s.default_value))
         << s.name << ": file " << core::formatParamValue(v) << ", table "
         << core::formatParamValue(s.default_value);
-    if (s.doc.find("required") == std::string::npos)  // a required one has no usable default
+    if (s.doc.find("required") == std::string::npos) {  // a required one has no usable default
       EXPECT_EQ(s.why(), "") << s.name << ": the default fails its own check";
+    }
   }
 }
 

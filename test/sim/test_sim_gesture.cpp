@@ -60,7 +60,9 @@ TEST(SimGestureLibrary, TenGesturesWithValidKeyframes) {
     EXPECT_EQ(g.keys.back().at, 1.0) << name;
     for (std::size_t k = 0; k < g.keys.size(); ++k) {
       EXPECT_NO_THROW(gestureHandshape(g.keys[k].shape)) << name;
-      if (k > 0) EXPECT_GT(g.keys[k].at, g.keys[k - 1].at) << name;
+      if (k > 0) {
+        EXPECT_GT(g.keys[k].at, g.keys[k - 1].at) << name;
+      }
     }
   }
   EXPECT_THROW(gestureSpec("wave"), std::invalid_argument);

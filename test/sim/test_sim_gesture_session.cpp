@@ -65,8 +65,12 @@ TEST(SimGestureSession, RandomMixedSpansTileEveryFrameAndHoldAllKinds) {
       EXPECT_GE(seconds, 4.0 - 1e-9);
       EXPECT_LE(seconds, 6.0 + 1e-9);
     }
-    if (s.kind == Kind::kStatic) EXPECT_TRUE(hasPosture(c.mode, s.label)) << s.label;
-    if (s.kind == Kind::kTransition) EXPECT_EQ(s.label, "");
+    if (s.kind == Kind::kStatic) {
+      EXPECT_TRUE(hasPosture(c.mode, s.label)) << s.label;
+    }
+    if (s.kind == Kind::kTransition) {
+      EXPECT_EQ(s.label, "");
+    }
   }
   EXPECT_EQ(kinds, (std::set<Kind>{Kind::kStatic, Kind::kDynamic, Kind::kTransition}));
   EXPECT_GE(gestures.size(), 5u);
@@ -90,8 +94,9 @@ TEST(SimGestureSession, FiniteMixedSequenceInOrderWithValidGestureFrames) {
       {Kind::kTransition, ""}};
   EXPECT_EQ(order, expected);
   for (std::size_t i = 0; i < r.frames.size(); ++i)
-    if (r.spans[r.span_of[i]].kind == Kind::kDynamic)
+    if (r.spans[r.span_of[i]].kind == Kind::kDynamic) {
       EXPECT_EQ(validateFrame(r.frames[i]), FrameDefect::kNone) << i;
+    }
 }
 
 TEST(SimGestureSession, UnknownGestureOrBadSharesAreRefused) {
