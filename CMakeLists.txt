@@ -49,7 +49,15 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(ZLIB REQUIRED)
 find_package(yaml-cpp REQUIRED)
-find_package(CLI11 REQUIRED)
+# CLI11: Debian 12's package; where there is none (Ubuntu 20.04, Debian 11: rosdep key cli11 is
+# null on focal) the unchanged 2.1.2 headers in third_party/CLI11 stand in.
+find_package(CLI11 CONFIG QUIET)
+if(NOT TARGET CLI11::CLI11)
+  message(STATUS "sign_hand: CLI11 not installed: using third_party/CLI11 (2.1.2, headers only)")
+  add_library(CLI11::CLI11 INTERFACE IMPORTED)
+  set_target_properties(CLI11::CLI11 PROPERTIES
+    INTERFACE_INCLUDE_DIRECTORIES ${CMAKE_CURRENT_SOURCE_DIR}/third_party/CLI11/include)
+endif()
 # The Leap SDK is optional: the LeapC frame source is compiled only where the SDK is installed
 # (the lab PC). Elsewhere the replay and simulator sources stand in. See README "Leap SDK on the
 # lab PC". On the lab PC, -DSIGN_HAND_WITH_LEAPC=ON makes a missing SDK a configure error.

@@ -33,6 +33,13 @@
   <depend>liburdfdom-headers-dev</depend>
   <depend>yaml-cpp</depend>
   <depend>zlib</depend>
+  <!-- the evaluation figures (eval/figure.cpp), found with pkg-config; rosdep has no `cairo` key -->
+  <depend>libcairo2-dev</depend>
+  <build_depend>pkg-config</build_depend>
+  <!-- CLI11 has no rosdep key on focal (`cli11: focal null`): third_party/CLI11 stands in -->
+  <!-- the servo boards' firmware (firmware/), built when avr-g++ is found -->
+  <build_depend>gcc-avr</build_depend>
+  <build_depend>avr-libc</build_depend>
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>roslaunch</exec_depend>
   <!-- launch/view_robot.launch -->

@@ -24,7 +24,12 @@ BULLSEYE_DEBS=(
   libroscpp-dev libroslib-dev librosbag-dev libstd-msgs-dev libsensor-msgs-dev libtf2-msgs-dev
   librostest-dev python3-rostest libsvm-dev liburdfdom-dev liburdfdom-headers-dev libeigen3-dev
   libgtest-dev googletest libyaml-cpp-dev zlib1g-dev ccache
+  libdiagnostic-updater-dev libstd-srvs-dev libgeometry-msgs-dev libtf2-ros-dev
+  libvisualization-msgs-dev libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
+  pkg-config libcairo2-dev fonts-dejavu-core
 )
+# Not here on purpose: libcli11-dev. Bullseye, like Ubuntu 20.04, has no CLI11 package, so this
+# check builds the tools with the headers in third_party/CLI11, as a lab PC does.
 
 if [ "$(id -u)" -ne 0 ]; then
   echo "check_debian11.sh: needs root (chroot into $ROOTFS)" >&2
@@ -74,6 +79,9 @@ export CCACHE_DIR=/var/cache/ccache CMAKE_CXX_COMPILER_LAUNCHER=ccache CMAKE_C_C
 catkin_make all tests -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -j"$JOBS" \
   > build.log 2>&1 || { tail -n 60 build.log; echo "BUILD FAILED"; exit 1; }
 echo "built: $(grep -c 'Built target' build.log) targets"
+# Bullseye has no CLI11 package: the tools must have been built with the bundled headers.
+grep -q 'using third_party/CLI11' build.log || { echo "CLI11 fallback not taken"; exit 1; }
+echo "CLI11: third_party/CLI11 fallback used"
 rm -rf build/test_results
 make -C build run_tests_sign_hand_gtest -j1 > test.log 2>&1 || true
 grep -E '^\[ *FAILED *\]' test.log || true
