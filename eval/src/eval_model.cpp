@@ -16,15 +16,10 @@
 #include "sign_hand/dynamic/dhmm_classifier.h"
 #include "sign_hand/dynamic/dtw_classifier.h"
 #include "sign_hand/eval/frr_calibration.h"
+#include "sign_hand/eval/text_cells.h"
 
 namespace sign_hand::eval {
 namespace {
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 
 void requireKind(const EvalData& data, bool dynamic, const std::string& who) {
   if (data.dynamic != dynamic)

@@ -12,18 +12,13 @@
 #include "sign_hand/eval/markdown_report.h"
 #include "sign_hand/eval/plots.h"
 #include "sign_hand/eval/rejection_calibration.h"
+#include "sign_hand/eval/text_cells.h"
 #include "sign_hand/eval/thesis_results.h"
 
 namespace sign_hand::eval {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 
 bool isInteger(const std::string& s) {
   return !s.empty() &&

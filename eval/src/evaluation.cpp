@@ -1,5 +1,7 @@
 #include "sign_hand/eval/evaluation.h"
 
+#include "sign_hand/eval/text_cells.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
@@ -11,10 +13,6 @@ std::string format(const char* fmt, double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, fmt, v);
   return buf;
-}
-
-std::string pad(const std::string& s, std::size_t width) {
-  return s.size() >= width ? s : std::string(width - s.size(), ' ') + s;
 }
 
 double percent(std::size_t num, std::size_t den) { return den ? 100.0 * num / den : 0.0; }

@@ -7,22 +7,9 @@
 #include <stdexcept>
 
 #include "sign_hand/eval/cross_validation.h"
+#include "sign_hand/eval/text_cells.h"
 
 namespace sign_hand::eval {
-namespace {
-
-std::string pad(const std::string& s, std::size_t w) {
-  return s.size() >= w ? s : std::string(w - s.size(), ' ') + s;
-}
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
-}  // namespace
-
 double TestResult::usPerSample() const {
   double us = 0.0;
   std::size_t n = 0;

@@ -10,15 +10,10 @@
 #include "sign_hand/classifiers/classifier_registry.h"
 #include "sign_hand/eval/cross_validation.h"
 #include "sign_hand/eval/eval_model.h"
+#include "sign_hand/eval/text_cells.h"
 
 namespace sign_hand::eval {
 namespace {
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 
 bool acceptedAt(double accept_at, double value, bool higher_rejects_more) {
   if (!std::isfinite(accept_at)) return false;

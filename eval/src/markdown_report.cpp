@@ -3,16 +3,11 @@
 #include <cstdio>
 
 #include "sign_hand/classifiers/classifier_registry.h"
+#include "sign_hand/eval/text_cells.h"
 #include "sign_hand/eval/thesis_results.h"
 
 namespace sign_hand::eval {
 namespace {
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 
 std::string classifierTitle(const std::string& c) { return core::classifierReportName(c); }
 

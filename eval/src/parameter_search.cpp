@@ -8,6 +8,7 @@
 #include "sign_hand/classifiers/classifier_registry.h"
 #include "sign_hand/eval/cross_validation.h"
 #include "sign_hand/eval/experiment.h"
+#include "sign_hand/eval/text_cells.h"
 
 namespace sign_hand::eval {
 namespace {
@@ -19,16 +20,6 @@ std::vector<std::string> split(const std::string& s, char sep) {
   while (std::getline(in, item, sep))
     if (!item.empty()) out.push_back(item);
   return out;
-}
-
-std::string pad(const std::string& s, std::size_t w) {
-  return s.size() >= w ? s : std::string(w - s.size(), ' ') + s;
-}
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
 }
 
 // How simple a grid point is, compared key by key: a linear kernel before RBF, more

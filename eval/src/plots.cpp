@@ -1,5 +1,7 @@
 #include "sign_hand/eval/plots.h"
 
+#include "sign_hand/eval/text_cells.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -19,12 +21,6 @@ constexpr double kLabelSize = 11.0;
 
 constexpr Rgb kPalette[] = {{0, 114, 178}, {213, 94, 0},   {0, 158, 115}, {204, 121, 167},
                             {230, 159, 0}, {86, 180, 233}, {0, 0, 0}};
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 
 // ".95"; "1.00"; "<.01" for a few samples (never a misleading ".00").
 std::string cellText(double f) {

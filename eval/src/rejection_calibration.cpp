@@ -1,21 +1,13 @@
 #include "sign_hand/eval/rejection_calibration.h"
 
+#include "sign_hand/eval/text_cells.h"
+
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
 namespace sign_hand::eval {
 namespace {
-
-std::string pad(const std::string& s, std::size_t w) {
-  return s.size() >= w ? s : std::string(w - s.size(), ' ') + s;
-}
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 
 double balancedError(const OpenSetRates& r) { return r.farPercent() + 100.0 - r.accuracyPercent(); }
 
