@@ -202,6 +202,47 @@ TEST(AnbcClassifier, NonFiniteAndUnusableInput) {
   EXPECT_THROW(AnbcClassifier{o}, std::invalid_argument);
 }
 
+// Issue 10: train() called directly skips a sparse class by name, as train/evaluate do
+// (skipSparseClasses), instead of stopping; with fewer than two classes left it refuses,
+// naming the class.
+TEST(AnbcClassifier, TrainSkipsASparseClassByName) {
+  PostureDataset three = example();
+  three.class_names.push_back("C");
+  const double lone[2] = {-20, 5};
+  three.add(lone, 2, "s1");
+  AnbcClassifier anbc(exampleOptions());
+  anbc.train(three);
+  ASSERT_EQ(anbc.classNames(), (std::vector<std::string>{"A", "B"}));
+  ASSERT_EQ(anbc.skippedClasses().size(), 1u);
+  EXPECT_EQ(anbc.skippedClasses()[0], "class C skipped: 1 row, anbc needs at least 2");
+  // The same model as one trained without the class.
+  AnbcClassifier two(exampleOptions());
+  two.train(example());
+  EXPECT_TRUE(two.skippedClasses().empty());
+  for (int c = 0; c < 2; ++c) {
+    EXPECT_EQ(anbc.mean(c), two.mean(c));
+    EXPECT_EQ(anbc.sigma(c), two.sigma(c));
+    EXPECT_DOUBLE_EQ(anbc.nullThreshold(c), two.nullThreshold(c));
+  }
+  EXPECT_EQ(anbc.trainingSamples(), 8u);
+  // A second train() forgets what the first skipped.
+  anbc.train(example());
+  EXPECT_TRUE(anbc.skippedClasses().empty());
+
+  PostureDataset sparse = example();
+  sparse.labels.resize(5);  // class B left with a single row: one class remains
+  sparse.features.resize(10);
+  sparse.subjects.resize(5);
+  try {
+    AnbcClassifier().train(sparse);
+    ADD_FAILURE() << "trained with one class";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("class B skipped: 1 row, anbc needs at least 2"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(AnbcClassifier, SaveLoadPredictsIdentically) {
   for (bool scaling : {false, true}) {
     AnbcOptions o;

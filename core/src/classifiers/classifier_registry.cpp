@@ -412,7 +412,7 @@ RejectionPolicy rejectionPolicy(const std::string& classifier, const ClassifierP
 }
 
 std::size_t minRowsPerClass(const std::string& classifier) {
-  return findClassifier(classifier).name == "anbc" ? 2 : 1;
+  return findClassifier(classifier).name == "anbc" ? AnbcClassifier::kMinRowsPerClass : 1;
 }
 
 std::vector<std::string> postureClassifierNames() {

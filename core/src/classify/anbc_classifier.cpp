@@ -50,8 +50,20 @@ AnbcClassifier::AnbcClassifier(AnbcOptions options) : options_(options) {
   setRejectionThreshold(options_.rejection_threshold);
 }
 
-void AnbcClassifier::train(const PostureDataset& data) {
-  checkPostureTrainingData(data, "ANBC training", 2);
+void AnbcClassifier::train(const PostureDataset& input) {
+  // The whole set first (labels, values, dimension), with no minimum per class: a sparse class
+  // is skipped below, named, as the registry's minRowsPerClass and the tools promise.
+  checkPostureTrainingData(input, "ANBC training", 0);
+  skipped_.clear();
+  const PostureDataset data = skipSparseClasses(input, kMinRowsPerClass, "anbc", &skipped_);
+  if (data.class_names.size() < 2) {
+    std::string why;
+    for (const std::string& s : skipped_) why += "; " + s;
+    throw std::invalid_argument("ANBC training: " + std::to_string(data.class_names.size()) +
+                                " of " + std::to_string(input.class_names.size()) +
+                                " classes have at least 2 rows, 2 needed" + why);
+  }
+  checkPostureTrainingData(data, "ANBC training", kMinRowsPerClass);
   const int classes = static_cast<int>(data.class_names.size());
   const bool keep_weights =
       static_cast<int>(weights_.size()) == classes && data.dimension == feature_dimension_;

@@ -60,10 +60,19 @@ class AnbcClassifier : public PostureClassifier {
   explicit AnbcClassifier(AnbcOptions options = {});
 
   std::string type() const override { return kType; }
-  // Throws std::invalid_argument for unusable data (empty, < 2 or > kMaxPostureClasses
-  // classes, a class with fewer than 2 rows, non-finite values). Keeps per-class weights
-  // already set if the dimension matches, else resets them to 1. Clears the buffer.
+  // A class needs 2 rows (a variance); classifier_registry's minRowsPerClass("anbc").
+  static constexpr std::size_t kMinRowsPerClass = 2;
+
+  // A class with fewer than kMinRowsPerClass rows is skipped, as the tools and evaluate skip
+  // it (skipSparseClasses): classNames() then lacks it, so map labels by name, and
+  // skippedClasses() names it ("class c skipped: 1 row, anbc needs at least 2"). Throws
+  // std::invalid_argument for unusable data (empty, > kMaxPostureClasses classes, fewer than
+  // 2 classes left with 2 rows, naming the skipped ones; bad labels, non-finite values). Keeps
+  // per-class weights already set if the class count and dimension match, else resets them to 1.
+  // Clears the buffer.
   void train(const PostureDataset& data) override;
+  // What the last train() skipped, one message per class (empty: nothing).
+  const std::vector<std::string>& skippedClasses() const { return skipped_; }
   Prediction predict(const double* features) const override;
   int predictLabel(const double* features) const override;
   void save(const std::string& path) const override;
@@ -116,6 +125,7 @@ class AnbcClassifier : public PostureClassifier {
   std::vector<double> buffer_rows_;
   std::vector<int> buffer_labels_;
   std::size_t buffer_next_ = 0, buffer_count_ = 0, since_adapt_ = 0;
+  std::vector<std::string> skipped_;  // by the last train()
 };
 
 }  // namespace sign_hand::core
