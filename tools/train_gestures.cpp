@@ -150,12 +150,13 @@ ClassifierParams registryParams(const Args& a) {
 }
 
 // Self-calibrating rejection (issue 10; eval/frr_calibration.h): the knob from held-out
-// training subjects, unless given, switched off or --rejection thesis.
-void calibrate(Args& a, const PreparedGestures& train) {
-  if (a.no_rejection) return;
+// training subjects, unless given, switched off or --rejection thesis. Returns how the knob
+// was chosen, for the model file's [rejection] (method fixed when it was not calibrated).
+RejectionCalibration calibrate(Args& a, const PreparedGestures& train) {
+  if (a.no_rejection) return {};
   const ClassifierParams p = registryParams(a);
   const RejectionPolicy policy = rejectionPolicy(a.classifier, p);
-  if (!policy.calibrated) return;
+  if (!policy.calibrated) return {};
   const FrrCalibration c = calibrateToTargetFrr(
       a.classifier, p, EvalData::fromGestures(train.data, train.subjects), policy.target_frr);
   std::printf("%s\n", c.summary().c_str());
@@ -163,6 +164,7 @@ void calibrate(Args& a, const PreparedGestures& train) {
     a.dtw.rejection_gamma = c.value;
   else
     a.dhmm.rejection_threshold = c.value;
+  return c.record();
 }
 
 PreparedGestures load(const char* role, const std::vector<std::string>& paths,
@@ -239,13 +241,14 @@ int run(Args& a) {
   for (std::size_t c = 0; c < counts.size(); ++c)
     std::printf(" %s=%d", train.data.class_names[c].c_str(), counts[c]);
   std::printf(" (training samples)\n");
-  calibrate(a, train);
+  const RejectionCalibration calibration = calibrate(a, train);
   std::printf("model: %s\n", describe(a).c_str());
 
   ConfusionMatrix cm(train.data.class_names);
   std::vector<double> class_us(train.data.class_names.size(), 0.0);
   if (a.classifier == "dtw") {
     DtwClassifier model(a.dtw);
+    model.setRejectionCalibration(calibration);
     model.train(train.data, train.subjects);
     if (!model.selection().empty()) {
       const DtwSelection& sel = model.selection();
@@ -269,6 +272,7 @@ int run(Args& a) {
     evaluate<DtwClassifier, DtwWorkspace>(model, test.data, &cm, &class_us);
   } else {
     DhmmClassifier model(a.dhmm);
+    model.setRejectionCalibration(calibration);
     model.train(train.data);
     if (!a.out.empty()) model.save(a.out);
     evaluate<DhmmClassifier, DhmmWorkspace>(model, test.data, &cm, &class_us);

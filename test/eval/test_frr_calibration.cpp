@@ -208,3 +208,93 @@ TEST(FrrCalibration, GestureClassifiersCalibrateTheirKnob) {
   EXPECT_EQ(hmm->calibration()->key, "threshold");
   EXPECT_LE(hmm->calibration()->heldout_frr, 0.1 + 1e-12);
 }
+
+namespace {
+
+// The file's text without the calibration keys of [rejection] (a file written before issue
+// 10 stored them), resealed.
+std::string withoutCalibrationKeys(const std::string& path) {
+  std::ifstream in(path);
+  std::string old, line;
+  while (std::getline(in, line))
+    if (line.rfind("method", 0) != 0 && line.rfind("target_frr", 0) != 0 &&
+        line.rfind("heldout_frr", 0) != 0 && line.rfind("validation", 0) != 0)
+      old += line + "\n";
+  return sign_hand::test::resealedModel(old);
+}
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+// DTW and HMM model files keep the calibration target in [rejection] as the posture models
+// do (method, target_frr, heldout_frr, validation); files without those keys still load, as
+// a fixed knob.
+TEST(FrrCalibration, GestureModelFilesStoreTheCalibrationTarget) {
+  sign_hand::sim::SyntheticGestureOptions o;
+  o.classes = 4;
+  o.samples_per_class = 12;
+  o.dims = 3;
+  o.noise = 0.2;
+  const GestureDataset g = sign_hand::sim::makeSyntheticGestures(o);
+  std::vector<std::string> subjects;
+  for (std::size_t i = 0; i < g.size(); ++i) subjects.push_back("s" + std::to_string(i % 4));
+  const EvalData train = EvalData::fromGestures(g, subjects);
+
+  // DTW: gamma calibrated to 10 % on held-out subjects.
+  const FrrCalibration dc = calibrateToTargetFrr("dtw", {}, train, 0.1);
+  DtwOptions dopt;
+  dopt.rejection_gamma = dc.value;
+  DtwClassifier dtw(dopt);
+  dtw.setRejectionCalibration(dc.record());
+  dtw.train(g, subjects);
+  const std::string dpath = ::testing::TempDir() + "/sign_hand_frr_dtw.model";
+  dtw.save(dpath);
+  EXPECT_NE(readText(dpath).find("\ntarget_frr 0.1\n"), std::string::npos);
+  const DtwClassifier dback = DtwClassifier::load(dpath);
+  EXPECT_TRUE(dback.rejectionCalibration().calibrated());
+  EXPECT_DOUBLE_EQ(dback.rejectionCalibration().target_frr, 0.1);
+  EXPECT_DOUBLE_EQ(dback.rejectionCalibration().heldout_frr, dc.heldout_frr);
+  EXPECT_EQ(dback.rejectionCalibration().validation, dc.validation);
+  EXPECT_DOUBLE_EQ(dback.options().rejection_gamma, dc.value);
+  const std::string dold = ::testing::TempDir() + "/sign_hand_frr_dtw_old.model";
+  std::ofstream(dold) << withoutCalibrationKeys(dpath);
+  const DtwClassifier dlegacy = DtwClassifier::load(dold);
+  EXPECT_FALSE(dlegacy.rejectionCalibration().calibrated());
+  EXPECT_DOUBLE_EQ(dlegacy.options().rejection_gamma, dc.value);
+  for (int c = 0; c < dtw.classCount(); ++c)
+    EXPECT_DOUBLE_EQ(dlegacy.classThreshold(c), dtw.classThreshold(c));
+
+  // HMM: the posterior threshold.
+  const FrrCalibration hc = calibrateToTargetFrr("hmm", {}, train, 0.1);
+  DhmmOptions hopt;
+  hopt.rejection_threshold = hc.value;
+  DhmmClassifier hmm(hopt);
+  hmm.setRejectionCalibration(hc.record());
+  hmm.train(g);
+  const std::string hpath = ::testing::TempDir() + "/sign_hand_frr_hmm.model";
+  hmm.save(hpath);
+  const DhmmClassifier hback = DhmmClassifier::load(hpath);
+  EXPECT_TRUE(hback.rejectionCalibration().calibrated());
+  EXPECT_DOUBLE_EQ(hback.rejectionCalibration().target_frr, 0.1);
+  EXPECT_DOUBLE_EQ(hback.rejectionCalibration().heldout_frr, hc.heldout_frr);
+  EXPECT_EQ(hback.rejectionCalibration().validation, hc.validation);
+  EXPECT_DOUBLE_EQ(hback.options().rejection_threshold, hc.value);
+  const std::string hold = ::testing::TempDir() + "/sign_hand_frr_hmm_old.model";
+  std::ofstream(hold) << withoutCalibrationKeys(hpath);
+  const DhmmClassifier hlegacy = DhmmClassifier::load(hold);
+  EXPECT_FALSE(hlegacy.rejectionCalibration().calibrated());
+  EXPECT_DOUBLE_EQ(hlegacy.options().rejection_threshold, hc.value);
+
+  // A model whose knob was not calibrated says so.
+  DtwClassifier fixed;
+  fixed.train(g, subjects);
+  fixed.save(dpath);
+  EXPECT_NE(readText(dpath).find("\nmethod fixed\n"), std::string::npos);
+  EXPECT_FALSE(DtwClassifier::load(dpath).rejectionCalibration().calibrated());
+}

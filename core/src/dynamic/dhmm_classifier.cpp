@@ -168,6 +168,7 @@ void DhmmClassifier::save(const std::string& path) const {
   w.beginSection("rejection");
   w.addInteger("enabled", options_.null_rejection ? 1 : 0);
   w.addNumber("threshold", options_.rejection_threshold);
+  writeRejectionCalibration(w, rejection_calibration_);
   w.beginSection("quantiser");
   for (int k = 0; k < quantiser_.clusters(); ++k)
     w.addNumbers("centroid_" + std::to_string(k),
@@ -281,6 +282,7 @@ DhmmClassifier DhmmClassifier::load(const ModelFileReader& file, const ModelExpe
   out.dims_ = dims;
   out.quantiser_ = KMeansQuantiser(dims, centroids);
   out.models_ = std::move(models);
+  out.rejection_calibration_ = readRejectionCalibration(file);
   return out;
 }
 

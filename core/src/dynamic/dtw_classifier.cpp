@@ -574,6 +574,7 @@ void DtwClassifier::save(const std::string& path) const {
   w.addNumbers("mean_distance", class_mu_);
   w.addNumbers("distance_deviation", class_sigma_);
   w.addNumbers("threshold", thresholds_);
+  writeRejectionCalibration(w, rejection_calibration_);
   w.beginSection("templates");
   w.addInteger("count", templateCount());
   for (int t = 0; t < templateCount(); ++t) {
@@ -685,6 +686,7 @@ DtwClassifier DtwClassifier::load(const ModelFileReader& file, const ModelExpect
   out.class_mu_ = mu;
   out.class_sigma_ = sigma;
   out.thresholds_ = threshold;
+  out.rejection_calibration_ = readRejectionCalibration(file);
   out.adoptTemplates(series, labels, sources);
   return out;
 }

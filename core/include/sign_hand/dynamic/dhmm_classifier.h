@@ -29,6 +29,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sign_hand/classify/posture_classifier.h"  // ModelExpectation
@@ -92,6 +93,11 @@ class DhmmClassifier {
 
   void setRejectionThreshold(double threshold);  // within [0, 1]
   void setNullRejection(bool on) { options_.null_rejection = on; }
+  // How the rejection knob was chosen (issue 10), saved in [rejection] after its keys as the
+  // posture models save it (model_header.h: method, target_frr, heldout_frr, validation);
+  // train() leaves it as set. Files written before read as method "fixed".
+  const RejectionCalibration& rejectionCalibration() const { return rejection_calibration_; }
+  void setRejectionCalibration(RejectionCalibration c) { rejection_calibration_ = std::move(c); }
 
   bool trained() const { return !class_names_.empty(); }
   const DhmmOptions& options() const { return options_; }
@@ -108,6 +114,7 @@ class DhmmClassifier {
   void checkOptions() const;
 
   DhmmOptions options_;
+  RejectionCalibration rejection_calibration_;
   std::vector<std::string> class_names_;
   std::string feature_name_;
   int dims_ = 0;

@@ -192,6 +192,11 @@ class DtwClassifier {
   // Re-derives every class threshold from the stored training statistics.
   void setRejectionGamma(double gamma);
   void setNullRejection(bool on) { options_.null_rejection = on; }
+  // How the rejection knob was chosen (issue 10), saved in [rejection] after its keys as the
+  // posture models save it (model_header.h: method, target_frr, heldout_frr, validation);
+  // train() leaves it as set. Files written before read as method "fixed".
+  const RejectionCalibration& rejectionCalibration() const { return rejection_calibration_; }
+  void setRejectionCalibration(RejectionCalibration c) { rejection_calibration_ = std::move(c); }
 
   bool trained() const { return !class_names_.empty(); }
   // What the last train() chose by cross-validation (empty when nothing was chosen).
@@ -224,6 +229,7 @@ class DtwClassifier {
   void checkOptions() const;
 
   DtwOptions options_;
+  RejectionCalibration rejection_calibration_;
   std::uint64_t id_ = 0;  // identifies this model's templates to workspaces
   std::vector<std::string> class_names_;
   std::string feature_name_;
