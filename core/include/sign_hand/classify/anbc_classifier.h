@@ -106,6 +106,9 @@ class AnbcClassifier : public PostureClassifier {
 
   const AnbcOptions& options() const { return options_; }
   std::size_t trainingSamples() const { return train_labels_.size(); }
+  // The training rows the refit starts from (unscaled, row-major) and their class indices.
+  const std::vector<double>& trainingRows() const { return train_rows_; }
+  const std::vector<int>& trainingLabels() const { return train_labels_; }
 
  private:
   void fit();  // mu, sigma, log-likelihood stats and thresholds from training rows + buffer

@@ -64,6 +64,9 @@ class KnnClassifier : public PostureClassifier {
 
   const KnnOptions& options() const { return options_; }
   std::size_t trainingSamples() const { return labels_.size(); }
+  // The training rows as given (row-major, featureDimension() each) and their class indices.
+  const std::vector<double>& trainingRows() const { return rows_; }
+  const std::vector<int>& trainingLabels() const { return labels_; }
   // Per class: the null-rejection distance threshold (0 when null rejection is off).
   const std::vector<double>& nullThresholds() const { return null_thresholds_; }
   // Turns the distance test on or off and sets its coefficient, e.g. to calibrate it on
