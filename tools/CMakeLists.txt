@@ -15,6 +15,8 @@ function(sign_hand_add_tool name)
 endfunction()
 
 sign_hand_add_tool(bench_dtw sign_hand_sim sign_hand_tool_cli)
+# Makes its own simulated signers, enrols them (eval/enrolment.h).
+sign_hand_add_tool(bench_enrol sign_hand_eval sign_hand_sim sign_hand_tool_cli)
 sign_hand_add_tool(bench_spotter sign_hand_sim sign_hand_tool_cli)
 sign_hand_add_tool(bench_static sign_hand_core sign_hand_tool_cli)
 sign_hand_add_tool(evaluate sign_hand_eval sign_hand_tool_cli)

@@ -211,7 +211,13 @@ EnrolmentResult enrolSigner(const core::PostureClassifier& base, const PostureDa
         accept_at.push_back(o.label >= 0 ? o.accept_at : std::numeric_limits<double>::quiet_NaN());
       }
     }
-    out.threshold = chooseTargetFrrValue(accept_at, /*higher_rejects_more=*/true, target);
+    // Relaxed, never made stricter: the base threshold meets the target on whole subjects it
+    // never saw, while the signer's held-out stretches come from the same recording as the
+    // rest and so look more alike than their next recording will (bench_enrol: a stricter
+    // threshold from them rejected 5-6 % of the signer's next recording).
+    const double signer_value =
+        chooseTargetFrrValue(accept_at, /*higher_rejects_more=*/true, target);
+    out.threshold = std::min(out.base_threshold, signer_value);
     out.calibration_rows = accept_at.size();
     out.heldout_frr = rejectedFraction(accept_at, out.threshold);
     out.base_threshold_heldout_frr = rejectedFraction(accept_at, out.base_threshold);
@@ -221,12 +227,14 @@ EnrolmentResult enrolSigner(const core::PostureClassifier& base, const PostureDa
     calibration.validation = "enrolment of " + signer_name + ": " + std::to_string(k) +
                              " contiguous folds of the signer's " + std::to_string(signer.size()) +
                              " rows";
-    out.notes.push_back("rejection recalibrated on the signer's held-out rows: reject below " +
-                        fmt("%.4g", out.threshold) + " (target FRR " + fmt("%.1f", 100.0 * target) +
-                        " %, held-out FRR " + fmt("%.2f", 100.0 * out.heldout_frr) + " % of " +
-                        std::to_string(out.calibration_rows) + " rows; the base threshold " +
-                        fmt("%.4g", out.base_threshold) + " would reject " +
-                        fmt("%.2f", 100.0 * out.base_threshold_heldout_frr) + " %)");
+    out.notes.push_back(
+        "rejection recalibrated on the signer's held-out rows: reject below " +
+        fmt("%.4g", out.threshold) + " (their " + fmt("%.1f", 100.0 * target) + " % quantile " +
+        fmt("%.4g", signer_value) + ", never stricter than the base's; target FRR " +
+        fmt("%.1f", 100.0 * target) + " %, held-out FRR " + fmt("%.2f", 100.0 * out.heldout_frr) +
+        " % of " + std::to_string(out.calibration_rows) + " rows; the base threshold " +
+        fmt("%.4g", out.base_threshold) + " would reject " +
+        fmt("%.2f", 100.0 * out.base_threshold_heldout_frr) + " %)");
   }
 
   // The adapted model: every signer row, the threshold just chosen.

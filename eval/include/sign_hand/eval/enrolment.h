@@ -24,7 +24,11 @@
 // `calibration_folds` contiguous stretches per class (later frames are never trained on when
 // earlier ones are tested, as far as the recording's order goes), the model is adapted
 // without each stretch with the knob at its accepting end, and the threshold is the strictest
-// that rejects at most the target false-reject rate of the held-out signer rows. With fewer
+// that rejects at most the target false-reject rate of the held-out signer rows, but never
+// stricter than the base's: the base threshold meets the target on whole subjects it never
+// saw, while stretches of one recording look more alike than the signer's next recording
+// will, so they may relax the threshold (a signer the base is unsure of, as real people were
+// in issue 10) but not tighten it. With fewer
 // than min_calibration_rows signer rows, the base model's threshold is kept (too few to
 // estimate a 2 % quantile).
 #pragma once
