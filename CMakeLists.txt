@@ -132,6 +132,7 @@ add_subdirectory(classifier_node)
 add_subdirectory(hand_motor_node)
 add_subdirectory(wrist_motor_node)
 add_subdirectory(recorder_node)
+add_subdirectory(enrol)
 add_subdirectory(tools)
 # The servo boards' firmware (avr-gcc) and its simavr firmware-in-the-loop harness and tests.
 add_subdirectory(firmware)

@@ -2,7 +2,7 @@
 # parameter table (*_params.cpp). It needs the message headers and ros::Time, not roscpp, so
 # offline tools that write bags (simulate) link it without linking roscpp.
 add_library(sign_hand_ros src/frame_conversion.cpp src/classifier_params.cpp
-  src/leap_motion_params.cpp src/recorder_params.cpp)
+  src/leap_motion_params.cpp src/recorder_params.cpp src/enrol_params.cpp)
 target_include_directories(sign_hand_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(sign_hand_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(sign_hand_ros PUBLIC sign_hand_core ${roscpp_serialization_LIBRARIES}

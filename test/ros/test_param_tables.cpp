@@ -10,6 +10,7 @@
 
 #include "sign_hand/actuate/motor_channel.h"
 #include "sign_hand/ros/classifier_params.h"
+#include "sign_hand/ros/enrol_params.h"
 #include "sign_hand/ros/leap_motion_params.h"
 #include "sign_hand/ros/recorder_params.h"
 
@@ -85,6 +86,11 @@ TEST(ParamTables, LeapMotionYamlIsTheTable) {
 TEST(ParamTables, RecorderYamlIsTheTable) {
   RecorderNodeConfig c;
   expectFileMatches("config/recorder.yaml", c.params());
+}
+
+TEST(ParamTables, EnrolYamlIsTheTable) {
+  EnrolNodeConfig c;
+  expectFileMatches("config/enrol.yaml", c.params());
 }
 
 TEST(ParamTables, BadValuesFailByName) {
