@@ -18,10 +18,9 @@ using core::RecordEventKind;
 EnrolNode::EnrolNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   core::ParamTable table = config_.params();
   readParamsOrThrow(pnh, table, "enrol");
-  eval::enrolledModelPath(config_.model, config_.name);  // the name, before recording
-  // The base model first: its classes are the prompts, and a bad model fails before anyone
-  // signs.
-  const std::vector<std::string> classes = core::loadPostureClassifier(config_.model)->classNames();
+  // The name, the output path, the base model and (SVM) its training files, before anyone
+  // signs; the model's classes are the prompts.
+  const std::vector<std::string> classes = eval::checkEnrolmentRequest(request());
   const core::PostureSessionConfig session = config_.session(classes);
   core::checkPostureSessionConfig(session);
   file_ = std::make_unique<core::RecordingFile>(
@@ -90,7 +89,7 @@ void EnrolNode::handle(core::RecordEvents events) {
   }
 }
 
-void EnrolNode::enrol() {
+eval::EnrolmentRequest EnrolNode::request() const {
   eval::EnrolmentRequest req;
   req.model = config_.model;
   req.recordings = {config_.file};
@@ -100,8 +99,12 @@ void EnrolNode::enrol() {
   req.signer_preprocessing.max_speed = config_.max_speed;
   req.options.signer_share = config_.signer_share;
   req.options.target_frr = config_.target_frr;
+  return req;
+}
+
+void EnrolNode::enrol() {
   try {
-    const eval::EnrolmentReport r = eval::enrolFromFiles(req);
+    const eval::EnrolmentReport r = eval::enrolFromFiles(request());
     for (const std::string& line : r.lines) {
       ROS_INFO("enrol: %s", line.c_str());
       status("enrol: " + line);

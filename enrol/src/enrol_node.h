@@ -14,6 +14,7 @@
 #include <std_msgs/Empty.h>
 
 #include "sign_hand/HandFrame.h"
+#include "sign_hand/eval/enrolment_files.h"
 #include "sign_hand/record/posture_session.h"
 #include "sign_hand/record/recording_file.h"
 #include "sign_hand/ros/enrol_params.h"
@@ -35,6 +36,7 @@ class EnrolNode {
   void handle(core::RecordEvents events);
   void status(const std::string& line);
   void enrol();  // the recording is complete: adapt and write the model
+  eval::EnrolmentRequest request() const;
 
   EnrolNodeConfig config_;
   std::unique_ptr<core::RecordingFile> file_;

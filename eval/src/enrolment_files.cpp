@@ -80,16 +80,31 @@ bool samePath(const std::string& a, const std::string& b) {
   return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
 }
 
+std::string outputPath(const EnrolmentRequest& req) {
+  const std::string beside = enrolledModelPath(req.model, req.name);  // checks the name
+  const std::string out = req.out.empty() ? beside : req.out;
+  if (samePath(out, req.model))
+    throw std::invalid_argument("enrol: " + out +
+                                " is the base model; the adapted model never replaces it");
+  return out;
+}
+
 }  // namespace
+
+std::vector<std::string> checkEnrolmentRequest(const EnrolmentRequest& req) {
+  outputPath(req);
+  const std::unique_ptr<core::PostureClassifier> base = core::loadPostureClassifier(req.model);
+  if (auto* svm = dynamic_cast<const core::SvmPostureClassifier*>(base.get()))
+    for (const std::string& f : svmTrainingFiles(*svm, req))
+      if (!fs::exists(f))
+        throw std::invalid_argument("enrol: base training file " + f + " not found");
+  return base->classNames();
+}
 
 EnrolmentReport enrolFromFiles(const EnrolmentRequest& req) {
   if (req.recordings.empty()) throw std::invalid_argument("enrol: no recording given");
   EnrolmentReport report;
-  const std::string beside = enrolledModelPath(req.model, req.name);  // checks the name
-  report.out = req.out.empty() ? beside : req.out;
-  if (samePath(report.out, req.model))
-    throw std::invalid_argument("enrol: " + report.out +
-                                " is the base model; the adapted model never replaces it");
+  report.out = outputPath(req);
   const std::unique_ptr<core::PostureClassifier> base = core::loadPostureClassifier(req.model);
   std::vector<std::string>& lines = report.lines;
   lines.push_back("base model " + req.model + ": " + base->type() + ", " +

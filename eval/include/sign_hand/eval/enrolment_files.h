@@ -37,4 +37,9 @@ struct EnrolmentReport {
 // file.
 EnrolmentReport enrolFromFiles(const EnrolmentRequest& request);
 
+// What can be checked before anyone signs (the node calls it at start): the name, the output
+// path, the base model, and for an SVM that its training files are found. Returns the base
+// model's classes. Throws as enrolFromFiles.
+std::vector<std::string> checkEnrolmentRequest(const EnrolmentRequest& request);
+
 }  // namespace sign_hand::eval
