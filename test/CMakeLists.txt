@@ -65,6 +65,7 @@ endforeach()
 # with the arguments a file cannot go without (view_robot's rviz is not a dependency of the tests).
 find_package(roslaunch REQUIRED)
 set(SIGN_HAND_LAUNCH_CHECK_ARGS_record subject:=p01)
+set(SIGN_HAND_LAUNCH_CHECK_ARGS_enrol name:=p01)
 set(SIGN_HAND_LAUNCH_CHECK_ARGS_view_robot rviz:=false)
 file(GLOB LAUNCH_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/launch/*.launch)
 foreach(launch ${LAUNCH_FILES})
