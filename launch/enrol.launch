@@ -17,6 +17,8 @@
        doc="The base model file (not changed)."/>
   <arg name="file" default="$(env HOME)/sign_hand_recordings/$(arg name)_enrol_$(arg mode)_$(arg set).csv"
        doc="The recording to append to (the same command resumes it) and enrol from."/>
+  <arg name="out" default=""
+       doc="The adapted model; empty: beside the base, as model-without-.model.name.model."/>
   <arg name="base_train" default=""
        doc="SVM models: their training frame files, space separated; empty: the files the model's provenance names."/>
   <arg name="seconds_per_posture" default="5.0"
@@ -54,6 +56,7 @@
     <param name="name" type="str" value="$(arg name)"/>
     <param name="model" type="str" value="$(arg model)"/>
     <param name="file" type="str" value="$(arg file)"/>
+    <param name="out" type="str" value="$(arg out)"/>
     <param name="base_train" type="str" value="$(arg base_train)"/>
     <param name="seconds_per_posture" value="$(arg seconds_per_posture)"/>
     <param name="labels" type="str" value="$(arg labels)"/>
