@@ -14,6 +14,7 @@ project(sign_hand)
 #              sign_hand_ros_params  reads a parameter table from ~     -> ros, roscpp
 #              sign_hand_ros_motors  the motor nodes' ROS wiring   -> ros_params, actuate
 #   *_node/    one roscpp node each, a short main over the libraries
+#   enrol/     enrol: a node (records a new signer) and, with --recording, an offline tool
 #   tools/     offline tools (no roscpp); tools/ros/ the ROS helpers
 #   firmware/  the servo boards' AVR firmware, and its simavr harness (node, tests, bench)
 # Release unless the user chose a build type (-DCMAKE_BUILD_TYPE=Debug, catkin build's profile):

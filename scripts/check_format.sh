@@ -24,7 +24,7 @@ else
   while IFS= read -r file; do
     checked=$((checked + 1))
     if ! "$formatter" --dry-run -Werror "$file" > /dev/null 2>&1; then bad+=("$file"); fi
-  done < <(find actuate/ classifier_node/ core/ eval/ firmware/ hand_motor_node/ leap_motion_node/ \
+  done < <(find actuate/ classifier_node/ core/ enrol/ eval/ firmware/ hand_motor_node/ leap_motion_node/ \
              recorder_node/ ros/ sim/ test/ tools/ wrist_motor_node/ \
              \( -name '*.cpp' -o -name '*.h' -o -name '*.hpp' -o -name '*.c' \) 2> /dev/null | sort)
   [ "$checked" -eq 0 ] && bad+=("no sources found (run from $(pwd))")
