@@ -14,17 +14,12 @@
 #include "sign_hand/eval/eval_data.h"
 #include "sign_hand/eval/eval_model.h"
 #include "sign_hand/eval/frr_calibration.h"
+#include "sign_hand/eval/text_cells.h"
 
 namespace sign_hand::eval {
 namespace {
 
 using core::PostureDataset;
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 
 std::string flag(bool b) { return b ? "1" : "0"; }
 
