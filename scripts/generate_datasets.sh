@@ -54,6 +54,12 @@ if [ "$full" -eq 1 ]; then
   # at 0.2 s x 30 frames; s00-s09 one sample each train, s10-s19 two each test.
   "$SIMULATE" gestures --subjects 10 --first-subject 0  --samples-per-subject 1 --seed 1 --out "$OUT/gestures_train.csv"
   "$SIMULATE" gestures --subjects 10 --first-subject 10 --samples-per-subject 2 --seed 1 --out "$OUT/gestures_test.csv"
+  # Real-like static sets (issue 10 item 6, docs/simulator.md): the same signers with what
+  # real recordings have - hand-type flips, short recordings of about 11 averaged frames,
+  # occlusion guesses, each signer's own version of each handshape. More, shorter recordings:
+  # 8 (test 4) per position, about 88 (44) written frames instead of 240 (120).
+  "$SIMULATE" static --mode hri --subjects 10 --first-subject 0  --recordings 8 --effects all --seed 1 --out "$OUT/hri_reallike_train.csv"
+  "$SIMULATE" static --mode hri --subjects 10 --first-subject 10 --recordings 4 --effects all --seed 1 --out "$OUT/hri_reallike_test.csv"
   # A mixed session (postures, gestures, pauses, fidgeting) by an unseen signer, full rate.
   "$SIMULATE" session --mixed --mode hri --subject 13 --sequence random --duration 180 --seed 31 --out "$OUT/session_mixed_s13.bag" --csv "$OUT/session_mixed_s13.csv"
 fi

@@ -37,7 +37,7 @@ const char* const kUsage = R"(usage:
   simulate static  --out FILE.csv [--mode hri|rri] [--subjects N] [--first-subject K]
                    [--frames-per-position F] [--recordings R] [--labels L,L,..]
                    [--positions P,P,..] [--seed S] [--no-noise] [--urdf FILE]
-                   [--robot-urdf FILE] [--poses FILE]
+                   [--robot-urdf FILE] [--poses FILE] [--effects E,E,..|all]
   simulate session --out FILE.bag [--csv FILE.csv] [--mode hri|rri] [--subject K]
                    [--sequence all|shuffled|random|L,L,..] [--duration SECONDS]
                    [--seed S] [--compression lz4|bz2|none] [--no-noise] [--urdf FILE]
@@ -55,6 +55,12 @@ static    Every subject holds every posture at every position for F frames (120 
           all the mode's labels, positions centre up down left right (RRI: centre),
           --seed 1. Subject K of a seed is always the same hand, so sets made with
           disjoint subject ranges and one seed never share a signer.
+          --effects: what real recordings have and the plain sets leave out (docs/
+          simulator.md): hand_type_flips (left/right flips for a few frames),
+          short_recordings (about 11 frames a recording, each the average of 10 device
+          frames; --frames-per-position is then not used), occlusion_guesses (hidden
+          fingers reported where the SDK guesses them), posture_styles (each signer's own
+          version of each handshape); all: the four. Default: none.
 session   One subject (default 10: unseen by a s00-s09 training set) signs a sequence of
           postures with natural transitions; written as a rosbag with /hand_data_static
           (sign_hand/HandFrame, frame_id leap_hands) and /ground_truth (sign_hand/GroundTruth,
@@ -185,7 +191,7 @@ int runStatic(int argc, char** argv) {
   const Args a(
       argc, argv, 2,
       {"--out", "--mode", "--subjects", "--first-subject", "--frames-per-position", "--recordings",
-       "--labels", "--positions", "--seed", "--urdf", "--robot-urdf", "--poses"},
+       "--labels", "--positions", "--seed", "--urdf", "--robot-urdf", "--poses", "--effects"},
       {"--no-noise"});
   sim::StaticDatasetConfig c;
   c.mode = modeArg(a, "hri");
@@ -199,6 +205,7 @@ int runStatic(int argc, char** argv) {
   c.tracking.enabled = !a.has("--no-noise");
   const std::string out = requireOut(a);
   try {
+    sim::enableRealEffects(c, splitList(a.str("--effects")));
     sim::datasetLabels(c);
     sim::datasetPositions(c);
   } catch (const std::invalid_argument& e) {

@@ -34,6 +34,9 @@ LeapSimulator::LeapSimulator(const HandModel& model, const SubjectParams& subjec
       faults_(model, subject_, params_),
       noise_(params_, rng_),
       dropouts_(params_),
+      flip_rng_(Rng::derive(seed, "hand_type_flip:" + subject.id)),
+      guess_rng_(Rng::derive(seed, "occlusion_guess:" + subject.id)),
+      guesses_(model, subject_, params_),
       start_stamp_(start_stamp_s),
       first_frame_id_(first_frame_id) {}
 
@@ -53,6 +56,7 @@ core::HandFrame LeapSimulator::step(const HandPose& pose, const HandPlacement& p
   // Every stage runs on every frame, dropped or not, so a dropout does not shift the random
   // streams of the frames after it.
   HandJoints joints = model_.forward(pose, subject_.shape);
+  const int guessed = guesses_.apply(joints, pose, wrist_roll, guess_rng_);
   const double occlusion = faults_.apply(joints, pose, wrist_roll, rng_);
   const HandPlacement now = motion_.next(placement, rng_);
   // A left hand is the right hand mirrored across its own long axis.
@@ -65,6 +69,18 @@ core::HandFrame LeapSimulator::step(const HandPose& pose, const HandPlacement& p
   joints[kThumb][core::kCarpal] =
       joints[kThumb][core::kMcp];  // zero-length metacarpal, as the SDK has it
   const bool dropped = dropouts_.next(rng_);
+  bool flipped = false;
+  if (params_.enabled && params_.hand_type_flips) {
+    if (flip_remaining_ == 0 && flip_rng_.chance(params_.flip_rate_hz / params_.fps))
+      flip_remaining_ = std::max<int>(
+          1, static_cast<int>(std::lround(
+                 flip_rng_.uniform(params_.flip_duration_min_s, params_.flip_duration_max_s) *
+                 params_.fps)));
+    if (flip_remaining_ > 0) {
+      --flip_remaining_;
+      flipped = true;
+    }
+  }
 
   core::HandFrame frame;
   if (dropped) {
@@ -74,6 +90,15 @@ core::HandFrame LeapSimulator::step(const HandPose& pose, const HandPlacement& p
   } else {
     frame = render(joints, now, palm, occlusion);
     estimateVelocities(frame);
+    guessed_fingers_ += guessed;
+    if (flipped) {
+      // The other hand's model fitted to the same image (tracking_params.h): same joints,
+      // the palm turned over, the other hand type.
+      frame.side =
+          frame.side == core::HandSide::kLeft ? core::HandSide::kRight : core::HandSide::kLeft;
+      frame.palm_normal = -frame.palm_normal;
+      ++flipped_frames_;
+    }
   }
   frame.frame_id = nextFrameId();
   frame.stamp = nextStamp();

@@ -48,6 +48,7 @@ FingerAngles PostureSolver::limited(int finger, FingerAngles q, const SubjectPar
 HandPose PostureSolver::solve(const PostureSpec& spec, const SubjectParams& subject,
                               Rng* rng) const {
   const PostureStyle& st = subject.style;
+  const PostureHabit habit = postureHabit(st, spec.label);
   HandPose pose;
   for (int i = 0; i < 4; ++i) {
     const int f = i + 1;
@@ -66,6 +67,11 @@ HandPose PostureSolver::solve(const PostureSpec& spec, const SubjectParams& subj
     }
     q[kEnd] = std::isnan(t.dip_deg) ? st.dip_ratio * q[kMid]
                                     : t.dip_deg * kDeg * (curled ? st.curl_gain : 1.0);
+    // The signer's own version of this handshape (all zero without posture habits).
+    for (int d = kBase; d <= kEnd; ++d) q[d] *= 1.0 + habit.closure;
+    q[kBase] += habit.flex_rad[f];
+    q[kMid] += 0.5 * habit.flex_rad[f];
+    q[kSpread] += habit.spread_rad[f];
   }
 
   // Enslaving acts on what the signer meant to do, so read the flexions before applying any.
@@ -88,7 +94,7 @@ HandPose PostureSolver::solve(const PostureSpec& spec, const SubjectParams& subj
 
   const ThumbTarget& th = spec.thumb;
   FingerAngles start;
-  for (int d = 0; d < kDofCount; ++d) start[d] = th.angles_deg[d] * kDeg;
+  for (int d = 0; d < kDofCount; ++d) start[d] = th.angles_deg[d] * kDeg + habit.thumb_rad[d];
   if (th.goal == ThumbTarget::Goal::kAngles) {
     start[kSpread] += st.thumb_angle_offset_rad;
     start[kBase] += st.thumb_angle_offset_rad;
@@ -99,7 +105,7 @@ HandPose PostureSolver::solve(const PostureSpec& spec, const SubjectParams& subj
     const FingerJoints j = model_.forwardFinger(th.finger, pose.fingers[th.finger], subject.shape);
     const int next = std::min(th.joint + 1, static_cast<int>(core::kTip));
     core::Vec3 target = j[th.joint] + th.along * (j[next] - j[th.joint]);
-    target += subject.shape.scale * (th.offset_m + st.thumb_reach_offset_m);
+    target += subject.shape.scale * (th.offset_m + st.thumb_reach_offset_m + habit.thumb_reach_m);
     if (rng)
       for (int a = 0; a < 3; ++a) target[a] += rng->normal(0.0, 0.0015);
     pose.fingers[kThumb] = reach(target, start, subject);

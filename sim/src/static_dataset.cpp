@@ -1,6 +1,10 @@
 #include "sign_hand/sim/static_dataset.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
+
+#include "sign_hand/preprocess/frame_average.h"
 
 #include "sign_hand/sim/leap_simulator.h"
 #include "sign_hand/sim/placement.h"
@@ -23,6 +27,18 @@ std::vector<std::string> datasetPositions(const StaticDatasetConfig& c) {
   return c.positions;
 }
 
+int recordingFrames(const StaticDatasetConfig& c, const std::string& subject_id,
+                    const std::string& label, const std::string& position, int sample) {
+  const ShortRecordings& r = c.short_recordings;
+  if (!r.enabled) return c.frames_per_position;
+  // A stream of its own, so the lengths do not move the postures or the tracking faults.
+  Rng rng = Rng::derive(c.seed, "recording_length:" + subject_id + ":" + label + ":" + position,
+                        static_cast<std::uint64_t>(sample));
+  const double n = std::round(rng.normal(r.mean_frames, r.sd_frames));
+  return static_cast<int>(
+      std::clamp(n, static_cast<double>(r.min_frames), static_cast<double>(r.max_frames)));
+}
+
 std::vector<core::LabelledFrame> generateStaticDataset(const HandModel& model,
                                                        const StaticDatasetConfig& c) {
   if (c.subjects < 0)
@@ -31,6 +47,12 @@ std::vector<core::LabelledFrame> generateStaticDataset(const HandModel& model,
   if (c.frames_per_position < 1) throw std::invalid_argument("frames_per_position must be >= 1");
   if (c.recordings_per_position < 1)
     throw std::invalid_argument("recordings_per_position must be >= 1");
+  const ShortRecordings& shorts = c.short_recordings;
+  if (shorts.enabled && (shorts.min_frames < 1 || shorts.max_frames < shorts.min_frames ||
+                         shorts.raw_frames_per_average < 1 || !(shorts.sd_frames >= 0.0)))
+    throw std::invalid_argument(
+        "short recordings need 1 <= min_frames <= max_frames, raw_frames_per_average >= 1 and "
+        "sd_frames >= 0");
   const auto labels = datasetLabels(c);
   const auto positions = datasetPositions(c);
   std::shared_ptr<const RobotPerformer> robot;
@@ -41,11 +63,12 @@ std::vector<core::LabelledFrame> generateStaticDataset(const HandModel& model,
   const PostureSolver solver(hand);
   const double reference_length = hand.handLength();
 
+  std::vector<core::HandFrame> raw;  // one averaging window (short recordings)
   std::vector<core::LabelledFrame> out;
   out.reserve(static_cast<std::size_t>(c.subjects) * labels.size() * positions.size() *
               c.recordings_per_position * c.frames_per_position);
   for (int s = c.first_subject; s < c.first_subject + c.subjects; ++s) {
-    const SubjectParams subject = makeSubject(c.mode, s, c.seed, reference_length);
+    const SubjectParams subject = makeSubject(c.mode, s, c.seed, reference_length, c.variation);
     LeapSimulator leap(hand, subject, c.tracking, c.seed);
     for (std::size_t li = 0; li < labels.size(); ++li) {
       const PostureSpec& spec = postureSpec(c.mode, labels[li]);
@@ -67,10 +90,24 @@ std::vector<core::LabelledFrame> generateStaticDataset(const HandModel& model,
             roll = solver.wristRoll(spec, subject, &rng);
           }
           const HandPlacement placement = recordingPlacement(positions[pi], subject, roll, rng);
-          leap.beginRecording(c.frames_per_position);
-          for (int k = 0; k < c.frames_per_position; ++k) {
+          const int written = recordingFrames(c, subject.id, labels[li], positions[pi], sample);
+          const int per_frame = shorts.enabled ? shorts.raw_frames_per_average : 1;
+          leap.beginRecording(written * per_frame);
+          for (int k = 0; k < written; ++k) {
             core::LabelledFrame lf;
-            lf.frame = leap.step(pose, placement, roll);
+            if (per_frame == 1) {
+              lf.frame = leap.step(pose, placement, roll);
+            } else {
+              raw.clear();
+              core::HandFrame last;
+              for (int r = 0; r < per_frame; ++r) {
+                last = leap.step(pose, placement, roll);
+                if (last.valid) raw.push_back(last);
+              }
+              // The recorder averages what the device reported valid; a window with none is
+              // written as the invalid frame the device gave.
+              lf.frame = raw.empty() ? last : core::averageFrames(raw.begin(), raw.end());
+            }
             lf.subject = subject.id;
             lf.label = labels[li];
             lf.position = positions[pi];
@@ -85,12 +122,44 @@ std::vector<core::LabelledFrame> generateStaticDataset(const HandModel& model,
   return out;
 }
 
+const std::vector<std::string>& realEffectNames() {
+  static const std::vector<std::string> names = {"hand_type_flips", "short_recordings",
+                                                 "occlusion_guesses", "posture_styles"};
+  return names;
+}
+
+void enableRealEffects(StaticDatasetConfig& c, const std::vector<std::string>& names) {
+  for (const std::string& n : names) {
+    const bool all = n == "all";
+    bool known = all;
+    if (all || n == "hand_type_flips") c.tracking.hand_type_flips = known = true;
+    if (all || n == "short_recordings") c.short_recordings.enabled = known = true;
+    if (all || n == "occlusion_guesses") c.tracking.occlusion_guesses = known = true;
+    if (all || n == "posture_styles") c.variation.posture_styles = known = true;
+    if (!known) {
+      std::string list;
+      for (const auto& e : realEffectNames()) list += e + ", ";
+      throw std::invalid_argument("unknown real-recording effect '" + n + "' (expected " + list +
+                                  "or all)");
+    }
+  }
+}
+
+std::string realEffectsName(const StaticDatasetConfig& c) {
+  const bool on[] = {c.tracking.hand_type_flips, c.short_recordings.enabled,
+                     c.tracking.occlusion_guesses, c.variation.posture_styles};
+  std::string out;
+  for (std::size_t i = 0; i < realEffectNames().size(); ++i)
+    if (on[i]) out += (out.empty() ? "" : ",") + realEffectNames()[i];
+  return out;
+}
+
 std::vector<std::string> describeDataset(const StaticDatasetConfig& c) {
   std::string labels, positions;
   for (const auto& l : datasetLabels(c)) labels += (labels.empty() ? "" : " ") + l;
   for (const auto& p : datasetPositions(c)) positions += (positions.empty() ? "" : " ") + p;
   const int last = c.first_subject + c.subjects - 1;
-  return {
+  std::vector<std::string> lines = {
       c.mode == Mode::kRri
           ? "sign_hand simulated static postures (sign_hand::sim, robot A: urdf/robot_hand.urdf "
             "at config/poses.yaml's commands)"
@@ -104,6 +173,20 @@ std::vector<std::string> describeDataset(const StaticDatasetConfig& c) {
       std::string("tracking faults ") + (c.tracking.enabled ? "on" : "off") +
           "; units: m, m/s, s, unit vectors; Leap device frame (datasets/README.md)",
   };
+  // Only when some real-recording effect is on: the plain files' headers stay as they were.
+  const std::string effects = realEffectsName(c);
+  if (!effects.empty()) {
+    std::string line = "real-recording effects (docs/simulator.md): " + effects;
+    if (c.short_recordings.enabled)
+      line += "; short recordings of about " +
+              std::to_string(static_cast<int>(c.short_recordings.mean_frames)) +
+              " written frames (" + std::to_string(c.short_recordings.min_frames) + ".." +
+              std::to_string(c.short_recordings.max_frames) + "), each the average of " +
+              std::to_string(c.short_recordings.raw_frames_per_average) +
+              " device frames; frames_per_position not used";
+    lines.push_back(line);
+  }
+  return lines;
 }
 
 }  // namespace sign_hand::sim

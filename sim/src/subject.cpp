@@ -54,6 +54,16 @@ SubjectParams makeHumanSubject(int index, std::uint64_t seed, double reference_h
 
   s.placement.distance_m = std::clamp(rng.normal(v.distance_mean_m, v.distance_sd_m),
                                       v.distance_min_m, v.distance_max_m);
+  if (v.posture_styles) {
+    // A stream of its own: switching the habits on leaves every other draw of the subject.
+    st.posture_closure_sd = v.posture_closure_sd;
+    st.posture_flex_sd_rad = v.posture_flex_sd_rad;
+    st.posture_spread_sd_rad = v.posture_spread_sd_rad;
+    st.posture_thumb_sd_rad = v.posture_thumb_sd_rad;
+    st.posture_thumb_reach_sd_m = v.posture_thumb_reach_sd_m;
+    st.posture_style_seed =
+        Rng::derive(seed, "posture_style", static_cast<std::uint64_t>(index)).bits();
+  }
   return s;
 }
 
@@ -84,10 +94,25 @@ SubjectParams makeRobotSubject(int index, std::uint64_t seed, double reference_h
   return s;
 }
 
-SubjectParams makeSubject(Mode mode, int index, std::uint64_t seed,
-                          double reference_hand_length_m) {
+SubjectParams makeSubject(Mode mode, int index, std::uint64_t seed, double reference_hand_length_m,
+                          const SubjectVariation& variation) {
   return mode == Mode::kRri ? makeRobotSubject(index, seed, reference_hand_length_m)
-                            : makeHumanSubject(index, seed, reference_hand_length_m);
+                            : makeHumanSubject(index, seed, reference_hand_length_m, variation);
+}
+
+PostureHabit postureHabit(const PostureStyle& st, const std::string& label) {
+  PostureHabit h;
+  Rng rng = Rng::derive(st.posture_style_seed, "posture_habit:" + label);
+  // Clamped at 2.5 sd: a habit, never a different handshape.
+  auto draw = [&](double sd) { return sd > 0.0 ? rng.clampedNormal(0.0, sd, 2.5 * sd) : 0.0; };
+  h.closure = draw(st.posture_closure_sd);
+  for (int f = 1; f < core::kFingerCount; ++f) {
+    h.flex_rad[f] = draw(st.posture_flex_sd_rad);
+    h.spread_rad[f] = draw(st.posture_spread_sd_rad);
+  }
+  for (double& t : h.thumb_rad) t = draw(st.posture_thumb_sd_rad);
+  for (int a = 0; a < 3; ++a) h.thumb_reach_m[a] = draw(st.posture_thumb_reach_sd_m);
+  return h;
 }
 
 }  // namespace sign_hand::sim

@@ -54,6 +54,7 @@ std::string PostureDatasetReport::summary() const {
   return "frames=" + std::to_string(frames_in) + " groups=" + std::to_string(groups) + " invalid(" +
          defects.summary() + ") unknown_label=" + std::to_string(frames_unknown_label) +
          " moving=" + std::to_string(frames_moving) +
+         " side_flipped=" + std::to_string(frames_side_flipped) +
          " averaged=" + std::to_string(frames_averaged) +
          " incomplete_block=" + std::to_string(frames_incomplete_block) +
          " partial_blocks_kept=" + std::to_string(partial_blocks_kept) +
@@ -128,6 +129,21 @@ RefinedPostureFrames refinePostureFrames(const std::vector<LabelledFrame>& frame
   for (const auto& group : groups) {
     StreamOrder order;
     block.clear();
+    // The recording's hand type: the side most of its valid frames report (ties: the first
+    // valid frame's). Unknown sides are neither counted nor dropped.
+    std::size_t left = 0, right = 0;
+    HandSide first_side = HandSide::kUnknown;
+    for (const LabelledFrame* lf : group) {
+      if (!lf->frame.valid) continue;
+      if (first_side == HandSide::kUnknown) first_side = lf->frame.side;
+      left += lf->frame.side == HandSide::kLeft;
+      right += lf->frame.side == HandSide::kRight;
+    }
+    const HandSide side = left > right   ? HandSide::kLeft
+                          : right > left ? HandSide::kRight
+                                         : first_side;
+    double first_stamp = 0.0, last_stamp = 0.0;
+    std::size_t accepted = 0;  // frames past the gate: the group's mean interval
     const int label = index.at(group.front()->label);
     const std::string& subject = group.front()->subject;
     auto emit = [&] {
@@ -152,6 +168,13 @@ RefinedPostureFrames refinePostureFrames(const std::vector<LabelledFrame>& frame
         ++rep.frames_moving;
         continue;
       }
+      if (lf->frame.side != side && lf->frame.side != HandSide::kUnknown &&
+          side != HandSide::kUnknown) {
+        ++rep.frames_side_flipped;
+        continue;
+      }
+      if (accepted++ == 0) first_stamp = lf->frame.stamp;
+      last_stamp = lf->frame.stamp;
       // By time, a frame beyond the block's span closes the block and opens the next.
       if (by_time && !block.empty() &&
           lf->frame.stamp - block.front().stamp >= options.block_seconds * (1.0 - 1e-9))
@@ -163,7 +186,11 @@ RefinedPostureFrames refinePostureFrames(const std::vector<LabelledFrame>& frame
     double filled;
     if (by_time) {
       const double span = block.back().stamp - block.front().stamp;
-      const double interval = block.size() > 1 ? span / static_cast<double>(block.size() - 1) : 0.0;
+      const double interval =
+          block.size() > 1
+              ? span / static_cast<double>(block.size() - 1)
+              : (accepted > 1 ? (last_stamp - first_stamp) / static_cast<double>(accepted - 1)
+                              : 0.0);
       filled = (span + interval) / options.block_seconds;
     } else {
       filled = static_cast<double>(block.size()) / static_cast<double>(block_frames);

@@ -6,6 +6,10 @@
 //   1. must pass validateFrame (else dropped, counted per defect),
 //   2. must continue the stream in time (StreamOrder; else dropped as time_backwards),
 //   3. must be still: palm and fingertips under the velocity gate (thesis: 10 mm/s),
+//   4. must have the recording's hand type: a frame whose left/right differs from the side
+//      most of the group's valid frames have is a hand-type flip of the device (issue 10:
+//      seen in real recordings; the SDK fitted the other hand's model, so its palm normal and
+//      anything read in the hand's own frame are turned over) and is dropped, counted,
 // and the surviving frames are averaged in non-overlapping blocks; each block's average yields
 // one feature vector.
 //
@@ -14,7 +18,9 @@
 // within block_seconds of its first frame. block_seconds = 0 counts block_size frames
 // instead. A group's last, partial block is kept when it covers at least min_partial_block
 // of a block (its frames' span plus one mean frame interval, or its frame count), else
-// dropped and counted.
+// dropped and counted. A last block of one frame has no span of its own: it is given the
+// group's mean frame interval (a short recording of averaged frames, issue 10, whose frames
+// are further apart than a block is long, keeps its last frame like the others).
 //
 // Block length: the thesis averaged every 100 frames (2,000 frames -> 20 refined frames per
 // position). Our recordings hold about 240 frames per position at the Leap's 120 fps, so the
@@ -66,6 +72,7 @@ struct PostureDatasetReport {
   DefectCounter defects;                    // invalid and out-of-order frames, per reason
   std::size_t frames_unknown_label = 0;     // label not among the requested classes
   std::size_t frames_moving = 0;            // failed the velocity gate
+  std::size_t frames_side_flipped = 0;      // the other hand type than the group's (a flip)
   std::size_t frames_averaged = 0;          // went into a refined frame
   std::size_t frames_incomplete_block = 0;  // a group's unfinished last block, dropped
   std::size_t partial_blocks_kept = 0;      // last blocks kept though partial

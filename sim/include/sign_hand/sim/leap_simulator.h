@@ -11,6 +11,7 @@
 #include "sign_hand/sim/finger_faults.h"
 #include "sign_hand/sim/hand_model.h"
 #include "sign_hand/sim/hand_motion.h"
+#include "sign_hand/sim/occlusion_guesses.h"
 #include "sign_hand/sim/placement.h"
 #include "sign_hand/sim/random.h"
 #include "sign_hand/sim/sensor_noise.h"
@@ -39,6 +40,10 @@ class LeapSimulator {
   double nextStamp() const { return start_stamp_ + static_cast<double>(frames_) / params_.fps; }
   std::int64_t nextFrameId() const { return first_frame_id_ + frames_; }
   const SubjectParams& subject() const { return subject_; }
+  // Frames reported so far with the other hand type (TrackingParams::hand_type_flips), and
+  // finger reports that were occlusion guesses (TrackingParams::occlusion_guesses).
+  std::int64_t flippedFrames() const { return flipped_frames_; }
+  std::int64_t guessedFingers() const { return guessed_fingers_; }
   const TrackingParams& params() const { return params_; }
 
  private:
@@ -54,6 +59,14 @@ class LeapSimulator {
   FingerFaults faults_;
   SensorNoise noise_;
   Dropouts dropouts_;
+  // The real-recording effects draw from streams of their own: switching one on leaves the
+  // numbers of everything else as they were.
+  Rng flip_rng_;
+  Rng guess_rng_;
+  OcclusionGuesses guesses_;
+  int flip_remaining_ = 0;  // frames left in the current hand-type flip
+  std::int64_t flipped_frames_ = 0;
+  std::int64_t guessed_fingers_ = 0;
   double start_stamp_;
   std::int64_t first_frame_id_;
   std::int64_t frames_ = 0;

@@ -16,6 +16,21 @@
 
 namespace sign_hand::sim {
 
+// Short recordings of averaged frames, as the issue's real static set has them (issue 10:
+// "short recordings of about 11 averaged frames each"): every recording gets its own length,
+// in averaged frames, and each written frame is the average of raw_frames_per_average device
+// frames (the valid ones among them; none valid: an invalid frame). Off: every recording has
+// frames_per_position raw frames. The spread, limits and raw frames per average are
+// assumptions (docs/simulator.md).
+struct ShortRecordings {
+  bool enabled = false;
+  double mean_frames = 11.0;  // issue 10
+  double sd_frames = 3.0;
+  int min_frames = 3;
+  int max_frames = 20;
+  int raw_frames_per_average = 10;  // 1/12 s at 120 fps
+};
+
 struct StaticDatasetConfig {
   Mode mode = Mode::kHri;
   int first_subject = 0;  // subjects first_subject .. first_subject + subjects - 1
@@ -26,6 +41,8 @@ struct StaticDatasetConfig {
   std::vector<std::string> positions;  // empty: HRI the five of thesis 4.1.2, RRI centre only
   std::uint64_t seed = 1;
   TrackingParams tracking;
+  SubjectVariation variation;  // HRI's population of signers (posture_styles: per-posture habits)
+  ShortRecordings short_recordings;
   double gap_between_recordings_s = 2.0;  // stamps and frame ids jump by this between recordings
   // RRI: robot A (robot_performer.h), rendered from its own URDF at the pose table's commands;
   // null loads RobotPerformer::loadDefault(). HRI ignores it.
@@ -40,6 +57,20 @@ std::vector<std::string> datasetPositions(const StaticDatasetConfig& config);
 // `model`: the human hand (HRI); RRI renders config.robot's hand instead.
 std::vector<core::LabelledFrame> generateStaticDataset(const HandModel& model,
                                                        const StaticDatasetConfig& config);
+
+// The recording's length in written frames: frames_per_position, or with short recordings
+// its own draw (deterministic in seed, subject id, label, position and sample).
+int recordingFrames(const StaticDatasetConfig& config, const std::string& subject_id,
+                    const std::string& label, const std::string& position, int sample);
+
+// The real-recording effects by name (issue 10 item 6; docs/simulator.md): "hand_type_flips",
+// "short_recordings", "occlusion_guesses", "posture_styles", or "all" for the four (orientation
+// variety is placement's). Switches each named effect on in `config`, with its default
+// magnitudes; throws std::invalid_argument naming the accepted names.
+void enableRealEffects(StaticDatasetConfig& config, const std::vector<std::string>& names);
+// The effects that are on, comma-separated in the order above ("" for none).
+std::string realEffectsName(const StaticDatasetConfig& config);
+const std::vector<std::string>& realEffectNames();
 
 // Provenance lines for the frame file's '#' header: generator, seed, subjects, units.
 std::vector<std::string> describeDataset(const StaticDatasetConfig& config);

@@ -5,6 +5,7 @@
 // sets made with one seed never share a hand.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -37,7 +38,28 @@ struct PostureStyle {
   double middle_coupling = 0.08;       // middle <- ring
   double wrist_roll_offset_rad = 0.0;  // habitual forearm rotation
   double repeat_sd_rad = 0.035;        // joint-angle spread between two recordings of a posture
+  // Per-posture habits (issue 10 item 6: handshapes that differ in style, not only in size):
+  // each of the signer's postures gets offsets of its own, drawn from (posture_style_seed,
+  // label), so a signer's "C" is always a little more closed, their "L" thumb always a little
+  // lower, in every recording. All 0: no per-posture habits (the plain datasets).
+  double posture_closure_sd = 0.0;        // relative, x the posture's finger flexions
+  double posture_flex_sd_rad = 0.0;       // per long finger, on MCP (half of it on PIP)
+  double posture_spread_sd_rad = 0.0;     // per long finger, on MCP abduction
+  double posture_thumb_sd_rad = 0.0;      // per thumb joint
+  double posture_thumb_reach_sd_m = 0.0;  // per axis, where a reaching thumb lands (reference size)
+  std::uint64_t posture_style_seed = 0;
 };
+
+// One signer's habits for one posture (PostureStyle's posture_* spreads drawn for a label).
+struct PostureHabit {
+  double closure = 0.0;                               // relative
+  std::array<double, core::kFingerCount> flex_rad{};  // long fingers (thumb entry unused)
+  std::array<double, core::kFingerCount> spread_rad{};
+  std::array<double, 4> thumb_rad{};  // per thumb degree of freedom
+  core::Vec3 thumb_reach_m = core::Vec3::Zero();
+};
+// Deterministic in (style.posture_style_seed, label): the same for every recording.
+PostureHabit postureHabit(const PostureStyle& style, const std::string& label);
 
 // Where a subject habitually holds the hand relative to the thesis' nominal 0.35 m.
 struct PlacementHabit {
@@ -86,6 +108,15 @@ struct SubjectVariation {
   double wrist_roll_offset_sd_rad = 0.08;
   double distance_mean_m = 0.35, distance_sd_m = 0.015;  // thesis: "approximately 35 cm"
   double distance_min_m = 0.31, distance_max_m = 0.39;
+  // Per-posture habits (PostureStyle::posture_*), off in the plain datasets. Magnitudes are
+  // assumptions (docs/simulator.md): about 7 deg per joint and 12 % of a posture's flexion
+  // between two signers' versions of one handshape, the thumb freest (about 9 deg, 6 mm).
+  bool posture_styles = false;
+  double posture_closure_sd = 0.12;
+  double posture_flex_sd_rad = 0.12;
+  double posture_spread_sd_rad = 0.06;
+  double posture_thumb_sd_rad = 0.15;
+  double posture_thumb_reach_sd_m = 0.006;
 };
 
 // "s" + two digits for humans ("s07"), "robot" + two digits for robot sessions.
@@ -103,6 +134,7 @@ SubjectParams makeHumanSubject(int index, std::uint64_t seed, double reference_h
 SubjectParams makeRobotSubject(int index, std::uint64_t seed, double reference_hand_length_m);
 
 // HRI -> human subjects, RRI -> the robot.
-SubjectParams makeSubject(Mode mode, int index, std::uint64_t seed, double reference_hand_length_m);
+SubjectParams makeSubject(Mode mode, int index, std::uint64_t seed, double reference_hand_length_m,
+                          const SubjectVariation& variation = {});
 
 }  // namespace sign_hand::sim

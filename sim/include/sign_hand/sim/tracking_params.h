@@ -69,6 +69,39 @@ struct TrackingParams {
   double swap_probability = 0.5;  // swap rather than snap
   double fault_ramp_s = 0.05;     // how fast the SDK's model jumps to the wrong finger
 
+  // --- Real-recording effects (issue 10 item 6), off by default --------------------------
+  // Each is switched on by its own flag and draws from its own random stream (derived from
+  // the seed and the subject), so switching one on leaves every other number of a dataset as
+  // it was, and the plain datasets stay byte for byte what they were. Where each magnitude
+  // comes from: docs/simulator.md.
+  //
+  // Hand-type flips: the Leap's left/right decision flips for a run of frames inside a
+  // recording (issue 10: seen in the real static set). Assumption for the geometry: the SDK
+  // fits the other hand's model to the same image, so the joints stay where they were and the
+  // palm normal turns over (a right hand palm down and a left hand palm up have the same
+  // outline seen from below). Rate and run length: assumptions (a few frames, in roughly one
+  // recording in four of the issue's ~1 s recordings).
+  bool hand_type_flips = false;
+  double flip_rate_hz = 0.3;  // run starts per second of tracked hand
+  double flip_duration_min_s = 0.03;
+  double flip_duration_max_s = 0.30;
+
+  // Occlusion guesses: a finger hidden behind others or behind the palm for a stretch is still
+  // reported with all four bones (LeapC's LEAP_DIGIT always carries bones[4], no visibility
+  // flag, and LEAP_HAND::confidence is not used: reference/leap-and-hardware.md), but where
+  // the SDK's hand model guesses it: pulled toward a relaxed finger plus an error that holds
+  // for the stretch. Finite, never NaN. Rates, durations and the guess: assumptions.
+  // Rate per finger = occlusion_guess_rate_hz x (base + curl + roll_gain |sin roll|).
+  bool occlusion_guesses = false;
+  double occlusion_guess_rate_hz = 0.25;
+  double occlusion_guess_base = 0.3;
+  double occlusion_guess_roll_gain = 1.0;
+  double occlusion_guess_duration_min_s = 0.3;  // "for stretches"
+  double occlusion_guess_duration_max_s = 1.5;
+  double occlusion_guess_weight = 0.7;         // how far the report moves to the guess, 0..1
+  double occlusion_guess_error_sd_rad = 0.15;  // per joint, held for the stretch
+  double occlusion_guess_ramp_s = 0.1;
+
   // --- What the SDK derives ------------------------------------------------------------
   double velocity_smoothing_s = 0.06;   // the SDK's velocity filter (exponential)
   double extended_max_bend_deg = 60.0;  // a finger is "extended" below this total bend

@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# What each real-recording effect (issue 10 item 6, docs/simulator.md) costs the shipped
+# defaults: `evaluate --protocol loso` without --params, rejection counted as wrong, on the
+# plain HRI sets, on the plain sets with one effect on at a time, and on the real-like sets
+# (all effects: datasets/generated/hri_reallike_*.csv). Prints one table row per set and
+# variant: accuracy, false-reject rate (rejected / samples) and samples.
+#
+#   scripts/measure_real_effects.sh [--set digits|letters] [--variants V,V,..]
+#
+# Variants: plain hand_type_flips short_recordings occlusion_guesses posture_styles all.
+# Datasets that are missing are made first (the plain and real-like ones by
+# scripts/generate_datasets.sh, the one-effect ones here, into datasets/generated/effects/).
+# Takes several minutes per variant (the plain-length sets are large).
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+
+sets="digits letters"
+variants="plain hand_type_flips short_recordings occlusion_guesses posture_styles all"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --set) sets="$2"; shift 2 ;;
+    --variants) variants="${2//,/ }"; shift 2 ;;
+    -h|--help) sed -n '2,13p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "measure_real_effects.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
+  esac
+done
+
+BIN="$SIGN_HAND_WS/devel/lib/sign_hand"
+if [ ! -x "$BIN/simulate" ] || [ ! -x "$BIN/evaluate" ]; then
+  sign_hand_setup
+else
+  set +u
+  # shellcheck disable=SC1091
+  source "$SIGN_HAND_WS/devel/setup.bash"
+  set -u
+fi
+export SIGN_HAND_URDF_DIR="$SIGN_HAND_ROOT/urdf"
+export SIGN_HAND_CONFIG_DIR="$SIGN_HAND_ROOT/config"
+OUT="$SIGN_HAND_ROOT/datasets/generated"
+EFFECTS="$OUT/effects"
+mkdir -p "$EFFECTS"
+if [ ! -f "$OUT/hri_train.csv" ] || [ ! -f "$OUT/hri_reallike_train.csv" ]; then
+  "$SIGN_HAND_ROOT/scripts/generate_datasets.sh"
+fi
+
+files_for() {  # variant -> "train test"
+  case "$1" in
+    plain) echo "$OUT/hri_train.csv $OUT/hri_test.csv" ;;
+    all) echo "$OUT/hri_reallike_train.csv $OUT/hri_reallike_test.csv" ;;
+    *) echo "$EFFECTS/hri_$1_train.csv $EFFECTS/hri_$1_test.csv" ;;
+  esac
+}
+
+for v in $variants; do
+  case "$v" in
+    plain|all) continue ;;
+    hand_type_flips|occlusion_guesses|posture_styles) train_args="--frames-per-position 240"; test_args="--frames-per-position 120" ;;
+    short_recordings) train_args="--recordings 8"; test_args="--recordings 4" ;;
+    *) echo "measure_real_effects.sh: unknown variant '$v'" >&2; exit 2 ;;
+  esac
+  read -r train test <<< "$(files_for "$v")"
+  # The plain sets' subjects and seed, with the one effect on.
+  # shellcheck disable=SC2086
+  [ -f "$train" ] || "$BIN/simulate" static --mode hri --subjects 10 --first-subject 0 $train_args --effects "$v" --seed 1 --out "$train"
+  # shellcheck disable=SC2086
+  [ -f "$test" ] || "$BIN/simulate" static --mode hri --subjects 10 --first-subject 10 $test_args --effects "$v" --seed 1 --out "$test"
+done
+
+printf '| set | variant | accuracy %% | FRR %% | samples |\n|---|---|---|---|---|\n'
+for s in $sets; do
+  for v in $variants; do
+    read -r train test <<< "$(files_for "$v")"
+    log="$EFFECTS/evaluate_${s}_${v}.log"
+    "$BIN/evaluate" --train "$train" --test "$test" --protocol loso --set "$s" > "$log" 2>&1 || {
+      echo "evaluate failed for $s $v (log: $log)" >&2; exit 1; }
+    acc=$(sed -n 's/^accuracy_percent: //p' "$log" | tail -n1)
+    rej=$(sed -n 's/^rejected: //p' "$log" | tail -n1)
+    n=$(sed -n 's/^n_test: //p' "$log" | tail -n1)
+    frr=$(awk -v r="$rej" -v n="$n" 'BEGIN { printf "%.2f", n > 0 ? 100 * r / n : 0 }')
+    printf '| %s | %s | %s | %s | %s |\n' "$s" "$v" "$acc" "$frr" "$n"
+  done
+done
