@@ -212,9 +212,9 @@ TEST(SimRealEffects, OccludedFingersAreGuessedFiniteAndWithTheirBoneLengths) {
     guessed += static_cast<std::size_t>(hidden);
   }
   const double share = static_cast<double>(guessed) / (kFingerCount * frames);
-  // A curled fist: rate 0.25 x (0.3 + curl) per s, stretches of 0.3-1.5 s: about a fifth.
-  EXPECT_GT(share, 0.05);
-  EXPECT_LT(share, 0.45);
+  // A curled fist: rate 0.08 x (0.3 + curl) per s, stretches of 0.3-1.5 s: about a tenth.
+  EXPECT_GT(share, 0.03);
+  EXPECT_LT(share, 0.25);
   EXPECT_GT(static_cast<double>(moved), 0.5 * static_cast<double>(guessed));  // degraded
   for (int f = 0; f < kFingerCount; ++f) EXPECT_GT(per_finger[f], 0) << "finger " << f;
 

@@ -93,7 +93,7 @@ struct TrackingParams {
   // for the stretch. Finite, never NaN. Rates, durations and the guess: assumptions.
   // Rate per finger = occlusion_guess_rate_hz x (base + curl + roll_gain |sin roll|).
   bool occlusion_guesses = false;
-  double occlusion_guess_rate_hz = 0.25;
+  double occlusion_guess_rate_hz = 0.08;
   double occlusion_guess_base = 0.3;
   double occlusion_guess_roll_gain = 1.0;
   double occlusion_guess_duration_min_s = 0.3;  // "for stretches"
