@@ -400,3 +400,44 @@ TEST(PostureDataset, BlocksInSecondsKeepALongEnoughPartialLastBlock) {
   options.block_seconds = -1.0;
   EXPECT_THROW(buildPostureDataset(frames, {}, options), std::invalid_argument);
 }
+
+TEST(PostureDataset, AShortRecordingOfAveragedFramesKeepsItsLastFrame) {
+  // Issue 10's real static set: about 11 frames a recording, each the average of several
+  // device frames, so 1/12 s apart: every frame is a 0.08 s block of its own. The last one,
+  // alone in its block, takes the recording's mean interval (1/12 s, a full block): kept.
+  std::vector<LabelledFrame> frames;
+  for (int i = 0; i < 11; ++i) {
+    frames.push_back(labelled("4", 10 * (i + 1)));
+    frames.back().frame.stamp = 10.0 + i / 12.0;
+  }
+  // A recording of one frame has no interval to go by: dropped and counted.
+  frames.push_back(labelled("4", 500, "s02"));
+  PostureDatasetReport report;
+  const PostureDataset d = buildPostureDataset(frames, {}, {}, &report);
+  EXPECT_EQ(d.size(), 11u) << report.summary();
+  EXPECT_EQ(report.partial_blocks_kept, 1u);
+  EXPECT_EQ(report.frames_incomplete_block, 1u);
+}
+
+TEST(PostureDataset, FramesOfTheOtherHandTypeAreDroppedAndCounted) {
+  // goodFrame() is a left hand; three frames of the recording flip to right (a hand-type flip
+  // of the device), one reports no side (kept).
+  std::vector<LabelledFrame> frames;
+  for (int i = 0; i < 20; ++i) frames.push_back(labelled("5", i + 1));
+  for (int i : {3, 4, 12}) frames[static_cast<std::size_t>(i)].frame.side = HandSide::kRight;
+  frames[15].frame.side = HandSide::kUnknown;
+  PostureDatasetOptions options;
+  options.block_seconds = 0.0;
+  options.block_size = 1;
+  PostureDatasetReport report;
+  const PostureDataset d = buildPostureDataset(frames, {}, options, &report);
+  EXPECT_EQ(report.frames_side_flipped, 3u);
+  EXPECT_EQ(d.size(), 17u);
+  EXPECT_NE(report.summary().find("side_flipped=3"), std::string::npos) << report.summary();
+  // A right-handed signer's recording keeps its right frames: the majority decides.
+  for (LabelledFrame& f : frames)
+    f.frame.side = f.frame.side == HandSide::kLeft ? HandSide::kRight : HandSide::kLeft;
+  frames[15].frame.side = HandSide::kUnknown;
+  buildPostureDataset(frames, {}, options, &report);
+  EXPECT_EQ(report.frames_side_flipped, 3u);
+}
