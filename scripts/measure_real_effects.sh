@@ -75,7 +75,7 @@ for s in $sets; do
     acc=$(sed -n 's/^accuracy_percent: //p' "$log" | tail -n1)
     rej=$(sed -n 's/^rejected: //p' "$log" | tail -n1)
     n=$(sed -n 's/^n_test: //p' "$log" | tail -n1)
-    frr=$(awk -v r="$rej" -v n="$n" 'BEGIN { printf "%.2f", n > 0 ? 100 * r / n : 0 }')
+    frr=$(awk -v r="$rej" -v n="$n" 'BEGIN { printf "%.2f", (n > 0) ? 100 * r / n : 0 }')
     printf '| %s | %s | %s | %s | %s |\n' "$s" "$v" "$acc" "$frr" "$n"
   done
 done
