@@ -3,11 +3,14 @@
 # defaults: `evaluate --protocol loso` without --params, rejection counted as wrong, on the
 # plain HRI sets, on the plain sets with one effect on at a time, and on the real-like sets
 # (all effects: datasets/generated/hri_reallike_*.csv). Prints one table row per set and
-# variant: accuracy, false-reject rate (rejected / samples) and samples.
+# variant: accuracy, false-reject rate (rejected / samples), the share accepted with the wrong
+# label, and samples.
 #
 #   scripts/measure_real_effects.sh [--set digits|letters] [--variants V,V,..]
 #
-# Variants: plain hand_type_flips short_recordings occlusion_guesses posture_styles all.
+# Variants: plain hand_type_flips short_recordings occlusion_guesses posture_styles all, and
+# all_xK (e.g. all_x2: all four with their strengths times K, `simulate --effects-scale K`;
+# not run unless named).
 # Datasets that are missing are made first (the plain and real-like ones by
 # scripts/generate_datasets.sh, the one-effect ones here, into datasets/generated/effects/).
 # Takes several minutes per variant (the plain-length sets are large).
@@ -19,7 +22,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --set) sets="$2"; shift 2 ;;
     --variants) variants="${2//,/ }"; shift 2 ;;
-    -h|--help) sed -n '2,13p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,15p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "measure_real_effects.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
   esac
 done
@@ -46,6 +49,7 @@ files_for() {  # variant -> "train test"
   case "$1" in
     plain) echo "$OUT/hri_train.csv $OUT/hri_test.csv" ;;
     all) echo "$OUT/hri_reallike_train.csv $OUT/hri_reallike_test.csv" ;;
+    all_x*) echo "$EFFECTS/hri_reallike_${1#all_}_train.csv $EFFECTS/hri_reallike_${1#all_}_test.csv" ;;
     *) echo "$EFFECTS/hri_$1_train.csv $EFFECTS/hri_$1_test.csv" ;;
   esac
 }
@@ -55,17 +59,20 @@ for v in $variants; do
     plain|all) continue ;;
     hand_type_flips|occlusion_guesses|posture_styles) train_args="--frames-per-position 240"; test_args="--frames-per-position 120" ;;
     short_recordings) train_args="--recordings 8"; test_args="--recordings 4" ;;
+    all_x*) train_args="--recordings 8 --effects-scale ${v#all_x}"; test_args="--recordings 4 --effects-scale ${v#all_x}" ;;
     *) echo "measure_real_effects.sh: unknown variant '$v'" >&2; exit 2 ;;
   esac
   read -r train test <<< "$(files_for "$v")"
   # The plain sets' subjects and seed, with the one effect on.
   # shellcheck disable=SC2086
-  [ -f "$train" ] || "$BIN/simulate" static --mode hri --subjects 10 --first-subject 0 $train_args --effects "$v" --seed 1 --out "$train"
+  effects="$v"
+  case "$v" in all_x*) effects=all ;; esac
+  [ -f "$train" ] || "$BIN/simulate" static --mode hri --subjects 10 --first-subject 0 $train_args --effects "$effects" --seed 1 --out "$train"
   # shellcheck disable=SC2086
-  [ -f "$test" ] || "$BIN/simulate" static --mode hri --subjects 10 --first-subject 10 $test_args --effects "$v" --seed 1 --out "$test"
+  [ -f "$test" ] || "$BIN/simulate" static --mode hri --subjects 10 --first-subject 10 $test_args --effects "$effects" --seed 1 --out "$test"
 done
 
-printf '| set | variant | accuracy %% | FRR %% | samples |\n|---|---|---|---|---|\n'
+printf '| set | variant | accuracy %% | FRR %% | wrong label %% | samples |\n|---|---|---|---|---|---|\n'
 for s in $sets; do
   for v in $variants; do
     read -r train test <<< "$(files_for "$v")"
@@ -76,6 +83,7 @@ for s in $sets; do
     rej=$(sed -n 's/^rejected: //p' "$log" | tail -n1)
     n=$(sed -n 's/^n_test: //p' "$log" | tail -n1)
     frr=$(awk -v r="$rej" -v n="$n" 'BEGIN { printf "%.2f", (n > 0) ? 100 * r / n : 0 }')
-    printf '| %s | %s | %s | %s | %s |\n' "$s" "$v" "$acc" "$frr" "$n"
+    wrong=$(awk -v a="$acc" -v f="$frr" 'BEGIN { printf "%.2f", 100 - a - f }')
+    printf '| %s | %s | %s | %s | %s | %s |\n' "$s" "$v" "$acc" "$frr" "$wrong" "$n"
   done
 done

@@ -37,7 +37,7 @@ const char* const kUsage = R"(usage:
   simulate static  --out FILE.csv [--mode hri|rri] [--subjects N] [--first-subject K]
                    [--frames-per-position F] [--recordings R] [--labels L,L,..]
                    [--positions P,P,..] [--seed S] [--no-noise] [--urdf FILE]
-                   [--robot-urdf FILE] [--poses FILE] [--effects E,E,..|all]
+                   [--robot-urdf FILE] [--poses FILE] [--effects E,E,..|all] [--effects-scale K]
   simulate session --out FILE.bag [--csv FILE.csv] [--mode hri|rri] [--subject K]
                    [--sequence all|shuffled|random|L,L,..] [--duration SECONDS]
                    [--seed S] [--compression lz4|bz2|none] [--no-noise] [--urdf FILE]
@@ -60,7 +60,9 @@ static    Every subject holds every posture at every position for F frames (120 
           short_recordings (about 11 frames a recording, each the average of 10 device
           frames; --frames-per-position is then not used), occlusion_guesses (hidden
           fingers reported where the SDK guesses them), posture_styles (each signer's own
-          version of each handshape); all: the four. Default: none.
+          version of each handshape); all: the four. Default: none. --effects-scale K
+          (sensitivity runs) multiplies their strengths: flip rate, occlusion-guess rate
+          and error, habit spreads (default 1).
 session   One subject (default 10: unseen by a s00-s09 training set) signs a sequence of
           postures with natural transitions; written as a rosbag with /hand_data_static
           (sign_hand/HandFrame, frame_id leap_hands) and /ground_truth (sign_hand/GroundTruth,
@@ -188,11 +190,11 @@ std::string requireOut(const Args& a) {
 }
 
 int runStatic(int argc, char** argv) {
-  const Args a(
-      argc, argv, 2,
-      {"--out", "--mode", "--subjects", "--first-subject", "--frames-per-position", "--recordings",
-       "--labels", "--positions", "--seed", "--urdf", "--robot-urdf", "--poses", "--effects"},
-      {"--no-noise"});
+  const Args a(argc, argv, 2,
+               {"--out", "--mode", "--subjects", "--first-subject", "--frames-per-position",
+                "--recordings", "--labels", "--positions", "--seed", "--urdf", "--robot-urdf",
+                "--poses", "--effects", "--effects-scale"},
+               {"--no-noise"});
   sim::StaticDatasetConfig c;
   c.mode = modeArg(a, "hri");
   c.subjects = static_cast<int>(a.integer("--subjects", 10, 1));
@@ -206,6 +208,7 @@ int runStatic(int argc, char** argv) {
   const std::string out = requireOut(a);
   try {
     sim::enableRealEffects(c, splitList(a.str("--effects")));
+    if (a.has("--effects-scale")) sim::scaleRealEffects(c, a.real("--effects-scale", 1.0));
     sim::datasetLabels(c);
     sim::datasetPositions(c);
   } catch (const std::invalid_argument& e) {

@@ -145,6 +145,20 @@ void enableRealEffects(StaticDatasetConfig& c, const std::vector<std::string>& n
   }
 }
 
+void scaleRealEffects(StaticDatasetConfig& c, double k) {
+  if (!(k >= 0.0) || !std::isfinite(k))
+    throw std::invalid_argument("effects scale must be finite and >= 0, got " + std::to_string(k));
+  c.tracking.flip_rate_hz *= k;
+  c.tracking.occlusion_guess_rate_hz *= k;
+  c.tracking.occlusion_guess_error_sd_rad *= k;
+  SubjectVariation& v = c.variation;
+  v.posture_closure_sd *= k;
+  v.posture_flex_sd_rad *= k;
+  v.posture_spread_sd_rad *= k;
+  v.posture_thumb_sd_rad *= k;
+  v.posture_thumb_reach_sd_m *= k;
+}
+
 std::string realEffectsName(const StaticDatasetConfig& c) {
   const bool on[] = {c.tracking.hand_type_flips, c.short_recordings.enabled,
                      c.tracking.occlusion_guesses, c.variation.posture_styles};
@@ -184,6 +198,10 @@ std::vector<std::string> describeDataset(const StaticDatasetConfig& c) {
               std::to_string(c.short_recordings.max_frames) + "), each the average of " +
               std::to_string(c.short_recordings.raw_frames_per_average) +
               " device frames; frames_per_position not used";
+    if (c.tracking.flip_rate_hz != TrackingParams{}.flip_rate_hz ||
+        c.variation.posture_flex_sd_rad != SubjectVariation{}.posture_flex_sd_rad)
+      line += "; strengths scaled (flip rate " + std::to_string(c.tracking.flip_rate_hz) +
+              " /s, habit flexion sd " + std::to_string(c.variation.posture_flex_sd_rad) + " rad)";
     lines.push_back(line);
   }
   return lines;

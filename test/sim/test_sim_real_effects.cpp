@@ -294,6 +294,23 @@ TEST(SimRealEffects, PostureHabitsAreStablePerSignerAndDifferBetweenSigners) {
               8.0 * a.style.repeat_sd_rad);
 }
 
+TEST(SimRealEffects, ScaleMultipliesTheStrengthsButNotTheLengths) {
+  StaticDatasetConfig c;
+  enableRealEffects(c, {"all"});
+  scaleRealEffects(c, 2.0);
+  EXPECT_DOUBLE_EQ(c.tracking.flip_rate_hz, 2.0 * TrackingParams{}.flip_rate_hz);
+  EXPECT_DOUBLE_EQ(c.tracking.occlusion_guess_rate_hz,
+                   2.0 * TrackingParams{}.occlusion_guess_rate_hz);
+  EXPECT_DOUBLE_EQ(c.variation.posture_closure_sd, 2.0 * SubjectVariation{}.posture_closure_sd);
+  EXPECT_DOUBLE_EQ(c.short_recordings.mean_frames, ShortRecordings{}.mean_frames);
+  bool scaled_line = false;
+  for (const auto& line : describeDataset(c))
+    scaled_line |= line.find("scaled") != std::string::npos;
+  EXPECT_TRUE(scaled_line);
+  EXPECT_THROW(scaleRealEffects(c, -1.0), std::invalid_argument);
+  EXPECT_THROW(scaleRealEffects(c, std::nan("")), std::invalid_argument);
+}
+
 TEST(SimRealEffects, ShortRecordingsBadConfigurationIsRefused) {
   StaticDatasetConfig c;
   c.subjects = 1;

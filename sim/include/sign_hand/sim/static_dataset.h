@@ -68,6 +68,11 @@ int recordingFrames(const StaticDatasetConfig& config, const std::string& subjec
 // variety is placement's). Switches each named effect on in `config`, with its default
 // magnitudes; throws std::invalid_argument naming the accepted names.
 void enableRealEffects(StaticDatasetConfig& config, const std::vector<std::string>& names);
+// For sensitivity runs: multiplies the strength of the effects by `factor` (>= 0): the flip
+// rate, the occlusion-guess rate and error, and the posture habits' spreads (short
+// recordings are a length, not a strength: unchanged). Throws std::invalid_argument for a
+// negative or non-finite factor.
+void scaleRealEffects(StaticDatasetConfig& config, double factor);
 // The effects that are on, comma-separated in the order above ("" for none).
 std::string realEffectsName(const StaticDatasetConfig& config);
 const std::vector<std::string>& realEffectNames();
