@@ -42,6 +42,7 @@ const char* const kUsage = R"(usage:
                    [--sequence all|shuffled|random|L,L,..] [--duration SECONDS]
                    [--seed S] [--compression lz4|bz2|none] [--no-noise] [--urdf FILE]
                    [--robot-urdf FILE] [--poses FILE] [--mixed [--gestures G,G,..]]
+                   [--effects E,E,..|all] [--effects-scale K]
   simulate gestures --out FILE.csv [--subjects N] [--first-subject K]
                    [--samples-per-subject S] [--gestures G,G,..] [--seed S] [--no-noise]
                    [--urdf FILE]
@@ -77,6 +78,8 @@ session   One subject (default 10: unseen by a s00-s09 training set) signs a seq
           KIND_DYNAMIC for gestures, KIND_STATIC for postures, KIND_TRANSITION for the rest;
           --sequence may then name gestures too, and the --csv label is the gesture's;
           "idle" in it is a pause or a meaningless movement.
+          --effects, --effects-scale: as for static, but for short_recordings (all: the
+          other three).
 gestures  Every subject performs every dynamic gesture of thesis 5.1 S times, recorded as
           the thesis did: 30 frames a sample, one every 0.2 s (every 24th device frame),
           starting a little before the gesture, with the device's faults. Frame file rows:
@@ -242,7 +245,8 @@ sign_hand::GroundTruth toMsg(const sim::GroundTruthSpan& s) {
 int runSession(int argc, char** argv) {
   const Args a(argc, argv, 2,
                {"--out", "--csv", "--mode", "--subject", "--sequence", "--duration", "--seed",
-                "--compression", "--urdf", "--gestures", "--robot-urdf", "--poses"},
+                "--compression", "--urdf", "--gestures", "--robot-urdf", "--poses", "--effects",
+                "--effects-scale"},
                {"--no-noise", "--mixed"});
   sim::SessionConfig c;
   if (a.has("--mixed")) {
@@ -256,6 +260,24 @@ int runSession(int argc, char** argv) {
   c.seed = static_cast<std::uint64_t>(a.integer("--seed", 7, 0));
   c.subject_index = static_cast<int>(a.integer("--subject", 10, 0));
   c.tracking.enabled = !a.has("--no-noise");
+  {
+    // The static generator's effect switches, less short recordings (a session is one long
+    // stream at the device's rate).
+    sim::StaticDatasetConfig effects;
+    effects.tracking = c.tracking;
+    const std::vector<std::string> names = splitList(a.str("--effects"));
+    for (const std::string& n : names)
+      if (n == "short_recordings")
+        throw UsageError("option --effects: short_recordings is for simulate static only");
+    try {
+      sim::enableRealEffects(effects, names);
+      if (a.has("--effects-scale")) sim::scaleRealEffects(effects, a.real("--effects-scale", 1.0));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("option --effects: ") + e.what());
+    }
+    c.tracking = effects.tracking;
+    c.variation = effects.variation;
+  }
   c.start_stamp_s = kBagEpoch;
   const std::string out = requireOut(a);
   const std::string sequence = a.str("--sequence", "all");

@@ -42,9 +42,10 @@ SessionSimulator::SessionSimulator(const HandModel& model, const SessionConfig& 
   checkRange("transition duration", config_.transition_min_s, config_.transition_max_s);
   if (config_.lead_in_s < 0.0 || config_.lead_out_s < 0.0)
     throw std::invalid_argument("session lead-in/lead-out must be >= 0");
-  const SubjectParams subject = config_.subject ? *config_.subject
-                                                : makeSubject(config_.mode, config_.subject_index,
-                                                              config_.seed, model_.handLength());
+  const SubjectParams subject = config_.subject
+                                    ? *config_.subject
+                                    : makeSubject(config_.mode, config_.subject_index, config_.seed,
+                                                  model_.handLength(), config_.variation);
   rng_ = Rng::derive(config_.seed, "session:" + subject.id);
   gesture_style_ = makeGestureStyle(subject, config_.seed);  // its own stream: rng_ is untouched
   leap_ = std::make_unique<LeapSimulator>(model_, subject, config_.tracking, config_.seed,

@@ -14,6 +14,7 @@
 #include "sign_hand/sim/occlusion_guesses.h"
 #include "sign_hand/sim/posture_library.h"
 #include "sign_hand/sim/posture_solver.h"
+#include "sign_hand/sim/session_simulator.h"
 #include "sign_hand/sim/static_dataset.h"
 
 using namespace sign_hand::core;
@@ -309,6 +310,24 @@ TEST(SimRealEffects, ScaleMultipliesTheStrengthsButNotTheLengths) {
   EXPECT_TRUE(scaled_line);
   EXPECT_THROW(scaleRealEffects(c, -1.0), std::invalid_argument);
   EXPECT_THROW(scaleRealEffects(c, std::nan("")), std::invalid_argument);
+}
+
+TEST(SimRealEffects, SessionsCarryFlipsAndHabitsToo) {
+  SessionConfig c;
+  c.sequence = {"0", "C", "L", "5"};
+  c.tracking.hand_type_flips = true;
+  c.variation.posture_styles = true;
+  SessionSimulator sim(model(), c);
+  ASSERT_GT(sim.subject().style.posture_style_seed, 0u);
+  std::size_t valid = 0, flipped = 0;
+  while (!sim.finished()) {
+    const HandFrame f = sim.next();
+    if (!f.valid) continue;
+    ++valid;
+    flipped += f.side != sim.subject().side;
+  }
+  EXPECT_GT(flipped, 0u);
+  EXPECT_LT(flipped, valid / 5);
 }
 
 TEST(SimRealEffects, ShortRecordingsBadConfigurationIsRefused) {

@@ -57,6 +57,7 @@ struct SessionConfig {
   double start_stamp_s = 0.0;
   std::int64_t first_frame_id = 1;
   TrackingParams tracking;
+  SubjectVariation variation;  // HRI signers' population (posture_styles: per-posture habits)
   // Mixed sessions: the signer also performs these dynamic gestures (gesture_library.h;
   // KIND_DYNAMIC spans), pauses with the hand lowered, and moves without meaning (the hand
   // wanders while the fingers scratch or fidget) - both KIND_TRANSITION. `sequence` may then
