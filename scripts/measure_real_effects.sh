@@ -9,8 +9,8 @@
 #   scripts/measure_real_effects.sh [--set digits|letters] [--variants V,V,..]
 #
 # Variants: plain hand_type_flips short_recordings occlusion_guesses posture_styles all, and
-# all_xK (e.g. all_x2: all four with their strengths times K, `simulate --effects-scale K`;
-# not run unless named).
+# any of them but plain as V_xK (e.g. all_x2, posture_styles_x2: strengths times K,
+# `simulate --effects-scale K`; not run unless named).
 # Datasets that are missing are made first (the plain and real-like ones by
 # scripts/generate_datasets.sh, the one-effect ones here, into datasets/generated/effects/).
 # Takes several minutes per variant (the plain-length sets are large).
@@ -55,18 +55,20 @@ files_for() {  # variant -> "train test"
 }
 
 for v in $variants; do
+  effects="${v%_x*}"  # EFFECT_xK: EFFECT at K times its strength
+  scale=""
+  [ "$effects" != "$v" ] && scale="--effects-scale ${v##*_x}"
   case "$v" in
     plain|all) continue ;;
-    hand_type_flips|occlusion_guesses|posture_styles) train_args="--frames-per-position 240"; test_args="--frames-per-position 120" ;;
-    short_recordings) train_args="--recordings 8"; test_args="--recordings 4" ;;
-    all_x*) train_args="--recordings 8 --effects-scale ${v#all_x}"; test_args="--recordings 4 --effects-scale ${v#all_x}" ;;
+  esac
+  case "$effects" in
+    hand_type_flips|occlusion_guesses|posture_styles) train_args="--frames-per-position 240 $scale"; test_args="--frames-per-position 120 $scale" ;;
+    short_recordings|all) train_args="--recordings 8 $scale"; test_args="--recordings 4 $scale" ;;
     *) echo "measure_real_effects.sh: unknown variant '$v'" >&2; exit 2 ;;
   esac
   read -r train test <<< "$(files_for "$v")"
   # The plain sets' subjects and seed, with the one effect on.
   # shellcheck disable=SC2086
-  effects="$v"
-  case "$v" in all_x*) effects=all ;; esac
   [ -f "$train" ] || "$BIN/simulate" static --mode hri --subjects 10 --first-subject 0 $train_args --effects "$effects" --seed 1 --out "$train"
   # shellcheck disable=SC2086
   [ -f "$test" ] || "$BIN/simulate" static --mode hri --subjects 10 --first-subject 10 $test_args --effects "$effects" --seed 1 --out "$test"
