@@ -37,11 +37,12 @@ const char* const kUsage = R"(usage:
   simulate static  --out FILE.csv [--mode hri|rri] [--subjects N] [--first-subject K]
                    [--frames-per-position F] [--recordings R] [--labels L,L,..]
                    [--positions P,P,..] [--seed S] [--no-noise] [--urdf FILE]
-                   [--robot-urdf FILE] [--poses FILE]
+                   [--robot-urdf FILE] [--poses FILE] [--effects E,E,..|all] [--effects-scale K]
   simulate session --out FILE.bag [--csv FILE.csv] [--mode hri|rri] [--subject K]
                    [--sequence all|shuffled|random|L,L,..] [--duration SECONDS]
                    [--seed S] [--compression lz4|bz2|none] [--no-noise] [--urdf FILE]
                    [--robot-urdf FILE] [--poses FILE] [--mixed [--gestures G,G,..]]
+                   [--effects E,E,..|all] [--effects-scale K]
   simulate gestures --out FILE.csv [--subjects N] [--first-subject K]
                    [--samples-per-subject S] [--gestures G,G,..] [--seed S] [--no-noise]
                    [--urdf FILE]
@@ -55,6 +56,14 @@ static    Every subject holds every posture at every position for F frames (120 
           all the mode's labels, positions centre up down left right (RRI: centre),
           --seed 1. Subject K of a seed is always the same hand, so sets made with
           disjoint subject ranges and one seed never share a signer.
+          --effects: what real recordings have and the plain sets leave out (docs/
+          simulator.md): hand_type_flips (left/right flips for a few frames),
+          short_recordings (about 11 frames a recording, each the average of 10 device
+          frames; --frames-per-position is then not used), occlusion_guesses (hidden
+          fingers reported where the SDK guesses them), posture_styles (each signer's own
+          version of each handshape); all: the four. Default: none. --effects-scale K
+          (sensitivity runs) multiplies their strengths: flip rate, occlusion-guess rate
+          and error, habit spreads (default 1).
 session   One subject (default 10: unseen by a s00-s09 training set) signs a sequence of
           postures with natural transitions; written as a rosbag with /hand_data_static
           (sign_hand/HandFrame, frame_id leap_hands) and /ground_truth (sign_hand/GroundTruth,
@@ -69,6 +78,8 @@ session   One subject (default 10: unseen by a s00-s09 training set) signs a seq
           KIND_DYNAMIC for gestures, KIND_STATIC for postures, KIND_TRANSITION for the rest;
           --sequence may then name gestures too, and the --csv label is the gesture's;
           "idle" in it is a pause or a meaningless movement.
+          --effects, --effects-scale: as for static, but for short_recordings (all: the
+          other three).
 gestures  Every subject performs every dynamic gesture of thesis 5.1 S times, recorded as
           the thesis did: 30 frames a sample, one every 0.2 s (every 24th device frame),
           starting a little before the gesture, with the device's faults. Frame file rows:
@@ -182,11 +193,11 @@ std::string requireOut(const Args& a) {
 }
 
 int runStatic(int argc, char** argv) {
-  const Args a(
-      argc, argv, 2,
-      {"--out", "--mode", "--subjects", "--first-subject", "--frames-per-position", "--recordings",
-       "--labels", "--positions", "--seed", "--urdf", "--robot-urdf", "--poses"},
-      {"--no-noise"});
+  const Args a(argc, argv, 2,
+               {"--out", "--mode", "--subjects", "--first-subject", "--frames-per-position",
+                "--recordings", "--labels", "--positions", "--seed", "--urdf", "--robot-urdf",
+                "--poses", "--effects", "--effects-scale"},
+               {"--no-noise"});
   sim::StaticDatasetConfig c;
   c.mode = modeArg(a, "hri");
   c.subjects = static_cast<int>(a.integer("--subjects", 10, 1));
@@ -199,6 +210,8 @@ int runStatic(int argc, char** argv) {
   c.tracking.enabled = !a.has("--no-noise");
   const std::string out = requireOut(a);
   try {
+    sim::enableRealEffects(c, splitList(a.str("--effects")));
+    if (a.has("--effects-scale")) sim::scaleRealEffects(c, a.real("--effects-scale", 1.0));
     sim::datasetLabels(c);
     sim::datasetPositions(c);
   } catch (const std::invalid_argument& e) {
@@ -232,7 +245,8 @@ sign_hand::GroundTruth toMsg(const sim::GroundTruthSpan& s) {
 int runSession(int argc, char** argv) {
   const Args a(argc, argv, 2,
                {"--out", "--csv", "--mode", "--subject", "--sequence", "--duration", "--seed",
-                "--compression", "--urdf", "--gestures", "--robot-urdf", "--poses"},
+                "--compression", "--urdf", "--gestures", "--robot-urdf", "--poses", "--effects",
+                "--effects-scale"},
                {"--no-noise", "--mixed"});
   sim::SessionConfig c;
   if (a.has("--mixed")) {
@@ -246,6 +260,24 @@ int runSession(int argc, char** argv) {
   c.seed = static_cast<std::uint64_t>(a.integer("--seed", 7, 0));
   c.subject_index = static_cast<int>(a.integer("--subject", 10, 0));
   c.tracking.enabled = !a.has("--no-noise");
+  {
+    // The static generator's effect switches, less short recordings (a session is one long
+    // stream at the device's rate).
+    sim::StaticDatasetConfig effects;
+    effects.tracking = c.tracking;
+    const std::vector<std::string> names = splitList(a.str("--effects"));
+    for (const std::string& n : names)
+      if (n == "short_recordings")
+        throw UsageError("option --effects: short_recordings is for simulate static only");
+    try {
+      sim::enableRealEffects(effects, names);
+      if (a.has("--effects-scale")) sim::scaleRealEffects(effects, a.real("--effects-scale", 1.0));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("option --effects: ") + e.what());
+    }
+    c.tracking = effects.tracking;
+    c.variation = effects.variation;
+  }
   c.start_stamp_s = kBagEpoch;
   const std::string out = requireOut(a);
   const std::string sequence = a.str("--sequence", "all");
