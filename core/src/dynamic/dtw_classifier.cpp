@@ -29,6 +29,15 @@ constexpr std::size_t kGroupSize = 32;
 // Envelope memory a workspace keeps for the query lengths it has seen (refreshWorkspace()).
 constexpr std::size_t kCacheBytes = std::size_t{256} << 20;
 
+// Absolute slack of projectionRowBounds(), per unit of frame norm (dtw_distance.h: >= 1e-12).
+constexpr double kProjectionMargin = 1e-10;
+
+double frameNorm(const double* f, int stride) {
+  double s = 0.0;
+  for (int k = 0; k < stride; ++k) s += f[k] * f[k];
+  return std::sqrt(s);
+}
+
 std::uint64_t nextModelId() {
   static std::atomic<std::uint64_t> counter{0};
   return ++counter;
@@ -137,6 +146,8 @@ void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std:
   template_sources_ = std::move(sources);
   groups_.clear();
   means_.clear();
+  norm_max_.clear();
+  group_mean_boxes_.clear();
   if (templateCount() >= kGroupSearchTemplates) {
     // Per class, its templates in groups of up to kGroupSize, in template order.
     for (int c = 0; c < classCount(); ++c) {
@@ -155,6 +166,25 @@ void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std:
           mean[k] += frames_[static_cast<std::size_t>(offset_[t] + i) * stride_ + k];
       for (int k = 0; k < dims_; ++k) mean[k] /= length_[t];
     }
+    group_mean_boxes_.resize(groups_.size() * 2 * stride_);
+    for (std::size_t g = 0; g < groups_.size(); ++g) {
+      double* lo = group_mean_boxes_.data() + g * 2 * stride_;
+      std::fill(lo, lo + stride_, kInf);
+      std::fill(lo + stride_, lo + 2 * stride_, -kInf);
+      for (int t : groups_[g])
+        for (int k = 0; k < stride_; ++k) {
+          const double v = means_[static_cast<std::size_t>(t) * stride_ + k];
+          lo[k] = std::min(lo[k], v);
+          lo[stride_ + k] = std::max(lo[stride_ + k], v);
+        }
+    }
+    norm_max_.assign(templateCount(), 0.0);
+    for (int t = 0; t < templateCount(); ++t)
+      for (int i = 0; i < length_[t]; ++i)
+        norm_max_[t] =
+            std::max(norm_max_[t],
+                     frameNorm(frames_.data() + static_cast<std::size_t>(offset_[t] + i) * stride_,
+                               stride_));
   }
   id_ = nextModelId();
 }
@@ -431,8 +461,49 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
   };
 
   // One template of the pruned search: its LB_Keogh, then the DP, abandoned when it cannot win.
+  // One template of the pruned search. Large models: the DTW bound on the mean-difference
+  // projection, then the DP, abandoned when a row proves it cannot win (dtw_distance.h). Else,
+  // and where the means coincide: LB_Keogh, then the DP abandoned on LB_Keogh's suffix sums.
   auto visit = [&](int t) {
     const double scale = scaleFor(m, t);
+    const int ld = columnStride(length_[t]);
+    if (!means_.empty()) {
+      // The mean-difference direction: a shift between query and template (people hold their
+      // hands at different places), which LB_Keogh's wide envelopes do not see. On the
+      // benchmark's data LB_Keogh of a member of a group that was not skipped pruned nothing
+      // and cost as much as this bound; this bound alone made the search ~1.5x faster.
+      const double* mt = means_.data() + static_cast<std::size_t>(t) * stride_;
+      double* u = ws->direction_.data();
+      double norm = 0.0;
+      for (int k = 0; k < stride_; ++k) {
+        u[k] = ws->query_mean_[k] - mt[k];
+        norm += u[k] * u[k];
+      }
+      norm = std::sqrt(norm);
+      if (norm > 0.0) {
+        for (int k = 0; k < stride_; ++k) u[k] /= norm;
+        const double lb =
+            projectedDtwBounds(ws->query_groups_.data(), columns(t), ld, dims_, l.bands[t], u,
+                               kProjectionMargin * (ws->query_norm_max_ + norm_max_[t]), nullptr,
+                               &ws->cell_after_, &ws->scratch_);
+        if (provablyWorse(lb, best, scale)) {
+          ++p.templates_pruned;
+          consider_bound(t, lb / scale);
+          return;
+        }
+        double bound = 0.0;
+        const double raw = dtwDistanceColumnsAbandoningCells(q, stride_, columns(t), ld, dims_,
+                                                             l.bands[t], ws->cell_after_.data(),
+                                                             best, scale, &ws->rows_, &bound);
+        if (raw == kInf) {
+          ++p.templates_abandoned;
+          consider_bound(t, bound / scale);
+          return;
+        }
+        consider_exact(t, raw / scale);
+        return;
+      }
+    }
     const double lb =
         lowerBoundKeoghGroups(ws->query_groups_.data(), l.envelopes.data() + env_size * t, dims_, m,
                               best, scale, ws->row_bounds_.data());
@@ -441,7 +512,6 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
       consider_bound(t, lb / scale);
       return;
     }
-    const int ld = columnStride(length_[t]);
     double* suffix = ws->suffix_bounds_.data();
     suffix[m] = 0.0;
     for (int i = m - 1; i >= 0; --i) suffix[i] = suffix[i + 1] + ws->row_bounds_[i];
@@ -459,28 +529,35 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
   const int templates = templateCount();
   if (search == DtwSearch::kPruned && !groups_.empty()) {
     groupRows(q, m, stride_, dims_, &ws->query_groups_);
-    // Every group's bound (no early exit: it orders the groups), smallest first.
-    const std::size_t groups = groups_.size();
-    ws->group_order_.resize(groups);
-    ws->group_bounds_.resize(groups);
-    for (std::size_t g = 0; g < groups; ++g) {
-      const double lb =
-          lowerBoundKeoghGroups(ws->query_groups_.data(), l.group_envelopes.data() + env_size * g,
-                                dims_, m, kInf, 1.0, ws->row_bounds_.data());
-      ws->group_bounds_[g] = lb;
-      double scale = 0.0;
-      for (int t : groups_[g]) scale = std::max(scale, scaleFor(m, t));
-      ws->group_order_[g] = {lb / scale, static_cast<int>(g)};
-    }
-    std::sort(ws->group_order_.begin(), ws->group_order_.end());
     ws->query_mean_.assign(stride_, 0.0);
     for (int i = 0; i < m; ++i)
       for (int k = 0; k < dims_; ++k)
         ws->query_mean_[k] += q[static_cast<std::size_t>(i) * stride_ + k];
     for (int k = 0; k < dims_; ++k) ws->query_mean_[k] /= m;
+    ws->direction_.assign(stride_, 0.0);
+    ws->query_norm_max_ = 0.0;
+    for (int i = 0; i < m; ++i)
+      ws->query_norm_max_ = std::max(ws->query_norm_max_,
+                                     frameNorm(q + static_cast<std::size_t>(i) * stride_, stride_));
+    // Groups nearest (query mean to the box of the members' means) first: an ordering only,
+    // cheap (one box per group) where the groups' LB_Keogh, which used to order them, reads
+    // every row's envelope. Each group's LB_Keogh then stops as soon as it proves the group
+    // cannot win (at its members' largest scale), mostly after the first rows.
+    const std::size_t groups = groups_.size();
+    ws->group_order_.resize(groups);
+    for (std::size_t g = 0; g < groups; ++g) {
+      const double* box = group_mean_boxes_.data() + g * 2 * stride_;
+      ws->group_order_[g] = {boxDistance(ws->query_mean_.data(), box, box + stride_, stride_),
+                             static_cast<int>(g)};
+    }
+    std::sort(ws->group_order_.begin(), ws->group_order_.end());
     for (const auto& [key, g] : ws->group_order_) {
       (void)key;
-      const double lb = ws->group_bounds_[g];
+      double max_scale = 0.0;
+      for (int t : groups_[g]) max_scale = std::max(max_scale, scaleFor(m, t));
+      const double lb =
+          lowerBoundKeoghGroups(ws->query_groups_.data(), l.group_envelopes.data() + env_size * g,
+                                dims_, m, best, max_scale, ws->row_bounds_.data());
       const std::vector<int>& members = groups_[g];
       // Skipped whole only if the bound beats `best` at every member's scale.
       bool all_worse = true;

@@ -234,6 +234,7 @@ struct Kernels {
   static __attribute__((always_inline)) inline double dtw(const double* q, int stride,
                                                           const double* t, int ld, int dims,
                                                           const DtwBand& band, const double* suffix,
+                                                          const double* cell_after,
                                                           double abandon_above, double scale,
                                                           DtwRows* rows, double* bound_at_abandon) {
     const int m = band.rows;
@@ -252,9 +253,21 @@ struct Kernels {
       stored_lo[k] = lo;
     };
     // True (and the bound recorded) when row `row`'s minimum proves the template cannot win.
-    auto hopeless = [&](int row, double row_min) {
+    // With cell_after (projectedDtwBounds()), the bound is the cheapest path through the row:
+    // min over its cells of the accumulated cost plus the bound of what follows that cell.
+    auto hopeless = [&](int row, double row_min, const double* acc) {
       if (!kAbandon) return false;
-      const double bound = suffix ? row_min + suffix[row + 1] : row_min;
+      double bound;
+      if (cell_after) {
+        const double* after = cell_after + static_cast<std::size_t>(row) * n;
+        bound = kInf;
+        for (int j = band.lo[row]; j <= band.hi[row]; ++j) {
+          const double v = acc[j + 1] + after[j];
+          bound = v < bound ? v : bound;
+        }
+      } else {
+        bound = suffix ? row_min + suffix[row + 1] : row_min;
+      }
       if (!provablyWorse(bound, abandon_above, scale)) return false;
       if (bound_at_abandon) *bound_at_abandon = bound;
       return true;
@@ -278,7 +291,7 @@ struct Kernels {
         r[j + 1] = acc;
         row_min = acc < row_min ? acc : row_min;
       }
-      if (hopeless(0, row_min)) return kInf;
+      if (hopeless(0, row_min, r)) return kInf;
     }
     int i = 1;
     while (i < m) {
@@ -296,7 +309,7 @@ struct Kernels {
           ra[j + 1] = left_a = d;
           min_a = d < min_a ? d : min_a;
         }
-        if (hopeless(i, min_a)) return kInf;
+        if (hopeless(i, min_a, ra)) return kInf;
         p = ka;
         break;
       }
@@ -318,7 +331,7 @@ struct Kernels {
           min_b = d < min_b ? d : min_b;
         }
       }
-      if (hopeless(i, min_a) || hopeless(i + 1, min_b)) return kInf;
+      if (hopeless(i, min_a, ra) || hopeless(i + 1, min_b, rb)) return kInf;
       p = kb;
       i += 2;
     }
@@ -348,6 +361,34 @@ struct Kernels {
       if (provablyWorse(sum, best, scale)) return sum;
     }
     return sum;
+  }
+
+  // projectedDtwBounds()'s projections: u.t_j of four template columns at a time (column
+  // layout), u.q_i of four query rows at a time (row groups), four accumulators each.
+  static __attribute__((always_inline)) inline void project(const double* cols, int ld, int n,
+                                                            const double* qg, int m,
+                                                            const double* u, int dims,
+                                                            double* alpha, double* beta) {
+    if (kDims > 0) dims = kDims;
+    for (int j = 0; j < n; j += kDtwLanes) {
+      Lanes s[4] = {};
+      int k = 0;
+      for (; k + 4 <= dims; k += 4)
+        for (int r = 0; r < 4; ++r)
+          s[r] += u[k + r] * load(cols + static_cast<std::size_t>(k + r) * ld + j);
+      for (; k < dims; ++k) s[0] += u[k] * load(cols + static_cast<std::size_t>(k) * ld + j);
+      store(beta + j, (s[0] + s[1]) + (s[2] + s[3]));
+    }
+    const int groups = (m + kDtwGroupRows - 1) / kDtwGroupRows;
+    for (int g = 0; g < groups; ++g) {
+      const double* x = qg + static_cast<std::size_t>(g) * dims * kDtwLanes;
+      Lanes s[4] = {};
+      int k = 0;
+      for (; k + 4 <= dims; k += 4)
+        for (int r = 0; r < 4; ++r) s[r] += u[k + r] * load(x + (k + r) * kDtwLanes);
+      for (; k < dims; ++k) s[0] += u[k] * load(x + k * kDtwLanes);
+      store(alpha + g * kDtwLanes, (s[0] + s[1]) + (s[2] + s[3]));
+    }
   }
 
   // blockBoundKey(), kDims standing for the stride.
@@ -383,31 +424,39 @@ struct Kernels {
   }
 
 // The entry points of one instruction set, inside namespace `ns` with `Isa`.
-#define SIGN_HAND_DTW_ENTRY_POINTS                                                             \
-  double dtwColumns(const double* q, int stride, const double* t, int ld, int dims,            \
-                    const DtwBand& band, DtwRows* rows) {                                      \
-    SIGN_HAND_WITH_DIMS(dims, SIGN_HAND_DTW_CALL_PLAIN)                                        \
-  }                                                                                            \
-  double dtwColumnsAbandoning(const double* q, int stride, const double* t, int ld, int dims,  \
-                              const DtwBand& band, const double* suffix, double abandon_above, \
-                              double scale, DtwRows* rows, double* bound_at_abandon) {         \
-    SIGN_HAND_WITH_DIMS(dims, SIGN_HAND_DTW_CALL_ABANDON)                                      \
-  }                                                                                            \
-  double keoghGroups(const double* qg, const double* eg, int dims, int rows, double best,      \
-                     double scale, double* row_bound) {                                        \
-    SIGN_HAND_WITH_DIMS(dims, SIGN_HAND_DTW_CALL_GROUPS)                                       \
-  }                                                                                            \
-  double blockKey(const double* means, const double* boxes, const int* count, int blocks,      \
-                  int stride) {                                                                \
-    if (stride == 24) return Kernels<Isa, 24>::blockKey(means, boxes, count, blocks, stride);  \
-    return Kernels<Isa, 0>::blockKey(means, boxes, count, blocks, stride);                     \
+#define SIGN_HAND_DTW_ENTRY_POINTS                                                                 \
+  double dtwColumns(const double* q, int stride, const double* t, int ld, int dims,                \
+                    const DtwBand& band, DtwRows* rows) {                                          \
+    SIGN_HAND_WITH_DIMS(dims, SIGN_HAND_DTW_CALL_PLAIN)                                            \
+  }                                                                                                \
+  double dtwColumnsAbandoning(const double* q, int stride, const double* t, int ld, int dims,      \
+                              const DtwBand& band, const double* suffix, const double* cell_after, \
+                              double abandon_above, double scale, DtwRows* rows,                   \
+                              double* bound_at_abandon) {                                          \
+    SIGN_HAND_WITH_DIMS(dims, SIGN_HAND_DTW_CALL_ABANDON)                                          \
+  }                                                                                                \
+  double keoghGroups(const double* qg, const double* eg, int dims, int rows, double best,          \
+                     double scale, double* row_bound) {                                            \
+    SIGN_HAND_WITH_DIMS(dims, SIGN_HAND_DTW_CALL_GROUPS)                                           \
+  }                                                                                                \
+  void project(const double* cols, int ld, int n, const double* qg, int m, const double* u,        \
+               int dims, double* alpha, double* beta) {                                            \
+    SIGN_HAND_WITH_DIMS(dims, SIGN_HAND_DTW_CALL_PROJECT)                                          \
+  }                                                                                                \
+  double blockKey(const double* means, const double* boxes, const int* count, int blocks,          \
+                  int stride) {                                                                    \
+    if (stride == 24) return Kernels<Isa, 24>::blockKey(means, boxes, count, blocks, stride);      \
+    return Kernels<Isa, 0>::blockKey(means, boxes, count, blocks, stride);                         \
   }
 
-#define SIGN_HAND_DTW_CALL_PLAIN(D) \
-  Kernels<Isa, D>::dtw<false>(q, stride, t, ld, dims, band, nullptr, kInf, 1.0, rows, nullptr)
-#define SIGN_HAND_DTW_CALL_ABANDON(D)                                                             \
-  Kernels<Isa, D>::template dtw<true>(q, stride, t, ld, dims, band, suffix, abandon_above, scale, \
-                                      rows, bound_at_abandon)
+#define SIGN_HAND_DTW_CALL_PLAIN(D)                                                            \
+  Kernels<Isa, D>::dtw<false>(q, stride, t, ld, dims, band, nullptr, nullptr, kInf, 1.0, rows, \
+                              nullptr)
+#define SIGN_HAND_DTW_CALL_ABANDON(D)                                                   \
+  Kernels<Isa, D>::template dtw<true>(q, stride, t, ld, dims, band, suffix, cell_after, \
+                                      abandon_above, scale, rows, bound_at_abandon)
+#define SIGN_HAND_DTW_CALL_PROJECT(D) \
+  Kernels<Isa, D>::project(cols, ld, n, qg, m, u, dims, alpha, beta)
 #define SIGN_HAND_DTW_CALL_GROUPS(D) \
   Kernels<Isa, D>::keoghGroups(qg, eg, dims, rows, best, scale, row_bound)
 
@@ -483,8 +532,20 @@ Target target() { return chosen().load(std::memory_order_relaxed); }
     default:                          \
       return base::fn(__VA_ARGS__);   \
   }
+#define SIGN_HAND_DISPATCH_VOID(fn, ...) \
+  switch (target()) {                    \
+    case Target::kAvx512:                \
+      avx512::fn(__VA_ARGS__);           \
+      break;                             \
+    case Target::kAvx2:                  \
+      avx2::fn(__VA_ARGS__);             \
+      break;                             \
+    default:                             \
+      base::fn(__VA_ARGS__);             \
+  }
 #else
 #define SIGN_HAND_DISPATCH(fn, ...) return base::fn(__VA_ARGS__)
+#define SIGN_HAND_DISPATCH_VOID(fn, ...) base::fn(__VA_ARGS__)
 #endif
 
 }  // namespace
@@ -558,7 +619,15 @@ double dtwDistanceColumnsAbandoning(const double* query, int stride, const doubl
                                     double abandon_above, double scale, DtwRows* rows,
                                     double* bound_at_abandon) {
   SIGN_HAND_DISPATCH(dtwColumnsAbandoning, query, stride, columns, ld, dims, band, suffix_bound,
-                     abandon_above, scale, rows, bound_at_abandon);
+                     nullptr, abandon_above, scale, rows, bound_at_abandon);
+}
+
+double dtwDistanceColumnsAbandoningCells(const double* query, int stride, const double* columns,
+                                         int ld, int dims, const DtwBand& band,
+                                         const double* cell_after, double abandon_above,
+                                         double scale, DtwRows* rows, double* bound_at_abandon) {
+  SIGN_HAND_DISPATCH(dtwColumnsAbandoning, query, stride, columns, ld, dims, band, nullptr,
+                     cell_after, abandon_above, scale, rows, bound_at_abandon);
 }
 
 // The row-layout forms transpose the template (the padding values only add +0, see above).
@@ -615,6 +684,48 @@ double lowerBoundKeoghGroups(const double* query_groups, const double* envelope_
                              int rows, double best, double scale, double* row_bound) {
   SIGN_HAND_DISPATCH(keoghGroups, query_groups, envelope_groups, dims, rows, best, scale,
                      row_bound);
+}
+
+double projectedDtwBounds(const double* query_groups, const double* columns, int ld, int dims,
+                          const DtwBand& band, const double* direction, double margin,
+                          const double* row_bound, std::vector<double>* cell_after,
+                          std::vector<double>* scratch) {
+  const int m = band.rows, n = band.cols;
+  // scratch: the projections of the query rows and template frames (rounded up to whole
+  // vectors), then two rows of totals.
+  const int m4 = rowGroups(m) * kDtwGroupRows, n4 = (n + kDtwLanes - 1) / kDtwLanes * kDtwLanes;
+  scratch->resize(static_cast<std::size_t>(m4) + n4 + 2 * (n + 1));
+  double* alpha = scratch->data();
+  double* beta = alpha + m4;
+  double* next_row = beta + n4;  // totals of row i + 1, by column
+  double* this_row = next_row + n + 1;
+  std::fill(next_row, this_row + n + 1, kInf);
+  SIGN_HAND_DISPATCH_VOID(project, columns, ld, n, query_groups, m, direction, dims, alpha, beta);
+  cell_after->resize(static_cast<std::size_t>(m) * n);
+  // Backwards from the last cell: a cell's total is its cost bound plus the cheapest total of
+  // its successors (i, j + 1), (i + 1, j), (i + 1, j + 1); what follows it is that minimum.
+  // A row buffer holds +inf outside the window of its row: columns left of row i's window
+  // were never written (windows only move right), and column hi + 1 is reset, the only one
+  // right of it that row i - 1 reads.
+  for (int i = m - 1; i >= 0; --i) {
+    const int lo = band.lo[i], hi = band.hi[i];
+    const double a = alpha[i];
+    const double floor_i = row_bound ? row_bound[i] : 0.0;
+    double* out = cell_after->data() + static_cast<std::size_t>(i) * n;
+    double right = i == m - 1 ? -kInf : kInf;  // -inf: the end cell's successors cost 0
+    for (int j = hi; j >= lo; --j) {
+      const double g = (a > beta[j] ? a - beta[j] : beta[j] - a) - margin;
+      const double c = g > floor_i ? g : floor_i;
+      double rest = next_row[j] < next_row[j + 1] ? next_row[j] : next_row[j + 1];
+      rest = right < rest ? right : rest;
+      if (rest == -kInf) rest = 0.0;  // the end cell
+      out[j] = rest;
+      right = this_row[j] = c + rest;
+    }
+    this_row[hi + 1] = kInf;
+    std::swap(next_row, this_row);
+  }
+  return next_row[0];
 }
 
 double blockBoundKey(const double* means, const double* boxes, const int* count, int blocks,

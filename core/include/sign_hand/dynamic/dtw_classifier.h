@@ -155,9 +155,11 @@ class DtwWorkspace {
   std::vector<double> query_groups_;  // the padded query in row groups (dtw_distance.h)
   std::vector<double> row_bounds_, suffix_bounds_;
   std::vector<std::pair<double, int>> order_;
-  std::vector<std::pair<double, int>> group_order_;  // (group bound, group)
-  std::vector<double> group_bounds_;
+  std::vector<std::pair<double, int>> group_order_;  // (group key, group)
   std::vector<double> query_mean_;
+  std::vector<double> direction_;   // unit mean-difference direction (projectionRowBounds())
+  double query_norm_max_ = 0.0;     // largest frame norm of the prepared query
+  std::vector<double> cell_after_;  // per DP cell, a bound of the cost after it
   DtwRows rows_;
   std::vector<double> scratch_;
 };
@@ -242,6 +244,9 @@ class DtwClassifier {
   // frame (padded), the key that orders a group's members.
   std::vector<std::vector<int>> groups_;
   std::vector<double> means_;
+  std::vector<double> norm_max_;  // per template, its largest frame norm
+  // Per group, the box of its members' mean frames (lower corner, upper corner): orders groups.
+  std::vector<double> group_mean_boxes_;
   std::vector<double> class_mu_, class_sigma_, thresholds_;
   DtwSelection selection_;
 };

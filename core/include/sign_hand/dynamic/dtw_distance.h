@@ -118,6 +118,15 @@ double dtwDistanceColumnsAbandoning(const double* query, int stride, const doubl
                                     double abandon_above, double scale, DtwRows* rows,
                                     double* bound_at_abandon = nullptr);
 
+// As dtwDistanceColumnsAbandoning(), but each row's test is the cheapest path through the row:
+// min over its cells (i, j) of the accumulated cost plus cell_after[i * band.cols + j], a lower
+// bound of the cost that follows the cell on any path to the end (projectedDtwBounds()).
+double dtwDistanceColumnsAbandoningCells(const double* query, int stride, const double* columns,
+                                         int ld, int dims, const DtwBand& band,
+                                         const double* cell_after, double abandon_above,
+                                         double scale, DtwRows* rows,
+                                         double* bound_at_abandon = nullptr);
+
 // The per-row envelope of a template under a band: for query row i, the per-dimension min
 // and max of the template frames in columns [lo_i, hi_i]. Layout: row i at
 // out[i * 2 * stride], lower corner then upper corner.
@@ -137,6 +146,27 @@ double lowerBoundKeogh(const double* query, const double* envelope, int stride, 
 // tested against `best` after every group of four rows instead of every row.
 double lowerBoundKeoghGroups(const double* query_groups, const double* envelope_groups, int dims,
                              int rows, double best, double scale, double* row_bound);
+
+// A lower bound of the DTW on one projection, and from it, per cell, a bound of the cost still
+// to come (the UCR suite's cumulative bound, on a path rather than per row).
+// For a unit vector u (|u| = 1), |u.q_i - u.t_j| <= |q_i - t_j| (Cauchy-Schwarz), so the DTW of
+// the two projected 1-D series, cells max(|u.q_i - u.t_j| - margin, row_bound[i]), is a lower
+// bound of the DTW: row_bound (LB_Keogh's per-row bounds, or nullptr) bounds every cell of its
+// row too, so the result is never below LB_Keogh's sum either. It sees what LB_Keogh's
+// envelopes hide: a shift between the series (the mean-difference direction, what the
+// classifier passes, captures it whole), which a window of +-25 % of a moving signal swallows.
+// margin >= 1e-12 (max_i |q_i| + max_j |t_j|) covers the rounding of the dot products and of u
+// (relative < 2 (dims + 4) 2^-53 of those norms for dims <= 1024), so each cell's bound stays
+// <= the rounded local cost; the sums are re-associated, hence compared with kBoundSafety.
+// Writes cell_after (band.rows x band.cols, only cells inside the band) for
+// dtwDistanceColumnsAbandoningCells() and returns the bound of the whole DTW (+inf if the band
+// admits no path). query_groups: the query in row groups (groupRows()), columns: the template
+// in the column layout (ld = columnStride(band.cols)), both of `dims` values per frame;
+// direction: dims values.
+double projectedDtwBounds(const double* query_groups, const double* columns, int ld, int dims,
+                          const DtwBand& band, const double* direction, double margin,
+                          const double* row_bound, std::vector<double>* cell_after,
+                          std::vector<double>* scratch);
 
 // Sum over blocks of count[b] * boxDistance(means[b], box[b]): a coarse LB_Keogh on
 // block-averaged query rows (valid in exact arithmetic by convexity of the distance to a
