@@ -57,16 +57,8 @@ struct Split {
   std::vector<core::TimeSeries> queries;
 };
 
-// Same prototypes for training and queries: one generated set, split per class.
-Split makeData(int train_per_class, int queries_per_class) {
-  sign_hand::sim::SyntheticGestureOptions o;
-  o.classes = 10;
-  o.samples_per_class = train_per_class + queries_per_class;
-  o.dims = 21;
-  o.min_length = 30;
-  o.max_length = 30;
-  o.seed = 2018;
-  const core::GestureDataset all = sign_hand::sim::makeSyntheticGestures(o);
+// The first `train_per_class` samples of every class train, the rest are queries.
+Split splitPerClass(const core::GestureDataset& all, int train_per_class) {
   Split s;
   s.train.feature_name = all.feature_name;
   s.train.dimension = all.dimension;
@@ -80,6 +72,18 @@ Split makeData(int train_per_class, int queries_per_class) {
       s.queries.push_back(all.samples[i]);
   }
   return s;
+}
+
+// Same prototypes for training and queries: one generated set, split per class.
+Split makeData(int train_per_class, int queries_per_class) {
+  sign_hand::sim::SyntheticGestureOptions o;
+  o.classes = 10;
+  o.samples_per_class = train_per_class + queries_per_class;
+  o.dims = 21;
+  o.min_length = 30;
+  o.max_length = 30;
+  o.seed = 2018;
+  return splitPerClass(sign_hand::sim::makeSyntheticGestures(o), train_per_class);
 }
 
 // The large case (issue 10: a skeleton gesture set has ~2000 templates of 66 values, 22
@@ -108,18 +112,7 @@ Split makeLargeData(int classes, int per_class, int queries_per_class, int lengt
     for (int t = 0; t < sample.length(); ++t)
       for (int k = 0; k < sample.dims; ++k) sample.frame(t)[k] += offset[k];
   }
-  Split s;
-  s.train.feature_name = all.feature_name;
-  s.train.dimension = all.dimension;
-  s.train.class_names = all.class_names;
-  std::vector<int> seen(all.class_names.size(), 0);
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    const int c = all.labels[i];
-    if (seen[c]++ < per_class)
-      s.train.add(all.samples[i], c);
-    else
-      s.queries.push_back(all.samples[i]);
-  }
+  Split s = splitPerClass(all, per_class);
   std::shuffle(s.queries.begin(), s.queries.end(), rng);  // every class among the first few
   return s;
 }

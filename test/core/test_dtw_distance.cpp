@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <random>
 #include <string>
 #include <vector>
@@ -250,6 +251,83 @@ TEST(DtwAbandoning, EitherExactOrProvablyAboveTheLimit) {
   }
   EXPECT_GT(abandoned, 100);
   EXPECT_GT(finished, 100);
+}
+
+// The projection bound (projectedDtwBounds()): never above the DTW, its per-cell costs to come
+// make the abandoning DP either exact (bit-identical) or provably above the limit, and on a
+// shifted copy it sees the shift that LB_Keogh misses.
+TEST(DtwProjectionBound, BoundsTheDistanceAndAbandonsOnlyLosers) {
+  std::mt19937 rng(31);
+  std::uniform_int_distribution<int> len(2, 40);
+  std::uniform_real_distribution<double> frac(0.5, 1.5), unit(-1.0, 1.0);
+  int abandoned = 0, finished = 0, tight = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    const int m = len(rng), n = len(rng), dims = trial % 2 ? 66 : 21;
+    const int stride = core::paddedStride(dims);
+    const Series a = randomSeries(rng, m, dims, true);
+    Series b = randomSeries(rng, n, dims, true);
+    std::vector<double> shift(dims);
+    for (double& v : shift) v = (trial % 3) * 3.0 * unit(rng);
+    for (int t = 0; t < n; ++t)
+      for (int k = 0; k < dims; ++k) b[t * dims + k] += shift[k];
+    std::vector<double> pa, pb, qg, cols, env, rows(m), after, scratch;
+    core::padFrames(a.data(), m, dims, &pa);
+    core::padFrames(b.data(), n, dims, &pb);
+    core::groupRows(pa.data(), m, stride, dims, &qg);
+    core::columnFrames(pb.data(), n, stride, dims, &cols);
+    const core::DtwBand band = core::sakoeChibaBand(m, n, trial % 5 ? 0.25 : 1.0);
+    // Direction: the mean difference (as the classifier), or a random one; unit length.
+    std::vector<double> u(stride, 0.0);
+    double norm = 0.0;
+    for (int k = 0; k < dims; ++k) {
+      double d = 0.0;
+      for (int i = 0; i < m; ++i) d += a[i * dims + k] / m;
+      for (int j = 0; j < n; ++j) d -= b[j * dims + k] / n;
+      u[k] = trial % 4 == 3 ? unit(rng) : d;
+      norm += u[k] * u[k];
+    }
+    for (double& v : u) v /= std::sqrt(norm);
+    double qmax = 0.0, tmax = 0.0;
+    auto norm_of = [&](const double* f) {
+      return std::sqrt(std::inner_product(f, f + stride, f, 0.0));
+    };
+    for (int i = 0; i < m; ++i) qmax = std::max(qmax, norm_of(&pa[i * stride]));
+    for (int j = 0; j < n; ++j) tmax = std::max(tmax, norm_of(&pb[j * stride]));
+    const bool with_keogh = trial % 2 == 0;
+    if (with_keogh) {
+      core::templateEnvelope(pb.data(), stride, band, &env);
+      core::lowerBoundKeogh(pa.data(), env.data(), stride, m, kInf, 1.0, rows.data());
+    }
+    const int ld = core::columnStride(n);
+    const double lb = core::projectedDtwBounds(
+        qg.data(), cols.data(), ld, dims, band, u.data(), 1e-10 * (qmax + tmax),
+        with_keogh ? rows.data() : nullptr, &after, &scratch);
+    core::DtwRows dp;
+    const double exact = core::dtwDistance(pa.data(), pb.data(), stride, band, &dp);
+    ASSERT_LE(lb * core::kBoundSafety, exact);
+    if (with_keogh) {
+      double keogh = 0.0;
+      for (double r : rows) keogh += r;
+      ASSERT_GE(lb, keogh * core::kBoundSafety);  // the row bounds are its floor
+    }
+    if (trial % 3 == 2 && lb >= 0.9 * exact) ++tight;
+    const double scale = trial % 2 ? 1.0 : m + n;
+    const double limit = exact / scale * frac(rng);
+    double bound = 0.0;
+    const double r = core::dtwDistanceColumnsAbandoningCells(
+        pa.data(), stride, cols.data(), ld, dims, band, after.data(), limit, scale, &dp, &bound);
+    if (r == kInf) {
+      ++abandoned;
+      ASSERT_GT(exact / scale, limit);
+      ASSERT_LE(bound * core::kBoundSafety, exact);
+    } else {
+      ++finished;
+      ASSERT_EQ(r, exact);  // bit-identical when it runs to the end
+    }
+  }
+  EXPECT_GT(abandoned, 100);
+  EXPECT_GT(finished, 100);
+  EXPECT_GT(tight, 200);  // of 500 strongly shifted pairs: the shift is seen
 }
 
 namespace {
