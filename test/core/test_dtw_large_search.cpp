@@ -12,6 +12,40 @@
 
 namespace core = sign_hand::core;
 
+namespace {
+
+struct SearchCounts {
+  int rejected = 0, accepted = 0, pruned = 0, computed = 0;
+};
+
+// Every query: the pruned search gives the exhaustive search's label, distance, threshold,
+// rejection and confidence bit for bit, and per class the exact distance or a lower bound.
+SearchCounts expectPrunedIsExhaustive(const core::DtwClassifier& dtw,
+                                      const std::vector<core::TimeSeries>& queries,
+                                      core::DtwWorkspace* ws) {
+  SearchCounts n;
+  for (const core::TimeSeries& q : queries) {
+    const core::DtwPrediction a = dtw.predict(q, ws, core::DtwSearch::kExhaustive);
+    const core::DtwPrediction b = dtw.predict(q, ws, core::DtwSearch::kPruned);
+    EXPECT_EQ(a.label, b.label);
+    EXPECT_EQ(a.distance, b.distance);  // bit-identical
+    EXPECT_EQ(a.threshold, b.threshold);
+    EXPECT_EQ(a.rejected, b.rejected);
+    EXPECT_EQ(a.confidence, b.confidence);
+    for (int c = 0; c < a.class_count; ++c)
+      if (b.class_distance_exact[c])
+        EXPECT_EQ(b.class_distance[c], a.class_distance[c]);
+      else
+        EXPECT_LE(b.class_distance[c], a.class_distance[c] * (1 + 1e-9));
+    (a.rejected ? n.rejected : n.accepted) += 1;
+    n.pruned += b.templates_pruned + b.templates_abandoned;
+    n.computed += b.templates_computed;
+  }
+  return n;
+}
+
+}  // namespace
+
 TEST(DtwLargeSearch, PrunedIsBitIdenticalToExhaustiveAt2000TemplatesOf66Dims) {
   sign_hand::sim::SyntheticGestureOptions o;
   o.classes = 20;
@@ -69,30 +103,65 @@ TEST(DtwLargeSearch, PrunedIsBitIdenticalToExhaustiveAt2000TemplatesOf66Dims) {
                    [](const auto& a, const auto& b) { return a.length() < b.length(); });
 
   core::DtwWorkspace ws;
-  int rejected = 0, accepted = 0, pruned = 0, computed = 0;
-  for (const core::TimeSeries& q : queries) {
-    const core::DtwPrediction a = dtw.predict(q, &ws, core::DtwSearch::kExhaustive);
-    const core::DtwPrediction b = dtw.predict(q, &ws, core::DtwSearch::kPruned);
-    ASSERT_EQ(a.label, b.label);
-    ASSERT_EQ(a.distance, b.distance);  // bit-identical
-    ASSERT_EQ(a.threshold, b.threshold);
-    ASSERT_EQ(a.rejected, b.rejected);
-    ASSERT_EQ(a.confidence, b.confidence);
-    for (int c = 0; c < a.class_count; ++c)
-      if (b.class_distance_exact[c])
-        ASSERT_EQ(b.class_distance[c], a.class_distance[c]);
-      else
-        ASSERT_LE(b.class_distance[c], a.class_distance[c] * (1 + 1e-9));
-    (a.rejected ? rejected : accepted) += 1;
-    pruned += b.templates_pruned + b.templates_abandoned;
-    computed += b.templates_computed;
-  }
+  const SearchCounts n = expectPrunedIsExhaustive(dtw, queries, &ws);
   // The tie: distance 0 to templates 17 and 1234; the lower index's class wins.
   const core::DtwPrediction tie = dtw.predict(duplicate, &ws);
   EXPECT_EQ(tie.distance, 0.0);
   EXPECT_EQ(tie.label, train.labels[17]);
   // Both decisions occur, and the search really prunes (most templates never get a full DP).
-  EXPECT_GT(rejected, 0);
-  EXPECT_GT(accepted, 0);
-  EXPECT_GT(pruned, 10 * computed);
+  EXPECT_GT(n.rejected, 0);
+  EXPECT_GT(n.accepted, 0);
+  EXPECT_GT(n.pruned, 10 * n.computed);
+}
+
+// The same at 100 frames (the long end of the 30..100), on fewer templates (320, still
+// the grouped search) to keep the exhaustive reference quick; the queries' means differ from
+// every template's (the projection bound's case) except for the exact copies (its fallback).
+TEST(DtwLargeSearch, PrunedIsBitIdenticalToExhaustiveAt100Frames) {
+  sign_hand::sim::SyntheticGestureOptions o;
+  o.classes = 8;
+  o.samples_per_class = 40;
+  o.dims = 66;
+  o.min_length = 95;
+  o.max_length = 105;
+  o.seed = 2100;
+  core::GestureDataset train = sign_hand::sim::makeSyntheticGestures(o);
+  std::mt19937 rng(8);
+  std::normal_distribution<double> shift(0.0, 0.1), noise(0.0, 0.05);
+  for (core::TimeSeries& s : train.samples) {
+    std::vector<double> offset(s.dims);
+    for (double& v : offset) v = shift(rng);
+    for (int t = 0; t < s.length(); ++t)
+      for (int k = 0; k < s.dims; ++k) s.frame(t)[k] += offset[k];
+  }
+  core::DtwOptions opt;
+  opt.smoothing_factor = 1;
+  opt.templates = core::DtwTemplateSelection::kAllSamples;
+  opt.rejection_gamma = 0.0;
+  core::DtwClassifier dtw(opt);
+  dtw.train(train);
+  ASSERT_EQ(dtw.templateCount(), 320);
+
+  o.samples_per_class = 43;
+  const core::GestureDataset more = sign_hand::sim::makeSyntheticGestures(o);
+  std::vector<core::TimeSeries> queries;
+  std::vector<int> seen(o.classes, 0);
+  for (std::size_t i = 0; i < more.size(); ++i)
+    if (seen[more.labels[i]]++ >= 40) {
+      core::TimeSeries s = more.samples[i];
+      for (double& v : s.data) v += shift(rng);
+      queries.push_back(s);
+    }
+  for (int t = 0; t < 320; t += 53) {
+    core::TimeSeries s = dtw.templateSeries(t);
+    for (double& v : s.data) v += noise(rng);
+    queries.push_back(s);
+  }
+  queries.push_back(dtw.templateSeries(77));
+  std::stable_sort(queries.begin(), queries.end(),
+                   [](const auto& a, const auto& b) { return a.length() < b.length(); });
+  core::DtwWorkspace ws;
+  const SearchCounts n = expectPrunedIsExhaustive(dtw, queries, &ws);
+  EXPECT_GT(n.accepted, 0);
+  EXPECT_GT(n.pruned, 5 * n.computed);
 }
