@@ -31,6 +31,8 @@ constexpr std::size_t kCacheBytes = std::size_t{256} << 20;
 
 // Absolute slack of projectionRowBounds(), per unit of frame norm (dtw_distance.h: >= 1e-12).
 constexpr double kProjectionMargin = 1e-10;
+// The smallest mean difference, per unit of frame norm, worth a projection bound.
+constexpr double kMinShift = 1e-6;
 
 double frameNorm(const double* f, int stride) {
   double s = 0.0;
@@ -480,7 +482,9 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
         norm += u[k] * u[k];
       }
       norm = std::sqrt(norm);
-      if (norm > 0.0) {
+      // Means that (nearly) coincide, as after centring every sample, give no direction: the
+      // bound would be ~0, so LB_Keogh below does the job.
+      if (norm > kMinShift * (ws->query_norm_max_ + norm_max_[t])) {
         for (int k = 0; k < stride_; ++k) u[k] /= norm;
         const double lb =
             projectedDtwBounds(ws->query_groups_.data(), columns(t), ld, dims_, l.bands[t], u,

@@ -692,9 +692,9 @@ double projectedDtwBounds(const double* query_groups, const double* columns, int
                           std::vector<double>* scratch) {
   const int m = band.rows, n = band.cols;
   // scratch: the projections of the query rows and template frames (rounded up to whole
-  // vectors), then two rows of totals.
+  // vectors), two rows of totals, a row of cell costs.
   const int m4 = rowGroups(m) * kDtwGroupRows, n4 = (n + kDtwLanes - 1) / kDtwLanes * kDtwLanes;
-  scratch->resize(static_cast<std::size_t>(m4) + n4 + 2 * (n + 1));
+  scratch->resize(static_cast<std::size_t>(m4) + n4 + 3 * (n + 1));
   double* alpha = scratch->data();
   double* beta = alpha + m4;
   double* next_row = beta + n4;  // totals of row i + 1, by column
@@ -707,20 +707,30 @@ double projectedDtwBounds(const double* query_groups, const double* columns, int
   // A row buffer holds +inf outside the window of its row: columns left of row i's window
   // were never written (windows only move right), and column hi + 1 is reset, the only one
   // right of it that row i - 1 reads.
+  // Cell costs first (off the chain of adds and mins, vectorisable), then the chain.
+  double* cost = this_row + n + 1;
   for (int i = m - 1; i >= 0; --i) {
     const int lo = band.lo[i], hi = band.hi[i];
     const double a = alpha[i];
     const double floor_i = row_bound ? row_bound[i] : 0.0;
+    for (int j = lo; j <= hi; ++j) {
+      const double d = a > beta[j] ? a - beta[j] : beta[j] - a;
+      const double g = d - margin;
+      cost[j] = g > floor_i ? g : floor_i;
+    }
     double* out = cell_after->data() + static_cast<std::size_t>(i) * n;
-    double right = i == m - 1 ? -kInf : kInf;  // -inf: the end cell's successors cost 0
-    for (int j = hi; j >= lo; --j) {
-      const double g = (a > beta[j] ? a - beta[j] : beta[j] - a) - margin;
-      const double c = g > floor_i ? g : floor_i;
+    int j = hi;
+    double right = kInf;  // total of (i, j + 1)
+    if (i == m - 1) {     // the end cell: nothing follows it
+      out[j] = 0.0;
+      right = this_row[j] = cost[j];
+      --j;
+    }
+    for (; j >= lo; --j) {
       double rest = next_row[j] < next_row[j + 1] ? next_row[j] : next_row[j + 1];
       rest = right < rest ? right : rest;
-      if (rest == -kInf) rest = 0.0;  // the end cell
       out[j] = rest;
-      right = this_row[j] = c + rest;
+      right = this_row[j] = cost[j] + rest;
     }
     this_row[hi + 1] = kInf;
     std::swap(next_row, this_row);
