@@ -44,9 +44,15 @@
 // first bound whole groups: the templates of one class in groups of up to 32, each group's
 // envelope the per-row union of its members' envelopes, so one LB_Keogh bounds every member
 // (a box containing the member's box is never farther, also in floating point). Groups are
-// visited in the order of their bounds; a group whose bound proves it cannot win is skipped
-// whole; inside a group the members are visited nearest mean frame first, each then by its
-// own LB_Keogh and the abandoning DP. Still exact, and bit-identical to the exhaustive search.
+// visited nearest first (query mean to the box of the members' means, an ordering only); a
+// group's LB_Keogh stops as soon as it proves the group cannot win, and the group is skipped
+// whole. Inside a group the members are visited nearest mean frame first, each then bounded
+// by the DTW of the two series projected on their mean difference (projectedDtwBounds(): it
+// sees the shift between two people's recordings that the +-25 % envelopes hide), and its DP
+// abandoned as soon as no path through a row can win (accumulated cost plus the projected
+// bound of what follows each cell). Where the means coincide (centred samples), LB_Keogh and
+// the row-wise abandoning as for small models. Still exact, and bit-identical to the
+// exhaustive search.
 #pragma once
 
 #include <array>
