@@ -44,9 +44,15 @@
 // first bound whole groups: the templates of one class in groups of up to 32, each group's
 // envelope the per-row union of its members' envelopes, so one LB_Keogh bounds every member
 // (a box containing the member's box is never farther, also in floating point). Groups are
-// visited in the order of their bounds; a group whose bound proves it cannot win is skipped
-// whole; inside a group the members are visited nearest mean frame first, each then by its
-// own LB_Keogh and the abandoning DP. Still exact, and bit-identical to the exhaustive search.
+// visited nearest first (query mean to the box of the members' means, an ordering only); a
+// group's LB_Keogh stops as soon as it proves the group cannot win, and the group is skipped
+// whole. Inside a group the members are visited nearest mean frame first, each then bounded
+// by the DTW of the two series projected on their mean difference (projectedDtwBounds(): it
+// sees the shift between two people's recordings that the +-25 % envelopes hide), and its DP
+// abandoned as soon as no path through a row can win (accumulated cost plus the projected
+// bound of what follows each cell). Where the means coincide (centred samples), LB_Keogh and
+// the row-wise abandoning as for small models. Still exact, and bit-identical to the
+// exhaustive search.
 #pragma once
 
 #include <array>
@@ -155,9 +161,11 @@ class DtwWorkspace {
   std::vector<double> query_groups_;  // the padded query in row groups (dtw_distance.h)
   std::vector<double> row_bounds_, suffix_bounds_;
   std::vector<std::pair<double, int>> order_;
-  std::vector<std::pair<double, int>> group_order_;  // (group bound, group)
-  std::vector<double> group_bounds_;
+  std::vector<std::pair<double, int>> group_order_;  // (group key, group)
   std::vector<double> query_mean_;
+  std::vector<double> direction_;   // unit mean-difference direction (projectionRowBounds())
+  double query_norm_max_ = 0.0;     // largest frame norm of the prepared query
+  std::vector<double> cell_after_;  // per DP cell, a bound of the cost after it
   DtwRows rows_;
   std::vector<double> scratch_;
 };
@@ -248,6 +256,9 @@ class DtwClassifier {
   // frame (padded), the key that orders a group's members.
   std::vector<std::vector<int>> groups_;
   std::vector<double> means_;
+  std::vector<double> norm_max_;  // per template, its largest frame norm
+  // Per group, the box of its members' mean frames (lower corner, upper corner): orders groups.
+  std::vector<double> group_mean_boxes_;
   std::vector<double> class_mu_, class_sigma_, thresholds_;
   DtwSelection selection_;
 };
