@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "sign_hand/features/flexion_angle_feature.h"
+#include "sign_hand/features/oriented_pose_feature.h"
 
 namespace sign_hand::core {
 
@@ -30,13 +31,15 @@ void ScaledDistanceFeature::compute(const HandFrame& f, double* out) const {
 }
 
 std::vector<std::string> postureFeatureNames() {
-  return {ThesisDistanceFeature::kName, ScaledDistanceFeature::kName, FlexionAngleFeature::kName};
+  return {ThesisDistanceFeature::kName, ScaledDistanceFeature::kName, FlexionAngleFeature::kName,
+          OrientedPoseFeature::kName};
 }
 
 std::unique_ptr<PostureFeature> makePostureFeature(const std::string& name) {
   if (name == ThesisDistanceFeature::kName) return std::make_unique<ThesisDistanceFeature>();
   if (name == ScaledDistanceFeature::kName) return std::make_unique<ScaledDistanceFeature>();
   if (name == FlexionAngleFeature::kName) return std::make_unique<FlexionAngleFeature>();
+  if (name == OrientedPoseFeature::kName) return std::make_unique<OrientedPoseFeature>();
   std::string known;
   for (const auto& n : postureFeatureNames()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown posture feature '" + name + "' (known: " + known + ")");
