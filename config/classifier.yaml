@@ -10,7 +10,8 @@ rejection_threshold: -1.0    # < 0: the model's own (calibrated at training; the
 
 # Pre-processing (thesis 4.2 / 4.5)
 static_max_speed: 0.010      # m/s: palm and every fingertip below this count as a held posture
-average_window: 6            # still frames averaged before classifying (jitter of the distal phalanges)
+average_window: 0.05         # s of still frames averaged before classifying (jitter of the distal phalanges;
+                             #   6 frames at 120 frames/s, 3 at 60: the same smoothing at any frame rate; 0: none)
 average_drift_ride_out: 0.1  # s of drift (over static_max_speed, every part under rearm_speed) inside a
                              #   still run that is skipped instead of restarting the averaging (0: none)
 reject_multiple_hands: false # true: drop frames in which the device sees more than one hand

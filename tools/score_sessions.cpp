@@ -231,6 +231,7 @@ int run(Args args) {
       std::unique_ptr<GestureSpotter> spotter;
       if (gesture_model) spotter = std::make_unique<GestureSpotter>(gesture_model, spot_options);
       RecognitionArbiter arbiter(arbiter_options);
+      StreamOrder order(node.recogniser.order);
       std::vector<TruthSpan> truth;
       std::vector<RecognitionEvent> events;
       std::vector<FrameSpan> gesture_truth, gesture_reports;
@@ -265,7 +266,10 @@ int run(Args args) {
             gesture_truth.push_back({s.first_frame_id, s.last_frame_id, s.label});
         }
         previous_stamp = f.stamp;
-        std::optional<RecognisedPosture> posture = recogniser.process(f);
+        // One stream-order verdict for both paths, as classifier_node judges each frame once.
+        const StreamVerdict verdict = spotter ? order.check(f) : StreamVerdict::kInOrder;
+        std::optional<RecognisedPosture> posture =
+            spotter ? recogniser.process(f, verdict) : recogniser.process(f);
         if (!spotter) {
           if (posture) {
             events.push_back({posture->frame_id, posture->label, posture->rejected});
@@ -279,7 +283,7 @@ int run(Args args) {
           arbiter.observe(f);
           if (posture) arbiter.addPosture(*posture);
           const auto t0 = std::chrono::steady_clock::now();
-          std::optional<SpottedGesture> g = spotter->process(f);
+          std::optional<SpottedGesture> g = spotter->process(f, verdict);
           const double us =
               std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0)
                   .count();

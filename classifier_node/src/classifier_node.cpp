@@ -19,14 +19,7 @@ ClassifierNode::ClassifierNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : upda
   core::ParamTable table = config_.params();
   readParamsOrThrow(pnh, table, "classifier");
   config_.deriveShared();
-  model_path_ = config_.model_path;
-  options_ = config_.recogniser;
-  rejection_threshold_ = config_.rejection_threshold;
-  verbose_ = config_.verbose;
-  gesture_model_path_ = config_.gesture_model_path;
-  spot_options_ = config_.spotter;
-  gesture_rejection_gamma_ = config_.gesture_rejection_gamma;
-  arbiter_options_ = config_.arbiter;
+  order_ = core::StreamOrder(config_.recogniser.order);
 
   hand_pub_ = nh.advertise<sign_hand::Prediction>("position_hand", 20);
   wrist_pub_ = nh.advertise<sign_hand::Prediction>("position_wrist", 20);
@@ -36,7 +29,7 @@ ClassifierNode::ClassifierNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : upda
     retry_timer_ = nh.createWallTimer(
         ros::WallDuration(config_.model_retry_period), [this](const ros::WallTimerEvent&) {
           const bool s = recogniser_ || loadModel();
-          const bool g = gesture_model_path_.empty() || spotter_ || loadGestureModel();
+          const bool g = config_.gesture_model_path.empty() || spotter_ || loadGestureModel();
           if (s && g) retry_timer_.stop();
         });
   }
@@ -44,16 +37,16 @@ ClassifierNode::ClassifierNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : upda
   // dynamic subscription comes first, so a recording that waits for its static subscriber
   // finds the dynamic one connected too.
   const int queue = config_.queue_size;
-  if (!gesture_model_path_.empty())
+  if (!config_.gesture_model_path.empty())
     dynamic_sub_ = nh.subscribe("hand_data_dynamic", queue, &ClassifierNode::onDynamicFrame, this,
                                 ros::TransportHints().tcpNoDelay());
   frames_sub_ = nh.subscribe("hand_data_static", queue, &ClassifierNode::onFrame, this,
                              ros::TransportHints().tcpNoDelay());
-  if (!gesture_model_path_.empty())
+  if (!config_.gesture_model_path.empty())
     done_sub_ = nh.subscribe(config_.source_done_topic, 1, &ClassifierNode::onSourceDone, this);
   status_timer_ = nh.createWallTimer(ros::WallDuration(config_.status_period),
                                      &ClassifierNode::onStatusTimer, this);
-  if (!gesture_model_path_.empty() && config_.silence_timeout > 0.0) {
+  if (!config_.gesture_model_path.empty() && config_.silence_timeout > 0.0) {
     // Checked four times per timeout: a stopped stream is flushed within 1.25 timeouts.
     silence_ = core::StreamSilence(config_.silence_timeout);
     silence_timer_ = nh.createWallTimer(ros::WallDuration(config_.silence_timeout / 4.0),
@@ -95,11 +88,6 @@ void ClassifierNode::applyReconfigure() {
   config_.recogniser.debounce.min_fraction = c.debounce_min_fraction;
   config_.gesture_rejection_gamma = c.gesture_rejection_gamma;
   config_.deriveShared();
-  options_ = config_.recogniser;
-  rejection_threshold_ = config_.rejection_threshold;
-  spot_options_ = config_.spotter;
-  gesture_rejection_gamma_ = config_.gesture_rejection_gamma;
-  arbiter_options_ = config_.arbiter;
   ++reconfigures_;
   ROS_INFO_NAMED("classifier",
                  "classifier: reconfigured: rejection_threshold %.3f, static_max_speed %.4f m/s, "
@@ -118,18 +106,19 @@ void ClassifierNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
   const std::uint64_t frames = recogniser_ ? recogniser_->counters().frames : 0;
   const double rate = static_cast<double>(frames - std::min(frames, diag_frames_)) / dt;
   diag_frames_ = frames;
-  stat.add("model", model_path_);
-  stat.add("gesture model", gesture_model_path_.empty() ? "(none)" : gesture_model_path_);
+  stat.add("model", config_.model_path);
+  stat.add("gesture model",
+           config_.gesture_model_path.empty() ? "(none)" : config_.gesture_model_path);
   stat.add("frames dropped without a model", dropped_without_model_);
   stat.add("reconfigured", reconfigures_);
   if (!recogniser_) {
     stat.summaryf(DiagnosticStatus::ERROR, "no usable model (%s); frames are dropped",
-                  model_path_.c_str());
+                  config_.model_path.c_str());
     return;
   }
-  if (!gesture_model_path_.empty() && !spotter_)
+  if (!config_.gesture_model_path.empty() && !spotter_)
     stat.summaryf(DiagnosticStatus::ERROR, "no usable gesture model (%s)",
-                  gesture_model_path_.c_str());
+                  config_.gesture_model_path.c_str());
   else
     stat.summaryf(DiagnosticStatus::OK, "%s model, %.1f frames/s",
                   recogniser_->classifier().type().c_str(), rate);
@@ -160,15 +149,17 @@ ClassifierNode::~ClassifierNode() {
 }
 
 bool ClassifierNode::loadModel() {
-  if (model_path_.empty()) {
+  if (config_.model_path.empty()) {
     ROS_ERROR_NAMED("classifier",
                     "classifier: ~model_path is not set; frames are dropped until it is");
     return false;
   }
   try {
-    auto classifier = core::loadPostureClassifier(model_path_);
-    if (rejection_threshold_ >= 0.0) classifier->setRejectionThreshold(rejection_threshold_);
-    recogniser_ = std::make_unique<core::StaticPostureRecogniser>(std::move(classifier), options_);
+    auto classifier = core::loadPostureClassifier(config_.model_path);
+    if (config_.rejection_threshold >= 0.0)
+      classifier->setRejectionThreshold(config_.rejection_threshold);
+    recogniser_ =
+        std::make_unique<core::StaticPostureRecogniser>(std::move(classifier), config_.recogniser);
   } catch (const std::exception& e) {
     ROS_ERROR_NAMED("classifier", "classifier: cannot use model: %s (frames are dropped; retrying)",
                     e.what());
@@ -179,23 +170,24 @@ bool ClassifierNode::loadModel() {
   for (const auto& n : c.classNames()) classes += (classes.empty() ? "" : " ") + n;
   ROS_INFO_NAMED("classifier",
                  "classifier: model %s (%s, feature %s/%d, %d classes: %s; reject below %.2f)",
-                 model_path_.c_str(), c.type().c_str(), c.featureName().c_str(),
+                 config_.model_path.c_str(), c.type().c_str(), c.featureName().c_str(),
                  c.featureDimension(), c.classCount(), classes.c_str(), c.rejectionThreshold());
   return true;
 }
 
 bool ClassifierNode::loadGestureModel() {
-  if (gesture_model_path_.empty()) {
+  if (config_.gesture_model_path.empty()) {
     ROS_INFO_NAMED("classifier", "classifier: no ~gesture_model_path: static postures only");
     return true;
   }
   try {
     auto model = std::make_shared<core::DtwClassifier>(core::DtwClassifier::load(
-        gesture_model_path_,
+        config_.gesture_model_path,
         core::ModelExpectation{core::kGestureFeatureName, core::kGestureFeatureDimension, {}, 0}));
-    if (gesture_rejection_gamma_ >= 0.0) model->setRejectionGamma(gesture_rejection_gamma_);
-    spotter_ = std::make_unique<core::GestureSpotter>(model, spot_options_);
-    arbiter_ = std::make_unique<core::RecognitionArbiter>(arbiter_options_);
+    if (config_.gesture_rejection_gamma >= 0.0)
+      model->setRejectionGamma(config_.gesture_rejection_gamma);
+    spotter_ = std::make_unique<core::GestureSpotter>(model, config_.spotter);
+    arbiter_ = std::make_unique<core::RecognitionArbiter>(config_.arbiter);
   } catch (const std::exception& e) {
     ROS_ERROR_NAMED(
         "classifier",
@@ -211,8 +203,8 @@ bool ClassifierNode::loadGestureModel() {
       "classifier: gesture model %s (%s, %d templates, %d classes: %s); a posture counts after a "
       "%.2f s "
       "hold unless the motion before it was a gesture's",
-      gesture_model_path_.c_str(), core::DtwClassifier::kType, m.templateCount(), m.classCount(),
-      classes.c_str(), arbiter_options_.hold_s);
+      config_.gesture_model_path.c_str(), core::DtwClassifier::kType, m.templateCount(),
+      m.classCount(), classes.c_str(), config_.arbiter.hold_s);
   return true;
 }
 
@@ -225,6 +217,20 @@ void ClassifierNode::countGaps(core::FrameGapCounter& gaps, std::int64_t frame_i
                       "classifier: %lu frames on %s never arrived (frame-id gaps: the "
                       "subscription queue of ~queue_size %d overflowed, or the source lost them)",
                       static_cast<unsigned long>(gaps.missing()), topic, config_.queue_size);
+}
+
+core::StreamVerdict ClassifierNode::streamOrder(const core::HandFrame& frame, Path path) {
+  for (auto it = verdicts_.rbegin(); it != verdicts_.rend(); ++it)
+    if (it->frame_id == frame.frame_id && it->stamp == frame.stamp && !(it->paths & path)) {
+      it->paths |= path;
+      return it->verdict;
+    }
+  const core::StreamVerdict verdict = order_.check(frame);
+  verdicts_.push_back({frame.frame_id, frame.stamp, verdict, static_cast<std::uint8_t>(path)});
+  // The two subscriptions' queues may drift apart by a burst; a verdict older than this many
+  // frames is judged again (as a late frame).
+  while (verdicts_.size() > static_cast<std::size_t>(config_.queue_size)) verdicts_.pop_front();
+  return verdict;
 }
 
 void ClassifierNode::onFrame(const sign_hand::HandFrame::ConstPtr& msg) {
@@ -241,7 +247,10 @@ void ClassifierNode::onFrame(const sign_hand::HandFrame::ConstPtr& msg) {
   fromMsg(*msg, frame_);
   const std::uint64_t defects_before = recogniser_->counters().defects.total();
   const std::uint64_t breaks_before = recogniser_->counters().discontinuities;
-  std::optional<core::RecognisedPosture> posture = recogniser_->process(frame_);
+  std::optional<core::RecognisedPosture> posture =
+      config_.gesture_model_path.empty()
+          ? recogniser_->process(frame_)
+          : recogniser_->process(frame_, streamOrder(frame_, kStaticPath));
   if (recogniser_->counters().defects.total() != defects_before)
     ROS_WARN_THROTTLE_NAMED(5.0, "classifier", "classifier: dropping unusable frames (%s)",
                             recogniser_->counters().defects.summary().c_str());
@@ -271,7 +280,8 @@ void ClassifierNode::onDynamicFrame(const sign_hand::HandFrame::ConstPtr& msg) {
   silence_.frameArrived(ros::WallTime::now().toSec());
   fromMsg(*msg, dynamic_frame_);
   const std::uint64_t breaks_before = spotter_->counters().discontinuities;
-  std::optional<core::SpottedGesture> g = spotter_->process(dynamic_frame_);
+  std::optional<core::SpottedGesture> g =
+      spotter_->process(dynamic_frame_, streamOrder(dynamic_frame_, kDynamicPath));
   if (spotter_->counters().discontinuities != breaks_before) {
     // Postures held for arbitration carry the old stream's stamps: release them now, or a
     // clock stepped back would hold them until it caught up.
@@ -329,7 +339,7 @@ void ClassifierNode::publishPosture(const core::RecognisedPosture& posture) {
   out.rejected = posture.rejected;
   hand_pub_.publish(out);
   wrist_pub_.publish(out);
-  if (verbose_) {
+  if (config_.verbose) {
     if (posture.rejected)
       ROS_INFO_NAMED("classifier", "classifier: held posture rejected (confidence %.2f)",
                      posture.confidence);
@@ -352,7 +362,7 @@ void ClassifierNode::publishGesture(const core::SpottedGesture& g) {
   out.rejected = false;
   hand_pub_.publish(out);
   wrist_pub_.publish(out);
-  if (verbose_)
+  if (config_.verbose)
     ROS_INFO_NAMED(
         "classifier",
         "classifier: gesture %s (confidence %.2f, DTW distance %.3f of threshold %.3f, %.1f s)",
@@ -361,7 +371,7 @@ void ClassifierNode::publishGesture(const core::SpottedGesture& g) {
 
 std::string ClassifierNode::statusLine() const {
   std::string lost = "; never arrived (frame-id gaps): " + std::to_string(static_gaps_.missing());
-  if (!gesture_model_path_.empty())
+  if (!config_.gesture_model_path.empty())
     lost += " static, " + std::to_string(dynamic_gaps_.missing()) + " dynamic";
   if (!recogniser_)
     return "no model, " + std::to_string(dropped_without_model_) + " frames dropped" + lost;

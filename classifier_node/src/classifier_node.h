@@ -11,6 +11,7 @@
 // before the next frame; logger ros.sign_hand.classifier.
 #pragma once
 
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -59,21 +60,16 @@ class ClassifierNode {
   void onReconfigure(ClassifierConfig& config, std::uint32_t level);
   void applyReconfigure();
 
-  ClassifierNodeConfig config_;  // the parameters, read and checked once
-  std::string model_path_;
-  core::StaticRecogniserOptions options_;
-  double rejection_threshold_ = -1.0;  // < 0: the model's own
+  // The parameters, read and checked once; the node reads them here (reconfigure changes them
+  // here too, and the recogniser, spotter and arbiter are rebuilt from them).
+  ClassifierNodeConfig config_;
   std::unique_ptr<core::StaticPostureRecogniser> recogniser_;
   core::HandFrame frame_;  // reused: the callback does not allocate per frame
 
-  // Dynamic path (off when gesture_model_path_ is empty).
-  std::string gesture_model_path_;
-  core::GestureSpotterOptions spot_options_;
-  double gesture_rejection_gamma_ = -1.0;  // < 0: the model's own
+  // Dynamic path (off when config_.gesture_model_path is empty).
   std::unique_ptr<core::GestureSpotter> spotter_;
   core::HandFrame dynamic_frame_;
   std::unique_ptr<core::RecognitionArbiter> arbiter_;
-  core::ArbiterOptions arbiter_options_;
   std::string frame_id_;  // header.frame_id of the frames (for released postures)
 
   ros::Subscriber frames_sub_;
@@ -99,7 +95,19 @@ class ClassifierNode {
   core::FrameGapCounter static_gaps_;
   core::FrameGapCounter dynamic_gaps_;
   void countGaps(core::FrameGapCounter& gaps, std::int64_t frame_id, const char* topic);
-  bool verbose_ = true;
+  // Gestures on: one StreamOrder judges each frame once for both paths. A frame arrives on both
+  // topics; the first callback to see it judges it, the other finds the verdict here (a frame
+  // seen twice on one topic is judged again: a duplicate).
+  enum Path : std::uint8_t { kStaticPath = 1, kDynamicPath = 2 };
+  core::StreamVerdict streamOrder(const core::HandFrame& frame, Path path);
+  struct Verdict {
+    std::int64_t frame_id;
+    double stamp;
+    core::StreamVerdict verdict;
+    std::uint8_t paths;  // which callbacks have used it
+  };
+  core::StreamOrder order_;
+  std::deque<Verdict> verdicts_;  // the newest frames' verdicts
 };
 
 }  // namespace sign_hand

@@ -17,25 +17,16 @@ namespace sign_hand {
 
 LeapMotionNode::LeapMotionNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
     : pnh_(pnh), updater_(nh, pnh) {
-  LeapMotionNodeConfig config;
-  core::ParamTable table = config.params();
+  core::ParamTable table = config_.params();
   readParamsOrThrow(pnh, table, "leap_motion");
-  frame_id_ = config.frame_id;
-  rate_ = config.rate;
-  loop_ = config.loop;
-  publish_dynamic_ = config.publish_dynamic;
-  start_delay_ = config.start_delay;
-  wait_for_subscribers_ = config.wait_for_subscribers;
-  wait_timeout_ = config.wait_timeout;
-  const int queue = config.queue_size;
-  max_invalid_fraction_ = config.max_invalid_fraction;
+  const int queue = config_.queue_size;
 
-  source_ = makeFrameSource(config);
+  source_ = makeFrameSource(config_);
   ROS_INFO_NAMED("leap", "leap_motion: source is %s", source_->describe().c_str());
-  if (source_->needsPacing()) clock_ = std::make_unique<core::ReplayClock>(rate_);
+  if (source_->needsPacing()) clock_ = std::make_unique<core::ReplayClock>(config_.rate);
 
   static_pub_ = nh.advertise<sign_hand::HandFrame>("hand_data_static", queue);
-  if (publish_dynamic_)
+  if (config_.publish_dynamic)
     dynamic_pub_ = nh.advertise<sign_hand::HandFrame>("hand_data_dynamic", queue);
   truth_pub_ = nh.advertise<sign_hand::GroundTruth>("ground_truth", 50);
   done_pub_ = pnh.advertise<std_msgs::Bool>("replay_done", 1, /*latch=*/true);
@@ -68,7 +59,7 @@ void LeapMotionNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
     stat.summary(DiagnosticStatus::OK, "recording played to its end");
   else if (frames == 0)
     stat.summary(DiagnosticStatus::WARN, "no frames");
-  else if (invalid_share > max_invalid_fraction_)
+  else if (invalid_share > config_.max_invalid_fraction)
     stat.summaryf(DiagnosticStatus::WARN, "%.0f %% of the frames invalid (no hand, tracking lost)",
                   100.0 * invalid_share);
   else
@@ -82,7 +73,7 @@ void LeapMotionNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
   stat.add("frames published", published_);
   stat.add("invalid frames", invalid_);
   stat.add("tracking losses", losses_);
-  stat.add("frame_id", frame_id_);
+  stat.add("frame_id", config_.frame_id);
 }
 
 void LeapMotionNode::publishStatus() {
@@ -96,12 +87,14 @@ void LeapMotionNode::publishStatus() {
 }
 
 bool LeapMotionNode::waitForSubscribers() {
-  if (wait_for_subscribers_ <= 0) return true;
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(wait_timeout_);
-  while (ros::ok() && static_cast<int>(static_pub_.getNumSubscribers()) < wait_for_subscribers_) {
+  if (config_.wait_for_subscribers <= 0) return true;
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(config_.wait_timeout);
+  while (ros::ok() &&
+         static_cast<int>(static_pub_.getNumSubscribers()) < config_.wait_for_subscribers) {
     if (ros::WallTime::now() > deadline) {
       ROS_WARN_NAMED("leap", "leap_motion: only %u of %d subscribers after %.1f s; starting anyway",
-                     static_pub_.getNumSubscribers(), wait_for_subscribers_, wait_timeout_);
+                     static_pub_.getNumSubscribers(), config_.wait_for_subscribers,
+                     config_.wait_timeout);
       return true;
     }
     ros::WallDuration(0.05).sleep();
@@ -115,7 +108,7 @@ void LeapMotionNode::publish(SourceEvent& ev) {
   if (clock_) {
     const double due = clock_->due(f.stamp, ros::Time::now().toSec());
     const ros::Time due_time(due);
-    if (rate_ > 0.0) {
+    if (config_.rate > 0.0) {
       const ros::Duration wait = due_time - ros::Time::now();
       if (wait > ros::Duration(0)) wait.sleep();
     }
@@ -130,9 +123,9 @@ void LeapMotionNode::publish(SourceEvent& ev) {
     truth_pub_.publish(*ev.truth);
   }
   auto msg = boost::make_shared<sign_hand::HandFrame>();
-  toMsg(f, frame_id_, *msg);
+  toMsg(f, config_.frame_id, *msg);
   static_pub_.publish(msg);
-  if (publish_dynamic_) dynamic_pub_.publish(msg);
+  if (config_.publish_dynamic) dynamic_pub_.publish(msg);
   ++published_;
   if (!f.valid) ++invalid_;
 }
@@ -147,7 +140,7 @@ void LeapMotionNode::finishRecording() {
 
 int LeapMotionNode::run() {
   if (!waitForSubscribers()) return 0;
-  if (start_delay_ > 0.0) ros::WallDuration(start_delay_).sleep();
+  if (config_.start_delay > 0.0) ros::WallDuration(config_.start_delay).sleep();
   bool announced_end = false;
   while (ros::ok()) {
     std::optional<SourceEvent> ev = source_->next(0.05);
@@ -155,7 +148,7 @@ int LeapMotionNode::run() {
     if (ev) {
       publish(*ev);
     } else if (source_->finished()) {
-      if (loop_ && source_->rewind()) continue;
+      if (config_.loop && source_->rewind()) continue;
       if (!announced_end) finishRecording();
       announced_end = finished_ = true;
       ros::WallDuration(0.1).sleep();  // stay up (latched "done") until shut down

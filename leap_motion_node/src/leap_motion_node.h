@@ -11,6 +11,7 @@
 #include <ros/ros.h>
 
 #include "frame_source.h"
+#include "sign_hand/ros/leap_motion_params.h"
 #include "sign_hand/source/replay_clock.h"
 
 namespace sign_hand {
@@ -36,13 +37,7 @@ class LeapMotionNode {
   ros::Publisher done_pub_;
   ros::Publisher status_pub_;
 
-  std::string frame_id_;
-  double rate_ = 1.0;
-  bool loop_ = false;
-  bool publish_dynamic_ = false;
-  double start_delay_ = 0.0;
-  int wait_for_subscribers_ = 0;
-  double wait_timeout_ = 10.0;
+  LeapMotionNodeConfig config_;  // the parameters, read and checked once (the node reads them here)
   std::unique_ptr<core::ReplayClock> clock_;
 
   std::uint64_t published_ = 0;
@@ -52,7 +47,6 @@ class LeapMotionNode {
   bool finished_ = false;     // the recording has been played
 
   diagnostic_updater::Updater updater_;
-  double max_invalid_fraction_ = 0.5;
   std::uint64_t diag_published_ = 0;  // published_ and invalid_ at the last update
   std::uint64_t diag_invalid_ = 0;
   ros::WallTime diag_time_;

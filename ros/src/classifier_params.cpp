@@ -16,8 +16,8 @@ core::ParamTable ClassifierNodeConfig::params() {
       // Pre-processing (thesis 4.2 / 4.5).
       .add("static_max_speed", &r.gate.max_speed, "m/s: below it a frame is a held posture",
            positive())
-      .add("average_window", &r.average_window, "still frames averaged before classifying",
-           atLeast(1))
+      .add("average_window", &r.average_window_s,
+           "s of still frames averaged before classifying (0: none)", nonNegative())
       .add("average_drift_ride_out", &r.drift_ride_out_s,
            "s of drift (under rearm_speed) a still run's averaging rides out", nonNegative())
       .add("reject_multiple_hands", &r.validation.reject_multiple_hands,

@@ -181,6 +181,36 @@ TEST(RecognitionArbiter, AMovementStartingInTheHoldKeepsItFromCompleting) {
   EXPECT_EQ(u.out[0].posture.label, "5");
 }
 
+TEST(RecognitionArbiter, AHeldPostureMovedByTheWholeHandStillCountsOnTime) {
+  // The signer re-places a held posture: palm and fingertips speed up together (the shape
+  // unchanged), rising past the gate before the hold completes. That is no gesture leaving its
+  // handshape and no transition: the hold completes on time.
+  auto run = [](bool whole_hand) {
+    Timeline t;
+    t.transition(60);
+    const std::int64_t first_still = t.id;
+    t.still(22, "8");
+    for (int k = 0; k < 12; ++k) {
+      HandFrame f = test::stillFrame(t.id, 0.0);
+      const Vec3 v(0.0, 0.004 + 0.003 * k, 0.0);
+      if (whole_hand) f.palm_velocity = v;
+      for (int i = whole_hand ? 0 : 1; i < (whole_hand ? kFingerCount : 2); ++i)
+        f.fingers[i].tip_velocity = v;
+      t.arbiter.observe(f);
+      for (const auto& p : t.arbiter.release(std::nullopt)) t.out.push_back(p);
+      ++t.id;
+    }
+    t.transition(30);
+    return std::make_pair(t.out, first_still);
+  };
+  const auto [moved, first_still] = run(true);
+  ASSERT_EQ(moved.size(), 1u);
+  EXPECT_EQ(moved[0].posture.label, "8");
+  EXPECT_EQ(moved[0].posture.frame_id, first_still + 30);
+  // The index alone speeding up the same way is the shape changing: the hold does not complete.
+  EXPECT_TRUE(run(false).first.empty());
+}
+
 TEST(RecognitionArbiter, AGestureRightAfterAPosture) {
   Timeline t;
   t.transition(60);

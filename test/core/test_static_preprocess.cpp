@@ -233,7 +233,7 @@ TEST(BlockAverager, AveragesEachFullBlockOnce) {
 }
 
 TEST(SlidingAverager, AveragesTheLastWindow) {
-  SlidingAverager avg(3);
+  SlidingAverager avg(3.0 / 120.0);  // three frames at 120 frames/s
   std::vector<double> means;
   for (int i = 1; i <= 5; ++i) {
     HandFrame f = goodFrame(i);
@@ -247,6 +247,24 @@ TEST(SlidingAverager, AveragesTheLastWindow) {
   avg.reset();
   EXPECT_EQ(avg.size(), 0u);
   EXPECT_FALSE(avg.add(goodFrame(6)));
+}
+
+TEST(SlidingAverager, TheWindowIsInSecondsWhateverTheFrameRate) {
+  // 0.05 s: 6 frames at 120 frames/s, 3 at 60 frames/s, one frame when the window is 0.
+  for (const int rate : {120, 60}) {
+    SlidingAverager avg(0.05);
+    int first_out = 0;
+    for (int i = 1; i <= 20; ++i) {
+      HandFrame f = goodFrame(i);
+      f.stamp = 10.0 + static_cast<double>(i) / rate;
+      if (avg.add(f) && first_out == 0) first_out = i;
+    }
+    EXPECT_EQ(first_out, rate == 120 ? 6 : 3) << rate;
+    EXPECT_EQ(avg.size(), rate == 120 ? 6u : 3u) << rate;
+  }
+  SlidingAverager none(0.0);
+  EXPECT_TRUE(none.add(goodFrame(1)));
+  EXPECT_EQ(none.size(), 1u);
 }
 
 // ---- the static training pipeline --------------------------------------------------------

@@ -64,9 +64,13 @@ void GestureSpotter::reset() {
 }
 
 std::optional<SpottedGesture> GestureSpotter::process(const HandFrame& frame) {
+  return process(frame, order_.check(frame));
+}
+
+std::optional<SpottedGesture> GestureSpotter::process(const HandFrame& frame, StreamVerdict order) {
   ++counters_.frames;
   std::optional<SpottedGesture> flushed;
-  switch (order_.check(frame)) {
+  switch (order) {
     case StreamVerdict::kInOrder:
       break;
     case StreamVerdict::kOutOfOrder:

@@ -114,22 +114,45 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
         e.broken = true;
       }
   }
-  // Onset: a part whose speed has kept rising over the last onset_frames (a minimum-jerk
-  // movement leaving rest), unlike the tremor of a held hand, which rises and falls within a
-  // few frames.
+  // Onset: a fingertip whose speed relative to the palm has kept rising over the last
+  // onset_frames (a minimum-jerk movement leaving rest: the handshape starts to change, or the
+  // forearm starts to roll), unlike the tremor of a held hand, which rises and falls within a
+  // few frames. Relative to the palm, because the whole hand moving together (the signer
+  // re-placing a held posture by a few mm) carries the held handshape unchanged: it is neither
+  // a gesture leaving its handshape nor a transition to another posture (both change the shape
+  // or turn the hand), and counting it kept 3 % of the holds waiting 0.3-0.6 s for it to end.
   PartSpeeds now{};
-  now[0] = frame.palm_velocity.norm();
-  for (std::size_t k = 0; k < frame.fingers.size() && k + 1 < now.size(); ++k)
-    now[k + 1] = frame.fingers[k].tip_velocity.norm();
+  double shape_speed = 0.0;  // fastest fingertip relative to the palm
+  for (std::size_t k = 0; k < frame.fingers.size() && k < now.size(); ++k) {
+    now[k] = (frame.fingers[k].tip_velocity - frame.palm_velocity).norm();
+    shape_speed = std::max(shape_speed, now[k]);
+  }
   run_speeds_.push_back(now);
   while (static_cast<int>(run_speeds_.size()) > options_.onset_frames) run_speeds_.pop_front();
-  run_onset_ = speed >= options_.gate.max_speed;  // a wobble frame never completes a hold
+  // A drift frame completes a hold only when the hand drifts as a whole (its shape is still).
+  run_onset_ = speed >= options_.gate.max_speed && shape_speed >= options_.gate.max_speed;
   if (!run_onset_ && static_cast<int>(run_speeds_.size()) == options_.onset_frames) {
+    // Either the speed rose step by step (most steps), or it has risen and stays up: the
+    // newest third of the frames all at onset_speed or more, their mean onset_rise over the
+    // oldest third's (a slow start levels off near the gate, as the index of "click" does,
+    // which breaks the step count; a tremor burst falls back within a few frames).
+    const std::size_t n = run_speeds_.size(), third = std::max<std::size_t>(1, n / 3);
     for (std::size_t part = 0; part < now.size() && !run_onset_; ++part) {
       const double last = run_speeds_.back()[part], first = run_speeds_.front()[part];
-      if (last < options_.onset_speed || last - first < options_.onset_rise) continue;
+      if (last < options_.onset_speed) continue;
+      double old_mean = 0.0, new_mean = 0.0, new_min = last;
+      for (std::size_t k = 0; k < third; ++k) {
+        old_mean += run_speeds_[k][part] / third;
+        new_mean += run_speeds_[n - 1 - k][part] / third;
+        new_min = std::min(new_min, run_speeds_[n - 1 - k][part]);
+      }
+      if (new_min >= options_.onset_speed && new_mean - old_mean >= options_.onset_rise) {
+        run_onset_ = true;
+        break;
+      }
+      if (last - first < options_.onset_rise) continue;
       int rising = 0;
-      for (std::size_t k = 1; k < run_speeds_.size(); ++k)
+      for (std::size_t k = 1; k < n; ++k)
         rising += run_speeds_[k][part] >= run_speeds_[k - 1][part];
       run_onset_ = rising >= options_.onset_monotony * (options_.onset_frames - 1);
     }

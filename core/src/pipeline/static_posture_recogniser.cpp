@@ -10,7 +10,7 @@ StaticPostureRecogniser::StaticPostureRecogniser(std::unique_ptr<PostureClassifi
     : classifier_(std::move(classifier)),
       options_(options),
       order_(options.order),
-      averager_(static_cast<std::size_t>(std::max(1, options.average_window))),
+      averager_(options.average_window_s),
       debouncer_(options.debounce) {
   if (!classifier_ || !classifier_->trained())
     throw std::invalid_argument("static recogniser needs a trained classifier");
@@ -40,10 +40,17 @@ void StaticPostureRecogniser::reset() {
 }
 
 std::optional<RecognisedPosture> StaticPostureRecogniser::process(const HandFrame& frame) {
+  // The stream order of valid frames only (an invalid frame says nothing about the hand).
+  if (validateFrame(frame, options_.validation) != FrameDefect::kNone)
+    return process(frame, StreamVerdict::kInOrder);
+  return process(frame, order_.check(frame));
+}
+
+std::optional<RecognisedPosture> StaticPostureRecogniser::process(const HandFrame& frame,
+                                                                  StreamVerdict order) {
   ++counters_.frames;
   FrameDefect defect = validateFrame(frame, options_.validation);
   if (defect == FrameDefect::kNone) {
-    const StreamVerdict order = order_.check(frame);
     if (order == StreamVerdict::kOutOfOrder) defect = FrameDefect::kTimeBackwards;
     if (order == StreamVerdict::kDiscontinuity) {
       // A new stream (clock step, future stamp, restarted ids): nothing held before it can

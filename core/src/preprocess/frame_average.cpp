@@ -66,8 +66,21 @@ std::optional<HandFrame> BlockAverager::add(const HandFrame& frame) {
 
 std::optional<HandFrame> SlidingAverager::add(const HandFrame& frame) {
   frames_.push_back(frame);
-  if (frames_.size() > window_) frames_.pop_front();
-  if (frames_.size() < window_) return std::nullopt;
+  if (window_s_ <= 0.0) {
+    while (frames_.size() > 1) frames_.pop_front();
+    return frames_.front();
+  }
+  if (frames_.size() < 2) return std::nullopt;  // one frame: its interval is not known yet
+  // A microsecond of tolerance: stamps are sums of frame periods.
+  constexpr double kTolerance = 1e-6;
+  const double newest = frames_.back().stamp;
+  const double interval =
+      (newest - frames_.front().stamp) / static_cast<double>(frames_.size() - 1);
+  const bool full = newest - frames_.front().stamp + interval >= window_s_ - kTolerance;
+  // Drop the oldest frames the window does not need to cover window_s.
+  while (frames_.size() >= 2 && newest - frames_[1].stamp + interval >= window_s_ - kTolerance)
+    frames_.pop_front();
+  if (!full) return std::nullopt;
   // Averaged afresh each time: a window is a few tens of frames, and a running sum would
   // drift over a long session.
   return averageFrames(frames_.begin(), frames_.end());

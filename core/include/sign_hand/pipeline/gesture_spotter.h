@@ -93,6 +93,9 @@ class GestureSpotter {
   // any. A late frame is dropped (time_backwards); a discontinuity (StreamOrder) reports the
   // pending candidate, restarts the history and counts in counters().discontinuities.
   std::optional<SpottedGesture> process(const HandFrame& frame);
+  // The same, with the frame's place in the stream judged by the caller (one StreamOrder for
+  // both recognition paths: classifier_node, score_sessions).
+  std::optional<SpottedGesture> process(const HandFrame& frame, StreamVerdict order);
   // The stream has ended: reports the candidate still waiting for confirmation, if any
   // (a gesture in progress that never completed is not a candidate and is not reported).
   std::optional<SpottedGesture> flush();

@@ -16,7 +16,11 @@
 //               come to rest and is starting the next movement (a gesture leaving its first
 //               handshape: minimum-jerk motion starts slowly, under the gate for a while) shows
 //               its largest speeds at the end of the run. The hold completes only on a frame
-//               under the gate on which no part's speed has kept rising for onset_frames.
+//               on which no fingertip's speed relative to the palm has kept rising for
+//               onset_frames (or risen and stayed up), and which is under the gate or drifts
+//               as a whole: the hand moving together, its shape unchanged (a signer re-placing
+//               a held posture), carries the posture; a gesture or a transition changes the
+//               shape or turns the hand, which moves the fingertips against the palm.
 //   gesture     The movement that led into the hold tells a gesture's held handshape ("one"
 //               5 -> 1 -> 5, "four", the held "A" of grab) from a posture: a gesture changes the
 //               handshape in place, the fingers moving for a second or more while the palm stays
@@ -187,12 +191,12 @@ class RecognitionArbiter {
   int movement_parts_ = 0;         // most parts over wobble_speed in a frame since the last answer
   bool movement_absent_ = true;    // the hand was out of view since the last answer
   std::string last_answer_label_;  // the newest answer of the recogniser ...
-  bool last_answer_emitted_ = false;         // ... and whether it went out
-  using PartSpeeds = std::array<double, 6>;  // palm, five fingertips, m/s
-  std::deque<PartSpeeds> run_speeds_;        // the newest onset_frames frames of the run
-  double motion_start_ = 0.0;                // first moving frame of the current movement
-  double motion_last_ = -1e300;              // its latest moving frame
-  std::deque<Moving> motion_;  // moving frames of the current movement, last gesture_motion_s
+  bool last_answer_emitted_ = false;                    // ... and whether it went out
+  using PartSpeeds = std::array<double, kFingerCount>;  // fingertips relative to the palm, m/s
+  std::deque<PartSpeeds> run_speeds_;                   // the newest onset_frames frames of the run
+  double motion_start_ = 0.0;    // first moving frame of the current movement
+  double motion_last_ = -1e300;  // its latest moving frame
+  std::deque<Moving> motion_;    // moving frames of the current movement, last gesture_motion_s
 };
 
 }  // namespace sign_hand::core

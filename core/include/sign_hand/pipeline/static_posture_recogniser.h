@@ -29,8 +29,8 @@ namespace sign_hand::core {
 struct StaticRecogniserOptions {
   ValidationOptions validation;
   StreamOrderOptions order;
-  StaticGate gate;         // max_speed 0.010 m/s
-  int average_window = 6;  // still frames averaged before classification (50 ms)
+  StaticGate gate;                 // max_speed 0.010 m/s
+  double average_window_s = 0.05;  // s of still frames averaged before classification (6 at 120/s)
   DebouncerOptions debounce;
   // A frame moves "like a transition" when at least rearm_moving_parts of the six tracked
   // parts (palm, five fingertips) move at rearm_speed (m/s) or faster. Slower motion is the
@@ -64,6 +64,9 @@ class StaticPostureRecogniser {
                           const StaticRecogniserOptions& options);
 
   std::optional<RecognisedPosture> process(const HandFrame& frame);
+  // The same, with the frame's place in the stream judged by the caller (one StreamOrder for
+  // both recognition paths: classifier_node, score_sessions); `order` is used for valid frames.
+  std::optional<RecognisedPosture> process(const HandFrame& frame, StreamVerdict order);
   void reset();
 
   const PostureClassifier& classifier() const { return *classifier_; }

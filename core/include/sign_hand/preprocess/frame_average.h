@@ -3,7 +3,8 @@
 // re-normalised; the frame id and stamp of the result are those of the newest frame.
 //
 // Two forms: BlockAverager for training (non-overlapping blocks, as the thesis' "average of
-// every 100 frames"), SlidingAverager for the live stream (the last N still frames).
+// every 100 frames"), SlidingAverager for the live stream (the still frames of the last
+// window_s seconds, so the smoothing is the same at any frame rate).
 #pragma once
 
 #include <cstddef>
@@ -32,16 +33,20 @@ class BlockAverager {
   std::vector<HandFrame> buffer_;
 };
 
+// Each frame stands for one frame interval (estimated from the stamps in the window): the
+// window holds the newest frames that cover window_s (at 120 frames/s, 0.05 s is 6 frames; at
+// 60, 3) and is full once they do. window_s <= 0: every frame alone. Stamps must not go
+// backwards (the caller resets it at a discontinuity).
 class SlidingAverager {
  public:
-  explicit SlidingAverager(std::size_t window) : window_(window ? window : 1) {}
+  explicit SlidingAverager(double window_s) : window_s_(window_s) {}
   // Adds a frame; returns the average once the window is full.
   std::optional<HandFrame> add(const HandFrame& frame);
   void reset();
   std::size_t size() const { return frames_.size(); }
 
  private:
-  std::size_t window_;
+  double window_s_;
   std::deque<HandFrame> frames_;
 };
 
