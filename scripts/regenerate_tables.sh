@@ -109,14 +109,15 @@ fi
 
 # Live: postures and gestures together on mixed sessions of unseen signers (the static chain,
 # the spotter and the arbiter exactly as classifier_node runs them, with its shipped parameters;
-# tools/score_sessions). Two signer groups: s20-s29 (seed 400), on which the defaults were
-# tuned, and s10-s19 (seed 300), which they were checked on.
+# tools/score_sessions). Three signer groups: s20-s29 (seed 400), on which the defaults were
+# tuned, s10-s19 (seed 300), which they were checked on, and s30-s39 (seed 500), held out.
 live() {
   local common=(--model config/models/hri_digits.model --labels 0,1,2,3,4,5,6,7,8,9 --repeats 3
                 --gesture-model config/models/gestures.model)
   local check=("${common[@]}" --subjects 10-19 --seed 300) tune=("${common[@]}" --subjects 20-29 --seed 400)
+  local held=("${common[@]}" --subjects 30-39 --seed 500)
   local run_args
-  for name in check tune; do
+  for name in check tune held; do
     declare -n run_args=$name
     sign_hand_log "live_mixed ($name): score_sessions ${run_args[*]}"
     "$SIGN_HAND_WS/devel/lib/sign_hand/score_sessions" "${run_args[@]}" > "$WORK/live_mixed_$name.log" 2>&1 || {
@@ -126,7 +127,7 @@ live() {
   done
   v() { sed -n "s/^$2: //p" "$WORK/live_mixed_$1.log"; }
   row() {  # row LABEL TARGET FORMAT-FUNCTION
-    echo "| $1 | $($3 check) | $($3 tune) | $2 |"
+    echo "| $1 | $($3 check) | $($3 tune) | $($3 held) | $2 |"
   }
   postures() { echo "$(v "$1" postures) (correct $(v "$1" correct), wrong $(v "$1" wrong), rejected $(v "$1" rejected), missed $(v "$1" missed))"; }
   accuracy() { echo "$(v "$1" accuracy_percent) %"; }
@@ -144,13 +145,14 @@ live() {
     echo "## live_mixed (issue 11: postures and gestures together, live)"
     echo
     echo "\`score_sessions ${check[*]}\` (checked on: s10-s19) and the same with"
-    echo "\`--subjects 20-29 --seed 400\` (tuned on: s20-s29): 10 unseen signers each, signing the ten"
+    echo "\`--subjects 20-29 --seed 400\` (tuned on: s20-s29) and \`--subjects 30-39 --seed 500\` (held"
+    echo "out: s30-s39, never used to choose a default): 10 unseen signers each, signing the ten"
     echo "digits, the ten gestures and two pauses or meaningless movements three times in random"
     echo "order, through classifier_node's chain with config/classifier.yaml's defaults; latencies in"
     echo "simulated time, from the stamps of the frames involved."
     echo
-    echo "| figure | s10-s19 (check) | s20-s29 (tuning) | target |"
-    echo "|---|---|---|---|"
+    echo "| figure | s10-s19 (check) | s20-s29 (tuning) | s30-s39 (held out) | target |"
+    echo "|---|---|---|---|---|"
     row "postures" "" postures
     row "posture accuracy" "" accuracy
     row "spurious postures (transitions, gestures, pauses)" "<= 1 per 100" spurious
@@ -168,6 +170,18 @@ live() {
     echo "when the hand then drifted (over static_max_speed for longer than hold_wobble_max) before"
     echo "holding still: the second counts from the still run in which the hold completed. The"
     echo "demo's mixed run reports the same figures through the ROS graph (scripts/demo.sh)."
+    echo
+    echo "What the late answers wait for (score_sessions --verbose, per-frame traces of the arbiter"
+    echo "and the spotter). Postures: holds the signer re-placed (the whole hand moving a few mm"
+    echo "together, shape unchanged) used to wait for the movement to end, because any rising speed"
+    echo "or drift frame kept the hold from completing; onset and drift are now judged on the"
+    echo "fingertips' speeds relative to the palm, so they complete on time. What remains over"
+    echo "300 ms: one finger twitching (tracking) inside the hold. Gestures: nearly every report"
+    echo "is released by the palm-travel rule (gesture_end_palm_travel, 15 mm after the matched"
+    echo "end); the late ones are transitions that start slowly, and matches whose window reaches"
+    echo "into the next movement (their end lies after the gesture's, then the settle time runs)."
+    echo "A shape-travel rule (fingertips against the palm) released partial rotation matches"
+    echo "before the gesture ended (median latency below zero, precision 97 %): not used."
     echo
   } > "$WORK/live_mixed.md"
   sections+=(live_mixed)

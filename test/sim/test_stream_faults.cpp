@@ -179,6 +179,27 @@ TEST(StreamFaults, RecognitionResumesAfterAFutureStampAndAThirtySecondClockStep)
   }
 }
 
+// classifier_node (gestures on) and score_sessions judge each frame once, with one StreamOrder,
+// and hand the verdict to both paths: the recogniser decides as with its own judge.
+TEST(StreamFaults, AVerdictFromOneStreamOrderForBothPathsDecidesAsTheRecognisersOwn) {
+  std::vector<HandFrame> frames = digitSession(sim::Mode::kHri, 11, 13);
+  const std::size_t k = middleOfAHold(frames, frames.size() / 2);
+  for (std::size_t i = k; i < frames.size(); ++i) frames[i].stamp -= 30.0;  // the clock steps
+  frames[middleOfAHold(frames, frames.size() / 4)].stamp += 3600.0;         // a future stamp
+  StaticRecogniserCounters own;
+  const std::vector<std::string> reference = recognise(frames, &own);
+  StaticPostureRecogniser rec(loadPostureClassifier(kSource + "/config/models/hri_digits.model"),
+                              StaticRecogniserOptions{});
+  StreamOrder order(StaticRecogniserOptions{}.order);
+  std::vector<std::string> got;
+  for (const HandFrame& f : frames)
+    if (auto p = rec.process(f, order.check(f)); p && !p->rejected) got.push_back(p->label);
+  EXPECT_EQ(got, reference);
+  EXPECT_EQ(rec.counters().discontinuities, own.discontinuities);
+  EXPECT_EQ(rec.counters().discontinuities, 3u);
+  EXPECT_EQ(order.discontinuities(), 3u);
+}
+
 // ---- plausibility --------------------------------------------------------------------------
 
 TEST(Plausibility, AbsurdButFiniteValuesAreInvalidByReason) {

@@ -41,15 +41,20 @@ void StaticPostureRecogniser::reset() {
 
 std::optional<RecognisedPosture> StaticPostureRecogniser::process(const HandFrame& frame) {
   // The stream order of valid frames only (an invalid frame says nothing about the hand).
-  if (validateFrame(frame, options_.validation) != FrameDefect::kNone)
-    return process(frame, StreamVerdict::kInOrder);
-  return process(frame, order_.check(frame));
+  const FrameDefect defect = validateFrame(frame, options_.validation);
+  return process(frame, defect,
+                 defect == FrameDefect::kNone ? order_.check(frame) : StreamVerdict::kInOrder);
 }
 
 std::optional<RecognisedPosture> StaticPostureRecogniser::process(const HandFrame& frame,
                                                                   StreamVerdict order) {
+  return process(frame, validateFrame(frame, options_.validation), order);
+}
+
+std::optional<RecognisedPosture> StaticPostureRecogniser::process(const HandFrame& frame,
+                                                                  FrameDefect defect,
+                                                                  StreamVerdict order) {
   ++counters_.frames;
-  FrameDefect defect = validateFrame(frame, options_.validation);
   if (defect == FrameDefect::kNone) {
     if (order == StreamVerdict::kOutOfOrder) defect = FrameDefect::kTimeBackwards;
     if (order == StreamVerdict::kDiscontinuity) {

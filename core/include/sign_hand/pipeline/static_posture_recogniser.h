@@ -75,6 +75,8 @@ class StaticPostureRecogniser {
   const std::optional<Prediction>& lastAnswer() const { return last_answer_; }
 
  private:
+  std::optional<RecognisedPosture> process(const HandFrame& frame, FrameDefect defect,
+                                           StreamVerdict order);
   bool movesLikeATransition(const HandFrame& frame) const;
 
   std::unique_ptr<PostureClassifier> classifier_;
