@@ -46,7 +46,7 @@ TEST(OrientedPoseFeature, IsTheAnglesTheScaledDistancesAndTheTwoDirections) {
 // the directions tell the two postures apart.
 TEST(OrientedPoseFeature, SeparatesPosturesThatDifferOnlyInWhereTheHandPoints) {
   const HandFrame up = hand(0.3);
-  const Eigen::Matrix3d tip_down = Eigen::AngleAxisd(kPi / 2, Vec3::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d tip_down = Eigen::AngleAxisd(-kPi / 2, Vec3::UnitX()).toRotationMatrix();
   const HandFrame toward_camera = transformed(up, 1.0, tip_down, Vec3::Zero());
   ASSERT_NEAR(toward_camera.hand_direction.y(), -1.0, 1e-12);  // now pointing at the device
 
