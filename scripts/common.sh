@@ -137,3 +137,36 @@ sign_hand_setup() {
   sign_hand_install_deps
   sign_hand_build "$@"
 }
+
+# sign_hand_tools_env TOOL...: the offline tools' environment for the dataset and table scripts.
+# Builds (and installs what the build needs) unless every named tool is already built, sources
+# the workspace, and points the tools at this checkout's urdf/ and config/ (robot A's poses)
+# whatever ROS_PACKAGE_PATH says.
+sign_hand_tools_env() {
+  local tool
+  for tool in "$@"; do
+    if [ ! -x "$SIGN_HAND_WS/devel/lib/sign_hand/$tool" ]; then
+      sign_hand_setup
+      break
+    fi
+  done
+  set +u
+  # shellcheck disable=SC1091
+  source "$SIGN_HAND_WS/devel/setup.bash"
+  set -u
+  export SIGN_HAND_URDF_DIR="$SIGN_HAND_ROOT/urdf"
+  export SIGN_HAND_CONFIG_DIR="$SIGN_HAND_ROOT/config"
+}
+
+# sign_hand_require_datasets NAME...: datasets/generated/NAME.csv, made by
+# scripts/generate_datasets.sh when any of them is missing or empty.
+sign_hand_require_datasets() {
+  local name
+  for name in "$@"; do
+    if [ ! -s "$SIGN_HAND_ROOT/datasets/generated/$name.csv" ]; then
+      sign_hand_log "datasets/generated/$name.csv missing: generating the datasets"
+      "$SIGN_HAND_ROOT/scripts/generate_datasets.sh"
+      return
+    fi
+  done
+}

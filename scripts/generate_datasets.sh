@@ -21,19 +21,8 @@ for arg in "$@"; do
   esac
 done
 
+sign_hand_tools_env simulate
 SIMULATE="$SIGN_HAND_WS/devel/lib/sign_hand/simulate"
-if [ ! -x "$SIMULATE" ]; then
-  sign_hand_setup
-else
-  set +u
-  # shellcheck disable=SC1091
-  source "$SIGN_HAND_WS/devel/setup.bash"
-  set -u
-fi
-# The tool finds urdf/*.urdf and (RRI's robot A) config/poses.yaml here whatever
-# ROS_PACKAGE_PATH says.
-export SIGN_HAND_URDF_DIR="$SIGN_HAND_ROOT/urdf"
-export SIGN_HAND_CONFIG_DIR="$SIGN_HAND_ROOT/config"
 
 DATA="$SIGN_HAND_ROOT/datasets"
 OUT="$DATA/generated"

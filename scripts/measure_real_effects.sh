@@ -27,23 +27,12 @@ while [ $# -gt 0 ]; do
   esac
 done
 
+sign_hand_tools_env simulate evaluate
 BIN="$SIGN_HAND_WS/devel/lib/sign_hand"
-if [ ! -x "$BIN/simulate" ] || [ ! -x "$BIN/evaluate" ]; then
-  sign_hand_setup
-else
-  set +u
-  # shellcheck disable=SC1091
-  source "$SIGN_HAND_WS/devel/setup.bash"
-  set -u
-fi
-export SIGN_HAND_URDF_DIR="$SIGN_HAND_ROOT/urdf"
-export SIGN_HAND_CONFIG_DIR="$SIGN_HAND_ROOT/config"
 OUT="$SIGN_HAND_ROOT/datasets/generated"
 EFFECTS="$OUT/effects"
 mkdir -p "$EFFECTS"
-if [ ! -f "$OUT/hri_train.csv" ] || [ ! -f "$OUT/hri_reallike_train.csv" ]; then
-  "$SIGN_HAND_ROOT/scripts/generate_datasets.sh"
-fi
+sign_hand_require_datasets hri_train hri_test hri_reallike_train hri_reallike_test
 
 files_for() {  # variant -> "train test"
   case "$1" in

@@ -28,21 +28,13 @@ for arg in "$@"; do
   esac
 done
 
+sign_hand_tools_env evaluate
 EVALUATE="$SIGN_HAND_WS/devel/lib/sign_hand/evaluate"
-if [ ! -x "$EVALUATE" ]; then
-  sign_hand_setup
-fi
 
 # Relative paths, so the page does not name this checkout.
 cd "$SIGN_HAND_ROOT"
 DATA=datasets/generated
-for f in hri_train hri_test rri_train rri_test gestures_train gestures_test; do
-  if [ ! -s "$DATA/$f.csv" ]; then
-    sign_hand_log "$DATA/$f.csv missing: generating the datasets"
-    scripts/generate_datasets.sh
-    break
-  fi
-done
+sign_hand_require_datasets hri_train hri_test rri_train rri_test gestures_train gestures_test
 
 FIGURES=docs/figures
 PAGE=docs/results.md

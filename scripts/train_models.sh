@@ -31,22 +31,14 @@ while [ $# -gt 0 ]; do
   esac
 done
 
+sign_hand_tools_env train
 TRAIN="$SIGN_HAND_WS/devel/lib/sign_hand/train"
-if [ ! -x "$TRAIN" ]; then
-  sign_hand_setup
-fi
 
 # Relative paths, so the logs and the models' provenance do not name this checkout.
 cd "$SIGN_HAND_ROOT"
 DATA=datasets/generated
 MODELS=config/models
-for f in hri_train hri_test rri_train rri_test; do
-  if [ ! -s "$DATA/$f.csv" ]; then
-    sign_hand_log "$DATA/$f.csv missing: generating the datasets"
-    scripts/generate_datasets.sh
-    break
-  fi
-done
+sign_hand_require_datasets hri_train hri_test rri_train rri_test
 mkdir -p "$MODELS"
 
 DIGITS=0,1,2,3,4,5,6,7,8,9

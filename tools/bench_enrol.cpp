@@ -4,6 +4,7 @@
 //   rosrun sign_hand bench_enrol [--signers 5] [--first-signer 40] [--seconds 0,2,5,10]
 //       [--shares 0.2] [--classifier svm|knn|anbc] [--labels A,B,C,F,I,L,U,X,Y]
 //       [--test-seconds 5] [--seed 1] [--base-subjects 10]
+//       [--effects E,E,..|all] [--effects-scale K]
 //
 // Data it makes itself (the simulator, HRI, 120 fps): the base model is trained as the
 // shipped hri_letters model is (subjects s00-s09, 240 frames at each of the five positions,
@@ -14,6 +15,11 @@
 // second, made separately, is the test: held-out frames of the same signer. 0 s is the base
 // model itself. Both go through the training pre-processing (0.08 s blocks); rejected test
 // rows count as wrong.
+//
+// --effects gives the new signers (never the base) the simulator's real-recording effects
+// (docs/simulator.md; `simulate static --effects`): a shipped model trained on plain simulated
+// signers meeting people who flip, occlude and sign in their own style, which is where a
+// minute of enrolment should pay most.
 //
 // Prints one row per (seconds, share): the accuracy averaged over the signers, its standard
 // deviation, the worst and best signer, the rejected fraction, the enrolment rows and
@@ -55,6 +61,8 @@ struct Args {
   double test_seconds = 5.0;
   int base_subjects = 10;
   int seed = 1;
+  std::vector<std::string> effects;  // the new signers' real-recording effects
+  double effects_scale = 1.0;
 };
 
 std::vector<double> numbers(const std::vector<std::string>& text, const char* what, double min) {
@@ -185,6 +193,8 @@ int run(const Args& a) {
     cfg.subjects = 1;
     cfg.frames_per_position = std::max(enrol_frames, test_frames);
     cfg.recordings_per_position = 2;
+    sim::enableRealEffects(cfg, a.effects);
+    sim::scaleRealEffects(cfg, a.effects_scale);
     const std::vector<core::LabelledFrame> frames = sim::generateStaticDataset(hand, cfg);
     const core::PostureDataset test =
         core::buildPostureDataset(firstFrames(ofSample(frames, 1), test_frames), a.labels, pre);
@@ -226,10 +236,12 @@ int run(const Args& a) {
     std::printf("\n");
   }
 
+  std::string effects_text = a.effects.empty() ? "none" : "";
+  for (const std::string& e : a.effects) effects_text += (effects_text.empty() ? "" : ",") + e;
   std::printf(
-      "\n== accuracy on held-out frames of %d new signers (s%02d..), %s, rejected counted as "
-      "wrong\n",
-      a.signers, a.first_signer, a.classifier.c_str());
+      "\n== accuracy on held-out frames of %d new signers (s%02d..), %s, effects %s (x%g), "
+      "rejected counted as wrong\n",
+      a.signers, a.first_signer, a.classifier.c_str(), effects_text.c_str(), a.effects_scale);
   std::printf("%-10s %6s %12s %7s %7s %7s %10s %10s %6s %6s %9s %8s\n", "s/posture", "share",
               "accuracy %", "sd", "worst", "best", "rejected %", "accepted %", "rows", "copies",
               "threshold", "enrol s");
@@ -278,6 +290,12 @@ int main(int argc, char** argv) {
                  "training subjects of the base model (s00..; the shipped models: 10; the "
                  "issue's real static set had 3 people)")
       ->check(CLI::Range(2, 10))
+      ->capture_default_str();
+  tools::addList(app, "--effects", &a.effects,
+                 "the new signers' real-recording effects (hand_type_flips, short_recordings, "
+                 "occlusion_guesses, posture_styles, or all; default none)");
+  app.add_option("--effects-scale", a.effects_scale, "times the effects' assumed strengths")
+      ->check(CLI::Range(0.0, 10.0))
       ->capture_default_str();
   return tools::runTool(
       app, argc, argv,

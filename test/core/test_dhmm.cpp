@@ -202,10 +202,7 @@ TEST(DhmmClassifier, RecognisesSyntheticGestures) {
                core::ModelFileError);
 
   // A transition that breaks the left-right structure is refused, with file and line.
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string t = text.str();
+  std::string t = sign_hand::test::readAll(path);
   const std::size_t at = t.find("\na_0 ");
   ASSERT_NE(at, std::string::npos);
   const std::size_t end = t.find('\n', at + 1);

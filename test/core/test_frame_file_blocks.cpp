@@ -15,6 +15,7 @@
 
 #include "sign_hand/data/frame_file.h"
 #include "test_record_frames.h"
+#include "test_util.h"
 
 using namespace sign_hand::core;
 
@@ -42,13 +43,6 @@ std::vector<LabelledFrame> block(const std::string& label, int sample, int n,
   return out;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 void appendRaw(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary | std::ios::app) << bytes;
 }
@@ -68,7 +62,7 @@ TEST(FrameFileBlocks, AppendWritesOneCommittedBlockPerCall) {
   o.note = "static label=3";
   appendFrameFile(path, block("3", 0, 4), o);
   appendFrameFile(path, block("4", 0, 2, 10), o);
-  const std::string text = slurp(path);
+  const std::string text = sign_hand::test::readAll(path);
   EXPECT_EQ(text.rfind("# recorded by a test\nsubject,label,", 0), 0u) << text.substr(0, 80);
   EXPECT_NE(text.find("\n#@block-begin static label=3\n"), std::string::npos);
   EXPECT_NE(text.find("\n#@block-end rows=4 crc32="), std::string::npos);
@@ -86,9 +80,9 @@ TEST(FrameFileBlocks, AppendWritesOneCommittedBlockPerCall) {
 TEST(FrameFileBlocks, AppendingToAWholeWrittenFileKeepsItsRows) {
   const std::string path = tempPath("legacy");
   writeFrameFile(path, block("1", 0, 3), {"simulated"});
-  const std::string before = slurp(path);
+  const std::string before = sign_hand::test::readAll(path);
   appendFrameFile(path, block("2", 0, 2, 20));
-  EXPECT_EQ(slurp(path).substr(0, before.size()), before);
+  EXPECT_EQ(sign_hand::test::readAll(path).substr(0, before.size()), before);
   FrameFileReadResult r = readFrameFile(path);
   ASSERT_EQ(r.frames.size(), 5u);
   EXPECT_EQ(r.frames[0].label, "1");
@@ -98,7 +92,7 @@ TEST(FrameFileBlocks, AppendingToAWholeWrittenFileKeepsItsRows) {
 TEST(FrameFileBlocks, TornLastLineIsIgnoredWithAWarningAndRecovered) {
   const std::string path = tempPath("torn");
   appendFrameFile(path, block("3", 0, 3));
-  const std::string committed = slurp(path);
+  const std::string committed = sign_hand::test::readAll(path);
   // A power loss in the middle of the next block's first row.
   const std::string next_row = formatFrameRow(block("4", 0, 1, 50)[0]);
   appendRaw(path, "#@block-begin\n" + next_row.substr(0, next_row.size() / 2));
@@ -114,7 +108,8 @@ TEST(FrameFileBlocks, TornLastLineIsIgnoredWithAWarningAndRecovered) {
   EXPECT_TRUE(rec.existed);
   EXPECT_EQ(rec.bytes_removed, std::string("#@block-begin\n").size() + next_row.size() / 2);
   EXPECT_NE(rec.message.find("never ended"), std::string::npos) << rec.message;
-  EXPECT_EQ(slurp(path), committed) << "recovery cuts exactly the unacknowledged tail";
+  EXPECT_EQ(sign_hand::test::readAll(path), committed)
+      << "recovery cuts exactly the unacknowledged tail";
   appendFrameFile(path, block("5", 0, 2, 60));
   r = readFrameFile(path);
   EXPECT_EQ(r.frames.size(), 5u);
@@ -144,7 +139,7 @@ TEST(FrameFileBlocks, CorruptBlockFailsItsChecksum) {
   const std::string path = tempPath("corrupt");
   appendFrameFile(path, block("3", 0, 2));
   appendFrameFile(path, block("4", 0, 2, 10));
-  std::string text = slurp(path);
+  std::string text = sign_hand::test::readAll(path);
   // Same length, different digit, inside the second block's first row.
   const std::size_t at = text.find("\np01,4,centre,0,1") + 16;
   ASSERT_EQ(text[at], '1');
@@ -163,9 +158,9 @@ TEST(FrameFileBlocks, EveryCutPointOfAnAppendReadsAsBeforeOrAfterIt) {
   const std::string path = tempPath("cuts");
   appendFrameFile(path, block("1", 0, 2));
   appendFrameFile(path, block("2", 0, 3, 10));
-  const std::string before = slurp(path);
+  const std::string before = sign_hand::test::readAll(path);
   appendFrameFile(path, block("3", 0, 3, 20));
-  const std::string after = slurp(path);
+  const std::string after = sign_hand::test::readAll(path);
   for (std::size_t cut = before.size(); cut <= after.size(); cut += 97) {
     const std::size_t len = std::min(cut, after.size());
     std::ofstream(path, std::ios::binary | std::ios::trunc) << after.substr(0, len);
@@ -176,7 +171,8 @@ TEST(FrameFileBlocks, EveryCutPointOfAnAppendReadsAsBeforeOrAfterIt) {
       EXPECT_FALSE(r.errors.empty()) << "a cut tail is reported";
     }
     recoverFrameFile(path);
-    EXPECT_EQ(slurp(path), len == after.size() ? after : before) << "cut at byte " << len;
+    EXPECT_EQ(sign_hand::test::readAll(path), len == after.size() ? after : before)
+        << "cut at byte " << len;
   }
 }
 
@@ -185,7 +181,7 @@ TEST(FrameFileBlocks, TornHeaderOfANewFileIsRemoved) {
   appendRaw(path, "subject,label,posi");
   const FrameFileRecovery rec = recoverFrameFile(path);
   EXPECT_EQ(rec.bytes_removed, 18u);
-  EXPECT_TRUE(slurp(path).empty());
+  EXPECT_TRUE(sign_hand::test::readAll(path).empty());
   appendFrameFile(path, block("3", 0, 1));
   EXPECT_EQ(readFrameFile(path).frames.size(), 1u);
 }

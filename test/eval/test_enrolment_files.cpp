@@ -5,8 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -20,6 +18,7 @@
 #include "test_util.h"
 
 using namespace sign_hand;
+using sign_hand::test::readAll;
 using sign_hand::test::tempPath;
 
 namespace {
@@ -38,13 +37,6 @@ std::vector<core::LabelledFrame> simulated(int first, int subjects, int frames) 
   return sim::generateStaticDataset(hand, c);
 }
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 }  // namespace
 
 TEST(EnrolmentFiles, AdaptsABaseModelFromARecordingAndWritesItBeside) {
@@ -56,7 +48,7 @@ TEST(EnrolmentFiles, AdaptsABaseModelFromARecordingAndWritesItBeside) {
   anbc->train(rows);
   const std::string base = dir + "/hri_abc.model";
   anbc->save(base);
-  const std::string before = readText(base);
+  const std::string before = readAll(base);
   const std::string recording = dir + "/s40_enrol.csv";
   core::writeFrameFile(recording, simulated(40, 1, 48));
 
@@ -67,7 +59,7 @@ TEST(EnrolmentFiles, AdaptsABaseModelFromARecordingAndWritesItBeside) {
   EXPECT_EQ(eval::checkEnrolmentRequest(req), kLabels);
   const eval::EnrolmentReport r = eval::enrolFromFiles(req);
   EXPECT_EQ(r.out, dir + "/hri_abc.s40.model");
-  EXPECT_EQ(readText(base), before);  // the base untouched
+  EXPECT_EQ(readAll(base), before);  // the base untouched
   const std::unique_ptr<core::PostureClassifier> adapted = core::loadPostureClassifier(r.out);
   EXPECT_EQ(adapted->type(), "anbc");
   EXPECT_EQ(adapted->classNames(), kLabels);
@@ -83,7 +75,7 @@ TEST(EnrolmentFiles, AdaptsABaseModelFromARecordingAndWritesItBeside) {
   req.out = base;
   EXPECT_THROW(eval::enrolFromFiles(req), std::invalid_argument);
   EXPECT_THROW(eval::checkEnrolmentRequest(req), std::invalid_argument);
-  EXPECT_EQ(readText(base), before);
+  EXPECT_EQ(readAll(base), before);
   req.out.clear();
   req.recordings = {dir + "/missing.csv"};
   EXPECT_THROW(eval::enrolFromFiles(req), core::FrameFileError);

@@ -17,6 +17,7 @@
 #include "sign_hand/eval/frr_calibration.h"
 #include "sign_hand/sim/synthetic_gestures.h"
 #include "test_model_text.h"
+#include "test_util.h"
 
 using namespace sign_hand::core;
 using namespace sign_hand::eval;
@@ -50,6 +51,48 @@ double rejectedFraction(EvalModel& m, const EvalData& test) {
   for (std::size_t i = 0; i < test.size(); ++i)
     if (m.predict(test, i).rejected) ++rejected;
   return static_cast<double>(rejected) / static_cast<double>(test.size());
+}
+
+// Four synthetic gesture classes, each sample's subject one of four (held-out subjects exist).
+struct GestureTrain {
+  GestureDataset samples;
+  std::vector<std::string> subjects;
+  EvalData eval;
+};
+
+GestureTrain gestureTrain() {
+  sign_hand::sim::SyntheticGestureOptions o;
+  o.classes = 4;
+  o.samples_per_class = 12;
+  o.dims = 3;
+  o.noise = 0.2;
+  GestureTrain t;
+  t.samples = sign_hand::sim::makeSyntheticGestures(o);
+  for (std::size_t i = 0; i < t.samples.size(); ++i)
+    t.subjects.push_back("s" + std::to_string(i % 4));
+  t.eval = EvalData::fromGestures(t.samples, t.subjects);
+  return t;
+}
+
+// The file's text without the calibration keys of [rejection] (a file written before issue
+// 10 stored them), resealed: the edit changed the body its CRC covers.
+std::string withoutCalibrationKeys(const std::string& path) {
+  std::istringstream in(sign_hand::test::readAll(path));
+  std::string old, line;
+  while (std::getline(in, line))
+    if (line.rfind("method", 0) != 0 && line.rfind("target_frr", 0) != 0 &&
+        line.rfind("heldout_frr", 0) != 0 && line.rfind("validation", 0) != 0)
+      old += line + "\n";
+  return sign_hand::test::resealedModel(old);
+}
+
+// What a loaded model says of its calibration is what `c` chose, aiming at `target`.
+void expectLoadedCalibration(const RejectionCalibration& loaded, const FrrCalibration& c,
+                             double target) {
+  EXPECT_TRUE(loaded.calibrated());
+  EXPECT_DOUBLE_EQ(loaded.target_frr, target);
+  EXPECT_DOUBLE_EQ(loaded.heldout_frr, c.heldout_frr);
+  EXPECT_EQ(loaded.validation, c.validation);
 }
 
 }  // namespace
@@ -134,24 +177,12 @@ TEST(FrrCalibration, TheCalibratedThresholdRoundTripsThroughTheModelFile) {
   svm->save(path);
   const std::unique_ptr<PostureClassifier> back = loadPostureClassifier(path);
   EXPECT_DOUBLE_EQ(back->rejectionThreshold(), svm->rejectionThreshold());
-  const RejectionCalibration& r = back->rejectionCalibration();
-  EXPECT_TRUE(r.calibrated());
-  EXPECT_DOUBLE_EQ(r.target_frr, 0.02);
-  EXPECT_DOUBLE_EQ(r.heldout_frr, c.heldout_frr);
-  EXPECT_EQ(r.validation, c.validation);
+  expectLoadedCalibration(back->rejectionCalibration(), c, 0.02);
 
   // A model file written before the calibration existed (no method/target keys) still loads,
   // as a fixed threshold.
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string old, line;
-  while (std::getline(text, line))
-    if (line.rfind("method", 0) != 0 && line.rfind("target_frr", 0) != 0 &&
-        line.rfind("heldout_frr", 0) != 0 && line.rfind("validation", 0) != 0)
-      old += line + "\n";
+  const std::string old = withoutCalibrationKeys(path);
   const std::string old_path = ::testing::TempDir() + "/sign_hand_frr_old.model";
-  old = sign_hand::test::resealedModel(old);  // the edit changed the body its CRC covers
   std::ofstream(old_path) << old;
   const std::unique_ptr<PostureClassifier> legacy = loadPostureClassifier(old_path);
   EXPECT_FALSE(legacy->rejectionCalibration().calibrated());
@@ -186,15 +217,7 @@ TEST(FrrCalibration, TheRegistryListsTheKeysWithDefaults) {
 }
 
 TEST(FrrCalibration, GestureClassifiersCalibrateTheirKnob) {
-  sign_hand::sim::SyntheticGestureOptions o;
-  o.classes = 4;
-  o.samples_per_class = 12;
-  o.dims = 3;
-  o.noise = 0.2;
-  const GestureDataset g = sign_hand::sim::makeSyntheticGestures(o);
-  std::vector<std::string> subjects;
-  for (std::size_t i = 0; i < g.size(); ++i) subjects.push_back("s" + std::to_string(i % 4));
-  const EvalData train = EvalData::fromGestures(g, subjects);
+  const EvalData train = gestureTrain().eval;
   std::unique_ptr<EvalModel> dtw = makeEvalModel("dtw", {{"target_frr", "0.1"}});
   dtw->train(train);
   ASSERT_NE(dtw->calibration(), nullptr);
@@ -209,42 +232,14 @@ TEST(FrrCalibration, GestureClassifiersCalibrateTheirKnob) {
   EXPECT_LE(hmm->calibration()->heldout_frr, 0.1 + 1e-12);
 }
 
-namespace {
-
-// The file's text without the calibration keys of [rejection] (a file written before issue
-// 10 stored them), resealed.
-std::string withoutCalibrationKeys(const std::string& path) {
-  std::ifstream in(path);
-  std::string old, line;
-  while (std::getline(in, line))
-    if (line.rfind("method", 0) != 0 && line.rfind("target_frr", 0) != 0 &&
-        line.rfind("heldout_frr", 0) != 0 && line.rfind("validation", 0) != 0)
-      old += line + "\n";
-  return sign_hand::test::resealedModel(old);
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-}  // namespace
-
 // DTW and HMM model files keep the calibration target in [rejection] as the posture models
 // do (method, target_frr, heldout_frr, validation); files without those keys still load, as
 // a fixed knob.
 TEST(FrrCalibration, GestureModelFilesStoreTheCalibrationTarget) {
-  sign_hand::sim::SyntheticGestureOptions o;
-  o.classes = 4;
-  o.samples_per_class = 12;
-  o.dims = 3;
-  o.noise = 0.2;
-  const GestureDataset g = sign_hand::sim::makeSyntheticGestures(o);
-  std::vector<std::string> subjects;
-  for (std::size_t i = 0; i < g.size(); ++i) subjects.push_back("s" + std::to_string(i % 4));
-  const EvalData train = EvalData::fromGestures(g, subjects);
+  const GestureTrain t = gestureTrain();
+  const GestureDataset& g = t.samples;
+  const std::vector<std::string>& subjects = t.subjects;
+  const EvalData& train = t.eval;
 
   // DTW: gamma calibrated to 10 % on held-out subjects.
   const FrrCalibration dc = calibrateToTargetFrr("dtw", {}, train, 0.1);
@@ -255,12 +250,9 @@ TEST(FrrCalibration, GestureModelFilesStoreTheCalibrationTarget) {
   dtw.train(g, subjects);
   const std::string dpath = ::testing::TempDir() + "/sign_hand_frr_dtw.model";
   dtw.save(dpath);
-  EXPECT_NE(readText(dpath).find("\ntarget_frr 0.1\n"), std::string::npos);
+  EXPECT_NE(sign_hand::test::readAll(dpath).find("\ntarget_frr 0.1\n"), std::string::npos);
   const DtwClassifier dback = DtwClassifier::load(dpath);
-  EXPECT_TRUE(dback.rejectionCalibration().calibrated());
-  EXPECT_DOUBLE_EQ(dback.rejectionCalibration().target_frr, 0.1);
-  EXPECT_DOUBLE_EQ(dback.rejectionCalibration().heldout_frr, dc.heldout_frr);
-  EXPECT_EQ(dback.rejectionCalibration().validation, dc.validation);
+  expectLoadedCalibration(dback.rejectionCalibration(), dc, 0.1);
   EXPECT_DOUBLE_EQ(dback.options().rejection_gamma, dc.value);
   const std::string dold = ::testing::TempDir() + "/sign_hand_frr_dtw_old.model";
   std::ofstream(dold) << withoutCalibrationKeys(dpath);
@@ -280,10 +272,7 @@ TEST(FrrCalibration, GestureModelFilesStoreTheCalibrationTarget) {
   const std::string hpath = ::testing::TempDir() + "/sign_hand_frr_hmm.model";
   hmm.save(hpath);
   const DhmmClassifier hback = DhmmClassifier::load(hpath);
-  EXPECT_TRUE(hback.rejectionCalibration().calibrated());
-  EXPECT_DOUBLE_EQ(hback.rejectionCalibration().target_frr, 0.1);
-  EXPECT_DOUBLE_EQ(hback.rejectionCalibration().heldout_frr, hc.heldout_frr);
-  EXPECT_EQ(hback.rejectionCalibration().validation, hc.validation);
+  expectLoadedCalibration(hback.rejectionCalibration(), hc, 0.1);
   EXPECT_DOUBLE_EQ(hback.options().rejection_threshold, hc.value);
   const std::string hold = ::testing::TempDir() + "/sign_hand_frr_hmm_old.model";
   std::ofstream(hold) << withoutCalibrationKeys(hpath);
@@ -295,6 +284,6 @@ TEST(FrrCalibration, GestureModelFilesStoreTheCalibrationTarget) {
   DtwClassifier fixed;
   fixed.train(g, subjects);
   fixed.save(dpath);
-  EXPECT_NE(readText(dpath).find("\nmethod fixed\n"), std::string::npos);
+  EXPECT_NE(sign_hand::test::readAll(dpath).find("\nmethod fixed\n"), std::string::npos);
   EXPECT_FALSE(DtwClassifier::load(dpath).rejectionCalibration().calibrated());
 }

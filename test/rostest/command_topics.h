@@ -58,4 +58,21 @@ inline bool waitFor(const std::function<bool()>& condition, double seconds = 20.
   return condition();
 }
 
+// For a test that spins in its own thread (ros::spinOnce, no AsyncSpinner): spins until
+// `condition` holds or `seconds` pass; true when it held.
+inline bool spinUntil(const std::function<bool()>& condition, double seconds) {
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
+  while (ros::ok() && !condition() && ros::WallTime::now() < end) {
+    ros::spinOnce();
+    ros::WallDuration(0.02).sleep();
+  }
+  return condition();
+}
+
+// Spins for `seconds`: what is still on its way (through the motor nodes and the emulators)
+// arrives.
+inline void spinFor(double seconds) {
+  spinUntil([] { return false; }, seconds);
+}
+
 }  // namespace sign_hand_test

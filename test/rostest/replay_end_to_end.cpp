@@ -86,18 +86,10 @@ TEST(ReplayEndToEnd, PosturesComeOutInOrderAndReachTheBoard) {
                    500, onWristReceived));
   subs.push_back(nh.subscribe("/leap_motion/replay_done", 1, onDone));
 
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
-  while (ros::ok() && !g.done && ros::WallTime::now() < deadline) {
-    ros::spinOnce();
-    ros::WallDuration(0.02).sleep();
-  }
-  ASSERT_TRUE(g.done) << "the replay did not finish within " << timeout << " s";
+  ASSERT_TRUE(sign_hand_test::spinUntil([] { return g.done; }, timeout))
+      << "the replay did not finish within " << timeout << " s";
   // Let the last commands travel through the motor nodes and the emulators.
-  const ros::WallTime drain = ros::WallTime::now() + ros::WallDuration(2.0);
-  while (ros::ok() && ros::WallTime::now() < drain) {
-    ros::spinOnce();
-    ros::WallDuration(0.02).sleep();
-  }
+  sign_hand_test::spinFor(2.0);
 
   std::vector<sign_hand::eval::RecognitionEvent> events;
   for (const auto& p : g.predictions)

@@ -92,18 +92,10 @@ TEST(ReplayMixed, PosturesAndGesturesComeOutInOrderAndTheBoardsPlayTheTrajectori
           [](const sign_hand::MotorCommand::ConstPtr& m) { wrist_received.add(*m); })));
   subs.push_back(nh.subscribe("/leap_motion/replay_done", 1, onDone));
 
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
-  while (ros::ok() && !g.done && ros::WallTime::now() < deadline) {
-    ros::spinOnce();
-    ros::WallDuration(0.02).sleep();
-  }
-  ASSERT_TRUE(g.done) << "the replay did not finish within " << timeout << " s";
+  ASSERT_TRUE(sign_hand_test::spinUntil([] { return g.done; }, timeout))
+      << "the replay did not finish within " << timeout << " s";
   // The classifier flushes what waits; the last trajectory plays for up to ~3 s.
-  const ros::WallTime drain = ros::WallTime::now() + ros::WallDuration(5.0);
-  while (ros::ok() && ros::WallTime::now() < drain) {
-    ros::spinOnce();
-    ros::WallDuration(0.02).sleep();
-  }
+  sign_hand_test::spinFor(5.0);
   ASSERT_FALSE(g.gesture_truth.empty()) << "no gesture ground truth arrived";
 
   // Gestures: each once, in order, over its own frames.

@@ -3,8 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "sign_hand/sim/robot_hand.h"
@@ -21,13 +19,6 @@ constexpr int kThumbF = static_cast<int>(FingerType::kThumb);
 constexpr int kIndexF = static_cast<int>(FingerType::kIndex);
 constexpr int kRingF = static_cast<int>(FingerType::kRing);
 constexpr int kPinkyF = static_cast<int>(FingerType::kPinky);
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 }  // namespace
 
@@ -81,7 +72,7 @@ TEST(RobotHand, ClosedThumbCannotReachTheLittleFinger) {
 
 TEST(RobotHand, SoftLimitsNarrowTheCommandRange) {
   std::string xml =
-      replaced(readFile(kUrdf),
+      replaced(sign_hand::test::readAll(kUrdf),
                "<limit lower=\"-0.7854\" upper=\"0.7854\" effort=\"1.5\" velocity=\"5.2\"/>",
                "<limit lower=\"-0.7854\" upper=\"0.7854\" effort=\"1.5\" velocity=\"5.2\"/>"
                "<safety_controller soft_lower_limit=\"0\" soft_upper_limit=\"0.7854\" "
@@ -95,8 +86,9 @@ TEST(RobotHand, SoftLimitsNarrowTheCommandRange) {
 }
 
 TEST(RobotHand, RejectsAFingerWithTwoActuatedJoints) {
-  const std::string xml = replaced(
-      readFile(kUrdf), "<mimic joint=\"ring_mcp_flexion\" multiplier=\"1.00\" offset=\"0\"/>", "");
+  const std::string xml =
+      replaced(sign_hand::test::readAll(kUrdf),
+               "<mimic joint=\"ring_mcp_flexion\" multiplier=\"1.00\" offset=\"0\"/>", "");
   try {
     RobotHand::fromXml(xml, "bad.urdf");
     FAIL() << "accepted two actuated ring joints";
@@ -105,8 +97,8 @@ TEST(RobotHand, RejectsAFingerWithTwoActuatedJoints) {
               std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(
-      RobotHand::fromXml(replaced(readFile(kUrdf), "name=\"wrist_roll\"", "name=\"wrist_yaw\""),
-                         "w.urdf"),
-      HandModelError);
+  EXPECT_THROW(RobotHand::fromXml(replaced(sign_hand::test::readAll(kUrdf), "name=\"wrist_roll\"",
+                                           "name=\"wrist_yaw\""),
+                                  "w.urdf"),
+               HandModelError);
 }
