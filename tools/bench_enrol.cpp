@@ -4,7 +4,7 @@
 //   rosrun sign_hand bench_enrol [--signers 5] [--first-signer 40] [--seconds 0,2,5,10]
 //       [--shares 0.2] [--classifier svm|knn|anbc] [--labels A,B,C,F,I,L,U,X,Y]
 //       [--test-seconds 5] [--seed 1] [--base-subjects 10]
-//       [--effects E,E,..|all] [--effects-scale K]
+//       [--effects E,E,..|all] [--effects-scale K] [--base-effects E,E,..|all]
 //
 // Data it makes itself (the simulator, HRI, 120 fps): the base model is trained as the
 // shipped hri_letters model is (subjects s00-s09, 240 frames at each of the five positions,
@@ -19,7 +19,9 @@
 // --effects gives the new signers (never the base) the simulator's real-recording effects
 // (docs/simulator.md; `simulate static --effects`): a shipped model trained on plain simulated
 // signers meeting people who flip, occlude and sign in their own style, which is where a
-// minute of enrolment should pay most.
+// minute of enrolment should pay most. --base-effects trains the base model on signers with
+// those effects too (at strength 1), to see what training on real-like data buys before any
+// enrolment.
 //
 // Prints one row per (seconds, share): the accuracy averaged over the signers, its standard
 // deviation, the worst and best signer, the rejected fraction, the enrolment rows and
@@ -63,6 +65,7 @@ struct Args {
   int seed = 1;
   std::vector<std::string> effects;  // the new signers' real-recording effects
   double effects_scale = 1.0;
+  std::vector<std::string> base_effects;  // the base model's training signers' effects
 };
 
 std::vector<double> numbers(const std::vector<std::string>& text, const char* what, double min) {
@@ -156,10 +159,14 @@ int run(const Args& a) {
   base_cfg.frames_per_position = 240;
   base_cfg.labels = a.labels;
   base_cfg.seed = static_cast<std::uint64_t>(a.seed);
+  sim::StaticDatasetConfig base_train_cfg = base_cfg;
+  sim::enableRealEffects(base_train_cfg, a.base_effects);
   auto t0 = std::chrono::steady_clock::now();
   const core::PostureDataset base_data =
-      core::buildPostureDataset(sim::generateStaticDataset(hand, base_cfg), a.labels, pre);
-  std::printf("base training set: subjects s00-s%02d, %zu rows (%.1f s)\n", a.base_subjects - 1,
+      core::buildPostureDataset(sim::generateStaticDataset(hand, base_train_cfg), a.labels, pre);
+  const std::string base_effects = sim::realEffectsName(base_train_cfg);
+  std::printf("base training set: subjects s00-s%02d, effects %s, %zu rows (%.1f s)\n",
+              a.base_subjects - 1, base_effects.empty() ? "none" : base_effects.c_str(),
               base_data.size(), elapsedS(t0));
   t0 = std::chrono::steady_clock::now();
   const eval::FrrCalibration cal = eval::calibrateToTargetFrr(
@@ -294,6 +301,8 @@ int main(int argc, char** argv) {
   tools::addList(app, "--effects", &a.effects,
                  "the new signers' real-recording effects (hand_type_flips, short_recordings, "
                  "occlusion_guesses, posture_styles, or all; default none)");
+  tools::addList(app, "--base-effects", &a.base_effects,
+                 "the base model's training signers' effects (default none: as shipped)");
   app.add_option("--effects-scale", a.effects_scale, "times the effects' assumed strengths")
       ->check(CLI::Range(0.0, 10.0))
       ->capture_default_str();
