@@ -9,6 +9,7 @@
 #include "sign_hand/classify/model_file.h"
 #include "sign_hand/classify/model_header.h"
 #include "sign_hand/dynamic/dtw_model_selection.h"
+#include "sign_hand/dynamic/dtw_screen.h"
 
 namespace sign_hand::core {
 namespace {
@@ -33,6 +34,8 @@ constexpr std::size_t kCacheBytes = std::size_t{256} << 20;
 constexpr double kProjectionMargin = 1e-10;
 // The smallest mean difference, per unit of frame norm, worth a projection bound.
 constexpr double kMinShift = 1e-6;
+// float's unit roundoff: the error of the screen's projections (dtw_screen.h).
+constexpr double kFloatRoundoff = 1.0 / (1 << 24);
 
 double frameNorm(const double* f, int stride) {
   double s = 0.0;
@@ -150,6 +153,10 @@ void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std:
   means_.clear();
   norm_max_.clear();
   group_mean_boxes_.clear();
+  half_means_.clear();
+  screen_columns_.clear();
+  screen_norms_.clear();
+  screen_offset_.clear();
   if (templateCount() >= kGroupSearchTemplates) {
     // Per class, its templates in groups of up to kGroupSize, in template order.
     for (int c = 0; c < classCount(); ++c) {
@@ -167,6 +174,20 @@ void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std:
         for (int k = 0; k < dims_; ++k)
           mean[k] += frames_[static_cast<std::size_t>(offset_[t] + i) * stride_ + k];
       for (int k = 0; k < dims_; ++k) mean[k] /= length_[t];
+    }
+    // The first half's mean: the direction of the projection bound where the whole means
+    // coincide (centred samples).
+    half_means_.assign(static_cast<std::size_t>(templateCount()) * stride_, 0.0);
+    for (int t = 0; t < templateCount(); ++t)
+      halfMean(frames_.data() + static_cast<std::size_t>(offset_[t]) * stride_, length_[t],
+               half_means_.data() + static_cast<std::size_t>(t) * stride_);
+    std::vector<float> columns_f, norms_f;
+    for (int t = 0; t < templateCount(); ++t) {
+      screenColumns(frames_.data() + static_cast<std::size_t>(offset_[t]) * stride_, length_[t],
+                    stride_, dims_, &columns_f, &norms_f);
+      screen_offset_.push_back(screen_columns_.size());
+      screen_columns_.insert(screen_columns_.end(), columns_f.begin(), columns_f.end());
+      screen_norms_.insert(screen_norms_.end(), norms_f.begin(), norms_f.end());
     }
     group_mean_boxes_.resize(groups_.size() * 2 * stride_);
     for (std::size_t g = 0; g < groups_.size(); ++g) {
@@ -189,6 +210,14 @@ void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std:
                                stride_));
   }
   id_ = nextModelId();
+}
+
+void DtwClassifier::halfMean(const double* frames, int length, double* out) const {
+  const int half = (length + 1) / 2;
+  std::fill(out, out + stride_, 0.0);
+  for (int i = 0; i < half; ++i)
+    for (int k = 0; k < dims_; ++k) out[k] += frames[static_cast<std::size_t>(i) * stride_ + k];
+  for (int k = 0; k < dims_; ++k) out[k] /= half;
 }
 
 TimeSeries DtwClassifier::templateSeries(int t) const {
@@ -433,6 +462,16 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
   const DtwWorkspace::LengthData& l = ws->lengths_[ws->current_];
   const std::size_t env_size = static_cast<std::size_t>(rowGroups(m)) * dims_ * 2 * kDtwGroupRows;
   auto columns = [&](int t) { return columns_.data() + column_offset_[t]; };
+  auto screenTemplate = [&](int t) { return screen_columns_.data() + screen_offset_[t]; };
+  auto screenNormOffset = [&](int t) { return screen_offset_[t] / dims_; };
+  // Asks the memory system for a template the search will visit next, while it works on the
+  // current one: the templates (2000 x 66-D x 30 frames: 42 MB) do not stay in the cache
+  // between queries, and a visit otherwise starts by waiting for its template.
+  auto prefetchTemplate = [&](int t) {
+    const char* first = reinterpret_cast<const char*>(screenTemplate(t));
+    const std::size_t bytes = sizeof(float) * dims_ * screenStride(length_[t]);
+    for (std::size_t b = 0; b < bytes; b += 64) __builtin_prefetch(first + b, 0, 3);
+  };
 
   DtwPrediction p;
   p.class_count = classCount();
@@ -470,35 +509,74 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
     const double scale = scaleFor(m, t);
     const int ld = columnStride(length_[t]);
     if (!means_.empty()) {
-      // The mean-difference direction: a shift between query and template (people hold their
-      // hands at different places), which LB_Keogh's wide envelopes do not see. On the
-      // benchmark's data LB_Keogh of a member of a group that was not skipped pruned nothing
-      // and cost as much as this bound; this bound alone made the search ~1.5x faster.
-      const double* mt = means_.data() + static_cast<std::size_t>(t) * stride_;
+      // The projection bound's direction: the mean difference, a shift between query and
+      // template (people hold their hands at different places), which LB_Keogh's wide
+      // envelopes do not see. On the benchmark's data LB_Keogh of a member of a group that was
+      // not skipped pruned nothing and cost as much as this bound. Where the means coincide
+      // (centred samples), the difference of the first halves' means (how the gesture starts).
+      const double norm_sum = ws->query_norm_max_ + norm_max_[t];
+      const bool screen = norm_sum < kScreenMaxNorm;
       double* u = ws->direction_.data();
-      double norm = 0.0;
-      for (int k = 0; k < stride_; ++k) {
-        u[k] = ws->query_mean_[k] - mt[k];
-        norm += u[k] * u[k];
+      bool have_direction = false;
+      for (const auto& [query_mean, template_means] :
+           {std::pair{&ws->query_mean_, &means_}, std::pair{&ws->query_half_mean_, &half_means_}}) {
+        const double* mt = template_means->data() + static_cast<std::size_t>(t) * stride_;
+        double norm = 0.0;
+        for (int k = 0; k < stride_; ++k) {
+          u[k] = (*query_mean)[k] - mt[k];
+          norm += u[k] * u[k];
+        }
+        norm = std::sqrt(norm);
+        if (norm > kMinShift * norm_sum) {
+          for (int k = 0; k < stride_; ++k) u[k] /= norm;
+          have_direction = true;
+          break;
+        }
       }
-      norm = std::sqrt(norm);
-      // Means that (nearly) coincide, as after centring every sample, give no direction: the
-      // bound would be ~0, so LB_Keogh below does the job.
-      if (norm > kMinShift * (ws->query_norm_max_ + norm_max_[t])) {
-        for (int k = 0; k < stride_; ++k) u[k] /= norm;
-        const double lb =
-            projectedDtwBounds(ws->query_groups_.data(), columns(t), ld, dims_, l.bands[t], u,
-                               kProjectionMargin * (ws->query_norm_max_ + norm_max_[t]), nullptr,
-                               &ws->cell_after_, &ws->scratch_);
-        if (provablyWorse(lb, best, scale)) {
-          ++p.templates_pruned;
-          consider_bound(t, lb / scale);
-          return;
+      if (screen || have_direction) {
+        const double* after = nullptr;
+        if (have_direction) {
+          double lb;
+          const double margin = kProjectionMargin * norm_sum;
+          if (screen) {
+            ws->projections_.resize(static_cast<std::size_t>(m) + length_[t]);
+            double* alpha = ws->projections_.data();
+            double* beta = alpha + m;
+            screenProject(ws->screen_query_columns_.data(), m, screenTemplate(t), length_[t], dims_,
+                          u, alpha, beta);
+            lb = projectedDtwBoundsFrom(alpha, beta, l.bands[t],
+                                        margin + (dims_ + 4) * kFloatRoundoff * norm_sum, nullptr,
+                                        &ws->cell_after_, &ws->scratch_);
+          } else {
+            lb = projectedDtwBounds(ws->query_groups_.data(), columns(t), ld, dims_, l.bands[t], u,
+                                    margin, nullptr, &ws->cell_after_, &ws->scratch_);
+          }
+          if (provablyWorse(lb, best, scale)) {
+            ++p.templates_pruned;
+            consider_bound(t, lb / scale);
+            return;
+          }
+          after = ws->cell_after_.data();
         }
         double bound = 0.0;
-        const double raw = dtwDistanceColumnsAbandoningCells(q, stride_, columns(t), ld, dims_,
-                                                             l.bands[t], ws->cell_after_.data(),
-                                                             best, scale, &ws->rows_, &bound);
+        if (screen) {
+          // The single-precision screen (dtw_screen.h) rules out most of what is left; only
+          // what it cannot rule out gets the exact DP.
+          const double sb =
+              screenDtw(ws->screen_query_.data(), ws->screen_query_norms_.data(), screenTemplate(t),
+                        screen_norms_.data() + screenNormOffset(t), screenStride(length_[t]), dims_,
+                        l.bands[t], after, best, scale, &ws->screen_, &bound);
+          if (sb == kInf || provablyWorse(sb, best, scale)) {
+            ++p.templates_abandoned;
+            consider_bound(t, (sb == kInf ? bound : sb) / scale);
+            return;
+          }
+        }
+        const double raw =
+            after ? dtwDistanceColumnsAbandoningCells(q, stride_, columns(t), ld, dims_, l.bands[t],
+                                                      after, best, scale, &ws->rows_, &bound)
+                  : dtwDistanceColumnsAbandoning(q, stride_, columns(t), ld, dims_, l.bands[t],
+                                                 nullptr, best, scale, &ws->rows_, &bound);
         if (raw == kInf) {
           ++p.templates_abandoned;
           consider_bound(t, bound / scale);
@@ -538,6 +616,10 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
       for (int k = 0; k < dims_; ++k)
         ws->query_mean_[k] += q[static_cast<std::size_t>(i) * stride_ + k];
     for (int k = 0; k < dims_; ++k) ws->query_mean_[k] /= m;
+    ws->query_half_mean_.resize(stride_);
+    halfMean(q, m, ws->query_half_mean_.data());
+    screenRows(q, m, stride_, dims_, &ws->screen_query_, &ws->screen_query_norms_);
+    screenColumns(q, m, stride_, dims_, &ws->screen_query_columns_, &ws->scratch_f_);
     ws->direction_.assign(stride_, 0.0);
     ws->query_norm_max_ = 0.0;
     for (int i = 0; i < m; ++i)
@@ -577,12 +659,15 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
       ws->order_.resize(members.size());
       for (std::size_t k = 0; k < members.size(); ++k) {
         const double* a = means_.data() + static_cast<std::size_t>(members[k]) * stride_;
-        ws->order_[k] = {frameDistance(a, ws->query_mean_.data(), stride_), members[k]};
+        const double* h = half_means_.data() + static_cast<std::size_t>(members[k]) * stride_;
+        ws->order_[k] = {frameDistance(a, ws->query_mean_.data(), stride_) +
+                             frameDistance(h, ws->query_half_mean_.data(), stride_),
+                         members[k]};
       }
       std::sort(ws->order_.begin(), ws->order_.end());
-      for (const auto& [mean_key, t] : ws->order_) {
-        (void)mean_key;
-        visit(t);
+      for (std::size_t k = 0; k < ws->order_.size(); ++k) {
+        if (k + 1 < ws->order_.size()) prefetchTemplate(ws->order_[k + 1].second);
+        visit(ws->order_[k].second);
       }
     }
   } else if (search == DtwSearch::kExhaustive) {

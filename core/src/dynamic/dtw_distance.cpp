@@ -363,31 +363,37 @@ struct Kernels {
     return sum;
   }
 
-  // projectedDtwBounds()'s projections: u.t_j of four template columns at a time (column
-  // layout), u.q_i of four query rows at a time (row groups), four accumulators each.
+  // projectedDtwBounds()'s projections: u.t_j of the template columns, u.q_i of the query rows
+  // (row groups). Both read their data in memory order, value k of every column (row) before
+  // value k + 1, up to kChunk vectors of columns at a time: the template is usually not in the
+  // cache yet (this is the first look at it), and one sequential stream is what the hardware
+  // prefetcher follows best. The summation order differs from the DP's, which a bound may (its
+  // margin covers the rounding, dtw_distance.h).
   static __attribute__((always_inline)) inline void project(const double* cols, int ld, int n,
                                                             const double* qg, int m,
                                                             const double* u, int dims,
                                                             double* alpha, double* beta) {
     if (kDims > 0) dims = kDims;
-    for (int j = 0; j < n; j += kDtwLanes) {
-      Lanes s[4] = {};
-      int k = 0;
-      for (; k + 4 <= dims; k += 4)
-        for (int r = 0; r < 4; ++r)
-          s[r] += u[k + r] * load(cols + static_cast<std::size_t>(k + r) * ld + j);
-      for (; k < dims; ++k) s[0] += u[k] * load(cols + static_cast<std::size_t>(k) * ld + j);
-      store(beta + j, (s[0] + s[1]) + (s[2] + s[3]));
+    constexpr int kChunk = 8;  // vectors of accumulators
+    for (int j0 = 0; j0 < n; j0 += kChunk * kDtwLanes) {
+      const int vectors = std::min(kChunk, (n - j0 + kDtwLanes - 1) / kDtwLanes);
+      Lanes s[kChunk] = {};
+      for (int k = 0; k < dims; ++k) {
+        const double w = u[k];
+        const double* c = cols + static_cast<std::size_t>(k) * ld + j0;
+        for (int v = 0; v < vectors; ++v) s[v] += w * load(c + v * kDtwLanes);
+      }
+      for (int v = 0; v < vectors; ++v) store(beta + j0 + v * kDtwLanes, s[v]);
     }
     const int groups = (m + kDtwGroupRows - 1) / kDtwGroupRows;
-    for (int g = 0; g < groups; ++g) {
-      const double* x = qg + static_cast<std::size_t>(g) * dims * kDtwLanes;
-      Lanes s[4] = {};
-      int k = 0;
-      for (; k + 4 <= dims; k += 4)
-        for (int r = 0; r < 4; ++r) s[r] += u[k + r] * load(x + (k + r) * kDtwLanes);
-      for (; k < dims; ++k) s[0] += u[k] * load(x + k * kDtwLanes);
-      store(alpha + g * kDtwLanes, (s[0] + s[1]) + (s[2] + s[3]));
+    for (int g0 = 0; g0 < groups; g0 += kChunk) {
+      const int count = std::min(kChunk, groups - g0);
+      Lanes s[kChunk] = {};
+      const double* x = qg + static_cast<std::size_t>(g0) * dims * kDtwLanes;
+      for (int k = 0; k < dims; ++k)
+        for (int g = 0; g < count; ++g)
+          s[g] += u[k] * load(x + (static_cast<std::size_t>(g) * dims + k) * kDtwLanes);
+      for (int g = 0; g < count; ++g) store(alpha + (g0 + g) * kDtwLanes, s[g]);
     }
   }
 
@@ -691,51 +697,99 @@ double projectedDtwBounds(const double* query_groups, const double* columns, int
                           const double* row_bound, std::vector<double>* cell_after,
                           std::vector<double>* scratch) {
   const int m = band.rows, n = band.cols;
-  // scratch: the projections of the query rows and template frames (rounded up to whole
-  // vectors), two rows of totals, a row of cell costs.
+  // The projections of the query rows and template frames (rounded up to whole vectors) go
+  // after the space projectedDtwBoundsFrom() takes of the same scratch.
   const int m4 = rowGroups(m) * kDtwGroupRows, n4 = (n + kDtwLanes - 1) / kDtwLanes * kDtwLanes;
-  scratch->resize(static_cast<std::size_t>(m4) + n4 + 3 * (n + 1));
-  double* alpha = scratch->data();
+  const std::size_t work = 5 * (static_cast<std::size_t>(n) + 1);
+  scratch->resize(work + m4 + n4);
+  double* alpha = scratch->data() + work;
   double* beta = alpha + m4;
-  double* next_row = beta + n4;  // totals of row i + 1, by column
-  double* this_row = next_row + n + 1;
-  std::fill(next_row, this_row + n + 1, kInf);
   SIGN_HAND_DISPATCH_VOID(project, columns, ld, n, query_groups, m, direction, dims, alpha, beta);
+  return projectedDtwBoundsFrom(alpha, beta, band, margin, row_bound, cell_after, scratch);
+}
+
+double projectedDtwBoundsFrom(const double* alpha, const double* beta, const DtwBand& band,
+                              double margin, const double* row_bound,
+                              std::vector<double>* cell_after, std::vector<double>* scratch) {
+  const int m = band.rows, n = band.cols;
+  // scratch: three rows of totals, two rows of cell costs (alpha and beta may follow them).
+  const std::size_t width = static_cast<std::size_t>(n) + 1;
+  if (scratch->size() < 5 * width) scratch->resize(5 * width);
+  double* buf[3] = {scratch->data(), scratch->data() + width, scratch->data() + 2 * width};
+  std::fill(buf[0], buf[0] + 3 * width, kInf);
+  double* cost_a = buf[2] + width;
+  double* cost_b = cost_a + width;
   cell_after->resize(static_cast<std::size_t>(m) * n);
   // Backwards from the last cell: a cell's total is its cost bound plus the cheapest total of
   // its successors (i, j + 1), (i + 1, j), (i + 1, j + 1); what follows it is that minimum.
   // A row buffer holds +inf outside the window of its row: columns left of row i's window
-  // were never written (windows only move right), and column hi + 1 is reset, the only one
-  // right of it that row i - 1 reads.
-  // Cell costs first (off the chain of adds and mins, vectorisable), then the chain.
-  double* cost = this_row + n + 1;
-  for (int i = m - 1; i >= 0; --i) {
-    const int lo = band.lo[i], hi = band.hi[i];
+  // were never written (windows only move left, and a buffer only held later rows), and
+  // column hi + 1 is reset, the only one right of it that row i - 1 reads.
+  // Cell costs first (off the chain of adds and mins, vectorisable). Then the chain, two rows
+  // at a time, row i - 1 one column behind row i (as the exact DP does forwards): the two
+  // rows' chains of dependent adds and mins run side by side.
+  auto costs = [&](int i, double* cost) {
     const double a = alpha[i];
     const double floor_i = row_bound ? row_bound[i] : 0.0;
-    for (int j = lo; j <= hi; ++j) {
+    for (int j = band.lo[i]; j <= band.hi[i]; ++j) {
       const double d = a > beta[j] ? a - beta[j] : beta[j] - a;
       const double g = d - margin;
       cost[j] = g > floor_i ? g : floor_i;
     }
+  };
+  auto step = [](const double* next, double cost, int j, double right, double* out) {
+    double rest = next[j] < next[j + 1] ? next[j] : next[j + 1];
+    rest = right < rest ? right : rest;
+    *out = rest;
+    return cost + rest;
+  };
+  // The last row: its end cell has nothing after it, the others only their right neighbour.
+  int p = 0;  // the buffer holding the last finished row
+  {
+    const int i = m - 1, lo = band.lo[i], hi = band.hi[i];
+    costs(i, cost_a);
     double* out = cell_after->data() + static_cast<std::size_t>(i) * n;
-    int j = hi;
-    double right = kInf;  // total of (i, j + 1)
-    if (i == m - 1) {     // the end cell: nothing follows it
-      out[j] = 0.0;
-      right = this_row[j] = cost[j];
-      --j;
+    double* row = buf[0];
+    out[hi] = 0.0;
+    double right = row[hi] = cost_a[hi];
+    for (int j = hi - 1; j >= lo; --j) {
+      out[j] = right;
+      right = row[j] = cost_a[j] + right;
     }
-    for (; j >= lo; --j) {
-      double rest = next_row[j] < next_row[j + 1] ? next_row[j] : next_row[j + 1];
-      rest = right < rest ? right : rest;
-      out[j] = rest;
-      right = this_row[j] = cost[j] + rest;
-    }
-    this_row[hi + 1] = kInf;
-    std::swap(next_row, this_row);
+    row[hi + 1] = kInf;
   }
-  return next_row[0];
+  int i = m - 2;
+  while (i >= 0) {
+    const double* next = buf[p];
+    const int ka = (p + 1) % 3, kb = (p + 2) % 3;
+    double* ra = buf[ka];
+    const int lo_a = band.lo[i], hi_a = band.hi[i];
+    double* out_a = cell_after->data() + static_cast<std::size_t>(i) * n;
+    costs(i, cost_a);
+    double right_a = kInf;
+    ra[hi_a + 1] = kInf;  // before row i - 1 reads it
+    if (i == 0) {         // a first, unpaired row
+      for (int j = hi_a; j >= lo_a; --j)
+        right_a = ra[j] = step(next, cost_a[j], j, right_a, out_a + j);
+      p = ka;
+      break;
+    }
+    double* rb = buf[kb];
+    const int lo_b = band.lo[i - 1], hi_b = band.hi[i - 1];
+    double* out_b = cell_after->data() + static_cast<std::size_t>(i - 1) * n;
+    costs(i - 1, cost_b);
+    double right_b = kInf;
+    rb[hi_b + 1] = kInf;
+    for (int j = hi_a; j >= lo_b - 1; --j) {
+      if (j >= lo_a) right_a = ra[j] = step(next, cost_a[j], j, right_a, out_a + j);
+      const int jb = j + 1;  // row i - 1 needs row i at jb and jb + 1, done by now
+      if (jb >= lo_b && jb <= hi_b)
+        right_b = rb[jb] = step(ra, cost_b[jb], jb, right_b, out_b + jb);
+    }
+    p = kb;
+    i -= 2;
+  }
+  return buf[p][0];
 }
 
 double blockBoundKey(const double* means, const double* boxes, const int* count, int blocks,

@@ -65,6 +65,7 @@
 #include "sign_hand/classify/posture_classifier.h"  // ModelExpectation
 #include "sign_hand/dynamic/dtw_band.h"
 #include "sign_hand/dynamic/dtw_distance.h"
+#include "sign_hand/dynamic/dtw_screen.h"
 #include "sign_hand/dynamic/gesture_dataset.h"
 #include "sign_hand/dynamic/time_series.h"
 
@@ -162,10 +163,14 @@ class DtwWorkspace {
   std::vector<double> row_bounds_, suffix_bounds_;
   std::vector<std::pair<double, int>> order_;
   std::vector<std::pair<double, int>> group_order_;  // (group key, group)
-  std::vector<double> query_mean_;
-  std::vector<double> direction_;   // unit mean-difference direction (projectionRowBounds())
-  double query_norm_max_ = 0.0;     // largest frame norm of the prepared query
-  std::vector<double> cell_after_;  // per DP cell, a bound of the cost after it
+  std::vector<double> query_mean_, query_half_mean_;
+  std::vector<float> screen_query_, screen_query_norms_;  // the query in the screen's form
+  std::vector<float> screen_query_columns_, scratch_f_;   // and in its column form
+  ScreenBuffers screen_;
+  std::vector<double> projections_;  // u.q_i, then u.t_j (screenProject())
+  std::vector<double> direction_;    // unit mean-difference direction (projectionRowBounds())
+  double query_norm_max_ = 0.0;      // largest frame norm of the prepared query
+  std::vector<double> cell_after_;   // per DP cell, a bound of the cost after it
   DtwRows rows_;
   std::vector<double> scratch_;
 };
@@ -228,6 +233,8 @@ class DtwClassifier {
   TimeSeries prepare(const TimeSeries& series) const;
 
  private:
+  // Mean of the first (length + 1) / 2 padded frames (stride_ apart) into out (stride_ values).
+  void halfMean(const double* frames, int length, double* out) const;
   void prepareInto(const TimeSeries& series, TimeSeries* normalised, TimeSeries* smoothed) const;
   void adoptTemplates(const std::vector<TimeSeries>& prepared, std::vector<int> labels,
                       std::vector<int> sources);
@@ -259,6 +266,11 @@ class DtwClassifier {
   std::vector<double> norm_max_;  // per template, its largest frame norm
   // Per group, the box of its members' mean frames (lower corner, upper corner): orders groups.
   std::vector<double> group_mean_boxes_;
+  std::vector<double> half_means_;  // per template, halfMean() (padded)
+  // Per template, its screen form (dtw_screen.h): dims x screenStride(length) floats from
+  // screen_offset_[t], and screenStride(length) squared norms from screen_offset_[t] / dims.
+  std::vector<float> screen_columns_, screen_norms_;
+  std::vector<std::size_t> screen_offset_;
   std::vector<double> class_mu_, class_sigma_, thresholds_;
   DtwSelection selection_;
 };

@@ -168,6 +168,14 @@ double projectedDtwBounds(const double* query_groups, const double* columns, int
                           const double* row_bound, std::vector<double>* cell_after,
                           std::vector<double>* scratch);
 
+// The same from projections already made: alpha[i] = u.q_i (band.rows values), beta[j] =
+// u.t_j (band.cols values), each within `margin` of the exact projection of the rounded local
+// cost's inputs (margin then as above, plus the projections' own error). scratch must not hold
+// alpha or beta.
+double projectedDtwBoundsFrom(const double* alpha, const double* beta, const DtwBand& band,
+                              double margin, const double* row_bound,
+                              std::vector<double>* cell_after, std::vector<double>* scratch);
+
 // Sum over blocks of count[b] * boxDistance(means[b], box[b]): a coarse LB_Keogh on
 // block-averaged query rows (valid in exact arithmetic by convexity of the distance to a
 // box), for ordering a search only. boxes: per block, lower corner then upper corner.

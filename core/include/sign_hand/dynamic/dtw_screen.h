@@ -1,0 +1,87 @@
+// A cheap lower bound of the banded DTW, to rule templates out before the exact DP (issue 10:
+// the all-templates search at 2000 templates x 66-D).
+//
+// The exact DP (dtw_distance.h) is double precision with the local cost sqrt(sum (q - t)^2)
+// in a fixed summation order, so that every search and every instruction set gives the same
+// bits. This screen is single precision, with the local cost as |q|^2 + |t|^2 - 2 q.t (the dot
+// product a multiply-add chain, fused where the machine has FMA), on 16 columns per vector. A
+// 66-D template in this form takes 8.4 KB instead of 21 KB (30 frames), and the screen costs a
+// fraction of the exact DP. It is never an answer: a template it cannot rule out gets the exact
+// DP, so the search's results stay bit-identical to the exhaustive search.
+//
+// Why it is a lower bound of the exact DP's (rounded) total, in floating point (u = 2^-24):
+//  * Local cost. Rounding the inputs to float, the squared norms (computed in double, then
+//    rounded), the dot product (n = dims terms, fused or not) and the final additions each
+//    err by a multiple of u (|q|^2 + |t|^2): in all at most (2 n + 30) u (|q|^2 + |t|^2),
+//    the final sqrt's rounding included. The screen subtracts c (|q|^2 + |t|^2) with
+//    c = 4 (n + 16) u, and 1e-30 for underflow, before the sqrt: so its cost never exceeds the
+//    exact DP's rounded local cost (whose own relative error, < (n + 2) 2^-53, is far inside
+//    the same slack). Values beyond 1e15 in magnitude are not screened (float overflow).
+//  * Path sums. The float DP's value at a cell is at most (1 + u)^P times the exact sum, along
+//    any path of P cells, of the screen's cell costs; P <= M + N. Every total and every
+//    partial total is multiplied by screenSafety(M, N) = 1 - 4 u (M + N + 4) before it is
+//    compared, and the comparison is provablyWorse() (which absorbs the double rounding).
+#pragma once
+
+#include <vector>
+
+#include "sign_hand/dynamic/dtw_band.h"
+
+namespace sign_hand::core {
+
+constexpr int kScreenLanes = 16;
+// Leading dimension of a template's screen columns: a whole number of 16-float vectors (one
+// cache line each); the vectors start at multiples of 16 columns.
+inline int screenStride(int length) {
+  return (length + kScreenLanes - 1) / kScreenLanes * kScreenLanes;
+}
+// Multiplier of every screened total before comparison (see above).
+double screenSafety(int rows, int cols);
+// Largest frame norm that may be screened; beyond it the search uses the exact DP alone.
+constexpr double kScreenMaxNorm = 1e15;
+
+// A template in the screen's form: out gets dims x screenStride(length) floats (value k of
+// frame j at k * ld + j, zero padding), norms gets screenStride(length) squared frame norms
+// (zero padding). frames: row layout (stride apart), the first `dims` values are used.
+void screenColumns(const double* frames, int length, int stride, int dims, std::vector<float>* out,
+                   std::vector<float>* norms);
+// A query in the screen's form: rows x dims floats (row i at i * dims) and rows squared norms.
+void screenRows(const double* frames, int rows, int stride, int dims, std::vector<float>* out,
+                std::vector<float>* norms);
+
+// The screen's row buffers, reused between calls.
+struct ScreenBuffers {
+  std::vector<float> a, b, cost;
+};
+
+// A lower bound of dtwDistance()'s raw total of the query (screenRows()) against the template
+// (screenColumns(), ld = screenStride(band.cols)), already multiplied by screenSafety(); or +inf
+// as soon as a row proves the total exceeds abandon_above * scale (provablyWorse()): with
+// cell_after (projectedDtwBounds(), band.rows x band.cols), the row's cheapest accumulated cost
+// plus the bound of what follows the cell; without, the row's minimum. *bound_at_abandon gets
+// the (safe) bound that gave up.
+double screenDtw(const float* query, const float* query_norms, const float* columns,
+                 const float* column_norms, int ld, int dims, const DtwBand& band,
+                 const double* cell_after, double abandon_above, double scale,
+                 ScreenBuffers* buffers, double* bound_at_abandon);
+
+// The projections of projectedDtwBounds() computed from the screen's forms (single precision):
+// alpha[i] = u.q_i (rows values, the query in screenColumns() form), beta[j] = u.t_j (cols
+// values). Their error is below (dims + 4) 2^-24 (max |q| + max |t|) for |u| = 1 (add it to
+// the projection's margin).
+void screenProject(const float* query_columns, int rows, const float* columns, int cols, int dims,
+                   const double* direction, double* alpha, double* beta);
+
+// A cheaper form of projectedDtwBoundsFrom()'s bounds: with the cell bounds c_ij =
+// max(0, |alpha_i - beta_j| - margin), what follows cell (i, j) on any path is at least the
+// sum over the later rows of their cheapest cell, and at least the same over the later
+// columns (a path visits every row and every column). cell_after(i, j) is the larger of the
+// two; the result, the larger of the two whole sums, bounds the whole DTW. Re-associated
+// sums: compare with provablyWorse(). Linear work, vectorisable, where the DTW of the
+// projections is a chain of dependent adds and mins over every cell; on data whose
+// projections differ by a shift (what the direction is chosen for) the two agree.
+double projectedSuffixBounds(const double* alpha, const double* beta, const DtwBand& band,
+                             double margin, std::vector<double>* cell_after,
+                             std::vector<double>* scratch);
+
+}  // namespace sign_hand::core

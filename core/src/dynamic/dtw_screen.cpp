@@ -1,0 +1,287 @@
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+#include "sign_hand/dynamic/dtw_screen.h"
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+
+#include "sign_hand/dynamic/dtw_distance.h"
+
+// The kernels are compiled for AVX-512, AVX2 + FMA and the baseline, picked at run time (the
+// first use). Their results differ in the last bits between those (fused or not), which a
+// bound may: only the exact DP must agree bit for bit, and it does not run here.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define SIGN_HAND_SCREEN_X86 1
+#endif
+
+namespace sign_hand::core {
+namespace {
+
+constexpr double kU = 1.0 / (1 << 24);  // float's unit roundoff
+constexpr float kInfF = std::numeric_limits<float>::infinity();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+typedef float Floats __attribute__((vector_size(kScreenLanes * sizeof(float))));
+
+inline Floats loadF(const float* p) {
+  Floats v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+double squaredNorm(const double* f, int dims) {
+  double s = 0.0;
+  for (int k = 0; k < dims; ++k) s += f[k] * f[k];
+  return s;
+}
+
+}  // namespace
+
+double screenSafety(int rows, int cols) {
+  return 1.0 - 4.0 * kU * (static_cast<double>(rows) + cols + 4);
+}
+
+void screenColumns(const double* frames, int length, int stride, int dims, std::vector<float>* out,
+                   std::vector<float>* norms) {
+  const int ld = screenStride(length);
+  out->assign(static_cast<std::size_t>(dims) * ld, 0.0f);
+  norms->assign(ld, 0.0f);
+  for (int j = 0; j < length; ++j) {
+    const double* f = frames + static_cast<std::size_t>(j) * stride;
+    for (int k = 0; k < dims; ++k)
+      (*out)[static_cast<std::size_t>(k) * ld + j] = static_cast<float>(f[k]);
+    (*norms)[j] = static_cast<float>(squaredNorm(f, dims));
+  }
+}
+
+void screenRows(const double* frames, int rows, int stride, int dims, std::vector<float>* out,
+                std::vector<float>* norms) {
+  out->resize(static_cast<std::size_t>(rows) * dims);
+  norms->resize(rows);
+  for (int i = 0; i < rows; ++i) {
+    const double* f = frames + static_cast<std::size_t>(i) * stride;
+    for (int k = 0; k < dims; ++k)
+      (*out)[static_cast<std::size_t>(i) * dims + k] = static_cast<float>(f[k]);
+    (*norms)[i] = static_cast<float>(squaredNorm(f, dims));
+  }
+}
+
+namespace {
+
+// The local-cost bounds of query row q (norm qn) against the template columns j0..j1, 16 at a
+// time (j0 a multiple of 16).
+template <int kIsa>
+__attribute__((always_inline)) inline void costsKernel(const float* q, float qn, const float* cols,
+                                                       const float* tn, int ld, int dims, int j0,
+                                                       int j1, float c, float* out) {
+  for (; j0 <= j1; j0 += kScreenLanes) {
+    Floats s0 = {}, s1 = {}, s2 = {}, s3 = {};
+    const float* t = cols + j0;
+    int k = 0;
+    for (; k + 4 <= dims; k += 4) {
+      s0 += q[k] * loadF(t + static_cast<std::size_t>(k) * ld);
+      s1 += q[k + 1] * loadF(t + static_cast<std::size_t>(k + 1) * ld);
+      s2 += q[k + 2] * loadF(t + static_cast<std::size_t>(k + 2) * ld);
+      s3 += q[k + 3] * loadF(t + static_cast<std::size_t>(k + 3) * ld);
+    }
+    for (; k < dims; ++k) s0 += q[k] * loadF(t + static_cast<std::size_t>(k) * ld);
+    const Floats dot = (s0 + s1) + (s2 + s3);
+    const Floats lower = (qn + loadF(tn + j0)) * (1.0f - c) - 2.0f * dot - 1e-30f;
+    for (int l = 0; l < kScreenLanes; ++l)
+      out[j0 + l] = lower[l] > 0.0f ? __builtin_sqrtf(lower[l]) : 0.0f;
+  }
+}
+
+// u.x_j of the frames of two series in the column form (template and query), four vectors of
+// 16 frames at a time, each with two accumulators (eight independent chains).
+template <int kIsa>
+__attribute__((always_inline)) inline void projectKernel(const float* query, int qld, int rows,
+                                                         const float* columns, int ld, int cols,
+                                                         int dims, const double* direction,
+                                                         double* alpha, double* beta) {
+  float u[1024];
+  const int d = std::min(dims, 1024);
+  for (int k = 0; k < d; ++k) u[k] = static_cast<float>(direction[k]);
+  struct Group {
+    const float* x;
+    int ld, count;
+    double* out;
+  };
+  Group groups[64];
+  int g = 0;
+  for (int j0 = 0; j0 < cols && g < 64; j0 += kScreenLanes)
+    groups[g++] = {columns + j0, ld, std::min(kScreenLanes, cols - j0), beta + j0};
+  for (int i0 = 0; i0 < rows && g < 64; i0 += kScreenLanes)
+    groups[g++] = {query + i0, qld, std::min(kScreenLanes, rows - i0), alpha + i0};
+  constexpr int kAtOnce = 4;
+  for (int first = 0; first < g; first += kAtOnce) {
+    const int count = std::min(kAtOnce, g - first);
+    Floats s[kAtOnce][2] = {};
+    int k = 0;
+    for (; k + 2 <= d; k += 2)
+      for (int a = 0; a < count; ++a) {
+        const Group& G = groups[first + a];
+        s[a][0] += u[k] * loadF(G.x + static_cast<std::size_t>(k) * G.ld);
+        s[a][1] += u[k + 1] * loadF(G.x + static_cast<std::size_t>(k + 1) * G.ld);
+      }
+    for (; k < d; ++k)
+      for (int a = 0; a < count; ++a) {
+        const Group& G = groups[first + a];
+        s[a][0] += u[k] * loadF(G.x + static_cast<std::size_t>(k) * G.ld);
+      }
+    for (int a = 0; a < count; ++a) {
+      const Floats v = s[a][0] + s[a][1];
+      for (int l = 0; l < groups[first + a].count; ++l) groups[first + a].out[l] = v[l];
+    }
+  }
+}
+
+#define SIGN_HAND_SCREEN_ENTRY_POINTS(I)                                                      \
+  void costs(const float* q, float qn, const float* cols, const float* tn, int ld, int dims,  \
+             int j0, int j1, float c, float* out) {                                           \
+    costsKernel<I>(q, qn, cols, tn, ld, dims, j0, j1, c, out);                                \
+  }                                                                                           \
+  void project(const float* query, int qld, int rows, const float* columns, int ld, int cols, \
+               int dims, const double* direction, double* alpha, double* beta) {              \
+    projectKernel<I>(query, qld, rows, columns, ld, cols, dims, direction, alpha, beta);      \
+  }
+
+namespace base {
+SIGN_HAND_SCREEN_ENTRY_POINTS(0)
+}  // namespace base
+#ifdef SIGN_HAND_SCREEN_X86
+#pragma GCC push_options
+#pragma GCC target("avx2,fma")
+namespace avx2 {
+SIGN_HAND_SCREEN_ENTRY_POINTS(1)
+}  // namespace avx2
+#pragma GCC pop_options
+#pragma GCC push_options
+#pragma GCC target("avx2,fma,avx512f")
+namespace avx512 {
+SIGN_HAND_SCREEN_ENTRY_POINTS(2)
+}  // namespace avx512
+#pragma GCC pop_options
+#endif
+
+typedef void (*CostsFn)(const float*, float, const float*, const float*, int, int, int, int, float,
+                        float*);
+typedef void (*ProjectFn)(const float*, int, int, const float*, int, int, int, const double*,
+                          double*, double*);
+struct Kernels {
+  CostsFn costs = base::costs;
+  ProjectFn project = base::project;
+  Kernels() {
+#ifdef SIGN_HAND_SCREEN_X86
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx512f")) {
+      costs = avx512::costs;
+      project = avx512::project;
+    } else if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
+      costs = avx2::costs;
+      project = avx2::project;
+    }
+#endif
+  }
+};
+const Kernels& kernels() {
+  static const Kernels k;
+  return k;
+}
+
+}  // namespace
+
+double screenDtw(const float* query, const float* query_norms, const float* columns,
+                 const float* column_norms, int ld, int dims, const DtwBand& band,
+                 const double* cell_after, double abandon_above, double scale,
+                 ScreenBuffers* buffers, double* bound_at_abandon) {
+  const int m = band.rows, n = band.cols;
+  const double safety = screenSafety(m, n);
+  const float c = static_cast<float>(4.0 * (dims + 16) * kU);
+  const CostsFn costs = kernels().costs;
+  buffers->a.assign(n + 1, kInfF);
+  buffers->b.assign(n + 1, kInfF);
+  buffers->cost.resize(ld);
+  float* prev = buffers->a.data();  // column j at [j + 1]; [0] is column -1
+  float* cur = buffers->b.data();
+  float* cost = buffers->cost.data();
+  prev[0] = 0.0f;  // row 0 starts from a virtual (-1, -1) of cost 0
+  for (int i = 0; i < m; ++i) {
+    const int lo = band.lo[i], hi = band.hi[i];
+    costs(query + static_cast<std::size_t>(i) * dims, query_norms[i], columns, column_norms, ld,
+          dims, lo / kScreenLanes * kScreenLanes, hi, c, cost);
+    // Column lo - 1 of this buffer may hold a stale value of row i - 2 (windows move right).
+    cur[lo] = kInfF;
+    float left = kInfF, row_min = kInfF;
+    for (int j = lo; j <= hi; ++j) {
+      const float up = prev[j + 1], diag = prev[j];
+      float best = up < diag ? up : diag;
+      best = left < best ? left : best;
+      const float v = cost[j] + best;
+      cur[j + 1] = left = v;
+      row_min = v < row_min ? v : row_min;
+    }
+    if (i == 0) prev[0] = kInfF;
+    double bound;
+    if (cell_after) {
+      const double* after = cell_after + static_cast<std::size_t>(i) * n;
+      bound = kInf;
+      for (int j = lo; j <= hi; ++j) {
+        const double v = static_cast<double>(cur[j + 1]) + after[j];
+        bound = v < bound ? v : bound;
+      }
+    } else {
+      bound = row_min;
+    }
+    bound *= safety;
+    if (provablyWorse(bound, abandon_above, scale)) {
+      if (bound_at_abandon) *bound_at_abandon = bound;
+      return kInf;
+    }
+    std::swap(prev, cur);
+  }
+  return static_cast<double>(prev[n]) * safety;
+}
+
+void screenProject(const float* query_columns, int rows, const float* columns, int cols, int dims,
+                   const double* direction, double* alpha, double* beta) {
+  kernels().project(query_columns, screenStride(rows), rows, columns, screenStride(cols), cols,
+                    dims, direction, alpha, beta);
+}
+
+double projectedSuffixBounds(const double* alpha, const double* beta, const DtwBand& band,
+                             double margin, std::vector<double>* cell_after,
+                             std::vector<double>* scratch) {
+  const int m = band.rows, n = band.cols;
+  scratch->assign(2 * (static_cast<std::size_t>(m) + n + 2), kInf);
+  double* row_min = scratch->data();  // m + 1 values, then their suffix sums in place
+  double* col_min = row_min + m + 1;  // n + 1 values, likewise
+  cell_after->resize(static_cast<std::size_t>(m) * n);
+  for (int i = 0; i < m; ++i) {
+    const double a = alpha[i];
+    double r = kInf;
+    for (int j = band.lo[i]; j <= band.hi[i]; ++j) {
+      const double d = (a > beta[j] ? a - beta[j] : beta[j] - a) - margin;
+      const double c = d > 0.0 ? d : 0.0;
+      r = c < r ? c : r;
+      col_min[j] = c < col_min[j] ? c : col_min[j];
+    }
+    row_min[i] = r;
+  }
+  row_min[m] = 0.0;
+  col_min[n] = 0.0;
+  for (int i = m - 1; i >= 0; --i) row_min[i] += row_min[i + 1];
+  for (int j = n - 1; j >= 0; --j) col_min[j] += col_min[j + 1];
+  for (int i = 0; i < m; ++i) {
+    double* out = cell_after->data() + static_cast<std::size_t>(i) * n;
+    const double r = row_min[i + 1];
+    for (int j = band.lo[i]; j <= band.hi[i]; ++j) {
+      const double c = col_min[j + 1];
+      out[j] = r > c ? r : c;
+    }
+  }
+  return row_min[0] > col_min[0] ? row_min[0] : col_min[0];
+}
+
+}  // namespace sign_hand::core
