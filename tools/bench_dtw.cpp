@@ -38,6 +38,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -142,23 +143,38 @@ Split loadSimulated(const std::string& train, const std::string& test) {
   return s;
 }
 
+// This thread's CPU time in microseconds: on a shared machine the wall time of a run also
+// counts the time other processes had the core; "per query on one core" is the CPU time.
+double threadCpuMicros() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e6 + t.tv_nsec * 1e-3;
+}
+
+struct Timing {
+  double wall_us = 0.0, cpu_us = 0.0;  // medians over the runs, per call
+};
+
 template <typename F>
-double medianMicrosPerCall(int runs, int calls, F&& f) {
-  std::vector<double> per_call;
+Timing medianMicrosPerCall(int runs, int calls, F&& f) {
+  std::vector<double> wall, cpu;
   for (int r = 0; r < runs; ++r) {
     const auto start = Clock::now();
+    const double cpu_start = threadCpuMicros();
     for (int i = 0; i < calls; ++i) f(i);
     const std::chrono::duration<double, std::micro> us = Clock::now() - start;
-    per_call.push_back(us.count() / calls);
+    wall.push_back(us.count() / calls);
+    cpu.push_back((threadCpuMicros() - cpu_start) / calls);
   }
-  std::nth_element(per_call.begin(), per_call.begin() + runs / 2, per_call.end());
-  return per_call[runs / 2];
+  std::nth_element(wall.begin(), wall.begin() + runs / 2, wall.end());
+  std::nth_element(cpu.begin(), cpu.begin() + runs / 2, cpu.end());
+  return {wall[runs / 2], cpu[runs / 2]};
 }
 
 volatile double g_sink = 0.0;  // keeps the timed predictions from being optimised away
 
 void benchDtw(const Split& data, const core::DtwOptions& options, const std::string& tag, int runs,
-              int queries) {
+              int queries, bool cpu_time = false) {
   core::DtwClassifier dtw(options);
   dtw.train(data.train);
   core::DtwWorkspace ws;
@@ -174,16 +190,23 @@ void benchDtw(const Split& data, const core::DtwOptions& options, const std::str
     pruned += b.templates_pruned;
     abandoned += b.templates_abandoned;
   }
-  const double exhaustive = medianMicrosPerCall(runs, queries, [&](int i) {
+  const Timing exhaustive = medianMicrosPerCall(runs, queries, [&](int i) {
     g_sink = g_sink + dtw.predict(query(i), &ws, core::DtwSearch::kExhaustive).distance;
   });
-  const double fast = medianMicrosPerCall(runs, queries, [&](int i) {
+  const Timing fast = medianMicrosPerCall(runs, queries, [&](int i) {
     g_sink = g_sink + dtw.predict(query(i), &ws, core::DtwSearch::kPruned).distance;
   });
   const int templates = dtw.templateCount();
-  std::printf("dtw_exhaustive_us_%d_templates%s: %.2f\n", templates, tag.c_str(), exhaustive);
-  std::printf("dtw_pruned_us_%d_templates%s: %.2f\n", templates, tag.c_str(), fast);
-  std::printf("dtw_speedup_%d_templates%s: %.1f\n", templates, tag.c_str(), exhaustive / fast);
+  std::printf("dtw_exhaustive_us_%d_templates%s: %.2f\n", templates, tag.c_str(),
+              exhaustive.wall_us);
+  std::printf("dtw_pruned_us_%d_templates%s: %.2f\n", templates, tag.c_str(), fast.wall_us);
+  std::printf("dtw_speedup_%d_templates%s: %.1f\n", templates, tag.c_str(),
+              exhaustive.wall_us / fast.wall_us);
+  if (cpu_time) {
+    std::printf("dtw_exhaustive_cpu_us_%d_templates%s: %.2f\n", templates, tag.c_str(),
+                exhaustive.cpu_us);
+    std::printf("dtw_pruned_cpu_us_%d_templates%s: %.2f\n", templates, tag.c_str(), fast.cpu_us);
+  }
   std::printf("dtw_pruned_templates_skipped_by_bound_%d_templates%s: %.1f of %d per query\n",
               templates, tag.c_str(), static_cast<double>(pruned) / queries, templates);
   std::printf("dtw_pruned_templates_abandoned_%d_templates%s: %.1f of %d per query\n", templates,
@@ -204,8 +227,8 @@ void benchDhmm(const Split& data, int runs, int queries) {
   for (int i = 0; i < n; ++i)
     correct += hmm.predict(data.queries[i], &ws).label == i / (n / 10) ? 1 : 0;
   const double us = medianMicrosPerCall(runs, queries, [&](int i) {
-    g_sink = g_sink + hmm.predict(data.queries[i % n], &ws).log_likelihood;
-  });
+                      g_sink = g_sink + hmm.predict(data.queries[i % n], &ws).log_likelihood;
+                    }).wall_us;
   std::printf("dhmm_us_%d_classes_%d_states_%d_symbols: %.2f\n", hmm.classCount(), options.states,
               options.symbols, us);
   std::printf("dhmm_synthetic_accuracy: %.3f\n", static_cast<double>(correct) / n);
@@ -276,6 +299,9 @@ int bench(int runs, int queries, int large_runs, int large_queries, const std::s
 
   // The large case: 2000 templates x 66-D at 30 and 100 frames, every sample a template, no
   // smoothing (the case the fast search is for; fewer runs, each query is costly exhaustively).
+  // Also at 30 frames with centre_extent, the per-sample normalisation meant for data from
+  // elsewhere (issue 10 item 5): the centring removes the offsets the mean-difference bound
+  // sees. CPU time beside the wall time: "per query on one core".
   for (int length : {30, 100}) {
     const Split large = makeLargeData(20, 100, 10, length, 66);
     std::printf(
@@ -286,7 +312,12 @@ int bench(int runs, int queries, int large_runs, int large_queries, const std::s
     big.radius = 0.25;
     big.smoothing_factor = 1;
     big.templates = core::DtwTemplateSelection::kAllSamples;
-    benchDtw(large, big, "_66d_" + std::to_string(length) + "_frames", large_runs, large_queries);
+    const std::string tag = "_66d_" + std::to_string(length) + "_frames";
+    benchDtw(large, big, tag, large_runs, large_queries, true);
+    if (length == 30) {
+      big.normalisation = core::SeriesNormalisation::kCentreExtent;
+      benchDtw(large, big, tag + "_centre_extent", large_runs, large_queries, true);
+    }
   }
 
   if (!train.empty()) {

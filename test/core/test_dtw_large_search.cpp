@@ -44,6 +44,54 @@ SearchCounts expectPrunedIsExhaustive(const core::DtwClassifier& dtw,
   return n;
 }
 
+// The set-up both sizes share: `o`'s synthetic gestures, each sample offset by its own
+// random shift (people differ: sd 0.1 per value).
+core::GestureDataset offsetGestures(const sign_hand::sim::SyntheticGestureOptions& o,
+                                    std::mt19937* rng) {
+  core::GestureDataset data = sign_hand::sim::makeSyntheticGestures(o);
+  std::normal_distribution<double> shift(0.0, 0.1);
+  for (core::TimeSeries& s : data.samples) {
+    std::vector<double> offset(s.dims);
+    for (double& v : offset) v = shift(*rng);
+    for (int t = 0; t < s.length(); ++t)
+      for (int k = 0; k < s.dims; ++k) s.frame(t)[k] += offset[k];
+  }
+  return data;
+}
+
+// Every sample a template, no smoothing; threshold = mean nearest distance (gamma 0), so that
+// about half of the queries are rejected and both decisions are compared.
+core::DtwClassifier trainAllSamples(
+    const core::GestureDataset& train,
+    core::SeriesNormalisation normalisation = core::SeriesNormalisation::kNone) {
+  core::DtwOptions opt;
+  opt.smoothing_factor = 1;
+  opt.templates = core::DtwTemplateSelection::kAllSamples;
+  opt.normalisation = normalisation;
+  opt.rejection_gamma = 0.0;
+  core::DtwClassifier dtw(opt);
+  dtw.train(train);
+  return dtw;
+}
+
+// Fresh samples of o's classes (the same prototypes; o.samples_per_class = trained + more):
+// the `more` per class after the `trained` ones.
+std::vector<core::TimeSeries> freshSamples(sign_hand::sim::SyntheticGestureOptions o, int trained,
+                                           int more) {
+  o.samples_per_class = trained + more;
+  const core::GestureDataset all = sign_hand::sim::makeSyntheticGestures(o);
+  std::vector<core::TimeSeries> out;
+  std::vector<int> seen(o.classes, 0);
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (seen[all.labels[i]]++ >= trained) out.push_back(all.samples[i]);
+  return out;
+}
+
+void sortByLength(std::vector<core::TimeSeries>* queries) {
+  std::stable_sort(queries->begin(), queries->end(),
+                   [](const auto& a, const auto& b) { return a.length() < b.length(); });
+}
+
 }  // namespace
 
 TEST(DtwLargeSearch, PrunedIsBitIdenticalToExhaustiveAt2000TemplatesOf66Dims) {
@@ -54,39 +102,22 @@ TEST(DtwLargeSearch, PrunedIsBitIdenticalToExhaustiveAt2000TemplatesOf66Dims) {
   o.min_length = 28;
   o.max_length = 32;
   o.seed = 2026;
-  core::GestureDataset train = sign_hand::sim::makeSyntheticGestures(o);
+  std::mt19937 rng(7);
   // Per-sample offsets (people differ), and a sample copied into another class: a query equal
   // to it ties between two templates of different classes, which the lowest index wins.
-  std::mt19937 rng(7);
-  std::normal_distribution<double> shift(0.0, 0.1), noise(0.0, 0.05);
-  for (core::TimeSeries& s : train.samples) {
-    std::vector<double> offset(s.dims);
-    for (double& v : offset) v = shift(rng);
-    for (int t = 0; t < s.length(); ++t)
-      for (int k = 0; k < s.dims; ++k) s.frame(t)[k] += offset[k];
-  }
+  core::GestureDataset train = offsetGestures(o, &rng);
+  std::normal_distribution<double> noise(0.0, 0.05);
   const core::TimeSeries duplicate = train.samples[1234];
   train.samples[17] = duplicate;
   ASSERT_NE(train.labels[17], train.labels[1234]);
   ASSERT_EQ(train.size(), 2000u);
-
-  core::DtwOptions opt;
-  opt.smoothing_factor = 1;
-  opt.templates = core::DtwTemplateSelection::kAllSamples;
-  opt.rejection_gamma = 0.0;  // threshold = mean nearest distance: about half are rejected
-  core::DtwClassifier dtw(opt);
-  dtw.train(train);
+  const core::DtwClassifier dtw = trainAllSamples(train);
   ASSERT_EQ(dtw.templateCount(), 2000);
 
   // Queries: fresh samples of the classes (same prototypes, more samples, other offsets),
   // templates plus noise (close calls), exact templates (distance 0; one of them the tie),
   // and noise that belongs to no class; grouped by length (the workspace keeps lengths).
-  o.samples_per_class = 103;
-  const core::GestureDataset more = sign_hand::sim::makeSyntheticGestures(o);
-  std::vector<core::TimeSeries> queries;
-  std::vector<int> seen(o.classes, 0);
-  for (std::size_t i = 0; i < more.size(); ++i)
-    if (seen[more.labels[i]]++ >= 100) queries.push_back(more.samples[i]);
+  std::vector<core::TimeSeries> queries = freshSamples(o, 100, 3);
   for (int t = 0; t < 2000; t += 97) {
     core::TimeSeries s = dtw.templateSeries(t);
     for (double& v : s.data) v += noise(rng);
@@ -99,8 +130,7 @@ TEST(DtwLargeSearch, PrunedIsBitIdenticalToExhaustiveAt2000TemplatesOf66Dims) {
     for (double& v : s.data) v = 2.0 * noise(rng) * 20.0;
     queries.push_back(s);
   }
-  std::stable_sort(queries.begin(), queries.end(),
-                   [](const auto& a, const auto& b) { return a.length() < b.length(); });
+  sortByLength(&queries);
 
   core::DtwWorkspace ws;
   const SearchCounts n = expectPrunedIsExhaustive(dtw, queries, &ws);
@@ -125,43 +155,52 @@ TEST(DtwLargeSearch, PrunedIsBitIdenticalToExhaustiveAt100Frames) {
   o.min_length = 95;
   o.max_length = 105;
   o.seed = 2100;
-  core::GestureDataset train = sign_hand::sim::makeSyntheticGestures(o);
   std::mt19937 rng(8);
-  std::normal_distribution<double> shift(0.0, 0.1), noise(0.0, 0.05);
-  for (core::TimeSeries& s : train.samples) {
-    std::vector<double> offset(s.dims);
-    for (double& v : offset) v = shift(rng);
-    for (int t = 0; t < s.length(); ++t)
-      for (int k = 0; k < s.dims; ++k) s.frame(t)[k] += offset[k];
-  }
-  core::DtwOptions opt;
-  opt.smoothing_factor = 1;
-  opt.templates = core::DtwTemplateSelection::kAllSamples;
-  opt.rejection_gamma = 0.0;
-  core::DtwClassifier dtw(opt);
-  dtw.train(train);
+  const core::DtwClassifier dtw = trainAllSamples(offsetGestures(o, &rng));
   ASSERT_EQ(dtw.templateCount(), 320);
-
-  o.samples_per_class = 43;
-  const core::GestureDataset more = sign_hand::sim::makeSyntheticGestures(o);
-  std::vector<core::TimeSeries> queries;
-  std::vector<int> seen(o.classes, 0);
-  for (std::size_t i = 0; i < more.size(); ++i)
-    if (seen[more.labels[i]]++ >= 40) {
-      core::TimeSeries s = more.samples[i];
-      for (double& v : s.data) v += shift(rng);
-      queries.push_back(s);
-    }
+  std::normal_distribution<double> shift(0.0, 0.1), noise(0.0, 0.05);
+  std::vector<core::TimeSeries> queries = freshSamples(o, 40, 3);
+  for (core::TimeSeries& s : queries)
+    for (double& v : s.data) v += shift(rng);
   for (int t = 0; t < 320; t += 53) {
     core::TimeSeries s = dtw.templateSeries(t);
     for (double& v : s.data) v += noise(rng);
     queries.push_back(s);
   }
   queries.push_back(dtw.templateSeries(77));
-  std::stable_sort(queries.begin(), queries.end(),
-                   [](const auto& a, const auto& b) { return a.length() < b.length(); });
+  sortByLength(&queries);
   core::DtwWorkspace ws;
   const SearchCounts n = expectPrunedIsExhaustive(dtw, queries, &ws);
   EXPECT_GT(n.accepted, 0);
   EXPECT_GT(n.pruned, 5 * n.computed);
+}
+
+// centre_extent (the normalisation for data from elsewhere) removes the offsets the
+// mean-difference bound sees: the search then projects on the first halves' mean difference,
+// and the single-precision screen does most of the work. Still bit-identical.
+TEST(DtwLargeSearch, PrunedIsBitIdenticalToExhaustiveWithCentreExtent) {
+  sign_hand::sim::SyntheticGestureOptions o;
+  o.classes = 8;
+  o.samples_per_class = 40;
+  o.dims = 66;
+  o.min_length = 26;
+  o.max_length = 34;
+  o.seed = 2200;
+  std::mt19937 rng(9);
+  const core::DtwClassifier dtw =
+      trainAllSamples(offsetGestures(o, &rng), core::SeriesNormalisation::kCentreExtent);
+  ASSERT_EQ(dtw.templateCount(), 320);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  std::vector<core::TimeSeries> queries = freshSamples(o, 40, 4);
+  for (int t = 0; t < 320; t += 41) {
+    core::TimeSeries s = dtw.templateSeries(t);
+    for (double& v : s.data) v += noise(rng);
+    queries.push_back(s);
+  }
+  queries.push_back(dtw.templateSeries(123));  // distance 0 after the same normalisation
+  sortByLength(&queries);
+  core::DtwWorkspace ws;
+  const SearchCounts n = expectPrunedIsExhaustive(dtw, queries, &ws);
+  EXPECT_GT(n.accepted, 0);
+  EXPECT_GT(n.pruned, 3 * n.computed);
 }

@@ -3,6 +3,7 @@
 #include "sign_hand/dynamic/dtw_distance.h"
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <cstring>
 #include <string>
@@ -731,11 +732,8 @@ double projectedDtwBoundsFrom(const double* alpha, const double* beta, const Dtw
   auto costs = [&](int i, double* cost) {
     const double a = alpha[i];
     const double floor_i = row_bound ? row_bound[i] : 0.0;
-    for (int j = band.lo[i]; j <= band.hi[i]; ++j) {
-      const double d = a > beta[j] ? a - beta[j] : beta[j] - a;
-      const double g = d - margin;
-      cost[j] = g > floor_i ? g : floor_i;
-    }
+    for (int j = band.lo[i]; j <= band.hi[i]; ++j)  // branch-free: vectorised
+      cost[j] = std::max(std::fabs(a - beta[j]) - margin, floor_i);
   };
   auto step = [](const double* next, double cost, int j, double right, double* out) {
     double rest = next[j] < next[j + 1] ? next[j] : next[j + 1];

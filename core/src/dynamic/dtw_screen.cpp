@@ -76,17 +76,16 @@ __attribute__((always_inline)) inline void costsKernel(const float* q, float qn,
                                                        const float* tn, int ld, int dims, int j0,
                                                        int j1, float c, float* out) {
   for (; j0 <= j1; j0 += kScreenLanes) {
-    Floats s0 = {}, s1 = {}, s2 = {}, s3 = {};
+    // Eight accumulators: eight independent chains of multiply-adds (a row's window is about
+    // one vector wide, so the chains of one vector are all there is to overlap).
+    Floats acc[8] = {};
     const float* t = cols + j0;
     int k = 0;
-    for (; k + 4 <= dims; k += 4) {
-      s0 += q[k] * loadF(t + static_cast<std::size_t>(k) * ld);
-      s1 += q[k + 1] * loadF(t + static_cast<std::size_t>(k + 1) * ld);
-      s2 += q[k + 2] * loadF(t + static_cast<std::size_t>(k + 2) * ld);
-      s3 += q[k + 3] * loadF(t + static_cast<std::size_t>(k + 3) * ld);
-    }
-    for (; k < dims; ++k) s0 += q[k] * loadF(t + static_cast<std::size_t>(k) * ld);
-    const Floats dot = (s0 + s1) + (s2 + s3);
+    for (; k + 8 <= dims; k += 8)
+      for (int r = 0; r < 8; ++r) acc[r] += q[k + r] * loadF(t + static_cast<std::size_t>(k + r) * ld);
+    for (int r = 0; k + r < dims; ++r)
+      acc[r] += q[k + r] * loadF(t + static_cast<std::size_t>(k + r) * ld);
+    const Floats dot = ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
     const Floats lower = (qn + loadF(tn + j0)) * (1.0f - c) - 2.0f * dot - 1e-30f;
     for (int l = 0; l < kScreenLanes; ++l)
       out[j0 + l] = lower[l] > 0.0f ? __builtin_sqrtf(lower[l]) : 0.0f;
