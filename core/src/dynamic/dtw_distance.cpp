@@ -3,8 +3,8 @@
 #include "sign_hand/dynamic/dtw_distance.h"
 
 #include <algorithm>
-#include <cmath>
 #include <atomic>
+#include <cmath>
 #include <cstring>
 #include <string>
 

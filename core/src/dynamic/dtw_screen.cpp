@@ -13,6 +13,7 @@
 // bound may: only the exact DP must agree bit for bit, and it does not run here.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define SIGN_HAND_SCREEN_X86 1
+#include <immintrin.h>
 #endif
 
 namespace sign_hand::core {
@@ -71,7 +72,7 @@ namespace {
 
 // The local-cost bounds of query row q (norm qn) against the template columns j0..j1, 16 at a
 // time (j0 a multiple of 16).
-template <int kIsa>
+template <class Isa>
 __attribute__((always_inline)) inline void costsKernel(const float* q, float qn, const float* cols,
                                                        const float* tn, int ld, int dims, int j0,
                                                        int j1, float c, float* out) {
@@ -82,19 +83,22 @@ __attribute__((always_inline)) inline void costsKernel(const float* q, float qn,
     const float* t = cols + j0;
     int k = 0;
     for (; k + 8 <= dims; k += 8)
-      for (int r = 0; r < 8; ++r) acc[r] += q[k + r] * loadF(t + static_cast<std::size_t>(k + r) * ld);
-    for (int r = 0; k + r < dims; ++r)
-      acc[r] += q[k + r] * loadF(t + static_cast<std::size_t>(k + r) * ld);
-    const Floats dot = ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
-    const Floats lower = (qn + loadF(tn + j0)) * (1.0f - c) - 2.0f * dot - 1e-30f;
-    for (int l = 0; l < kScreenLanes; ++l)
-      out[j0 + l] = lower[l] > 0.0f ? __builtin_sqrtf(lower[l]) : 0.0f;
+      for (int r = 0; r < 8; ++r)
+        acc[r] += q[k + r] * loadF(t + static_cast<std::size_t>(k + r) * ld);
+    for (; k < dims; ++k) acc[0] += q[k] * loadF(t + static_cast<std::size_t>(k) * ld);
+    const Floats dot =
+        ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
+    const Floats zero = {};
+    Floats lower = (qn + loadF(tn + j0)) * (1.0f - c) - 2.0f * dot - 1e-30f;
+    lower = lower > zero ? lower : zero;
+    Isa::sqrt(&lower);
+    std::memcpy(out + j0, &lower, sizeof lower);
   }
 }
 
 // u.x_j of the frames of two series in the column form (template and query), four vectors of
 // 16 frames at a time, each with two accumulators (eight independent chains).
-template <int kIsa>
+template <class Isa>
 __attribute__((always_inline)) inline void projectKernel(const float* query, int qld, int rows,
                                                          const float* columns, int ld, int cols,
                                                          int dims, const double* direction,
@@ -146,21 +150,52 @@ __attribute__((always_inline)) inline void projectKernel(const float* query, int
     projectKernel<I>(query, qld, rows, columns, ld, cols, dims, direction, alpha, beta);      \
   }
 
+// Correctly rounded square roots of the 16 lanes, one instruction per register width.
 namespace base {
-SIGN_HAND_SCREEN_ENTRY_POINTS(0)
+struct Isa {
+  static void sqrt(Floats* v) {
+#ifdef SIGN_HAND_SCREEN_X86
+    __m128 h[4];
+    std::memcpy(h, v, sizeof h);
+    for (__m128& x : h) x = _mm_sqrt_ps(x);
+    std::memcpy(v, h, sizeof h);
+#else
+    for (int l = 0; l < kScreenLanes; ++l) (*v)[l] = __builtin_sqrtf((*v)[l]);
+#endif
+  }
+};
+SIGN_HAND_SCREEN_ENTRY_POINTS(Isa)
 }  // namespace base
 #ifdef SIGN_HAND_SCREEN_X86
 #pragma GCC push_options
 #pragma GCC target("avx2,fma")
 namespace avx2 {
-SIGN_HAND_SCREEN_ENTRY_POINTS(1)
+struct Isa {
+  static void sqrt(Floats* v) {
+    __m256 h[2];
+    std::memcpy(h, v, sizeof h);
+    h[0] = _mm256_sqrt_ps(h[0]);
+    h[1] = _mm256_sqrt_ps(h[1]);
+    std::memcpy(v, h, sizeof h);
+  }
+};
+SIGN_HAND_SCREEN_ENTRY_POINTS(Isa)
 }  // namespace avx2
 #pragma GCC pop_options
 #pragma GCC push_options
 #pragma GCC target("avx2,fma,avx512f")
+// GCC 12's avx512fintrin.h warns about its own masked sqrt's unused operand.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 namespace avx512 {
-SIGN_HAND_SCREEN_ENTRY_POINTS(2)
+struct Isa {
+  static void sqrt(Floats* v) {
+    *v = reinterpret_cast<Floats>(_mm512_sqrt_ps(reinterpret_cast<__m512>(*v)));
+  }
+};
+SIGN_HAND_SCREEN_ENTRY_POINTS(Isa)
 }  // namespace avx512
+#pragma GCC diagnostic pop
 #pragma GCC pop_options
 #endif
 
