@@ -24,11 +24,14 @@
 // The large case (2000 templates x 66-D x 30 and 100 frames, makeLargeData()) is what issue
 // 10 asks of the search: within 200 us per query on one core. Its exhaustive time is printed
 // beside it; the speedup line is the ratio of the two in the same run (compare that across
-// builds: the absolute times move with the machine's load). What bounds it: of a query's 100
+// builds: the absolute times move with the machine's load), and the median CPU time per query
+// (what "per query on one core" means on a shared machine). What bounds it: of a query's 100
 // same-class templates, 95 % lie within 1.33 times the best distance and half within 1.18
 // (per-sample offsets and white noise in all 66 values, measured on this data); LB_Keogh sees
 // about a third of a distance, the mean-difference projection about three quarters, and no
-// cheap bound sees the noise, so ~75 of them still need a partial DP.
+// cheap bound sees the noise, so ~75 of them still need a partial DP (in single precision,
+// dtw_screen.h) and every one of the 100 is read from memory. The 30-frame case is also run
+// with centre_extent normalisation (no offsets left for the projection to see).
 //
 // Usage: bench_dtw [--runs N] [--queries N] [--large-runs N] [--large-queries N]
 //                  [--train FILE.csv --test FILE.csv]

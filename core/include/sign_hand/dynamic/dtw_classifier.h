@@ -48,11 +48,13 @@
 // group's LB_Keogh stops as soon as it proves the group cannot win, and the group is skipped
 // whole. Inside a group the members are visited nearest mean frame first, each then bounded
 // by the DTW of the two series projected on their mean difference (projectedDtwBounds(): it
-// sees the shift between two people's recordings that the +-25 % envelopes hide), and its DP
-// abandoned as soon as no path through a row can win (accumulated cost plus the projected
-// bound of what follows each cell). Where the means coincide (centred samples), LB_Keogh and
-// the row-wise abandoning as for small models. Still exact, and bit-identical to the
-// exhaustive search.
+// sees the shift between two people's recordings that the +-25 % envelopes hide; where the
+// means coincide, as after centre_extent, the difference of the first halves' means). Then a
+// single-precision screen (dtw_screen.h: float columns, |q|^2 + |t|^2 - 2 q.t, a lower bound of
+// the exact DP also in floating point) runs the DP, abandoned as soon as no path through a row
+// can win (accumulated cost plus the projected bound of what follows each cell); only a
+// template the screen cannot rule out gets the exact double DP, abandoned the same way. Still
+// exact, and bit-identical to the exhaustive search.
 #pragma once
 
 #include <array>
