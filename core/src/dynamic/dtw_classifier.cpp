@@ -26,7 +26,11 @@ constexpr std::size_t kOrderedHead = 16;
 // Models with at least this many templates are searched group by group (dtw_classifier.h).
 // Below it the per-template keys are cheap enough and the groups would not pay for themselves.
 constexpr int kGroupSearchTemplates = 256;
-constexpr std::size_t kGroupSize = 32;
+// Templates per group. Larger groups mean fewer group bounds for the classes far away, and
+// looser envelopes for the near one. On bench_dtw's large case (30 frames, CPU time per query
+// in one run): 32 -> 64 was 13 % faster without normalisation and 5 % slower with
+// centre_extent; 128 was 17 % faster without and 15 % slower with it.
+constexpr std::size_t kGroupSize = 64;
 // Envelope memory a workspace keeps for the query lengths it has seen (refreshWorkspace()).
 constexpr std::size_t kCacheBytes = std::size_t{256} << 20;
 

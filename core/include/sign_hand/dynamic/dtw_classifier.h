@@ -41,7 +41,7 @@
 // Per-class distances of classes that never got close are lower bounds there (flagged).
 //
 // Large models (2000 templates x 66-D: a skeleton gesture set with every sample a template)
-// first bound whole groups: the templates of one class in groups of up to 32, each group's
+// first bound whole groups: the templates of one class in groups of up to 64, each group's
 // envelope the per-row union of its members' envelopes, so one LB_Keogh bounds every member
 // (a box containing the member's box is never farther, also in floating point). Groups are
 // visited nearest first (query mean to the box of the members' means, an ordering only); a
