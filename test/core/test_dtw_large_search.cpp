@@ -176,8 +176,8 @@ TEST(DtwLargeSearch, PrunedIsBitIdenticalToExhaustiveAt100Frames) {
 }
 
 // centre_extent (the normalisation for data from elsewhere) removes the offsets the
-// mean-difference bound sees: the search then projects on the first halves' mean difference,
-// and the single-precision screen does most of the work. Still bit-identical.
+// mean-difference bound sees: the single-precision screen then does the work alone. Still
+// bit-identical.
 TEST(DtwLargeSearch, PrunedIsBitIdenticalToExhaustiveWithCentreExtent) {
   sign_hand::sim::SyntheticGestureOptions o;
   o.classes = 8;

@@ -179,8 +179,8 @@ void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std:
           mean[k] += frames_[static_cast<std::size_t>(offset_[t] + i) * stride_ + k];
       for (int k = 0; k < dims_; ++k) mean[k] /= length_[t];
     }
-    // The first half's mean: the direction of the projection bound where the whole means
-    // coincide (centred samples).
+    // The first half's mean: with the whole mean, the key that orders a group's members (the
+    // whole means coincide after centring).
     half_means_.assign(static_cast<std::size_t>(templateCount()) * stride_, 0.0);
     for (int t = 0; t < templateCount(); ++t)
       halfMean(frames_.data() + static_cast<std::size_t>(offset_[t]) * stride_, length_[t],
@@ -517,26 +517,22 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
       // template (people hold their hands at different places), which LB_Keogh's wide
       // envelopes do not see. On the benchmark's data LB_Keogh of a member of a group that was
       // not skipped pruned nothing and cost as much as this bound. Where the means coincide
-      // (centred samples), the difference of the first halves' means (how the gesture starts).
+      // (centred samples) there is no direction, and the screen abandons on its rows' minima:
+      // on the benchmark's centre_extent case that was 20 % faster than projecting on the
+      // difference of the first halves' means (which ruled out too few to pay for itself).
       const double norm_sum = ws->query_norm_max_ + norm_max_[t];
       const bool screen = norm_sum < kScreenMaxNorm;
       double* u = ws->direction_.data();
-      bool have_direction = false;
-      for (const auto& [query_mean, template_means] :
-           {std::pair{&ws->query_mean_, &means_}, std::pair{&ws->query_half_mean_, &half_means_}}) {
-        const double* mt = template_means->data() + static_cast<std::size_t>(t) * stride_;
-        double norm = 0.0;
-        for (int k = 0; k < stride_; ++k) {
-          u[k] = (*query_mean)[k] - mt[k];
-          norm += u[k] * u[k];
-        }
-        norm = std::sqrt(norm);
-        if (norm > kMinShift * norm_sum) {
-          for (int k = 0; k < stride_; ++k) u[k] /= norm;
-          have_direction = true;
-          break;
-        }
+      const double* mt = means_.data() + static_cast<std::size_t>(t) * stride_;
+      double norm = 0.0;
+      for (int k = 0; k < stride_; ++k) {
+        u[k] = ws->query_mean_[k] - mt[k];
+        norm += u[k] * u[k];
       }
+      norm = std::sqrt(norm);
+      const bool have_direction = norm > kMinShift * norm_sum;
+      if (have_direction)
+        for (int k = 0; k < stride_; ++k) u[k] /= norm;
       if (screen || have_direction) {
         const double* after = nullptr;
         if (have_direction) {

@@ -48,8 +48,8 @@
 // group's LB_Keogh stops as soon as it proves the group cannot win, and the group is skipped
 // whole. Inside a group the members are visited nearest mean frame first, each then bounded
 // by the DTW of the two series projected on their mean difference (projectedDtwBounds(): it
-// sees the shift between two people's recordings that the +-25 % envelopes hide; where the
-// means coincide, as after centre_extent, the difference of the first halves' means). Then a
+// sees the shift between two people's recordings that the +-25 % envelopes hide; none where
+// the means coincide, as after centre_extent). Then a
 // single-precision screen (dtw_screen.h: float columns, |q|^2 + |t|^2 - 2 q.t, a lower bound of
 // the exact DP also in floating point) runs the DP, abandoned as soon as no path through a row
 // can win (accumulated cost plus the projected bound of what follows each cell); only a
@@ -268,7 +268,7 @@ class DtwClassifier {
   std::vector<double> norm_max_;  // per template, its largest frame norm
   // Per group, the box of its members' mean frames (lower corner, upper corner): orders groups.
   std::vector<double> group_mean_boxes_;
-  std::vector<double> half_means_;  // per template, halfMean() (padded)
+  std::vector<double> half_means_;  // per template, halfMean() (padded): orders members
   // Per template, its screen form (dtw_screen.h): dims x screenStride(length) floats from
   // screen_offset_[t], and screenStride(length) squared norms from screen_offset_[t] / dims.
   std::vector<float> screen_columns_, screen_norms_;
