@@ -41,18 +41,20 @@
 // Per-class distances of classes that never got close are lower bounds there (flagged).
 //
 // Large models (2000 templates x 66-D: a skeleton gesture set with every sample a template)
-// first bound whole groups: the templates of one class in groups of up to 32, each group's
+// first bound whole groups: the templates of one class in groups of up to 64, each group's
 // envelope the per-row union of its members' envelopes, so one LB_Keogh bounds every member
 // (a box containing the member's box is never farther, also in floating point). Groups are
 // visited nearest first (query mean to the box of the members' means, an ordering only); a
 // group's LB_Keogh stops as soon as it proves the group cannot win, and the group is skipped
 // whole. Inside a group the members are visited nearest mean frame first, each then bounded
 // by the DTW of the two series projected on their mean difference (projectedDtwBounds(): it
-// sees the shift between two people's recordings that the +-25 % envelopes hide), and its DP
-// abandoned as soon as no path through a row can win (accumulated cost plus the projected
-// bound of what follows each cell). Where the means coincide (centred samples), LB_Keogh and
-// the row-wise abandoning as for small models. Still exact, and bit-identical to the
-// exhaustive search.
+// sees the shift between two people's recordings that the +-25 % envelopes hide; none where
+// the means coincide, as after centre_extent). Then a
+// single-precision screen (dtw_screen.h: float columns, |q|^2 + |t|^2 - 2 q.t, a lower bound of
+// the exact DP also in floating point) runs the DP, abandoned as soon as no path through a row
+// can win (accumulated cost plus the projected bound of what follows each cell); only a
+// template the screen cannot rule out gets the exact double DP, abandoned the same way. Still
+// exact, and bit-identical to the exhaustive search.
 #pragma once
 
 #include <array>
@@ -65,6 +67,7 @@
 #include "sign_hand/classify/posture_classifier.h"  // ModelExpectation
 #include "sign_hand/dynamic/dtw_band.h"
 #include "sign_hand/dynamic/dtw_distance.h"
+#include "sign_hand/dynamic/dtw_screen.h"
 #include "sign_hand/dynamic/gesture_dataset.h"
 #include "sign_hand/dynamic/time_series.h"
 
@@ -162,10 +165,14 @@ class DtwWorkspace {
   std::vector<double> row_bounds_, suffix_bounds_;
   std::vector<std::pair<double, int>> order_;
   std::vector<std::pair<double, int>> group_order_;  // (group key, group)
-  std::vector<double> query_mean_;
-  std::vector<double> direction_;   // unit mean-difference direction (projectionRowBounds())
-  double query_norm_max_ = 0.0;     // largest frame norm of the prepared query
-  std::vector<double> cell_after_;  // per DP cell, a bound of the cost after it
+  std::vector<double> query_mean_, query_half_mean_;
+  std::vector<float> screen_query_, screen_query_norms_;  // the query in the screen's form
+  std::vector<float> screen_query_columns_, scratch_f_;   // and in its column form
+  ScreenBuffers screen_;
+  std::vector<double> projections_;  // u.q_i, then u.t_j (screenProject())
+  std::vector<double> direction_;    // unit mean-difference direction (projectionRowBounds())
+  double query_norm_max_ = 0.0;      // largest frame norm of the prepared query
+  std::vector<double> cell_after_;   // per DP cell, a bound of the cost after it
   DtwRows rows_;
   std::vector<double> scratch_;
 };
@@ -228,6 +235,8 @@ class DtwClassifier {
   TimeSeries prepare(const TimeSeries& series) const;
 
  private:
+  // Mean of the first (length + 1) / 2 padded frames (stride_ apart) into out (stride_ values).
+  void halfMean(const double* frames, int length, double* out) const;
   void prepareInto(const TimeSeries& series, TimeSeries* normalised, TimeSeries* smoothed) const;
   void adoptTemplates(const std::vector<TimeSeries>& prepared, std::vector<int> labels,
                       std::vector<int> sources);
@@ -259,6 +268,11 @@ class DtwClassifier {
   std::vector<double> norm_max_;  // per template, its largest frame norm
   // Per group, the box of its members' mean frames (lower corner, upper corner): orders groups.
   std::vector<double> group_mean_boxes_;
+  std::vector<double> half_means_;  // per template, halfMean() (padded): orders members
+  // Per template, its screen form (dtw_screen.h): dims x screenStride(length) floats from
+  // screen_offset_[t], and screenStride(length) squared norms from screen_offset_[t] / dims.
+  std::vector<float> screen_columns_, screen_norms_;
+  std::vector<std::size_t> screen_offset_;
   std::vector<double> class_mu_, class_sigma_, thresholds_;
   DtwSelection selection_;
 };
