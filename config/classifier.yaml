@@ -14,6 +14,10 @@ average_window: 0.05         # s of still frames averaged before classifying (ji
                              #   6 frames at 120 frames/s, 3 at 60: the same smoothing at any frame rate; 0: none)
 average_drift_ride_out: 0.1  # s of drift (over static_max_speed, every part under rearm_speed) inside a
                              #   still run that is skipped instead of restarting the averaging (0: none)
+average_blip_ride_out: 0.4   # s of one fingertip's tracking blip (it jumps to rearm_speed within blip_rise
+                             #   of being under static_max_speed, every other part under rearm_speed) inside
+                             #   a still run skipped, not restarting the windows (a hold rides it out too)
+blip_rise: 0.05              # s (simulated swaps and snaps ramp in 0.05 s; a finger starting to move takes 0.1 s+)
 reject_multiple_hands: false # true: drop frames in which the device sees more than one hand
 # Plausibility (issue 15): finite but impossible frames are invalid, counted per reason
 # (out_of_range, implausible_hand, too_fast) and never classified. Generous defaults: the box is
@@ -76,6 +80,8 @@ gesture_refractory_overlap: 0.4   # s a later gesture may overlap a reported one
 # Calibrated on simulated validation signers s20-s29 (tools/score_sessions; docs/results.md).
 posture_hold: 0.25                # s the hand must be still (static_max_speed) before a posture counts
 hold_wobble_max: 0.1              # s of drift (over static_max_speed, under rearm_speed) a hold rides out
+hold_rigid_drift_max: 0.4         # s of the whole hand drifting (fingertips still relative to the palm) a hold rides out
+hold_dropout_max: 0.15            # s without a usable hand a hold rides out (it completes on the next usable frame)
 hold_drift_break_max: 0.5         # s a hold broken by drift only may restart (else: transitional)
 onset_frames: 12                  # frames (0.1 s) over which a part's rising speed ...
 onset_monotony: 0.6               # ... rises in this share of the steps (tracking noise breaks a few) ...

@@ -20,6 +20,10 @@ core::ParamTable ClassifierNodeConfig::params() {
            "s of still frames averaged before classifying (0: none)", nonNegative())
       .add("average_drift_ride_out", &r.drift_ride_out_s,
            "s of drift (under rearm_speed) a still run's averaging rides out", nonNegative())
+      .add("average_blip_ride_out", &r.blip_ride_out_s,
+           "s of one fingertip's tracking blip a still run (and a hold) rides out", nonNegative())
+      .add("blip_rise", &r.blip_rise_s,
+           "s within which a blipping fingertip goes from the gate to rearm_speed", nonNegative())
       .add("reject_multiple_hands", &r.validation.reject_multiple_hands,
            "drop frames with more than one hand")
       // Post-processing: one event per held posture.
@@ -80,6 +84,10 @@ core::ParamTable ClassifierNodeConfig::params() {
       // Static/dynamic arbitration by motion (pipeline/recognition_arbiter.h).
       .add("posture_hold", &arbiter.hold_s, "s still before a posture counts", nonNegative())
       .add("hold_wobble_max", &arbiter.wobble_max_s, "s of drift a hold rides out", nonNegative())
+      .add("hold_rigid_drift_max", &arbiter.rigid_drift_max_s,
+           "s of the whole hand drifting (its shape still) a hold rides out", nonNegative())
+      .add("hold_dropout_max", &arbiter.dropout_max_s, "s without a hand a hold rides out",
+           nonNegative())
       .add("hold_drift_break_max", &arbiter.drift_break_max_s,
            "s a hold broken by drift only may restart", nonNegative())
       .add("onset_frames", &arbiter.onset_frames, "frames over which a rising speed is seen",
@@ -125,6 +133,8 @@ void ClassifierNodeConfig::deriveShared() {
   arbiter.absence_break_s = recogniser.debounce.rearm_after_absence_s;
   arbiter.fast_break_s = recogniser.debounce.rearm_after_s;
   arbiter.min_moving_parts = recogniser.rearm_moving_parts;
+  arbiter.blip_rise_s = recogniser.blip_rise_s;
+  arbiter.blip_max_s = recogniser.blip_ride_out_s;
 }
 
 }  // namespace sign_hand

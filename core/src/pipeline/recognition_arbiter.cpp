@@ -42,35 +42,55 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
   newest_id_ = frame.frame_id;
   newest_stamp_ = frame.stamp;
   const bool usable = validateFrame(frame, options_.validation) == FrameDefect::kNone;
+  usable_ = usable;
   if (!usable) {
-    // No hand: a hold does not go on through it.
+    // No hand. A short dropout inside a hold (the device lost the hand for a few frames) is
+    // ridden out: the hold goes on, completing on the next usable frame; a longer one breaks it.
     // (A dropout in the middle of a movement does not end the movement.) A hand gone for
     // absence_break_s ends the holds waiting for completion.
     if (absent_since_ < 0.0) absent_since_ = frame.stamp;
+    if (still_ && frame.stamp - absent_since_ <= options_.dropout_max_s) {
+      noteExcursion(frame.stamp);
+      updateEntries();
+      return;
+    }
     movement_absent_ = true;
     if (frame.stamp - absent_since_ >= options_.absence_break_s) breakWaitingHolds();
     still_ = false;
-    wobble_since_ = -1.0;
+    excursion_since_ = -1.0;
     run_speeds_.clear();
     updateEntries();
     return;
   }
   absent_since_ = -1.0;
   const double speed = StaticGate::maxSpeed(frame);
-  bool wobble = false;  // the drift of a held hand: the hold goes on
-  if (still_ && speed >= options_.gate.max_speed && speed < options_.wobble_speed) {
-    if (wobble_since_ < 0.0) wobble_since_ = frame.stamp;
-    wobble = frame.stamp - wobble_since_ <= options_.wobble_max_s;
-  } else if (speed < options_.gate.max_speed) {
-    wobble_since_ = -1.0;
+  double shape_speed = 0.0;  // fastest fingertip relative to the palm
+  for (const Finger& fi : frame.fingers)
+    shape_speed = std::max(shape_speed, (fi.tip_velocity - frame.palm_velocity).norm());
+  bool wobble = false;  // an excursion of a held hand: the hold goes on
+  if (still_ && speed >= options_.gate.max_speed) {
+    wobble = ridesOut(frame, shape_speed);
+    if (wobble) noteExcursion(frame.stamp);
+  } else if (still_ && excursion_last_ >= 0.0) {
+    quiet_since_ = frame.stamp;  // the first still frame after an excursion
+    quiet_first_id_ = frame.frame_id;
+    excursion_last_ = -1.0;
   }
+  if (speed < options_.gate.max_speed) {
+    excursion_since_ = -1.0;
+    blip_part_ = -1;
+  }
+  for (std::size_t k = 0; k < frame.fingers.size() && k < tip_calm_.size(); ++k)
+    if (frame.fingers[k].tip_velocity.norm() < options_.gate.max_speed) tip_calm_[k] = frame.stamp;
   if (speed >= options_.gate.max_speed && !wobble) {
-    if (still_ && frame.stamp - still_since_ >= options_.motion_break_s) {
+    // (Still time without the excursions the hold rode out.)
+    if (still_ && still_last_ - still_since_ - run_excursions_s_ >= options_.motion_break_s) {
       motion_.clear();  // a real rest lay between: a new movement starts here
       motion_last_ = -1e300;
     }
     still_ = false;
-    wobble_since_ = -1.0;
+    excursion_since_ = -1.0;
+    blip_part_ = -1;
     run_speeds_.clear();
     // Faster than drift for fast_break_s: the hand is moving on (a transition); answers that
     // had not completed their hold were transitional handshapes.
@@ -98,6 +118,11 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
     ++run_;
     still_since_ = frame.stamp;
     still_first_id_ = frame.frame_id;
+    quiet_since_ = frame.stamp;
+    quiet_first_id_ = frame.frame_id;
+    run_excursions_s_ = 0.0;
+    excursion_last_ = -1.0;
+    blipped_.fill(false);
     run_in_gesture_ = gestureBeforeHold();
     run_after_glitch_ = !movement_absent_ && movement_parts_ < options_.min_moving_parts;
     // An answer whose hold was interrupted by drift only (the static recogniser does not answer
@@ -122,15 +147,13 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
   // a gesture leaving its handshape nor a transition to another posture (both change the shape
   // or turn the hand), and counting it kept 3 % of the holds waiting 0.3-0.6 s for it to end.
   PartSpeeds now{};
-  double shape_speed = 0.0;  // fastest fingertip relative to the palm
-  for (std::size_t k = 0; k < frame.fingers.size() && k < now.size(); ++k) {
+  for (std::size_t k = 0; k < frame.fingers.size() && k < now.size(); ++k)
     now[k] = (frame.fingers[k].tip_velocity - frame.palm_velocity).norm();
-    shape_speed = std::max(shape_speed, now[k]);
-  }
   run_speeds_.push_back(now);
   while (static_cast<int>(run_speeds_.size()) > options_.onset_frames) run_speeds_.pop_front();
-  // A drift frame completes a hold only when the hand drifts as a whole (its shape is still).
-  run_onset_ = speed >= options_.gate.max_speed && shape_speed >= options_.gate.max_speed;
+  // A frame over the gate completes a hold when the hand drifts as a whole (its shape is
+  // still), or only a blipping fingertip is over it, or no part shows a movement starting.
+  run_onset_ = false;
   if (!run_onset_ && static_cast<int>(run_speeds_.size()) == options_.onset_frames) {
     // Either the speed rose step by step (most steps), or it has risen and stays up: the
     // newest third of the frames all at onset_speed or more, their mean onset_rise over the
@@ -138,6 +161,7 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
     // which breaks the step count; a tremor burst falls back within a few frames).
     const std::size_t n = run_speeds_.size(), third = std::max<std::size_t>(1, n / 3);
     for (std::size_t part = 0; part < now.size() && !run_onset_; ++part) {
+      if (blipped_[part]) continue;  // a tracking fault's jump, not a movement starting
       const double last = run_speeds_.back()[part], first = run_speeds_.front()[part];
       if (last < options_.onset_speed) continue;
       double old_mean = 0.0, new_mean = 0.0, new_min = last;
@@ -162,6 +186,45 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
   updateEntries();
 }
 
+void RecognitionArbiter::noteExcursion(double stamp) {
+  if (excursion_last_ >= 0.0) run_excursions_s_ += stamp - excursion_last_;
+  excursion_last_ = stamp;
+}
+
+// A frame over the gate inside a hold: is it an excursion the hold rides out (see blip_max_s)?
+bool RecognitionArbiter::ridesOut(const HandFrame& frame, double shape_speed) {
+  if (excursion_since_ < 0.0) {
+    excursion_since_ = frame.stamp;
+    blip_part_ = -1;
+    excursion_rigid_ = true;
+  }
+  excursion_rigid_ = excursion_rigid_ && shape_speed < options_.gate.max_speed;
+  if (frame.palm_velocity.norm() >= options_.wobble_speed) return false;
+  int fast = -1, fast_count = 0;
+  for (std::size_t k = 0; k < frame.fingers.size(); ++k)
+    if (frame.fingers[k].tip_velocity.norm() >= options_.wobble_speed) {
+      fast = static_cast<int>(k);
+      ++fast_count;
+    }
+  if (fast_count > 1) return false;
+  if (fast_count == 1) {
+    if (blip_part_ != fast) {
+      // A blip starts abruptly: under the gate a moment ago. One part speeding up slowly is a
+      // movement (a gesture's finger), and a second part jumping is no single fault.
+      if (blip_part_ >= 0 ||
+          frame.stamp - tip_calm_[static_cast<std::size_t>(fast)] > options_.blip_rise_s)
+        return false;
+      blip_part_ = fast;
+      blipped_[static_cast<std::size_t>(fast)] = true;
+    }
+  }
+  const double lasted = frame.stamp - excursion_since_;
+  if (blip_part_ >= 0) return lasted <= options_.blip_max_s;
+  if (excursion_rigid_)
+    return lasted <= std::max(options_.rigid_drift_max_s, options_.wobble_max_s);
+  return lasted <= options_.wobble_max_s;
+}
+
 bool RecognitionArbiter::inSigningSpace(const HandFrame& frame) const {
   const double d = frame.palm_position.norm();
   if (!(d > 0.0) || d > options_.max_palm_distance_m) return false;
@@ -178,7 +241,7 @@ void RecognitionArbiter::updateEntries() {
   for (Entry& e : queue_) {
     if (e.complete) continue;
     if (!still_ || e.run != run_) continue;  // broken: dropped by release()
-    if (newest_stamp_ - e.run_start >= options_.hold_s && !run_onset_) {
+    if (newest_stamp_ - e.run_start >= options_.hold_s && !run_onset_ && usable_) {
       e.outside_space = !in_space_;
       e.complete = true;
       e.out.posture.frame_id = newest_id_;
@@ -200,8 +263,10 @@ void RecognitionArbiter::addPosture(const RecognisedPosture& posture) {
     // broke its hold): that is the posture, not a glitch.
     e.after_glitch =
         run_after_glitch_ && !(posture.label == last_answer_label_ && !last_answer_emitted_);
-    e.out.hold_first_frame_id = still_first_id_;
-    e.out.hold_first_stamp = still_since_;
+    // The hold the answer saw starts after the latest excursion (a fingertip misplaced by a
+    // tracking fault is back); its clock counts the whole run (the hand was held throughout).
+    e.out.hold_first_frame_id = quiet_first_id_;
+    e.out.hold_first_stamp = quiet_since_;
     e.run_start = still_since_;
   } else {
     // Answered outside a still run the arbiter saw (its gate disagrees): a run of its own,

@@ -30,6 +30,27 @@ bool StaticPostureRecogniser::movesLikeATransition(const HandFrame& f) const {
   return moving >= options_.rearm_moving_parts;
 }
 
+// One fingertip's tracking blip (blip_rise_s): the fingertip jumped, nothing else moves fast.
+bool StaticPostureRecogniser::blips(const HandFrame& f) {
+  const double limit = options_.rearm_speed * options_.rearm_speed;
+  if (f.palm_velocity.squaredNorm() >= limit) return false;
+  int fast = -1;
+  for (std::size_t k = 0; k < f.fingers.size(); ++k) {
+    if (f.fingers[k].tip_velocity.squaredNorm() < limit) continue;
+    if (fast >= 0) return false;
+    fast = static_cast<int>(k);
+  }
+  if (fast < 0 && blip_tip_ < 0) return false;  // (with one: the blip's tail, under rearm_speed)
+  if (fast >= 0 && fast != blip_tip_) {
+    if (blip_tip_ >= 0 ||
+        f.stamp - tip_calm_[static_cast<std::size_t>(fast)] > options_.blip_rise_s)
+      return false;
+    blip_tip_ = fast;
+    blip_since_ = f.stamp;
+  }
+  return f.stamp - blip_since_ <= options_.blip_ride_out_s;
+}
+
 void StaticPostureRecogniser::reset() {
   order_.reset();
   averager_.reset();
@@ -37,6 +58,8 @@ void StaticPostureRecogniser::reset() {
   last_answer_.reset();
   in_still_run_ = false;
   drift_since_ = -1.0;
+  blip_tip_ = -1;
+  tip_calm_.fill(-1e300);
 }
 
 std::optional<RecognisedPosture> StaticPostureRecogniser::process(const HandFrame& frame) {
@@ -76,8 +99,18 @@ std::optional<RecognisedPosture> StaticPostureRecogniser::process(const HandFram
     }
     return std::nullopt;
   }
-  if (!options_.gate.isStill(frame)) {
+  const bool still = options_.gate.isStill(frame);
+  const double calm = options_.gate.max_speed * options_.gate.max_speed;
+  for (std::size_t k = 0; k < frame.fingers.size() && k < tip_calm_.size(); ++k)
+    if (frame.fingers[k].tip_velocity.squaredNorm() < calm && blip_tip_ != static_cast<int>(k))
+      tip_calm_[k] = frame.stamp;
+  if (!still) {
     ++counters_.moving;
+    if (in_still_run_ && options_.blip_ride_out_s > 0.0 && blips(frame)) {
+      ++counters_.blips_ridden_out;
+      return std::nullopt;
+    }
+    blip_tip_ = -1;
     // The drift of a held hand (every part slower than a transition, briefly): skipped.
     if (in_still_run_ && options_.drift_ride_out_s > 0.0 &&
         StaticGate::maxSpeed(frame) < options_.rearm_speed) {
@@ -96,6 +129,7 @@ std::optional<RecognisedPosture> StaticPostureRecogniser::process(const HandFram
   }
   in_still_run_ = true;
   drift_since_ = -1.0;
+  blip_tip_ = -1;
   std::optional<HandFrame> averaged = averager_.add(frame);
   if (!averaged) return std::nullopt;
 

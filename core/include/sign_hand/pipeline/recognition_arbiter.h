@@ -76,6 +76,20 @@ struct ArbiterOptions {
   // wobble_max_s, do not break a hold (the static recogniser's "drift"; a transition is faster).
   double wobble_speed = 0.05;
   double wobble_max_s = 0.1;
+  // Excursions a held posture rides out without a break (its hold clock runs on, and it may
+  // complete during them when no part shows a movement starting):
+  //   blip   one fingertip alone jumps over wobble_speed within blip_rise_s of being under the
+  //          gate (a tracking fault: a finger swapped with its neighbour, snapped), the other
+  //          parts under wobble_speed, for at most blip_max_s;
+  //   drift  the whole hand moving together (fingertips relative to the palm under the gate,
+  //          every part under wobble_speed: the signer re-placing the hand) for at most
+  //          rigid_drift_max_s;
+  //   jitter every part under wobble_speed (distal-phalanx jitter bursts) for wobble_max_s;
+  //   dropout no usable hand for at most dropout_max_s (it cannot complete then).
+  double blip_rise_s = 0.05;
+  double blip_max_s = 0.4;
+  double rigid_drift_max_s = 0.4;
+  double dropout_max_s = 0.15;
   // A hold interrupted by drift only (under wobble_speed) or a dropout shorter than
   // absence_break_s starts over with the next still run instead of being dropped: the static
   // recogniser does not answer twice for one held posture (its re-arming rules are the same).
@@ -164,6 +178,8 @@ class RecognitionArbiter {
   bool covers(const SpottedGesture& g, double stamp) const;
   bool gestureBeforeHold() const;
   bool inSigningSpace(const HandFrame& frame) const;
+  bool ridesOut(const HandFrame& frame, double shape_speed);
+  void noteExcursion(double stamp);
   void updateEntries();
   void breakWaitingHolds();
 
@@ -179,13 +195,22 @@ class RecognitionArbiter {
   std::int64_t still_first_id_ = 0;
   double still_since_ = 0.0;
   double still_last_ = 0.0;  // the latest frame of the latest still run
-  double wobble_since_ = -1.0;
   double absent_since_ = -1.0;
   double fast_since_ =
       -1.0;  // first frame of the current run of frames over wobble_speed     // first frame of the
              // current dropout (< 0: none)     // first frame of the current wobble (< 0: none)
   bool run_onset_ = false;         // the current run shows a movement starting
-  bool in_space_ = false;          // the newest frame's palm is in the signing space
+  bool usable_ = false;            // the newest frame shows a usable hand
+  double excursion_since_ = -1.0;  // first frame over the gate in the current run (< 0: none)
+  double quiet_since_ = 0.0;       // first still frame after the run's latest excursion/dropout
+  std::int64_t quiet_first_id_ = 0;
+  double run_excursions_s_ = 0.0;  // time the current run spent in excursions and dropouts
+  double excursion_last_ = -1.0;   // latest frame of the run that was over the gate or missing
+  int blip_part_ = -1;             // the fingertip of the current blip (-1: none)
+  bool excursion_rigid_ = true;    // the current excursion moved the hand as a whole so far
+  std::array<double, kFingerCount> tip_calm_{};  // latest stamp each fingertip was under the gate
+  std::array<bool, kFingerCount> blipped_{};     // fingertips that blipped in this run: no onset
+  bool in_space_ = false;                        // the newest frame's palm is in the signing space
   bool run_in_gesture_ = false;    // the movement before the current run was a gesture's
   bool run_after_glitch_ = false;  // ... moved one part only
   int movement_parts_ = 0;         // most parts over wobble_speed in a frame since the last answer

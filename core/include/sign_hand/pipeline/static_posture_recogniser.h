@@ -9,6 +9,7 @@
 // ROS-free: classifier_node is a thin wrapper over it, and the tests drive it directly.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -43,6 +44,12 @@ struct StaticRecogniserOptions {
   // classified) instead of restarting the averaging and debounce windows, which delayed the
   // answer to a drifting hold by 0.1-0.3 s (0: every frame over the gate restarts them).
   double drift_ride_out_s = 0.1;
+  // A tracking fault makes one fingertip jump: within blip_rise_s of being under the gate it is
+  // at rearm_speed or faster, every other part still under rearm_speed. Up to blip_ride_out_s
+  // of such a blip inside a still run is skipped too (the hand is held; restarting the windows
+  // delayed the answer to a blipping hold by 0.2-0.5 s; 0: every blip restarts them).
+  double blip_rise_s = 0.05;
+  double blip_ride_out_s = 0.4;
 };
 
 struct StaticRecogniserCounters {
@@ -51,6 +58,7 @@ struct StaticRecogniserCounters {
   std::uint64_t discontinuities = 0;   // new streams (clock steps, restarts): state was reset
   std::uint64_t moving = 0;            // valid frames above the velocity gate
   std::uint64_t drift_ridden_out = 0;  // of those, the drift of a held hand, skipped
+  std::uint64_t blips_ridden_out = 0;  // ... or one fingertip's tracking blip, skipped
   std::uint64_t classified = 0;        // averaged still frames given to the classifier
   std::uint64_t rejected_answers = 0;  // of those, below the rejection threshold
   std::uint64_t events = 0;            // accepted posture events
@@ -78,6 +86,7 @@ class StaticPostureRecogniser {
   std::optional<RecognisedPosture> process(const HandFrame& frame, FrameDefect defect,
                                            StreamVerdict order);
   bool movesLikeATransition(const HandFrame& frame) const;
+  bool blips(const HandFrame& frame);
 
   std::unique_ptr<PostureClassifier> classifier_;
   std::unique_ptr<PostureFeature> feature_;
@@ -89,6 +98,9 @@ class StaticPostureRecogniser {
   std::optional<Prediction> last_answer_;
   bool in_still_run_ = false;  // the previous usable frame was under the gate (or ridden out)
   double drift_since_ = -1.0;  // first frame of the current drift (< 0: none)
+  int blip_tip_ = -1;          // the fingertip of the current blip (-1: none)
+  double blip_since_ = -1.0;
+  std::array<double, kFingerCount> tip_calm_{};  // latest stamp each fingertip was under the gate
   StaticRecogniserCounters counters_;
 };
 
