@@ -96,6 +96,12 @@ core::ParamTable ClassifierNodeConfig::params() {
            inRange(0.0, 1.0))
       .add("onset_rise", &arbiter.onset_rise, "m/s the speed rises by in all", nonNegative())
       .add("onset_speed", &arbiter.onset_speed, "m/s the speed rises to", nonNegative())
+      .add("onset_trend_rise", &arbiter.trend_rise,
+           "m/s a fingertip's speed rose in a hold that then waits for its onset", nonNegative())
+      .add("onset_trend_wait", &arbiter.trend_wait_s, "s past posture_hold such a hold waits",
+           nonNegative())
+      .add("onset_trend_fall_max", &arbiter.trend_fall_max,
+           "m/s a rise may fall back and still be a movement starting", nonNegative())
       .add("gesture_motion", &arbiter.gesture_motion_s, "s of movement before a gesture's hold",
            nonNegative())
       .add("gesture_palm_travel", &arbiter.gesture_palm_travel_m,

@@ -149,8 +149,34 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
   PartSpeeds now{};
   for (std::size_t k = 0; k < frame.fingers.size() && k < now.size(); ++k)
     now[k] = (frame.fingers[k].tip_velocity - frame.palm_velocity).norm();
+  if (run_speeds_.empty()) {
+    run_min_speeds_ = now;
+    run_peak_speeds_ = now;
+    run_falls_.fill(0.0);
+  }
   run_speeds_.push_back(now);
   while (static_cast<int>(run_speeds_.size()) > options_.onset_frames) run_speeds_.pop_front();
+  // A fingertip's speed risen from its lowest in the run (over its newest few frames), and
+  // whether it rose smoothly (a slow start) or swung (jitter).
+  run_trend_ = false;
+  run_smooth_trend_ = false;
+  const std::size_t recent = std::min<std::size_t>(run_speeds_.size(), 6);
+  for (std::size_t part = 0; part < now.size(); ++part) {
+    if (now[part] < run_min_speeds_[part]) {
+      run_min_speeds_[part] = run_peak_speeds_[part] = now[part];
+      run_falls_[part] = 0.0;
+    }
+    run_peak_speeds_[part] = std::max(run_peak_speeds_[part], now[part]);
+    run_falls_[part] = std::max(run_falls_[part], run_peak_speeds_[part] - now[part]);
+    if (blipped_[part]) continue;
+    double mean = 0.0;
+    for (std::size_t k = 0; k < recent; ++k)
+      mean += run_speeds_[run_speeds_.size() - 1 - k][part] / static_cast<double>(recent);
+    if (mean - run_min_speeds_[part] < options_.trend_rise) continue;
+    run_trend_ = true;
+    run_smooth_trend_ = run_smooth_trend_ || (run_falls_[part] <= options_.trend_fall_max &&
+                                              mean >= options_.onset_speed);
+  }
   // A frame over the gate completes a hold when the hand drifts as a whole (its shape is
   // still), or only a blipping fingertip is over it, or no part shows a movement starting.
   run_onset_ = false;
@@ -241,7 +267,17 @@ void RecognitionArbiter::updateEntries() {
   for (Entry& e : queue_) {
     if (e.complete) continue;
     if (!still_ || e.run != run_) continue;  // broken: dropped by release()
-    if (newest_stamp_ - e.run_start >= options_.hold_s && !run_onset_ && usable_) {
+    const double held = newest_stamp_ - e.run_start;
+    if (held < options_.hold_s || !usable_) continue;
+    const bool waited = held >= options_.hold_s + options_.trend_wait_s - 1e-6;
+    if (e.trend && waited && run_smooth_trend_) {
+      // The rise seen at hold_s went on smoothly: a gesture (or a transition) leaving the
+      // handshape, not a posture.
+      e.broken = true;
+      continue;
+    }
+    if (run_trend_ && !waited) e.trend = true;
+    if ((!run_onset_ || e.trend) && (!run_trend_ || waited)) {
       e.outside_space = !in_space_;
       e.complete = true;
       e.out.posture.frame_id = newest_id_;

@@ -69,6 +69,17 @@ struct ArbiterOptions {
   double onset_monotony = 0.6;  // 0.75 missed a third of the slow starts (the click gesture)
   double onset_rise = 0.002;
   double onset_speed = 0.006;
+  // Look-ahead within the latency budget: a hold whose fingertip's speed (relative to the palm)
+  // has risen by trend_rise (m/s) from its lowest in the run, over its last few frames, may be a
+  // slow start (the index of "click" leaving the open hand bends at the gate's speed for 0.3 s):
+  // it waits up to trend_wait_s past hold_s for the onset to show (then never before it clears)
+  // and completes when the rise has gone or the wait is over.
+  double trend_rise = 0.003;
+  double trend_wait_s = 0.05;
+  // After the wait a rise that went on smoothly (never falling back by more than trend_fall_max,
+  // m/s: a jitter burst swings up and down at 7 Hz, a slow start does not) is a movement
+  // starting: the hold is dropped. Any other waiting hold completes then.
+  double trend_fall_max = 0.002;
   double gesture_motion_s = 1.0;        // movement at least this long before the hold ...
   double gesture_palm_travel_m = 0.02;  // ... with the palm within this distance: a gesture
   double motion_break_s = 0.3;  // a still run this long ends a movement (shorter: a pause in it)
@@ -170,6 +181,7 @@ class RecognitionArbiter {
     bool in_gesture = false;     // the movement before the hold was a gesture's
     bool outside_space = false;  // the hold completed outside the signing space
     bool after_glitch = false;   // the hold was entered by a one-part movement
+    bool trend = false;          // a fingertip's speed was rising when the hold reached hold_s
   };
   struct Moving {
     double stamp;
@@ -219,9 +231,14 @@ class RecognitionArbiter {
   bool last_answer_emitted_ = false;                    // ... and whether it went out
   using PartSpeeds = std::array<double, kFingerCount>;  // fingertips relative to the palm, m/s
   std::deque<PartSpeeds> run_speeds_;                   // the newest onset_frames frames of the run
-  double motion_start_ = 0.0;    // first moving frame of the current movement
-  double motion_last_ = -1e300;  // its latest moving frame
-  std::deque<Moving> motion_;    // moving frames of the current movement, last gesture_motion_s
+  PartSpeeds run_min_speeds_{};    // each fingertip's lowest relative speed in the run
+  PartSpeeds run_peak_speeds_{};   // ... its highest since that lowest
+  PartSpeeds run_falls_{};         // ... and its largest fall from a peak since then
+  bool run_trend_ = false;         // a fingertip's speed has risen in the run (trend_rise)
+  bool run_smooth_trend_ = false;  // ... without falling back (trend_fall_max)
+  double motion_start_ = 0.0;      // first moving frame of the current movement
+  double motion_last_ = -1e300;    // its latest moving frame
+  std::deque<Moving> motion_;      // moving frames of the current movement, last gesture_motion_s
 };
 
 }  // namespace sign_hand::core
