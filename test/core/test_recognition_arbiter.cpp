@@ -386,3 +386,140 @@ TEST(RecognitionArbiter, FlushOnSilencePublishesTheCompletedHoldThatWaits) {
   EXPECT_TRUE(t.arbiter.flush().empty());
   EXPECT_EQ(t.arbiter.counters().postures_transitional, 1u);
 }
+
+namespace {
+
+// One frame of a held hand with the given fingertip velocities changed (others as stillFrame).
+void heldFrame(Timeline& t, int finger, const Vec3& v, const std::string& answer = "") {
+  HandFrame f = test::stillFrame(t.id, 0.0);
+  if (finger >= 0) f.fingers[static_cast<std::size_t>(finger)].tip_velocity = v;
+  t.arbiter.observe(f);
+  if (!answer.empty()) {
+    RecognisedPosture p;
+    p.label = answer;
+    p.confidence = 0.95;
+    p.frame_id = f.frame_id;
+    p.stamp = f.stamp;
+    t.arbiter.addPosture(p);
+  }
+  for (const auto& p : t.arbiter.release(std::nullopt)) t.out.push_back(p);
+  ++t.id;
+}
+
+}  // namespace
+
+TEST(RecognitionArbiter, AHoldRidesOutOneFingertipsTrackingBlipAndCompletesOnTime) {
+  // The thumb jumps (a swap with its neighbour: 5 mm/s to 0.3 m/s in one frame) and decays
+  // while the hand holds the posture: the hold's clock runs on and it completes 0.25 s after
+  // its first still frame, during the blip, instead of 0.25 s after the blip.
+  Timeline t;
+  t.transition(60);
+  const std::int64_t first_still = t.id;
+  t.still(24, "0");
+  for (int k = 0; k < 30; ++k) heldFrame(t, 0, Vec3(0.0, 0.3 * std::exp(-k / 6.0) + 0.002, 0.0));
+  ASSERT_EQ(t.out.size(), 1u);
+  EXPECT_EQ(t.out[0].posture.label, "0");
+  EXPECT_EQ(t.out[0].posture.frame_id, first_still + 30);
+  EXPECT_EQ(t.out[0].hold_first_frame_id, first_still);
+  // A blip before the recogniser's answer: the hold the answer saw starts after it (the finger
+  // was misplaced until then), the clock has run since the hand came to rest: out at once.
+  Timeline u;
+  u.transition(60);
+  u.still(12);
+  for (int k = 0; k < 22; ++k)  // under the gate again at its 23rd frame
+    heldFrame(u, 4, Vec3(0.3 * std::exp(-k / 6.0) + 0.002, 0.0, 0.0));
+  const std::int64_t after_blip = u.id;
+  u.still(30, "1");
+  ASSERT_EQ(u.out.size(), 1u);
+  EXPECT_EQ(u.out[0].hold_first_frame_id, after_blip);
+  EXPECT_EQ(u.out[0].posture.frame_id, after_blip + 17);
+  // One part speeding up slowly is no blip: a finger starting a movement breaks the hold.
+  Timeline w;
+  w.transition(60);
+  w.still(22, "5");
+  for (int k = 0; k < 40; ++k) heldFrame(w, 1, Vec3(0.0, 0.01 + 0.002 * k, 0.0));
+  w.transition(30);
+  EXPECT_TRUE(w.out.empty());
+  EXPECT_EQ(w.arbiter.counters().postures_transitional, 1u);
+}
+
+TEST(RecognitionArbiter, AHoldRidesOutAShortDropoutAndTheWholeHandDrifting) {
+  Timeline t;
+  t.transition(60);
+  const std::int64_t first_still = t.id;
+  t.still(24, "2");
+  for (int k = 0; k < 10; ++k) {  // 83 ms without a hand
+    t.arbiter.observe(test::invalidFrame(t.id, 0.0));
+    for (const auto& p : t.arbiter.release(std::nullopt)) t.out.push_back(p);
+    ++t.id;
+  }
+  EXPECT_TRUE(t.out.empty());  // it cannot complete without seeing the hand
+  const std::int64_t back = t.id;
+  t.still(5);
+  ASSERT_EQ(t.out.size(), 1u);
+  EXPECT_EQ(t.out[0].posture.frame_id, back);  // on the first frame the hand is seen again
+  EXPECT_EQ(t.out[0].hold_first_frame_id, first_still);
+  // The signer re-places the held hand for 0.3 s (palm and fingertips at 40 mm/s together, the
+  // shape unchanged), longer than hold_wobble_max: the hold completes on time during it.
+  Timeline u;
+  u.transition(60);
+  const std::int64_t rest = u.id;
+  u.still(22, "8");
+  for (int k = 0; k < 36; ++k) {
+    HandFrame f = test::stillFrame(u.id, 0.0);
+    f.palm_velocity = Vec3(0.04, 0.0, 0.0);
+    for (auto& fi : f.fingers) fi.tip_velocity = Vec3(0.04, 0.002, 0.0);
+    u.arbiter.observe(f);
+    for (const auto& p : u.arbiter.release(std::nullopt)) u.out.push_back(p);
+    ++u.id;
+  }
+  ASSERT_EQ(u.out.size(), 1u);
+  EXPECT_EQ(u.out[0].posture.frame_id, rest + 30);
+}
+
+TEST(RecognitionArbiter, ASlowStartInsideTheHoldIsSeenWithinTheLatencyBudget) {
+  // The index of "click" leaves the open hand so slowly that it stays under the gate for the
+  // whole hold: 2 mm/s rising 0.13 mm/s a frame (6 mm/s only after 0.25 s). The hold waits
+  // onset_trend_wait for the rise to show, and the rise goes on: no posture.
+  ArbiterOptions o;
+  Timeline t(o);
+  t.transition(60);
+  for (int k = 0; k < 60; ++k)
+    heldFrame(t, 1, Vec3(0.0, 0.002 + 0.00013 * k, 0.0), k == 17 ? "5" : "");
+  t.reshape(60);
+  EXPECT_TRUE(t.out.empty());
+  EXPECT_EQ(t.arbiter.counters().postures_transitional, 1u);
+  // A jitter burst that swings (7 Hz, up to 9 mm/s) makes the hold wait too, but it completes
+  // when the wait is over: within 0.3 s of its first still frame.
+  Timeline u(o);
+  u.transition(60);
+  const std::int64_t first_still = u.id;
+  for (int k = 0; k < 60; ++k) {
+    const double swing = k < 20 ? 0.0 : 0.007 * std::fabs(std::sin(M_PI * 7.0 * (k - 20) / 120.0));
+    heldFrame(u, 2, Vec3(0.0, 0.002 + swing, 0.0), k == 17 ? "4" : "");
+  }
+  ASSERT_EQ(u.out.size(), 1u);
+  EXPECT_EQ(u.out[0].posture.label, "4");
+  EXPECT_GT(u.out[0].posture.frame_id, first_still + 30);
+  EXPECT_LE(u.out[0].posture.frame_id, first_still + 36);
+  // Without the rise, the same hold completes at posture_hold exactly.
+  Timeline w(o);
+  w.transition(60);
+  const std::int64_t rest = w.id;
+  w.still(60, "4");
+  ASSERT_EQ(w.out.size(), 1u);
+  EXPECT_EQ(w.out[0].posture.frame_id, rest + 30);
+}
+
+TEST(RecognitionArbiter, ANewLabelAfterABlipInTheSameHoldIsAGlitch) {
+  // The index jumps to its neighbour's place and stays: the recogniser, riding the blip out,
+  // answers a shape the hand never made. The hold's first posture went out; the new one is not.
+  Timeline t;
+  t.transition(60);
+  t.still(40, "5");
+  ASSERT_EQ(t.out.size(), 1u);
+  for (int k = 0; k < 20; ++k) heldFrame(t, 1, Vec3(0.0, 0.4 * std::exp(-k / 4.0) + 0.002, 0.0));
+  t.still(60, "9");
+  EXPECT_EQ(t.out.size(), 1u);
+  EXPECT_EQ(t.arbiter.counters().postures_after_glitch, 1u);
+}

@@ -123,6 +123,7 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
     run_excursions_s_ = 0.0;
     excursion_last_ = -1.0;
     blipped_.fill(false);
+    blip_since_answer_ = false;
     run_in_gesture_ = gestureBeforeHold();
     run_after_glitch_ = !movement_absent_ && movement_parts_ < options_.min_moving_parts;
     // An answer whose hold was interrupted by drift only (the static recogniser does not answer
@@ -242,6 +243,7 @@ bool RecognitionArbiter::ridesOut(const HandFrame& frame, double shape_speed) {
         return false;
       blip_part_ = fast;
       blipped_[static_cast<std::size_t>(fast)] = true;
+      blip_since_answer_ = true;
     }
   }
   const double lasted = frame.stamp - excursion_since_;
@@ -299,6 +301,10 @@ void RecognitionArbiter::addPosture(const RecognisedPosture& posture) {
     // broke its hold): that is the posture, not a glitch.
     e.after_glitch =
         run_after_glitch_ && !(posture.label == last_answer_label_ && !last_answer_emitted_);
+    // A new label in a hold that rode out a fingertip's blip since the previous answer: the
+    // shape changed by that one part alone (the finger left at its neighbour's place).
+    e.after_glitch = e.after_glitch || (blip_since_answer_ && last_answer_run_ == run_ &&
+                                        posture.label != last_answer_label_);
     // The hold the answer saw starts after the latest excursion (a fingertip misplaced by a
     // tracking fault is back); its clock counts the whole run (the hand was held throughout).
     e.out.hold_first_frame_id = quiet_first_id_;
@@ -316,7 +322,9 @@ void RecognitionArbiter::addPosture(const RecognisedPosture& posture) {
   queue_.push_back(e);
   // The movement into the next answered hold starts here.
   movement_parts_ = 0;
+  blip_since_answer_ = false;
   movement_absent_ = false;
+  last_answer_run_ = still_ ? run_ : 0;
   last_answer_label_ = posture.label;
   last_answer_emitted_ = false;
   updateEntries();

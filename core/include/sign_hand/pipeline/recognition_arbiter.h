@@ -216,10 +216,11 @@ class RecognitionArbiter {
   double excursion_since_ = -1.0;  // first frame over the gate in the current run (< 0: none)
   double quiet_since_ = 0.0;       // first still frame after the run's latest excursion/dropout
   std::int64_t quiet_first_id_ = 0;
-  double run_excursions_s_ = 0.0;  // time the current run spent in excursions and dropouts
-  double excursion_last_ = -1.0;   // latest frame of the run that was over the gate or missing
-  int blip_part_ = -1;             // the fingertip of the current blip (-1: none)
-  bool excursion_rigid_ = true;    // the current excursion moved the hand as a whole so far
+  double run_excursions_s_ = 0.0;   // time the current run spent in excursions and dropouts
+  double excursion_last_ = -1.0;    // latest frame of the run that was over the gate or missing
+  int blip_part_ = -1;              // the fingertip of the current blip (-1: none)
+  bool blip_since_answer_ = false;  // a hold rode out a blip since the recogniser's last answer
+  bool excursion_rigid_ = true;     // the current excursion moved the hand as a whole so far
   std::array<double, kFingerCount> tip_calm_{};  // latest stamp each fingertip was under the gate
   std::array<bool, kFingerCount> blipped_{};     // fingertips that blipped in this run: no onset
   bool in_space_ = false;                        // the newest frame's palm is in the signing space
@@ -227,8 +228,9 @@ class RecognitionArbiter {
   bool run_after_glitch_ = false;  // ... moved one part only
   int movement_parts_ = 0;         // most parts over wobble_speed in a frame since the last answer
   bool movement_absent_ = true;    // the hand was out of view since the last answer
-  std::string last_answer_label_;  // the newest answer of the recogniser ...
-  bool last_answer_emitted_ = false;                    // ... and whether it went out
+  std::uint64_t last_answer_run_ = 0;  // the still run of the recogniser's newest answer
+  std::string last_answer_label_;      // the newest answer of the recogniser ...
+  bool last_answer_emitted_ = false;   // ... and whether it went out
   using PartSpeeds = std::array<double, kFingerCount>;  // fingertips relative to the palm, m/s
   std::deque<PartSpeeds> run_speeds_;                   // the newest onset_frames frames of the run
   PartSpeeds run_min_speeds_{};    // each fingertip's lowest relative speed in the run
