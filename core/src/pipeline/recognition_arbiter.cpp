@@ -301,10 +301,11 @@ void RecognitionArbiter::addPosture(const RecognisedPosture& posture) {
     // broke its hold): that is the posture, not a glitch.
     e.after_glitch =
         run_after_glitch_ && !(posture.label == last_answer_label_ && !last_answer_emitted_);
-    // A new label in a hold that rode out a fingertip's blip since the previous answer: the
+    // A new label in a hold that rode out a fingertip's blip since its posture went out: the
     // shape changed by that one part alone (the finger left at its neighbour's place).
-    e.after_glitch = e.after_glitch || (blip_since_answer_ && last_answer_run_ == run_ &&
-                                        posture.label != last_answer_label_);
+    e.after_glitch =
+        e.after_glitch || (blip_since_answer_ && last_answer_run_ == run_ && last_answer_emitted_ &&
+                           !last_answer_label_.empty() && posture.label != last_answer_label_);
     // The hold the answer saw starts after the latest excursion (a fingertip misplaced by a
     // tracking fault is back); its clock counts the whole run (the hand was held throughout).
     e.out.hold_first_frame_id = quiet_first_id_;
