@@ -69,6 +69,17 @@ struct ArbiterOptions {
   double onset_monotony = 0.6;  // 0.75 missed a third of the slow starts (the click gesture)
   double onset_rise = 0.002;
   double onset_speed = 0.006;
+  // Look-ahead within the latency budget: a hold whose fingertip's speed (relative to the palm)
+  // has risen by trend_rise (m/s) from its lowest in the run, over its last few frames, may be a
+  // slow start (the index of "click" leaving the open hand bends at the gate's speed for 0.3 s):
+  // it waits up to trend_wait_s past hold_s for the onset to show (then never before it clears)
+  // and completes when the rise has gone or the wait is over.
+  double trend_rise = 0.003;
+  double trend_wait_s = 0.05;
+  // After the wait a rise that went on smoothly (never falling back by more than trend_fall_max,
+  // m/s: a jitter burst swings up and down at 7 Hz, a slow start does not) is a movement
+  // starting: the hold is dropped. Any other waiting hold completes then.
+  double trend_fall_max = 0.002;
   double gesture_motion_s = 1.0;        // movement at least this long before the hold ...
   double gesture_palm_travel_m = 0.02;  // ... with the palm within this distance: a gesture
   double motion_break_s = 0.3;  // a still run this long ends a movement (shorter: a pause in it)
@@ -76,6 +87,20 @@ struct ArbiterOptions {
   // wobble_max_s, do not break a hold (the static recogniser's "drift"; a transition is faster).
   double wobble_speed = 0.05;
   double wobble_max_s = 0.1;
+  // Excursions a held posture rides out without a break (its hold clock runs on, and it may
+  // complete during them when no part shows a movement starting):
+  //   blip   one fingertip alone jumps over wobble_speed within blip_rise_s of being under the
+  //          gate (a tracking fault: a finger swapped with its neighbour, snapped), the other
+  //          parts under wobble_speed, for at most blip_max_s;
+  //   drift  the whole hand moving together (fingertips relative to the palm under the gate,
+  //          every part under wobble_speed: the signer re-placing the hand) for at most
+  //          rigid_drift_max_s;
+  //   jitter every part under wobble_speed (distal-phalanx jitter bursts) for wobble_max_s;
+  //   dropout no usable hand for at most dropout_max_s (it cannot complete then).
+  double blip_rise_s = 0.05;
+  double blip_max_s = 0.4;
+  double rigid_drift_max_s = 0.4;
+  double dropout_max_s = 0.15;
   // A hold interrupted by drift only (under wobble_speed) or a dropout shorter than
   // absence_break_s starts over with the next still run instead of being dropped: the static
   // recogniser does not answer twice for one held posture (its re-arming rules are the same).
@@ -156,6 +181,7 @@ class RecognitionArbiter {
     bool in_gesture = false;     // the movement before the hold was a gesture's
     bool outside_space = false;  // the hold completed outside the signing space
     bool after_glitch = false;   // the hold was entered by a one-part movement
+    bool trend = false;          // a fingertip's speed was rising when the hold reached hold_s
   };
   struct Moving {
     double stamp;
@@ -164,6 +190,8 @@ class RecognitionArbiter {
   bool covers(const SpottedGesture& g, double stamp) const;
   bool gestureBeforeHold() const;
   bool inSigningSpace(const HandFrame& frame) const;
+  bool ridesOut(const HandFrame& frame, double shape_speed);
+  void noteExcursion(double stamp);
   void updateEntries();
   void breakWaitingHolds();
 
@@ -179,24 +207,40 @@ class RecognitionArbiter {
   std::int64_t still_first_id_ = 0;
   double still_since_ = 0.0;
   double still_last_ = 0.0;  // the latest frame of the latest still run
-  double wobble_since_ = -1.0;
   double absent_since_ = -1.0;
   double fast_since_ =
       -1.0;  // first frame of the current run of frames over wobble_speed     // first frame of the
              // current dropout (< 0: none)     // first frame of the current wobble (< 0: none)
   bool run_onset_ = false;         // the current run shows a movement starting
-  bool in_space_ = false;          // the newest frame's palm is in the signing space
+  bool usable_ = false;            // the newest frame shows a usable hand
+  double excursion_since_ = -1.0;  // first frame over the gate in the current run (< 0: none)
+  double quiet_since_ = 0.0;       // first still frame after the run's latest excursion/dropout
+  std::int64_t quiet_first_id_ = 0;
+  double run_excursions_s_ = 0.0;   // time the current run spent in excursions and dropouts
+  double excursion_last_ = -1.0;    // latest frame of the run that was over the gate or missing
+  int blip_part_ = -1;              // the fingertip of the current blip (-1: none)
+  bool blip_since_answer_ = false;  // a hold rode out a blip since the recogniser's last answer
+  bool excursion_rigid_ = true;     // the current excursion moved the hand as a whole so far
+  std::array<double, kFingerCount> tip_calm_{};  // latest stamp each fingertip was under the gate
+  std::array<bool, kFingerCount> blipped_{};     // fingertips that blipped in this run: no onset
+  bool in_space_ = false;                        // the newest frame's palm is in the signing space
   bool run_in_gesture_ = false;    // the movement before the current run was a gesture's
   bool run_after_glitch_ = false;  // ... moved one part only
   int movement_parts_ = 0;         // most parts over wobble_speed in a frame since the last answer
   bool movement_absent_ = true;    // the hand was out of view since the last answer
-  std::string last_answer_label_;  // the newest answer of the recogniser ...
-  bool last_answer_emitted_ = false;                    // ... and whether it went out
+  std::uint64_t last_answer_run_ = 0;  // the still run of the recogniser's newest answer
+  std::string last_answer_label_;      // the newest answer of the recogniser ...
+  bool last_answer_emitted_ = false;   // ... and whether it went out
   using PartSpeeds = std::array<double, kFingerCount>;  // fingertips relative to the palm, m/s
   std::deque<PartSpeeds> run_speeds_;                   // the newest onset_frames frames of the run
-  double motion_start_ = 0.0;    // first moving frame of the current movement
-  double motion_last_ = -1e300;  // its latest moving frame
-  std::deque<Moving> motion_;    // moving frames of the current movement, last gesture_motion_s
+  PartSpeeds run_min_speeds_{};    // each fingertip's lowest relative speed in the run
+  PartSpeeds run_peak_speeds_{};   // ... its highest since that lowest
+  PartSpeeds run_falls_{};         // ... and its largest fall from a peak since then
+  bool run_trend_ = false;         // a fingertip's speed has risen in the run (trend_rise)
+  bool run_smooth_trend_ = false;  // ... without falling back (trend_fall_max)
+  double motion_start_ = 0.0;      // first moving frame of the current movement
+  double motion_last_ = -1e300;    // its latest moving frame
+  std::deque<Moving> motion_;      // moving frames of the current movement, last gesture_motion_s
 };
 
 }  // namespace sign_hand::core
