@@ -68,6 +68,19 @@ gesture_end_settle: 0.2           # s its (trimmed) end must lie in the past, an
 gesture_end_still: 0.5            # s the hand has been still (under static_max_speed), or
 gesture_end_palm_travel: 0.015    # m the palm has travelled since its end (a transition), or every
                                   #   window starting with it has been tried (gesture_max_duration)
+# ... unless the motion stopped where the match ends and a new movement began, which reports it
+# at once (a match stops where the gesture stops; calibrated on simulated signers s20-s29):
+gesture_end_stop_speed: 0.02      # m/s every part stays under ...
+gesture_end_stop: 0.05            # ... for this long: a stop, beginning at most
+gesture_end_stop_lead: 0.3        #   this long (s) before the candidate's (trimmed) end; then
+gesture_end_onset_speed: 0.05     # m/s a part reaches ...
+gesture_end_onset: 0.2            # ... within this long (s) after the stop: a brisk new movement
+                                  #   (a gesture's own pauses and wrist reversals pick up slowly)
+gesture_end_complete_ratio: 0.96  # and the candidate is a whole gesture: its cost against all of
+                                  #   its class's templates over its best cost against a proper start
+                                  #   of them (open-end DTW) is at least this; <= 0: no check
+gesture_end_stop_confirm: 0.1     # s it must then stay unbeaten; windows ending more than
+gesture_end_stop_reach: 0.1       #   this long (s) past the stop (into the next movement) no longer compete
 gesture_refractory_overlap: 0.4   # s a later gesture may overlap a reported one
 
 # Arbitration by motion (gestures on; core/postprocess/recognition_arbiter.h). A gesture such as

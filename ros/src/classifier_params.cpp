@@ -77,6 +77,21 @@ core::ParamTable ClassifierNodeConfig::params() {
            nonNegative())
       .add("gesture_end_palm_travel", &s.end_palm_travel_m,
            "m the palm travels after it that ends it", nonNegative())
+      .add("gesture_end_stop_speed", &s.end_stop_speed, "m/s every part stays under in a stop",
+           nonNegative())
+      .add("gesture_end_stop", &s.end_stop_s, "s under it that make a stop", nonNegative())
+      .add("gesture_end_stop_lead", &s.end_stop_lead_s,
+           "s before a candidate's end a stop may begin", nonNegative())
+      .add("gesture_end_onset_speed", &s.end_onset_speed,
+           "m/s a part reaches after a stop: a new movement", nonNegative())
+      .add("gesture_end_onset", &s.end_onset_s, "s after the stop it must reach it within",
+           nonNegative())
+      .add("gesture_end_complete_ratio", &s.end_complete_ratio,
+           "whole-template over best-prefix cost a whole gesture has; <= 0: off")
+      .add("gesture_end_stop_confirm", &s.end_stop_confirm_s,
+           "s a candidate ended by a stop must stay unbeaten", nonNegative())
+      .add("gesture_end_stop_reach", &s.end_stop_reach_s,
+           "s past the stop later windows may end and still compete", nonNegative())
       // Static/dynamic arbitration by motion (pipeline/recognition_arbiter.h).
       .add("posture_hold", &arbiter.hold_s, "s still before a posture counts", nonNegative())
       .add("hold_wobble_max", &arbiter.wobble_max_s, "s of drift a hold rides out", nonNegative())

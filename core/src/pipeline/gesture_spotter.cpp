@@ -20,6 +20,33 @@ bool overlaps(const SpottedGesture& a, const SpottedGesture& b, double slack) {
   return std::min(a.last_stamp, b.last_stamp) - std::max(a.first_stamp, b.first_stamp) > slack;
 }
 
+// DTW of query q (m frames) against template t (n frames), unconstrained, with the
+// classifier's local cost (Euclidean) and scale (cost over the two lengths); on return
+// (*cost)[j - 1] = D(m, j) / (m + j): the whole query against the template's first j frames.
+void openEndCosts(const TimeSeries& q, const TimeSeries& t, std::vector<double>* rows,
+                  std::vector<double>* cost) {
+  const int m = q.length(), n = t.length(), d = q.dims;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  rows->assign(static_cast<std::size_t>(2 * (n + 1)), kInf);
+  double* prev = rows->data();
+  double* cur = prev + n + 1;
+  prev[0] = 0.0;
+  for (int i = 1; i <= m; ++i) {
+    cur[0] = kInf;
+    for (int j = 1; j <= n; ++j) {
+      double s2 = 0.0;
+      for (int k = 0; k < d; ++k) {
+        const double x = q.frame(i - 1)[k] - t.frame(j - 1)[k];
+        s2 += x * x;
+      }
+      cur[j] = std::sqrt(s2) + std::min({prev[j - 1], prev[j], cur[j - 1]});
+    }
+    std::swap(prev, cur);
+  }
+  cost->resize(static_cast<std::size_t>(n));
+  for (int j = 1; j <= n; ++j) (*cost)[j - 1] = prev[j] / static_cast<double>(m + j);
+}
+
 }  // namespace
 
 GestureSpotter::GestureSpotter(std::shared_ptr<const DtwClassifier> model,
@@ -45,12 +72,62 @@ GestureSpotter::GestureSpotter(std::shared_ptr<const DtwClassifier> model,
   require(o.end_still_s >= 0.0, "end_still_s < 0");
   require(o.end_palm_travel_m >= 0.0, "end_palm_travel_m < 0");
   require(o.max_gap_s > 0.0, "max_gap_s <= 0");
+  require(o.end_stop_speed >= 0.0 && o.end_stop_s >= 0.0 && o.end_stop_lead_s >= 0.0,
+          "end_stop_speed, end_stop_s or end_stop_lead_s < 0");
+  require(o.end_onset_speed >= 0.0 && o.end_onset_s >= 0.0, "end_onset_speed or end_onset_s < 0");
+  require(o.end_stop_confirm_s >= 0.0 && o.end_stop_reach_s >= 0.0,
+          "end_stop_confirm_s or end_stop_reach_s < 0");
   const int max_samples =
       static_cast<int>(std::floor(o.max_duration_s / o.sample_period_s + 1e-9)) + 1;
   window_entries_.reserve(max_samples);
   raw_.features = TimeSeries(0, kGestureFeatureDimension);
   raw_.features.data.reserve(static_cast<std::size_t>(max_samples) * kGestureFeatureDimension);
   raw_.defects.reserve(max_samples);
+  class_templates_.resize(static_cast<std::size_t>(model_->classCount()));
+  for (int t = 0; t < model_->templateCount(); ++t)
+    class_templates_[static_cast<std::size_t>(model_->templateLabel(t))].push_back(
+        model_->templateSeries(t));
+}
+
+void GestureSpotter::clearStops() {
+  slow_since_ = std::numeric_limits<double>::infinity();
+  stop_start_ = stop_last_ = onset_stop_ = -1e300;
+}
+
+void GestureSpotter::trackStops(const Entry& e) {
+  const auto& o = options_;
+  if (!e.usable || e.speed >= o.end_stop_speed)
+    slow_since_ = std::numeric_limits<double>::infinity();
+  else if (!std::isfinite(slow_since_))
+    slow_since_ = e.stamp;
+  if (std::isfinite(slow_since_) && e.stamp - slow_since_ >= o.end_stop_s) {
+    stop_start_ = slow_since_;
+    stop_last_ = e.stamp;
+  } else if (e.usable && e.stamp - stop_last_ <= o.end_onset_s && e.speed >= o.end_onset_speed) {
+    onset_stop_ = stop_last_;  // a brisk start right after the stop: a new movement
+  }
+}
+
+bool GestureSpotter::pendingEndedByStop() const {
+  // The latest stop, and a brisk start after it (a later stop without one: the movement after
+  // the first stop was no new movement, but the gesture going on).
+  return pending_ && pending_complete_ && onset_stop_ == stop_last_ &&
+         onset_stop_ >= pending_->last_stamp - options_.end_stop_lead_s;
+}
+
+double GestureSpotter::wholeOverPrefix(const TimeSeries& window, int label) {
+  // A window that ends at a pause or a reversal inside a gesture (the turn of a wrist roll)
+  // can still be within its class's threshold; matched open-ended, it fits a start of the
+  // templates better than all of them.
+  const TimeSeries q = model_->prepare(window);
+  double whole = std::numeric_limits<double>::infinity();
+  double prefix = std::numeric_limits<double>::infinity();
+  for (const TimeSeries& t : class_templates_[static_cast<std::size_t>(label)]) {
+    openEndCosts(q, t, &dp_rows_, &dp_cost_);
+    whole = std::min(whole, dp_cost_.back());
+    for (std::size_t j = 0; j + 1 < dp_cost_.size(); ++j) prefix = std::min(prefix, dp_cost_[j]);
+  }
+  return whole > 0.0 ? prefix / whole : std::numeric_limits<double>::infinity();
 }
 
 void GestureSpotter::reset() {
@@ -61,6 +138,7 @@ void GestureSpotter::reset() {
   pending_.reset();
   matching_from_ = std::numeric_limits<double>::infinity();
   still_since_ = std::numeric_limits<double>::infinity();
+  clearStops();
 }
 
 std::optional<SpottedGesture> GestureSpotter::process(const HandFrame& frame) {
@@ -86,6 +164,7 @@ std::optional<SpottedGesture> GestureSpotter::process(const HandFrame& frame, St
       last_evaluation_ = -1e300;
       reported_until_ = -1e300;
       matching_from_ = std::numeric_limits<double>::infinity();
+      clearStops();
       break;
   }
   Entry e;
@@ -97,7 +176,8 @@ std::optional<SpottedGesture> GestureSpotter::process(const HandFrame& frame, St
   } else {
     e.usable = true;
     gestureFeature(frame, e.feature.data());
-    e.moving = StaticGate::maxSpeed(frame) >= options_.moving_speed;
+    e.speed = StaticGate::maxSpeed(frame);
+    e.moving = e.speed >= options_.moving_speed;
     e.palm = frame.palm_position;
     if (e.moving) ++counters_.moving;
   }
@@ -105,6 +185,7 @@ std::optional<SpottedGesture> GestureSpotter::process(const HandFrame& frame, St
     still_since_ = std::numeric_limits<double>::infinity();
   else if (!std::isfinite(still_since_))
     still_since_ = e.stamp;
+  trackStops(e);
   // The oldest window needs max_duration_s plus the gap tolerance of its first instant.
   while (!history_.empty() &&
          history_.front().stamp < e.stamp - options_.max_duration_s - options_.max_gap_s)
@@ -150,9 +231,17 @@ void GestureSpotter::evaluate(const Entry& newest) {
       // A separate gesture while another waits: the waiting one is complete (c lies after it).
       continue;  // confirm() reports pending_ first; c is found again at the next evaluation
     }
+    // The pending gesture ended where the motion stopped: windows reaching on past the stop
+    // take in the next movement (with 1 s smoothing blocks, often still within the threshold).
+    if (pendingEndedByStop() && stop_start_ >= pending_->last_stamp - options_.end_stop_lead_s &&
+        c->last_stamp > stop_start_ + options_.end_stop_reach_s)
+      continue;
     if (!pending_ || c->score < pending_->score) {
       pending_ = *c;
       pending_since_ = newest.stamp;
+      pending_complete_ = options_.end_complete_ratio <= 0.0 ||
+                          wholeOverPrefix(series_, c->label_index) >= options_.end_complete_ratio;
+      if (!pending_complete_) ++counters_.partial_candidates;
     }
   }
 }
@@ -275,6 +364,12 @@ std::optional<SpottedGesture> GestureSpotter::confirm(const Entry& newest) {
   // confirm_after_s and its end lies end_settle_s in the past, those windows only add what
   // came after the gesture (a still hand, trimmed away: the same match; the next movement:
   // a worse one).
+  // The motion stopped where the match ends and a new movement began: the gesture is over.
+  const bool stopped = pendingEndedByStop();
+  if (stopped) {
+    if (newest.stamp - pending_since_ < options_.end_stop_confirm_s) return std::nullopt;
+    return report(newest, true);
+  }
   if (newest.stamp - pending_since_ < options_.confirm_after_s) return std::nullopt;
   if (newest.stamp - pending_->last_stamp < options_.end_settle_s) return std::nullopt;
   // ... and the gesture is over: the hand has come to rest, or has gone elsewhere (the palm
@@ -285,12 +380,17 @@ std::optional<SpottedGesture> GestureSpotter::confirm(const Entry& newest) {
   const bool moved_on = pendingPalmTravel() >= options_.end_palm_travel_m;
   const bool exhausted = newest.stamp - pending_->first_stamp >= options_.max_duration_s;
   if (!rested && !moved_on && !exhausted) return std::nullopt;
+  return report(newest, false);
+}
+
+SpottedGesture GestureSpotter::report(const Entry& newest, bool by_stop) {
   SpottedGesture out = *pending_;
   pending_.reset();
   out.reported_frame_id = newest.frame_id;
   out.reported_stamp = newest.stamp;
   reported_until_ = out.last_stamp;
   ++counters_.gestures;
+  if (by_stop) ++counters_.ended_by_stop;
   return out;
 }
 

@@ -16,13 +16,24 @@
 //   candidates       a window whose DTW distance is within its class threshold; its score is
 //                    distance / threshold (< 1)
 //   post-processing  overlapping candidates compete; the best (lowest score) is reported as
-//                    soon as its end is certain: no better overlapping candidate has come for
-//                    confirm_after_s, its end lies end_settle_s in the past, and the motion
-//                    has stopped (still for end_still_s) or moved on (the palm travelled
-//                    end_palm_travel_m: a transition) - later windows cannot improve on it -
-//                    or every window starting with it has been tried; windows
-//                    that start before the end of a reported gesture are ignored afterwards:
-//                    one report per gesture, wherever it began.
+//                    soon as its end is certain, which is first of:
+//                    - the motion stopped where the match ends and a new movement began: every
+//                      part slower than end_stop_speed for end_stop_s, starting at most
+//                      end_stop_lead_s before the candidate's end, then a part at
+//                      end_onset_speed within end_onset_s (a brisk start: the next movement;
+//                      a gesture's own pauses and reversals pick up slowly), and the candidate
+//                      is a whole gesture (complete(): its window fits the whole of its class's
+//                      templates at least as well as any proper start of them, within
+//                      end_complete_ratio). It is reported once unbeaten for end_stop_confirm_s,
+//                      and windows reaching more than end_stop_reach_s past the stop (into the
+//                      next movement) no longer replace it: a match stops where the gesture
+//                      stops;
+//                    - otherwise as before: unbeaten for confirm_after_s, its end end_settle_s
+//                      in the past, and the hand still for end_still_s, or the palm moved on
+//                      end_palm_travel_m (a transition), or every window starting with it has
+//                      been tried.
+//                    Windows that start before the end of a reported gesture are ignored
+//                    afterwards: one report per gesture, wherever it began.
 //
 // Idle hands (held postures, a lowered hand) never reach the classifier (not moving); movement
 // that means nothing (fidgeting, wandering) is rejected by the DTW's per-class thresholds.
@@ -62,7 +73,17 @@ struct GestureSpotterOptions {
   double end_settle_s = 0.2;         // ... and once its end lies this far in the past,
   double end_still_s = 0.5;          // ... and the hand has been still this long (s), or
   double end_palm_travel_m = 0.015;  // ... the palm has moved this far since (m): gone elsewhere
-  double max_gap_s = 0.1;            // a resampled instant with no frame this close is invalid
+  // The motion stops (see the post-processing above; calibrated on simulated signers s20-s29,
+  // docs/results.md):
+  double end_stop_speed = 0.02;       // m/s: every part slower than this ...
+  double end_stop_s = 0.05;           // ... for this long is a stop,
+  double end_stop_lead_s = 0.3;       // ... beginning at most this long before the match's end;
+  double end_onset_speed = 0.05;      // m/s: a part this fast ...
+  double end_onset_s = 0.2;           // ... within this long after the stop: a new movement
+  double end_complete_ratio = 0.96;   // whole template vs best proper prefix; <= 0: no check
+  double end_stop_confirm_s = 0.1;    // unbeaten this long, then reported
+  double end_stop_reach_s = 0.1;      // later windows ending this far past the stop: ignored
+  double max_gap_s = 0.1;             // a resampled instant with no frame this close is invalid
   double refractory_overlap_s = 0.4;  // a later window may overlap a reported one by this much
   GesturePreprocessOptions preprocess;
 };
@@ -80,6 +101,8 @@ struct GestureSpotterCounters {
   std::uint64_t windows_rejected = 0;    // of those, beyond every class threshold
   std::uint64_t candidates = 0;          // within a class threshold
   std::uint64_t gestures = 0;            // reported
+  std::uint64_t ended_by_stop = 0;       // of those, when the motion stopped (see above)
+  std::uint64_t partial_candidates = 0;  // candidates that fit only the start of a gesture
   std::uint64_t pending_at_end = 0;      // a candidate still unconfirmed when flush() was called
 };
 
@@ -117,6 +140,7 @@ class GestureSpotter {
     double stamp = 0.0;
     bool usable = false;
     bool moving = false;
+    double speed = 0.0;  // fastest part, m/s
     Vec3 palm = Vec3::Zero();
     std::array<double, kGestureFeatureDimension> feature{};
   };
@@ -125,7 +149,16 @@ class GestureSpotter {
   bool buildWindow(double t_end, double duration);
   std::optional<SpottedGesture> classifyWindow();
   std::optional<SpottedGesture> confirm(const Entry& newest);
+  SpottedGesture report(const Entry& newest, bool by_stop);
   double pendingPalmTravel() const;
+  void trackStops(const Entry& e);
+  void clearStops();
+  // The pending candidate ended where the motion stopped, and it is a whole gesture.
+  bool pendingEndedByStop() const;
+  // The best cost of `window` against the whole of its class's templates over the best against
+  // any proper prefix of them (open-end DTW on the template's side): < 1, the window fits the
+  // start of the gesture better than all of it.
+  double wholeOverPrefix(const TimeSeries& window, int label);
 
   std::shared_ptr<const DtwClassifier> model_;
   GestureSpotterOptions options_;
@@ -137,6 +170,14 @@ class GestureSpotter {
   double pending_since_ = 0.0;  // stamp at which pending_ was last improved
   double matching_from_ = std::numeric_limits<double>::infinity();
   double still_since_ = std::numeric_limits<double>::infinity();  // current still run's start
+  // Stops (all parts under end_stop_speed): the current slow run's start; the latest run that
+  // lasted end_stop_s, its start and its latest frame; the latest such stop a brisk movement
+  // followed (its latest frame).
+  double slow_since_ = std::numeric_limits<double>::infinity();
+  double stop_start_ = -1e300, stop_last_ = -1e300, onset_stop_ = -1e300;
+  bool pending_complete_ = false;  // the pending candidate is a whole gesture
+  std::vector<std::vector<TimeSeries>> class_templates_;  // the model's, as matched, per class
+  std::vector<double> dp_rows_, dp_cost_;
   // Scratch, reused across evaluations.
   std::vector<const Entry*> window_entries_;
   RawGesture raw_;
