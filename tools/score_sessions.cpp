@@ -196,6 +196,7 @@ int run(Args args) {
     std::vector<double> posture_from_truth_ms, posture_from_hold_ms, posture_from_complete_ms,
         gesture_from_end_ms;
     int sessions = 0;
+    int gestures_reported_early = 0;
     for (int subject = first; subject <= last; ++subject) {
       sim::SessionConfig config;
       config.mode = mode;
@@ -350,6 +351,8 @@ int run(Args args) {
           }
         }
         if (best > 0) gesture_from_end_ms.push_back(1e3 * (gesture_report_stamps[r] - end));
+        // Out while the signer is still performing it (a match ending inside the gesture).
+        if (best > 0 && gesture_report_stamps[r] < end - 0.3) ++gestures_reported_early;
         if (verbose)
           std::printf(
               "    gesture %s frames %ld..%ld reported at %.3f s, %.0f ms after the gesture's last "
@@ -468,12 +471,14 @@ int run(Args args) {
           "gesture_false_alarms: %d\ngesture_duplicates: %d\nspotting_precision_percent: %.2f\n"
           "spotting_recall_percent: %.2f\n"
           "gesture_latency_from_last_frame_ms: median %.1f p99 %.1f max %.1f (n %zu)\n"
+          "gestures_reported_over_300ms_before_their_end: %d\n"
           "spotter_us_per_frame_mean: %.2f\nspotter_us_per_frame_p99: %.1f\n"
           "spotter_us_per_frame_max: %.1f (wall clock, this machine; tools/bench_spotter)\n",
           spot_total.spans, spot_total.correct, spot_total.wrong, spot_total.missed,
           spot_total.false_alarms, spot_total.duplicates, spot_total.precisionPercent(),
           spot_total.recallPercent(), g_lat.median, g_lat.p99, g_lat.max, g_lat.count,
-          spot_frames ? spot_seconds * 1e6 / spot_frames : 0.0, cost.p99, spot_max_us);
+          gestures_reported_early, spot_frames ? spot_seconds * 1e6 / spot_frames : 0.0, cost.p99,
+          spot_max_us);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "score_sessions: %s\n", e.what());
