@@ -181,3 +181,169 @@ TEST(GestureSpotter, RefusesAModelOfAnotherFeatureAndBadOptions) {
   bad.min_moving_fraction = 1.5;
   EXPECT_THROW(GestureSpotter(model(), bad), std::invalid_argument);
 }
+
+// The end rule (GestureSpotterOptions::end_stop_*): a gesture is reported when the motion stops
+// where its match ends and a brisk new movement begins; a slow start after a stop is the
+// gesture going on (a pause, the turn of a wrist roll), not its end.
+namespace {
+
+struct Performed {
+  std::vector<HandFrame> frames;  // up to and including the gesture's last frame
+  double end_stamp = 0.0;         // the gesture's last frame
+};
+
+// An unseen signer performs `gesture` after a posture; the stream stops at its last frame.
+Performed perform(const std::string& gesture, int subject, std::uint64_t seed) {
+  SessionConfig c;
+  c.seed = seed;
+  c.subject_index = subject;
+  c.gestures = gestureNames();
+  c.sequence = {"3", gesture, "7"};
+  SessionSimulator sim(hand(), c);
+  Performed p;
+  bool in_gesture = false;
+  while (!sim.finished()) {
+    const HandFrame f = sim.next();
+    if (sim.spanStarted()) {
+      if (in_gesture) break;  // the frame after the gesture
+      in_gesture = sim.span().kind == GroundTruthSpan::Kind::kDynamic;
+    }
+    p.frames.push_back(f);
+    if (in_gesture) p.end_stamp = f.stamp;
+  }
+  return p;
+}
+
+// Hand-made frames after `last`: the whole hand held still for `still_s`, then translated along
+// x at `speed` m/s for `move_s` (a translation leaves the 21-D directions unchanged).
+std::vector<HandFrame> stopThenMove(const HandFrame& last, double still_s, double speed,
+                                    double move_s) {
+  std::vector<HandFrame> out;
+  HandFrame f = last;
+  const double dt = 1.0 / 120.0;
+  auto zeroVelocities = [](HandFrame* h) {
+    h->palm_velocity.setZero();
+    for (auto& fi : h->fingers) fi.tip_velocity.setZero();
+  };
+  for (double t = dt; t <= still_s + 1e-9; t += dt) {
+    ++f.frame_id;
+    f.stamp += dt;
+    zeroVelocities(&f);
+    out.push_back(f);
+  }
+  const Vec3 v(speed, 0.0, 0.0);
+  for (double t = dt; t <= move_s + 1e-9; t += dt) {
+    ++f.frame_id;
+    f.stamp += dt;
+    const Vec3 step = v * dt;
+    f.palm_position += step;
+    f.palm_velocity = v;
+    for (auto& fi : f.fingers) {
+      fi.tip_position += step;
+      fi.tip_velocity = v;
+      for (auto& j : fi.joints) j += step;
+    }
+    out.push_back(f);
+  }
+  return out;
+}
+
+struct EndRun {
+  std::vector<SpottedGesture> reports;
+};
+
+EndRun feed(GestureSpotter* spotter, const std::vector<HandFrame>& a,
+            const std::vector<HandFrame>& b) {
+  EndRun r;
+  for (const auto* part : {&a, &b})
+    for (const auto& f : *part)
+      if (auto g = spotter->process(f)) r.reports.push_back(*g);
+  return r;
+}
+
+}  // namespace
+
+TEST(GestureSpotterEnd, EndsWhereTheMotionStopsAndABriskMovementBegins) {
+  for (const std::string gesture : {"grab", "no", "love"}) {
+    SCOPED_TRACE(gesture);
+    const Performed p = perform(gesture, 14, 51);
+    GestureSpotter spotter(model(), GestureSpotterOptions{});
+    // 0.1 s still, then away at 0.3 m/s (a transition).
+    const EndRun r = feed(&spotter, p.frames, stopThenMove(p.frames.back(), 0.1, 0.3, 0.6));
+    ASSERT_EQ(r.reports.size(), 1u);
+    EXPECT_EQ(r.reports[0].label, gesture);
+    EXPECT_EQ(spotter.counters().ended_by_stop, 1u);
+    // At once: the stop, the brisk start and end_stop_confirm_s, well under 0.5 s.
+    EXPECT_LE(r.reports[0].reported_stamp - p.end_stamp, 0.35);
+    EXPECT_GE(r.reports[0].reported_stamp, p.end_stamp);
+  }
+}
+
+TEST(GestureSpotterEnd, ASlowStartAfterAStopIsNotTheEnd) {
+  const Performed p = perform("grab", 14, 51);
+  GestureSpotter spotter(model(), GestureSpotterOptions{});
+  // The same stop, then the hand picks up at 30 mm/s: under end_onset_speed, as a gesture's own
+  // slow part (the rest of a roll after its turn) - no end by the stop rule; the palm-travel
+  // rule (15 mm) reports it, about 0.5 s on.
+  const EndRun r = feed(&spotter, p.frames, stopThenMove(p.frames.back(), 0.1, 0.03, 1.0));
+  ASSERT_EQ(r.reports.size(), 1u);
+  EXPECT_EQ(r.reports[0].label, "grab");
+  EXPECT_EQ(spotter.counters().ended_by_stop, 0u);
+  EXPECT_GE(r.reports[0].reported_stamp - p.end_stamp, 0.1 + 0.4);
+}
+
+TEST(GestureSpotterEnd, AGestureHeldStillAtItsEndIsReportedOnce) {
+  const Performed p = perform("one", 14, 51);
+  GestureSpotter spotter(model(), GestureSpotterOptions{});
+  // No new movement at all: the hand rests (end_still_s).
+  const EndRun r = feed(&spotter, p.frames, stopThenMove(p.frames.back(), 1.0, 0.0, 0.0));
+  ASSERT_EQ(r.reports.size(), 1u);
+  EXPECT_EQ(r.reports[0].label, "one");
+  EXPECT_EQ(spotter.counters().ended_by_stop, 0u);
+  EXPECT_FALSE(spotter.flush().has_value());
+}
+
+TEST(GestureSpotterEnd, DoesNotEndInsideAGestureAtItsPausesAndReversals) {
+  // Shape changes hold their shape mid-way (a still pause), wrist rolls stop at each turn; a
+  // window ending there can match its class, and the hand then picks up again slowly. No
+  // report may come out before the gesture is over, and the open-end check must have seen the
+  // partial matches.
+  GestureSpotter spotter(model(), GestureSpotterOptions{});
+  SessionConfig c;
+  c.seed = 52;
+  c.subject_index = 18;
+  c.gestures = gestureNames();
+  c.sequence = {"3", "one", "2", "no", "idle", "four", "5", "love", "8", "come", "good", "1"};
+  SessionSimulator sim(hand(), c);
+  std::vector<FrameSpan> truth;
+  std::vector<double> truth_end;
+  std::vector<SpottedGesture> reports;
+  bool in_gesture = false;
+  double previous = 0.0;
+  while (!sim.finished()) {
+    const HandFrame f = sim.next();
+    if (sim.spanStarted()) {
+      if (in_gesture) truth_end.push_back(previous);
+      in_gesture = sim.span().kind == GroundTruthSpan::Kind::kDynamic;
+      if (in_gesture)
+        truth.push_back({sim.span().first_frame_id, sim.span().last_frame_id, sim.span().label});
+    }
+    previous = f.stamp;
+    if (auto g = spotter.process(f)) reports.push_back(*g);
+  }
+  if (auto g = spotter.flush()) reports.push_back(*g);
+  ASSERT_EQ(truth.size(), truth_end.size());
+  std::vector<FrameSpan> spans;
+  for (const auto& g : reports) {
+    spans.push_back({g.first_frame_id, g.last_frame_id, g.label});
+    for (std::size_t k = 0; k < truth.size(); ++k)
+      if (g.last_frame_id >= truth[k].first_frame_id && g.first_frame_id <= truth[k].last_frame_id)
+        EXPECT_GE(g.reported_stamp, truth_end[k] - 0.3)
+            << g.label << " reported " << truth_end[k] - g.reported_stamp << " s before its end";
+  }
+  const SpottingScore s = scoreSpotting(truth, spans);
+  EXPECT_EQ(s.correct, static_cast<int>(truth.size()));
+  EXPECT_EQ(s.false_alarms, 0);
+  EXPECT_GT(spotter.counters().ended_by_stop, 0u);
+  EXPECT_GT(spotter.counters().partial_candidates, 0u);
+}
