@@ -239,6 +239,7 @@ int run(Args args) {
       std::vector<double> gesture_report_stamps;
       std::vector<double> truth_first_stamp, truth_last_stamp;  // per truth span
       std::vector<bool> truth_is_gesture;
+      std::vector<std::string> truth_gesture_label;  // per truth span; "" unless a gesture
       // Per event: when it came out and when its hold completed (static chain alone: the same).
       std::vector<double> event_stamp, event_complete, event_hold_first, event_stable;
       auto emit = [&](const ArbitratedPosture& a, double now) {
@@ -263,6 +264,8 @@ int run(Args args) {
                s.kind == sim::GroundTruthSpan::Kind::kStatic ? s.label : std::string()});
           truth_first_stamp.push_back(s.first_stamp_s);
           truth_is_gesture.push_back(s.kind == sim::GroundTruthSpan::Kind::kDynamic);
+          truth_gesture_label.push_back(
+              s.kind == sim::GroundTruthSpan::Kind::kDynamic ? s.label : std::string());
           if (s.kind == sim::GroundTruthSpan::Kind::kDynamic)
             gesture_truth.push_back({s.first_frame_id, s.last_frame_id, s.label});
         }
@@ -345,7 +348,10 @@ int run(Args args) {
           const std::int64_t ov =
               std::min(gesture_reports[r].last_frame_id, truth[k].last_frame_id) -
               std::max(gesture_reports[r].first_frame_id, truth[k].first_frame_id);
-          if (truth_is_gesture[k] && ov > best) {
+          // The gesture it reports (a false alarm or a wrong label has no latency: it is
+          // counted in the precision).
+          if (truth_is_gesture[k] && truth_gesture_label[k] == gesture_reports[r].label &&
+              ov > best) {
             best = ov;
             end = truth_last_stamp[k];
           }
