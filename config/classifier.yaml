@@ -76,7 +76,7 @@ gesture_end_stop_lead: 0.3        #   this long (s) before the candidate's (trim
 gesture_end_onset_speed: 0.05     # m/s a part reaches ...
 gesture_end_onset: 0.2            # ... within this long (s) after the stop: a brisk new movement
                                   #   (a gesture's own pauses and wrist reversals pick up slowly)
-gesture_end_complete_ratio: 0.96  # and the candidate is a whole gesture: its cost against all of
+gesture_end_complete_ratio: 1.0   # and the candidate is a whole gesture: its cost against all of
                                   #   its class's templates over its best cost against a proper start
                                   #   of them (open-end DTW) is at least this; <= 0: no check
 gesture_end_stop_confirm: 0.1     # s it must then stay unbeaten; windows ending more than

@@ -80,7 +80,7 @@ struct GestureSpotterOptions {
   double end_stop_lead_s = 0.3;       // ... beginning at most this long before the match's end;
   double end_onset_speed = 0.05;      // m/s: a part this fast ...
   double end_onset_s = 0.2;           // ... within this long after the stop: a new movement
-  double end_complete_ratio = 0.96;   // whole template vs best proper prefix; <= 0: no check
+  double end_complete_ratio = 1.0;    // whole template vs best proper prefix; <= 0: no check
   double end_stop_confirm_s = 0.1;    // unbeaten this long, then reported
   double end_stop_reach_s = 0.1;      // later windows ending this far past the stop: ignored
   double max_gap_s = 0.1;             // a resampled instant with no frame this close is invalid
