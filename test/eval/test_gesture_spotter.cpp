@@ -336,10 +336,13 @@ TEST(GestureSpotterEnd, DoesNotEndInsideAGestureAtItsPausesAndReversals) {
   std::vector<FrameSpan> spans;
   for (const auto& g : reports) {
     spans.push_back({g.first_frame_id, g.last_frame_id, g.label});
-    for (std::size_t k = 0; k < truth.size(); ++k)
-      if (g.last_frame_id >= truth[k].first_frame_id && g.first_frame_id <= truth[k].last_frame_id)
+    for (std::size_t k = 0; k < truth.size(); ++k) {
+      if (g.last_frame_id >= truth[k].first_frame_id &&
+          g.first_frame_id <= truth[k].last_frame_id) {
         EXPECT_GE(g.reported_stamp, truth_end[k] - 0.3)
             << g.label << " reported " << truth_end[k] - g.reported_stamp << " s before its end";
+      }
+    }
   }
   const SpottingScore s = scoreSpotting(truth, spans);
   EXPECT_EQ(s.correct, static_cast<int>(truth.size()));
