@@ -49,11 +49,6 @@ if [ "$full" -eq 1 ]; then
   # 8 (test 4) per position, about 88 (44) written frames instead of 240 (120).
   "$SIMULATE" static --mode hri --subjects 10 --first-subject 0  --recordings 8 --effects all --seed 1 --out "$OUT/hri_reallike_train.csv"
   "$SIMULATE" static --mode hri --subjects 10 --first-subject 10 --recordings 4 --effects all --seed 1 --out "$OUT/hri_reallike_test.csv"
-  # The shipped HRI models' training set (scripts/train_models.sh): hri_train's signers and
-  # length with the real-recording effects a live frame stream has (every effect but short
-  # recordings). Trained on the plain signers, a model meets a real-like one at 78 % (41 % for
-  # its worst, 21 % rejected); trained on these, at 96 % (bench_enrol --base-effects).
-  "$SIMULATE" static --mode hri --subjects 10 --first-subject 0  --frames-per-position 240 --effects hand_type_flips,occlusion_guesses,posture_styles --seed 1 --out "$OUT/hri_styled_train.csv"
   # A mixed session (postures, gestures, pauses, fidgeting) by an unseen signer, full rate.
   "$SIMULATE" session --mixed --mode hri --subject 13 --sequence random --duration 180 --seed 31 --out "$OUT/session_mixed_s13.bag" --csv "$OUT/session_mixed_s13.csv"
 fi
