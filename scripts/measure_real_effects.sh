@@ -6,23 +6,27 @@
 # variant: accuracy, false-reject rate (rejected / samples), the share accepted with the wrong
 # label, and samples.
 #
-#   scripts/measure_real_effects.sh [--set digits|letters] [--variants V,V,..]
+#   scripts/measure_real_effects.sh [--set digits|letters] [--variants V,V,..] [--features F,F,..]
 #
-# Variants: plain hand_type_flips short_recordings occlusion_guesses posture_styles all, and
+# Variants: plain hand_type_flips short_recordings occlusion_guesses posture_styles
+# orientation_habits all, and
 # any of them but plain as V_xK (e.g. all_x2, posture_styles_x2: strengths times K,
-# `simulate --effects-scale K`; not run unless named).
+# `simulate --effects-scale K`; not run unless named). --features: posture features to run
+# each set with (`evaluate --feature F`); default: the tools' default only.
 # Datasets that are missing are made first (the plain and real-like ones by
 # scripts/generate_datasets.sh, the one-effect ones here, into datasets/generated/effects/).
 # Takes several minutes per variant (the plain-length sets are large).
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 sets="digits letters"
-variants="plain hand_type_flips short_recordings occlusion_guesses posture_styles all"
+variants="plain hand_type_flips short_recordings occlusion_guesses posture_styles orientation_habits all"
+features=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --set) sets="$2"; shift 2 ;;
     --variants) variants="${2//,/ }"; shift 2 ;;
-    -h|--help) sed -n '2,15p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --features) features="${2//,/ }"; shift 2 ;;
+    -h|--help) sed -n '2,18p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "measure_real_effects.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
   esac
 done
@@ -62,7 +66,7 @@ for v in $variants; do
     plain|all) continue ;;
   esac
   case "$effects" in
-    hand_type_flips|occlusion_guesses|posture_styles) train_args="--frames-per-position 240 $scale"; test_args="--frames-per-position 120 $scale" ;;
+    hand_type_flips|occlusion_guesses|posture_styles|orientation_habits) train_args="--frames-per-position 240 $scale"; test_args="--frames-per-position 120 $scale" ;;
     short_recordings|all) train_args="--recordings 8 $scale"; test_args="--recordings 4 $scale" ;;
     *) echo "measure_real_effects.sh: unknown variant '$v'" >&2; exit 2 ;;
   esac
@@ -74,18 +78,23 @@ for v in $variants; do
   [ -f "$test" ] || "$BIN/simulate" static --mode hri --subjects 10 --first-subject 10 $test_args --effects "$effects" --seed 1 --out "$test"
 done
 
-printf '| set | variant | accuracy %% | FRR %% | wrong label %% | samples |\n|---|---|---|---|---|---|\n'
+[ -n "$features" ] || features=default
+printf '| set | variant | feature | accuracy %% | FRR %% | wrong label %% | samples |\n|---|---|---|---|---|---|---|\n'
 for s in $sets; do
   for v in $variants; do
     read -r train test <<< "$(files_for "$v")"
-    log="$EFFECTS/evaluate_${s}_${v}.log"
-    "$BIN/evaluate" --train "$train" --test "$test" --protocol loso --set "$s" > "$log" 2>&1 || {
-      echo "evaluate failed for $s $v (log: $log)" >&2; exit 1; }
-    acc=$(sed -n 's/^accuracy_percent: //p' "$log" | tail -n1)
-    rej=$(sed -n 's/^rejected: //p' "$log" | tail -n1)
-    n=$(sed -n 's/^n_test: //p' "$log" | tail -n1)
-    frr=$(awk -v r="$rej" -v n="$n" 'BEGIN { printf "%.2f", (n > 0) ? 100 * r / n : 0 }')
-    wrong=$(awk -v a="$acc" -v f="$frr" 'BEGIN { printf "%.2f", 100 - a - f }')
-    printf '| %s | %s | %s | %s | %s | %s |\n' "$s" "$v" "$acc" "$frr" "$wrong" "$n"
+    for f in $features; do
+      feature_args=()
+      [ "$f" = default ] || feature_args=(--feature "$f")
+      log="$EFFECTS/evaluate_${s}_${v}_$f.log"
+      "$BIN/evaluate" --train "$train" --test "$test" --protocol loso --set "$s" "${feature_args[@]}" > "$log" 2>&1 || {
+        echo "evaluate failed for $s $v $f (log: $log)" >&2; exit 1; }
+      acc=$(sed -n 's/^accuracy_percent: //p' "$log" | tail -n1)
+      rej=$(sed -n 's/^rejected: //p' "$log" | tail -n1)
+      n=$(sed -n 's/^n_test: //p' "$log" | tail -n1)
+      frr=$(awk -v r="$rej" -v n="$n" 'BEGIN { printf "%.2f", (n > 0) ? 100 * r / n : 0 }')
+      wrong=$(awk -v a="$acc" -v f="$frr" 'BEGIN { printf "%.2f", 100 - a - f }')
+      printf '| %s | %s | %s | %s | %s | %s | %s |\n' "$s" "$v" "$f" "$acc" "$frr" "$wrong" "$n"
+    done
   done
 done

@@ -61,9 +61,10 @@ static    Every subject holds every posture at every position for F frames (120 
           short_recordings (about 11 frames a recording, each the average of 10 device
           frames; --frames-per-position is then not used), occlusion_guesses (hidden
           fingers reported where the SDK guesses them), posture_styles (each signer's own
-          version of each handshape); all: the four. Default: none. --effects-scale K
-          (sensitivity runs) multiplies their strengths: flip rate, occlusion-guess rate
-          and error, habit spreads (default 1).
+          version of each handshape), orientation_habits (each signer's own turn of the
+          hand, some palms turned away; HRI only); all: the five. Default: none.
+          --effects-scale K (sensitivity runs) multiplies their strengths: flip rate,
+          occlusion-guess rate and error, habit spreads, palm-away shares (default 1).
 session   One subject (default 10: unseen by a s00-s09 training set) signs a sequence of
           postures with natural transitions; written as a rosbag with /hand_data_static
           (sign_hand/HandFrame, frame_id leap_hands) and /ground_truth (sign_hand/GroundTruth,
@@ -78,8 +79,8 @@ session   One subject (default 10: unseen by a s00-s09 training set) signs a seq
           KIND_DYNAMIC for gestures, KIND_STATIC for postures, KIND_TRANSITION for the rest;
           --sequence may then name gestures too, and the --csv label is the gesture's;
           "idle" in it is a pause or a meaningless movement.
-          --effects, --effects-scale: as for static, but for short_recordings (all: the
-          other three).
+          --effects, --effects-scale: as for static, but for short_recordings and
+          orientation_habits (all: the other three).
 gestures  Every subject performs every dynamic gesture of thesis 5.1 S times, recorded as
           the thesis did: 30 frames a sample, one every 0.2 s (every 24th device frame),
           starting a little before the gesture, with the device's faults. Frame file rows:
@@ -267,8 +268,8 @@ int runSession(int argc, char** argv) {
     effects.tracking = c.tracking;
     const std::vector<std::string> names = splitList(a.str("--effects"));
     for (const std::string& n : names)
-      if (n == "short_recordings")
-        throw UsageError("option --effects: short_recordings is for simulate static only");
+      if (n == "short_recordings" || n == "orientation_habits")
+        throw UsageError("option --effects: " + n + " is for simulate static only");
     try {
       sim::enableRealEffects(effects, names);
       if (a.has("--effects-scale")) sim::scaleRealEffects(effects, a.real("--effects-scale", 1.0));
@@ -277,6 +278,7 @@ int runSession(int argc, char** argv) {
     }
     c.tracking = effects.tracking;
     c.variation = effects.variation;
+    c.variation.orientation_habits = false;  // "all": static recordings only (above)
   }
   c.start_stamp_s = kBagEpoch;
   const std::string out = requireOut(a);

@@ -87,6 +87,27 @@ HandPlacement recordingPlacement(const std::string& position, const SubjectParam
   return perturbed(p, core::Vec3::Zero(), tilt);
 }
 
+HandPlacement withOrientationHabit(const HandPlacement& p, const SubjectParams& subject, Rng& rng,
+                                   double* added_roll_rad) {
+  if (added_roll_rad) *added_roll_rad = 0.0;
+  const PlacementHabit& h = subject.placement;
+  if (!h.hasOrientationHabit()) return p;
+  core::Vec3 turn = h.orientation_offset_rad;  // yaw, pitch, roll
+  for (int i = 0; i < 3; ++i) turn[i] += rng.normal(0.0, h.orientation_jitter_sd_rad);
+  if (rng.chance(h.palm_away_probability)) turn[2] += h.palm_away_roll_rad;
+  const double mirror = subject.side == core::HandSide::kLeft ? -1.0 : 1.0;
+  // The palm frame's axes (x hand direction, y side, z normal): roll about x, pitch about y,
+  // yaw about z, in the hand's frame, so the habit is the same turn at every position.
+  const Eigen::Matrix3d local = (Eigen::AngleAxisd(mirror * turn[0], core::Vec3::UnitZ()) *
+                                 Eigen::AngleAxisd(turn[1], core::Vec3::UnitY()) *
+                                 Eigen::AngleAxisd(mirror * turn[2], core::Vec3::UnitX()))
+                                    .toRotationMatrix();
+  HandPlacement out = p;
+  out.orientation = p.orientation * local;
+  if (added_roll_rad) *added_roll_rad = turn[2];
+  return out;
+}
+
 double offAxisAngle(const core::Vec3& palm_position) {
   const double n = palm_position.norm();
   if (n < 1e-9) return 0.0;

@@ -89,7 +89,16 @@ std::vector<core::LabelledFrame> generateStaticDataset(const HandModel& model,
             pose = solver.solve(spec, subject, &rng);
             roll = solver.wristRoll(spec, subject, &rng);
           }
-          const HandPlacement placement = recordingPlacement(positions[pi], subject, roll, rng);
+          HandPlacement placement = recordingPlacement(positions[pi], subject, roll, rng);
+          if (subject.placement.hasOrientationHabit()) {
+            // A stream of its own per recording, so the habit moves nothing else.
+            Rng orient = Rng::derive(
+                c.seed, "orientation:" + subject.id + ":" + labels[li] + ":" + positions[pi],
+                static_cast<std::uint64_t>(sample));
+            double added = 0.0;
+            placement = withOrientationHabit(placement, subject, orient, &added);
+            roll += added;  // the device's occlusion faults see the whole roll
+          }
           const int written = recordingFrames(c, subject.id, labels[li], positions[pi], sample);
           const int per_frame = shorts.enabled ? shorts.raw_frames_per_average : 1;
           leap.beginRecording(written * per_frame);
@@ -124,7 +133,8 @@ std::vector<core::LabelledFrame> generateStaticDataset(const HandModel& model,
 
 const std::vector<std::string>& realEffectNames() {
   static const std::vector<std::string> names = {"hand_type_flips", "short_recordings",
-                                                 "occlusion_guesses", "posture_styles"};
+                                                 "occlusion_guesses", "posture_styles",
+                                                 "orientation_habits"};
   return names;
 }
 
@@ -136,6 +146,7 @@ void enableRealEffects(StaticDatasetConfig& c, const std::vector<std::string>& n
     if (all || n == "short_recordings") c.short_recordings.enabled = known = true;
     if (all || n == "occlusion_guesses") c.tracking.occlusion_guesses = known = true;
     if (all || n == "posture_styles") c.variation.posture_styles = known = true;
+    if (all || n == "orientation_habits") c.variation.orientation_habits = known = true;
     if (!known) {
       std::string list;
       for (const auto& e : realEffectNames()) list += e + ", ";
@@ -157,11 +168,16 @@ void scaleRealEffects(StaticDatasetConfig& c, double k) {
   v.posture_spread_sd_rad *= k;
   v.posture_thumb_sd_rad *= k;
   v.posture_thumb_reach_sd_m *= k;
+  v.orientation_offset_sd_rad *= k;
+  v.orientation_jitter_sd_rad *= k;
+  v.palm_away_signer_probability = std::min(1.0, v.palm_away_signer_probability * k);
+  v.palm_away_others_probability = std::min(1.0, v.palm_away_others_probability * k);
 }
 
 std::string realEffectsName(const StaticDatasetConfig& c) {
   const bool on[] = {c.tracking.hand_type_flips, c.short_recordings.enabled,
-                     c.tracking.occlusion_guesses, c.variation.posture_styles};
+                     c.tracking.occlusion_guesses, c.variation.posture_styles,
+                     c.variation.orientation_habits};
   std::string out;
   for (std::size_t i = 0; i < realEffectNames().size(); ++i)
     if (on[i]) out += (out.empty() ? "" : ",") + realEffectNames()[i];

@@ -64,6 +64,20 @@ SubjectParams makeHumanSubject(int index, std::uint64_t seed, double reference_h
     st.posture_style_seed =
         Rng::derive(seed, "posture_style", static_cast<std::uint64_t>(index)).bits();
   }
+  if (v.orientation_habits) {
+    // Its own stream too: the hand, the style and the placement above stay what they were.
+    Rng orient = Rng::derive(seed, "orientation_habit", static_cast<std::uint64_t>(index));
+    PlacementHabit& h = s.placement;
+    for (int i = 0; i < 3; ++i)
+      h.orientation_offset_rad[i] =
+          orient.clampedNormal(0.0, v.orientation_offset_sd_rad, 2.5 * v.orientation_offset_sd_rad);
+    h.orientation_jitter_sd_rad = v.orientation_jitter_sd_rad;
+    const bool away = orient.chance(v.palm_away_signer_probability);
+    h.palm_away_probability =
+        std::min(1.0, away ? v.palm_away_recording_probability : v.palm_away_others_probability);
+    h.palm_away_roll_rad = (orient.chance(0.5) ? 1.0 : -1.0) *
+                           orient.uniform(v.palm_away_roll_min_rad, v.palm_away_roll_max_rad);
+  }
   return s;
 }
 

@@ -97,3 +97,98 @@ TEST(OrientedPoseFeature, SelectableByNameAndMissingDirectionsAreNotFinite) {
   EXPECT_FALSE(std::isfinite(v[OrientedPoseFeature::kNormalOffset]));
   EXPECT_FALSE(std::isfinite(v[OrientedPoseFeature::kDirectionOffset]));
 }
+
+// --- sightline_pose_35d: the directions in the axes of the line of sight --------------------
+
+namespace {
+
+std::vector<double> sightline(const HandFrame& f) {
+  return OrientedPoseFeature(OrientedPoseFeature::Axes::kLineOfSight).compute(f);
+}
+
+// The thesis' positions (4.1.2): 45 degrees off the device's axis, toward the user's left,
+// right, up (-z, away from the user) and down (+z).
+const std::vector<Vec3>& offAxis() {
+  static const double s = std::sqrt(0.5);
+  static const std::vector<Vec3> kDirs = {Vec3(-s, s, 0), Vec3(s, s, 0), Vec3(0, s, -s),
+                                          Vec3(0, s, s), Vec3(0.3, 0.9, 0.3).normalized()};
+  return kDirs;
+}
+
+// The hand carried about the device origin from straight above it to `dir`, still facing the
+// device: what thesis 4.1.2 asks of a signer ("the normal of the hand's palm always direct to
+// the camera") and what the simulator's facingPlacement does.
+HandFrame facingFrom(const HandFrame& centred, const Vec3& dir) {
+  const Eigen::Matrix3d r =
+      Eigen::Quaterniond::FromTwoVectors(Vec3::UnitY(), dir).toRotationMatrix();
+  return transformed(centred, 1.0, r, Vec3::Zero());
+}
+
+}  // namespace
+
+TEST(SightlinePoseFeature, AHandFacingTheDeviceGivesTheSameValuesAtEveryPosition) {
+  const HandFrame centre = hand(0.3);
+  const auto ref = sightline(centre);
+  // Straight above the device the line of sight is the device's y: both features agree.
+  EXPECT_LT(maxDifference(ref, feature(centre), 0, kDim), 1e-12);
+  for (const Vec3& dir : offAxis()) {
+    const HandFrame off = facingFrom(centre, dir);
+    const auto s = sightline(off);
+    EXPECT_LT(maxDifference(ref, s, 0, kDim), 1e-9) << dir.transpose();
+    // In the device's axes the same hand moved by the whole 45 degrees: 1 - cos 45 deg at
+    // least in one component of a unit vector.
+    EXPECT_GT(maxDifference(ref, feature(off), kShape, kDim), 0.29) << dir.transpose();
+  }
+}
+
+TEST(SightlinePoseFeature, StillSeparatesIndexUpFromIndexTowardTheCameraOffTheAxis) {
+  const HandFrame up = hand(0.3);
+  const Eigen::Matrix3d tip_down = Eigen::AngleAxisd(-kPi / 2, Vec3::UnitX()).toRotationMatrix();
+  // The hand turned to point at the device about its own palm centre.
+  HandFrame toward = transformed(up, 1.0, tip_down, Vec3::Zero());
+  toward = transformed(toward, 1.0, Eigen::Matrix3d::Identity(),
+                       up.palm_position - toward.palm_position);
+  ASSERT_LT((toward.palm_position - up.palm_position).norm(), 1e-12);
+  for (const Vec3& dir : offAxis()) {
+    const auto a = sightline(facingFrom(up, dir)), b = sightline(facingFrom(toward, dir));
+    EXPECT_LT(maxDifference(a, b, 0, kShape), 1e-9) << "the handshape part must not change";
+    EXPECT_NEAR(maxDifference(a, b, kShape, kDim), 1.0, 1e-9) << dir.transpose();
+    // "Toward the camera" is along the line of sight wherever the hand is.
+    EXPECT_NEAR(b[OrientedPoseFeature::kDirectionOffset + 1], -1.0, 1e-9) << dir.transpose();
+  }
+}
+
+TEST(SightlinePoseFeature, IndependentOfHandSizeAndMirroredForTheLeftHand) {
+  const HandFrame right = facingFrom(
+      transformed(hand(0.4), 1.0,
+                  Eigen::AngleAxisd(0.4, Vec3(0.2, 1, 0.4).normalized()).toRotationMatrix(),
+                  Vec3::Zero()),
+      offAxis()[0]);
+  const auto ref = sightline(right);
+  // A child's hand and a large adult's: scaled about the device origin, the palm stays on the
+  // same line of sight.
+  for (double scale : {0.7, 1.3})
+    EXPECT_LT(
+        maxDifference(
+            ref, sightline(transformed(right, scale, Eigen::Matrix3d::Identity(), Vec3::Zero())), 0,
+            kDim),
+        1e-9)
+        << scale;
+  Eigen::Matrix3d mirror = Eigen::Matrix3d::Identity();
+  mirror(0, 0) = -1;
+  HandFrame left = transformed(right, 1.0, mirror, Vec3::Zero());  // now at the right position
+  left.side = HandSide::kLeft;
+  EXPECT_LT(maxDifference(ref, sightline(left), 0, kDim), 1e-9);
+}
+
+TEST(SightlinePoseFeature, SelectableByNameAndAPalmAtTheOriginIsNotFinite) {
+  auto f = makePostureFeature("sightline_pose_35d");
+  EXPECT_EQ(f->name(), "sightline_pose_35d");
+  EXPECT_EQ(f->dimension(), kDim);
+  HandFrame at_origin = hand();
+  at_origin.palm_position = Vec3::Zero();
+  const auto v = f->compute(at_origin);
+  EXPECT_FALSE(std::isfinite(v[OrientedPoseFeature::kDirectionOffset]));
+  EXPECT_FALSE(std::isfinite(v[OrientedPoseFeature::kNormalOffset + 1]));
+  EXPECT_TRUE(std::isfinite(v[0]));  // the handshape part does not need the line of sight
+}

@@ -52,7 +52,8 @@ TEST(SimRealEffects, NamesSwitchTheEffectsOnAndUnknownNamesAreRefused) {
   StaticDatasetConfig all;
   enableRealEffects(all, {"all"});
   EXPECT_EQ(realEffectsName(all),
-            "hand_type_flips,short_recordings,occlusion_guesses,posture_styles");
+            "hand_type_flips,short_recordings,occlusion_guesses,posture_styles,"
+            "orientation_habits");
   try {
     enableRealEffects(c, {"palms_away"});
     FAIL() << "an unknown effect was accepted";
@@ -303,6 +304,12 @@ TEST(SimRealEffects, ScaleMultipliesTheStrengthsButNotTheLengths) {
   EXPECT_DOUBLE_EQ(c.tracking.occlusion_guess_rate_hz,
                    2.0 * TrackingParams{}.occlusion_guess_rate_hz);
   EXPECT_DOUBLE_EQ(c.variation.posture_closure_sd, 2.0 * SubjectVariation{}.posture_closure_sd);
+  EXPECT_DOUBLE_EQ(c.variation.orientation_offset_sd_rad,
+                   2.0 * SubjectVariation{}.orientation_offset_sd_rad);
+  EXPECT_DOUBLE_EQ(c.variation.palm_away_signer_probability,
+                   2.0 * SubjectVariation{}.palm_away_signer_probability);
+  // A kind, not a strength: the palm-away roll stays.
+  EXPECT_DOUBLE_EQ(c.variation.palm_away_roll_min_rad, SubjectVariation{}.palm_away_roll_min_rad);
   EXPECT_DOUBLE_EQ(c.short_recordings.mean_frames, ShortRecordings{}.mean_frames);
   bool scaled_line = false;
   for (const auto& line : describeDataset(c))

@@ -32,7 +32,7 @@ void ScaledDistanceFeature::compute(const HandFrame& f, double* out) const {
 
 std::vector<std::string> postureFeatureNames() {
   return {ThesisDistanceFeature::kName, ScaledDistanceFeature::kName, FlexionAngleFeature::kName,
-          OrientedPoseFeature::kName};
+          OrientedPoseFeature::kName, OrientedPoseFeature::kSightlineName};
 }
 
 std::unique_ptr<PostureFeature> makePostureFeature(const std::string& name) {
@@ -40,6 +40,8 @@ std::unique_ptr<PostureFeature> makePostureFeature(const std::string& name) {
   if (name == ScaledDistanceFeature::kName) return std::make_unique<ScaledDistanceFeature>();
   if (name == FlexionAngleFeature::kName) return std::make_unique<FlexionAngleFeature>();
   if (name == OrientedPoseFeature::kName) return std::make_unique<OrientedPoseFeature>();
+  if (name == OrientedPoseFeature::kSightlineName)
+    return std::make_unique<OrientedPoseFeature>(OrientedPoseFeature::Axes::kLineOfSight);
   std::string known;
   for (const auto& n : postureFeatureNames()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown posture feature '" + name + "' (known: " + known + ")");

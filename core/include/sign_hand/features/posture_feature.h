@@ -13,9 +13,10 @@
 // "flexion_angles_20d" (flexion_angle_feature.h): joint flexion and abduction angles in the
 // palm's frame, radians; also independent of hand size.
 //
-// "oriented_pose_35d" (oriented_pose_feature.h): the angles and the scaled distances, plus the
-// hand direction and palm normal in the device's axes (postures that differ only in where the
-// hand points become separable).
+// "oriented_pose_35d" and "sightline_pose_35d" (oriented_pose_feature.h): the angles and the
+// scaled distances, plus the hand direction and palm normal in the device's axes or in those of
+// the line of sight device -> palm (postures that differ only in where the hand points become
+// separable).
 //
 // A model file records the feature's name and dimension, so a model is only ever fed the
 // feature it was trained on.

@@ -46,6 +46,16 @@ HandPlacement facingPlacement(const core::Vec3& direction, double distance_m, do
 HandPlacement recordingPlacement(const std::string& position, const SubjectParams& subject,
                                  double wrist_roll_rad, Rng& rng);
 
+// A static recording's placement turned by the subject's orientation habit
+// (PlacementHabit::orientation_offset_rad, a per-recording jitter, and with
+// palm_away_probability the palm turned away), about the palm centre, in the hand's own frame,
+// drawn from rng. *added_roll_rad (if given) gets the roll about the hand direction it added
+// (the habit's roll and the palm-away roll, with the hand's sign: as wrist_roll_rad). Returns p
+// unchanged, drawing nothing, for a subject without an orientation habit (the plain sets, the
+// robot).
+HandPlacement withOrientationHabit(const HandPlacement& p, const SubjectParams& subject, Rng& rng,
+                                   double* added_roll_rad = nullptr);
+
 // Angle between the palm-to-device line and the device's +y axis, rad (0 at the centre).
 double offAxisAngle(const core::Vec3& palm_position);
 

@@ -64,13 +64,15 @@ int recordingFrames(const StaticDatasetConfig& config, const std::string& subjec
                     const std::string& label, const std::string& position, int sample);
 
 // The real-recording effects by name (issue 10 item 6; docs/simulator.md): "hand_type_flips",
-// "short_recordings", "occlusion_guesses", "posture_styles", or "all" for the four (orientation
-// variety is placement's). Switches each named effect on in `config`, with its default
+// "short_recordings", "occlusion_guesses", "posture_styles", "orientation_habits" (each
+// signer's own turn of the hand, some palms turned away; HRI only: the robot has none), or
+// "all" for the five. Switches each named effect on in `config`, with its default
 // magnitudes; throws std::invalid_argument naming the accepted names.
 void enableRealEffects(StaticDatasetConfig& config, const std::vector<std::string>& names);
 // For sensitivity runs: multiplies the strength of the effects by `factor` (>= 0): the flip
-// rate, the occlusion-guess rate and error, and the posture habits' spreads (short
-// recordings are a length, not a strength: unchanged). Throws std::invalid_argument for a
+// rate, the occlusion-guess rate and error, the posture habits' spreads, the orientation
+// habits' spreads and palm-away probabilities (capped at 1; the palm-away roll and the short
+// recordings' lengths are kinds, not strengths: unchanged). Throws std::invalid_argument for a
 // negative or non-finite factor.
 void scaleRealEffects(StaticDatasetConfig& config, double factor);
 // The effects that are on, comma-separated in the order above ("" for none).

@@ -67,6 +67,21 @@ struct PlacementHabit {
   double distance_sd_m = 0.012;      // recording to recording
   double direction_sd_rad = 0.04;    // of the palm position about the nominal direction
   double orientation_sd_rad = 0.06;  // tilt of the palm away from facing the device
+  // Orientation habit (issue 10 item 6; the "orientation_habits" effect, placement.h's
+  // withOrientationHabit): the signer's own turn of the hand about the posture's nominal
+  // orientation, in the hand's frame, rad: yaw about the palm normal, pitch about the side
+  // axis, roll about the hand direction (yaw and roll mirrored for a left hand, as the wrist
+  // roll is). All zero (the plain sets, the robot): the thesis' hand, facing the device.
+  core::Vec3 orientation_offset_rad = core::Vec3::Zero();  // yaw, pitch, roll
+  double orientation_jitter_sd_rad = 0.0;  // per recording, each of the three, on top
+  // Palms turned away: with this probability per recording the forearm is rolled by
+  // palm_away_roll_rad more, so the palm faces more or less away from the device.
+  double palm_away_probability = 0.0;
+  double palm_away_roll_rad = 0.0;
+  bool hasOrientationHabit() const {
+    return !orientation_offset_rad.isZero() || orientation_jitter_sd_rad > 0.0 ||
+           palm_away_probability > 0.0;
+  }
 };
 
 struct SubjectParams {
@@ -117,6 +132,21 @@ struct SubjectVariation {
   double posture_spread_sd_rad = 0.06;
   double posture_thumb_sd_rad = 0.15;
   double posture_thumb_reach_sd_m = 0.006;
+  // Orientation variety per signer and palms turned away (PlacementHabit's orientation_*,
+  // palm_away_*), off in the plain datasets. Neither the thesis nor the reference file gives a
+  // spread (thesis 4.1.2 asks that "the normal of the hand's palm always direct to the camera";
+  // its postures C, X and 0 roll the wrist by 45-90 deg): the numbers are assumptions
+  // (docs/simulator.md). A signer's habitual turn: sd 10 deg per axis, clamped at 2.5 sd;
+  // 5 deg more from recording to recording. One signer in five holds the palm turned away in
+  // half of their recordings, by 100-160 deg of forearm roll; everyone else in 3 % of them.
+  bool orientation_habits = false;
+  double orientation_offset_sd_rad = 10.0 * 0.017453292519943295;
+  double orientation_jitter_sd_rad = 5.0 * 0.017453292519943295;
+  double palm_away_signer_probability = 0.2;
+  double palm_away_recording_probability = 0.5;  // for those signers
+  double palm_away_others_probability = 0.03;    // for everyone else
+  double palm_away_roll_min_rad = 100.0 * 0.017453292519943295;
+  double palm_away_roll_max_rad = 160.0 * 0.017453292519943295;
 };
 
 // "s" + two digits for humans ("s07"), "robot" + two digits for robot sessions.
