@@ -2,7 +2,7 @@
 // itself or any tool that reads its formats.
 //
 //   rosrun sign_hand export_grt --postures a.csv[,b.csv] --out hri.grt
-//       [--feature thesis_distances_9d] [--classes 0,1,...] [--block 10] [--max-speed 0.010]
+//       [--feature sightline_pose_35d] [--classes 0,1,...] [--block 10] [--max-speed 0.010]
 //   rosrun sign_hand export_grt --gestures g.csv[,h.csv] --out gestures.grt [--classes yes,no]
 //       [--name DatasetName] [--info "free text"]
 //

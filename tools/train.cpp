@@ -3,7 +3,7 @@
 //
 //   rosrun sign_hand train --train a.csv[,b.csv] --test c.csv --out hri.model
 //       [--classifier svm|knn|anbc] [--params key=value,...]
-//       [--feature thesis_distances_9d] [--classes 0,1,...,9,A,B]
+//       [--feature sightline_pose_35d] [--classes 0,1,...,9,A,B]
 //       [--block-seconds 0.08 | --block N] [--min-partial-block 0.5]
 //       [--rejection calibrated|thesis] [--target-frr 0.02]
 //       [--max-speed 0.010] [--C 1] [--k 10] [--reject 0.8] [--seed 1]

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <map>
 #include <stdexcept>
 
 #include "sign_hand/classifiers/classifier_registry.h"
@@ -100,6 +101,7 @@ FrrCalibration calibrateToTargetFrr(const std::string& classifier,
 
   std::vector<double> accept_at;
   std::vector<bool> correct;
+  std::vector<std::string> held_subject;  // per pooled prediction: whose, which class
   std::size_t used = 0;
   std::string last_error;
   for (const Fold& fold : split) {
@@ -116,6 +118,8 @@ FrrCalibration calibrateToTargetFrr(const std::string& classifier,
       const EvalOutcome o = m->predict(held, i);
       accept_at.push_back(o.label >= 0 ? o.accept_at : std::numeric_limits<double>::quiet_NaN());
       correct.push_back(o.label >= 0 && o.label == held.labels()[i]);
+      held_subject.push_back((held.subjects.empty() ? std::string() : held.subjects[i]) + '\t' +
+                             std::to_string(held.labels()[i]));
     }
   }
   if (used == 0 || accept_at.empty())
@@ -123,6 +127,23 @@ FrrCalibration calibrateToTargetFrr(const std::string& classifier,
                                 last_error + ")");
   if (used < split.size()) out.validation += ", " + std::to_string(used) + " used";
   out.value = chooseTargetFrrValue(accept_at, higher_rejects_more, target_frr);
+  if (subjects.size() >= 2) {
+    // The target holds for every held-out person's every posture, not only for their pool:
+    // the most lenient of the (subject, class) groups' own values. Live, a hold is rejected
+    // when most of its frames are, so what a new signer meets is the FRR of their own version
+    // of each posture. The pool's value is set by the subjects most like each other: on the
+    // simulated signers (more alike than real ones, docs/simulator.md) it reached p >= 0.98
+    // for angle features, and the demo's signer's L, held out, scored 0.81 (h10f2, session 6).
+    std::map<std::string, std::vector<double>> per_subject;
+    for (std::size_t i = 0; i < accept_at.size(); ++i)
+      per_subject[held_subject[i]].push_back(accept_at[i]);
+    for (const auto& [subject, values] : per_subject) {
+      (void)subject;
+      const double v = chooseTargetFrrValue(values, higher_rejects_more, target_frr);
+      out.value = higher_rejects_more ? std::min(out.value, v) : std::max(out.value, v);
+    }
+    out.validation += ", target met by every held-out subject and class";
+  }
   out.samples = accept_at.size();
   std::size_t rejected = 0, right = 0;
   for (std::size_t i = 0; i < accept_at.size(); ++i) {

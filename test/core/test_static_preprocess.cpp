@@ -305,6 +305,10 @@ TEST(PostureDataset, DropsCountsAndAveragesAsThesis42) {
   frames.push_back(labelled("Z", ++id));
 
   PostureDatasetOptions options;
+  // The shipped default (issue 10 item 3: oriented_pose_feature.h); the values below are the
+  // thesis' 9-D (4.2-4.3), so this test asks for it by name.
+  EXPECT_EQ(options.feature, "sightline_pose_35d");
+  options.feature = "thesis_distances_9d";
   options.block_seconds = 0.0;  // blocks in frames
   options.block_size = 10;
   PostureDatasetReport report;
@@ -347,6 +351,7 @@ TEST(PostureDataset, BlocksDoNotSpanGroupsAndLeftoversAreCounted) {
   for (LabelledFrame& f : frames)
     if (f.position == "down") f.frame.fingers[1].tip_position.y() += 0.02;
   PostureDatasetOptions options;
+  options.feature = "thesis_distances_9d";  // the values below are the thesis' 9-D
   options.block_seconds = 0.0;
   options.block_size = 4;
   options.min_partial_block = 1.0;  // a partial block is never kept
@@ -369,6 +374,7 @@ TEST(PostureDataset, AveragingIsTheMeanOfTheBlock) {
     frames.back().frame.fingers[0].tip_position.x() += 0.001 * i;  // jitter 0..3 mm
   }
   PostureDatasetOptions options;
+  options.feature = "thesis_distances_9d";  // the values below are the thesis' 9-D
   options.block_seconds = 0.0;
   options.block_size = 4;
   const PostureDataset d = buildPostureDataset(frames, {}, options);

@@ -32,7 +32,8 @@ std::string featureUnits(const std::string& feature) {
   if (feature == "thesis_distances_9d") return "m";
   if (feature == "scaled_distances_9d") return "hand_size";  // distances / middle-finger length
   if (feature == "flexion_angles_20d") return "rad";         // features/flexion_angle_feature.h
-  if (feature == "oriented_pose_35d") return "rad,hand_size,unit";  // oriented_pose_feature.h
+  if (feature == "oriented_pose_35d" || feature == "sightline_pose_35d")
+    return "rad,hand_size,unit";  // oriented_pose_feature.h
   return "unknown";
 }
 

@@ -38,7 +38,13 @@
 namespace sign_hand::core {
 
 struct PostureDatasetOptions {
-  std::string feature = "thesis_distances_9d";  // makePostureFeature name
+  // makePostureFeature name. The one default of every tool (train, evaluate, export_grt,
+  // bench_*, enrol's base training) and so of the shipped models: not the thesis' 9-D
+  // distances (--feature thesis_distances_9d) but the feature with the best leave-subjects-out
+  // accuracy on the real-like simulated signers, rejection counted as wrong, that also sees
+  // orientation and works off the device's axis (oriented_pose_feature.h; docs/simulator.md,
+  // "Choosing the posture feature"; issue 10 item 3).
+  std::string feature = "sightline_pose_35d";
   double block_seconds = 0.08;     // s of still frames averaged into one vector; 0: block_size
   std::size_t block_size = 10;     // frames per block when block_seconds = 0 (thesis: 100)
   double min_partial_block = 0.5;  // a last partial block filling this fraction is kept

@@ -11,7 +11,10 @@
 // would just be accepted (EvalOutcome::accept_at: the confidence for svm / knn / anbc /
 // hmm, (distance - mu) / sigma of the predicted class for dtw). The chosen value is the
 // strictest one that rejects at most target_frr of the pooled held-out samples (samples no
-// value accepts, e.g. ANBC's null rejection, count against the budget first).
+// value accepts, e.g. ANBC's null rejection, count against the budget first) and, where
+// subjects were held out, at most target_frr of each held-out subject's own samples of each
+// class (the most lenient of those groups' values: a new signer is one more person, and a
+// live hold of a posture is rejected when most of its frames are).
 #pragma once
 
 #include <cstddef>
