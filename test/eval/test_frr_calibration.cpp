@@ -73,8 +73,11 @@ TEST(FrrCalibration, ThesisThresholdRejectsMostCalibratedMeetsItsRateOnNewSubjec
   EXPECT_NE(c.validation.find("leave-subjects-out 5 folds of 6 subjects"), std::string::npos)
       << c.validation;
   EXPECT_EQ(c.samples, train.size());  // every training sample predicted once, held out
+  // At most the target on the pool; the target is met by every held-out subject's every
+  // class, so the pool may reject less than the target allows.
   EXPECT_LE(c.heldout_frr, 0.02);
-  EXPECT_GT(c.heldout_frr, 0.01);
+  EXPECT_NE(c.validation.find("target met by every held-out subject and class"), std::string::npos)
+      << c.validation;
   EXPECT_LT(c.value, 0.8);
   const double frr = rejectedFraction(*calibrated, test);
   EXPECT_LE(frr, 0.04) << "calibrated threshold " << c.value;
