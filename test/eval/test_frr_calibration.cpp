@@ -81,13 +81,15 @@ TEST(FrrCalibration, ThesisThresholdRejectsMostCalibratedMeetsItsRateOnNewSubjec
   EXPECT_LT(c.value, 0.8);
   const double frr = rejectedFraction(*calibrated, test);
   EXPECT_LE(frr, 0.04) << "calibrated threshold " << c.value;
-  EXPECT_GE(frr, 0.005);
-  // A stated target is met the same way.
+  // A stated target is met the same way. The target bounds every held-out subject's every
+  // class, so on new subjects the rate lies at or below it, and a looser target rejects more.
   std::unique_ptr<EvalModel> ten = makeEvalModel("svm", {{"target_frr", "0.1"}});
   ten->train(train);
   ASSERT_NE(ten->calibration(), nullptr);
   EXPECT_GT(ten->calibration()->value, c.value);
-  EXPECT_NEAR(rejectedFraction(*ten, test), 0.1, 0.04);
+  const double ten_frr = rejectedFraction(*ten, test);
+  EXPECT_LE(ten_frr, 0.1 + 0.04);
+  EXPECT_GT(ten_frr, frr);
   // A threshold given is used as it is.
   std::unique_ptr<EvalModel> fixed = makeEvalModel("svm", {{"reject", "0.5"}});
   fixed->train(train);
@@ -300,4 +302,51 @@ TEST(FrrCalibration, GestureModelFilesStoreTheCalibrationTarget) {
   fixed.save(dpath);
   EXPECT_NE(readText(dpath).find("\nmethod fixed\n"), std::string::npos);
   EXPECT_FALSE(DtwClassifier::load(dpath).rejectionCalibration().calibrated());
+}
+
+// One held-out signer's own version of one posture sits near another class: the pooled
+// held-out FRR would be met by rejecting most of it (their other postures and the other
+// signers are confident); the calibration meets the target for that signer's posture too.
+TEST(FrrCalibration, MeetsTheTargetForEverySubjectsEveryClassNotOnlyThePool) {
+  PostureDataset d;
+  d.feature_name = "blobs";
+  d.dimension = 2;
+  d.class_names = {"a", "b", "c"};
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.12);
+  const double centre[3][2] = {{0, 0}, {2, 0}, {1, 1.7}};
+  for (int s = 0; s < 6; ++s)
+    for (int c = 0; c < 3; ++c)
+      for (int i = 0; i < 80; ++i) {
+        // s5's "c" lies a third of the way toward "a": right, but less certain.
+        const double t = (s == 5 && c == 2) ? 0.25 : 0.0;
+        const double x[2] = {(1 - t) * centre[c][0] + t * centre[0][0] + noise(rng),
+                             (1 - t) * centre[c][1] + t * centre[0][1] + noise(rng)};
+        d.add(x, c, "s" + std::to_string(s));
+      }
+  const EvalData train = EvalData::fromPostures(d);
+  const FrrCalibration c = calibrateToTargetFrr("svm", {}, train, 0.02);
+
+  // s5 held out, the rest trained, the knob at its accepting end: s5's "c" confidences.
+  std::vector<std::size_t> rest, odd;
+  for (std::size_t i = 0; i < train.size(); ++i) {
+    if (train.subjects[i] != "s5")
+      rest.push_back(i);
+    else if (train.labels()[i] == 2)
+      odd.push_back(i);
+  }
+  std::unique_ptr<EvalModel> m = makeEvalModel("svm", {{"rejection", "thesis"}, {"reject", "0"}});
+  m->train(train.subset(rest));
+  std::size_t below = 0, right = 0;
+  for (std::size_t i : odd) {
+    const EvalOutcome o = m->predict(train, i);
+    if (o.label != 2) continue;  // wrong, not rejected: not the FRR's
+    ++right;
+    below += o.accept_at < c.value;
+  }
+  ASSERT_GE(right, odd.size() * 9 / 10);  // right, only less certain
+  // The folds group subjects (6 in 5 folds), so s5's fold model may lack one more signer.
+  // (With the pool's 2 % alone the threshold lay inside s5's "c": s5's 80 samples are 5.6 %
+  // of the 1440 held out, and the rest are more confident.)
+  EXPECT_LE(static_cast<double>(below) / right, 0.05) << "threshold " << c.value;
 }
