@@ -81,7 +81,7 @@ run rri_digits  --train $DATA/rri_train.csv --test $DATA/rri_test.csv --set digi
 run rri_letters --train $DATA/rri_train.csv --test $DATA/rri_test.csv --set letters "${STATIC[@]}"
 run gestures    --train $DATA/gestures_train.csv --test $DATA/gestures_test.csv --classifier dtw,hmm
 
-for feature in thesis_distances_9d scaled_distances_9d flexion_angles_20d; do
+for feature in thesis_distances_9d scaled_distances_9d flexion_angles_20d sightline_pose_35d; do
   for set in digits letters; do
     run --no-figures "loso_${feature}_hri_$set" --train $DATA/hri_train.csv,$DATA/hri_test.csv --set "$set" \
       --feature "$feature" "${STATIC[@]}" --protocol loso --folds 5 --thesis none --passes 1
