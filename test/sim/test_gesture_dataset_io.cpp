@@ -11,17 +11,14 @@
 #include "sign_hand/dynamic/dtw_classifier.h"
 #include "sign_hand/sim/gesture_library.h"
 #include "sign_hand/sim/gesture_recording.h"
+#include "test_human_hand.h"
 
 using namespace sign_hand::core;
 using namespace sign_hand::sim;
 
 namespace {
 
-const HandModel& model() {
-  static const HandModel m =
-      HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
-  return m;
-}
+const HandModel& model() { return sign_hand::test::humanHand(); }
 
 GestureRecordingConfig noiseFree(int first_subject, int subjects, int samples = 1) {
   GestureRecordingConfig c;

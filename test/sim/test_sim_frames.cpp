@@ -14,6 +14,7 @@
 #include "sign_hand/sim/posture_solver.h"
 #include "sign_hand/sim/robot_performer.h"
 #include "sign_hand/sim/static_dataset.h"
+#include "test_human_hand.h"
 
 using namespace sign_hand::core;
 using namespace sign_hand::sim;
@@ -24,11 +25,7 @@ constexpr int kThumbF = static_cast<int>(FingerType::kThumb);
 constexpr int kPinkyF = static_cast<int>(FingerType::kPinky);
 constexpr int kRingF = static_cast<int>(FingerType::kRing);
 
-const HandModel& model() {
-  static const HandModel m =
-      HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
-  return m;
-}
+const HandModel& model() { return sign_hand::test::humanHand(); }
 
 TrackingParams perfect() {
   TrackingParams p;

@@ -14,17 +14,14 @@
 #include "sign_hand/preprocess/frame_validation.h"
 #include "sign_hand/sim/gesture_library.h"
 #include "sign_hand/sim/gesture_recording.h"
+#include "test_human_hand.h"
 
 using namespace sign_hand::core;
 using namespace sign_hand::sim;
 
 namespace {
 
-const HandModel& model() {
-  static const HandModel m =
-      HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
-  return m;
-}
+const HandModel& model() { return sign_hand::test::humanHand(); }
 
 GestureRecordingConfig noiseFree(int first_subject, int subjects) {
   GestureRecordingConfig c;

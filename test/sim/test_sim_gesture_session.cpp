@@ -8,6 +8,7 @@
 #include "sign_hand/preprocess/frame_validation.h"
 #include "sign_hand/sim/gesture_library.h"
 #include "sign_hand/sim/session_simulator.h"
+#include "test_human_hand.h"
 
 using namespace sign_hand::core;
 using namespace sign_hand::sim;
@@ -15,11 +16,7 @@ using Kind = GroundTruthSpan::Kind;
 
 namespace {
 
-const HandModel& model() {
-  static const HandModel m =
-      HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
-  return m;
-}
+const HandModel& model() { return sign_hand::test::humanHand(); }
 
 struct Recorded {
   std::vector<HandFrame> frames;

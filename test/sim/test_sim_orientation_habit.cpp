@@ -11,6 +11,7 @@
 #include "sign_hand/sim/placement.h"
 #include "sign_hand/sim/static_dataset.h"
 #include "sign_hand/sim/subject.h"
+#include "test_human_hand.h"
 
 using namespace sign_hand::core;
 using namespace sign_hand::sim;
@@ -22,11 +23,7 @@ constexpr double kReference = 0.184;  // hand length the scale is taken against,
 
 double angle(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
 
-const HandModel& model() {
-  static const HandModel m =
-      HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
-  return m;
-}
+const HandModel& model() { return sign_hand::test::humanHand(); }
 
 SubjectVariation withHabits() {
   SubjectVariation v;

@@ -16,17 +16,14 @@
 #include "sign_hand/sim/posture_solver.h"
 #include "sign_hand/sim/session_simulator.h"
 #include "sign_hand/sim/static_dataset.h"
+#include "test_human_hand.h"
 
 using namespace sign_hand::core;
 using namespace sign_hand::sim;
 
 namespace {
 
-const HandModel& model() {
-  static const HandModel m =
-      HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
-  return m;
-}
+const HandModel& model() { return sign_hand::test::humanHand(); }
 
 using Group = std::tuple<std::string, std::string, std::string, int>;
 Group groupOf(const LabelledFrame& f) { return {f.subject, f.label, f.position, f.sample}; }

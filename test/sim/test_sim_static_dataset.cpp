@@ -6,17 +6,14 @@
 #include "sign_hand/data/frame_file.h"
 #include "sign_hand/sim/posture_library.h"
 #include "sign_hand/sim/static_dataset.h"
+#include "test_human_hand.h"
 
 using namespace sign_hand::core;
 using namespace sign_hand::sim;
 
 namespace {
 
-const HandModel& model() {
-  static const HandModel m =
-      HandModel::load(std::string(SIGN_HAND_SOURCE_DIR) + "/urdf/human_hand.urdf");
-  return m;
-}
+const HandModel& model() { return sign_hand::test::humanHand(); }
 
 }  // namespace
 
