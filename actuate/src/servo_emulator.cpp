@@ -1,38 +1,10 @@
 #include "sign_hand/actuate/servo_emulator.h"
 
-#include <unistd.h>
+#include "sign_hand/actuate/pty_link.h"
 
-#include <cerrno>
-#include <climits>
-#include <cstring>
 #include <utility>
 
 namespace sign_hand::actuate {
-namespace {
-
-// Points `link` at `target` atomically (symlink beside it, then rename over it), so a client
-// never sees a half-made link, and an old link from a crashed run is simply replaced.
-bool replaceSymlink(const std::string& target, const std::string& link, std::string& error) {
-  const std::string tmp = link + ".tmp" + std::to_string(::getpid());
-  ::unlink(tmp.c_str());
-  if (::symlink(target.c_str(), tmp.c_str()) != 0 || ::rename(tmp.c_str(), link.c_str()) != 0) {
-    error = "cannot link " + link + " -> " + target + ": " + std::strerror(errno);
-    ::unlink(tmp.c_str());
-    return false;
-  }
-  return true;
-}
-
-// Removes `link` only if it still points at `target` (another emulator may own it by now).
-void removeSymlinkTo(const std::string& link, const std::string& target) {
-  char buf[PATH_MAX];
-  const ssize_t n = ::readlink(link.c_str(), buf, sizeof(buf) - 1);
-  if (n <= 0) return;
-  buf[n] = '\0';
-  if (target == buf) ::unlink(link.c_str());
-}
-
-}  // namespace
 
 ServoEmulator::ServoEmulator(ServoEmulatorConfig config, CommandCallback on_command, LogFn log)
     : config_(std::move(config)),

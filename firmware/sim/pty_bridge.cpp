@@ -1,26 +1,13 @@
 #include "pty_bridge.h"
 
-#include <unistd.h>
+#include "sign_hand/actuate/pty_link.h"
 
-#include <cerrno>
 #include <chrono>
-#include <cstring>
 
 namespace sign_hand::firmware_sim {
 namespace {
 
 constexpr std::uint64_t kStepCycles = AvrBoard::kFrequency / 1000;  // 1 ms
-
-bool linkTo(const std::string& target, const std::string& link, std::string& error) {
-  const std::string tmp = link + ".tmp" + std::to_string(::getpid());
-  ::unlink(tmp.c_str());
-  if (::symlink(target.c_str(), tmp.c_str()) != 0 || ::rename(tmp.c_str(), link.c_str()) != 0) {
-    error = "cannot link " + link + " -> " + target + ": " + std::strerror(errno);
-    ::unlink(tmp.c_str());
-    return false;
-  }
-  return true;
-}
 
 }  // namespace
 
@@ -31,7 +18,7 @@ PtyBridge::~PtyBridge() { stop(); }
 bool PtyBridge::start(std::string& error) {
   if (!port_.open(error)) return false;
   slave_path_ = port_.slavePath();
-  if (!link_.empty() && !linkTo(slave_path_, link_, error)) return false;
+  if (!link_.empty() && !actuate::replaceSymlink(slave_path_, link_, error)) return false;
   running_ = true;
   thread_ = std::thread(&PtyBridge::run, this);
   return true;
@@ -39,7 +26,7 @@ bool PtyBridge::start(std::string& error) {
 
 void PtyBridge::stop() {
   if (running_.exchange(false) && thread_.joinable()) thread_.join();
-  if (!link_.empty() && !slave_path_.empty()) ::unlink(link_.c_str());
+  if (!link_.empty() && !slave_path_.empty()) actuate::removeSymlinkTo(link_, slave_path_);
   port_.close();
 }
 

@@ -314,4 +314,21 @@ TEST(AnbcClassifier, CorruptModelFilesNameFileAndLine) {
   const int gamma_line = lineOf(text, "gamma ");
   EXPECT_EQ(error("gamma 2", "gamma x"), path + ":" + std::to_string(gamma_line) +
                                              ": [anbc] 'gamma' value 1 'x' is not a finite number");
+  // Class B keeps one training row: the adaptive refit needs two.
+  const int rows_line = lineOf(text, "[rows]");
+  std::string one_b = text;
+  for (const char* row : {"\n1 12 10\n", "\n1 11 13\n", "\n1 11 11\n"})
+    one_b.replace(one_b.find(row) + 1, 1, "0");
+  writeAll(path, sign_hand::test::resealedModel(one_b));
+  EXPECT_THROW(
+      {
+        try {
+          AnbcClassifier::load(path);
+        } catch (const ModelFileError& e) {
+          EXPECT_EQ(std::string(e.what()), path + ":" + std::to_string(rows_line) +
+                                               ": [rows] fewer than 2 training rows for class B");
+          throw;
+        }
+      },
+      ModelFileError);
 }

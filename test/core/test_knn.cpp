@@ -271,6 +271,12 @@ TEST(KnnClassifier, CorruptModelFilesNameFileAndLine) {
   const int rows_line = lineOf(text, "[rows]");
   EXPECT_EQ(loadError("bad.model", replaced("samples 6", "samples 7")),
             p + ":" + std::to_string(rows_line) + ": [rows] holds 6 rows, expected 7");
+  // Every row relabelled to class 0: class B could never be predicted.
+  std::string one_class = text;
+  for (const char* row : {"1 3 3\n", "1 4 3\n", "1 3 4\n"})
+    one_class.replace(one_class.find(row), 1, "0");
+  EXPECT_EQ(loadError("bad.model", sign_hand::test::resealedModel(one_class)),
+            p + ":" + std::to_string(rows_line) + ": [rows] no training row for class B");
 }
 
 TEST(ClassifierFactory, BuildsEachClassifierAndRefusesUnknownParameters) {

@@ -9,30 +9,17 @@
 #include "sign_hand/sim/gesture_library.h"
 #include "sign_hand/sim/session_simulator.h"
 #include "test_human_hand.h"
+#include "test_recorded_session.h"
 
 using namespace sign_hand::core;
 using namespace sign_hand::sim;
+using sign_hand::test::recordSession;
+using Recorded = sign_hand::test::RecordedSession;
 using Kind = GroundTruthSpan::Kind;
 
 namespace {
 
 const HandModel& model() { return sign_hand::test::humanHand(); }
-
-struct Recorded {
-  std::vector<HandFrame> frames;
-  std::vector<GroundTruthSpan> spans;
-  std::vector<std::size_t> span_of;  // per frame
-};
-
-Recorded run(SessionSimulator& sim, std::size_t max_frames) {
-  Recorded r;
-  while (!sim.finished() && r.frames.size() < max_frames) {
-    r.frames.push_back(sim.next());
-    if (sim.spanStarted()) r.spans.push_back(sim.span());
-    r.span_of.push_back(r.spans.size() - 1);
-  }
-  return r;
-}
 
 }  // namespace
 
@@ -41,7 +28,7 @@ TEST(SimGestureSession, RandomMixedSpansTileEveryFrameAndHoldAllKinds) {
   c.seed = 31;
   c.gestures = gestureNames();
   SessionSimulator sim(model(), c);
-  const Recorded r = run(sim, 120 * 120);
+  const Recorded r = recordSession(sim, 120 * 120);
   ASSERT_FALSE(r.spans.empty());
   // Every frame lies in the span announced last, and spans follow each other without gaps.
   for (std::size_t i = 0; i < r.frames.size(); ++i) {
@@ -80,7 +67,7 @@ TEST(SimGestureSession, FiniteMixedSequenceInOrderWithValidGestureFrames) {
   c.sequence = {"grab", "5", "love"};
   c.tracking.enabled = false;
   SessionSimulator sim(model(), c);
-  const Recorded r = run(sim, 100000);
+  const Recorded r = recordSession(sim, 100000);
   ASSERT_TRUE(sim.finished());
   EXPECT_EQ(static_cast<std::int64_t>(r.frames.size()), sim.plannedFrames());
   std::vector<std::pair<Kind, std::string>> order;

@@ -8,29 +8,16 @@
 #include "sign_hand/sim/posture_library.h"
 #include "sign_hand/sim/session_simulator.h"
 #include "test_human_hand.h"
+#include "test_recorded_session.h"
 
 using namespace sign_hand::core;
 using namespace sign_hand::sim;
+using sign_hand::test::recordSession;
+using Recorded = sign_hand::test::RecordedSession;
 
 namespace {
 
 const HandModel& model() { return sign_hand::test::humanHand(); }
-
-struct Recorded {
-  std::vector<HandFrame> frames;
-  std::vector<GroundTruthSpan> spans;
-  std::vector<std::size_t> span_of;  // per frame, index into spans
-};
-
-Recorded run(SessionSimulator& sim, std::size_t max_frames) {
-  Recorded r;
-  while (!sim.finished() && r.frames.size() < max_frames) {
-    r.frames.push_back(sim.next());
-    if (sim.spanStarted()) r.spans.push_back(sim.span());
-    r.span_of.push_back(r.spans.size() - 1);
-  }
-  return r;
-}
 
 }  // namespace
 
@@ -41,7 +28,7 @@ TEST(SimSession, SignsTheSequenceWithTransitionsBetweenHolds) {
   c.first_frame_id = 5000;
   SessionSimulator sim(model(), c);
   ASSERT_GT(sim.plannedFrames(), 0);
-  const Recorded r = run(sim, 100000);
+  const Recorded r = recordSession(sim, 100000);
   ASSERT_TRUE(sim.finished());
   EXPECT_EQ(static_cast<std::int64_t>(r.frames.size()), sim.plannedFrames());
 
@@ -85,7 +72,7 @@ TEST(SimSession, TransitionsMoveHoldsStayStill) {
   c.sequence = {"5", "A", "5", "A"};
   c.tracking.enabled = false;
   SessionSimulator sim(model(), c);
-  const Recorded r = run(sim, 100000);
+  const Recorded r = recordSession(sim, 100000);
   const StaticGate gate;
   int hold_frames = 0, hold_still = 0, move_frames = 0, move_fast = 0;
   for (std::size_t i = 0; i < r.frames.size(); ++i) {
@@ -130,7 +117,7 @@ TEST(SimSession, RandomSequenceNeverEndsNorRepeatsAPostureBackToBack) {
   SessionSimulator sim(model(), c);
   EXPECT_EQ(sim.plannedFrames(), -1);
   EXPECT_TRUE(sim.subject().robot);
-  const Recorded r = run(sim, 120 * 60);
+  const Recorded r = recordSession(sim, 120 * 60);
   EXPECT_FALSE(sim.finished());
   std::vector<std::string> held;
   for (const auto& s : r.spans)

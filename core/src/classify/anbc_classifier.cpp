@@ -296,9 +296,7 @@ void AnbcClassifier::save(const std::string& path) const {
     w.addNumber("ll_mean", ll_mean_[c]);
     w.addNumber("ll_std", ll_std_[c]);
   }
-  w.beginSection("training");
-  w.addInteger("samples", static_cast<long long>(train_labels_.size()));
-  w.addRawSection("rows", formatModelRows(train_rows_, train_labels_, feature_dimension_));
+  writeTrainingRows(w, train_rows_, train_labels_, feature_dimension_);
   w.write(path);
 }
 
@@ -362,16 +360,7 @@ std::unique_ptr<AnbcClassifier> AnbcClassifier::load(const ModelFileReader& file
       out->inv_two_var_[c * dim + j] = 1.0 / (2.0 * out->sigma_[c][j] * out->sigma_[c][j]);
     }
   }
-  const ModelSection& training = file.section("training");
-  const long long samples = training.integer("samples", 2, 1LL << 31);
-  parseModelRows(file.section("rows"), dim, classes, samples, &out->train_rows_,
-                 &out->train_labels_);
-  std::vector<int> per_class(classes, 0);
-  for (int l : out->train_labels_) ++per_class[l];
-  for (int c = 0; c < classes; ++c)
-    if (per_class[c] < 2)
-      file.section("rows").fail(file.section("rows").line(),
-                                "fewer than 2 training rows for class " + header.class_names[c]);
+  readTrainingRows(file, dim, header.class_names, 2, 2, &out->train_rows_, &out->train_labels_);
   out->buffer_rows_.assign(static_cast<std::size_t>(options.buffer_size) * dim, 0.0);
   out->buffer_labels_.assign(options.buffer_size, -1);
   return out;

@@ -151,19 +151,23 @@ void KnnClassifier::setNullRejection(bool on, double coeff) {
   updateNullThresholds();
 }
 
-Prediction KnnClassifier::classify(const double* features, double* winner_distance) const {
-  Prediction p;
-  p.class_count = classCount();
-  if (winner_distance) *winner_distance = std::numeric_limits<double>::quiet_NaN();
-  if (!allFinite(features, feature_dimension_)) return p;  // label -1, rejected
+int KnnClassifier::voteUnscaled(const double* features, double* votes, double* distance_sum) const {
   double scaled[kMaxFeatureDimension];
   const double* query = features;
   if (options_.scaling) {
     scaling_.apply(features, scaled);
     query = scaled;
   }
+  return vote(query, -1, votes, distance_sum);
+}
+
+Prediction KnnClassifier::classify(const double* features, double* winner_distance) const {
+  Prediction p;
+  p.class_count = classCount();
+  if (winner_distance) *winner_distance = std::numeric_limits<double>::quiet_NaN();
+  if (!allFinite(features, feature_dimension_)) return p;  // label -1, rejected
   double votes[kMaxPostureClasses], dsum[kMaxPostureClasses];
-  const int w = vote(query, -1, votes, dsum);
+  const int w = voteUnscaled(features, votes, dsum);
   double total = 0.0;
   for (int c = 0; c < p.class_count; ++c) total += votes[c];
   for (int c = 0; c < p.class_count; ++c) p.probability[c] = votes[c] / total;
@@ -187,14 +191,8 @@ Prediction KnnClassifier::predictWithDistance(const double* features,
 
 int KnnClassifier::predictLabel(const double* features) const {
   if (!allFinite(features, feature_dimension_)) return -1;
-  double scaled[kMaxFeatureDimension];
-  const double* query = features;
-  if (options_.scaling) {
-    scaling_.apply(features, scaled);
-    query = scaled;
-  }
   double votes[kMaxPostureClasses], dsum[kMaxPostureClasses];
-  return vote(query, -1, votes, dsum);
+  return voteUnscaled(features, votes, dsum);
 }
 
 void KnnClassifier::save(const std::string& path) const {
@@ -215,9 +213,7 @@ void KnnClassifier::save(const std::string& path) const {
     w.addNumbers("null_mu", null_mu_);
     w.addNumbers("null_sigma", null_sigma_);
   }
-  w.beginSection("training");
-  w.addInteger("samples", static_cast<long long>(labels_.size()));
-  w.addRawSection("rows", formatModelRows(rows_, labels_, feature_dimension_));
+  writeTrainingRows(w, rows_, labels_, feature_dimension_);
   w.write(path);
 }
 
@@ -265,15 +261,7 @@ std::unique_ptr<KnnClassifier> KnnClassifier::load(const ModelFileReader& file,
   }
   out->updateNullThresholds();
 
-  const ModelSection& training = file.section("training");
-  const long long samples = training.integer("samples", options.k, 1LL << 31);
-  parseModelRows(file.section("rows"), dim, classes, samples, &out->rows_, &out->labels_);
-  std::vector<int> per_class(classes, 0);
-  for (int l : out->labels_) ++per_class[l];
-  for (int c = 0; c < classes; ++c)
-    if (per_class[c] == 0)
-      file.section("rows").fail(file.section("rows").line(),
-                                "no training row for class " + header.class_names[c]);
+  readTrainingRows(file, dim, header.class_names, options.k, 1, &out->rows_, &out->labels_);
   if (options.scaling) {
     out->scaled_rows_.resize(out->rows_.size());
     for (std::size_t i = 0; i < out->labels_.size(); ++i)

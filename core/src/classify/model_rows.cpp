@@ -61,4 +61,28 @@ void parseModelRows(const ModelSection& section, int dimension, int classes,
   }
 }
 
+void writeTrainingRows(ModelFileWriter& writer, const std::vector<double>& rows,
+                       const std::vector<int>& labels, int dimension) {
+  writer.beginSection("training");
+  writer.addInteger("samples", static_cast<long long>(labels.size()));
+  writer.addRawSection("rows", formatModelRows(rows, labels, dimension));
+}
+
+void readTrainingRows(const ModelFileReader& file, int dimension,
+                      const std::vector<std::string>& class_names, long long min_samples,
+                      int min_per_class, std::vector<double>* rows, std::vector<int>* labels) {
+  const int classes = static_cast<int>(class_names.size());
+  const long long samples = file.section("training").integer("samples", min_samples, 1LL << 31);
+  const ModelSection& raw = file.section("rows");
+  parseModelRows(raw, dimension, classes, samples, rows, labels);
+  std::vector<int> per_class(classes, 0);
+  for (int l : *labels) ++per_class[l];
+  for (int c = 0; c < classes; ++c)
+    if (per_class[c] < min_per_class)
+      raw.fail(raw.line(), (min_per_class == 1 ? std::string("no training row")
+                                               : "fewer than " + std::to_string(min_per_class) +
+                                                     " training rows") +
+                               " for class " + class_names[c]);
+}
+
 }  // namespace sign_hand::core

@@ -81,6 +81,8 @@ class KnnClassifier : public PostureClassifier {
   // The vote over the k nearest rows of `query` (already scaled), skipping row `skip`
   // (-1: none). Writes per-class votes and summed distances; returns the winner.
   int vote(const double* query, long skip, double* votes, double* distance_sum) const;
+  // The same for an unscaled feature vector (scaled first when the model scales).
+  int voteUnscaled(const double* features, double* votes, double* distance_sum) const;
   void computeNullStatistics();
   void updateNullThresholds();
   Prediction classify(const double* features, double* winner_distance) const;

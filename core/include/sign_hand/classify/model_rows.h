@@ -18,4 +18,16 @@ std::string formatModelRows(const std::vector<double>& rows, const std::vector<i
 void parseModelRows(const ModelSection& section, int dimension, int classes,
                     long long expected_rows, std::vector<double>* rows, std::vector<int>* labels);
 
+// The pair of sections a classifier that keeps its training rows writes last:
+//   [training] samples <N>     then the raw [rows] block (formatModelRows).
+void writeTrainingRows(ModelFileWriter& writer, const std::vector<double>& rows,
+                       const std::vector<int>& labels, int dimension);
+// Reads them back: `samples` at least `min_samples`, exactly that many rows, and at least
+// `min_per_class` rows for every class (a class without its rows could never be predicted,
+// or ANBC's adaptive refit has nothing to start from). Throws ModelFileError naming the file,
+// the line and the class.
+void readTrainingRows(const ModelFileReader& file, int dimension,
+                      const std::vector<std::string>& class_names, long long min_samples,
+                      int min_per_class, std::vector<double>* rows, std::vector<int>* labels);
+
 }  // namespace sign_hand::core
