@@ -17,7 +17,9 @@
 #include "sign_hand/GroundTruth.h"
 #include "sign_hand/HandFrame.h"
 #include "sign_hand/data/frame_file.h"
+#include "sign_hand/data/grt_file.h"
 #include "sign_hand/ros/frame_conversion.h"
+#include "sign_hand/sim/air_writing.h"
 #include "sign_hand/sim/gesture_library.h"
 #include "sign_hand/sim/gesture_recording.h"
 #include "sign_hand/sim/hand_model.h"
@@ -46,6 +48,8 @@ const char* const kUsage = R"(usage:
   simulate gestures --out FILE.csv [--subjects N] [--first-subject K]
                    [--samples-per-subject S] [--gestures G,G,..] [--seed S] [--no-noise]
                    [--urdf FILE]
+  simulate air-writing --out FILE.grt [--subjects N] [--first-subject K]
+                   [--samples-per-subject S] [--seed S]
   simulate postures [--mode hri|rri]
   simulate gesture-list
   simulate --help
@@ -87,6 +91,13 @@ gestures  Every subject performs every dynamic gesture of thesis 5.1 S times, re
           label = gesture, position free, sample = sample index (a sample's 30 rows share
           it). Defaults: --subjects 10 --first-subject 0 --samples-per-subject 1, all ten
           gestures, --seed 1.
+air-writing  Every person writes each capital letter A-Z S times in the air: the index
+          fingertip's x, y, z in mm (Leap axes) at about 60 Hz, as a GRT time-series file
+          (.csv: GRT's CSV form). A stand-in for a foreign mid-air trajectory set, to check
+          the DTW defaults `evaluate` picks for data from elsewhere (issue 10; what varies
+          between people and samples: sim/air_writing.h). Person K of any seed is always the
+          same writer. Defaults: --subjects 5 --first-subject 0 --samples-per-subject 10
+          --seed 1.
 postures  Lists the mode's postures and what they are.
 gesture-list  Lists the dynamic gestures and what they are.
 
@@ -409,6 +420,30 @@ int runGestures(int argc, char** argv) {
   return 0;
 }
 
+int runAirWriting(int argc, char** argv) {
+  const Args a(argc, argv, 2,
+               {"--out", "--subjects", "--first-subject", "--samples-per-subject", "--seed"}, {});
+  sim::AirWritingOptions o;
+  o.subjects = static_cast<int>(a.integer("--subjects", 5, 1));
+  o.first_subject = static_cast<int>(a.integer("--first-subject", 0, 0));
+  o.samples_per_subject = static_cast<int>(a.integer("--samples-per-subject", 10, 1));
+  o.seed = static_cast<std::uint64_t>(a.integer("--seed", 1, 0));
+  const std::string out = requireOut(a);
+  const sign_hand::core::GestureDataset data = sim::makeAirWriting(o);
+  const std::string people = "p" + std::to_string(o.first_subject) + "-p" +
+                             std::to_string(o.first_subject + o.subjects - 1);
+  sign_hand::core::saveGrtTimeSeries(
+      out, sign_hand::core::fromGestureDataset(
+               data, "sign_hand_air_writing",
+               "simulated mid-air writing (sign_hand::sim::makeAirWriting), people " + people +
+                   ", seed " + std::to_string(o.seed) + "; index fingertip x y z mm, Leap axes"));
+  std::size_t frames = 0;
+  for (const auto& ts : data.samples) frames += static_cast<std::size_t>(ts.length());
+  std::printf("%s: %zu samples (%zu frames), 26 letters, people %s, seed %llu\n", out.c_str(),
+              data.size(), frames, people.c_str(), static_cast<unsigned long long>(o.seed));
+  return 0;
+}
+
 int runGestureList(int argc, char** argv) {
   const Args a(argc, argv, 2, {}, {});
   for (const auto& name : sim::gestureNames())
@@ -438,6 +473,7 @@ int main(int argc, char** argv) {
     if (cmd == "postures") return runPostures(argc, argv);
     if (cmd == "gestures") return runGestures(argc, argv);
     if (cmd == "gesture-list") return runGestureList(argc, argv);
+    if (cmd == "air-writing") return runAirWriting(argc, argv);
     throw UsageError(cmd.empty() ? "no subcommand" : "unknown subcommand '" + cmd + "'");
   } catch (const HelpShown&) {
     return 0;

@@ -3,7 +3,7 @@
 //
 //   rosrun sign_hand train_gestures --train train.csv[,more.csv] --test test.csv [--out FILE]
 //       [--classifier dtw|hmm] [--normalise auto|none|offset|znorm|centre_extent]
-//       [--resample -1|0|N] [--templates medoid|all] [--radius 0.25] [--smoothing 5]
+//       [--resample -1|0|N] [--templates auto|medoid|all] [--radius 0.25] [--smoothing 5]
 //       [--gamma 0.25]                                                      (DTW)
 //       [--symbols 20] [--states 10] [--threshold 0.2] [--seed 1]          (DHMM)
 //       [--no-rejection] [--max-messages 10]
@@ -54,6 +54,7 @@ struct Args {
   DtwOptions dtw;
   std::string normalise = "auto";
   int resample = -1;
+  std::string templates = "auto";
   DhmmOptions dhmm;
   bool no_rejection = false;
   tools::RejectionOptions rejection;
@@ -93,12 +94,11 @@ void addOptions(CLI::App& app, Args& a) {
       ->check(CLI::Range(-1, 100000))
       ->capture_default_str()
       ->group(dtw);
-  app.add_option("--templates", a.dtw.templates, "templates per class: medoid or all")
-      ->transform(CLI::CheckedTransformer(
-          std::map<std::string, DtwTemplateSelection>{
-              {"medoid", DtwTemplateSelection::kClassMedoid},
-              {"all", DtwTemplateSelection::kAllSamples}},
-          CLI::ignore_case))
+  app.add_option("--templates", a.templates,
+                 "templates per class: medoid, all, or auto (chosen by cross-validation on the "
+                 "training set)")
+      ->check(CLI::IsMember({"auto", "medoid", "all"}, CLI::ignore_case))
+      ->capture_default_str()
       ->group(dtw);
   app.add_option("--radius", a.dtw.radius, "warping band radius, fraction of the length")
       ->capture_default_str()
@@ -129,11 +129,14 @@ ClassifierParams registryParams(const Args& a) {
   if (a.classifier == "dtw") {
     p.set("radius", a.dtw.radius);
     p.set("smoothing", std::to_string(a.dtw.smoothing_factor));
-    const SeriesNormalisation n = a.dtw.normalisation;
-    p.set("normalise", n == SeriesNormalisation::kOffsetFirstFrame ? "offset"
-                       : n == SeriesNormalisation::kZNormalise     ? "znorm"
-                                                                   : "none");
-    p.set("templates", a.dtw.templates == DtwTemplateSelection::kAllSamples ? "all" : "medoid");
+    // The fold models are the model being trained: what is left open stays open (each fold
+    // chooses on its own training part).
+    p.set("normalise", a.dtw.choose_normalisation ? std::string("auto")
+                                                  : seriesNormalisationName(a.dtw.normalisation));
+    p.set("resample", std::to_string(a.dtw.choose_resampling ? -1 : a.dtw.resample_length));
+    p.set("templates", a.dtw.choose_templates                                 ? "auto"
+                       : a.dtw.templates == DtwTemplateSelection::kAllSamples ? "all"
+                                                                              : "medoid");
     p.set("null_rejection", a.dtw.null_rejection ? "1" : "0");
     if (a.knob_given) p.set("gamma", a.dtw.rejection_gamma);
   } else {
@@ -221,8 +224,8 @@ std::string describe(const Args& a) {
         a.dtw.radius, a.dtw.smoothing_factor,
         a.dtw.choose_normalisation ? "auto" : seriesNormalisationName(a.dtw.normalisation),
         a.dtw.choose_resampling ? "auto" : std::to_string(a.dtw.resample_length).c_str(),
-        dtwTemplateSelectionName(a.dtw.templates), a.dtw.null_rejection ? "on" : "off",
-        a.dtw.rejection_gamma);
+        a.dtw.choose_templates ? "auto" : dtwTemplateSelectionName(a.dtw.templates),
+        a.dtw.null_rejection ? "on" : "off", a.dtw.rejection_gamma);
   else
     std::snprintf(buf, sizeof buf,
                   "discrete HMM (%d symbols, %d states, %s, delta %d, rejection %s below %.2f)",
@@ -257,16 +260,18 @@ int run(Args& a) {
           "within %.3f of the best):\n",
           sel.folds.c_str(), sel.samples, sel.margin);
       for (std::size_t i = 0; i < sel.scores.size(); ++i)
-        std::printf("  normalise=%-18s resample=%-4d cv_accuracy %.3f%s\n",
+        std::printf("  templates=%-12s normalise=%-18s resample=%-4d cv_accuracy %.3f%s\n",
+                    dtwTemplateSelectionName(sel.scores[i].templates),
                     seriesNormalisationName(sel.scores[i].normalisation),
                     sel.scores[i].resample_length, sel.scores[i].accuracy,
                     static_cast<int>(i) == sel.chosen ? "  <- chosen" : "");
-    } else if (a.dtw.choose_normalisation || a.dtw.choose_resampling) {
+    } else if (a.dtw.choose_normalisation || a.dtw.choose_resampling || a.dtw.choose_templates) {
       std::printf("pre-processing: too few samples per class to cross-validate; options kept\n");
     }
-    std::printf("dtw_normalisation: %s\ndtw_resample: %d\n",
+    std::printf("dtw_normalisation: %s\ndtw_resample: %d\ndtw_templates: %s\n",
                 seriesNormalisationName(model.options().normalisation),
-                model.options().resample_length);
+                model.options().resample_length,
+                dtwTemplateSelectionName(model.options().templates));
     if (!a.out.empty()) model.save(a.out);
     std::printf("%d templates\n", model.templateCount());
     evaluate<DtwClassifier, DtwWorkspace>(model, test.data, &cm, &class_us);
@@ -325,6 +330,11 @@ int main(int argc, char** argv) {
     if (args.resample == 1) throw CLI::ValidationError("--resample", "must be 0, -1 or >= 2");
     args.dtw.choose_resampling = args.resample < 0;
     args.dtw.resample_length = std::max(0, args.resample);
+    std::string& t = args.templates;
+    std::transform(t.begin(), t.end(), t.begin(), ::tolower);
+    args.dtw.choose_templates = t == "auto";
+    args.dtw.templates =
+        t == "all" ? DtwTemplateSelection::kAllSamples : DtwTemplateSelection::kClassMedoid;
   };
   return tools::runTool(app, argc, argv, check, [&] { return run(args); });
 }

@@ -8,9 +8,12 @@
 #include "sign_hand/data/frame_file.h"
 #include "sign_hand/data/gesture_samples.h"
 #include "sign_hand/data/grt_file.h"
+#include "sign_hand/eval/similar_sample_groups.h"
 
 namespace sign_hand::eval {
 namespace {
+
+constexpr int kSimilarSampleGroups = 5;  // as the leave-subjects-out folds
 
 bool startsWithGrtHeader(const std::string& path) {
   std::ifstream in(path);
@@ -46,7 +49,9 @@ EvalData readGrt(const std::string& path, bool dynamic, bool csv, std::vector<st
                    std::to_string(d.dimension) + " dimensions, " +
                    std::to_string(d.class_names.size()) + " classes");
     const std::size_t n = d.size();
-    return EvalData::fromGestures(std::move(d), std::vector<std::string>(n, "grt"));
+    // GRT files name no subjects: each file is taken as one (a set shipped one file per person
+    // is then validated on unseen people); a single file is one subject.
+    return EvalData::fromGestures(std::move(d), std::vector<std::string>(n, "grt:" + path));
   }
   const core::GrtClassificationData g =
       csv ? core::readGrtClassificationCsv(path) : core::readGrtClassificationFile(path);
@@ -115,6 +120,17 @@ EvalLoadResult loadEvalData(const std::vector<std::string>& paths, const EvalLoa
     pool(&result.data, d, &first);
   }
   if (first) throw std::invalid_argument("no data files given");
+  // Gesture files that name no people, all in one file: groups of similar samples stand in
+  // for them (similar_sample_groups.h), so that validation holds out samples unlike the rest.
+  std::vector<std::string>& subjects = result.data.subjects;
+  if (o.dynamic && !subjects.empty() && subjects.front().rfind("grt:", 0) == 0 &&
+      std::all_of(subjects.begin(), subjects.end(),
+                  [&](const std::string& s) { return s == subjects.front(); })) {
+    subjects = similarSampleGroups(result.data.gestures, kSimilarSampleGroups);
+    result.log.push_back("  no subjects in the file: " + std::to_string(kSimilarSampleGroups) +
+                         " groups of similar samples (place and size) stand in for "
+                         "people in validation");
+  }
   return result;
 }
 

@@ -3,6 +3,7 @@
 // file, and their choice by cross-validation when no option is given.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -227,16 +228,76 @@ TEST(DtwPreprocessing, CrossValidationChoosesWhatTheDataNeeds) {
   auto made = std::get<core::DtwClassifier>(core::findClassifier("dtw").make({}));
   EXPECT_TRUE(made.options().choose_normalisation);
   EXPECT_TRUE(made.options().choose_resampling);
+  EXPECT_TRUE(made.options().choose_templates);
   core::ClassifierParams p;
   p.set("normalise", std::string("centre_extent"));
   p.set("resample", 30.0);
+  p.set("templates", std::string("all"));
   made = std::get<core::DtwClassifier>(core::findClassifier("dtw").make(p));
   EXPECT_FALSE(made.options().choose_normalisation);
   EXPECT_FALSE(made.options().choose_resampling);
+  EXPECT_FALSE(made.options().choose_templates);
+  EXPECT_EQ(made.options().templates, core::DtwTemplateSelection::kAllSamples);
   EXPECT_EQ(made.options().normalisation, core::SeriesNormalisation::kCentreExtent);
   EXPECT_EQ(made.options().resample_length, 30);
 
   // Too few samples to cross-validate: nothing chosen, the options stay.
   const core::DtwSelection none = core::selectDtwPreprocessing(dataset(2, 2, 1), {}, o);
   EXPECT_TRUE(none.empty());
+}
+
+// Templates are chosen second, with the pre-processing already picked: every sample when a
+// class is performed in two ways (one medoid can stand for only one of them), the medoid (the
+// simpler model) when a class is one way of moving.
+TEST(DtwPreprocessing, TemplatesAreChosenAfterThePreprocessing) {
+  // a = way 0 or way 1; b = way 1 moved by 0.6 in every dimension, or way 2. a's medoid is one
+  // of its ways, so a's other way is nearer to b's medoid than to it unless every sample is a
+  // template (then a's way-1 samples find their own way, 0.6 nearer than b's).
+  const core::GestureDataset three = dataset(3, 20, 5);
+  core::GestureDataset two_ways;
+  two_ways.feature_name = three.feature_name;
+  two_ways.dimension = three.dimension;
+  two_ways.class_names = {"a", "b"};
+  for (std::size_t i = 0; i < three.size(); ++i) {
+    const int way = three.labels[i];
+    if (way == 0) two_ways.add(three.samples[i], 0);
+    if (way == 2) two_ways.add(three.samples[i], 1);
+    if (way == 1 && i % 2 == 0) two_ways.add(three.samples[i], 0);
+    if (way == 1 && i % 2 == 1) two_ways.add(moved(three.samples[i], 1.0, {0.6, 0.6, 0.6}), 1);
+  }
+  core::DtwOptions only_templates;  // normalisation none, no resampling: as given
+  only_templates.choose_templates = true;
+  const core::DtwSelection sel = core::selectDtwPreprocessing(two_ways, {}, only_templates);
+  ASSERT_EQ(sel.scores.size(), 2u) << sel.str();
+  EXPECT_EQ(sel.scores[0].templates, core::DtwTemplateSelection::kClassMedoid);
+  EXPECT_EQ(sel.scores[1].templates, core::DtwTemplateSelection::kAllSamples);
+  EXPECT_EQ(sel.chosen, 1) << sel.str();
+  EXPECT_GT(sel.scores[1].accuracy, sel.scores[0].accuracy);
+  EXPECT_NE(sel.str().find("templates=all_samples"), std::string::npos) << sel.str();
+  core::DtwClassifier dtw(only_templates);
+  dtw.train(two_ways);
+  EXPECT_EQ(dtw.options().templates, core::DtwTemplateSelection::kAllSamples);
+  EXPECT_EQ(dtw.templateCount(), static_cast<int>(two_ways.size()));
+
+  // One way per class: the medoid is as good, and simpler.
+  const core::DtwSelection one_way =
+      core::selectDtwPreprocessing(dataset(2, 16, 6), {}, only_templates);
+  ASSERT_EQ(one_way.scores.size(), 2u) << one_way.str();
+  EXPECT_EQ(one_way.scores[one_way.chosen].templates, core::DtwTemplateSelection::kClassMedoid)
+      << one_way.str();
+
+  // With the normalisation open too: four normalisations with medoids, then every sample with
+  // the normalisation stage 1 picked.
+  core::DtwOptions both = only_templates;
+  both.choose_normalisation = true;
+  const core::DtwSelection staged = core::selectDtwPreprocessing(two_ways, {}, both);
+  ASSERT_EQ(staged.scores.size(), 5u) << staged.str();
+  int stage1 = 0;  // the one-standard-error pick among the first four
+  double best = 0.0;
+  for (int i = 0; i < 4; ++i) best = std::max(best, staged.scores[i].accuracy);
+  while (staged.scores[stage1].accuracy < best - staged.margin * (1.0 + 1e-9)) ++stage1;
+  for (int i = 0; i < 4; ++i)
+    EXPECT_EQ(staged.scores[i].templates, core::DtwTemplateSelection::kClassMedoid);
+  EXPECT_EQ(staged.scores[4].templates, core::DtwTemplateSelection::kAllSamples);
+  EXPECT_EQ(staged.scores[4].normalisation, staged.scores[stage1].normalisation) << staged.str();
 }

@@ -124,8 +124,9 @@ ClassifierSpec dtwRow() {
       {"resample", -1, inRange(-1, 100000),
        "resample every sample to this many frames first; 0: off; -1: chosen by "
        "cross-validation (0 or 40)"},
-      {"templates", std::string("medoid"), oneOf({"medoid", "all"}),
-       "one medoid per class, or every training sample"},
+      {"templates", std::string("auto"), oneOf({"auto", "medoid", "all"}),
+       "one medoid per class, every training sample, or auto: chosen by cross-validation on "
+       "the training set"},
       {"gamma", d.rejection_gamma, nonNegative(), "null rejection beyond mu + gamma sigma"},
       {"null_rejection", d.null_rejection, {}, "reject beyond the class threshold"},
   };
@@ -227,8 +228,10 @@ void bind(ClassifierSpec& s) {
       o.resample_length = std::max(0, resample);
       if (o.resample_length == 1)
         throw std::invalid_argument("dtw: parameter 'resample' = 1: must be 0 (off) or >= 2");
-      o.templates = row->word(p, "templates") == "all" ? DtwTemplateSelection::kAllSamples
-                                                       : DtwTemplateSelection::kClassMedoid;
+      const std::string templates = row->word(p, "templates");
+      o.choose_templates = templates == "auto";
+      o.templates = templates == "all" ? DtwTemplateSelection::kAllSamples
+                                       : DtwTemplateSelection::kClassMedoid;
       o.rejection_gamma = row->number(p, "gamma");
       o.null_rejection = row->flag(p, "null_rejection");
       return DtwClassifier(o);

@@ -91,36 +91,65 @@ DtwSelection selectDtwPreprocessing(const GestureDataset& data,
   if (!base.choose_normalisation) norms = {base.normalisation};
   std::vector<int> lengths = options.resample_lengths;
   if (!base.choose_resampling) lengths = {base.resample_length};
-
   int held_out_total = 0;
   for (const Fold& f : usable) held_out_total += static_cast<int>(f.held_out.size());
-  for (SeriesNormalisation n : norms)
-    for (int length : lengths) {
-      DtwOptions o = base;
-      o.choose_normalisation = o.choose_resampling = false;
-      o.normalisation = n;
-      o.resample_length = length;
-      o.null_rejection = false;
-      int right = 0;
-      for (const Fold& f : usable) {
-        DtwClassifier dtw(o);
-        dtw.train(f.train);
-        DtwWorkspace ws;
-        for (int k : f.held_out)
-          right += dtw.predict(data.samples[picked[k]], &ws).label == labels[k] ? 1 : 0;
-      }
-      out.scores.push_back({n, length, static_cast<double>(right) / held_out_total});
+  auto score = [&](DtwTemplateSelection kind, SeriesNormalisation n, int length) {
+    DtwOptions o = base;
+    o.choose_normalisation = o.choose_resampling = o.choose_templates = false;
+    o.normalisation = n;
+    o.resample_length = length;
+    o.templates = kind;
+    o.null_rejection = false;
+    int right = 0;
+    for (const Fold& f : usable) {
+      DtwClassifier dtw(o);
+      dtw.train(f.train);
+      DtwWorkspace ws;
+      for (int k : f.held_out)
+        right += dtw.predict(data.samples[picked[k]], &ws).label == labels[k] ? 1 : 0;
     }
-  // The one-standard-error rule: the first candidate (the simplest) whose accuracy is within
-  // one standard error of the best (at least one held-out sample), so that one lucky sample
-  // does not change the pre-processing.
-  double best = 0.0;
-  for (const DtwSelectionScore& x : out.scores) best = std::max(best, x.accuracy);
+    out.scores.push_back({n, length, kind, static_cast<double>(right) / held_out_total});
+  };
+  // The one-standard-error rule over the candidates `among` (indices into scores, simplest
+  // first): the first whose accuracy is within one standard error of the best (at least one
+  // held-out sample), so that one lucky sample does not change the pre-processing.
   const double n = held_out_total;
-  const double se = std::max(std::sqrt(best * (1.0 - best) / n), 1.0 / n);
-  out.chosen = 0;
-  while (out.scores[out.chosen].accuracy < best - se * (1.0 + 1e-9)) ++out.chosen;
-  out.margin = se;
+  auto choose = [&](const std::vector<int>& among) {
+    double best = 0.0;
+    for (int i : among) best = std::max(best, out.scores[i].accuracy);
+    const double se = std::max(std::sqrt(best * (1.0 - best) / n), 1.0 / n);
+    std::size_t c = 0;
+    while (out.scores[among[c]].accuracy < best - se * (1.0 + 1e-9)) ++c;
+    out.chosen = among[c];
+    out.margin = se;
+  };
+  auto indices = [&](std::size_t from) {
+    std::vector<int> v;
+    for (std::size_t i = from; i < out.scores.size(); ++i) v.push_back(static_cast<int>(i));
+    return v;
+  };
+
+  // Stage 1, the normalisation and length, judged with the medoid templates (or the fixed
+  // kind): one template per class cannot pass by a near-copy of the held-out sample, which
+  // every-sample templates can when the folds are not subject-wise (a foreign file without
+  // subject ids: the same person's other repetitions of the letter, at the same place, are in
+  // the training part, and no normalisation at all scores best, then fails on new people).
+  const DtwTemplateSelection first =
+      base.choose_templates ? options.templates.front() : base.templates;
+  for (SeriesNormalisation norm : norms)
+    for (int length : lengths) score(first, norm, length);
+  choose(indices(0));
+  // Stage 2, the templates, with that pre-processing: the kinds in order, simplest first.
+  if (base.choose_templates && options.templates.size() > 1) {
+    const int stage1 = out.chosen;
+    const std::size_t from = out.scores.size();
+    for (std::size_t i = 1; i < options.templates.size(); ++i)
+      score(options.templates[i], out.scores[stage1].normalisation,
+            out.scores[stage1].resample_length);
+    std::vector<int> among = indices(from);
+    among.insert(among.begin(), stage1);
+    choose(among);
+  }
   out.folds = how + (static_cast<int>(usable.size()) < nonempty
                          ? " (" + std::to_string(usable.size()) + " usable)"
                          : std::string());

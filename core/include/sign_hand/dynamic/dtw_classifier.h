@@ -81,6 +81,7 @@ enum class DtwSearch { kExhaustive, kPruned };
 struct DtwSelectionScore {
   SeriesNormalisation normalisation = SeriesNormalisation::kNone;
   int resample_length = 0;
+  DtwTemplateSelection templates = DtwTemplateSelection::kClassMedoid;
   double accuracy = 0.0;  // fraction of held-out samples right (no rejection)
 };
 struct DtwSelection {
@@ -90,7 +91,8 @@ struct DtwSelection {
   int chosen = -1;                        // index into scores
   double margin = 0.0;  // how far below the best score the choice may be (one standard error)
   bool empty() const { return scores.empty(); }
-  // "normalise=centre_extent resample=40 (cv subject-wise, 5 folds: none/0 0.812 ...)"
+  // "normalise=centre_extent resample=40 templates=all_samples (cv subject-wise, 5 folds:
+  // none/0/class_medoid 0.812 ...)"
   std::string str() const;
 };
 
@@ -102,11 +104,13 @@ struct DtwOptions {
   int smoothing_factor = 5;  // GRT block averaging before matching (thesis 5); 1 = off
   SeriesNormalisation normalisation = SeriesNormalisation::kNone;
   int resample_length = 0;  // frames every sample is resampled to first; 0 = off, else >= 2
-  // train() picks normalisation / resample_length by cross-validation (dtw_model_selection.h)
-  // where choose_normalisation / choose_resampling are set; the fields above are then ignored.
+  DtwTemplateSelection templates = DtwTemplateSelection::kClassMedoid;
+  // train() picks normalisation / resample_length / templates by cross-validation
+  // (dtw_model_selection.h) where choose_normalisation / choose_resampling / choose_templates
+  // are set; the fields above are then ignored.
   bool choose_normalisation = false;
   bool choose_resampling = false;
-  DtwTemplateSelection templates = DtwTemplateSelection::kClassMedoid;
+  bool choose_templates = false;
   DtwCostScale cost_scale = DtwCostScale::kTotalOverLengths;
   bool null_rejection = true;
   double rejection_gamma = 0.25;  // thesis "rejection threshold" = GRT null-rejection coefficient

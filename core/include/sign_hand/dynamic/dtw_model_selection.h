@@ -1,8 +1,9 @@
 // Choosing the DTW's per-sample pre-processing from the training data (issue 10, item 5):
-// which normalisation (none, offset_first_frame, z_normalise, centre_extent) and whether to
-// resample every sample to a fixed length, by cross-validated 1-NN accuracy on the training
-// set itself, so that data from elsewhere (other people, devices, units) gets what suits it
-// without anyone tuning on its test set.
+// which normalisation (none, offset_first_frame, z_normalise, centre_extent), whether to
+// resample every sample to a fixed length, and whether a class keeps one medoid template or
+// every training sample, by cross-validated 1-NN accuracy on the training set itself, so that data
+// from elsewhere (other people, devices, units) gets what suits it without anyone tuning on its
+// test set.
 //
 // Folds: subject-wise when the samples name at least two subjects (each subject's samples are
 // held out together; more subjects than folds share folds round-robin, in name order), else
@@ -12,13 +13,19 @@
 //
 // Score: the fraction of held-out samples whose nearest template is of their class, null
 // rejection off (rejection is calibrated separately; it must not decide the pre-processing).
-// Every candidate is trained with the base options otherwise (radius, smoothing, templates).
+// Every candidate is trained with the base options otherwise (radius, smoothing).
 // Choice: the one-standard-error rule. The first candidate whose score is within one standard
 // error (sqrt(p (1 - p) / n) of the best score p over n held-out samples, at least 1 / n) of
 // the best wins: candidates are tried in the order of the lists below, simplest first, so the
-// thesis' setting (none, no resampling) stays unless another is clearly better (on the
+// thesis' setting (none, no resampling, medoid) stays unless another is clearly better (on the
 // simulated gestures, resampling to 40 frames scored 1.000 against 0.990 for none: one sample,
 // and 2.5 points worse on the unseen test signers).
+// In two stages when the templates are open too: first the normalisation and length with
+// medoid templates (one per class cannot pass by a near-copy of the held-out sample, which
+// every-sample templates can when the folds are not subject-wise: on `simulate air-writing`
+// without subject ids, no normalisation with every sample scored 1.000 in 5 stratified folds
+// and rejected all 2080 samples of eight new writers), then medoid against every sample with
+// that pre-processing.
 #pragma once
 
 #include <string>
@@ -35,12 +42,16 @@ struct DtwSelectionOptions {
       SeriesNormalisation::kNone, SeriesNormalisation::kOffsetFirstFrame,
       SeriesNormalisation::kZNormalise, SeriesNormalisation::kCentreExtent};
   std::vector<int> resample_lengths = {0, 40};  // 40: the mid-air reference of issue 10
+  // Medoids generalise when a class is one way of moving; every sample when people perform a
+  // class in several ways (a letter written by five people: simulate air-writing).
+  std::vector<DtwTemplateSelection> templates = {DtwTemplateSelection::kClassMedoid,
+                                                 DtwTemplateSelection::kAllSamples};
 };
 
-// Candidates: normalisations x resample_lengths, restricted to base's own value where
-// base.choose_normalisation / base.choose_resampling is false. Returns an empty selection
-// (folds empty) when no fold is usable (too few samples per class). subjects: empty or one
-// per sample.
+// Candidates: templates x normalisations x resample_lengths, restricted to base's own value
+// where base.choose_templates / choose_normalisation / choose_resampling is false. Returns an empty
+// selection (folds empty) when no fold is usable (too few samples per class). subjects: empty or
+// one per sample.
 DtwSelection selectDtwPreprocessing(const GestureDataset& data,
                                     const std::vector<std::string>& subjects,
                                     const DtwOptions& base,
