@@ -158,13 +158,15 @@ sign_hand_tools_env() {
   export SIGN_HAND_CONFIG_DIR="$SIGN_HAND_ROOT/config"
 }
 
-# sign_hand_require_datasets NAME...: datasets/generated/NAME.csv, made by
-# scripts/generate_datasets.sh when any of them is missing or empty.
+# sign_hand_require_datasets NAME...: datasets/generated/NAME.csv (NAME.EXT when NAME has an
+# extension), made by scripts/generate_datasets.sh when any of them is missing or empty.
 sign_hand_require_datasets() {
-  local name
+  local name file
   for name in "$@"; do
-    if [ ! -s "$SIGN_HAND_ROOT/datasets/generated/$name.csv" ]; then
-      sign_hand_log "datasets/generated/$name.csv missing: generating the datasets"
+    file="$name"
+    [[ "$name" == *.* ]] || file="$name.csv"
+    if [ ! -s "$SIGN_HAND_ROOT/datasets/generated/$file" ]; then
+      sign_hand_log "datasets/generated/$file missing: generating the datasets"
       "$SIGN_HAND_ROOT/scripts/generate_datasets.sh"
       return
     fi

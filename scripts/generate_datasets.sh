@@ -49,6 +49,10 @@ if [ "$full" -eq 1 ]; then
   # 8 (test 4) per position, about 88 (44) written frames instead of 240 (120).
   "$SIMULATE" static --mode hri --subjects 10 --first-subject 0  --recordings 8 --effects all --seed 1 --out "$OUT/hri_reallike_train.csv"
   "$SIMULATE" static --mode hri --subjects 10 --first-subject 10 --recordings 4 --effects all --seed 1 --out "$OUT/hri_reallike_test.csv"
+  # A foreign mid-air trajectory set (issue 10: the DTW defaults on data from elsewhere):
+  # letters A-Z written in the air, 5 people x 10 to train, 8 new people x 10 to test, GRT.
+  "$SIMULATE" air-writing --subjects 5 --first-subject 0 --samples-per-subject 10 --seed 1 --out "$OUT/air_writing_train.grt"
+  "$SIMULATE" air-writing --subjects 8 --first-subject 5 --samples-per-subject 10 --seed 2 --out "$OUT/air_writing_test.grt"
   # A mixed session (postures, gestures, pauses, fidgeting) by an unseen signer, full rate.
   "$SIMULATE" session --mixed --mode hri --subject 13 --sequence random --duration 180 --seed 31 --out "$OUT/session_mixed_s13.bag" --csv "$OUT/session_mixed_s13.csv"
 fi

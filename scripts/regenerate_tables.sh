@@ -34,7 +34,8 @@ EVALUATE="$SIGN_HAND_WS/devel/lib/sign_hand/evaluate"
 # Relative paths, so the page does not name this checkout.
 cd "$SIGN_HAND_ROOT"
 DATA=datasets/generated
-sign_hand_require_datasets hri_train hri_test rri_train rri_test gestures_train gestures_test
+sign_hand_require_datasets hri_train hri_test rri_train rri_test gestures_train gestures_test \
+  air_writing_train.grt air_writing_test.grt
 
 FIGURES=docs/figures
 PAGE=docs/results.md
@@ -80,6 +81,10 @@ run hri_letters --train $DATA/hri_train.csv --test $DATA/hri_test.csv --set lett
 run rri_digits  --train $DATA/rri_train.csv --test $DATA/rri_test.csv --set digits  "${STATIC[@]}"
 run rri_letters --train $DATA/rri_train.csv --test $DATA/rri_test.csv --set letters "${STATIC[@]}"
 run gestures    --train $DATA/gestures_train.csv --test $DATA/gestures_test.csv --classifier dtw,hmm
+# Data from elsewhere, as issue 10 ran it: a GRT file of fingertip trajectories and nothing
+# else (no subjects, no feature, no options): what `evaluate` picks by itself.
+run --no-figures air_writing --train $DATA/air_writing_train.grt --test $DATA/air_writing_test.grt \
+  --classifier dtw --thesis none --passes 1
 
 for feature in thesis_distances_9d scaled_distances_9d flexion_angles_20d sightline_pose_35d; do
   for set in digits letters; do
