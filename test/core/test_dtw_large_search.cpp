@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <random>
+#include <string>
 
 #include "sign_hand/dynamic/dtw_classifier.h"
+#include "sign_hand/dynamic/dtw_distance.h"
 #include "sign_hand/sim/synthetic_gestures.h"
 
 namespace core = sign_hand::core;
@@ -176,8 +178,10 @@ TEST(DtwLargeSearch, PrunedIsBitIdenticalToExhaustiveAt100Frames) {
 }
 
 // centre_extent (the normalisation for data from elsewhere) removes the offsets the
-// mean-difference bound sees: the single-precision screen then does the work alone. Still
-// bit-identical.
+// mean-difference bound sees: the single-precision screen then does the work alone, in lane
+// blocks of 16 templates (dtw_screen.h; the lengths 26..34 differ inside a block). Still
+// bit-identical, on every instruction set the machine has, with a tie at distance 0 between
+// two classes (a sample copied into another class).
 TEST(DtwLargeSearch, PrunedIsBitIdenticalToExhaustiveWithCentreExtent) {
   sign_hand::sim::SyntheticGestureOptions o;
   o.classes = 8;
@@ -187,8 +191,11 @@ TEST(DtwLargeSearch, PrunedIsBitIdenticalToExhaustiveWithCentreExtent) {
   o.max_length = 34;
   o.seed = 2200;
   std::mt19937 rng(9);
-  const core::DtwClassifier dtw =
-      trainAllSamples(offsetGestures(o, &rng), core::SeriesNormalisation::kCentreExtent);
+  core::GestureDataset train = offsetGestures(o, &rng);
+  const core::TimeSeries duplicate = train.samples[250];
+  train.samples[30] = duplicate;
+  ASSERT_NE(train.labels[30], train.labels[250]);
+  const core::DtwClassifier dtw = trainAllSamples(train, core::SeriesNormalisation::kCentreExtent);
   ASSERT_EQ(dtw.templateCount(), 320);
   std::normal_distribution<double> noise(0.0, 0.05);
   std::vector<core::TimeSeries> queries = freshSamples(o, 40, 4);
@@ -198,9 +205,22 @@ TEST(DtwLargeSearch, PrunedIsBitIdenticalToExhaustiveWithCentreExtent) {
     queries.push_back(s);
   }
   queries.push_back(dtw.templateSeries(123));  // distance 0 after the same normalisation
+  queries.push_back(duplicate);
   sortByLength(&queries);
-  core::DtwWorkspace ws;
-  const SearchCounts n = expectPrunedIsExhaustive(dtw, queries, &ws);
-  EXPECT_GT(n.accepted, 0);
-  EXPECT_GT(n.pruned, 3 * n.computed);
+  std::vector<std::string> isas;
+  for (const char* isa : {"avx512", "avx2", "sse2", "portable"})
+    if (core::useDtwInstructionSet(isa)) isas.push_back(isa);
+  ASSERT_FALSE(isas.empty());
+  for (const std::string& isa : isas) {
+    SCOPED_TRACE(isa);
+    ASSERT_TRUE(core::useDtwInstructionSet(isa));
+    core::DtwWorkspace ws;
+    const SearchCounts n = expectPrunedIsExhaustive(dtw, queries, &ws);
+    EXPECT_GT(n.accepted, 0);
+    EXPECT_GT(n.pruned, 3 * n.computed);
+    const core::DtwPrediction tie = dtw.predict(duplicate, &ws);
+    EXPECT_EQ(tie.distance, 0.0);
+    EXPECT_EQ(tie.label, train.labels[30]);  // the lower template index
+  }
+  core::useDtwInstructionSet("best");
 }

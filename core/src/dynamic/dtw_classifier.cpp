@@ -161,6 +161,10 @@ void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std:
   screen_columns_.clear();
   screen_norms_.clear();
   screen_offset_.clear();
+  lane_blocks_.clear();
+  group_blocks_.clear();
+  lane_values_.clear();
+  lane_norms_.clear();
   if (templateCount() >= kGroupSearchTemplates) {
     // Per class, its templates in groups of up to kGroupSize, in template order.
     for (int c = 0; c < classCount(); ++c) {
@@ -192,6 +196,51 @@ void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std:
       screen_offset_.push_back(screen_columns_.size());
       screen_columns_.insert(screen_columns_.end(), columns_f.begin(), columns_f.end());
       screen_norms_.insert(screen_norms_.end(), norms_f.begin(), norms_f.end());
+    }
+    // Lane blocks (dtw_screen.h): each group's members in chunks of kScreenLanes, in a greedy
+    // nearest-mean chain so that a block holds similar templates (a block's screen stops only
+    // when all its lanes have given up).
+    std::vector<const double*> lane_frames(kScreenLanes);
+    std::vector<int> lane_lengths(kScreenLanes);
+    for (std::size_t g = 0; g < groups_.size(); ++g) {
+      std::vector<int> chain, left = groups_[g];
+      chain.push_back(left.front());
+      left.erase(left.begin());
+      while (!left.empty()) {
+        const double* a = means_.data() + static_cast<std::size_t>(chain.back()) * stride_;
+        std::size_t next = 0;
+        double nearest = kInf;
+        for (std::size_t k = 0; k < left.size(); ++k) {
+          const double d = frameDistance(
+              a, means_.data() + static_cast<std::size_t>(left[k]) * stride_, stride_);
+          if (d < nearest) {
+            nearest = d;
+            next = k;
+          }
+        }
+        chain.push_back(left[next]);
+        left.erase(left.begin() + next);
+      }
+      group_blocks_.emplace_back();
+      for (std::size_t first = 0; first < chain.size(); first += kScreenLanes) {
+        LaneBlock block;
+        block.count = static_cast<int>(std::min<std::size_t>(kScreenLanes, chain.size() - first));
+        for (int lane = 0; lane < block.count; ++lane) {
+          const int t = chain[first + lane];
+          block.members[lane] = t;
+          lane_frames[lane] = frames_.data() + static_cast<std::size_t>(offset_[t]) * stride_;
+          lane_lengths[lane] = length_[t];
+        }
+        screenLaneBlock(lane_frames.data(), lane_lengths.data(), block.count, stride_, dims_,
+                        &columns_f, &norms_f);
+        block.values = lane_values_.size();
+        block.bytes = columns_f.size();
+        block.norms = lane_norms_.size();
+        lane_values_.insert(lane_values_.end(), columns_f.begin(), columns_f.end());
+        lane_norms_.insert(lane_norms_.end(), norms_f.begin(), norms_f.end());
+        group_blocks_.back().push_back(static_cast<int>(lane_blocks_.size()));
+        lane_blocks_.push_back(block);
+      }
     }
     group_mean_boxes_.resize(groups_.size() * 2 * stride_);
     for (std::size_t g = 0; g < groups_.size(); ++g) {
@@ -608,6 +657,67 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
     consider_exact(t, raw / scale);
   };
 
+  // Whether the query's and template t's means differ enough for a projection bound.
+  auto hasDirection = [&](int t) {
+    const double* mt = means_.data() + static_cast<std::size_t>(t) * stride_;
+    double norm = 0.0;
+    for (int k = 0; k < stride_; ++k)
+      norm += (ws->query_mean_[k] - mt[k]) * (ws->query_mean_[k] - mt[k]);
+    return std::sqrt(norm) > kMinShift * (ws->query_norm_max_ + norm_max_[t]);
+  };
+  // One lane block of the large search (dtw_screen.h: 16 templates' screens at once): the
+  // screen, then the exact DP of what it could not rule out, lowest screen bound first.
+  auto visitBlock = [&](int b, int next) {
+    const LaneBlock& block = lane_blocks_[b];
+    const DtwBand* bands[kScreenLanes] = {};
+    double scales[kScreenLanes], lb[kScreenLanes], at_abandon[kScreenLanes];
+    for (int lane = 0; lane < block.count; ++lane) {
+      const int t = block.members[lane];
+      scales[lane] = scaleFor(m, t);
+      if (ws->query_norm_max_ + norm_max_[t] < kScreenMaxNorm)
+        bands[lane] = &l.bands[t];
+      else
+        visit(t);  // beyond float's range: the exact path alone
+    }
+    for (int lane = block.count; lane < kScreenLanes; ++lane) scales[lane] = 1.0;
+    screenDtwLanes(ws->screen_query_.data(), ws->screen_query_norms_.data(),
+                   lane_values_.data() + block.values, lane_norms_.data() + block.norms, dims_,
+                   bands, best, scales, &ws->lanes_, lb, at_abandon,
+                   next >= 0 ? lane_values_.data() + lane_blocks_[next].values : nullptr,
+                   next >= 0 ? sizeof(float) * lane_blocks_[next].bytes : 0);
+    int survivors = 0;
+    std::pair<double, int> order[kScreenLanes];
+    for (int lane = 0; lane < block.count; ++lane) {
+      if (!bands[lane]) continue;
+      const int t = block.members[lane];
+      if (lb[lane] == kInf) {
+        ++p.templates_abandoned;
+        consider_bound(t, at_abandon[lane] / scales[lane]);
+      } else {
+        order[survivors++] = {lb[lane] / scales[lane], lane};
+      }
+    }
+    std::sort(order, order + survivors);
+    for (int k = 0; k < survivors; ++k) {
+      const int lane = order[k].second, t = block.members[lane];
+      if (provablyWorse(lb[lane], best, scales[lane])) {
+        ++p.templates_abandoned;
+        consider_bound(t, lb[lane] / scales[lane]);
+        continue;
+      }
+      double bound = 0.0;
+      const double raw =
+          dtwDistanceColumnsAbandoning(q, stride_, columns(t), columnStride(length_[t]), dims_,
+                                       l.bands[t], nullptr, best, scales[lane], &ws->rows_, &bound);
+      if (raw == kInf) {
+        ++p.templates_abandoned;
+        consider_bound(t, std::max(bound, lb[lane]) / scales[lane]);
+        continue;
+      }
+      consider_exact(t, raw / scales[lane]);
+    }
+  };
+
   const int templates = templateCount();
   if (search == DtwSearch::kPruned && !groups_.empty()) {
     groupRows(q, m, stride_, dims_, &ws->query_groups_);
@@ -664,11 +774,35 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
                              frameDistance(h, ws->query_half_mean_.data(), stride_),
                          members[k]};
       }
-      std::sort(ws->order_.begin(), ws->order_.end());
-      for (std::size_t k = 0; k < ws->order_.size(); ++k) {
-        if (k + 1 < ws->order_.size()) prefetchTemplate(ws->order_[k + 1].second);
-        visit(ws->order_[k].second);
+      // Lane blocks where no member has a projection direction (centred samples: every
+      // template then needs most of its DP, and 16 at once cost least); else one template at
+      // a time, each abandoned at its own row by the projection bound (on bench_dtw's data
+      // with offsets, blocks ran ~15 % slower: a block stops only when all 16 lanes have given
+      // up).
+      bool lanes = true;
+      for (std::size_t k = 0; k < members.size() && lanes; ++k) lanes = !hasDirection(members[k]);
+      if (!lanes) {
+        std::sort(ws->order_.begin(), ws->order_.end());
+        for (std::size_t k = 0; k < ws->order_.size(); ++k) {
+          if (k + 1 < ws->order_.size()) prefetchTemplate(ws->order_[k + 1].second);
+          visit(ws->order_[k].second);
+        }
+        continue;
       }
+      // Lane blocks nearest first (their nearest member's key).
+      ws->keys_.resize(templates);
+      for (const auto& [key, t] : ws->order_) ws->keys_[t] = key;
+      ws->block_order_.clear();
+      for (int b : group_blocks_[g]) {
+        double key = kInf;
+        for (int lane = 0; lane < lane_blocks_[b].count; ++lane)
+          key = std::min(key, ws->keys_[lane_blocks_[b].members[lane]]);
+        ws->block_order_.emplace_back(key, b);
+      }
+      std::sort(ws->block_order_.begin(), ws->block_order_.end());
+      for (std::size_t k = 0; k < ws->block_order_.size(); ++k)
+        visitBlock(ws->block_order_[k].second,
+                   k + 1 < ws->block_order_.size() ? ws->block_order_[k + 1].second : -1);
     }
   } else if (search == DtwSearch::kExhaustive) {
     for (int t = 0; t < templates; ++t) {

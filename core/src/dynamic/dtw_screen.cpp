@@ -140,14 +140,180 @@ __attribute__((always_inline)) inline void projectKernel(const float* query, int
   }
 }
 
-#define SIGN_HAND_SCREEN_ENTRY_POINTS(I)                                                      \
-  void costs(const float* q, float qn, const float* cols, const float* tn, int ld, int dims,  \
-             int j0, int j1, float c, float* out) {                                           \
-    costsKernel<I>(q, qn, cols, tn, ld, dims, j0, j1, c, out);                                \
-  }                                                                                           \
-  void project(const float* query, int qld, int rows, const float* columns, int ld, int cols, \
-               int dims, const double* direction, double* alpha, double* beta) {              \
-    projectKernel<I>(query, qld, rows, columns, ld, cols, dims, direction, alpha, beta);      \
+// The local-cost bounds of kLaneRows consecutive query rows q (row r at q + r * dims, norm
+// qn[r]) against the lane block's frames j0..j1 (each a vector: one cell of every lane),
+// kLaneStep frames at a time: every template vector loaded feeds kLaneRows multiply-adds (the
+// block's frames do not fit the first-level cache, and one load per multiply-add left the
+// kernel waiting for the second level). Each cell's dot product is one chain of multiply-adds
+// (kLaneRows x kLaneStep independent chains). Cells outside a lane's window [lo, hi] of the
+// row (its band; the frames past its length) get +inf. Row r's costs go to out + r * out_ld.
+constexpr int kLaneRows = 4;
+constexpr int kLaneStep = 4;
+static_assert(kLaneStep <= kLaneCells, "laneBlockFrames() pads kLaneCells frames");
+template <class Isa>
+__attribute__((always_inline)) inline void laneCostsKernel(const float* q, const float* qn,
+                                                           const float* values, const float* norms,
+                                                           int dims, int j0, int j1, float c,
+                                                           const float* lo, const float* hi,
+                                                           float* out, std::size_t out_ld) {
+  const Floats zero = {}, inf = zero + kInfF;
+  for (int j = j0; j <= j1; j += kLaneStep) {
+    Floats acc[kLaneRows][kLaneStep] = {};
+    const float* t = values + static_cast<std::size_t>(j) * dims * kScreenLanes;
+    for (int k = 0; k < dims; ++k) {
+      Floats tv[kLaneStep];
+      for (int s = 0; s < kLaneStep; ++s)
+        tv[s] = loadF(t + (static_cast<std::size_t>(s) * dims + k) * kScreenLanes);
+      for (int r = 0; r < kLaneRows; ++r) {
+        const float x = q[r * dims + k];
+        for (int s = 0; s < kLaneStep; ++s) acc[r][s] += x * tv[s];
+      }
+    }
+    for (int r = 0; r < kLaneRows; ++r) {
+      const Floats lo_v = loadF(lo + r * kScreenLanes), hi_v = loadF(hi + r * kScreenLanes);
+      for (int s = 0; s < kLaneStep; ++s) {
+        Floats lower =
+            (qn[r] + loadF(norms + static_cast<std::size_t>(j + s) * kScreenLanes)) * (1.0f - c) -
+            2.0f * acc[r][s] - 1e-30f;
+        lower = lower > zero ? lower : zero;
+        Isa::sqrt(&lower);
+        const Floats jf = zero + static_cast<float>(j + s);
+        lower = (jf >= lo_v) & (jf <= hi_v) ? lower : inf;
+        std::memcpy(out + r * out_ld + static_cast<std::size_t>(j + s) * kScreenLanes, &lower,
+                    sizeof lower);
+      }
+    }
+  }
+}
+
+// screenDtwLanes(), per instruction set: the DP's mins and adds are 16-lane vectors too.
+template <class Isa>
+__attribute__((always_inline)) inline int lanesKernel(
+    const float* query, const float* query_norms, const float* values, const float* norms, int dims,
+    const DtwBand* const* bands, double best, const double* scale, LaneBuffers* buffers,
+    double* out, double* bound_at_abandon, const void* next, std::size_t next_bytes) {
+  constexpr int L = kScreenLanes;
+  int m = 0, cols = 0;
+  bool live[L];
+  double safety[L];
+  for (int l = 0; l < L; ++l) {
+    out[l] = kInf;
+    bound_at_abandon[l] = 0.0;
+    live[l] = bands[l] != nullptr;
+    if (!live[l]) continue;
+    m = bands[l]->rows;
+    cols = std::max(cols, bands[l]->cols);
+    safety[l] = screenSafety(bands[l]->rows, bands[l]->cols);
+  }
+  if (cols == 0) return 0;
+  // Per row, each lane's window (as floats, for the kernel's compare) and their union; the
+  // rows past the last (up to kLaneRows - 1, computed and not used) repeat the last row.
+  const int padded_rows = (m + kLaneRows - 1) / kLaneRows * kLaneRows;
+  buffers->lo.resize(static_cast<std::size_t>(padded_rows) * L);
+  buffers->hi.resize(static_cast<std::size_t>(padded_rows) * L);
+  buffers->ulo.assign(padded_rows, cols);
+  buffers->uhi.assign(padded_rows, -1);
+  for (int i = 0; i < padded_rows; ++i)
+    for (int l = 0; l < L; ++l) {
+      float& lo = buffers->lo[static_cast<std::size_t>(i) * L + l];
+      float& hi = buffers->hi[static_cast<std::size_t>(i) * L + l];
+      if (!live[l]) {
+        lo = 1.0f;
+        hi = 0.0f;  // empty
+        continue;
+      }
+      const int row = std::min(i, m - 1);
+      lo = static_cast<float>(bands[l]->lo[row]);
+      hi = static_cast<float>(bands[l]->hi[row]);
+      buffers->ulo[i] = std::min(buffers->ulo[i], bands[l]->lo[row]);
+      buffers->uhi[i] = std::max(buffers->uhi[i], bands[l]->hi[row]);
+    }
+  buffers->query.resize(static_cast<std::size_t>(padded_rows) * dims);
+  buffers->query_norms.resize(padded_rows);
+  for (int i = 0; i < padded_rows; ++i) {
+    const int row = std::min(i, m - 1);
+    std::memcpy(buffers->query.data() + static_cast<std::size_t>(i) * dims,
+                query + static_cast<std::size_t>(row) * dims, sizeof(float) * dims);
+    buffers->query_norms[i] = query_norms[row];
+  }
+  int alive = 0;
+  for (int l = 0; l < L; ++l) alive += live[l] ? 1 : 0;
+  const float c = static_cast<float>(4.0 * (dims + 16) * kU);
+  const std::size_t width = static_cast<std::size_t>(cols + 1) * L;
+  buffers->a.assign(width, kInfF);
+  buffers->b.assign(width, kInfF);
+  const std::size_t cost_ld = static_cast<std::size_t>(laneBlockFrames(cols)) * L;
+  buffers->cost.resize(cost_ld * kLaneRows);
+  float* prev = buffers->a.data();  // column j at [(j + 1) * L]; [0] is column -1
+  float* cur = buffers->b.data();
+  const Floats inf = Floats{} + kInfF;
+  const Floats zero = {};
+  std::memcpy(prev, &zero, sizeof zero);  // row 0 starts from a virtual (-1, -1) of cost 0
+  // The next block's share to ask the memory system for during each group of rows.
+  const std::size_t slice = (next_bytes / ((m + kLaneRows - 1) / kLaneRows) + 63) / 64 * 64;
+  const char* ahead = static_cast<const char*>(next);
+  const char* ahead_end = ahead + next_bytes;
+  for (int i0 = 0; i0 < m; i0 += kLaneRows) {
+    for (std::size_t b = 0; b < slice && ahead < ahead_end; b += 64, ahead += 64)
+      __builtin_prefetch(ahead, 0, 3);
+    // The costs of rows i0 .. i0 + kLaneRows - 1, on the union of their windows.
+    laneCostsKernel<Isa>(
+        buffers->query.data() + static_cast<std::size_t>(i0) * dims,
+        buffers->query_norms.data() + i0, values, norms, dims, buffers->ulo[i0],
+        buffers->uhi[i0 + kLaneRows - 1], c, buffers->lo.data() + static_cast<std::size_t>(i0) * L,
+        buffers->hi.data() + static_cast<std::size_t>(i0) * L, buffers->cost.data(), cost_ld);
+    for (int i = i0; i < std::min(m, i0 + kLaneRows); ++i) {
+      const int lo = buffers->ulo[i], hi = buffers->uhi[i];
+      const float* cost = buffers->cost.data() + (i - i0) * cost_ld;
+      // Column lo - 1 of this buffer may hold a stale value of row i - 2 (windows move right).
+      std::memcpy(cur + static_cast<std::size_t>(lo) * L, &inf, sizeof inf);
+      Floats left = inf, row_min = inf;
+      for (int j = lo; j <= hi; ++j) {
+        const Floats up = loadF(prev + static_cast<std::size_t>(j + 1) * L);
+        const Floats diag = loadF(prev + static_cast<std::size_t>(j) * L);
+        Floats b = up < diag ? up : diag;
+        b = left < b ? left : b;
+        const Floats v = loadF(cost + static_cast<std::size_t>(j) * L) + b;
+        std::memcpy(cur + static_cast<std::size_t>(j + 1) * L, &v, sizeof v);
+        left = v;
+        row_min = v < row_min ? v : row_min;
+      }
+      if (i == 0) std::memcpy(prev, &inf, sizeof inf);
+      for (int l = 0; l < L; ++l) {
+        if (!live[l]) continue;
+        const double bound = static_cast<double>(row_min[l]) * safety[l];
+        if (provablyWorse(bound, best, scale[l])) {
+          live[l] = false;
+          bound_at_abandon[l] = bound;
+          --alive;
+        }
+      }
+      if (alive == 0) return 0;
+      std::swap(prev, cur);
+    }
+  }
+  for (int l = 0; l < L; ++l)
+    if (live[l])
+      out[l] =
+          static_cast<double>(prev[static_cast<std::size_t>(bands[l]->cols) * L + l]) * safety[l];
+  return alive;
+}
+
+#define SIGN_HAND_SCREEN_ENTRY_POINTS(I)                                                           \
+  void costs(const float* q, float qn, const float* cols, const float* tn, int ld, int dims,       \
+             int j0, int j1, float c, float* out) {                                                \
+    costsKernel<I>(q, qn, cols, tn, ld, dims, j0, j1, c, out);                                     \
+  }                                                                                                \
+  void project(const float* query, int qld, int rows, const float* columns, int ld, int cols,      \
+               int dims, const double* direction, double* alpha, double* beta) {                   \
+    projectKernel<I>(query, qld, rows, columns, ld, cols, dims, direction, alpha, beta);           \
+  }                                                                                                \
+  int lanes(const float* query, const float* query_norms, const float* values, const float* norms, \
+            int dims, const DtwBand* const* bands, double best, const double* scale,               \
+            LaneBuffers* buffers, double* out, double* bound_at_abandon, const void* next,         \
+            std::size_t next_bytes) {                                                              \
+    return lanesKernel<I>(query, query_norms, values, norms, dims, bands, best, scale, buffers,    \
+                          out, bound_at_abandon, next, next_bytes);                                \
   }
 
 // Correctly rounded square roots of the 16 lanes, one instruction per register width.
@@ -203,25 +369,28 @@ typedef void (*CostsFn)(const float*, float, const float*, const float*, int, in
                         float*);
 typedef void (*ProjectFn)(const float*, int, int, const float*, int, int, int, const double*,
                           double*, double*);
+typedef int (*LanesFn)(const float*, const float*, const float*, const float*, int,
+                       const DtwBand* const*, double, const double*, LaneBuffers*, double*, double*,
+                       const void*, std::size_t);
 struct Kernels {
+  LanesFn lanes = base::lanes;
   CostsFn costs = base::costs;
   ProjectFn project = base::project;
-  Kernels() {
-#ifdef SIGN_HAND_SCREEN_X86
-    __builtin_cpu_init();
-    if (__builtin_cpu_supports("avx512f")) {
-      costs = avx512::costs;
-      project = avx512::project;
-    } else if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
-      costs = avx2::costs;
-      project = avx2::project;
-    }
-#endif
-  }
 };
+// The kernels follow the DTW's instruction set (dtw_distance.h: the best the machine has, or
+// what useDtwInstructionSet() chose, so that tests and benchmarks can compare them); AVX2
+// kernels also need FMA here.
 const Kernels& kernels() {
-  static const Kernels k;
-  return k;
+#ifdef SIGN_HAND_SCREEN_X86
+  static const Kernels k512{avx512::lanes, avx512::costs, avx512::project};
+  static const Kernels k2{avx2::lanes, avx2::costs, avx2::project};
+  static const bool fma = (__builtin_cpu_init(), __builtin_cpu_supports("fma"));
+  const char* isa = dtwInstructionSet();
+  if (isa[3] == '5') return k512;       // "avx512"
+  if (isa[3] == '2' && fma) return k2;  // "avx2"
+#endif
+  static const Kernels base_kernels;
+  return base_kernels;
 }
 
 }  // namespace
@@ -276,6 +445,32 @@ double screenDtw(const float* query, const float* query_norms, const float* colu
     std::swap(prev, cur);
   }
   return static_cast<double>(prev[n]) * safety;
+}
+
+void screenLaneBlock(const double* const* frames, const int* lengths, int count, int stride,
+                     int dims, std::vector<float>* out, std::vector<float>* norms) {
+  int longest = 0;
+  for (int l = 0; l < count; ++l) longest = std::max(longest, lengths[l]);
+  const int n = laneBlockFrames(longest);
+  out->assign(static_cast<std::size_t>(n) * dims * kScreenLanes, 0.0f);
+  norms->assign(static_cast<std::size_t>(n) * kScreenLanes, 0.0f);
+  for (int l = 0; l < count; ++l)
+    for (int j = 0; j < lengths[l]; ++j) {
+      const double* f = frames[l] + static_cast<std::size_t>(j) * stride;
+      for (int k = 0; k < dims; ++k)
+        (*out)[(static_cast<std::size_t>(j) * dims + k) * kScreenLanes + l] =
+            static_cast<float>(f[k]);
+      (*norms)[static_cast<std::size_t>(j) * kScreenLanes + l] =
+          static_cast<float>(squaredNorm(f, dims));
+    }
+}
+
+int screenDtwLanes(const float* query, const float* query_norms, const float* values,
+                   const float* norms, int dims, const DtwBand* const* bands, double best,
+                   const double* scale, LaneBuffers* buffers, double* out, double* bound_at_abandon,
+                   const void* next, std::size_t next_bytes) {
+  return kernels().lanes(query, query_norms, values, norms, dims, bands, best, scale, buffers, out,
+                         bound_at_abandon, next, next_bytes);
 }
 
 void screenProject(const float* query_columns, int rows, const float* columns, int cols, int dims,

@@ -55,6 +55,12 @@
 // can win (accumulated cost plus the projected bound of what follows each cell); only a
 // template the screen cannot rule out gets the exact double DP, abandoned the same way. Still
 // exact, and bit-identical to the exhaustive search.
+// Where no member of a group has a projection direction (centred samples, as after
+// centre_extent: nearly every template of the query's class then needs most of its DP), the
+// group is screened in lane blocks instead: 16 templates side by side, one per vector lane
+// (dtw_screen.h screenDtwLanes(); blocks built at load time from a nearest-mean chain of the
+// group's members), nearest block first; what a block's screen cannot rule out gets the exact
+// DP, lowest screen bound first.
 #pragma once
 
 #include <array>
@@ -169,10 +175,13 @@ class DtwWorkspace {
   std::vector<float> screen_query_, screen_query_norms_;  // the query in the screen's form
   std::vector<float> screen_query_columns_, scratch_f_;   // and in its column form
   ScreenBuffers screen_;
-  std::vector<double> projections_;  // u.q_i, then u.t_j (screenProject())
-  std::vector<double> direction_;    // unit mean-difference direction (projectionRowBounds())
-  double query_norm_max_ = 0.0;      // largest frame norm of the prepared query
-  std::vector<double> cell_after_;   // per DP cell, a bound of the cost after it
+  LaneBuffers lanes_;
+  std::vector<std::pair<double, int>> block_order_;  // (block key, lane block)
+  std::vector<double> keys_;                         // per template, its ordering key
+  std::vector<double> projections_;                  // u.q_i, then u.t_j (screenProject())
+  std::vector<double> direction_;   // unit mean-difference direction (projectionRowBounds())
+  double query_norm_max_ = 0.0;     // largest frame norm of the prepared query
+  std::vector<double> cell_after_;  // per DP cell, a bound of the cost after it
   DtwRows rows_;
   std::vector<double> scratch_;
 };
@@ -273,6 +282,16 @@ class DtwClassifier {
   // screen_offset_[t], and screenStride(length) squared norms from screen_offset_[t] / dims.
   std::vector<float> screen_columns_, screen_norms_;
   std::vector<std::size_t> screen_offset_;
+  // Lane blocks (dtw_screen.h): per group, its members in blocks of up to kScreenLanes.
+  struct LaneBlock {
+    int count = 0;
+    std::array<int, kScreenLanes> members{};
+    std::size_t values = 0, norms = 0;  // offsets into lane_values_, lane_norms_
+    std::size_t bytes = 0;              // floats of its values
+  };
+  std::vector<LaneBlock> lane_blocks_;
+  std::vector<std::vector<int>> group_blocks_;
+  std::vector<float> lane_values_, lane_norms_;
   std::vector<double> class_mu_, class_sigma_, thresholds_;
   DtwSelection selection_;
 };

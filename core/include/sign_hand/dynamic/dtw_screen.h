@@ -65,6 +65,42 @@ double screenDtw(const float* query, const float* query_norms, const float* colu
                  const double* cell_after, double abandon_above, double scale,
                  ScreenBuffers* buffers, double* bound_at_abandon);
 
+// Lane blocks: up to kScreenLanes templates side by side, one per vector lane, so that one
+// vector instruction advances the screen DPs of all of them (each lane with its own band,
+// length and early abandoning). The per-template form above spends most of a row on
+// alignment (a window of ~16 columns spans two vectors) and runs one add-min chain per
+// template; here every lane of every multiply-add is a cell of some template's band, and one
+// chain serves 16 templates. Same local cost, same rounding argument, same screenSafety().
+// Layout: value k of frame j of lane l at [(j * dims + k) * kScreenLanes + l], squared norms
+// at [j * kScreenLanes + l]; laneBlockFrames(longest) frames, zero padding (the cost kernel
+// reads up to kLaneCells - 1 frames past a window).
+constexpr int kLaneCells = 8;  // cells per step of the lane cost kernel (independent chains)
+inline int laneBlockFrames(int longest) { return longest + kLaneCells; }
+// frames[l]: lane l's template in row layout (stride apart, the first `dims` values used),
+// lengths[l] frames; count <= kScreenLanes (the other lanes stay zero). out gets
+// laneBlockFrames(max length) * dims * kScreenLanes floats, norms the squared norms.
+void screenLaneBlock(const double* const* frames, const int* lengths, int count, int stride,
+                     int dims, std::vector<float>* out, std::vector<float>* norms);
+
+// The lane block's buffers, reused between calls.
+struct LaneBuffers {
+  std::vector<float> a, b, cost, lo, hi, query, query_norms;
+  std::vector<int> ulo, uhi;
+};
+
+// screenDtw() for every lane of a block at once: bands[l] is lane l's band (rows: the query's
+// length, the same for all lanes; cols: the lane's length), nullptr for a lane to skip. Lane l
+// gives up as soon as a row's minimum proves provablyWorse(bound, best, scale[l]); out[l] is
+// then +inf and bound_at_abandon[l] the (safe) bound that gave up; else out[l] is a lower bound
+// of dtwDistance()'s raw total, already multiplied by screenSafety() (skipped lanes: +inf,
+// bound 0). Returns the number of lanes that did not give up. next, next_bytes: memory the
+// caller reads next (the next block), asked for ahead while this block is screened (may be
+// nullptr, 0).
+int screenDtwLanes(const float* query, const float* query_norms, const float* values,
+                   const float* norms, int dims, const DtwBand* const* bands, double best,
+                   const double* scale, LaneBuffers* buffers, double* out, double* bound_at_abandon,
+                   const void* next = nullptr, std::size_t next_bytes = 0);
+
 // The projections of projectedDtwBounds() computed from the screen's forms (single precision):
 // alpha[i] = u.q_i (rows values, the query in screenColumns() form), beta[j] = u.t_j (cols
 // values). Their error is below (dims + 4) 2^-24 (max |q| + max |t|) for |u| = 1 (add it to
