@@ -31,7 +31,10 @@
 // about a third of a distance, the mean-difference projection about three quarters, and no
 // cheap bound sees the noise, so ~75 of them still need a partial DP (in single precision,
 // dtw_screen.h) and every one of the 100 is read from memory. The 30-frame case is also run
-// with centre_extent normalisation (no offsets left for the projection to see).
+// with centre_extent normalisation (no offsets left for the projection to see): there the
+// search screens 16 templates per vector lane (screenDtwLanes()), and what remains is the
+// multiply-adds of ~130 templates' DPs (~3.5 M at 30 frames, ~28 M at 100), which no cheap
+// bound avoids under white noise in all 66 values.
 //
 // Usage: bench_dtw [--runs N] [--queries N] [--large-runs N] [--large-queries N]
 //                  [--train FILE.csv --test FILE.csv]
@@ -104,8 +107,10 @@ Split makeData(int train_per_class, int queries_per_class) {
 // sample's noise and warp are the generator's defaults; each value is offset per sample by a random
 // subject-like shift (sd 0.1), so that templates of one class differ by more than white noise, as
 // recordings of different people do.
+// rigid: each sample's offset is one 3-D shift shared by the 22 joints (x, y, z repeated; the
+// same sd 0.1 per value, so the same size per frame) instead of 66 independent shifts.
 Split makeLargeData(int classes, int per_class, int queries_per_class, int length,
-                    std::uint32_t seed) {
+                    std::uint32_t seed, bool rigid = false) {
   sign_hand::sim::SyntheticGestureOptions o;
   o.classes = classes;
   o.samples_per_class = per_class + queries_per_class;
@@ -119,6 +124,8 @@ Split makeLargeData(int classes, int per_class, int queries_per_class, int lengt
   for (core::TimeSeries& sample : all.samples) {
     std::vector<double> offset(sample.dims);
     for (double& v : offset) v = shift(rng);
+    if (rigid)
+      for (int k = 3; k < sample.dims; ++k) offset[k] = offset[k % 3];
     for (int t = 0; t < sample.length(); ++t)
       for (int k = 0; k < sample.dims; ++k) sample.frame(t)[k] += offset[k];
   }
@@ -321,6 +328,25 @@ int bench(int runs, int queries, int large_runs, int large_queries, const std::s
       big.normalisation = core::SeriesNormalisation::kCentreExtent;
       benchDtw(large, big, tag + "_centre_extent", large_runs, large_queries, true);
     }
+  }
+  // The same with a person's offset as a skeleton has it: one 3-D shift of the whole hand (a
+  // rigid translation, the same size per frame), not 66 independent shifts. In 66 independent
+  // dimensions the offset differences between samples are all about the same size (a chi
+  // distribution with 66 degrees of freedom), so a query's same-class distances bunch
+  // together, which is what makes the case above hard to prune; with 3 the spread is ~5x
+  // wider. (The real skeleton set's distances are not known here; both are printed.)
+  for (int length : {30, 100}) {
+    const Split large = makeLargeData(20, 100, 10, length, 66, /*rigid=*/true);
+    std::printf(
+        "# large case, rigid 3-D offsets: %zu templates x 66 dims x %d frames, 20 classes, "
+        "%zu distinct queries, median of %d runs of %d predictions\n",
+        large.train.size(), length, large.queries.size(), large_runs, large_queries);
+    core::DtwOptions big;
+    big.radius = 0.25;
+    big.smoothing_factor = 1;
+    big.templates = core::DtwTemplateSelection::kAllSamples;
+    benchDtw(large, big, "_66d_" + std::to_string(length) + "_frames_rigid_offsets", large_runs,
+             large_queries, true);
   }
 
   if (!train.empty()) {
