@@ -189,8 +189,13 @@ void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std:
     for (int t = 0; t < templateCount(); ++t)
       halfMean(frames_.data() + static_cast<std::size_t>(offset_[t]) * stride_, length_[t],
                half_means_.data() + static_cast<std::size_t>(t) * stride_);
+    // Centred samples (centre_extent, z-normalisation) leave the projection bound no direction:
+    // those models screen in lane blocks, the others one template at a time (see predict()),
+    // and each keeps only its own form of the screen.
+    const bool centred = options_.normalisation == SeriesNormalisation::kCentreExtent ||
+                         options_.normalisation == SeriesNormalisation::kZNormalise;
     std::vector<float> columns_f, norms_f;
-    for (int t = 0; t < templateCount(); ++t) {
+    for (int t = 0; t < templateCount() && !centred; ++t) {
       screenColumns(frames_.data() + static_cast<std::size_t>(offset_[t]) * stride_, length_[t],
                     stride_, dims_, &columns_f, &norms_f);
       screen_offset_.push_back(screen_columns_.size());
@@ -202,7 +207,7 @@ void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std:
     // when all its lanes have given up).
     std::vector<const double*> lane_frames(kScreenLanes);
     std::vector<int> lane_lengths(kScreenLanes);
-    for (std::size_t g = 0; g < groups_.size(); ++g) {
+    for (std::size_t g = 0; g < groups_.size() && centred; ++g) {
       std::vector<int> chain, left = groups_[g];
       chain.push_back(left.front());
       left.erase(left.begin());
@@ -657,14 +662,6 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
     consider_exact(t, raw / scale);
   };
 
-  // Whether the query's and template t's means differ enough for a projection bound.
-  auto hasDirection = [&](int t) {
-    const double* mt = means_.data() + static_cast<std::size_t>(t) * stride_;
-    double norm = 0.0;
-    for (int k = 0; k < stride_; ++k)
-      norm += (ws->query_mean_[k] - mt[k]) * (ws->query_mean_[k] - mt[k]);
-    return std::sqrt(norm) > kMinShift * (ws->query_norm_max_ + norm_max_[t]);
-  };
   // One lane block of the large search (dtw_screen.h: 16 templates' screens at once): the
   // screen, then the exact DP of what it could not rule out, lowest screen bound first.
   auto visitBlock = [&](int b, int next) {
@@ -774,14 +771,11 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
                              frameDistance(h, ws->query_half_mean_.data(), stride_),
                          members[k]};
       }
-      // Lane blocks where no member has a projection direction (centred samples: every
-      // template then needs most of its DP, and 16 at once cost least); else one template at
-      // a time, each abandoned at its own row by the projection bound (on bench_dtw's data
-      // with offsets, blocks ran ~15 % slower: a block stops only when all 16 lanes have given
-      // up).
-      bool lanes = true;
-      for (std::size_t k = 0; k < members.size() && lanes; ++k) lanes = !hasDirection(members[k]);
-      if (!lanes) {
+      // Lane blocks for centred samples (no projection direction: every template then needs
+      // most of its DP, and 16 at once cost least); else one template at a time, each
+      // abandoned at its own row by the projection bound (on bench_dtw's data with offsets,
+      // blocks ran ~15 % slower: a block stops only when all 16 lanes have given up).
+      if (group_blocks_.empty()) {
         std::sort(ws->order_.begin(), ws->order_.end());
         for (std::size_t k = 0; k < ws->order_.size(); ++k) {
           if (k + 1 < ws->order_.size()) prefetchTemplate(ws->order_[k + 1].second);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 #include <limits>
+#include <string_view>
 
 #include "sign_hand/dynamic/dtw_distance.h"
 
@@ -385,9 +386,9 @@ const Kernels& kernels() {
   static const Kernels k512{avx512::lanes, avx512::costs, avx512::project};
   static const Kernels k2{avx2::lanes, avx2::costs, avx2::project};
   static const bool fma = (__builtin_cpu_init(), __builtin_cpu_supports("fma"));
-  const char* isa = dtwInstructionSet();
-  if (isa[3] == '5') return k512;       // "avx512"
-  if (isa[3] == '2' && fma) return k2;  // "avx2"
+  const std::string_view isa = dtwInstructionSet();
+  if (isa == "avx512") return k512;
+  if (isa == "avx2" && fma) return k2;
 #endif
   static const Kernels base_kernels;
   return base_kernels;

@@ -55,9 +55,9 @@
 // can win (accumulated cost plus the projected bound of what follows each cell); only a
 // template the screen cannot rule out gets the exact double DP, abandoned the same way. Still
 // exact, and bit-identical to the exhaustive search.
-// Where no member of a group has a projection direction (centred samples, as after
-// centre_extent: nearly every template of the query's class then needs most of its DP), the
-// group is screened in lane blocks instead: 16 templates side by side, one per vector lane
+// Models of centred samples (centre_extent, z-normalisation: no projection direction, and
+// nearly every template of the query's class then needs most of its DP) screen each group in
+// lane blocks instead: 16 templates side by side, one per vector lane
 // (dtw_screen.h screenDtwLanes(); blocks built at load time from a nearest-mean chain of the
 // group's members), nearest block first; what a block's screen cannot rule out gets the exact
 // DP, lowest screen bound first.
@@ -279,10 +279,12 @@ class DtwClassifier {
   std::vector<double> group_mean_boxes_;
   std::vector<double> half_means_;  // per template, halfMean() (padded): orders members
   // Per template, its screen form (dtw_screen.h): dims x screenStride(length) floats from
-  // screen_offset_[t], and screenStride(length) squared norms from screen_offset_[t] / dims.
+  // screen_offset_[t], and screenStride(length) squared norms from screen_offset_[t] / dims
+  // (models of samples that are not centred; the others have lane blocks).
   std::vector<float> screen_columns_, screen_norms_;
   std::vector<std::size_t> screen_offset_;
-  // Lane blocks (dtw_screen.h): per group, its members in blocks of up to kScreenLanes.
+  // Lane blocks (dtw_screen.h; models of centred samples): per group, its members in blocks of
+  // up to kScreenLanes.
   struct LaneBlock {
     int count = 0;
     std::array<int, kScreenLanes> members{};
