@@ -80,11 +80,12 @@ sign_hand_log "results (unseen test subjects; rejected samples count as wrong; b
 for r in "${results[@]}"; do echo "  $r"; done
 echo "  thesis SVM (Tables 4.5, 4.9, 4.13, 4.15): HRI digits 98.25 %, HRI letters 98.44 %, RRI digits 100 %, RRI letters 99.83 %"
 
-# The dynamic gestures (thesis 5.4.2): ND-DTW keeping every training sample as a template, the
-# rejection coefficient calibrated for live spotting on validation signers s20-s29 (README,
-# "Dynamic gestures"), tested on the unseen s10-s19 (Table 5.2's layout in the log).
+# The dynamic gestures (thesis 5.4.2): ND-DTW keeping every training sample as a template, each
+# class's rejection coefficient calibrated for live spotting on the training signers' own mixed
+# sessions, each signer held out of the model that spots them (README, "Dynamic gestures";
+# eval/spotting_calibration.h), tested on the unseen s10-s19 (Table 5.2's layout in the log).
 GTRAIN="$SIGN_HAND_WS/devel/lib/sign_hand/train_gestures"
 sign_hand_log "training the gesture model -> $MODELS/gestures.model"
 "$GTRAIN" --train "$DATA/gestures_train.csv" --test "$DATA/gestures_test.csv" --classifier dtw --templates all \
-  --gamma 1.5 --out "$MODELS/gestures.model" > "$MODELS/gestures.log"
+  --spotting-sessions 6 --subject-seed 1 --out "$MODELS/gestures.model" > "$MODELS/gestures.log"
 echo "  gestures (gestures.model, ND-DTW): $(value accuracy_percent "$MODELS/gestures.log") % of $(value n_test "$MODELS/gestures.log"), rejected $(value rejected "$MODELS/gestures.log"); thesis Table 5.2: ND-DTW 95 %, DHMM 97 %"

@@ -29,7 +29,9 @@ sign_hand_add_tool(servo_config sign_hand_actuate CLI11::CLI11)
 sign_hand_add_tool(simulate sign_hand_sim sign_hand_ros sign_hand_tool_cli
   ${rosbag_storage_LIBRARIES})
 sign_hand_add_tool(train sign_hand_eval sign_hand_tool_cli)
-sign_hand_add_tool(train_gestures sign_hand_eval sign_hand_tool_cli)
+# The spotting calibration simulates the training subjects' sessions and runs the spotter with
+# classifier_node's parameter table's defaults (sign_hand_ros; no roscpp).
+sign_hand_add_tool(train_gestures sign_hand_eval sign_hand_sim sign_hand_ros sign_hand_tool_cli)
 
 # Every tools/*.cpp must be listed above: a new tool states what it links.
 file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

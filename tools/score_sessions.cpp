@@ -20,6 +20,8 @@
 //   posture, from the first frame of the stable hold (the ground truth's posture span) and
 //   from the frame the hold completed (the arbiter's own wait); gesture, from its last frame.
 // Prints one line per session and the totals, ending with machine-readable lines.
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -50,6 +52,7 @@ struct Args {
   std::vector<std::string> labels, gestures, fixed_sequence, params;
   int repeats = 2, idle = 2;
   bool verbose = false;
+  bool why_missed = false;
   // < 0: the spotter's or the arbiter's own default.
   double gamma = -1.0, confirm = -1.0, settle = -1.0, end_still = -1.0, end_travel = -1.0;
   double hold = -1.0, gesture_motion = -1.0, palm_travel = -1.0;
@@ -69,6 +72,9 @@ void addOptions(CLI::App& app, Args& a) {
   tools::addList(app, "--sequence", &a.fixed_sequence,
                  "one given session, seed as given (a bundled recording's)");
   app.add_flag("--verbose", a.verbose, "every answer, slow or missed posture and gesture report");
+  app.add_flag("--why-missed", a.why_missed,
+               "per missed gesture: its best window against each class, and what was reported "
+               "over it");
   const std::string g = "Gesture spotting";
   app.add_option("--gesture-model", a.gesture_model_path, "DTW gesture model: mixed sessions")
       ->group(g);
@@ -231,12 +237,24 @@ int run(Args args) {
       StaticPostureRecogniser recogniser(std::move(classifier), node.recogniser);
       std::unique_ptr<GestureSpotter> spotter;
       if (gesture_model) spotter = std::make_unique<GestureSpotter>(gesture_model, spot_options);
+      // --why-missed: every window the DTW saw, with its exact distance to every class.
+      struct SeenWindow {
+        std::int64_t first, last;
+        int winner;
+        std::array<double, kMaxGestureClasses> distance;
+      };
+      std::vector<SeenWindow> seen;
+      if (spotter && args.why_missed)
+        spotter->setWindowObserver([&](const SpotterWindow& w) {
+          const DtwPrediction exact = gesture_model->predict(*w.series, DtwSearch::kExhaustive);
+          seen.push_back({w.first_frame_id, w.last_frame_id, exact.label, exact.class_distance});
+        });
       RecognitionArbiter arbiter(arbiter_options);
       StreamOrder order(node.recogniser.order);
       std::vector<TruthSpan> truth;
       std::vector<RecognitionEvent> events;
       std::vector<FrameSpan> gesture_truth, gesture_reports;
-      std::vector<double> gesture_report_stamps;
+      std::vector<double> gesture_report_stamps, gesture_report_scores;
       std::vector<double> truth_first_stamp, truth_last_stamp;  // per truth span
       std::vector<bool> truth_is_gesture;
       std::vector<std::string> truth_gesture_label;  // per truth span; "" unless a gesture
@@ -252,6 +270,7 @@ int run(Args args) {
       auto report = [&](const SpottedGesture& g) {
         gesture_reports.push_back({g.first_frame_id, g.last_frame_id, g.label});
         gesture_report_stamps.push_back(g.reported_stamp);
+        gesture_report_scores.push_back(g.score);
       };
       double previous_stamp = 0.0;
       while (!simulator.finished()) {
@@ -358,7 +377,19 @@ int run(Args args) {
         }
         if (best > 0) gesture_from_end_ms.push_back(1e3 * (gesture_report_stamps[r] - end));
         // Out while the signer is still performing it (a match ending inside the gesture).
-        if (best > 0 && gesture_report_stamps[r] < end - 0.3) ++gestures_reported_early;
+        if (best > 0 && gesture_report_stamps[r] < end - 0.3) {
+          ++gestures_reported_early;
+          if (args.why_missed)
+            for (std::size_t k = 0; k < truth.size(); ++k)
+              if (truth_is_gesture[k] && truth_last_stamp[k] == end)
+                std::printf(
+                    "    early: %s frames %ld..%ld (%.3f..%.3f s) reported at %.3f s as frames "
+                    "%ld..%ld\n",
+                    gesture_reports[r].label.c_str(), static_cast<long>(truth[k].first_frame_id),
+                    static_cast<long>(truth[k].last_frame_id), truth_first_stamp[k], end,
+                    gesture_report_stamps[r], static_cast<long>(gesture_reports[r].first_frame_id),
+                    static_cast<long>(gesture_reports[r].last_frame_id));
+        }
         if (verbose)
           std::printf(
               "    gesture %s frames %ld..%ld reported at %.3f s, %.0f ms after the gesture's last "
@@ -367,6 +398,88 @@ int run(Args args) {
               static_cast<long>(gesture_reports[r].first_frame_id),
               static_cast<long>(gesture_reports[r].last_frame_id), gesture_report_stamps[r],
               best > 0 ? 1e3 * (gesture_report_stamps[r] - end) : 0.0);
+      }
+      if (args.why_missed) {
+        // Each gesture without a correct report: its best windows (overlapping it by at least
+        // half of the shorter, as the score matches), and the reports over it.
+        for (const FrameSpan& t : gesture_truth) {
+          bool found = false;
+          for (const FrameSpan& r : gesture_reports)
+            found |= r.label == t.label && std::min(r.last_frame_id, t.last_frame_id) -
+                                                   std::max(r.first_frame_id, t.first_frame_id) >=
+                                               0.5 * std::min(r.length(), t.length());
+          if (found) continue;
+          const auto& names = gesture_model->classNames();
+          const int c =
+              static_cast<int>(std::find(names.begin(), names.end(), t.label) - names.begin());
+          double own = 1e9, own_won = 1e9, other = 1e9;
+          int other_label = -1;
+          std::int64_t own_first = 0, own_last = 0;
+          for (const SeenWindow& w : seen) {
+            const std::int64_t ov =
+                std::min(w.last, t.last_frame_id) - std::max(w.first, t.first_frame_id) + 1;
+            if (ov < 0.5 * std::min(w.last - w.first + 1, t.length())) continue;
+            const double sc = w.distance[c] / gesture_model->classThreshold(c);
+            if (sc < own) own = sc, own_first = w.first, own_last = w.last;
+            if (w.winner == c) own_won = std::min(own_won, sc);
+            if (w.winner != c) {
+              const double so = w.distance[w.winner] / gesture_model->classThreshold(w.winner);
+              if (so < other) other = so, other_label = w.winner;
+            }
+          }
+          const double z =
+              (own * gesture_model->classThreshold(c) - gesture_model->classMeanDistance(c)) /
+              gesture_model->classDistanceDeviation(c);
+          std::printf(
+              "    why missed: gesture %s frames %ld..%ld: best own-class window %ld..%ld score "
+              "%.3f (gamma needed %.2f), best where it wins %.3f, best other class %s %.3f\n",
+              t.label.c_str(), static_cast<long>(t.first_frame_id),
+              static_cast<long>(t.last_frame_id), static_cast<long>(own_first),
+              static_cast<long>(own_last), own, z, own_won,
+              other_label >= 0 ? names[other_label].c_str() : "-", other);
+          for (const FrameSpan& r : gesture_reports)
+            if (std::min(r.last_frame_id, t.last_frame_id) >=
+                std::max(r.first_frame_id, t.first_frame_id))
+              std::printf("      over it: reported %s frames %ld..%ld\n", r.label.c_str(),
+                          static_cast<long>(r.first_frame_id), static_cast<long>(r.last_frame_id));
+        }
+      }
+      if (args.why_missed) {
+        // Each report that is not a first correct one: what the signer was doing under it.
+        std::vector<bool> taken(gesture_truth.size(), false);
+        for (std::size_t ri = 0; ri < gesture_reports.size(); ++ri) {
+          const FrameSpan& r = gesture_reports[ri];
+          int best = -1;
+          std::int64_t best_ov = 0;
+          for (std::size_t k = 0; k < gesture_truth.size(); ++k) {
+            const std::int64_t ov = std::min(r.last_frame_id, gesture_truth[k].last_frame_id) -
+                                    std::max(r.first_frame_id, gesture_truth[k].first_frame_id) + 1;
+            if (ov > best_ov) best_ov = ov, best = static_cast<int>(k);
+          }
+          const bool ok = best >= 0 &&
+                          best_ov >= 0.5 * std::min(r.length(), gesture_truth[best].length()) &&
+                          !taken[best] && gesture_truth[best].label == r.label;
+          if (best >= 0 && best_ov >= 0.5 * std::min(r.length(), gesture_truth[best].length()))
+            taken[best] = true;
+          if (ok) continue;
+          std::string under;
+          for (std::size_t k = 0; k < truth.size(); ++k) {
+            if (std::min(r.last_frame_id, truth[k].last_frame_id) <
+                std::max(r.first_frame_id, truth[k].first_frame_id))
+              continue;
+            char b[96];
+            std::snprintf(b, sizeof b, " %s[%ld..%ld]",
+                          !truth[k].label.empty() ? truth[k].label.c_str()
+                          : truth_is_gesture[k]   ? truth_gesture_label[k].c_str()
+                                                  : "(idle/transition)",
+                          static_cast<long>(truth[k].first_frame_id),
+                          static_cast<long>(truth[k].last_frame_id));
+            under += b;
+          }
+          std::printf("    why wrong: reported %s frames %ld..%ld score %.3f over%s\n",
+                      r.label.c_str(), static_cast<long>(r.first_frame_id),
+                      static_cast<long>(r.last_frame_id), gesture_report_scores[ri], under.c_str());
+        }
       }
       const SessionScore s = scoreSession(truth, events);
       if (verbose) {

@@ -7,6 +7,7 @@
 //       [--gamma 0.25]                                                      (DTW)
 //       [--symbols 20] [--states 10] [--threshold 0.2] [--seed 1]          (DHMM)
 //       [--no-rejection] [--max-messages 10]
+//       [--spotting-sessions N [--subject-seed 1] [--session-postures 0,..,9] [--session-idle 2]]
 //
 // Defaults are the thesis' parameters (5.6; dtw_classifier.h, dhmm_classifier.h), except the
 // DTW's normalisation and resampling: unless given, they are chosen by cross-validation on
@@ -19,6 +20,12 @@
 //   predict_us_per_sample: Y
 //   rejected: N
 //   n_test: M
+// With --spotting-sessions N (DTW only) the rejection is calibrated where the model is used:
+// every training subject (the simulator's signer of the recordings, --subject-seed) signs one
+// mixed session with every gesture and posture N times, the live spotter runs over it with a
+// model trained without that subject (leave-subjects-out folds) and classifier_node's default
+// spotter parameters, and every class gets its own gamma (eval/spotting_calibration.h); --gamma
+// and the clip-based calibration are then not used.
 // Exit status: 0 success, 1 bad usage, 2 unreadable input or unusable data.
 #include <algorithm>
 #include <chrono>
@@ -39,11 +46,18 @@
 #include "sign_hand/eval/eval_data.h"
 #include "sign_hand/eval/evaluation.h"
 #include "sign_hand/eval/frr_calibration.h"
+#include "sign_hand/eval/spotting_calibration.h"
+#include "sign_hand/ros/classifier_params.h"
+#include "sign_hand/sim/hand_model.h"
+#include "sign_hand/sim/random.h"
+#include "sign_hand/sim/session_simulator.h"
+#include "sign_hand/sim/subject.h"
 #include "tool_cli.h"
 
 using namespace sign_hand::core;
 using namespace sign_hand::eval;
 namespace tools = sign_hand::tools;
+namespace sim = sign_hand::sim;
 
 namespace {
 
@@ -58,6 +72,11 @@ struct Args {
   bool no_rejection = false;
   tools::RejectionOptions rejection;
   bool knob_given = false;  // --gamma (dtw) / --threshold (hmm) on the command line
+  // The spotting calibration (0 rounds: off).
+  int spotting_rounds = 0;
+  std::uint64_t subject_seed = 1;
+  std::vector<std::string> session_postures = {"0", "1", "2", "3", "4", "5", "6", "7", "8", "9"};
+  int session_idle = 2;
 };
 
 void addOptions(CLI::App& app, Args& a) {
@@ -121,6 +140,79 @@ void addOptions(CLI::App& app, Args& a) {
       ->group(dhmm);
   app.add_flag("--no-rejection", a.no_rejection, "no null rejection (either classifier)");
   tools::addRejectionOptions(app, &a.rejection);
+  const std::string spot = "Spotting calibration (DTW; eval/spotting_calibration.h)";
+  app.add_option("--spotting-sessions", a.spotting_rounds,
+                 "rounds of every gesture and posture in each training subject's mixed session; "
+                 "0: off (clip-based calibration or --gamma)")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str()
+      ->group(spot);
+  app.add_option("--subject-seed", a.subject_seed,
+                 "simulator seed of the training recordings (their signers sign the sessions)")
+      ->capture_default_str()
+      ->group(spot);
+  tools::addList(app, "--session-postures", &a.session_postures,
+                 "HRI postures signed between the gestures")
+      ->group(spot);
+  app.add_option("--session-idle", a.session_idle, "pauses or meaningless movements a round")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str()
+      ->group(spot);
+}
+
+// The training subject `who` ("s03": the simulator's signer 3 of the recordings' seed) signs
+// every gesture and posture `rounds` times, shuffled (never the same twice in a row), with
+// pauses and meaningless movements, as score_sessions' mixed sessions.
+std::vector<SpottingSession> trainingSubjectSession(const Args& a, const sim::HandModel& hand,
+                                                    const std::vector<std::string>& gestures,
+                                                    const std::string& who) {
+  int index = -1;
+  char rest = 0;
+  if (std::sscanf(who.c_str(), "s%d%c", &index, &rest) != 1 || index < 0)
+    throw std::invalid_argument("spotting calibration: subject '" + who +
+                                "' is not a simulated signer (sNN)");
+  sim::SessionConfig config;
+  config.mode = sim::Mode::kHri;
+  config.seed = a.subject_seed;
+  config.subject_index = index;
+  config.subject = sim::makeHumanSubject(index, a.subject_seed, hand.handLength());
+  config.gestures = gestures;
+  std::vector<std::string> items = a.session_postures;
+  items.insert(items.end(), gestures.begin(), gestures.end());
+  for (int k = 0; k < a.session_idle; ++k) items.push_back(sim::kIdleToken);
+  sim::Rng rng = sim::Rng::derive(a.subject_seed, "spotting_session:" + who);
+  for (int r = 0; r < a.spotting_rounds; ++r) {
+    std::vector<std::string> round = items;
+    for (std::size_t k = round.size(); k > 1; --k)
+      std::swap(round[k - 1], round[rng.uniformInt(0, static_cast<int>(k) - 1)]);
+    if (!config.sequence.empty() && config.sequence.back() == round.front())
+      std::swap(round.front(), round.back());
+    config.sequence.insert(config.sequence.end(), round.begin(), round.end());
+  }
+  sim::SessionSimulator simulator(hand, config);
+  SpottingSession s;
+  s.subject = who;
+  while (!simulator.finished()) {
+    s.frames.push_back(simulator.next());
+    if (simulator.spanStarted() && simulator.span().kind == sim::GroundTruthSpan::Kind::kDynamic)
+      s.gestures.push_back({simulator.span().first_frame_id, simulator.span().last_frame_id,
+                            simulator.span().label});
+  }
+  return {s};
+}
+
+// Every class's gamma from the training subjects' sessions (see the top of this file).
+void calibrateOnSessions(const Args& a, const PreparedGestures& train, DtwClassifier* model) {
+  const sim::HandModel hand = sim::HandModel::load(sim::findUrdf());
+  sign_hand::ClassifierNodeConfig node;  // classifier_node's defaults (config/classifier.yaml)
+  node.deriveShared();
+  const SpottingGammaCalibration c = calibrateSpottingGamma(
+      model->options(), train.data, train.subjects, node.spotter, [&](const std::string& who) {
+        return trainingSubjectSession(a, hand, model->classNames(), who);
+      });
+  model->setClassRejectionGammas(c.gamma);
+  model->setRejectionCalibration(c.record());
+  std::printf("%s\n", c.summary().c_str());
 }
 
 // The model's parameters as the registry's keys, for the calibration's fold models.
@@ -153,7 +245,7 @@ ClassifierParams registryParams(const Args& a) {
 // training subjects, unless given, switched off or --rejection thesis. Returns how the knob
 // was chosen, for the model file's [rejection] (method fixed when it was not calibrated).
 RejectionCalibration calibrate(Args& a, const PreparedGestures& train) {
-  if (a.no_rejection) return {};
+  if (a.no_rejection || a.spotting_rounds > 0) return {};
   const ClassifierParams p = registryParams(a);
   const RejectionPolicy policy = rejectionPolicy(a.classifier, p);
   if (!policy.calibrated) return {};
@@ -213,7 +305,16 @@ void evaluate(const Classifier& model, const GestureDataset& test, ConfusionMatr
 
 std::string describe(const Args& a) {
   char buf[256];
-  if (a.classifier == "dtw")
+  if (a.classifier == "dtw" && a.spotting_rounds > 0 && a.dtw.null_rejection)
+    std::snprintf(
+        buf, sizeof buf,
+        "ND-DTW (radius %.2f, smoothing %d, normalisation %s, resample %s, templates "
+        "%s, rejection on, gamma per class from spotted sessions)",
+        a.dtw.radius, a.dtw.smoothing_factor,
+        a.dtw.choose_normalisation ? "auto" : seriesNormalisationName(a.dtw.normalisation),
+        a.dtw.choose_resampling ? "auto" : std::to_string(a.dtw.resample_length).c_str(),
+        dtwTemplateSelectionName(a.dtw.templates));
+  else if (a.classifier == "dtw")
     std::snprintf(
         buf, sizeof buf,
         "ND-DTW (radius %.2f, smoothing %d, normalisation %s, resample %s, templates "
@@ -267,6 +368,7 @@ int run(Args& a) {
     std::printf("dtw_normalisation: %s\ndtw_resample: %d\n",
                 seriesNormalisationName(model.options().normalisation),
                 model.options().resample_length);
+    if (a.spotting_rounds > 0 && !a.no_rejection) calibrateOnSessions(a, train, &model);
     if (!a.out.empty()) model.save(a.out);
     std::printf("%d templates\n", model.templateCount());
     evaluate<DtwClassifier, DtwWorkspace>(model, test.data, &cm, &class_us);
@@ -314,6 +416,11 @@ int main(int argc, char** argv) {
   auto check = [&] {
     if (args.no_rejection) args.dtw.null_rejection = args.dhmm.null_rejection = false;
     args.knob_given = app.count(args.classifier == "dtw" ? "--gamma" : "--threshold") > 0;
+    if (args.spotting_rounds > 0 && args.classifier != "dtw")
+      throw CLI::ValidationError("--spotting-sessions", "calibrates the DTW only");
+    if (args.spotting_rounds > 0 && args.knob_given)
+      throw CLI::ValidationError("--spotting-sessions",
+                                 "calibrates every class's gamma: do not give --gamma too");
     // Explicit options win; what is left open is chosen by cross-validation at training.
     std::string& n = args.normalise;
     std::transform(n.begin(), n.end(), n.begin(), ::tolower);

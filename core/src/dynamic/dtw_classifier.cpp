@@ -232,15 +232,32 @@ TimeSeries DtwClassifier::templateSeries(int t) const {
   return s;
 }
 
+double DtwClassifier::classRejectionGamma(int c) const {
+  return class_gamma_.empty() ? options_.rejection_gamma : class_gamma_[c];
+}
+
 void DtwClassifier::recomputeThresholds() {
   thresholds_.resize(class_mu_.size());
   for (std::size_t c = 0; c < class_mu_.size(); ++c)
-    thresholds_[c] = std::max(0.0, class_mu_[c] + options_.rejection_gamma * class_sigma_[c]);
+    thresholds_[c] =
+        std::max(0.0, class_mu_[c] + classRejectionGamma(static_cast<int>(c)) * class_sigma_[c]);
 }
 
 void DtwClassifier::setRejectionGamma(double gamma) {
   if (!std::isfinite(gamma)) throw std::invalid_argument("DTW: rejection gamma must be finite");
   options_.rejection_gamma = gamma;
+  class_gamma_.clear();
+  recomputeThresholds();
+}
+
+void DtwClassifier::setClassRejectionGammas(const std::vector<double>& gamma) {
+  if (static_cast<int>(gamma.size()) != classCount())
+    throw std::invalid_argument("DTW: " + std::to_string(gamma.size()) +
+                                " class rejection gammas for " + std::to_string(classCount()) +
+                                " classes");
+  for (double g : gamma)
+    if (!std::isfinite(g)) throw std::invalid_argument("DTW: rejection gamma must be finite");
+  class_gamma_ = gamma;
   recomputeThresholds();
 }
 
@@ -333,6 +350,7 @@ void DtwClassifier::train(const GestureDataset& data, const std::vector<std::str
   dims_ = dims;
   class_mu_ = mu;
   class_sigma_ = sigma;
+  class_gamma_.clear();
   recomputeThresholds();
   adoptTemplates(templates, labels, sources);
 }
@@ -737,6 +755,7 @@ void DtwClassifier::save(const std::string& path) const {
   w.beginSection("rejection");
   w.addInteger("enabled", options_.null_rejection ? 1 : 0);
   w.addNumber("gamma", options_.rejection_gamma);
+  if (!class_gamma_.empty()) w.addNumbers("class_gamma", class_gamma_);
   w.addNumbers("mean_distance", class_mu_);
   w.addNumbers("distance_deviation", class_sigma_);
   w.addNumbers("threshold", thresholds_);
@@ -805,11 +824,21 @@ DtwClassifier DtwClassifier::load(const ModelFileReader& file, const ModelExpect
   const std::vector<double> mu = rejection.numbers("mean_distance", count);
   const std::vector<double> sigma = rejection.numbers("distance_deviation", count);
   const std::vector<double> threshold = rejection.numbers("threshold", count);
+  // Per-class coefficients (calibrated on spotted windows, eval/spotting_calibration.h);
+  // files without the key use `gamma` for every class.
+  std::vector<double> class_gamma;
+  if (rejection.has("class_gamma")) {
+    class_gamma = rejection.numbers("class_gamma", count);
+    for (double g : class_gamma)
+      if (!std::isfinite(g))
+        rejection.fail(rejection.entry("class_gamma").line, "class_gamma must be finite");
+  }
   for (int c = 0; c < count; ++c) {
     if (mu[c] < 0.0 || sigma[c] < 0.0)
       rejection.fail(rejection.entry("mean_distance").line,
                      "distances and deviations must be non-negative");
-    const double expected = std::max(0.0, mu[c] + options.rejection_gamma * sigma[c]);
+    const double gamma = class_gamma.empty() ? options.rejection_gamma : class_gamma[c];
+    const double expected = std::max(0.0, mu[c] + gamma * sigma[c]);
     if (std::fabs(threshold[c] - expected) > 1e-9 * std::max(1.0, std::fabs(expected)))
       rejection.fail(rejection.entry("threshold").line,
                      "threshold of class '" + names[c] + "' is not mean + gamma * deviation");
@@ -852,6 +881,7 @@ DtwClassifier DtwClassifier::load(const ModelFileReader& file, const ModelExpect
   out.class_mu_ = mu;
   out.class_sigma_ = sigma;
   out.thresholds_ = threshold;
+  out.class_gamma_ = class_gamma;
   out.rejection_calibration_ = readRejectionCalibration(file);
   out.adoptTemplates(series, labels, sources);
   return out;

@@ -645,6 +645,25 @@ double dtwDistance(const double* query, const double* tmpl, int stride, const Dt
                             band, rows);
 }
 
+void dtwOpenEndTotals(const double* query, int rows, const double* tmpl, int cols, int stride,
+                      std::vector<double>* scratch, std::vector<double>* totals) {
+  // Two rows of D, with D(-1, -1) = 0 and +inf elsewhere outside the matrix; each cell as the
+  // banded DP evaluates it: local cost + min3 of its three predecessors.
+  scratch->assign(static_cast<std::size_t>(2 * (cols + 1)), kInf);
+  double* prev = scratch->data();
+  double* cur = prev + cols + 1;
+  prev[0] = 0.0;
+  for (int i = 0; i < rows; ++i) {
+    const double* q = query + static_cast<std::size_t>(i) * stride;
+    cur[0] = kInf;
+    for (int j = 1; j <= cols; ++j)
+      cur[j] = frameDistance(q, tmpl + static_cast<std::size_t>(j - 1) * stride, stride) +
+               min3(prev[j - 1], prev[j], cur[j - 1]);
+    std::swap(prev, cur);
+  }
+  totals->assign(prev + 1, prev + 1 + cols);
+}
+
 double dtwDistanceAbandoning(const double* query, const double* tmpl, int stride,
                              const DtwBand& band, const double* suffix_bound, double abandon_above,
                              double scale, DtwRows* rows, double* bound_at_abandon) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sign_hand/dynamic/dtw_distance.h"
 #include "sign_hand/dynamic/gesture_feature.h"
 #include "sign_hand/preprocess/static_gate.h"
 
@@ -18,33 +19,6 @@ void require(bool ok, const char* what) {
 // Two windows overlap by more than `slack` seconds.
 bool overlaps(const SpottedGesture& a, const SpottedGesture& b, double slack) {
   return std::min(a.last_stamp, b.last_stamp) - std::max(a.first_stamp, b.first_stamp) > slack;
-}
-
-// DTW of query q (m frames) against template t (n frames), unconstrained, with the
-// classifier's local cost (Euclidean) and scale (cost over the two lengths); on return
-// (*cost)[j - 1] = D(m, j) / (m + j): the whole query against the template's first j frames.
-void openEndCosts(const TimeSeries& q, const TimeSeries& t, std::vector<double>* rows,
-                  std::vector<double>* cost) {
-  const int m = q.length(), n = t.length(), d = q.dims;
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  rows->assign(static_cast<std::size_t>(2 * (n + 1)), kInf);
-  double* prev = rows->data();
-  double* cur = prev + n + 1;
-  prev[0] = 0.0;
-  for (int i = 1; i <= m; ++i) {
-    cur[0] = kInf;
-    for (int j = 1; j <= n; ++j) {
-      double s2 = 0.0;
-      for (int k = 0; k < d; ++k) {
-        const double x = q.frame(i - 1)[k] - t.frame(j - 1)[k];
-        s2 += x * x;
-      }
-      cur[j] = std::sqrt(s2) + std::min({prev[j - 1], prev[j], cur[j - 1]});
-    }
-    std::swap(prev, cur);
-  }
-  cost->resize(static_cast<std::size_t>(n));
-  for (int j = 1; j <= n; ++j) (*cost)[j - 1] = prev[j] / static_cast<double>(m + j);
 }
 
 }  // namespace
@@ -83,10 +57,15 @@ GestureSpotter::GestureSpotter(std::shared_ptr<const DtwClassifier> model,
   raw_.features = TimeSeries(0, kGestureFeatureDimension);
   raw_.features.data.reserve(static_cast<std::size_t>(max_samples) * kGestureFeatureDimension);
   raw_.defects.reserve(max_samples);
+  // The templates as matched, padded for the DTW distance code (dtw_distance.h).
   class_templates_.resize(static_cast<std::size_t>(model_->classCount()));
-  for (int t = 0; t < model_->templateCount(); ++t)
-    class_templates_[static_cast<std::size_t>(model_->templateLabel(t))].push_back(
-        model_->templateSeries(t));
+  for (int t = 0; t < model_->templateCount(); ++t) {
+    const TimeSeries series = model_->templateSeries(t);
+    PaddedTemplate p;
+    p.length = series.length();
+    padFrames(series.data.data(), series.length(), series.dims, &p.frames);
+    class_templates_[static_cast<std::size_t>(model_->templateLabel(t))].push_back(std::move(p));
+  }
 }
 
 void GestureSpotter::clearStops() {
@@ -119,13 +98,18 @@ double GestureSpotter::wholeOverPrefix(const TimeSeries& window, int label) {
   // A window that ends at a pause or a reversal inside a gesture (the turn of a wrist roll)
   // can still be within its class's threshold; matched open-ended, it fits a start of the
   // templates better than all of them.
+  // Costs scaled as the classifier's (the total over the two lengths).
   const TimeSeries q = model_->prepare(window);
+  const int m = q.length();
+  padFrames(q.data.data(), m, q.dims, &dp_query_);
+  const int stride = paddedStride(q.dims);
   double whole = std::numeric_limits<double>::infinity();
   double prefix = std::numeric_limits<double>::infinity();
-  for (const TimeSeries& t : class_templates_[static_cast<std::size_t>(label)]) {
-    openEndCosts(q, t, &dp_rows_, &dp_cost_);
-    whole = std::min(whole, dp_cost_.back());
-    for (std::size_t j = 0; j + 1 < dp_cost_.size(); ++j) prefix = std::min(prefix, dp_cost_[j]);
+  for (const PaddedTemplate& t : class_templates_[static_cast<std::size_t>(label)]) {
+    dtwOpenEndTotals(dp_query_.data(), m, t.frames.data(), t.length, stride, &dp_rows_, &dp_cost_);
+    whole = std::min(whole, dp_cost_.back() / static_cast<double>(m + t.length));
+    for (int j = 1; j < t.length; ++j)
+      prefix = std::min(prefix, dp_cost_[j - 1] / static_cast<double>(m + j));
   }
   return whole > 0.0 ? prefix / whole : std::numeric_limits<double>::infinity();
 }
@@ -319,15 +303,16 @@ std::optional<SpottedGesture> GestureSpotter::classifyWindow() {
   if (const Entry* start = window_entries_[first])
     matching_from_ = std::min(matching_from_, start->stamp);
   const DtwPrediction p = model_->predict(series_, &workspace_);
-  if (p.rejected || p.label < 0) {
-    ++counters_.windows_rejected;
-    return std::nullopt;
-  }
   // The nearest real frames to the first and last kept instants.
   const Entry* a = nullptr;
   const Entry* b = nullptr;
   for (int k = first; k <= last && !a; ++k) a = window_entries_[k];
   for (int k = last; k >= first && !b; --k) b = window_entries_[k];
+  if (observer_ && a && b) observer_({a->frame_id, b->frame_id, a->stamp, b->stamp, &series_, &p});
+  if (p.rejected || p.label < 0) {
+    ++counters_.windows_rejected;
+    return std::nullopt;
+  }
   if (!a || !b) return std::nullopt;
   SpottedGesture g;
   g.label_index = p.label;
@@ -376,7 +361,10 @@ std::optional<SpottedGesture> GestureSpotter::confirm(const Entry& newest) {
   // travels; a rolling or re-shaping hand keeps its palm in place), or every window starting
   // with the candidate has been tried. A good match of the first part of a rotation gesture
   // is otherwise reported while the wrist is still rolling, and the rest reported again.
-  const bool rested = still_since_ <= newest.stamp - options_.end_still_s;
+  // A rest ends only a whole gesture: the shape-change gestures hold their shape still for
+  // ~0.8 s halfway through (5 -> 4, held, -> 5), and a match of their first half was reported
+  // there, the rest then a second time.
+  const bool rested = pending_complete_ && still_since_ <= newest.stamp - options_.end_still_s;
   const bool moved_on = pendingPalmTravel() >= options_.end_palm_travel_m;
   const bool exhausted = newest.stamp - pending_->first_stamp >= options_.max_duration_s;
   if (!rested && !moved_on && !exhausted) return std::nullopt;

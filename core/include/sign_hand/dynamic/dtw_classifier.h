@@ -204,8 +204,15 @@ class DtwClassifier {
   // The same from a file already read (no raw sections).
   static DtwClassifier load(const ModelFileReader& file, const ModelExpectation& expect);
 
-  // Re-derives every class threshold from the stored training statistics.
+  // Re-derives every class threshold from the stored training statistics, one gamma for all
+  // classes (replacing any per-class ones).
   void setRejectionGamma(double gamma);
+  // One gamma per class (classCount() finite values; std::invalid_argument otherwise): the
+  // spotting calibration's (eval/spotting_calibration.h), saved as [rejection] class_gamma.
+  // train() and setRejectionGamma() drop them.
+  void setClassRejectionGammas(const std::vector<double>& gamma);
+  // Class c's gamma: its own where set, else options().rejection_gamma.
+  double classRejectionGamma(int c) const;
   void setNullRejection(bool on) { options_.null_rejection = on; }
   // How the rejection knob was chosen (issue 10), saved in [rejection] after its keys as the
   // posture models save it (model_header.h: method, target_frr, heldout_frr, validation);
@@ -274,6 +281,7 @@ class DtwClassifier {
   std::vector<float> screen_columns_, screen_norms_;
   std::vector<std::size_t> screen_offset_;
   std::vector<double> class_mu_, class_sigma_, thresholds_;
+  std::vector<double> class_gamma_;  // per class; empty: options_.rejection_gamma for all
   DtwSelection selection_;
 };
 

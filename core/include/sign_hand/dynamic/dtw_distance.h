@@ -99,6 +99,14 @@ struct DtwRows {
 double dtwDistance(const double* query, const double* tmpl, int stride, const DtwBand& band,
                    DtwRows* rows);
 
+// Open-end DTW on the template's side, over the whole matrix (no band): (*totals)[j - 1] is the
+// cheapest path's sum of frame distances from (0, 0) to (M-1, j-1), the whole query against
+// the template's first j frames, for j = 1..N (totals resized to N). The same steps and local
+// costs as dtwDistance(), so (*totals)[N-1] equals dtwDistance() under a radius-1 band. query:
+// `rows` padded frames, tmpl: `cols` padded frames; scratch: reused between calls.
+void dtwOpenEndTotals(const double* query, int rows, const double* tmpl, int cols, int stride,
+                      std::vector<double>* scratch, std::vector<double>* totals);
+
 // As dtwDistance(), but gives up (returns +inf) as soon as a row proves the total exceeds
 // `abandon_above * scale` in the sense of provablyWorse(): the row's minimum accumulated cost
 // plus suffix_bound[i + 1], a lower bound of the cost still to come (suffix_bound has

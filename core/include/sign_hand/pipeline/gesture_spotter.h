@@ -29,7 +29,9 @@
 //                      next movement) no longer replace it: a match stops where the gesture
 //                      stops;
 //                    - otherwise as before: unbeaten for confirm_after_s, its end end_settle_s
-//                      in the past, and the hand still for end_still_s, or the palm moved on
+//                      in the past, and the hand still for end_still_s (a whole gesture only,
+//                      as complete() above: a shape-change gesture holds its shape still
+//                      halfway through), or the palm moved on
 //                      end_palm_travel_m (a transition), or every window starting with it has
 //                      been tried.
 //                    Windows that start before the end of a reported gesture are ignored
@@ -45,6 +47,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -106,8 +109,20 @@ struct GestureSpotterCounters {
   std::uint64_t pending_at_end = 0;      // a candidate still unconfirmed when flush() was called
 };
 
+// A window given to the DTW (moving enough, through the 5.2 pre-processing), accepted or not:
+// what GestureSpotter::setWindowObserver() sees, for calibrating the rejection on whole
+// streams (eval/spotting_gamma_calibration.h) and for diagnosing a missed gesture.
+struct SpotterWindow {
+  std::int64_t first_frame_id = 0, last_frame_id = 0;  // the nearest frames, as trimmed
+  double first_stamp = 0.0, last_stamp = 0.0;
+  const TimeSeries* series = nullptr;         // pre-processed, before the model's prepare()
+  const DtwPrediction* prediction = nullptr;  // the spotter's own (pruned) prediction
+};
+
 class GestureSpotter {
  public:
+  using WindowObserver = std::function<void(const SpotterWindow&)>;
+
   // Throws std::invalid_argument for an untrained model, a model of another feature than
   // the 21-D gesture feature, or options out of range.
   GestureSpotter(std::shared_ptr<const DtwClassifier> model, const GestureSpotterOptions& options);
@@ -123,6 +138,8 @@ class GestureSpotter {
   // (a gesture in progress that never completed is not a candidate and is not reported).
   std::optional<SpottedGesture> flush();
   void reset();
+  // Called for every window given to the DTW, during process(); empty: none (the default).
+  void setWindowObserver(WindowObserver observer) { observer_ = std::move(observer); }
 
   const DtwClassifier& model() const { return *model_; }
   const GestureSpotterOptions& options() const { return options_; }
@@ -176,14 +193,19 @@ class GestureSpotter {
   double slow_since_ = std::numeric_limits<double>::infinity();
   double stop_start_ = -1e300, stop_last_ = -1e300, onset_stop_ = -1e300;
   bool pending_complete_ = false;  // the pending candidate is a whole gesture
-  std::vector<std::vector<TimeSeries>> class_templates_;  // the model's, as matched, per class
-  std::vector<double> dp_rows_, dp_cost_;
+  struct PaddedTemplate {
+    int length = 0;
+    std::vector<double> frames;  // padded (dtw_distance.h)
+  };
+  std::vector<std::vector<PaddedTemplate>> class_templates_;  // the model's, as matched, per class
+  std::vector<double> dp_query_, dp_rows_, dp_cost_;
   // Scratch, reused across evaluations.
   std::vector<const Entry*> window_entries_;
   RawGesture raw_;
   TimeSeries series_;
   DtwWorkspace workspace_;
   GestureSpotterCounters counters_;
+  WindowObserver observer_;
 };
 
 }  // namespace sign_hand::core
