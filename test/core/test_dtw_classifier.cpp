@@ -572,3 +572,60 @@ TEST(DtwModelFile, EveryDefectIsReportedWithFileAndLine) {
   EXPECT_THROW(core::DtwClassifier::load(tempPath("missing.model")), core::ModelFileError);
   std::remove(good_path.c_str());
 }
+
+// Per-class rejection coefficients (the spotting calibration's, eval/spotting_calibration.h):
+// each class's threshold is its own mean + gamma_c * deviation, they survive the model file,
+// and one gamma for all (the node's gesture_rejection_gamma) replaces them.
+TEST(DtwModelFile, PerClassGammasSetEachThresholdAndSurviveTheFile) {
+  core::DtwOptions o;
+  o.templates = core::DtwTemplateSelection::kAllSamples;
+  core::DtwClassifier dtw(o);
+  core::GestureDataset data = dataset(3, 5, 21);
+  data.feature_name = "gesture_directions_21d";
+  dtw.train(data);
+  const std::vector<double> gamma = {0.5, 2.0, -0.25};
+  dtw.setClassRejectionGammas(gamma);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_EQ(dtw.classRejectionGamma(c), gamma[c]);
+    EXPECT_DOUBLE_EQ(
+        dtw.classThreshold(c),
+        std::max(0.0, dtw.classMeanDistance(c) + gamma[c] * dtw.classDistanceDeviation(c)));
+  }
+  const std::string path = tempPath("class_gamma.model");
+  dtw.save(path);
+  EXPECT_NE(readAll(path).find("class_gamma "), std::string::npos);
+  const core::DtwClassifier back = core::DtwClassifier::load(path);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_EQ(back.classRejectionGamma(c), gamma[c]);
+    EXPECT_EQ(back.classThreshold(c), dtw.classThreshold(c));
+  }
+  for (const core::TimeSeries& q : queries(3, 5, 21)) {
+    const core::DtwPrediction a = dtw.predict(q), b = back.predict(q);
+    ASSERT_EQ(a.rejected, b.rejected);
+    ASSERT_EQ(a.threshold, b.threshold);
+  }
+  // A threshold that does not follow its class's gamma is a corrupt file.
+  std::string text = readAll(path);
+  const std::size_t at = text.find("class_gamma 0.5");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, std::string("class_gamma 0.5").size(), "class_gamma 0.75");
+  writeText(path, sign_hand::test::resealedModel(text));
+  try {
+    core::DtwClassifier::load(path);
+    ADD_FAILURE() << "a threshold off its class gamma was accepted";
+  } catch (const core::ModelFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("is not mean + gamma * deviation"), std::string::npos)
+        << e.what();
+  }
+  std::remove(path.c_str());
+
+  core::DtwClassifier uniform = back;
+  uniform.setRejectionGamma(1.0);
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(uniform.classRejectionGamma(c), 1.0);
+  EXPECT_THROW(uniform.setClassRejectionGammas({1.0, 2.0}), std::invalid_argument);
+  EXPECT_THROW(uniform.setClassRejectionGammas({1.0, 2.0, std::nan("")}), std::invalid_argument);
+  // Training again starts from the options' one gamma.
+  uniform.setClassRejectionGammas(gamma);
+  uniform.train(data);
+  EXPECT_EQ(uniform.classRejectionGamma(0), uniform.options().rejection_gamma);
+}

@@ -516,3 +516,57 @@ TEST(DtwKernels, GroupBoundStopsAfterTheGroupThatBeatsTheBest) {
   EXPECT_EQ(partial, first_group);
   EXPECT_LT(partial, full);
 }
+
+namespace {
+
+// The spotter's former open-end DP (gesture_spotter.cpp before it called dtwOpenEndTotals()),
+// kept as the reference: unpadded frames, the local cost summed in plain order.
+std::vector<double> formerOpenEndCosts(const Series& q, int m, const Series& t, int n, int d) {
+  std::vector<double> prev(static_cast<std::size_t>(n + 1), kInf), cur(prev.size(), kInf);
+  prev[0] = 0.0;
+  for (int i = 1; i <= m; ++i) {
+    cur[0] = kInf;
+    for (int j = 1; j <= n; ++j) {
+      double s2 = 0.0;
+      for (int k = 0; k < d; ++k) {
+        const double x = q[(i - 1) * d + k] - t[(j - 1) * d + k];
+        s2 += x * x;
+      }
+      cur[j] = std::sqrt(s2) + std::min({prev[j - 1], prev[j], cur[j - 1]});
+    }
+    std::swap(prev, cur);
+  }
+  std::vector<double> cost(static_cast<std::size_t>(n));
+  for (int j = 1; j <= n; ++j) cost[j - 1] = prev[j] / static_cast<double>(m + j);
+  return cost;
+}
+
+}  // namespace
+
+TEST(DtwOpenEnd, EqualsTheSpottersFormerCostsAndTheFullBandDistance) {
+  std::mt19937 rng(11);
+  std::vector<double> scratch, totals, qp, tp;
+  core::DtwRows rows;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int dims = 1 + trial % 23, m = 1 + trial % 9, n = 1 + (trial * 7) % 11;
+    const Series q = randomSeries(rng, m, dims, true), t = randomSeries(rng, n, dims, true);
+    core::padFrames(q.data(), m, dims, &qp);
+    core::padFrames(t.data(), n, dims, &tp);
+    const int stride = core::paddedStride(dims);
+    core::dtwOpenEndTotals(qp.data(), m, tp.data(), n, stride, &scratch, &totals);
+    ASSERT_EQ(totals.size(), static_cast<std::size_t>(n));
+    const std::vector<double> former = formerOpenEndCosts(q, m, t, n, dims);
+    for (int j = 1; j <= n; ++j) {
+      // The same DP; only the local cost's summation order differs (four accumulators).
+      const double scaled = totals[j - 1] / static_cast<double>(m + j);
+      EXPECT_NEAR(scaled, former[j - 1], 1e-12 * std::max(1.0, former[j - 1]))
+          << "trial " << trial << " j " << j;
+      EXPECT_NEAR(totals[j - 1], referenceDtw(q, m, t, j, dims, 1.0, false),
+                  1e-12 * std::max(1.0, totals[j - 1]));
+    }
+    // The whole template: bit for bit the banded DP over the whole matrix.
+    EXPECT_EQ(totals.back(), core::dtwDistance(qp.data(), tp.data(), stride,
+                                               core::sakoeChibaBand(m, n, 1.0), &rows))
+        << "trial " << trial;
+  }
+}

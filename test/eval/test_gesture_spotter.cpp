@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -349,4 +350,42 @@ TEST(GestureSpotterEnd, DoesNotEndInsideAGestureAtItsPausesAndReversals) {
   EXPECT_EQ(s.false_alarms, 0);
   EXPECT_GT(spotter.counters().ended_by_stop, 0u);
   EXPECT_GT(spotter.counters().partial_candidates, 0u);
+}
+
+TEST(GestureSpotterEnd, ARestEndsOnlyAWholeGesture) {
+  // A shape-change gesture holds its shape still halfway (5 -> 1, held, -> 5): a match of its
+  // first half, followed by that rest, must not be reported as the gesture. With every
+  // candidate judged partial (end_complete_ratio out of reach) the same rest after the whole
+  // gesture reports nothing; the candidate waits (here for the end of the stream).
+  const Performed p = perform("one", 14, 51);
+  GestureSpotterOptions partial;
+  partial.end_complete_ratio = 1e9;
+  GestureSpotter spotter(model(), partial);
+  const EndRun r = feed(&spotter, p.frames, stopThenMove(p.frames.back(), 1.0, 0.0, 0.0));
+  EXPECT_TRUE(r.reports.empty());
+  const std::optional<SpottedGesture> waiting = spotter.flush();
+  ASSERT_TRUE(waiting.has_value());
+  EXPECT_EQ(waiting->label, "one");
+  // The same rest after a whole gesture ends it (AGestureHeldStillAtItsEndIsReportedOnce).
+  GestureSpotter whole(model(), GestureSpotterOptions{});
+  EXPECT_EQ(feed(&whole, p.frames, stopThenMove(p.frames.back(), 1.0, 0.0, 0.0)).reports.size(),
+            1u);
+}
+
+TEST(GestureSpotter, TheWindowObserverSeesEveryWindowGivenToTheDtw) {
+  GestureSpotter spotter(model(), GestureSpotterOptions{});
+  std::uint64_t seen = 0, rejected = 0;
+  spotter.setWindowObserver([&](const SpotterWindow& w) {
+    ++seen;
+    ASSERT_NE(w.series, nullptr);
+    ASSERT_NE(w.prediction, nullptr);
+    EXPECT_LE(w.first_frame_id, w.last_frame_id);
+    EXPECT_LE(w.first_stamp, w.last_stamp);
+    EXPECT_EQ(w.prediction->rejected, w.prediction->distance > w.prediction->threshold);
+    if (w.prediction->rejected) ++rejected;
+  });
+  spot({"3", "one", "idle", "no", "7"}, 12, 71, &spotter);
+  EXPECT_GT(seen, 0u);
+  EXPECT_EQ(seen, spotter.counters().windows_classified);
+  EXPECT_EQ(rejected, spotter.counters().windows_rejected);
 }
