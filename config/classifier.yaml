@@ -59,7 +59,7 @@ verbose: true                # log each recognised posture
 # published with kind DYNAMIC on the same topics. The velocity routing uses static_max_speed:
 # frames at or above it are moving (dynamic), below it still (static).
 gesture_model_path: ""            # set by the launch files (arg gestures:=true): config/models/gestures.model
-gesture_rejection_gamma: -1.0     # < 0: the model's own (calibrated on validation signers, see README)
+gesture_rejection_gamma: -1.0     # < 0: the model's own, per class (calibrated on spotted sessions, README)
 gesture_sample_period: 0.2        # s between the frames a window is resampled to (thesis: 0.2 s, 30 frames)
 gesture_min_duration: 2.6         # s, shortest window tried (gestures take 4-6 s, still ends trimmed)
 gesture_max_duration: 6.6         # s, longest window tried (30 x 0.2 s plus margin)

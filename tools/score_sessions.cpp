@@ -8,7 +8,7 @@
 //   score_sessions ... --gesture-model config/models/gestures.model [--gestures G,G,..]
 //                  [--idle N] [--gamma G] [--confirm S] [--settle S] [--end-still S] [--end-travel
 //                  M] [--hold S]
-//                  [--gesture-motion S] [--palm-travel M] [--param KEY=VALUE ...]
+//                  [--gesture-motion S] [--palm-travel M] [--param KEY=VALUE ...] [--why-missed]
 // Every option of the chain is classifier_node's (its parameter table, ros/classifier_params.cpp,
 // with config/classifier.yaml's defaults): --param sets any of them by its name, as the node's
 // private parameter, e.g. --param posture_hold=0.2 --param gesture_end_still=0.3.
@@ -19,6 +19,9 @@
 // Latencies (simulated time, the stamp of the frame on which a result comes out):
 //   posture, from the first frame of the stable hold (the ground truth's posture span) and
 //   from the frame the hold completed (the arbiter's own wait); gesture, from its last frame.
+// --why-missed: per missed gesture, its best window against its own class (the spotter's window
+// observer, every window the DTW saw), and per false alarm, duplicate or early report what the
+// signer was doing under it.
 // Prints one line per session and the totals, ending with machine-readable lines.
 #include <algorithm>
 #include <array>

@@ -64,11 +64,12 @@ DtwOptions allSamples() {
 }  // namespace
 
 TEST(SpottingGamma, NoFalseEventsAcceptsEveryGesture) {
-  // Own 0.1, 0.5, 1.0: every one accepted from 1.0 on; by default no pad.
-  EXPECT_DOUBLE_EQ(chooseSpottingGamma({0.5, 0.1, 1.0}, {3.0}), 1.0);
-  // A pad of a quarter of the 10th-90th percentile gap (0.18 .. 0.9) ...
-  SpottingGammaOptions pad;
-  pad.pad_share = 0.25;
+  // Own 0.1, 0.5, 1.0: every one accepted from 1.0 on; without a pad, 1.0.
+  SpottingGammaOptions none;
+  none.pad_share = 0.0;
+  EXPECT_DOUBLE_EQ(chooseSpottingGamma({0.5, 0.1, 1.0}, {3.0}, none), 1.0);
+  // The default pad, a quarter of the 10th-90th percentile gap (0.18 .. 0.9) ...
+  const SpottingGammaOptions pad;
   EXPECT_NEAR(chooseSpottingGamma({0.5, 0.1, 1.0}, {}, pad), 1.0 + 0.25 * (0.9 - 0.18), 1e-12);
   // ... stops half-way to a false event just above.
   EXPECT_NEAR(chooseSpottingGamma({0.5, 0.1, 1.0}, {1.05, 7.0}, pad), 1.025, 1e-12);
@@ -77,10 +78,11 @@ TEST(SpottingGamma, NoFalseEventsAcceptsEveryGesture) {
 TEST(SpottingGamma, ConflictsMinimiseMissedPlusFalse) {
   // own 0 1 2 3, foreign 1.5 2.5: errors 3 at 0, 2 at 1, 3 at 1.5, 2 at 2, 3 at 2.5, 2 at 3.
   // The lowest minimiser (1) wins, padded by at most half the gap to 1.5.
-  SpottingGammaOptions pad;
-  pad.pad_share = 0.25;
-  EXPECT_NEAR(chooseSpottingGamma({3.0, 0.0, 2.0, 1.0}, {2.5, 1.5}, pad), 1.25, 1e-12);
-  EXPECT_DOUBLE_EQ(chooseSpottingGamma({3.0, 0.0, 2.0, 1.0}, {2.5, 1.5}), 1.0);
+  SpottingGammaOptions none;
+  none.pad_share = 0.0;
+  EXPECT_NEAR(chooseSpottingGamma({3.0, 0.0, 2.0, 1.0}, {2.5, 1.5}), 1.25, 1e-12);
+  EXPECT_DOUBLE_EQ(chooseSpottingGamma({3.0, 0.0, 2.0, 1.0}, {2.5, 1.5}, none), 1.0);
+  const SpottingGammaOptions pad;
   // A gesture no window of its class reached (+inf) is missed at every gamma; a false event
   // below every gesture is accepted only if that saves more gestures than it costs.
   EXPECT_NEAR(chooseSpottingGamma({kInf, 0.2, 0.4}, {0.3}, pad), 0.2 + 0.25 * (0.38 - 0.22), 1e-12);

@@ -16,12 +16,13 @@
 //
 // The choice, per class: the gamma that minimises missed plus false (each counts the same:
 // precision and recall have the same target), the lowest of the minimising values (with no
-// conflict, the largest own value), optionally padded towards the next foreign value by
-// pad_share of the gap between the class's own values' 10th and 90th percentiles (never past
-// the midpoint to that next foreign value), and never below `min_gamma`. No pad is the default:
-// on simulated signers s20-s29 and s50-s59 (pad_share 0 / 0.25 / 0.5: recall 98.7 / 99.3 /
-// 99.3 %, precision 99.3-99.7 / 99.0 / 98.7-99.0 %, gesture latency p99 450-525 / 525-633 /
-// 633-650 ms) the pad's recall came as late reports.
+// conflict, the largest own value), padded towards the next foreign value by pad_share of the
+// gap between the class's own values' 10th and 90th percentiles (new signers spread a little
+// further than the held-out training signers), never past the midpoint to that next foreign
+// value, and never below `min_gamma`. pad_share 0 / 0.25 / 0.5 on simulated signers s20-s29 and
+// s50-s59: recall 98.7 / 99.3 / 99.3 %, precision 99.3-99.7 / 99.0 / 98.7-99.0 %, latency p99
+// 450-525 / 525-633 / 633-650 ms; on s10-s49 (three groups of 300 gestures) 0.25 kept more
+// recall (98.3 / 98.0 / 97.3 % against 97.3 / 96.3 / 97.3 %) at the same precision.
 #pragma once
 
 #include <cstddef>
@@ -57,9 +58,9 @@ SpottingEvidence collectSpottingEvidence(std::shared_ptr<const core::DtwClassifi
                                          const SpottingSession& session);
 
 struct SpottingGammaOptions {
-  int folds = 5;           // leave-subjects-out folds of the training subjects
-  double pad_share = 0.0;  // of the own values' 10-90th percentile gap (see above)
-  double min_gamma = 0.0;  // never stricter than this
+  int folds = 5;            // leave-subjects-out folds of the training subjects
+  double pad_share = 0.25;  // of the own values' 10-90th percentile gap (see above)
+  double min_gamma = 0.0;   // never stricter than this
 };
 
 // The value for one class (exposed for tests): own and foreign as above.
