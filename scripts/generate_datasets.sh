@@ -49,6 +49,12 @@ if [ "$full" -eq 1 ]; then
   # 8 (test 4) per position, about 88 (44) written frames instead of 240 (120).
   "$SIMULATE" static --mode hri --subjects 10 --first-subject 0  --recordings 8 --effects all --seed 1 --out "$OUT/hri_reallike_train.csv"
   "$SIMULATE" static --mode hri --subjects 10 --first-subject 10 --recordings 4 --effects all --seed 1 --out "$OUT/hri_reallike_test.csv"
+  # The shipped HRI models' training set (scripts/train_models.sh): hri_train's signers and
+  # length with the real-recording effects a live frame stream has (every effect but short
+  # recordings: flips, occlusion guesses, posture styles, orientation habits). Trained on the
+  # plain signers, the SVM meets real-like new signers at 81 % (digits; letters 85 %); trained
+  # on these, at 95 % (letters 99 %; bench_enrol --effects all --base-effects the four).
+  "$SIMULATE" static --mode hri --subjects 10 --first-subject 0  --frames-per-position 240 --effects hand_type_flips,occlusion_guesses,posture_styles,orientation_habits --seed 1 --out "$OUT/hri_styled_train.csv"
   # A mixed session (postures, gestures, pauses, fidgeting) by an unseen signer, full rate.
   "$SIMULATE" session --mixed --mode hri --subject 13 --sequence random --duration 180 --seed 31 --out "$OUT/session_mixed_s13.bag" --csv "$OUT/session_mixed_s13.csv"
 fi

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Trains the shipped static-posture models on the simulated training sets and evaluates them on
+# Trains the shipped static-posture models on the simulated training sets (HRI: with the
+# real-recording effects, see train_set below) and evaluates them on
 # the unseen-subject test sets (datasets/README.md), as thesis 4.4.3 / 4.6. In config/models/:
 #   hri.model           all 19 HRI classes: 0-9 A B C F I L U X Y
 #   rri.model           all 16 RRI classes: 0-9 A C I L X Y
@@ -38,7 +39,7 @@ TRAIN="$SIGN_HAND_WS/devel/lib/sign_hand/train"
 cd "$SIGN_HAND_ROOT"
 DATA=datasets/generated
 MODELS=config/models
-sign_hand_require_datasets hri_train hri_test rri_train rri_test
+sign_hand_require_datasets hri_styled_train hri_test rri_train rri_test
 mkdir -p "$MODELS"
 
 DIGITS=0,1,2,3,4,5,6,7,8,9
@@ -49,12 +50,23 @@ RRI_LETTERS=A,C,I,L,X,Y
 value() { sed -n "s/^$1: *//p" "$2" | tail -n 1; }
 subset_value() { sed -n "s/^subset_accuracy_percent $1: *//p" "$2" | tail -n 1; }
 
+# The training set per mode. HRI: the plain signers with the real-recording effects a live
+# stream has (generate_datasets.sh, docs/simulator.md), because people are not the plain
+# simulator: trained on plain signers, the digits model met real-like new signers at 81 % with
+# 9 % rejected (letters 85 %), trained on these at 95 % with 0.5 % (letters 99 %):
+# `bench_enrol --labels 0,...,9 --signers 10 --seconds 0 --effects all --base-effects
+# hand_type_flips,occlusion_guesses,posture_styles,orientation_habits`. Without the
+# orientation habits the styled base reached only 81-87 %. The robot hand has no signer's
+# habits: RRI trains on its plain sessions. Both test on the plain unseen sets, as the thesis'
+# tables.
+train_set() { if [ "$1" = hri ]; then echo hri_styled_train; else echo "$1_train"; fi; }
+
 # train_one MODE NAME CLASSES OUT LOG [extra train args...]
 train_one() {
   local mode="$1" name="$2" classes="$3" out="$4" log="$5"
   shift 5
-  sign_hand_log "training $mode $name ($classes) -> $out"
-  "$TRAIN" --train "$DATA/${mode}_train.csv" --test "$DATA/${mode}_test.csv" --out "$out" \
+  sign_hand_log "training $mode $name ($classes) on $(train_set "$mode") -> $out"
+  "$TRAIN" --train "$DATA/$(train_set "$mode").csv" --test "$DATA/${mode}_test.csv" --out "$out" \
     --classes "$classes" "${block_args[@]}" "${rejection_args[@]}" "$@" > "$log"
 }
 

@@ -39,6 +39,20 @@ std::string FrrCalibration::summary() const {
          std::to_string(samples) + " samples, " + validation + ")";
 }
 
+double chooseEveryGroupValue(const std::vector<std::vector<double>>& groups,
+                             bool higher_rejects_more, double target_frr, double group_frr,
+                             double max_value) {
+  std::vector<double> pool;
+  for (const std::vector<double>& g : groups) pool.insert(pool.end(), g.begin(), g.end());
+  double v = chooseTargetFrrValue(pool, higher_rejects_more, target_frr, max_value);
+  for (const std::vector<double>& g : groups) {
+    if (g.empty()) continue;
+    const double own = chooseTargetFrrValue(g, higher_rejects_more, group_frr, max_value);
+    v = higher_rejects_more ? std::min(v, own) : std::max(v, own);
+  }
+  return v;
+}
+
 double chooseTargetFrrValue(std::vector<double> accept_at, bool higher_rejects_more,
                             double target_frr, double max_value) {
   if (accept_at.empty()) throw std::invalid_argument("rejection calibration: no predictions");
@@ -73,7 +87,7 @@ double chooseTargetFrrValue(std::vector<double> accept_at, bool higher_rejects_m
 
 FrrCalibration calibrateToTargetFrr(const std::string& classifier,
                                     const core::ClassifierParams& params, const EvalData& train,
-                                    double target_frr, int folds, unsigned seed) {
+                                    double target_frr, int folds, unsigned seed, double group_frr) {
   if (train.size() == 0) throw std::invalid_argument("rejection calibration: no training data");
   const core::RejectionPolicy policy = core::rejectionPolicy(classifier, params);
   const bool higher_rejects_more = policy.key != "gamma";
@@ -101,7 +115,7 @@ FrrCalibration calibrateToTargetFrr(const std::string& classifier,
 
   std::vector<double> accept_at;
   std::vector<bool> correct;
-  std::vector<std::string> held_subject;  // per pooled prediction: whose, which class
+  std::vector<std::string> held_group;  // per pooled prediction: whose, which class
   std::size_t used = 0;
   std::string last_error;
   for (const Fold& fold : split) {
@@ -118,32 +132,38 @@ FrrCalibration calibrateToTargetFrr(const std::string& classifier,
       const EvalOutcome o = m->predict(held, i);
       accept_at.push_back(o.label >= 0 ? o.accept_at : std::numeric_limits<double>::quiet_NaN());
       correct.push_back(o.label >= 0 && o.label == held.labels()[i]);
-      held_subject.push_back((held.subjects.empty() ? std::string() : held.subjects[i]) + '\t' +
-                             std::to_string(held.labels()[i]));
+      held_group.push_back((held.subjects.empty() ? std::string() : held.subjects[i]) + '\t' +
+                           std::to_string(held.labels()[i]));
     }
   }
   if (used == 0 || accept_at.empty())
     throw std::invalid_argument(classifier + " rejection calibration: no fold could be trained (" +
                                 last_error + ")");
   if (used < split.size()) out.validation += ", " + std::to_string(used) + " used";
-  out.value = chooseTargetFrrValue(accept_at, higher_rejects_more, target_frr);
+  // The groups: one per held-out subject and class where subjects were held out, else one.
+  // Live, a hold is rejected when most of its frames are, so what a new signer meets is the
+  // rejection of their own version of each posture, not the pool's: the pool's value is set by
+  // the signers most like each other (on the plain simulated signers p >= 0.98, and the demo
+  // signer's L, held out, scored 0.81; h10f2, session 6). Meeting the pool's target in every
+  // group, though, makes the worst group of a hundred or more set the threshold from its two
+  // or three least certain samples (0.14 for the 19 HRI classes): the bound per group is
+  // group_frr, a fraction a hold still survives (the debouncer needs 3/4 of its window).
+  std::vector<std::vector<double>> groups;
   if (subjects.size() >= 2) {
-    // The target holds for every held-out person's every posture, not only for their pool:
-    // the most lenient of the (subject, class) groups' own values. Live, a hold is rejected
-    // when most of its frames are, so what a new signer meets is the FRR of their own version
-    // of each posture. The pool's value is set by the subjects most like each other: on the
-    // simulated signers (more alike than real ones, docs/simulator.md) it reached p >= 0.98
-    // for angle features, and the demo's signer's L, held out, scored 0.81 (h10f2, session 6).
-    std::map<std::string, std::vector<double>> per_subject;
-    for (std::size_t i = 0; i < accept_at.size(); ++i)
-      per_subject[held_subject[i]].push_back(accept_at[i]);
-    for (const auto& [subject, values] : per_subject) {
-      (void)subject;
-      const double v = chooseTargetFrrValue(values, higher_rejects_more, target_frr);
-      out.value = higher_rejects_more ? std::min(out.value, v) : std::max(out.value, v);
+    std::map<std::string, std::size_t> slot;  // "subject\tclass" -> index in groups
+    for (std::size_t i = 0; i < accept_at.size(); ++i) {
+      const auto [it, fresh] = slot.emplace(held_group[i], groups.size());
+      if (fresh) groups.emplace_back();
+      groups[it->second].push_back(accept_at[i]);
     }
-    out.validation += ", target met by every held-out subject and class";
+    out.validation += ", at most " + fmt("%g", 100.0 * std::max(group_frr, target_frr)) +
+                      " % of any held-out subject's class";
+  } else {
+    groups.push_back(accept_at);
   }
+  // One subject: the pool alone (a bound of 1 is met by any value).
+  const double bound = subjects.size() >= 2 ? std::max(group_frr, target_frr) : 1.0;
+  out.value = chooseEveryGroupValue(groups, higher_rejects_more, target_frr, bound);
   out.samples = accept_at.size();
   std::size_t rejected = 0, right = 0;
   for (std::size_t i = 0; i < accept_at.size(); ++i) {

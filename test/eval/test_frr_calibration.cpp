@@ -116,16 +116,15 @@ TEST(FrrCalibration, ThesisThresholdRejectsMostCalibratedMeetsItsRateOnNewSubjec
   EXPECT_NE(c.validation.find("leave-subjects-out 5 folds of 6 subjects"), std::string::npos)
       << c.validation;
   EXPECT_EQ(c.samples, train.size());  // every training sample predicted once, held out
-  // At most the target on the pool; the target is met by every held-out subject's every
-  // class, so the pool may reject less than the target allows.
+  // At most the target on the pool (less where a held-out subject's class would lose more
+  // than 10 % to the pool's value).
   EXPECT_LE(c.heldout_frr, 0.02);
-  EXPECT_NE(c.validation.find("target met by every held-out subject and class"), std::string::npos)
+  EXPECT_NE(c.validation.find("at most 10 % of any held-out subject's class"), std::string::npos)
       << c.validation;
   EXPECT_LT(c.value, 0.8);
   const double frr = rejectedFraction(*calibrated, test);
   EXPECT_LE(frr, 0.04) << "calibrated threshold " << c.value;
-  // A stated target is met the same way. The target bounds every held-out subject's every
-  // class, so on new subjects the rate lies at or below it, and a looser target rejects more.
+  // A stated target is met the same way, and a looser target rejects more.
   std::unique_ptr<EvalModel> ten = makeEvalModel("svm", {{"target_frr", "0.1"}});
   ten->train(train);
   ASSERT_NE(ten->calibration(), nullptr);
@@ -295,8 +294,8 @@ TEST(FrrCalibration, GestureModelFilesStoreTheCalibrationTarget) {
 
 // One held-out signer's own version of one posture sits near another class: the pooled
 // held-out FRR would be met by rejecting most of it (their other postures and the other
-// signers are confident); the calibration meets the target for that signer's posture too.
-TEST(FrrCalibration, MeetsTheTargetForEverySubjectsEveryClassNotOnlyThePool) {
+// signers are confident); the calibration keeps that signer's posture within the group bound.
+TEST(FrrCalibration, KeepsEverySubjectsEveryClassWithinTheGroupBoundNotOnlyThePool) {
   PostureDataset d;
   d.feature_name = "blobs";
   d.dimension = 2;
@@ -307,7 +306,7 @@ TEST(FrrCalibration, MeetsTheTargetForEverySubjectsEveryClassNotOnlyThePool) {
   for (int s = 0; s < 6; ++s)
     for (int c = 0; c < 3; ++c)
       for (int i = 0; i < 80; ++i) {
-        // s5's "c" lies a third of the way toward "a": right, but less certain.
+        // s5's "c" lies a quarter of the way toward "a": right, but less certain.
         const double t = (s == 5 && c == 2) ? 0.25 : 0.0;
         const double x[2] = {(1 - t) * centre[c][0] + t * centre[0][0] + noise(rng),
                              (1 - t) * centre[c][1] + t * centre[0][1] + noise(rng)};
@@ -315,6 +314,12 @@ TEST(FrrCalibration, MeetsTheTargetForEverySubjectsEveryClassNotOnlyThePool) {
       }
   const EvalData train = EvalData::fromPostures(d);
   const FrrCalibration c = calibrateToTargetFrr("svm", {}, train, 0.02);
+  // The pool alone (a group bound of 1) and the pool's target in every group (the bound at
+  // the target) bracket the default.
+  const FrrCalibration pool = calibrateToTargetFrr("svm", {}, train, 0.02, 5, 1, 1.0);
+  const FrrCalibration strict = calibrateToTargetFrr("svm", {}, train, 0.02, 5, 1, 0.02);
+  EXPECT_LT(c.value, pool.value);
+  EXPECT_LE(strict.value, c.value);
 
   // s5 held out, the rest trained, the knob at its accepting end: s5's "c" confidences.
   std::vector<std::size_t> rest, odd;
@@ -326,16 +331,51 @@ TEST(FrrCalibration, MeetsTheTargetForEverySubjectsEveryClassNotOnlyThePool) {
   }
   std::unique_ptr<EvalModel> m = makeEvalModel("svm", {{"rejection", "thesis"}, {"reject", "0"}});
   m->train(train.subset(rest));
-  std::size_t below = 0, right = 0;
+  std::size_t below = 0, below_pool = 0, right = 0;
   for (std::size_t i : odd) {
     const EvalOutcome o = m->predict(train, i);
     if (o.label != 2) continue;  // wrong, not rejected: not the FRR's
     ++right;
     below += o.accept_at < c.value;
+    below_pool += o.accept_at < pool.value;
   }
   ASSERT_GE(right, odd.size() * 9 / 10);  // right, only less certain
-  // The folds group subjects (6 in 5 folds), so s5's fold model may lack one more signer.
-  // (With the pool's 2 % alone the threshold lay inside s5's "c": s5's 80 samples are 5.6 %
-  // of the 1440 held out, and the rest are more confident.)
-  EXPECT_LE(static_cast<double>(below) / right, 0.05) << "threshold " << c.value;
+  // The folds group subjects (6 in 5 folds), so s5's fold model may lack one more signer:
+  // a little slack over the 10 % bound.
+  EXPECT_LE(static_cast<double>(below) / right, 0.12) << "threshold " << c.value;
+  // With the pool's 2 % alone the threshold lay inside s5's "c": s5's 80 samples are 5.6 % of
+  // the 1440 held out, and the rest are more confident.
+  EXPECT_GT(static_cast<double>(below_pool) / right, 0.25) << "pooled threshold " << pool.value;
+}
+
+// The rule on hand-made values: the pool's 2 % value, relaxed only for a group that would
+// lose more than the bound to it; a quarter of the groups' own 2 % (two or three of their
+// least certain samples) no longer sets it.
+TEST(FrrCalibration, TheGroupBoundRelaxesThePoolOnlyWhereAGroupNeedsIt) {
+  // Nine confident groups of 20 (0.90..0.995) and one of 20 less certain (0.60..0.79).
+  std::vector<std::vector<double>> groups;
+  for (int g = 0; g < 9; ++g) {
+    groups.emplace_back();
+    for (int i = 0; i < 20; ++i) groups.back().push_back(0.90 + 0.005 * i);
+  }
+  std::vector<double> odd;
+  for (int i = 0; i < 20; ++i) odd.push_back(0.60 + 0.01 * i);
+  groups.push_back(odd);
+  // The pool of 200 may lose 4: the value is the fifth lowest, 0.64, which costs the odd
+  // group 4 of its 20 (20 %).
+  EXPECT_DOUBLE_EQ(chooseEveryGroupValue(groups, true, 0.02, 1.0), odd[4]);
+  EXPECT_DOUBLE_EQ(chooseEveryGroupValue(groups, true, 0.02, 0.25), odd[4]);
+  // Within 10 %: the odd group may lose 2 of its 20, so the value relaxes to its third lowest.
+  EXPECT_DOUBLE_EQ(chooseEveryGroupValue(groups, true, 0.02, 0.1), odd[2]);
+  // The pool's target in every group: 0 of 20 may go, the odd group's lowest.
+  EXPECT_DOUBLE_EQ(chooseEveryGroupValue(groups, true, 0.02, 0.02), odd[0]);
+  // Without the odd group the pool's value stands: no confident group needs relaxing.
+  groups.pop_back();
+  EXPECT_DOUBLE_EQ(chooseEveryGroupValue(groups, true, 0.02, 0.1), groups[0][0]);
+  // DTW's gamma (lower rejects more): the mirror image, relaxed upward.
+  std::vector<std::vector<double>> gammas = {{0, 1, 2, 3, 4, 5, 6, 7, 8, 9},
+                                             {5, 6, 7, 8, 9, 10, 11, 12, 13, 14}};
+  EXPECT_DOUBLE_EQ(chooseEveryGroupValue(gammas, false, 0.1, 1.0), 12.0);
+  EXPECT_DOUBLE_EQ(chooseEveryGroupValue(gammas, false, 0.1, 0.1), 13.0);
+  EXPECT_THROW(chooseEveryGroupValue({}, true, 0.02, 0.1), std::invalid_argument);
 }

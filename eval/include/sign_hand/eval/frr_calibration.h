@@ -11,20 +11,29 @@
 // would just be accepted (EvalOutcome::accept_at: the confidence for svm / knn / anbc /
 // hmm, (distance - mu) / sigma of the predicted class for dtw). The chosen value is the
 // strictest one that rejects at most target_frr of the pooled held-out samples (samples no
-// value accepts, e.g. ANBC's null rejection, count against the budget first) and, where
-// subjects were held out, at most target_frr of each held-out subject's own samples of each
-// class (the most lenient of those groups' values: a new signer is one more person, and a
-// live hold of a posture is rejected when most of its frames are).
+// value accepts, e.g. ANBC's null rejection, count against the budget first), made more
+// lenient where subjects were held out until no held-out subject's samples of one class lose
+// more than group_frr (default 10 %, never below target_frr) to it. The pool alone is set by
+// the signers most like each other: a new signer's less certain posture (the demo signer's L
+// at p 0.81 against a pooled 0.9755) is rejected as a whole, because a live hold is rejected
+// when most of its frames are. The pool's target met by every (subject, class) group instead
+// lets the least certain two or three samples of the worst of a hundred or more groups set the
+// threshold (0.14 for the 19 HRI classes): rejection all but off. A group may lose up to
+// group_frr, which a hold survives (the debouncer reports a label holding 3/4 of its window).
 #pragma once
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "sign_hand/classify/classifier_params.h"
 #include "sign_hand/classify/model_header.h"
 #include "sign_hand/eval/eval_data.h"
 
 namespace sign_hand::eval {
+
+// The bound per held-out (subject, class) group (fraction).
+inline constexpr double kDefaultGroupFrr = 0.1;
 
 struct FrrCalibration {
   std::string key;     // the parameter set: reject (svm knn anbc), gamma (dtw), threshold (hmm)
@@ -45,7 +54,15 @@ struct FrrCalibration {
 // Throws std::invalid_argument when no fold could be used.
 FrrCalibration calibrateToTargetFrr(const std::string& classifier,
                                     const core::ClassifierParams& params, const EvalData& train,
-                                    double target_frr, int folds = 5, unsigned seed = 1);
+                                    double target_frr, int folds = 5, unsigned seed = 1,
+                                    double group_frr = kDefaultGroupFrr);
+
+// The rule above on accept_at values in groups: the pool's value at target_frr, made more
+// lenient for every group that would lose more than group_frr of its samples to it. Exposed
+// for tests; group_frr = target_frr is "the target met by every group", 1 the pool alone.
+double chooseEveryGroupValue(const std::vector<std::vector<double>>& groups,
+                             bool higher_rejects_more, double target_frr, double group_frr,
+                             double max_value = 1.0);
 
 // Picks the value from pooled accept_at values (NaN: no value accepts the sample). Exposed
 // for tests. `higher_rejects_more`: confidence thresholds (accepted at values <= accept_at);
