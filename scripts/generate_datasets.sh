@@ -53,6 +53,12 @@ if [ "$full" -eq 1 ]; then
   # letters A-Z written in the air, 5 people x 10 to train, 8 new people x 10 to test, GRT.
   "$SIMULATE" air-writing --subjects 5 --first-subject 0 --samples-per-subject 10 --seed 1 --out "$OUT/air_writing_train.grt"
   "$SIMULATE" air-writing --subjects 8 --first-subject 5 --samples-per-subject 10 --seed 2 --out "$OUT/air_writing_test.grt"
+  # The shipped HRI models' training set (scripts/train_models.sh): hri_train's signers and
+  # length with the real-recording effects a live frame stream has (every effect but short
+  # recordings: flips, occlusion guesses, posture styles, orientation habits). Trained on the
+  # plain signers, the SVM meets real-like new signers at 81 % (digits; letters 85 %); trained
+  # on these, at 95 % (letters 99 %; bench_enrol --effects all --base-effects the four).
+  "$SIMULATE" static --mode hri --subjects 10 --first-subject 0  --frames-per-position 240 --effects hand_type_flips,occlusion_guesses,posture_styles,orientation_habits --seed 1 --out "$OUT/hri_styled_train.csv"
   # A mixed session (postures, gestures, pauses, fidgeting) by an unseen signer, full rate.
   "$SIMULATE" session --mixed --mode hri --subject 13 --sequence random --duration 180 --seed 31 --out "$OUT/session_mixed_s13.bag" --csv "$OUT/session_mixed_s13.csv"
 fi
