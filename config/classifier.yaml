@@ -107,6 +107,13 @@ onset_trend_fall_max: 0.002       # m/s: then a rise to onset_speed that never f
                                   #   movement starting (dropped); a jitter burst swings (completes)
 gesture_motion: 1.0               # s of movement before a hold ...
 gesture_palm_travel: 0.02         # ... with the palm within this (m): a gesture reshaping the hand in place
+gesture_shape_lead: 0.3           # s: a handshape that changed for gesture_motion without a break (no
+                                  #   gesture_shape_dip), the palm starting to move only this long after the
+                                  #   shape did, is a gesture re-placed mid-way (the signer shifting the hand
+                                  #   while the fingers close): its hold is no posture; 0: off
+gesture_shape_dip: 0.025          # s with every fingertip under static_max_speed relative to the palm that ends
+                                  #   a shape change (a transition starts from rest, a gesture ends at rest)
+gesture_replace_travel: 0.04      # m: ... and the palm moved less than this (a re-placement, not a transition)
 motion_break: 0.3                 # s still that ends a movement (shorter: a pause within it)
 signing_space_max_distance: 0.42  # m: holds with the palm further from the device are no postures (resting)
 signing_space_max_angle: 0.61     # rad (35 deg) off the device's axis: likewise

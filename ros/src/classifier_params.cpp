@@ -121,6 +121,14 @@ core::ParamTable ClassifierNodeConfig::params() {
            nonNegative())
       .add("gesture_palm_travel", &arbiter.gesture_palm_travel_m,
            "m the palm stays within in that movement", nonNegative())
+      .add("gesture_shape_lead", &arbiter.gesture_shape_lead_s,
+           "s the shape changed before the palm moved in a re-placed gesture (0: off)",
+           nonNegative())
+      .add("gesture_shape_dip", &arbiter.shape_dip_s,
+           "s with every fingertip still relative to the palm that ends a shape change",
+           nonNegative())
+      .add("gesture_replace_travel", &arbiter.gesture_replace_travel_m,
+           "m the palm moved at most in a re-placed gesture", nonNegative())
       .add("motion_break", &arbiter.motion_break_s, "s still that ends a movement", nonNegative())
       .add("signing_space_max_distance", &arbiter.max_palm_distance_m,
            "m from the device beyond which a hold is no posture", positive())

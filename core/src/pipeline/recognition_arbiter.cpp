@@ -30,10 +30,54 @@ bool RecognitionArbiter::covers(const SpottedGesture& g, double stamp) const {
 // place, is a gesture changing its handshape.
 bool RecognitionArbiter::gestureBeforeHold() const {
   if (motion_.empty() || motion_last_ - motion_start_ < options_.gesture_motion_s) return false;
+  return palmTravel() <= options_.gesture_palm_travel_m;
+}
+
+// How far the palm was, in the movement's latest gesture_motion_s, from where it came to rest.
+double RecognitionArbiter::palmTravel() const {
+  double travel = 0.0;
+  if (motion_.empty()) return travel;
   const Vec3& end = motion_.back().palm;
-  for (const Moving& m : motion_)
-    if ((m.palm - end).norm() > options_.gesture_palm_travel_m) return false;
-  return true;
+  for (const Moving& m : motion_) travel = std::max(travel, (m.palm - end).norm());
+  return travel;
+}
+
+// The shape's movement (fingertips relative to the palm over the gate) and the palm's: a run of
+// shape movement ends at a dip of shape_dip_s with every fingertip under the gate (a transition
+// starts from rest, and a gesture's end comes to rest: both dip); each time the palm starts to
+// move (crosses the gate), how long the shape had been moving already.
+void RecognitionArbiter::noteShapeAndPalm(const HandFrame& frame, double shape_speed) {
+  const double gate = options_.gate.max_speed;
+  if (shape_speed >= gate) {
+    if (shape_since_ < 0.0 ||
+        (shape_quiet_since_ >= 0.0 && frame.stamp - shape_quiet_since_ >= options_.shape_dip_s)) {
+      shape_since_ = frame.stamp;
+      palm_lead_ = std::numeric_limits<double>::infinity();
+    }
+    shape_quiet_since_ = -1.0;
+    shape_last_ = frame.stamp;
+  } else if (shape_quiet_since_ < 0.0) {
+    shape_quiet_since_ = frame.stamp;
+  }
+  const bool palm_moving = frame.palm_velocity.norm() >= gate;
+  if (palm_moving && !palm_moving_) {
+    const bool in_run =
+        shape_since_ >= 0.0 &&
+        (shape_quiet_since_ < 0.0 || frame.stamp - shape_quiet_since_ < options_.shape_dip_s);
+    palm_lead_ = std::min(palm_lead_, in_run ? frame.stamp - shape_since_ : 0.0);
+  }
+  palm_moving_ = palm_moving;
+}
+
+// The movement that just ended changed the handshape for gesture_motion_s or more without a
+// break, and the palm started to move only after the shape had been changing for
+// gesture_shape_lead_s: a gesture's reshaping during which the signer re-placed the hand (a
+// transition moves the palm and the shape together from rest).
+bool RecognitionArbiter::reshapedBeforePalmMoved() const {
+  if (shape_since_ < 0.0 || !(options_.gesture_shape_lead_s > 0.0)) return false;
+  return shape_last_ - shape_since_ >= options_.gesture_motion_s &&
+         palm_lead_ >= options_.gesture_shape_lead_s &&
+         palmTravel() <= options_.gesture_replace_travel_m;
 }
 
 void RecognitionArbiter::observe(const HandFrame& frame) {
@@ -55,6 +99,7 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
       return;
     }
     movement_absent_ = true;
+    if (frame.stamp - absent_since_ > options_.shape_dip_s) shape_since_ = -1.0;
     if (frame.stamp - absent_since_ >= options_.absence_break_s) breakWaitingHolds();
     still_ = false;
     excursion_since_ = -1.0;
@@ -67,6 +112,7 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
   double shape_speed = 0.0;  // fastest fingertip relative to the palm
   for (const Finger& fi : frame.fingers)
     shape_speed = std::max(shape_speed, (fi.tip_velocity - frame.palm_velocity).norm());
+  noteShapeAndPalm(frame, shape_speed);
   bool wobble = false;  // an excursion of a held hand: the hold goes on
   if (still_ && speed >= options_.gate.max_speed) {
     wobble = ridesOut(frame, shape_speed);
@@ -124,12 +170,14 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
     excursion_last_ = -1.0;
     blipped_.fill(false);
     blip_since_answer_ = false;
-    run_in_gesture_ = gestureBeforeHold();
+    run_in_gesture_ = gestureBeforeHold() || reshapedBeforePalmMoved();
     run_after_glitch_ = !movement_absent_ && movement_parts_ < options_.min_moving_parts;
     // An answer whose hold was interrupted by drift only (the static recogniser does not answer
     // again for the same posture then): its hold starts over with this run.
+    // A hold that was waiting on a movement starting (the onset rule kept it from completing)
+    // does not start over: that movement is what broke it.
     for (Entry& e : queue_)
-      if (!e.complete && !e.broken &&
+      if (!e.complete && !e.broken && !e.onset_held &&
           frame.stamp - e.run_start < options_.drift_break_max_s + options_.hold_s) {
         e.run = run_;
         // The stillness before the drift counts: the hold needs hold_s of still time in all
@@ -286,6 +334,8 @@ void RecognitionArbiter::updateEntries() {
       e.out.posture.stamp = newest_stamp_;
       e.out.hold_complete_stamp = newest_stamp_;
       e.out.hold_stable_stamp = still_since_;
+    } else {
+      e.onset_held = true;  // held long enough, kept waiting by a movement starting
     }
   }
 }
@@ -299,8 +349,10 @@ void RecognitionArbiter::addPosture(const RecognisedPosture& posture) {
     e.in_gesture = run_in_gesture_;
     // Back from a glitch to the posture answered before it, which has not gone out (the glitch
     // broke its hold): that is the posture, not a glitch.
-    e.after_glitch =
-        run_after_glitch_ && !(posture.label == last_answer_label_ && !last_answer_emitted_);
+    // (Not when that answer was a gesture's held handshape: the movement of one part since
+    // then, the gesture's own finger, does not make it a posture.)
+    e.after_glitch = run_after_glitch_ && !(posture.label == last_answer_label_ &&
+                                            !last_answer_emitted_ && !last_answer_in_gesture_);
     // A new label in a hold that rode out a fingertip's blip since its posture went out: the
     // shape changed by that one part alone (the finger left at its neighbour's place).
     e.after_glitch =
@@ -328,6 +380,7 @@ void RecognitionArbiter::addPosture(const RecognisedPosture& posture) {
   last_answer_run_ = still_ ? run_ : 0;
   last_answer_label_ = posture.label;
   last_answer_emitted_ = false;
+  last_answer_in_gesture_ = e.in_gesture;
   updateEntries();
 }
 

@@ -82,6 +82,12 @@ struct ArbiterOptions {
   double trend_fall_max = 0.002;
   double gesture_motion_s = 1.0;        // movement at least this long before the hold ...
   double gesture_palm_travel_m = 0.02;  // ... with the palm within this distance: a gesture
+  // A gesture re-placed: the shape changed for gesture_motion_s without a dip of shape_dip_s
+  // (every fingertip under the gate relative to the palm), and the palm, wherever it went, began
+  // to move only gesture_shape_lead_s or more after the shape did (0: off).
+  double gesture_shape_lead_s = 0.3;
+  double shape_dip_s = 0.025;
+  double gesture_replace_travel_m = 0.04;  // ... and moved less than this (a re-placement)
   double motion_break_s = 0.3;  // a still run this long ends a movement (shorter: a pause in it)
   // A held hand drifts: a few frames over the gate but under wobble_speed (m/s), for at most
   // wobble_max_s, do not break a hold (the static recogniser's "drift"; a transition is faster).
@@ -182,6 +188,7 @@ class RecognitionArbiter {
     bool outside_space = false;  // the hold completed outside the signing space
     bool after_glitch = false;   // the hold was entered by a one-part movement
     bool trend = false;          // a fingertip's speed was rising when the hold reached hold_s
+    bool onset_held = false;     // a movement starting kept the hold from completing
   };
   struct Moving {
     double stamp;
@@ -189,6 +196,9 @@ class RecognitionArbiter {
   };
   bool covers(const SpottedGesture& g, double stamp) const;
   bool gestureBeforeHold() const;
+  bool reshapedBeforePalmMoved() const;
+  double palmTravel() const;
+  void noteShapeAndPalm(const HandFrame& frame, double shape_speed);
   bool inSigningSpace(const HandFrame& frame) const;
   bool ridesOut(const HandFrame& frame, double shape_speed);
   void noteExcursion(double stamp);
@@ -228,19 +238,25 @@ class RecognitionArbiter {
   bool run_after_glitch_ = false;  // ... moved one part only
   int movement_parts_ = 0;         // most parts over wobble_speed in a frame since the last answer
   bool movement_absent_ = true;    // the hand was out of view since the last answer
-  std::uint64_t last_answer_run_ = 0;  // the still run of the recogniser's newest answer
-  std::string last_answer_label_;      // the newest answer of the recogniser ...
-  bool last_answer_emitted_ = false;   // ... and whether it went out
+  std::uint64_t last_answer_run_ = 0;    // the still run of the recogniser's newest answer
+  std::string last_answer_label_;        // the newest answer of the recogniser ...
+  bool last_answer_emitted_ = false;     // ... and whether it went out
+  bool last_answer_in_gesture_ = false;  // ... or was a gesture's held handshape
   using PartSpeeds = std::array<double, kFingerCount>;  // fingertips relative to the palm, m/s
   std::deque<PartSpeeds> run_speeds_;                   // the newest onset_frames frames of the run
-  PartSpeeds run_min_speeds_{};    // each fingertip's lowest relative speed in the run
-  PartSpeeds run_peak_speeds_{};   // ... its highest since that lowest
-  PartSpeeds run_falls_{};         // ... and its largest fall from a peak since then
-  bool run_trend_ = false;         // a fingertip's speed has risen in the run (trend_rise)
-  bool run_smooth_trend_ = false;  // ... without falling back (trend_fall_max)
-  double motion_start_ = 0.0;      // first moving frame of the current movement
-  double motion_last_ = -1e300;    // its latest moving frame
-  std::deque<Moving> motion_;      // moving frames of the current movement, last gesture_motion_s
+  PartSpeeds run_min_speeds_{};      // each fingertip's lowest relative speed in the run
+  PartSpeeds run_peak_speeds_{};     // ... its highest since that lowest
+  PartSpeeds run_falls_{};           // ... and its largest fall from a peak since then
+  bool run_trend_ = false;           // a fingertip's speed has risen in the run (trend_rise)
+  bool run_smooth_trend_ = false;    // ... without falling back (trend_fall_max)
+  double motion_start_ = 0.0;        // first moving frame of the current movement
+  double motion_last_ = -1e300;      // its latest moving frame
+  std::deque<Moving> motion_;        // moving frames of the current movement, last gesture_motion_s
+  double shape_since_ = -1.0;        // first frame of the current run of shape movement (< 0: none)
+  double shape_last_ = -1.0;         // its latest frame
+  double shape_quiet_since_ = -1.0;  // first frame of the current dip in it (< 0: none)
+  bool palm_moving_ = false;         // the palm was over the gate on the previous usable frame
+  double palm_lead_ = 0.0;  // shortest shape time before the palm started to move, in the run
 };
 
 }  // namespace sign_hand::core
