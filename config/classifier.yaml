@@ -114,6 +114,16 @@ gesture_shape_lead: 0.3           # s: a handshape that changed for gesture_moti
 gesture_shape_dip: 0.025          # s with every fingertip under static_max_speed relative to the palm that ends
                                   #   a shape change (a transition starts from rest, a gesture ends at rest)
 gesture_replace_travel: 0.04      # m: ... and the palm moved less than this (a re-placement, not a transition)
+posture_cautious_labels: "5"      # comma-separated postures that begin gestures (the open hand starts grab,
+                                  #   click, one, four, no): they wait posture_cautious_wait past posture_hold
+                                  #   (within the 0.3 s budget), then are dropped if a fingertip's speed
+                                  #   relative to the palm rises on a line (the slow start of "click"); "": none
+posture_cautious_wait: 0.05       # s past posture_hold such a posture waits, then is decided
+rise_fit_frames: 18               # frames (0.15 s) of each fingertip's speed fitted with a line ...
+rise_fit_slope: 0.015             # ... rising at least this (m/s per s) ...
+rise_fit_max_slope: 0.2           # ... and at most this (steeper: a jitter burst or a tracking blip) ...
+rise_fit_r2: 0.75                 # ... explaining this share of the speed's variance (a smooth rise) ...
+rise_fit_speed: 0.004             # ... to this (m/s, its newest 6 frames): a movement starting
 motion_break: 0.3                 # s still that ends a movement (shorter: a pause within it)
 signing_space_max_distance: 0.42  # m: holds with the palm further from the device are no postures (resting)
 signing_space_max_angle: 0.61     # rad (35 deg) off the device's axis: likewise

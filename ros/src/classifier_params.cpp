@@ -129,6 +129,20 @@ core::ParamTable ClassifierNodeConfig::params() {
            nonNegative())
       .add("gesture_replace_travel", &arbiter.gesture_replace_travel_m,
            "m the palm moved at most in a re-placed gesture", nonNegative())
+      .add("posture_cautious_labels", &arbiter.cautious_labels,
+           "comma-separated postures that begin gestures: full look-ahead, smooth-rise check")
+      .add("posture_cautious_wait", &arbiter.cautious_wait_s,
+           "s past posture_hold such a posture waits", nonNegative())
+      .add("rise_fit_frames", &arbiter.rise_fit_frames,
+           "frames of a fingertip's speed fitted with a line", atLeast(3))
+      .add("rise_fit_slope", &arbiter.rise_fit_slope, "m/s per s the fitted line rises at least",
+           nonNegative())
+      .add("rise_fit_max_slope", &arbiter.rise_fit_max_slope,
+           "m/s per s the line rises at most (steeper: jitter or a blip)", nonNegative())
+      .add("rise_fit_r2", &arbiter.rise_fit_r2, "share of the speed's variance the line explains",
+           inRange(0.0, 1.0))
+      .add("rise_fit_speed", &arbiter.rise_fit_speed,
+           "m/s the speed's newest frames reach at least", nonNegative())
       .add("motion_break", &arbiter.motion_break_s, "s still that ends a movement", nonNegative())
       .add("signing_space_max_distance", &arbiter.max_palm_distance_m,
            "m from the device beyond which a hold is no posture", positive())

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace sign_hand::core {
 
@@ -20,6 +21,56 @@ RecognitionArbiter::RecognitionArbiter(const ArbiterOptions& options) : options_
         "gesture_palm_travel_m and "
         "motion_break_s, wobble_speed and wobble_max_s must be >= 0, gesture_motion_s, "
         "max_palm_distance_m and max_palm_angle_rad > 0, onset_frames >= 2");
+  if (!(o.cautious_wait_s >= 0.0) || !(o.rise_fit_frames >= 3) || !(o.rise_fit_slope >= 0.0) ||
+      !(o.rise_fit_max_slope >= o.rise_fit_slope) ||
+      !(o.rise_fit_r2 >= 0.0 && o.rise_fit_r2 <= 1.0) || !(o.rise_fit_speed >= 0.0))
+    throw std::invalid_argument(
+        "RecognitionArbiter: cautious_wait_s, rise_fit_slope and rise_fit_speed must be >= 0, "
+        "rise_fit_r2 in 0..1, rise_fit_frames >= 3, rise_fit_max_slope >= rise_fit_slope");
+  std::size_t from = 0;
+  while (from <= o.cautious_labels.size()) {
+    const std::size_t comma = std::min(o.cautious_labels.find(',', from), o.cautious_labels.size());
+    const std::string label = o.cautious_labels.substr(from, comma - from);
+    if (!label.empty()) cautious_.push_back(label);
+    from = comma + 1;
+  }
+}
+
+bool RecognitionArbiter::cautious(const std::string& label) const {
+  return std::find(cautious_.begin(), cautious_.end(), label) != cautious_.end();
+}
+
+// Some fingertip's speed relative to the palm over the newest rise_fit_frames frames lies on a
+// rising line (slope rise_fit_slope or more, explaining rise_fit_r2 of its variance) and has
+// reached rise_fit_speed: the smooth start of a movement, which the 7 Hz swing of jitter and the
+// slow wander of a held hand are not.
+bool RecognitionArbiter::risesSmoothly() const {
+  const std::size_t n = fit_speeds_.size();
+  if (static_cast<int>(n) < options_.rise_fit_frames) return false;
+  double mid = 0.0, sxx = 0.0;  // over the frames' stamps (the frame rate varies)
+  for (double t : fit_stamps_) mid += t / static_cast<double>(n);
+  for (double t : fit_stamps_) sxx += (t - mid) * (t - mid);
+  if (!(sxx > 0.0)) return false;
+  const std::size_t recent = std::min<std::size_t>(n, 6);
+  for (std::size_t part = 0; part < kFingerCount; ++part) {
+    double mean = 0.0, newest = 0.0;
+    for (std::size_t k = 0; k < n; ++k) mean += fit_speeds_[k][part] / static_cast<double>(n);
+    for (std::size_t k = n - recent; k < n; ++k)
+      newest += fit_speeds_[k][part] / static_cast<double>(recent);
+    if (newest < options_.rise_fit_speed) continue;
+    double sxy = 0.0, syy = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double dy = fit_speeds_[k][part] - mean;
+      sxy += (fit_stamps_[k] - mid) * dy;
+      syy += dy * dy;
+    }
+    const double slope = sxy / sxx;  // m/s per s
+    const double r2 = syy > 0.0 ? sxy * sxy / (sxx * syy) : 0.0;
+    if (slope >= options_.rise_fit_slope && slope <= options_.rise_fit_max_slope &&
+        r2 >= options_.rise_fit_r2)
+      return true;
+  }
+  return false;
 }
 
 bool RecognitionArbiter::covers(const SpottedGesture& g, double stamp) const {
@@ -104,6 +155,8 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
     still_ = false;
     excursion_since_ = -1.0;
     run_speeds_.clear();
+    fit_speeds_.clear();
+    fit_stamps_.clear();
     updateEntries();
     return;
   }
@@ -138,6 +191,8 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
     excursion_since_ = -1.0;
     blip_part_ = -1;
     run_speeds_.clear();
+    fit_speeds_.clear();
+    fit_stamps_.clear();
     // Faster than drift for fast_break_s: the hand is moving on (a transition); answers that
     // had not completed their hold were transitional handshapes.
     if (speed >= options_.wobble_speed) {
@@ -204,6 +259,12 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
     run_falls_.fill(0.0);
   }
   run_speeds_.push_back(now);
+  fit_speeds_.push_back(now);
+  fit_stamps_.push_back(frame.stamp);
+  while (static_cast<int>(fit_speeds_.size()) > options_.rise_fit_frames) {
+    fit_speeds_.pop_front();
+    fit_stamps_.pop_front();
+  }
   while (static_cast<int>(run_speeds_.size()) > options_.onset_frames) run_speeds_.pop_front();
   // A fingertip's speed risen from its lowest in the run (over its newest few frames), and
   // whether it rose smoothly (a slow start) or swung (jitter).
@@ -318,8 +379,11 @@ void RecognitionArbiter::updateEntries() {
     if (e.complete) continue;
     if (!still_ || e.run != run_) continue;  // broken: dropped by release()
     const double held = newest_stamp_ - e.run_start;
+    // A handshape that begins gestures (the open hand) uses the whole look-ahead, then is dropped
+    // if a fingertip has started to move smoothly: the gesture's first movement.
     if (held < options_.hold_s || !usable_) continue;
     const bool waited = held >= options_.hold_s + options_.trend_wait_s - 1e-6;
+    const bool careful = cautious(e.out.posture.label);
     if (e.trend && waited && run_smooth_trend_) {
       // The rise seen at hold_s went on smoothly: a gesture (or a transition) leaving the
       // handshape, not a posture.
@@ -327,7 +391,20 @@ void RecognitionArbiter::updateEntries() {
       continue;
     }
     if (run_trend_ && !waited) e.trend = true;
-    if ((!run_onset_ || e.trend) && (!run_trend_ || waited)) {
+    // A handshape that begins gestures (the open hand) uses the whole look-ahead, then is dropped
+    // if a fingertip has started to move smoothly: the gesture's first movement.
+    // It is decided then, within the latency budget: a movement starting (onset, or the smooth
+    // rise) drops it, else it goes out.
+    bool decide = false;
+    if (careful) {
+      if (held < options_.hold_s + options_.cautious_wait_s - 1e-6) continue;
+      if (risesSmoothly()) {
+        e.broken = true;
+        continue;
+      }
+      decide = true;
+    }
+    if (decide || ((!run_onset_ || e.trend) && (!run_trend_ || waited))) {
       e.outside_space = !in_space_;
       e.complete = true;
       e.out.posture.frame_id = newest_id_;

@@ -80,6 +80,20 @@ struct ArbiterOptions {
   // m/s: a jitter burst swings up and down at 7 Hz, a slow start does not) is a movement
   // starting: the hold is dropped. Any other waiting hold completes then.
   double trend_fall_max = 0.002;
+  // Handshapes that begin gestures (comma-separated labels: the open hand "5" starts grab, click,
+  // one, four and no): their hold completes only cautious_wait_s past hold_s (within the latency
+  // budget), and is dropped then if a fingertip's speed relative to the palm over the newest
+  // rise_fit_frames frames rises on a line (slope rise_fit_slope..rise_fit_max_slope, m/s per s,
+  // fit r^2 >=
+  // rise_fit_r2) to rise_fit_speed (m/s) or more, its mean over the newest 6 frames: the slow
+  // start of "click" (the index bends at the gate's speed) that onset and trend do not see yet.
+  std::string cautious_labels = "5";
+  double cautious_wait_s = 0.05;
+  int rise_fit_frames = 18;
+  double rise_fit_slope = 0.015;
+  double rise_fit_max_slope = 0.2;  // steeper: a jitter burst or a tracking blip starting
+  double rise_fit_r2 = 0.75;
+  double rise_fit_speed = 0.004;
   double gesture_motion_s = 1.0;        // movement at least this long before the hold ...
   double gesture_palm_travel_m = 0.02;  // ... with the palm within this distance: a gesture
   // A gesture re-placed: the shape changed for gesture_motion_s without a dip of shape_dip_s
@@ -197,6 +211,8 @@ class RecognitionArbiter {
   bool covers(const SpottedGesture& g, double stamp) const;
   bool gestureBeforeHold() const;
   bool reshapedBeforePalmMoved() const;
+  bool cautious(const std::string& label) const;
+  bool risesSmoothly() const;
   double palmTravel() const;
   void noteShapeAndPalm(const HandFrame& frame, double shape_speed);
   bool inSigningSpace(const HandFrame& frame) const;
@@ -244,6 +260,9 @@ class RecognitionArbiter {
   bool last_answer_in_gesture_ = false;  // ... or was a gesture's held handshape
   using PartSpeeds = std::array<double, kFingerCount>;  // fingertips relative to the palm, m/s
   std::deque<PartSpeeds> run_speeds_;                   // the newest onset_frames frames of the run
+  std::deque<PartSpeeds> fit_speeds_;                   // ... and its newest rise_fit_frames
+  std::deque<double> fit_stamps_;                       // ... their stamps
+  std::vector<std::string> cautious_;                   // cautious_labels, parsed
   PartSpeeds run_min_speeds_{};      // each fingertip's lowest relative speed in the run
   PartSpeeds run_peak_speeds_{};     // ... its highest since that lowest
   PartSpeeds run_falls_{};           // ... and its largest fall from a peak since then
