@@ -523,3 +523,141 @@ TEST(RecognitionArbiter, ANewLabelAfterABlipInTheSameHoldIsAGlitch) {
   EXPECT_EQ(t.out.size(), 1u);
   EXPECT_EQ(t.arbiter.counters().postures_after_glitch, 1u);
 }
+
+namespace {
+
+// One frame: the palm `offset` from its rest place moving at `palm_v`, fingertips 1-4 at
+// `palm_v + shape_v` (the shape changing when shape_v is not zero), the thumb with the palm.
+void movingFrame(Timeline& t, const Vec3& offset, const Vec3& palm_v, const Vec3& shape_v,
+                 const std::string& answer = "") {
+  HandFrame f = test::stillFrame(t.id, 0.0);
+  f.palm_position += offset;
+  f.palm_velocity = palm_v;
+  for (int i = 0; i < kFingerCount; ++i) {
+    f.fingers[i].tip_position += offset;
+    f.fingers[i].tip_velocity = palm_v + (i > 0 ? shape_v : Vec3::Zero());
+  }
+  t.arbiter.observe(f);
+  if (!answer.empty()) {
+    RecognisedPosture p;
+    p.label = answer;
+    p.confidence = 0.95;
+    p.frame_id = f.frame_id;
+    p.stamp = f.stamp;
+    t.arbiter.addPosture(p);
+  }
+  for (const auto& p : t.arbiter.release(std::nullopt)) t.out.push_back(p);
+  ++t.id;
+}
+
+void invalidFrames(Timeline& t, int n) {
+  for (int k = 0; k < n; ++k) {
+    t.arbiter.observe(test::invalidFrame(t.id, 0.0));
+    for (const auto& p : t.arbiter.release(std::nullopt)) t.out.push_back(p);
+    ++t.id;
+  }
+}
+
+}  // namespace
+
+TEST(RecognitionArbiter, AHoldThatAMovementStartingKeptWaitingDoesNotRestartAfterADropout) {
+  // "click" leaving the open hand: the index speeds up inside the hold (so it waits), goes over
+  // the gate, the device loses the hand for 0.17 s, and the hand comes back with the SDK's
+  // at-rest velocities. The hold must not start over there and complete at once.
+  Timeline t;
+  t.transition(60);
+  t.onset(50, "3");
+  invalidFrames(t, 20);
+  t.still(60);
+  EXPECT_TRUE(t.out.empty());
+  EXPECT_EQ(t.arbiter.counters().postures_transitional, 1u);
+  // The same dropout inside a plain hold broken by drift only: the hold starts over and counts.
+  Timeline u;
+  u.transition(60);
+  u.still(22, "3");
+  for (int k = 0; k < 24; ++k) heldFrame(u, 2, Vec3(0.0, 0.03, 0.0));
+  invalidFrames(u, 10);
+  u.still(60);
+  ASSERT_EQ(u.out.size(), 1u);
+  EXPECT_EQ(u.out[0].posture.label, "3");
+}
+
+TEST(RecognitionArbiter, AGesturesHandshapeAnsweredAgainAfterOneFingerMovesIsNoPosture) {
+  Timeline t;
+  t.transition(60);
+  t.reshape(150);
+  t.still(60, "4");  // the held "4" of "four": in the gesture
+  EXPECT_EQ(t.arbiter.counters().postures_in_gesture, 1u);
+  // The thumb starts back slowly (one part, under a transition's speed) and stops again: the
+  // recogniser answers the same handshape again, which is still the gesture's.
+  for (int k = 0; k < 40; ++k) heldFrame(t, 0, Vec3(0.0, 0.03, 0.0));
+  t.still(60, "4");
+  EXPECT_TRUE(t.out.empty());
+  EXPECT_EQ(t.arbiter.counters().postures_after_glitch, 1u);
+}
+
+TEST(RecognitionArbiter, AGestureReplacedMidWayIsNoPosture) {
+  // "come": the four fingers close for a second with the palm in place, then the signer shifts
+  // the whole hand 30 mm while they go on closing (the palm starts to move 1 s after the shape
+  // did), and the fist is held.
+  Timeline t;
+  t.transition(60);
+  t.still(10);
+  const Vec3 closing(0.0, -0.06, 0.0), shift(0.1, 0.0, 0.0);
+  for (int k = 0; k < 120; ++k) movingFrame(t, Vec3::Zero(), Vec3::Zero(), closing);
+  for (int k = 0; k < 36; ++k) movingFrame(t, shift * (k / 120.0), shift, closing);
+  for (int k = 0; k < 60; ++k)
+    movingFrame(t, Vec3(0.03, 0.0, 0.0), Vec3(0.0005, 0.0, 0.0), Vec3::Zero(), k == 17 ? "0" : "");
+  EXPECT_TRUE(t.out.empty());
+  EXPECT_EQ(t.arbiter.counters().postures_in_gesture, 1u);
+  // After a gesture comes to rest, a transition that moves the palm as far, the shape changing
+  // with it from rest, leads to a posture.
+  Timeline u;
+  u.transition(60);
+  u.still(10);
+  for (int k = 0; k < 120; ++k) movingFrame(u, Vec3::Zero(), Vec3::Zero(), closing);
+  u.still(6);  // the gesture's end at rest, briefly
+  for (int k = 0; k < 36; ++k) movingFrame(u, shift * (k / 120.0), shift, closing);
+  const std::int64_t first_still = u.id;
+  for (int k = 0; k < 60; ++k)
+    movingFrame(u, Vec3(0.03, 0.0, 0.0), Vec3(0.0005, 0.0, 0.0), Vec3::Zero(), k == 17 ? "0" : "");
+  ASSERT_EQ(u.out.size(), 1u);
+  EXPECT_EQ(u.out[0].posture.label, "0");
+  EXPECT_EQ(u.out[0].posture.frame_id, first_still + 30);
+}
+
+TEST(RecognitionArbiter, AnOpenHandThatBeginsAGestureIsDecidedWithinTheLatencyBudget) {
+  // The index of "click" leaves the open hand slower still than onset and trend see within the
+  // hold: 1 mm/s, rising 0.16 mm/s a frame from the 12th still frame (under 4 mm/s at 0.25 s).
+  auto run = [](const std::string& label, bool rising) {
+    Timeline t;
+    t.transition(60);
+    const std::int64_t first_still = t.id;
+    for (int k = 0; k < 45; ++k) {
+      const double v = 0.001 + (rising && k > 12 ? 0.00016 * (k - 12) : 0.0);
+      heldFrame(t, 1, Vec3(0.0, v, 0.0), k == 17 ? label : "");
+    }
+    return std::make_pair(t, first_still);
+  };
+  {
+    auto [t, first_still] = run("5", true);  // the open hand begins gestures: dropped at 0.3 s
+    EXPECT_TRUE(t.out.empty());
+    EXPECT_EQ(t.arbiter.counters().postures_transitional, 1u);
+  }
+  {
+    auto [t, first_still] = run("5", false);  // held still: out once the look-ahead is over
+    ASSERT_EQ(t.out.size(), 1u);
+    EXPECT_EQ(t.out[0].posture.frame_id, first_still + 36);
+  }
+  {
+    auto [t, first_still] = run("3", true);  // no gesture begins with "3": out at posture_hold
+    ASSERT_EQ(t.out.size(), 1u);
+    EXPECT_EQ(t.out[0].posture.frame_id, first_still + 30);
+  }
+  ArbiterOptions o;
+  o.rise_fit_r2 = 1.5;
+  EXPECT_THROW(RecognitionArbiter{o}, std::invalid_argument);
+  o = ArbiterOptions{};
+  o.rise_fit_max_slope = 0.001;  // under rise_fit_slope
+  EXPECT_THROW(RecognitionArbiter{o}, std::invalid_argument);
+}

@@ -412,7 +412,8 @@ void RecognitionArbiter::updateEntries() {
       e.out.hold_complete_stamp = newest_stamp_;
       e.out.hold_stable_stamp = still_since_;
     } else {
-      e.onset_held = true;  // held long enough, kept waiting by a movement starting
+      // Held long enough, kept waiting by a movement starting smoothly (a drift burst jumps).
+      e.onset_held = e.onset_held || risesSmoothly();
     }
   }
 }

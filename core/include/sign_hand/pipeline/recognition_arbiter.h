@@ -31,9 +31,21 @@
 //               handshape: it is never emitted (counted as in_gesture). The rotation gestures (no,
 //               good, ok, L, love) keep their handshape while the forearm rolls, which the gate
 //               sees as motion, so they never complete a hold at all.
+//               A gesture re-placed mid-way (the fingers closing for a second with the palm in
+//               place, then the signer shifting the whole hand while they go on) is one too: the
+//               shape changed for gesture_motion_s without a dip (a transition starts from rest,
+//               and a gesture's end comes to rest), the palm began to move gesture_shape_lead_s
+//               or more after the shape did, and moved less than gesture_replace_travel_m.
+//   caution     Handshapes that begin gestures (the open hand "5": grab, click, one, four, no)
+//               use the whole look-ahead (posture_hold + cautious_wait_s, within the 0.3 s
+//               budget) and are decided then: dropped if a fingertip's speed relative to the
+//               palm rises on a line (the index of "click" leaves the open hand at a few mm/s,
+//               under what onset sees), else out. A hold that a movement starting kept waiting
+//               never starts over after it (a dropout, drift): that movement broke it.
 //   entry       A hold entered by a movement of one part alone (a tracking glitch: a finger
 //               jumps and stays) is no posture; postures are entered by transitions (or the
-//               glitch ends and the hand shows again the posture whose hold it broke).
+//               glitch ends and the hand shows again the posture whose hold it broke, unless
+//               that was a gesture's held handshape: the gesture's own finger moved).
 //   space       A hold outside the signing space (a hand resting low and far) is no posture.
 //   spotter     A posture whose hold lies inside the spotter's pending (unconfirmed) candidate
 //               waits for it; a reported gesture drops the postures it covers.
