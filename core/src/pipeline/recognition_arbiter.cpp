@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace sign_hand::core {
 
@@ -20,6 +21,56 @@ RecognitionArbiter::RecognitionArbiter(const ArbiterOptions& options) : options_
         "gesture_palm_travel_m and "
         "motion_break_s, wobble_speed and wobble_max_s must be >= 0, gesture_motion_s, "
         "max_palm_distance_m and max_palm_angle_rad > 0, onset_frames >= 2");
+  if (!(o.cautious_wait_s >= 0.0) || !(o.rise_fit_frames >= 3) || !(o.rise_fit_slope >= 0.0) ||
+      !(o.rise_fit_max_slope >= o.rise_fit_slope) ||
+      !(o.rise_fit_r2 >= 0.0 && o.rise_fit_r2 <= 1.0) || !(o.rise_fit_speed >= 0.0))
+    throw std::invalid_argument(
+        "RecognitionArbiter: cautious_wait_s, rise_fit_slope and rise_fit_speed must be >= 0, "
+        "rise_fit_r2 in 0..1, rise_fit_frames >= 3, rise_fit_max_slope >= rise_fit_slope");
+  std::size_t from = 0;
+  while (from <= o.cautious_labels.size()) {
+    const std::size_t comma = std::min(o.cautious_labels.find(',', from), o.cautious_labels.size());
+    const std::string label = o.cautious_labels.substr(from, comma - from);
+    if (!label.empty()) cautious_.push_back(label);
+    from = comma + 1;
+  }
+}
+
+bool RecognitionArbiter::cautious(const std::string& label) const {
+  return std::find(cautious_.begin(), cautious_.end(), label) != cautious_.end();
+}
+
+// Some fingertip's speed relative to the palm over the newest rise_fit_frames frames lies on a
+// rising line (slope rise_fit_slope or more, explaining rise_fit_r2 of its variance) and has
+// reached rise_fit_speed: the smooth start of a movement, which the 7 Hz swing of jitter and the
+// slow wander of a held hand are not.
+bool RecognitionArbiter::risesSmoothly() const {
+  const std::size_t n = fit_speeds_.size();
+  if (static_cast<int>(n) < options_.rise_fit_frames) return false;
+  double mid = 0.0, sxx = 0.0;  // over the frames' stamps (the frame rate varies)
+  for (double t : fit_stamps_) mid += t / static_cast<double>(n);
+  for (double t : fit_stamps_) sxx += (t - mid) * (t - mid);
+  if (!(sxx > 0.0)) return false;
+  const std::size_t recent = std::min<std::size_t>(n, 6);
+  for (std::size_t part = 0; part < kFingerCount; ++part) {
+    double mean = 0.0, newest = 0.0;
+    for (std::size_t k = 0; k < n; ++k) mean += fit_speeds_[k][part] / static_cast<double>(n);
+    for (std::size_t k = n - recent; k < n; ++k)
+      newest += fit_speeds_[k][part] / static_cast<double>(recent);
+    if (newest < options_.rise_fit_speed) continue;
+    double sxy = 0.0, syy = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double dy = fit_speeds_[k][part] - mean;
+      sxy += (fit_stamps_[k] - mid) * dy;
+      syy += dy * dy;
+    }
+    const double slope = sxy / sxx;  // m/s per s
+    const double r2 = syy > 0.0 ? sxy * sxy / (sxx * syy) : 0.0;
+    if (slope >= options_.rise_fit_slope && slope <= options_.rise_fit_max_slope &&
+        r2 >= options_.rise_fit_r2)
+      return true;
+  }
+  return false;
 }
 
 bool RecognitionArbiter::covers(const SpottedGesture& g, double stamp) const {
@@ -30,10 +81,54 @@ bool RecognitionArbiter::covers(const SpottedGesture& g, double stamp) const {
 // place, is a gesture changing its handshape.
 bool RecognitionArbiter::gestureBeforeHold() const {
   if (motion_.empty() || motion_last_ - motion_start_ < options_.gesture_motion_s) return false;
+  return palmTravel() <= options_.gesture_palm_travel_m;
+}
+
+// How far the palm was, in the movement's latest gesture_motion_s, from where it came to rest.
+double RecognitionArbiter::palmTravel() const {
+  double travel = 0.0;
+  if (motion_.empty()) return travel;
   const Vec3& end = motion_.back().palm;
-  for (const Moving& m : motion_)
-    if ((m.palm - end).norm() > options_.gesture_palm_travel_m) return false;
-  return true;
+  for (const Moving& m : motion_) travel = std::max(travel, (m.palm - end).norm());
+  return travel;
+}
+
+// The shape's movement (fingertips relative to the palm over the gate) and the palm's: a run of
+// shape movement ends at a dip of shape_dip_s with every fingertip under the gate (a transition
+// starts from rest, and a gesture's end comes to rest: both dip); each time the palm starts to
+// move (crosses the gate), how long the shape had been moving already.
+void RecognitionArbiter::noteShapeAndPalm(const HandFrame& frame, double shape_speed) {
+  const double gate = options_.gate.max_speed;
+  if (shape_speed >= gate) {
+    if (shape_since_ < 0.0 ||
+        (shape_quiet_since_ >= 0.0 && frame.stamp - shape_quiet_since_ >= options_.shape_dip_s)) {
+      shape_since_ = frame.stamp;
+      palm_lead_ = std::numeric_limits<double>::infinity();
+    }
+    shape_quiet_since_ = -1.0;
+    shape_last_ = frame.stamp;
+  } else if (shape_quiet_since_ < 0.0) {
+    shape_quiet_since_ = frame.stamp;
+  }
+  const bool palm_moving = frame.palm_velocity.norm() >= gate;
+  if (palm_moving && !palm_moving_) {
+    const bool in_run =
+        shape_since_ >= 0.0 &&
+        (shape_quiet_since_ < 0.0 || frame.stamp - shape_quiet_since_ < options_.shape_dip_s);
+    palm_lead_ = std::min(palm_lead_, in_run ? frame.stamp - shape_since_ : 0.0);
+  }
+  palm_moving_ = palm_moving;
+}
+
+// The movement that just ended changed the handshape for gesture_motion_s or more without a
+// break, and the palm started to move only after the shape had been changing for
+// gesture_shape_lead_s: a gesture's reshaping during which the signer re-placed the hand (a
+// transition moves the palm and the shape together from rest).
+bool RecognitionArbiter::reshapedBeforePalmMoved() const {
+  if (shape_since_ < 0.0 || !(options_.gesture_shape_lead_s > 0.0)) return false;
+  return shape_last_ - shape_since_ >= options_.gesture_motion_s &&
+         palm_lead_ >= options_.gesture_shape_lead_s &&
+         palmTravel() <= options_.gesture_replace_travel_m;
 }
 
 void RecognitionArbiter::observe(const HandFrame& frame) {
@@ -55,10 +150,13 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
       return;
     }
     movement_absent_ = true;
+    if (frame.stamp - absent_since_ > options_.shape_dip_s) shape_since_ = -1.0;
     if (frame.stamp - absent_since_ >= options_.absence_break_s) breakWaitingHolds();
     still_ = false;
     excursion_since_ = -1.0;
     run_speeds_.clear();
+    fit_speeds_.clear();
+    fit_stamps_.clear();
     updateEntries();
     return;
   }
@@ -67,6 +165,7 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
   double shape_speed = 0.0;  // fastest fingertip relative to the palm
   for (const Finger& fi : frame.fingers)
     shape_speed = std::max(shape_speed, (fi.tip_velocity - frame.palm_velocity).norm());
+  noteShapeAndPalm(frame, shape_speed);
   bool wobble = false;  // an excursion of a held hand: the hold goes on
   if (still_ && speed >= options_.gate.max_speed) {
     wobble = ridesOut(frame, shape_speed);
@@ -92,6 +191,8 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
     excursion_since_ = -1.0;
     blip_part_ = -1;
     run_speeds_.clear();
+    fit_speeds_.clear();
+    fit_stamps_.clear();
     // Faster than drift for fast_break_s: the hand is moving on (a transition); answers that
     // had not completed their hold were transitional handshapes.
     if (speed >= options_.wobble_speed) {
@@ -124,12 +225,14 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
     excursion_last_ = -1.0;
     blipped_.fill(false);
     blip_since_answer_ = false;
-    run_in_gesture_ = gestureBeforeHold();
+    run_in_gesture_ = gestureBeforeHold() || reshapedBeforePalmMoved();
     run_after_glitch_ = !movement_absent_ && movement_parts_ < options_.min_moving_parts;
     // An answer whose hold was interrupted by drift only (the static recogniser does not answer
     // again for the same posture then): its hold starts over with this run.
+    // A hold that was waiting on a movement starting (the onset rule kept it from completing)
+    // does not start over: that movement is what broke it.
     for (Entry& e : queue_)
-      if (!e.complete && !e.broken &&
+      if (!e.complete && !e.broken && !e.onset_held &&
           frame.stamp - e.run_start < options_.drift_break_max_s + options_.hold_s) {
         e.run = run_;
         // The stillness before the drift counts: the hold needs hold_s of still time in all
@@ -156,6 +259,12 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
     run_falls_.fill(0.0);
   }
   run_speeds_.push_back(now);
+  fit_speeds_.push_back(now);
+  fit_stamps_.push_back(frame.stamp);
+  while (static_cast<int>(fit_speeds_.size()) > options_.rise_fit_frames) {
+    fit_speeds_.pop_front();
+    fit_stamps_.pop_front();
+  }
   while (static_cast<int>(run_speeds_.size()) > options_.onset_frames) run_speeds_.pop_front();
   // A fingertip's speed risen from its lowest in the run (over its newest few frames), and
   // whether it rose smoothly (a slow start) or swung (jitter).
@@ -270,8 +379,11 @@ void RecognitionArbiter::updateEntries() {
     if (e.complete) continue;
     if (!still_ || e.run != run_) continue;  // broken: dropped by release()
     const double held = newest_stamp_ - e.run_start;
+    // A handshape that begins gestures (the open hand) uses the whole look-ahead, then is dropped
+    // if a fingertip has started to move smoothly: the gesture's first movement.
     if (held < options_.hold_s || !usable_) continue;
     const bool waited = held >= options_.hold_s + options_.trend_wait_s - 1e-6;
+    const bool careful = cautious(e.out.posture.label);
     if (e.trend && waited && run_smooth_trend_) {
       // The rise seen at hold_s went on smoothly: a gesture (or a transition) leaving the
       // handshape, not a posture.
@@ -279,13 +391,29 @@ void RecognitionArbiter::updateEntries() {
       continue;
     }
     if (run_trend_ && !waited) e.trend = true;
-    if ((!run_onset_ || e.trend) && (!run_trend_ || waited)) {
+    // A handshape that begins gestures (the open hand) uses the whole look-ahead, then is dropped
+    // if a fingertip has started to move smoothly: the gesture's first movement.
+    // It is decided then, within the latency budget: a movement starting (onset, or the smooth
+    // rise) drops it, else it goes out.
+    bool decide = false;
+    if (careful) {
+      if (held < options_.hold_s + options_.cautious_wait_s - 1e-6) continue;
+      if (risesSmoothly()) {
+        e.broken = true;
+        continue;
+      }
+      decide = true;
+    }
+    if (decide || ((!run_onset_ || e.trend) && (!run_trend_ || waited))) {
       e.outside_space = !in_space_;
       e.complete = true;
       e.out.posture.frame_id = newest_id_;
       e.out.posture.stamp = newest_stamp_;
       e.out.hold_complete_stamp = newest_stamp_;
       e.out.hold_stable_stamp = still_since_;
+    } else {
+      // Held long enough, kept waiting by a movement starting smoothly (a drift burst jumps).
+      e.onset_held = e.onset_held || risesSmoothly();
     }
   }
 }
@@ -299,8 +427,10 @@ void RecognitionArbiter::addPosture(const RecognisedPosture& posture) {
     e.in_gesture = run_in_gesture_;
     // Back from a glitch to the posture answered before it, which has not gone out (the glitch
     // broke its hold): that is the posture, not a glitch.
-    e.after_glitch =
-        run_after_glitch_ && !(posture.label == last_answer_label_ && !last_answer_emitted_);
+    // (Not when that answer was a gesture's held handshape: the movement of one part since
+    // then, the gesture's own finger, does not make it a posture.)
+    e.after_glitch = run_after_glitch_ && !(posture.label == last_answer_label_ &&
+                                            !last_answer_emitted_ && !last_answer_in_gesture_);
     // A new label in a hold that rode out a fingertip's blip since its posture went out: the
     // shape changed by that one part alone (the finger left at its neighbour's place).
     e.after_glitch =
@@ -328,6 +458,7 @@ void RecognitionArbiter::addPosture(const RecognisedPosture& posture) {
   last_answer_run_ = still_ ? run_ : 0;
   last_answer_label_ = posture.label;
   last_answer_emitted_ = false;
+  last_answer_in_gesture_ = e.in_gesture;
   updateEntries();
 }
 

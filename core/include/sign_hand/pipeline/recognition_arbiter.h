@@ -31,9 +31,21 @@
 //               handshape: it is never emitted (counted as in_gesture). The rotation gestures (no,
 //               good, ok, L, love) keep their handshape while the forearm rolls, which the gate
 //               sees as motion, so they never complete a hold at all.
+//               A gesture re-placed mid-way (the fingers closing for a second with the palm in
+//               place, then the signer shifting the whole hand while they go on) is one too: the
+//               shape changed for gesture_motion_s without a dip (a transition starts from rest,
+//               and a gesture's end comes to rest), the palm began to move gesture_shape_lead_s
+//               or more after the shape did, and moved less than gesture_replace_travel_m.
+//   caution     Handshapes that begin gestures (the open hand "5": grab, click, one, four, no)
+//               use the whole look-ahead (posture_hold + cautious_wait_s, within the 0.3 s
+//               budget) and are decided then: dropped if a fingertip's speed relative to the
+//               palm rises on a line (the index of "click" leaves the open hand at a few mm/s,
+//               under what onset sees), else out. A hold that a movement starting kept waiting
+//               never starts over after it (a dropout, drift): that movement broke it.
 //   entry       A hold entered by a movement of one part alone (a tracking glitch: a finger
 //               jumps and stays) is no posture; postures are entered by transitions (or the
-//               glitch ends and the hand shows again the posture whose hold it broke).
+//               glitch ends and the hand shows again the posture whose hold it broke, unless
+//               that was a gesture's held handshape: the gesture's own finger moved).
 //   space       A hold outside the signing space (a hand resting low and far) is no posture.
 //   spotter     A posture whose hold lies inside the spotter's pending (unconfirmed) candidate
 //               waits for it; a reported gesture drops the postures it covers.
@@ -80,8 +92,28 @@ struct ArbiterOptions {
   // m/s: a jitter burst swings up and down at 7 Hz, a slow start does not) is a movement
   // starting: the hold is dropped. Any other waiting hold completes then.
   double trend_fall_max = 0.002;
+  // Handshapes that begin gestures (comma-separated labels: the open hand "5" starts grab, click,
+  // one, four and no): their hold completes only cautious_wait_s past hold_s (within the latency
+  // budget), and is dropped then if a fingertip's speed relative to the palm over the newest
+  // rise_fit_frames frames rises on a line (slope rise_fit_slope..rise_fit_max_slope, m/s per s,
+  // fit r^2 >=
+  // rise_fit_r2) to rise_fit_speed (m/s) or more, its mean over the newest 6 frames: the slow
+  // start of "click" (the index bends at the gate's speed) that onset and trend do not see yet.
+  std::string cautious_labels = "5";
+  double cautious_wait_s = 0.05;
+  int rise_fit_frames = 18;
+  double rise_fit_slope = 0.015;
+  double rise_fit_max_slope = 0.2;  // steeper: a jitter burst or a tracking blip starting
+  double rise_fit_r2 = 0.75;
+  double rise_fit_speed = 0.004;
   double gesture_motion_s = 1.0;        // movement at least this long before the hold ...
   double gesture_palm_travel_m = 0.02;  // ... with the palm within this distance: a gesture
+  // A gesture re-placed: the shape changed for gesture_motion_s without a dip of shape_dip_s
+  // (every fingertip under the gate relative to the palm), and the palm, wherever it went, began
+  // to move only gesture_shape_lead_s or more after the shape did (0: off).
+  double gesture_shape_lead_s = 0.3;
+  double shape_dip_s = 0.025;
+  double gesture_replace_travel_m = 0.04;  // ... and moved less than this (a re-placement)
   double motion_break_s = 0.3;  // a still run this long ends a movement (shorter: a pause in it)
   // A held hand drifts: a few frames over the gate but under wobble_speed (m/s), for at most
   // wobble_max_s, do not break a hold (the static recogniser's "drift"; a transition is faster).
@@ -182,6 +214,7 @@ class RecognitionArbiter {
     bool outside_space = false;  // the hold completed outside the signing space
     bool after_glitch = false;   // the hold was entered by a one-part movement
     bool trend = false;          // a fingertip's speed was rising when the hold reached hold_s
+    bool onset_held = false;     // a movement starting kept the hold from completing
   };
   struct Moving {
     double stamp;
@@ -189,6 +222,11 @@ class RecognitionArbiter {
   };
   bool covers(const SpottedGesture& g, double stamp) const;
   bool gestureBeforeHold() const;
+  bool reshapedBeforePalmMoved() const;
+  bool cautious(const std::string& label) const;
+  bool risesSmoothly() const;
+  double palmTravel() const;
+  void noteShapeAndPalm(const HandFrame& frame, double shape_speed);
   bool inSigningSpace(const HandFrame& frame) const;
   bool ridesOut(const HandFrame& frame, double shape_speed);
   void noteExcursion(double stamp);
@@ -228,19 +266,28 @@ class RecognitionArbiter {
   bool run_after_glitch_ = false;  // ... moved one part only
   int movement_parts_ = 0;         // most parts over wobble_speed in a frame since the last answer
   bool movement_absent_ = true;    // the hand was out of view since the last answer
-  std::uint64_t last_answer_run_ = 0;  // the still run of the recogniser's newest answer
-  std::string last_answer_label_;      // the newest answer of the recogniser ...
-  bool last_answer_emitted_ = false;   // ... and whether it went out
+  std::uint64_t last_answer_run_ = 0;    // the still run of the recogniser's newest answer
+  std::string last_answer_label_;        // the newest answer of the recogniser ...
+  bool last_answer_emitted_ = false;     // ... and whether it went out
+  bool last_answer_in_gesture_ = false;  // ... or was a gesture's held handshape
   using PartSpeeds = std::array<double, kFingerCount>;  // fingertips relative to the palm, m/s
   std::deque<PartSpeeds> run_speeds_;                   // the newest onset_frames frames of the run
-  PartSpeeds run_min_speeds_{};    // each fingertip's lowest relative speed in the run
-  PartSpeeds run_peak_speeds_{};   // ... its highest since that lowest
-  PartSpeeds run_falls_{};         // ... and its largest fall from a peak since then
-  bool run_trend_ = false;         // a fingertip's speed has risen in the run (trend_rise)
-  bool run_smooth_trend_ = false;  // ... without falling back (trend_fall_max)
-  double motion_start_ = 0.0;      // first moving frame of the current movement
-  double motion_last_ = -1e300;    // its latest moving frame
-  std::deque<Moving> motion_;      // moving frames of the current movement, last gesture_motion_s
+  std::deque<PartSpeeds> fit_speeds_;                   // ... and its newest rise_fit_frames
+  std::deque<double> fit_stamps_;                       // ... their stamps
+  std::vector<std::string> cautious_;                   // cautious_labels, parsed
+  PartSpeeds run_min_speeds_{};      // each fingertip's lowest relative speed in the run
+  PartSpeeds run_peak_speeds_{};     // ... its highest since that lowest
+  PartSpeeds run_falls_{};           // ... and its largest fall from a peak since then
+  bool run_trend_ = false;           // a fingertip's speed has risen in the run (trend_rise)
+  bool run_smooth_trend_ = false;    // ... without falling back (trend_fall_max)
+  double motion_start_ = 0.0;        // first moving frame of the current movement
+  double motion_last_ = -1e300;      // its latest moving frame
+  std::deque<Moving> motion_;        // moving frames of the current movement, last gesture_motion_s
+  double shape_since_ = -1.0;        // first frame of the current run of shape movement (< 0: none)
+  double shape_last_ = -1.0;         // its latest frame
+  double shape_quiet_since_ = -1.0;  // first frame of the current dip in it (< 0: none)
+  bool palm_moving_ = false;         // the palm was over the gate on the previous usable frame
+  double palm_lead_ = 0.0;  // shortest shape time before the palm started to move, in the run
 };
 
 }  // namespace sign_hand::core
