@@ -225,14 +225,7 @@ int run(Args args) {
         repeats = 0;
         config.sequence = fixed_sequence;
       }
-      for (int r = 0; r < repeats; ++r) {
-        std::vector<std::string> round = items;
-        for (std::size_t k = round.size(); k > 1; --k)
-          std::swap(round[k - 1], round[rng.uniformInt(0, static_cast<int>(k) - 1)]);
-        if (!config.sequence.empty() && config.sequence.back() == round.front())
-          std::swap(round.front(), round.back());
-        config.sequence.insert(config.sequence.end(), round.begin(), round.end());
-      }
+      sim::appendShuffledRounds(items, repeats, rng, &config.sequence);
       sim::SessionSimulator simulator(hand, config);
       std::unique_ptr<PostureClassifier> classifier = loadPostureClassifier(model_path);
       if (node.rejection_threshold >= 0.0)

@@ -181,14 +181,7 @@ std::vector<SpottingSession> trainingSubjectSession(const Args& a, const sim::Ha
   items.insert(items.end(), gestures.begin(), gestures.end());
   for (int k = 0; k < a.session_idle; ++k) items.push_back(sim::kIdleToken);
   sim::Rng rng = sim::Rng::derive(a.subject_seed, "spotting_session:" + who);
-  for (int r = 0; r < a.spotting_rounds; ++r) {
-    std::vector<std::string> round = items;
-    for (std::size_t k = round.size(); k > 1; --k)
-      std::swap(round[k - 1], round[rng.uniformInt(0, static_cast<int>(k) - 1)]);
-    if (!config.sequence.empty() && config.sequence.back() == round.front())
-      std::swap(round.front(), round.back());
-    config.sequence.insert(config.sequence.end(), round.begin(), round.end());
-  }
+  sim::appendShuffledRounds(items, a.spotting_rounds, rng, &config.sequence);
   sim::SessionSimulator simulator(hand, config);
   SpottingSession s;
   s.subject = who;

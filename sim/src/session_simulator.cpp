@@ -315,4 +315,16 @@ core::HandFrame SessionSimulator::next() {
   return leap_->step(pose, place, roll);
 }
 
+void appendShuffledRounds(const std::vector<std::string>& items, int rounds, Rng& rng,
+                          std::vector<std::string>* sequence) {
+  for (int r = 0; r < rounds; ++r) {
+    std::vector<std::string> round = items;
+    for (std::size_t k = round.size(); k > 1; --k)
+      std::swap(round[k - 1], round[rng.uniformInt(0, static_cast<int>(k) - 1)]);
+    if (!round.empty() && !sequence->empty() && sequence->back() == round.front())
+      std::swap(round.front(), round.back());
+    sequence->insert(sequence->end(), round.begin(), round.end());
+  }
+}
+
 }  // namespace sign_hand::sim

@@ -58,18 +58,8 @@ class Timeline {
     }
   }
   void moveTo(const Vec3& palm) { palm_ = palm; }
-
-  RecognitionArbiter arbiter;
-  std::optional<SpottedGesture> pending;
-  std::vector<ArbitratedPosture> out;
-  std::int64_t id = 1;
-
- private:
-  void place(HandFrame* f) {
-    const Vec3 shift = palm_ - f->palm_position;
-    f->palm_position += shift;
-    for (auto& fi : f->fingers) fi.tip_position += shift;
-  }
+  // One frame as classifier_node hands it on: observed, the recogniser's answer if any, then
+  // whatever the arbiter releases.
   void step(const HandFrame& f, const std::string& answer) {
     arbiter.observe(f);
     if (!answer.empty()) {
@@ -83,6 +73,18 @@ class Timeline {
     }
     for (const auto& p : arbiter.release(pending)) out.push_back(p);
     ++id;
+  }
+
+  RecognitionArbiter arbiter;
+  std::optional<SpottedGesture> pending;
+  std::vector<ArbitratedPosture> out;
+  std::int64_t id = 1;
+
+ private:
+  void place(HandFrame* f) {
+    const Vec3 shift = palm_ - f->palm_position;
+    f->palm_position += shift;
+    for (auto& fi : f->fingers) fi.tip_position += shift;
   }
   Vec3 palm_ = Vec3(0.0, 0.35, 0.0);
 };
@@ -393,17 +395,7 @@ namespace {
 void heldFrame(Timeline& t, int finger, const Vec3& v, const std::string& answer = "") {
   HandFrame f = test::stillFrame(t.id, 0.0);
   if (finger >= 0) f.fingers[static_cast<std::size_t>(finger)].tip_velocity = v;
-  t.arbiter.observe(f);
-  if (!answer.empty()) {
-    RecognisedPosture p;
-    p.label = answer;
-    p.confidence = 0.95;
-    p.frame_id = f.frame_id;
-    p.stamp = f.stamp;
-    t.arbiter.addPosture(p);
-  }
-  for (const auto& p : t.arbiter.release(std::nullopt)) t.out.push_back(p);
-  ++t.id;
+  t.step(f, answer);
 }
 
 }  // namespace
@@ -537,17 +529,7 @@ void movingFrame(Timeline& t, const Vec3& offset, const Vec3& palm_v, const Vec3
     f.fingers[i].tip_position += offset;
     f.fingers[i].tip_velocity = palm_v + (i > 0 ? shape_v : Vec3::Zero());
   }
-  t.arbiter.observe(f);
-  if (!answer.empty()) {
-    RecognisedPosture p;
-    p.label = answer;
-    p.confidence = 0.95;
-    p.frame_id = f.frame_id;
-    p.stamp = f.stamp;
-    t.arbiter.addPosture(p);
-  }
-  for (const auto& p : t.arbiter.release(std::nullopt)) t.out.push_back(p);
-  ++t.id;
+  t.step(f, answer);
 }
 
 void invalidFrames(Timeline& t, int n) {

@@ -38,6 +38,12 @@ struct GroundTruthSpan {
 // A mixed session's sequence entry meaning "pause or move without meaning" (KIND_TRANSITION).
 constexpr const char* kIdleToken = "idle";
 
+// Appends `rounds` shuffles of `items` to *sequence (Fisher-Yates with `rng`), a round never
+// starting with the entry the sequence ends on (no sign twice in a row across rounds): the
+// random mixed sessions of score_sessions and of the spotting calibration.
+void appendShuffledRounds(const std::vector<std::string>& items, int rounds, Rng& rng,
+                          std::vector<std::string>* sequence);
+
 struct SessionConfig {
   Mode mode = Mode::kHri;
   std::uint64_t seed = 7;
