@@ -108,83 +108,79 @@ fi
 
 # Live: postures and gestures together on mixed sessions of unseen signers (the static chain,
 # the spotter and the arbiter exactly as classifier_node runs them, with its shipped parameters;
-# tools/score_sessions). Three signer groups: s20-s29 (seed 400), on which the defaults were
-# tuned, s10-s19 (seed 300), which they were checked on, and s30-s39 (seed 500), held out.
+# tools/score_sessions). Groups of 10 signers, each with its own session seed, in three roles:
+# the tuning group (defaults were chosen on it and on other tuning groups), the five groups of
+# record (only ever run to report, never to choose a default) and the late check (s100-s119,
+# kept back until the session-9 check: run once defaults were frozen).
+LIVE_GROUPS=(
+  "20-29 400 tuning"
+  "10-19 300 record" "30-39 500 record" "40-49 600 record" "80-89 1000 record" "90-99 1100 record"
+  "100-109 1600 late" "110-119 1700 late"
+)
 live() {
   local common=(--model config/models/hri_digits.model --labels 0,1,2,3,4,5,6,7,8,9 --repeats 3
                 --gesture-model config/models/gestures.model)
-  local check=("${common[@]}" --subjects 10-19 --seed 300) tune=("${common[@]}" --subjects 20-29 --seed 400)
-  local held=("${common[@]}" --subjects 30-39 --seed 500)
-  local run_args
-  for name in check tune held; do
-    declare -n run_args=$name
-    sign_hand_log "live_mixed ($name): score_sessions ${run_args[*]}"
-    "$SIGN_HAND_WS/devel/lib/sign_hand/score_sessions" "${run_args[@]}" > "$WORK/live_mixed_$name.log" 2>&1 || {
-      tail -n 30 "$WORK/live_mixed_$name.log"
+  local group subjects seed role log
+  for group in "${LIVE_GROUPS[@]}"; do
+    read -r subjects seed role <<< "$group"
+    log="$WORK/live_mixed_${subjects}_$seed.log"
+    sign_hand_log "live_mixed ($role): score_sessions --subjects $subjects --seed $seed"
+    "$SIGN_HAND_WS/devel/lib/sign_hand/score_sessions" "${common[@]}" --subjects "$subjects" \
+        --seed "$seed" > "$log" 2>&1 || {
+      tail -n 30 "$log"
       exit 1
     }
   done
-  v() { sed -n "s/^$2: //p" "$WORK/live_mixed_$1.log"; }
-  row() {  # row LABEL TARGET FORMAT-FUNCTION
-    echo "| $1 | $($3 check) | $($3 tune) | $($3 held) | $2 |"
+  # v LOG KEY [FIELD]: the value of "KEY: ..." in LOG (FIELD: the word after it, e.g. p99).
+  v() {
+    if [ -n "${3:-}" ]; then
+      sed -n "s/^$2: .*\b$3 \([^ ]*\).*/\1/p" "$1"
+    else
+      sed -n "s/^$2: //p" "$1"
+    fi
   }
-  postures() { echo "$(v "$1" postures) (correct $(v "$1" correct), wrong $(v "$1" wrong), rejected $(v "$1" rejected), missed $(v "$1" missed))"; }
-  accuracy() { echo "$(v "$1" accuracy_percent) %"; }
-  spurious() { echo "$(v "$1" spurious) = $(v "$1" spurious_per_100_postures) per 100"; }
-  from_hold() { v "$1" posture_latency_from_hold_start_ms; }
-  from_stable() { v "$1" posture_latency_from_stable_still_run_ms; }
-  from_complete() { v "$1" posture_latency_from_hold_complete_ms; }
-  from_span() { v "$1" posture_latency_from_signed_span_start_ms; }
-  gestures() { echo "$(v "$1" gestures) (correct $(v "$1" gestures_correct), missed $(v "$1" gestures_missed), false alarms $(v "$1" gesture_false_alarms), duplicates $(v "$1" gesture_duplicates))"; }
-  pr() { echo "$(v "$1" spotting_precision_percent) % / $(v "$1" spotting_recall_percent) %"; }
-  g_lat() { v "$1" gesture_latency_from_last_frame_ms; }
-  cost() { echo "mean $(v "$1" spotter_us_per_frame_mean) p99 $(v "$1" spotter_us_per_frame_p99) µs"; }
-  dropped() { echo "transitional $(v "$1" postures_dropped_transitional), a gesture's handshape $(v "$1" postures_dropped_in_gesture_motion), outside the signing space $(v "$1" postures_dropped_outside_signing_space), after a one-part movement $(v "$1" postures_dropped_after_one_part_movement), superseded $(v "$1" postures_superseded_by_gestures)"; }
   {
     echo "## live_mixed (issue 11: postures and gestures together, live)"
     echo
-    echo "\`score_sessions ${check[*]}\` (checked on: s10-s19) and the same with"
-    echo "\`--subjects 20-29 --seed 400\` (tuned on: s20-s29) and \`--subjects 30-39 --seed 500\` (held"
-    echo "out: s30-s39, never used to choose a default): 10 unseen signers each, signing the ten"
-    echo "digits, the ten gestures and two pauses or meaningless movements three times in random"
-    echo "order, through classifier_node's chain with config/classifier.yaml's defaults; latencies in"
-    echo "simulated time, from the stamps of the frames involved."
+    echo "\`score_sessions ${common[*]} --subjects A-B --seed S\`"
+    echo "for each group below: 10 unseen signers each, signing the ten digits, the ten gestures and"
+    echo "two pauses or meaningless movements three times in random order, through classifier_node's"
+    echo "chain with config/classifier.yaml's defaults; latencies in simulated time, from the stamps"
+    echo "of the frames involved. Roles: *tuning*, defaults were chosen on it (and on other tuning"
+    echo "groups); *record*, only ever run to report; *late*, kept back and first run after the"
+    echo "defaults were frozen. Posture latency counts from the first still frame after the"
+    echo "movement; gesture latency from the gesture's last frame. Targets (issue 11): spurious"
+    echo "<= 1 per 100 postures, posture p99 <= 300 ms, gesture precision and recall >= 98 %, gesture"
+    echo "p99 <= 500 ms."
     echo
-    echo "| figure | s10-s19 (check) | s20-s29 (tuning) | s30-s39 (held out) | target |"
-    echo "|---|---|---|---|---|"
-    row "postures" "" postures
-    row "posture accuracy" "" accuracy
-    row "spurious postures (transitions, gestures, pauses)" "<= 1 per 100" spurious
-    row "posture latency from the first still frame after the movement" "p99 <= 300 ms" from_hold
-    row "posture latency from the first frame of the still run the hold completed in" "" from_stable
-    row "posture latency from the frame the hold completed" "" from_complete
-    row "posture latency from the signed span's first frame (ground truth)" "" from_span
-    row "gestures" "" gestures
-    row "gesture precision / recall" ">= 98 % each" pr
-    row "gesture latency from its last frame" "p99 <= 500 ms" g_lat
-    row "spotter cost per frame (wall clock; frame period 8333 µs)" "a fraction of 8333 µs" cost
-    row "answers dropped by the arbiter" "" dropped
+    echo "| signers / seed | role | postures | accuracy | spurious (per 100) | posture latency median / p99 | gestures | precision / recall | gesture latency median / p99 | spotter µs per frame, p99 |"
+    echo "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|"
+    for group in "${LIVE_GROUPS[@]}"; do
+      read -r subjects seed role <<< "$group"
+      log="$WORK/live_mixed_${subjects}_$seed.log"
+      echo "| s$subjects / $seed | $role | $(v "$log" postures) | $(v "$log" accuracy_percent) %" \
+        "| $(v "$log" spurious) ($(v "$log" spurious_per_100_postures))" \
+        "| $(v "$log" posture_latency_from_hold_start_ms median) / $(v "$log" posture_latency_from_hold_start_ms p99) ms" \
+        "| $(v "$log" gestures) | $(v "$log" spotting_precision_percent) / $(v "$log" spotting_recall_percent) %" \
+        "| $(v "$log" gesture_latency_from_last_frame_ms median) / $(v "$log" gesture_latency_from_last_frame_ms p99) ms" \
+        "| $(v "$log" spotter_us_per_frame_p99) |"
+    done
     echo
-    echo "The first posture-latency row counts from the first still frame after the movement, also"
-    echo "when the hand then drifted (over static_max_speed for longer than hold_wobble_max) before"
-    echo "holding still: the second counts from the still run in which the hold completed. The"
-    echo "demo's mixed run reports the same figures through the ROS graph (scripts/demo.sh)."
+    echo "What the arbiter dropped (each group's answers that never reached the robot, by reason):"
     echo
-    echo "What the late answers wait for (score_sessions --verbose, per-frame traces of the arbiter"
-    echo "and the spotter). Postures: holds the signer re-placed (the whole hand moving a few mm"
-    echo "together, shape unchanged) used to wait for the movement to end, because any rising speed"
-    echo "or drift frame kept the hold from completing; onset and drift are now judged on the"
-    echo "fingertips' speeds relative to the palm, so they complete on time. What remains over"
-    echo "300 ms: one finger twitching (tracking) inside the hold, and re-placements that outlast"
-    echo "hold_wobble_max (left moving rather than drifting: tried to ride them out when the shape"
-    echo "stays, which made the held-out p99 worse, 475 ms). The cost: the open hand at the start of"
-    echo "\"click\" (its index starts bending within the hold, at the gate's speed) gets out more often"
-    echo "on s30-s39 (5 spurious against 3). Gestures: nearly every report"
-    echo "is released by the palm-travel rule (gesture_end_palm_travel, 15 mm after the matched"
-    echo "end); the late ones are transitions that start slowly, and matches whose window reaches"
-    echo "into the next movement (their end lies after the gesture's, then the settle time runs)."
-    echo "A shape-travel rule (fingertips against the palm) released partial rotation matches"
-    echo "before the gesture ended (median latency below zero, precision 97 %): not used."
+    echo "| signers / seed | transitional | a gesture's handshape | outside the signing space | after a one-part movement | superseded by a gesture |"
+    echo "|---|--:|--:|--:|--:|--:|"
+    for group in "${LIVE_GROUPS[@]}"; do
+      read -r subjects seed role <<< "$group"
+      log="$WORK/live_mixed_${subjects}_$seed.log"
+      echo "| s$subjects / $seed | $(v "$log" postures_dropped_transitional) | $(v "$log" postures_dropped_in_gesture_motion)" \
+        "| $(v "$log" postures_dropped_outside_signing_space) | $(v "$log" postures_dropped_after_one_part_movement)" \
+        "| $(v "$log" postures_superseded_by_gestures) |"
+    done
+    echo
+    echo "\`score_sessions --verbose\` lists, under each missed or late answer, the arbiter's drops"
+    echo "and the spotter's reports with the rule that ended them. The demo's mixed run reports the"
+    echo "same figures through the ROS graph (scripts/demo.sh)."
     echo
   } > "$WORK/live_mixed.md"
   sections+=(live_mixed)
