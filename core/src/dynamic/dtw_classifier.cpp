@@ -270,7 +270,6 @@ void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std:
   lane_norms_.clear();
   embedding_ = {};
   embed_blocks_.clear();
-  group_embed_blocks_.clear();
   embed_values_.clear();
   embed_norms_.clear();
   embed_error_.clear();
@@ -336,6 +335,7 @@ void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std:
                       length_[t], stride_, &embedded_frames[t]);
       embed_norm_[t] = maxRowNorm(embedded_frames[t], embedding_.width());
     }
+    std::vector<int> embed_chain;
     for (std::size_t g = 0; g < groups_.size() && (wide_lanes || embedded); ++g) {
       std::vector<int> chain, left = groups_[g];
       chain.push_back(left.front());
@@ -355,10 +355,11 @@ void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std:
         chain.push_back(left[next]);
         left.erase(left.begin() + next);
       }
-      // The chain in blocks of kScreenLanes: of the frames (width dims_, stride_ apart) or of
+      // A chain in blocks of kScreenLanes: of the frames (width dims_, stride_ apart) or of
       // the embedded frames (width embedding_.width()).
-      auto makeBlocks = [&](bool embedding, std::vector<LaneBlock>* blocks,
-                            std::vector<float>* values, std::vector<float>* norms) {
+      auto makeBlocks = [&](const std::vector<int>& chain, bool embedding,
+                            std::vector<LaneBlock>* blocks, std::vector<float>* values,
+                            std::vector<float>* norms) {
         std::vector<int> made;
         for (std::size_t first = 0; first < chain.size(); first += kScreenLanes) {
           LaneBlock block;
@@ -385,10 +386,18 @@ void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std:
         return made;
       };
       if (wide_lanes)
-        group_blocks_.push_back(makeBlocks(false, &lane_blocks_, &lane_values_, &lane_norms_));
-      if (embedded)
-        group_embed_blocks_.push_back(
-            makeBlocks(true, &embed_blocks_, &embed_values_, &embed_norms_));
+        group_blocks_.push_back(
+            makeBlocks(chain, false, &lane_blocks_, &lane_values_, &lane_norms_));
+      if (embedded) embed_chain.insert(embed_chain.end(), chain.begin(), chain.end());
+      // The embedded blocks are made after the last group (below).
+      if (embedded && g + 1 == groups_.size()) {
+        // All groups' chains, by length (stable: the chains stay together within a length):
+        // the embedded blocks are searched as one list, not group by group (predict()), and
+        // a block of one length has one LB_Keogh envelope (screenKeoghLanes()).
+        std::stable_sort(embed_chain.begin(), embed_chain.end(),
+                         [&](int a, int b) { return length_[a] < length_[b]; });
+        makeBlocks(embed_chain, true, &embed_blocks_, &embed_values_, &embed_norms_);
+      }
     }
     group_mean_boxes_.resize(groups_.size() * 2 * stride_);
     for (std::size_t g = 0; g < groups_.size(); ++g) {
@@ -934,25 +943,13 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
       }
     }
   };
-  // LB_Keogh of an embedded block's lanes (screenKeoghLanes()), less their slack, where they
-  // have one length (as after resampling; else 0): out[lane].
+  // LB_Keogh of an embedded block's lanes (screenKeoghLanes()), less their slack: out[lane].
   auto embedBlockKeogh = [&](int b, double* out) {
     const LaneBlock& block = embed_blocks_[b];
     const DtwBand* bands[kScreenLanes];
     double scales[kScreenLanes], slack[kScreenLanes];
     laneSetUp(block, bands, scales, slack);
-    int length = -1, first = -1;
-    bool one_length = true;
-    for (int lane = 0; lane < kScreenLanes; ++lane) {
-      out[lane] = 0.0;
-      if (!bands[lane]) continue;
-      one_length = one_length && (length < 0 || length_[block.members[lane]] == length);
-      length = length_[block.members[lane]];
-      if (first < 0) first = lane;
-    }
-    if (first < 0 || !one_length) return;
-    // One length, one band: the same windows for every lane.
-    const std::vector<float>& envelope = keoghEnvelope(length, *bands[first]);
+    for (int lane = 0; lane < kScreenLanes; ++lane) out[lane] = 0.0;
     float margin[kScreenLanes] = {};
     const double width_factor = 2.0 * std::sqrt(static_cast<double>(embedding_.width()));
     for (int lane = 0; lane < block.count; ++lane)
@@ -960,11 +957,22 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
         margin[lane] =
             static_cast<float>(4.0 * kFloatRoundoff *
                                (embed_norm_[block.members[lane]] + width_factor * ws->embed_norm_));
-    double keogh[kScreenLanes];
-    screenKeoghLanes(envelope.data(), embed_values_.data() + block.values, embedding_.width(),
-                     length, margin, keogh);
-    for (int lane = 0; lane < kScreenLanes; ++lane)
-      if (bands[lane]) out[lane] = keogh[lane] - slack[lane];
+    // One kernel call per length in the block (blocks are made by length: most have one): the
+    // lanes of one length share one band, so one envelope; the other lanes' sums are not used.
+    bool done[kScreenLanes] = {};
+    for (int first = 0; first < block.count; ++first) {
+      if (!bands[first] || done[first]) continue;
+      const int length = length_[block.members[first]];
+      const std::vector<float>& envelope = keoghEnvelope(length, *bands[first]);
+      double keogh[kScreenLanes];
+      screenKeoghLanes(envelope.data(), embed_values_.data() + block.values, embedding_.width(),
+                       length, margin, keogh);
+      for (int lane = first; lane < block.count; ++lane)
+        if (bands[lane] && !done[lane] && length_[block.members[lane]] == length) {
+          out[lane] = keogh[lane] - slack[lane];
+          done[lane] = true;
+        }
+    }
   };
   // One lane block of embedded templates (dtw_embedding.h): the lanes its LB_Keogh (keogh, of
   // embedBlockKeogh()) cannot rule out get the screen of their embeddings, whose bounds, less
@@ -1103,12 +1111,14 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
       return true;
     };
     if (!embed_blocks_.empty()) {
-      // Embedded models. The nearest group (by the key above) is searched first, for a best
-      // to bound the others by; then each other group's LB_Keogh, and for the groups it does
-      // not rule out, their blocks' LB_Keogh of the embeddings (cheap); then those blocks in
-      // the order of their lowest lane bound (the nearest templates first: a tight best
-      // early), each pruned by its bounds against the best so far.
-      ws->block_keogh_.resize(embed_blocks_.size() * kScreenLanes);
+      // Embedded models. Every block's LB_Keogh of the embeddings (cheap), then the blocks in
+      // the order of their lowest lane bound (the nearest templates first: a tight best early),
+      // each pruned by its bounds against the best so far. Not group by group: after
+      // centre_extent every mean is zero, so the groups' order key is no order, and the first
+      // group searched whole (for a best to skip the others by) was a random class; the groups'
+      // 66-D LB_Keogh then skipped ~1 template in 1000 on bench_dtw's skeleton case.
+      const int blocks = static_cast<int>(embed_blocks_.size());
+      ws->block_keogh_.resize(static_cast<std::size_t>(blocks) * kScreenLanes);
       ws->pack_count_ = 0;
       std::size_t pack_size = 0;
       for (const LaneBlock& block : embed_blocks_) pack_size = std::max(pack_size, block.bytes);
@@ -1117,30 +1127,20 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
         ws->pack_norms_.assign(pack_size / w, 0.0f);
       }
       ws->block_order_.clear();
-      auto visitInOrder = [&]() {
-        std::sort(ws->block_order_.begin(), ws->block_order_.end());
-        const std::size_t n = ws->block_order_.size();
-        for (std::size_t k = 0; k < n; ++k) {
-          const int b = ws->block_order_[k].second;
-          visitEmbedBlock(b, ws->block_keogh_.data() + static_cast<std::size_t>(b) * kScreenLanes);
-        }
-        flushPack();
-        ws->block_order_.clear();
-      };
-      for (std::size_t gi = 0; gi < ws->group_order_.size(); ++gi) {
-        const int g = ws->group_order_[gi].second;
-        if (gi > 0 && skipGroup(g)) continue;
-        for (int b : group_embed_blocks_[g]) {
-          double* keogh = ws->block_keogh_.data() + static_cast<std::size_t>(b) * kScreenLanes;
-          embedBlockKeogh(b, keogh);
-          double key = kInf;
-          for (int lane = 0; lane < embed_blocks_[b].count; ++lane)
-            key = std::min(key, keogh[lane] / scaleFor(m, embed_blocks_[b].members[lane]));
-          ws->block_order_.emplace_back(key, b);
-        }
-        if (gi == 0) visitInOrder();
+      for (int b = 0; b < blocks; ++b) {
+        double* keogh = ws->block_keogh_.data() + static_cast<std::size_t>(b) * kScreenLanes;
+        embedBlockKeogh(b, keogh);
+        double key = kInf;
+        for (int lane = 0; lane < embed_blocks_[b].count; ++lane)
+          key = std::min(key, keogh[lane] / scaleFor(m, embed_blocks_[b].members[lane]));
+        ws->block_order_.emplace_back(key, b);
       }
-      visitInOrder();
+      std::sort(ws->block_order_.begin(), ws->block_order_.end());
+      for (const auto& [key, b] : ws->block_order_) {
+        (void)key;
+        visitEmbedBlock(b, ws->block_keogh_.data() + static_cast<std::size_t>(b) * kScreenLanes);
+      }
+      flushPack();
       ws->group_order_.clear();  // searched
     }
     for (const auto& [key, g] : ws->group_order_) {

@@ -333,12 +333,11 @@ class DtwClassifier {
   std::vector<std::vector<int>> group_blocks_;
   std::vector<float> lane_values_, lane_norms_;
   // The embedding stage (dtw_embedding.h; large models whose frame differences lie near a few
-  // directions, else empty): per group, its members embedded in lane blocks (the same chains as
-  // above), screened before anything reads a template's 66 values; per template the bound of
-  // its embedding's rounding.
+  // directions, else empty): every template embedded, in lane blocks (the groups' chains as
+  // above, by length), screened before anything reads a template's 66 values; per template the
+  // bound of its embedding's rounding.
   DtwEmbedding embedding_;
   std::vector<LaneBlock> embed_blocks_;
-  std::vector<std::vector<int>> group_embed_blocks_;
   std::vector<float> embed_values_, embed_norms_;
   std::vector<double> embed_error_;
   std::vector<double> embed_norm_;  // per template, its largest embedded frame norm
