@@ -565,6 +565,7 @@ void DtwClassifier::train(const GestureDataset& data, const std::vector<std::str
 void DtwClassifier::refreshWorkspace(DtwWorkspace* ws, int m) const {
   if (ws->model_id_ != id_) {
     ws->lengths_.clear();
+    ws->block_terms_.clear();  // its zeros past each lane's length are another model's
     ws->model_id_ = id_;
   }
   const int templates = templateCount();
@@ -950,6 +951,7 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
     double scales[kScreenLanes], slack[kScreenLanes];
     laneSetUp(block, bands, scales, slack);
     for (int lane = 0; lane < kScreenLanes; ++lane) out[lane] = 0.0;
+    // Lanes without a bound (beyond float's range) keep no terms: never packed.
     float margin[kScreenLanes] = {};
     const double width_factor = 2.0 * std::sqrt(static_cast<double>(embedding_.width()));
     for (int lane = 0; lane < block.count; ++lane)
@@ -965,12 +967,18 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
       const int length = length_[block.members[first]];
       const std::vector<float>& envelope = keoghEnvelope(length, *bands[first]);
       double keogh[kScreenLanes];
+      ws->keogh_terms_.resize(static_cast<std::size_t>(length) * kScreenLanes);
       screenKeoghLanes(envelope.data(), embed_values_.data() + block.values, embedding_.width(),
-                       length, margin, keogh);
+                       length, margin, keogh, ws->keogh_terms_.data());
+      // The lane's column terms, for the suffix bounds of its screen (flushPack()).
+      float* terms = ws->block_terms_.data() + block.norms;
       for (int lane = first; lane < block.count; ++lane)
         if (bands[lane] && !done[lane] && length_[block.members[lane]] == length) {
           out[lane] = keogh[lane] - slack[lane];
           done[lane] = true;
+          for (int j = 0; j < length; ++j)
+            terms[static_cast<std::size_t>(j) * kScreenLanes + lane] =
+                ws->keogh_terms_[static_cast<std::size_t>(j) * kScreenLanes + lane];
         }
     }
   };
@@ -997,7 +1005,7 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
     }
     screenDtwLanes(ws->embed_query_.data(), ws->embed_query_norms_.data(), ws->pack_values_.data(),
                    ws->pack_norms_.data(), w, bands, best, scales, &ws->lanes_, lb, at_abandon,
-                   nullptr, 0, slack);
+                   nullptr, 0, slack, ws->pack_suffix_.data());
     int survivors = 0;
     std::pair<double, int> order[kScreenLanes];
     for (int slot = 0; slot < count; ++slot) {
@@ -1022,13 +1030,40 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
     }
   };
   // One lane block of embedded templates (dtw_embedding.h): each lane its LB_Keogh (keogh, of
-  // embedBlockKeogh()) cannot rule out goes to the pack.
+  // embedBlockKeogh()) cannot rule out goes to the pack, with the suffix sums of its LB_Keogh
+  // column terms (screenDtwLanes()), moved a vector of 16 lanes at a time (screenMoveLanes():
+  // one lane at a time, the strided copies cost more than the pack's screen).
   auto visitEmbedBlock = [&](int b, const double* keogh) {
     const LaneBlock& block = embed_blocks_[b];
     const DtwBand* bands[kScreenLanes];
     double scales[kScreenLanes], slack[kScreenLanes];
     laneSetUp(block, bands, scales, slack);
     const std::size_t frames = block.bytes / (static_cast<std::size_t>(w) * kScreenLanes);
+    int from[kScreenLanes];
+    int moving = 0;
+    bool suffix_done = false;
+    auto move = [&]() {
+      if (moving == 0) return;
+      if (!suffix_done) {
+        // Per lane, the sums from j of its column terms (0 from its length on: the terms are).
+        const float* terms = ws->block_terms_.data() + block.norms;
+        ws->block_suffix_.resize((frames + 1) * kScreenLanes);
+        float* suffix = ws->block_suffix_.data();
+        std::fill(suffix + frames * kScreenLanes, suffix + (frames + 1) * kScreenLanes, 0.0f);
+        for (std::size_t j = frames; j-- > 0;)
+          for (int lane = 0; lane < kScreenLanes; ++lane)
+            suffix[j * kScreenLanes + lane] =
+                suffix[(j + 1) * kScreenLanes + lane] + terms[j * kScreenLanes + lane];
+        suffix_done = true;
+      }
+      screenMoveLanes(embed_values_.data() + block.values, ws->pack_values_.data(), frames * w,
+                      from);
+      screenMoveLanes(embed_norms_.data() + block.norms, ws->pack_norms_.data(), frames, from);
+      screenMoveLanes(ws->block_suffix_.data(), ws->pack_suffix_.data(), frames + 1, from);
+      moving = 0;
+      if (ws->pack_count_ == kScreenLanes) flushPack();
+    };
+    std::fill(from, from + kScreenLanes, -1);
     for (int lane = 0; lane < block.count; ++lane) {
       const int t = block.members[lane];
       if (!bands[lane]) {
@@ -1040,21 +1075,19 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
         consider_bound(t, std::max(0.0, keogh[lane]) / scales[lane]);
         continue;
       }
-      // Into the next free slot: the lane's frames (the pack's other values stay finite).
+      // Into the next free slot (the pack's other values stay finite).
       const int slot = ws->pack_count_++;
       ws->pack_members_[slot] = t;
       ws->pack_scale_[slot] = scales[lane];
       ws->pack_slack_[slot] = slack[lane];
-      const float* values = embed_values_.data() + block.values;
-      const float* norms = embed_norms_.data() + block.norms;
-      for (std::size_t j = 0; j < frames; ++j) {
-        for (int k = 0; k < w; ++k)
-          ws->pack_values_[(j * w + k) * kScreenLanes + slot] =
-              values[(j * w + k) * kScreenLanes + lane];
-        ws->pack_norms_[j * kScreenLanes + slot] = norms[j * kScreenLanes + lane];
+      from[slot] = lane;
+      ++moving;
+      if (ws->pack_count_ == kScreenLanes) {
+        move();
+        std::fill(from, from + kScreenLanes, -1);
       }
-      if (ws->pack_count_ == kScreenLanes) flushPack();
     }
+    move();
   };
 
   const int templates = templateCount();
@@ -1125,7 +1158,9 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
       if (ws->pack_values_.size() < pack_size) {
         ws->pack_values_.assign(pack_size, 0.0f);
         ws->pack_norms_.assign(pack_size / w, 0.0f);
+        ws->pack_suffix_.assign(pack_size / w + kScreenLanes, 0.0f);
       }
+      ws->block_terms_.resize(embed_norms_.size(), 0.0f);
       ws->block_order_.clear();
       for (int b = 0; b < blocks; ++b) {
         double* keogh = ws->block_keogh_.data() + static_cast<std::size_t>(b) * kScreenLanes;

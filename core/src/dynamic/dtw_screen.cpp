@@ -91,7 +91,7 @@ __attribute__((always_inline)) inline void costsKernel(const float* q, float qn,
         ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
     const Floats zero = {};
     Floats lower = (qn + loadF(tn + j0)) * (1.0f - c) - 2.0f * dot - 1e-30f;
-    lower = lower > zero ? lower : zero;
+    lower = Isa::max(lower, zero);
     Isa::sqrt(&lower);
     std::memcpy(out + j0, &lower, sizeof lower);
   }
@@ -177,7 +177,7 @@ __attribute__((always_inline)) inline void laneCostsKernel(const float* q, const
         Floats lower =
             (qn[r] + loadF(norms + static_cast<std::size_t>(j + s) * kScreenLanes)) * (1.0f - c) -
             2.0f * acc[r][s] - 1e-30f;
-        lower = lower > zero ? lower : zero;
+        lower = Isa::max(lower, zero);
         Isa::sqrt(&lower);
         // The window test per instruction set: written with vector extensions, GCC 12
         // compares lane by lane (16 scalar compares per select), which cost more than the
@@ -196,7 +196,8 @@ __attribute__((always_inline)) inline void laneCostsKernel(const float* q, const
 template <class Isa>
 __attribute__((always_inline)) inline void keoghLanesKernel(const float* envelope,
                                                             const float* values, int dims, int cols,
-                                                            const float* margin, float* out) {
+                                                            const float* margin, float* out,
+                                                            float* terms) {
   const Floats zero = {}, slack = loadF(margin);
   const float keep = static_cast<float>(1.0 - 2.0 * (dims + 8) * kU);
   Floats total = {};
@@ -207,28 +208,34 @@ __attribute__((always_inline)) inline void keoghLanesKernel(const float* envelop
     Floats acc[2] = {};
     for (int k = 0; k < dims; ++k) {
       const Floats v = loadF(t + static_cast<std::size_t>(k) * kScreenLanes);
-      const Floats below = lo[k] - v, above = v - hi[k];
-      Floats gap = below > above ? below : above;
-      gap = gap > zero ? gap : zero;
+      // max() per instruction set: GCC 12 turns the vector selects into scalar code on AVX2.
+      const Floats gap = Isa::max(Isa::max(lo[k] - v, v - hi[k]), zero);
       acc[k & 1] += gap * gap;
     }
     Floats d = acc[0] + acc[1];
     Isa::sqrt(&d);
-    d = d * keep - slack;
-    total += d > zero ? d : zero;
+    d = Isa::max(d * keep - slack, zero);
+    total += d;
+    if (terms) std::memcpy(terms + static_cast<std::size_t>(j) * kScreenLanes, &d, sizeof d);
   }
   std::memcpy(out, &total, sizeof total);
 }
 
+// screenMoveLanes(), per instruction set (Isa::move: written with vector extensions, GCC 12
+// moves the lanes one by one).
+template <class Isa>
+__attribute__((always_inline)) inline void moveLanesKernel(const float* src, float* dst,
+                                                           std::size_t vectors, const int* from) {
+  Isa::move(src, dst, vectors, from);
+}
+
 // screenDtwLanes(), per instruction set: the DP's mins and adds are 16-lane vectors too.
 template <class Isa>
-__attribute__((always_inline)) inline int lanesKernel(const float* query, const float* query_norms,
-                                                      const float* values, const float* norms,
-                                                      int dims, const DtwBand* const* bands,
-                                                      double best, const double* scale,
-                                                      LaneBuffers* buffers, double* out,
-                                                      double* bound_at_abandon, const void* next,
-                                                      std::size_t next_bytes, const double* slack) {
+__attribute__((always_inline)) inline int lanesKernel(
+    const float* query, const float* query_norms, const float* values, const float* norms, int dims,
+    const DtwBand* const* bands, double best, const double* scale, LaneBuffers* buffers,
+    double* out, double* bound_at_abandon, const void* next, std::size_t next_bytes,
+    const double* slack, const float* suffix) {
   constexpr int L = kScreenLanes;
   int m = 0, cols = 0;
   bool live[L];
@@ -301,6 +308,10 @@ __attribute__((always_inline)) inline int lanesKernel(const float* query, const 
   }
   const float c = static_cast<float>(4.0 * (dims + 16) * kU);
   const std::size_t width = static_cast<std::size_t>(cols + 1) * L;
+  if (!suffix) {
+    buffers->zeros.assign(width, 0.0f);
+    suffix = buffers->zeros.data();
+  }
   buffers->a.assign(width, kInfF);
   buffers->b.assign(width, kInfF);
   const std::size_t cost_ld = static_cast<std::size_t>(laneBlockFrames(cols)) * L;
@@ -333,12 +344,13 @@ __attribute__((always_inline)) inline int lanesKernel(const float* query, const 
       for (int j = lo; j <= hi; ++j) {
         const Floats up = loadF(prev + static_cast<std::size_t>(j + 1) * L);
         const Floats diag = loadF(prev + static_cast<std::size_t>(j) * L);
-        Floats b = up < diag ? up : diag;
-        b = left < b ? left : b;
+        const Floats b = Isa::min(left, Isa::min(up, diag));
         const Floats v = loadF(cost + static_cast<std::size_t>(j) * L) + b;
         std::memcpy(cur + static_cast<std::size_t>(j + 1) * L, &v, sizeof v);
         left = v;
-        row_min = v < row_min ? v : row_min;
+        // What follows the cell: at least the terms of the columns after it (dtw_screen.h).
+        const Floats after = v + loadF(suffix + static_cast<std::size_t>(j + 1) * L);
+        row_min = Isa::min(after, row_min);
       }
       if (i == 0) std::memcpy(prev, &inf, sizeof inf);
       const bool any = Isa::anyAtLeast(row_min, threshold);
@@ -372,16 +384,19 @@ __attribute__((always_inline)) inline int lanesKernel(const float* query, const 
                int dims, const double* direction, double* alpha, double* beta) {                   \
     projectKernel<I>(query, qld, rows, columns, ld, cols, dims, direction, alpha, beta);           \
   }                                                                                                \
+  void move(const float* src, float* dst, std::size_t vectors, const int* from) {                  \
+    moveLanesKernel<I>(src, dst, vectors, from);                                                   \
+  }                                                                                                \
   void keogh(const float* envelope, const float* values, int dims, int cols, const float* margin,  \
-             float* out) {                                                                         \
-    keoghLanesKernel<I>(envelope, values, dims, cols, margin, out);                                \
+             float* out, float* terms) {                                                           \
+    keoghLanesKernel<I>(envelope, values, dims, cols, margin, out, terms);                         \
   }                                                                                                \
   int lanes(const float* query, const float* query_norms, const float* values, const float* norms, \
             int dims, const DtwBand* const* bands, double best, const double* scale,               \
             LaneBuffers* buffers, double* out, double* bound_at_abandon, const void* next,         \
-            std::size_t next_bytes, const double* slack) {                                         \
+            std::size_t next_bytes, const double* slack, const float* suffix) {                    \
     return lanesKernel<I>(query, query_norms, values, norms, dims, bands, best, scale, buffers,    \
-                          out, bound_at_abandon, next, next_bytes, slack);                         \
+                          out, bound_at_abandon, next, next_bytes, slack, suffix);                 \
   }
 
 // Correctly rounded square roots of the 16 lanes, one instruction per register width.
@@ -406,6 +421,22 @@ struct Isa {
     for (int l = 0; l < kScreenLanes; ++l)
       if (!(j[l] >= lo[l] && j[l] <= hi[l])) (*v)[l] = inf[l];
 #endif
+  }
+  static void move(const float* src, float* dst, std::size_t vectors, const int* from) {
+    for (std::size_t v = 0; v < vectors; ++v)
+      for (int l = 0; l < kScreenLanes; ++l)
+        if (from[l] >= 0) dst[v * kScreenLanes + l] = src[v * kScreenLanes + from[l]];
+  }
+  // a > b ? a : b and a < b ? a : b per lane (the selects they replace).
+  static Floats max(const Floats& a, const Floats& b) {
+    Floats r;
+    for (int l = 0; l < kScreenLanes; ++l) r[l] = a[l] > b[l] ? a[l] : b[l];
+    return r;
+  }
+  static Floats min(const Floats& a, const Floats& b) {
+    Floats r;
+    for (int l = 0; l < kScreenLanes; ++l) r[l] = a[l] < b[l] ? a[l] : b[l];
+    return r;
   }
   // Whether a[l] >= b[l] for some lane.
   static bool anyAtLeast(const Floats& a, const Floats& b) {
@@ -446,6 +477,54 @@ struct Isa {
     }
     std::memcpy(v, h, sizeof h);
   }
+  // Per half of the output: each half of the source permuted, the right one picked per lane
+  // (index >= 8: the upper), then blended into the kept lanes.
+  static void move(const float* src, float* dst, std::size_t vectors, const int* from) {
+    alignas(32) int index[kScreenLanes], upper[kScreenLanes], moved[kScreenLanes];
+    for (int l = 0; l < kScreenLanes; ++l) {
+      index[l] = from[l] < 0 ? 0 : from[l] & 7;
+      upper[l] = from[l] >= 8 ? -1 : 0;
+      moved[l] = from[l] >= 0 ? -1 : 0;
+    }
+    __m256i idx[2], up[2], mv[2];
+    for (int h = 0; h < 2; ++h) {
+      idx[h] = _mm256_load_si256(reinterpret_cast<const __m256i*>(index + 8 * h));
+      up[h] = _mm256_load_si256(reinterpret_cast<const __m256i*>(upper + 8 * h));
+      mv[h] = _mm256_load_si256(reinterpret_cast<const __m256i*>(moved + 8 * h));
+    }
+    for (std::size_t v = 0; v < vectors; ++v) {
+      const float* s = src + v * kScreenLanes;
+      float* d = dst + v * kScreenLanes;
+      const __m256 lo = _mm256_loadu_ps(s), hi = _mm256_loadu_ps(s + 8);
+      for (int h = 0; h < 2; ++h) {
+        const __m256 pick =
+            _mm256_blendv_ps(_mm256_permutevar8x32_ps(lo, idx[h]),
+                             _mm256_permutevar8x32_ps(hi, idx[h]), _mm256_castsi256_ps(up[h]));
+        _mm256_storeu_ps(d + 8 * h, _mm256_blendv_ps(_mm256_loadu_ps(d + 8 * h), pick,
+                                                     _mm256_castsi256_ps(mv[h])));
+      }
+    }
+  }
+  static Floats max(const Floats& a, const Floats& b) {
+    __m256 x[2], y[2];
+    std::memcpy(x, &a, sizeof x);
+    std::memcpy(y, &b, sizeof y);
+    x[0] = _mm256_max_ps(x[0], y[0]);
+    x[1] = _mm256_max_ps(x[1], y[1]);
+    Floats r;
+    std::memcpy(&r, x, sizeof r);
+    return r;
+  }
+  static Floats min(const Floats& a, const Floats& b) {
+    __m256 x[2], y[2];
+    std::memcpy(x, &a, sizeof x);
+    std::memcpy(y, &b, sizeof y);
+    x[0] = _mm256_min_ps(x[0], y[0]);
+    x[1] = _mm256_min_ps(x[1], y[1]);
+    Floats r;
+    std::memcpy(&r, x, sizeof r);
+    return r;
+  }
   static bool anyAtLeast(const Floats& a, const Floats& b) {
     __m256 x[2], y[2];
     std::memcpy(x, &a, sizeof x);
@@ -479,6 +558,28 @@ struct Isa {
     *v = reinterpret_cast<Floats>(
         _mm512_mask_blend_ps(in, reinterpret_cast<__m512>(inf), reinterpret_cast<__m512>(*v)));
   }
+  static void move(const float* src, float* dst, std::size_t vectors, const int* from) {
+    alignas(64) int index[kScreenLanes];
+    __mmask16 moved = 0;
+    for (int l = 0; l < kScreenLanes; ++l) {
+      index[l] = from[l] < 0 ? 0 : from[l];
+      if (from[l] >= 0) moved = static_cast<__mmask16>(moved | (1u << l));
+    }
+    const __m512i idx = _mm512_load_si512(index);
+    for (std::size_t v = 0; v < vectors; ++v) {
+      float* d = dst + v * kScreenLanes;
+      _mm512_storeu_ps(d, _mm512_mask_permutexvar_ps(_mm512_loadu_ps(d), moved, idx,
+                                                     _mm512_loadu_ps(src + v * kScreenLanes)));
+    }
+  }
+  static Floats max(const Floats& a, const Floats& b) {
+    return reinterpret_cast<Floats>(
+        _mm512_max_ps(reinterpret_cast<__m512>(a), reinterpret_cast<__m512>(b)));
+  }
+  static Floats min(const Floats& a, const Floats& b) {
+    return reinterpret_cast<Floats>(
+        _mm512_min_ps(reinterpret_cast<__m512>(a), reinterpret_cast<__m512>(b)));
+  }
   static bool anyAtLeast(const Floats& a, const Floats& b) {
     return _mm512_cmp_ps_mask(reinterpret_cast<__m512>(a), reinterpret_cast<__m512>(b),
                               _CMP_GE_OQ) != 0;
@@ -499,21 +600,24 @@ typedef void (*ProjectFn)(const float*, int, int, const float*, int, int, int, c
                           double*, double*);
 typedef int (*LanesFn)(const float*, const float*, const float*, const float*, int,
                        const DtwBand* const*, double, const double*, LaneBuffers*, double*, double*,
-                       const void*, std::size_t, const double*);
-typedef void (*KeoghFn)(const float*, const float*, int, int, const float*, float*);
+                       const void*, std::size_t, const double*, const float*);
+typedef void (*KeoghFn)(const float*, const float*, int, int, const float*, float*, float*);
+typedef void (*MoveFn)(const float*, float*, std::size_t, const int*);
 struct Kernels {
   LanesFn lanes = base::lanes;
   CostsFn costs = base::costs;
   ProjectFn project = base::project;
   KeoghFn keogh = base::keogh;
+  MoveFn move = base::move;
 };
 // The kernels follow the DTW's instruction set (dtw_distance.h: the best the machine has, or
 // what useDtwInstructionSet() chose, so that tests and benchmarks can compare them); AVX2
 // kernels also need FMA here.
 const Kernels& kernels() {
 #ifdef SIGN_HAND_SCREEN_X86
-  static const Kernels k512{avx512::lanes, avx512::costs, avx512::project, avx512::keogh};
-  static const Kernels k2{avx2::lanes, avx2::costs, avx2::project, avx2::keogh};
+  static const Kernels k512{avx512::lanes, avx512::costs, avx512::project, avx512::keogh,
+                            avx512::move};
+  static const Kernels k2{avx2::lanes, avx2::costs, avx2::project, avx2::keogh, avx2::move};
   static const bool fma = (__builtin_cpu_init(), __builtin_cpu_supports("fma"));
   const std::string_view isa = dtwInstructionSet();
   if (isa == "avx512") return k512;
@@ -598,17 +702,22 @@ void screenLaneBlock(const double* const* frames, const int* lengths, int count,
 int screenDtwLanes(const float* query, const float* query_norms, const float* values,
                    const float* norms, int dims, const DtwBand* const* bands, double best,
                    const double* scale, LaneBuffers* buffers, double* out, double* bound_at_abandon,
-                   const void* next, std::size_t next_bytes, const double* slack) {
+                   const void* next, std::size_t next_bytes, const double* slack,
+                   const float* suffix) {
   return kernels().lanes(query, query_norms, values, norms, dims, bands, best, scale, buffers, out,
-                         bound_at_abandon, next, next_bytes, slack);
+                         bound_at_abandon, next, next_bytes, slack, suffix);
 }
 
 void screenKeoghLanes(const float* envelope, const float* values, int dims, int cols,
-                      const float* margin, double* out) {
+                      const float* margin, double* out, float* terms) {
   float sums[kScreenLanes];
-  kernels().keogh(envelope, values, dims, cols, margin, sums);
+  kernels().keogh(envelope, values, dims, cols, margin, sums, terms);
   const double keep = 1.0 - 2.0 * (cols + 2) * kU;
   for (int l = 0; l < kScreenLanes; ++l) out[l] = static_cast<double>(sums[l]) * keep;
+}
+
+void screenMoveLanes(const float* src, float* dst, std::size_t vectors, const int* from) {
+  kernels().move(src, dst, vectors, from);
 }
 
 void screenProject(const float* query_columns, int rows, const float* columns, int cols, int dims,

@@ -205,6 +205,11 @@ class DtwWorkspace {
   std::vector<double> block_keogh_;                     // per embedded block, its lanes' LB_Keogh
   // Embedded lanes packed for their screen (from several blocks; lane block layout).
   std::vector<float> pack_values_, pack_norms_;
+  std::vector<float> pack_suffix_;  // per slot, its suffix sums (screenDtwLanes())
+  // Per embedded block, its lanes' LB_Keogh column terms (embed_norms_'s layout), and the
+  // kernel's output for one length.
+  std::vector<float> block_terms_, keogh_terms_;
+  std::vector<float> block_suffix_;  // one block's suffix sums of its terms
   int pack_count_ = 0;
   std::array<int, kScreenLanes> pack_members_{};
   std::array<double, kScreenLanes> pack_scale_{}, pack_slack_{};

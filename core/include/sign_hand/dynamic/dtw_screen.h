@@ -84,7 +84,7 @@ void screenLaneBlock(const double* const* frames, const int* lengths, int count,
 
 // The lane block's buffers, reused between calls.
 struct LaneBuffers {
-  std::vector<float> a, b, cost, lo, hi, query, query_norms, columns;
+  std::vector<float> a, b, cost, lo, hi, query, query_norms, columns, zeros;
   std::vector<int> ulo, uhi;
 };
 
@@ -99,11 +99,23 @@ struct LaneBuffers {
 // compared and from out[l] and bound_at_abandon[l] (the embedding's rounding margin,
 // dtw_embedding.h: the block then holds embedded frames, and the bounds are of the series they
 // were embedded from).
+// suffix (nullptr: none): per lane l and column j, at [j * kScreenLanes + l] for j <= cols, a
+// float lower bound of what the columns from j on add to any path (0 from the lane's length
+// on): the sums from j of screenKeoghLanes()'s terms. A row's bound is then the least, over
+// its cells (i, j), of the DP's value plus suffix[j + 1], not the DP's row minimum alone:
+// after its last cell (i, j) in row i, a warping path visits every column j' > j (at cells
+// other than its first i + 1 rows'), and each visit costs at least column j''s term. Why the
+// float sum is still a safe bound: the DP's value is at most (1 + u)^P times its exact path
+// sum (P <= rows + cols cells), the float suffix sum at most (1 + u)^cols times its exact sum,
+// their sum one more rounding: (1 + u)^(rows + 2 cols + 1) <= 1 / screenSafety() (its factor 4
+// covers twice that), so bound x screenSafety() stays below the exact sum of the costs and
+// terms, which the exact DTW of the (embedded) series exceeds (the terms and the screen's
+// costs both bound the same cell distances from below).
 int screenDtwLanes(const float* query, const float* query_norms, const float* values,
                    const float* norms, int dims, const DtwBand* const* bands, double best,
                    const double* scale, LaneBuffers* buffers, double* out, double* bound_at_abandon,
                    const void* next = nullptr, std::size_t next_bytes = 0,
-                   const double* slack = nullptr);
+                   const double* slack = nullptr, const float* suffix = nullptr);
 
 // LB_Keogh of a lane block the other way round (the query's envelope, the templates' frames):
 // on every warping path each template frame j meets some query row of its column's window,
@@ -114,9 +126,17 @@ int screenDtwLanes(const float* query, const float* query_norms, const float* va
 // inputs may add to lane l's per-frame distance (2^-23 (max |t_j| + 2 sqrt(dims) max |q_i|)
 // covers it), subtracted per frame. out[l]: a lower bound of the DTW total of the series whose
 // float roundings the inputs are, per lane (compare with provablyWorse()). Cheaper than the
-// DTW by the band's width: what rules out a far template before its DP.
+// DTW by the band's width: what rules out a far template before its DP. terms (nullptr:
+// not wanted): per column j < cols and lane l, at [j * kScreenLanes + l], the column's term
+// (its rounded-down distance to the box, less the margin, at least 0; floats): each is a lower
+// bound of every cost of column j in the lane's band (screenDtwLanes()'s suffix).
 void screenKeoghLanes(const float* envelope, const float* values, int dims, int cols,
-                      const float* margin, double* out);
+                      const float* margin, double* out, float* terms = nullptr);
+
+// Moves lanes between arrays of `vectors` vectors of kScreenLanes floats (lane blocks and their
+// per-frame values): for every lane l with from[l] >= 0, dst's lane l of each vector becomes
+// src's lane from[l]; dst's other lanes are kept. Exact (a copy).
+void screenMoveLanes(const float* src, float* dst, std::size_t vectors, const int* from);
 
 // The projections of projectedDtwBounds() computed from the screen's forms (single precision):
 // alpha[i] = u.q_i (rows values, the query in screenColumns() form), beta[j] = u.t_j (cols
