@@ -584,10 +584,13 @@ void DtwClassifier::refreshWorkspace(DtwWorkspace* ws, int m) const {
   // A new length: a free slot, else the least recently used one. Large models keep fewer
   // lengths: at most kCacheBytes of envelopes (2000 templates x 66-D x 30 frames take ~65 MB
   // a length), at least one.
+  // Embedded models keep bands alone: their search reads no template envelope (predict()).
+  const bool envelopes = embed_blocks_.empty();
   const std::size_t length_bytes =
-      sizeof(double) * (static_cast<std::size_t>(rowGroups(m)) * dims_ * 2 * kDtwGroupRows *
-                            (templates + groups_.size()) +
-                        static_cast<std::size_t>(blocks) * 2 * stride_ * templates);
+      envelopes ? sizeof(double) * (static_cast<std::size_t>(rowGroups(m)) * dims_ * 2 *
+                                        kDtwGroupRows * (templates + groups_.size()) +
+                                    static_cast<std::size_t>(blocks) * 2 * stride_ * templates)
+                : sizeof(int) * 2 * static_cast<std::size_t>(m) * templates;
   const std::size_t max_slots = std::clamp<std::size_t>(
       kCacheBytes / std::max<std::size_t>(1, length_bytes), 1, DtwWorkspace::kCachedLengths);
   std::size_t slot = ws->lengths_.size();
@@ -605,6 +608,17 @@ void DtwClassifier::refreshWorkspace(DtwWorkspace* ws, int m) const {
   const std::size_t env_size = static_cast<std::size_t>(rowGroups(m)) * dims_ * 2 * kDtwGroupRows;
   const std::size_t block_size = static_cast<std::size_t>(blocks) * 2 * stride_;
   l.bands.resize(templates);
+  if (!envelopes) {
+    // Per query length the envelopes cost more than the search (2000 templates x 66-D), and
+    // queries of unresampled data come in many lengths.
+    l.envelopes.clear();
+    l.block_envelopes.clear();
+    l.group_envelopes.clear();
+    l.block_counts.clear();
+    for (int t = 0; t < templates; ++t)
+      makeSakoeChibaBand(m, length_[t], options_.radius, &l.bands[t]);
+    return;
+  }
   l.envelopes.resize(env_size * templates);
   l.block_envelopes.resize(block_size * templates);
   // Groups (large models): the per-row union of the members' envelopes, in the row layout
@@ -811,6 +825,20 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
         consider_exact(t, raw / scale);
         return;
       }
+    }
+    if (l.envelopes.empty()) {
+      // Embedded models keep no envelopes (refreshWorkspace()): the DP alone, abandoned on its
+      // rows' minima (frames beyond the float screens' range only).
+      double bound = 0.0;
+      const double raw = dtwDistanceColumnsAbandoning(q, stride_, columns(t), ld, dims_, l.bands[t],
+                                                      nullptr, best, scale, &ws->rows_, &bound);
+      if (raw == kInf) {
+        ++p.templates_abandoned;
+        consider_bound(t, bound / scale);
+        return;
+      }
+      consider_exact(t, raw / scale);
+      return;
     }
     const double lb =
         lowerBoundKeoghGroups(ws->query_groups_.data(), l.envelopes.data() + env_size * t, dims_, m,

@@ -257,7 +257,28 @@ __attribute__((always_inline)) inline int lanesKernel(
   buffers->hi.resize(static_cast<std::size_t>(padded_rows) * L);
   buffers->ulo.resize(padded_rows);
   buffers->uhi.resize(padded_rows);
-  for (int i = 0; i < padded_rows; ++i) {
+  // Lanes of one length have one band (makeSakoeChibaBand() of the same sizes): then each
+  // row's window is one value broadcast (the usual case: resampled, or a pack of one length).
+  const DtwBand* shared = nullptr;
+  bool one_band = true;
+  for (int l = 0; l < L; ++l) {
+    if (!live[l]) continue;
+    if (!shared) shared = bands[l];
+    one_band = one_band && bands[l]->cols == shared->cols && bands[l]->rows == shared->rows;
+  }
+  for (int i = 0; i < padded_rows && one_band; ++i) {
+    const int row = std::min(i, m - 1);
+    const float a = static_cast<float>(shared->lo[row]), b = static_cast<float>(shared->hi[row]);
+    float* lo = buffers->lo.data() + static_cast<std::size_t>(i) * L;
+    float* hi = buffers->hi.data() + static_cast<std::size_t>(i) * L;
+    for (int l = 0; l < L; ++l) {
+      lo[l] = live[l] ? a : 1.0f;
+      hi[l] = live[l] ? b : 0.0f;  // empty
+    }
+    buffers->ulo[i] = shared->lo[row];
+    buffers->uhi[i] = shared->hi[row];
+  }
+  for (int i = 0; i < padded_rows && !one_band; ++i) {
     const int row = std::min(i, m - 1);
     int ulo = cols, uhi = -1;  // in registers: through memory, a chain of store-load waits
     float* lo = buffers->lo.data() + static_cast<std::size_t>(i) * L;
@@ -304,7 +325,9 @@ __attribute__((always_inline)) inline int lanesKernel(
     const double t = live[l] ? (best * scale[l] / kBoundSafety + (slack ? slack[l] : 0.0)) /
                                    safety[l] * (1.0 + 1e-6)
                              : kInf;
-    threshold[l] = t < 3e38 ? static_cast<float>(t) : kInfF;
+    threshold[l] = !live[l]   ? std::numeric_limits<float>::quiet_NaN()  // never compared true
+                   : t < 3e38 ? static_cast<float>(t)
+                              : kInfF;
   }
   const float c = static_cast<float>(4.0 * (dims + 16) * kU);
   const std::size_t width = static_cast<std::size_t>(cols + 1) * L;
@@ -359,6 +382,8 @@ __attribute__((always_inline)) inline int lanesKernel(
         const double bound = static_cast<double>(row_min[l]) * safety[l] - (slack ? slack[l] : 0.0);
         if (provablyWorse(bound, best, scale[l])) {
           live[l] = false;
+          // No compare is true against NaN: a lane that gave up is not looked at again.
+          threshold[l] = std::numeric_limits<float>::quiet_NaN();
           bound_at_abandon[l] = bound;
           --alive;
         }
