@@ -995,16 +995,20 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
       const int length = length_[block.members[first]];
       const std::vector<float>& envelope = keoghEnvelope(length, *bands[first]);
       double keogh[kScreenLanes];
+      // The lanes' column terms, for the suffix bounds of their screen (flushPack()): straight
+      // into the block's where it has one length, else each lane's own from the kernel's.
+      bool one_length = true;
+      for (int lane = 0; lane < block.count; ++lane)
+        one_length = one_length && length_[block.members[lane]] == length;
+      float* terms = ws->block_terms_.data() + block.norms;
       ws->keogh_terms_.resize(static_cast<std::size_t>(length) * kScreenLanes);
       screenKeoghLanes(envelope.data(), embed_values_.data() + block.values, embedding_.width(),
-                       length, margin, keogh, ws->keogh_terms_.data());
-      // The lane's column terms, for the suffix bounds of its screen (flushPack()).
-      float* terms = ws->block_terms_.data() + block.norms;
+                       length, margin, keogh, one_length ? terms : ws->keogh_terms_.data());
       for (int lane = first; lane < block.count; ++lane)
         if (bands[lane] && !done[lane] && length_[block.members[lane]] == length) {
           out[lane] = keogh[lane] - slack[lane];
           done[lane] = true;
-          for (int j = 0; j < length; ++j)
+          for (int j = 0; j < length && !one_length; ++j)
             terms[static_cast<std::size_t>(j) * kScreenLanes + lane] =
                 ws->keogh_terms_[static_cast<std::size_t>(j) * kScreenLanes + lane];
         }
@@ -1020,6 +1024,7 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
   // bounds, less the embeddings' rounding margin, are bounds of the templates' DTW; what it
   // cannot rule out goes on to visit(), lowest bound first.
   const int w = embedding_.width();
+  int seed = -1;  // the embedded template visited before the others (below)
   auto flushPack = [&]() {
     const int count = ws->pack_count_;
     if (count == 0) return;
@@ -1094,6 +1099,7 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
     std::fill(from, from + kScreenLanes, -1);
     for (int lane = 0; lane < block.count; ++lane) {
       const int t = block.members[lane];
+      if (t == seed) continue;  // visited first
       if (!bands[lane]) {
         visit(t);  // beyond float's range: the exact path alone
         continue;
@@ -1199,8 +1205,30 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
         ws->block_order_.emplace_back(key, b);
       }
       std::sort(ws->block_order_.begin(), ws->block_order_.end());
-      for (const auto& [key, b] : ws->block_order_) {
-        (void)key;
+      // The template of the least bound first, alone: a finite best before the first pack is
+      // screened (else its 16 lanes all run to the end and all go on to visit()).
+      if (!ws->block_order_.empty()) {
+        const int b = ws->block_order_.front().second;
+        const double* keogh = ws->block_keogh_.data() + static_cast<std::size_t>(b) * kScreenLanes;
+        int lane = 0;
+        for (int k = 1; k < embed_blocks_[b].count; ++k)
+          if (keogh[k] / scaleFor(m, embed_blocks_[b].members[k]) <
+              keogh[lane] / scaleFor(m, embed_blocks_[b].members[lane]))
+            lane = k;
+        seed = embed_blocks_[b].members[lane];
+        visit(seed);
+      }
+      const std::size_t order = ws->block_order_.size();
+      for (std::size_t k = 0; k < order; ++k) {
+        // The next block's values asked for ahead where some lane of it may go to the pack
+        // (they left the cache while every block's LB_Keogh was computed).
+        if (k + 1 < order && ws->block_order_[k + 1].first < best) {
+          const LaneBlock& next = embed_blocks_[ws->block_order_[k + 1].second];
+          const char* first = reinterpret_cast<const char*>(embed_values_.data() + next.values);
+          for (std::size_t b = 0; b < sizeof(float) * next.bytes; b += 64)
+            __builtin_prefetch(first + b, 0, 3);
+        }
+        const int b = ws->block_order_[k].second;
         visitEmbedBlock(b, ws->block_keogh_.data() + static_cast<std::size_t>(b) * kScreenLanes);
       }
       flushPack();
