@@ -436,7 +436,7 @@ TEST(DtwEmbedding, LaneBoundsOfEmbeddedSeriesBoundTheExactDtwAndAreTight) {
   for (const std::string& isa : isas.names) {
     ASSERT_TRUE(core::useDtwInstructionSet(isa));
     std::mt19937 rng(61);
-    int tight = 0, counted = 0, keogh_positive = 0;
+    int tight = 0, counted = 0, keogh_positive = 0, suffix_gave_up = 0, rows_gave_up = 0;
     for (int trial = 0; trial < 40; ++trial) {
       const int dims = 66, rank = 6, m = 12 + trial % 20, n = trial % 3 ? m : m + 3;
       const double scale = trial % 3 == 0 ? 1e-3 : (trial % 3 == 1 ? 1.0 : 1e3);
@@ -512,15 +512,77 @@ TEST(DtwEmbedding, LaneBoundsOfEmbeddedSeriesBoundTheExactDtwAndAreTight) {
           envelope[j * 2 * w + w + c] = static_cast<float>(hi[j * w + c]);
         }
       double keogh[core::kScreenLanes];
-      core::screenKeoghLanes(envelope.data(), values.data(), w, n, margin.data(), keogh);
+      std::vector<float> terms(static_cast<std::size_t>(n) * core::kScreenLanes, -1.0f);
+      core::screenKeoghLanes(envelope.data(), values.data(), w, n, margin.data(), keogh,
+                             terms.data());
       for (int l = 0; l < core::kScreenLanes; ++l) {
         ASSERT_LE((keogh[l] - slack[l]) * core::kBoundSafety, exact[l])
             << isa << " trial " << trial << " lane " << l;
         if (keogh[l] - slack[l] > 0.0) ++keogh_positive;
       }
+      // The suffix sums of the column terms (screenDtwLanes()'s suffix): with them the lanes
+      // give up only where the exact DTW is above the limit, earlier than on row minima.
+      std::vector<float> suffix(static_cast<std::size_t>(values.size() / w + 1), 0.0f);
+      for (int j = n - 1; j >= 0; --j)
+        for (int l = 0; l < core::kScreenLanes; ++l) {
+          const float term = terms[static_cast<std::size_t>(j) * core::kScreenLanes + l];
+          ASSERT_GE(term, 0.0f);
+          suffix[static_cast<std::size_t>(j) * core::kScreenLanes + l] =
+              suffix[static_cast<std::size_t>(j + 1) * core::kScreenLanes + l] + term;
+        }
+      std::vector<double> sorted(exact);
+      std::sort(sorted.begin(), sorted.end());
+      const double limit = sorted[core::kScreenLanes / 2];  // about half the lanes above it
+      double with[core::kScreenLanes], without[core::kScreenLanes], at_with[core::kScreenLanes];
+      core::screenDtwLanes(q.data(), qn.data(), values.data(), norms.data(), w, band_ptrs, limit,
+                           scales.data(), &buffers, without, at, nullptr, 0, slack.data());
+      core::screenDtwLanes(q.data(), qn.data(), values.data(), norms.data(), w, band_ptrs, limit,
+                           scales.data(), &buffers, with, at_with, nullptr, 0, slack.data(),
+                           suffix.data());
+      for (int l = 0; l < core::kScreenLanes; ++l) {
+        if (with[l] == kInf) {
+          ++suffix_gave_up;
+          EXPECT_GT(exact[l], limit) << isa << " trial " << trial << " lane " << l;
+          EXPECT_LE(at_with[l] * core::kBoundSafety, exact[l]) << isa << " trial " << trial;
+        } else {
+          EXPECT_LE(with[l] * core::kBoundSafety, exact[l]) << isa << " trial " << trial;
+          EXPECT_NE(without[l], kInf) << "gave up on row minima, not with the suffix";
+        }
+        if (without[l] == kInf) ++rows_gave_up;
+      }
     }
     // On frames near a 6-dimensional subspace, 7 directions see nearly all of the distance.
     EXPECT_GE(tight, counted * 9 / 10) << isa;
     EXPECT_GT(keogh_positive, 100) << isa;
+    EXPECT_GE(suffix_gave_up, rows_gave_up) << isa;
+    EXPECT_GT(suffix_gave_up, 0) << isa;
+  }
+}
+
+// screenMoveLanes(): a copy of the chosen lanes, on every instruction set.
+TEST(DtwScreenLanes, MovesTheChosenLanesExactly) {
+  const EveryIsa isas;
+  for (const std::string& isa : isas.names) {
+    ASSERT_TRUE(core::useDtwInstructionSet(isa));
+    std::mt19937 rng(71);
+    std::uniform_real_distribution<float> value(-1e3f, 1e3f);
+    std::uniform_int_distribution<int> lane(-1, core::kScreenLanes - 1);
+    for (int trial = 0; trial < 50; ++trial) {
+      const std::size_t vectors = 1 + trial % 13;
+      std::vector<float> src(vectors * core::kScreenLanes), dst(src.size());
+      for (float& v : src) v = value(rng);
+      for (float& v : dst) v = value(rng);
+      int from[core::kScreenLanes];
+      for (int& f : from) f = trial == 0 ? -1 : lane(rng);
+      const std::vector<float> before = dst;
+      core::screenMoveLanes(src.data(), dst.data(), vectors, from);
+      for (std::size_t v = 0; v < vectors; ++v)
+        for (int l = 0; l < core::kScreenLanes; ++l) {
+          const float expected = from[l] < 0 ? before[v * core::kScreenLanes + l]
+                                             : src[v * core::kScreenLanes + from[l]];
+          ASSERT_EQ(dst[v * core::kScreenLanes + l], expected)
+              << isa << " trial " << trial << " vector " << v << " lane " << l;
+        }
+    }
   }
 }
