@@ -64,14 +64,15 @@
 // Models whose frame differences lie near a few directions (a hand skeleton's 22 joints move
 // together; dtw_embedding.h) get an embedding stage before all of that, chosen at training and
 // load time from the templates: the top 7 principal directions of the differences within a
-// class and of the frames, plus the norm of the rest, 8 values per frame. The nearest group is
-// searched first; then every other group's LB_Keogh, and for the groups it leaves, their lane
-// blocks' LB_Keogh of the embedded series (screenKeoghLanes(), where a block's templates have one
-// length, as after resampling); then those blocks, lowest lane bound first (the nearest
-// templates first: a tight best early), each lane pruned by its LB_Keogh, then by the lane
-// screen of the embedded series; what is left goes on as above (projection bound, 66-D screen,
-// exact DP). Each embedded bound less the embedding's rounding margin is a bound of the exact
-// DP, so the results stay bit-identical.
+// class and of the frames, plus the norm of the rest, 8 values per frame. Their templates are
+// in embedded lane blocks by length (not by group), and every block's LB_Keogh of the embedded
+// series comes first (screenKeoghLanes(), one envelope per length in the block); the template
+// of the least bound is visited alone (a first best), then the blocks lowest lane bound first
+// (the nearest templates first: a tight best early), each lane pruned by its LB_Keogh, then
+// packed with the lanes of other blocks into full blocks for the lane screen of the embedded
+// series, which also bounds each row by LB_Keogh's terms of the columns still to come; what is
+// left goes on as above (projection bound, 66-D screen, exact DP). Each embedded bound less the
+// embedding's rounding margin is a bound of the exact DP, so the results stay bit-identical.
 #pragma once
 
 #include <array>
