@@ -270,6 +270,7 @@ void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std:
   lane_norms_.clear();
   embedding_ = {};
   embed_blocks_.clear();
+  group_embed_blocks_.clear();
   embed_values_.clear();
   embed_norms_.clear();
   embed_error_.clear();
@@ -388,9 +389,13 @@ void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std:
       if (wide_lanes)
         group_blocks_.push_back(
             makeBlocks(chain, false, &lane_blocks_, &lane_values_, &lane_norms_));
-      if (embedded) embed_chain.insert(embed_chain.end(), chain.begin(), chain.end());
-      // The embedded blocks are made after the last group (below).
-      if (embedded && g + 1 == groups_.size()) {
+      // Samples that are not centred: embedded blocks per group (predict() orders the groups
+      // by their means and skips some whole). Centred: made after the last group (below).
+      if (embedded && !centred)
+        group_embed_blocks_.push_back(
+            makeBlocks(chain, true, &embed_blocks_, &embed_values_, &embed_norms_));
+      if (embedded && centred) embed_chain.insert(embed_chain.end(), chain.begin(), chain.end());
+      if (embedded && centred && g + 1 == groups_.size()) {
         // All groups' chains, by length (stable: the chains stay together within a length):
         // the embedded blocks are searched as one list, not group by group (predict()), and
         // a block of one length has one LB_Keogh envelope (screenKeoghLanes()).
@@ -584,8 +589,9 @@ void DtwClassifier::refreshWorkspace(DtwWorkspace* ws, int m) const {
   // A new length: a free slot, else the least recently used one. Large models keep fewer
   // lengths: at most kCacheBytes of envelopes (2000 templates x 66-D x 30 frames take ~65 MB
   // a length), at least one.
-  // Embedded models keep bands alone: their search reads no template envelope (predict()).
-  const bool envelopes = embed_blocks_.empty();
+  // Embedded models of centred samples keep bands alone: their search reads no template
+  // envelope (predict(); the others' group skip reads the groups').
+  const bool envelopes = embed_blocks_.empty() || !group_embed_blocks_.empty();
   const std::size_t length_bytes =
       envelopes ? sizeof(double) * (static_cast<std::size_t>(rowGroups(m)) * dims_ * 2 *
                                         kDtwGroupRows * (templates + groups_.size()) +
@@ -1180,10 +1186,12 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
     if (!embed_blocks_.empty()) {
       // Embedded models. Every block's LB_Keogh of the embeddings (cheap), then the blocks in
       // the order of their lowest lane bound (the nearest templates first: a tight best early),
-      // each pruned by its bounds against the best so far. Not group by group: after
-      // centre_extent every mean is zero, so the groups' order key is no order, and the first
-      // group searched whole (for a best to skip the others by) was a random class; the groups'
-      // 66-D LB_Keogh then skipped ~1 template in 1000 on bench_dtw's skeleton case.
+      // each pruned by its bounds against the best so far. Centred samples not group by group:
+      // after centre_extent every mean is zero, so the groups' order key is no order, and the
+      // first group searched whole (for a best to skip the others by) was a random class; the
+      // groups' 66-D LB_Keogh then skipped ~1 template in 1000 on bench_dtw's skeleton case.
+      // Samples that are not centred keep the group order and skip (on bench_dtw's low-rank
+      // case without them the search was ~25 % slower).
       const int blocks = static_cast<int>(embed_blocks_.size());
       ws->block_keogh_.resize(static_cast<std::size_t>(blocks) * kScreenLanes);
       ws->pack_count_ = 0;
@@ -1196,7 +1204,35 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
       }
       ws->block_terms_.resize(embed_norms_.size(), 0.0f);
       ws->block_order_.clear();
-      for (int b = 0; b < blocks; ++b) {
+      if (!group_embed_blocks_.empty()) {
+        // Samples that are not centred: the nearest group (by the key above) is searched
+        // first, for a best to bound the others by; then each other group's LB_Keogh, and the
+        // blocks of the groups it does not rule out, in the order of their lowest lane bound.
+        auto visitInOrder = [&]() {
+          std::sort(ws->block_order_.begin(), ws->block_order_.end());
+          for (const auto& [key, b] : ws->block_order_) {
+            (void)key;
+            visitEmbedBlock(b,
+                            ws->block_keogh_.data() + static_cast<std::size_t>(b) * kScreenLanes);
+          }
+          flushPack();
+          ws->block_order_.clear();
+        };
+        for (std::size_t gi = 0; gi < ws->group_order_.size(); ++gi) {
+          const int g = ws->group_order_[gi].second;
+          if (gi > 0 && skipGroup(g)) continue;
+          for (int b : group_embed_blocks_[g]) {
+            double* keogh = ws->block_keogh_.data() + static_cast<std::size_t>(b) * kScreenLanes;
+            embedBlockKeogh(b, keogh);
+            double key = kInf;
+            for (int lane = 0; lane < embed_blocks_[b].count; ++lane)
+              key = std::min(key, keogh[lane] / scaleFor(m, embed_blocks_[b].members[lane]));
+            ws->block_order_.emplace_back(key, b);
+          }
+          if (gi == 0) visitInOrder();
+        }
+      }
+      for (int b = 0; b < blocks && group_embed_blocks_.empty(); ++b) {
         double* keogh = ws->block_keogh_.data() + static_cast<std::size_t>(b) * kScreenLanes;
         embedBlockKeogh(b, keogh);
         double key = kInf;

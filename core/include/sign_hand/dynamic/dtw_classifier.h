@@ -344,6 +344,9 @@ class DtwClassifier {
   // bound of its embedding's rounding.
   DtwEmbedding embedding_;
   std::vector<LaneBlock> embed_blocks_;
+  // Per group, its embedded blocks (models of samples that are not centred, whose groups'
+  // means order and rule out groups); empty: the blocks are one list (predict()).
+  std::vector<std::vector<int>> group_embed_blocks_;
   std::vector<float> embed_values_, embed_norms_;
   std::vector<double> embed_error_;
   std::vector<double> embed_norm_;  // per template, its largest embedded frame norm
