@@ -336,6 +336,7 @@ void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std:
                       length_[t], stride_, &embedded_frames[t]);
       embed_norm_[t] = maxRowNorm(embedded_frames[t], embedding_.width());
     }
+    std::vector<int> embed_chain;
     for (std::size_t g = 0; g < groups_.size() && (wide_lanes || embedded); ++g) {
       std::vector<int> chain, left = groups_[g];
       chain.push_back(left.front());
@@ -355,10 +356,11 @@ void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std:
         chain.push_back(left[next]);
         left.erase(left.begin() + next);
       }
-      // The chain in blocks of kScreenLanes: of the frames (width dims_, stride_ apart) or of
+      // A chain in blocks of kScreenLanes: of the frames (width dims_, stride_ apart) or of
       // the embedded frames (width embedding_.width()).
-      auto makeBlocks = [&](bool embedding, std::vector<LaneBlock>* blocks,
-                            std::vector<float>* values, std::vector<float>* norms) {
+      auto makeBlocks = [&](const std::vector<int>& chain, bool embedding,
+                            std::vector<LaneBlock>* blocks, std::vector<float>* values,
+                            std::vector<float>* norms) {
         std::vector<int> made;
         for (std::size_t first = 0; first < chain.size(); first += kScreenLanes) {
           LaneBlock block;
@@ -385,10 +387,22 @@ void DtwClassifier::adoptTemplates(const std::vector<TimeSeries>& prepared, std:
         return made;
       };
       if (wide_lanes)
-        group_blocks_.push_back(makeBlocks(false, &lane_blocks_, &lane_values_, &lane_norms_));
-      if (embedded)
+        group_blocks_.push_back(
+            makeBlocks(chain, false, &lane_blocks_, &lane_values_, &lane_norms_));
+      // Samples that are not centred: embedded blocks per group (predict() orders the groups
+      // by their means and skips some whole). Centred: made after the last group (below).
+      if (embedded && !centred)
         group_embed_blocks_.push_back(
-            makeBlocks(true, &embed_blocks_, &embed_values_, &embed_norms_));
+            makeBlocks(chain, true, &embed_blocks_, &embed_values_, &embed_norms_));
+      if (embedded && centred) embed_chain.insert(embed_chain.end(), chain.begin(), chain.end());
+      if (embedded && centred && g + 1 == groups_.size()) {
+        // All groups' chains, by length (stable: the chains stay together within a length):
+        // the embedded blocks are searched as one list, not group by group (predict()), and
+        // a block of one length has one LB_Keogh envelope (screenKeoghLanes()).
+        std::stable_sort(embed_chain.begin(), embed_chain.end(),
+                         [&](int a, int b) { return length_[a] < length_[b]; });
+        makeBlocks(embed_chain, true, &embed_blocks_, &embed_values_, &embed_norms_);
+      }
     }
     group_mean_boxes_.resize(groups_.size() * 2 * stride_);
     for (std::size_t g = 0; g < groups_.size(); ++g) {
@@ -556,6 +570,7 @@ void DtwClassifier::train(const GestureDataset& data, const std::vector<std::str
 void DtwClassifier::refreshWorkspace(DtwWorkspace* ws, int m) const {
   if (ws->model_id_ != id_) {
     ws->lengths_.clear();
+    ws->block_terms_.clear();  // its zeros past each lane's length are another model's
     ws->model_id_ = id_;
   }
   const int templates = templateCount();
@@ -574,10 +589,14 @@ void DtwClassifier::refreshWorkspace(DtwWorkspace* ws, int m) const {
   // A new length: a free slot, else the least recently used one. Large models keep fewer
   // lengths: at most kCacheBytes of envelopes (2000 templates x 66-D x 30 frames take ~65 MB
   // a length), at least one.
+  // Embedded models of centred samples keep bands alone: their search reads no template
+  // envelope (predict(); the others' group skip reads the groups').
+  const bool envelopes = embed_blocks_.empty() || !group_embed_blocks_.empty();
   const std::size_t length_bytes =
-      sizeof(double) * (static_cast<std::size_t>(rowGroups(m)) * dims_ * 2 * kDtwGroupRows *
-                            (templates + groups_.size()) +
-                        static_cast<std::size_t>(blocks) * 2 * stride_ * templates);
+      envelopes ? sizeof(double) * (static_cast<std::size_t>(rowGroups(m)) * dims_ * 2 *
+                                        kDtwGroupRows * (templates + groups_.size()) +
+                                    static_cast<std::size_t>(blocks) * 2 * stride_ * templates)
+                : sizeof(int) * 2 * static_cast<std::size_t>(m) * templates;
   const std::size_t max_slots = std::clamp<std::size_t>(
       kCacheBytes / std::max<std::size_t>(1, length_bytes), 1, DtwWorkspace::kCachedLengths);
   std::size_t slot = ws->lengths_.size();
@@ -595,6 +614,17 @@ void DtwClassifier::refreshWorkspace(DtwWorkspace* ws, int m) const {
   const std::size_t env_size = static_cast<std::size_t>(rowGroups(m)) * dims_ * 2 * kDtwGroupRows;
   const std::size_t block_size = static_cast<std::size_t>(blocks) * 2 * stride_;
   l.bands.resize(templates);
+  if (!envelopes) {
+    // Per query length the envelopes cost more than the search (2000 templates x 66-D), and
+    // queries of unresampled data come in many lengths.
+    l.envelopes.clear();
+    l.block_envelopes.clear();
+    l.group_envelopes.clear();
+    l.block_counts.clear();
+    for (int t = 0; t < templates; ++t)
+      makeSakoeChibaBand(m, length_[t], options_.radius, &l.bands[t]);
+    return;
+  }
   l.envelopes.resize(env_size * templates);
   l.block_envelopes.resize(block_size * templates);
   // Groups (large models): the per-row union of the members' envelopes, in the row layout
@@ -802,6 +832,20 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
         return;
       }
     }
+    if (l.envelopes.empty()) {
+      // Embedded models keep no envelopes (refreshWorkspace()): the DP alone, abandoned on its
+      // rows' minima (frames beyond the float screens' range only).
+      double bound = 0.0;
+      const double raw = dtwDistanceColumnsAbandoning(q, stride_, columns(t), ld, dims_, l.bands[t],
+                                                      nullptr, best, scale, &ws->rows_, &bound);
+      if (raw == kInf) {
+        ++p.templates_abandoned;
+        consider_bound(t, bound / scale);
+        return;
+      }
+      consider_exact(t, raw / scale);
+      return;
+    }
     const double lb =
         lowerBoundKeoghGroups(ws->query_groups_.data(), l.envelopes.data() + env_size * t, dims_, m,
                               best, scale, ws->row_bounds_.data());
@@ -934,25 +978,14 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
       }
     }
   };
-  // LB_Keogh of an embedded block's lanes (screenKeoghLanes()), less their slack, where they
-  // have one length (as after resampling; else 0): out[lane].
+  // LB_Keogh of an embedded block's lanes (screenKeoghLanes()), less their slack: out[lane].
   auto embedBlockKeogh = [&](int b, double* out) {
     const LaneBlock& block = embed_blocks_[b];
     const DtwBand* bands[kScreenLanes];
     double scales[kScreenLanes], slack[kScreenLanes];
     laneSetUp(block, bands, scales, slack);
-    int length = -1, first = -1;
-    bool one_length = true;
-    for (int lane = 0; lane < kScreenLanes; ++lane) {
-      out[lane] = 0.0;
-      if (!bands[lane]) continue;
-      one_length = one_length && (length < 0 || length_[block.members[lane]] == length);
-      length = length_[block.members[lane]];
-      if (first < 0) first = lane;
-    }
-    if (first < 0 || !one_length) return;
-    // One length, one band: the same windows for every lane.
-    const std::vector<float>& envelope = keoghEnvelope(length, *bands[first]);
+    for (int lane = 0; lane < kScreenLanes; ++lane) out[lane] = 0.0;
+    // Lanes without a bound (beyond float's range) keep no terms: never packed.
     float margin[kScreenLanes] = {};
     const double width_factor = 2.0 * std::sqrt(static_cast<double>(embedding_.width()));
     for (int lane = 0; lane < block.count; ++lane)
@@ -960,11 +993,32 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
         margin[lane] =
             static_cast<float>(4.0 * kFloatRoundoff *
                                (embed_norm_[block.members[lane]] + width_factor * ws->embed_norm_));
-    double keogh[kScreenLanes];
-    screenKeoghLanes(envelope.data(), embed_values_.data() + block.values, embedding_.width(),
-                     length, margin, keogh);
-    for (int lane = 0; lane < kScreenLanes; ++lane)
-      if (bands[lane]) out[lane] = keogh[lane] - slack[lane];
+    // One kernel call per length in the block (blocks are made by length: most have one): the
+    // lanes of one length share one band, so one envelope; the other lanes' sums are not used.
+    bool done[kScreenLanes] = {};
+    for (int first = 0; first < block.count; ++first) {
+      if (!bands[first] || done[first]) continue;
+      const int length = length_[block.members[first]];
+      const std::vector<float>& envelope = keoghEnvelope(length, *bands[first]);
+      double keogh[kScreenLanes];
+      // The lanes' column terms, for the suffix bounds of their screen (flushPack()): straight
+      // into the block's where it has one length, else each lane's own from the kernel's.
+      bool one_length = true;
+      for (int lane = 0; lane < block.count; ++lane)
+        one_length = one_length && length_[block.members[lane]] == length;
+      float* terms = ws->block_terms_.data() + block.norms;
+      ws->keogh_terms_.resize(static_cast<std::size_t>(length) * kScreenLanes);
+      screenKeoghLanes(envelope.data(), embed_values_.data() + block.values, embedding_.width(),
+                       length, margin, keogh, one_length ? terms : ws->keogh_terms_.data());
+      for (int lane = first; lane < block.count; ++lane)
+        if (bands[lane] && !done[lane] && length_[block.members[lane]] == length) {
+          out[lane] = keogh[lane] - slack[lane];
+          done[lane] = true;
+          for (int j = 0; j < length && !one_length; ++j)
+            terms[static_cast<std::size_t>(j) * kScreenLanes + lane] =
+                ws->keogh_terms_[static_cast<std::size_t>(j) * kScreenLanes + lane];
+        }
+    }
   };
   // One lane block of embedded templates (dtw_embedding.h): the lanes its LB_Keogh (keogh, of
   // embedBlockKeogh()) cannot rule out get the screen of their embeddings, whose bounds, less
@@ -976,6 +1030,7 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
   // bounds, less the embeddings' rounding margin, are bounds of the templates' DTW; what it
   // cannot rule out goes on to visit(), lowest bound first.
   const int w = embedding_.width();
+  int seed = -1;  // the embedded template visited before the others (below)
   auto flushPack = [&]() {
     const int count = ws->pack_count_;
     if (count == 0) return;
@@ -989,7 +1044,7 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
     }
     screenDtwLanes(ws->embed_query_.data(), ws->embed_query_norms_.data(), ws->pack_values_.data(),
                    ws->pack_norms_.data(), w, bands, best, scales, &ws->lanes_, lb, at_abandon,
-                   nullptr, 0, slack);
+                   nullptr, 0, slack, ws->pack_suffix_.data());
     int survivors = 0;
     std::pair<double, int> order[kScreenLanes];
     for (int slot = 0; slot < count; ++slot) {
@@ -1014,15 +1069,43 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
     }
   };
   // One lane block of embedded templates (dtw_embedding.h): each lane its LB_Keogh (keogh, of
-  // embedBlockKeogh()) cannot rule out goes to the pack.
+  // embedBlockKeogh()) cannot rule out goes to the pack, with the suffix sums of its LB_Keogh
+  // column terms (screenDtwLanes()), moved a vector of 16 lanes at a time (screenMoveLanes():
+  // one lane at a time, the strided copies cost more than the pack's screen).
   auto visitEmbedBlock = [&](int b, const double* keogh) {
     const LaneBlock& block = embed_blocks_[b];
     const DtwBand* bands[kScreenLanes];
     double scales[kScreenLanes], slack[kScreenLanes];
     laneSetUp(block, bands, scales, slack);
     const std::size_t frames = block.bytes / (static_cast<std::size_t>(w) * kScreenLanes);
+    int from[kScreenLanes];
+    int moving = 0;
+    bool suffix_done = false;
+    auto move = [&]() {
+      if (moving == 0) return;
+      if (!suffix_done) {
+        // Per lane, the sums from j of its column terms (0 from its length on: the terms are).
+        const float* terms = ws->block_terms_.data() + block.norms;
+        ws->block_suffix_.resize((frames + 1) * kScreenLanes);
+        float* suffix = ws->block_suffix_.data();
+        std::fill(suffix + frames * kScreenLanes, suffix + (frames + 1) * kScreenLanes, 0.0f);
+        for (std::size_t j = frames; j-- > 0;)
+          for (int lane = 0; lane < kScreenLanes; ++lane)
+            suffix[j * kScreenLanes + lane] =
+                suffix[(j + 1) * kScreenLanes + lane] + terms[j * kScreenLanes + lane];
+        suffix_done = true;
+      }
+      screenMoveLanes(embed_values_.data() + block.values, ws->pack_values_.data(), frames * w,
+                      from);
+      screenMoveLanes(embed_norms_.data() + block.norms, ws->pack_norms_.data(), frames, from);
+      screenMoveLanes(ws->block_suffix_.data(), ws->pack_suffix_.data(), frames + 1, from);
+      moving = 0;
+      if (ws->pack_count_ == kScreenLanes) flushPack();
+    };
+    std::fill(from, from + kScreenLanes, -1);
     for (int lane = 0; lane < block.count; ++lane) {
       const int t = block.members[lane];
+      if (t == seed) continue;  // visited first
       if (!bands[lane]) {
         visit(t);  // beyond float's range: the exact path alone
         continue;
@@ -1032,21 +1115,19 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
         consider_bound(t, std::max(0.0, keogh[lane]) / scales[lane]);
         continue;
       }
-      // Into the next free slot: the lane's frames (the pack's other values stay finite).
+      // Into the next free slot (the pack's other values stay finite).
       const int slot = ws->pack_count_++;
       ws->pack_members_[slot] = t;
       ws->pack_scale_[slot] = scales[lane];
       ws->pack_slack_[slot] = slack[lane];
-      const float* values = embed_values_.data() + block.values;
-      const float* norms = embed_norms_.data() + block.norms;
-      for (std::size_t j = 0; j < frames; ++j) {
-        for (int k = 0; k < w; ++k)
-          ws->pack_values_[(j * w + k) * kScreenLanes + slot] =
-              values[(j * w + k) * kScreenLanes + lane];
-        ws->pack_norms_[j * kScreenLanes + slot] = norms[j * kScreenLanes + lane];
+      from[slot] = lane;
+      ++moving;
+      if (ws->pack_count_ == kScreenLanes) {
+        move();
+        std::fill(from, from + kScreenLanes, -1);
       }
-      if (ws->pack_count_ == kScreenLanes) flushPack();
     }
+    move();
   };
 
   const int templates = templateCount();
@@ -1103,44 +1184,90 @@ DtwPrediction DtwClassifier::predict(const TimeSeries& query, DtwWorkspace* ws,
       return true;
     };
     if (!embed_blocks_.empty()) {
-      // Embedded models. The nearest group (by the key above) is searched first, for a best
-      // to bound the others by; then each other group's LB_Keogh, and for the groups it does
-      // not rule out, their blocks' LB_Keogh of the embeddings (cheap); then those blocks in
-      // the order of their lowest lane bound (the nearest templates first: a tight best
-      // early), each pruned by its bounds against the best so far.
-      ws->block_keogh_.resize(embed_blocks_.size() * kScreenLanes);
+      // Embedded models. Every block's LB_Keogh of the embeddings (cheap), then the blocks in
+      // the order of their lowest lane bound (the nearest templates first: a tight best early),
+      // each pruned by its bounds against the best so far. Centred samples not group by group:
+      // after centre_extent every mean is zero, so the groups' order key is no order, and the
+      // first group searched whole (for a best to skip the others by) was a random class; the
+      // groups' 66-D LB_Keogh then skipped ~1 template in 1000 on bench_dtw's skeleton case.
+      // Samples that are not centred keep the group order and skip (on bench_dtw's low-rank
+      // case without them the search was ~25 % slower).
+      const int blocks = static_cast<int>(embed_blocks_.size());
+      ws->block_keogh_.resize(static_cast<std::size_t>(blocks) * kScreenLanes);
       ws->pack_count_ = 0;
       std::size_t pack_size = 0;
       for (const LaneBlock& block : embed_blocks_) pack_size = std::max(pack_size, block.bytes);
       if (ws->pack_values_.size() < pack_size) {
         ws->pack_values_.assign(pack_size, 0.0f);
         ws->pack_norms_.assign(pack_size / w, 0.0f);
+        ws->pack_suffix_.assign(pack_size / w + kScreenLanes, 0.0f);
       }
+      ws->block_terms_.resize(embed_norms_.size(), 0.0f);
       ws->block_order_.clear();
-      auto visitInOrder = [&]() {
-        std::sort(ws->block_order_.begin(), ws->block_order_.end());
-        const std::size_t n = ws->block_order_.size();
-        for (std::size_t k = 0; k < n; ++k) {
-          const int b = ws->block_order_[k].second;
-          visitEmbedBlock(b, ws->block_keogh_.data() + static_cast<std::size_t>(b) * kScreenLanes);
+      if (!group_embed_blocks_.empty()) {
+        // Samples that are not centred: the nearest group (by the key above) is searched
+        // first, for a best to bound the others by; then each other group's LB_Keogh, and the
+        // blocks of the groups it does not rule out, in the order of their lowest lane bound.
+        auto visitInOrder = [&]() {
+          std::sort(ws->block_order_.begin(), ws->block_order_.end());
+          for (const auto& [key, b] : ws->block_order_) {
+            (void)key;
+            visitEmbedBlock(b,
+                            ws->block_keogh_.data() + static_cast<std::size_t>(b) * kScreenLanes);
+          }
+          flushPack();
+          ws->block_order_.clear();
+        };
+        for (std::size_t gi = 0; gi < ws->group_order_.size(); ++gi) {
+          const int g = ws->group_order_[gi].second;
+          if (gi > 0 && skipGroup(g)) continue;
+          for (int b : group_embed_blocks_[g]) {
+            double* keogh = ws->block_keogh_.data() + static_cast<std::size_t>(b) * kScreenLanes;
+            embedBlockKeogh(b, keogh);
+            double key = kInf;
+            for (int lane = 0; lane < embed_blocks_[b].count; ++lane)
+              key = std::min(key, keogh[lane] / scaleFor(m, embed_blocks_[b].members[lane]));
+            ws->block_order_.emplace_back(key, b);
+          }
+          if (gi == 0) visitInOrder();
         }
-        flushPack();
-        ws->block_order_.clear();
-      };
-      for (std::size_t gi = 0; gi < ws->group_order_.size(); ++gi) {
-        const int g = ws->group_order_[gi].second;
-        if (gi > 0 && skipGroup(g)) continue;
-        for (int b : group_embed_blocks_[g]) {
-          double* keogh = ws->block_keogh_.data() + static_cast<std::size_t>(b) * kScreenLanes;
-          embedBlockKeogh(b, keogh);
-          double key = kInf;
-          for (int lane = 0; lane < embed_blocks_[b].count; ++lane)
-            key = std::min(key, keogh[lane] / scaleFor(m, embed_blocks_[b].members[lane]));
-          ws->block_order_.emplace_back(key, b);
-        }
-        if (gi == 0) visitInOrder();
       }
-      visitInOrder();
+      for (int b = 0; b < blocks && group_embed_blocks_.empty(); ++b) {
+        double* keogh = ws->block_keogh_.data() + static_cast<std::size_t>(b) * kScreenLanes;
+        embedBlockKeogh(b, keogh);
+        double key = kInf;
+        for (int lane = 0; lane < embed_blocks_[b].count; ++lane)
+          key = std::min(key, keogh[lane] / scaleFor(m, embed_blocks_[b].members[lane]));
+        ws->block_order_.emplace_back(key, b);
+      }
+      std::sort(ws->block_order_.begin(), ws->block_order_.end());
+      // The template of the least bound first, alone: a finite best before the first pack is
+      // screened (else its 16 lanes all run to the end and all go on to visit()).
+      if (!ws->block_order_.empty()) {
+        const int b = ws->block_order_.front().second;
+        const double* keogh = ws->block_keogh_.data() + static_cast<std::size_t>(b) * kScreenLanes;
+        int lane = 0;
+        for (int k = 1; k < embed_blocks_[b].count; ++k)
+          if (keogh[k] / scaleFor(m, embed_blocks_[b].members[k]) <
+              keogh[lane] / scaleFor(m, embed_blocks_[b].members[lane]))
+            lane = k;
+        seed = embed_blocks_[b].members[lane];
+        visit(seed);
+      }
+      const std::size_t order = ws->block_order_.size();
+      for (std::size_t k = 0; k < order; ++k) {
+        // The next block's values asked for ahead where some lane of it may go to the pack
+        // (they left the cache while every block's LB_Keogh was computed).
+        if (k + 1 < order && ws->block_order_[k + 1].first < best) {
+          const LaneBlock& next = embed_blocks_[ws->block_order_[k + 1].second];
+          const char* first = reinterpret_cast<const char*>(embed_values_.data() + next.values);
+          for (std::size_t b = 0; b < sizeof(float) * next.bytes; b += 64)
+            __builtin_prefetch(first + b, 0, 3);
+        }
+        const int b = ws->block_order_[k].second;
+        visitEmbedBlock(b, ws->block_keogh_.data() + static_cast<std::size_t>(b) * kScreenLanes);
+      }
+      flushPack();
       ws->group_order_.clear();  // searched
     }
     for (const auto& [key, g] : ws->group_order_) {

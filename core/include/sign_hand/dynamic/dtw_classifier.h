@@ -64,14 +64,15 @@
 // Models whose frame differences lie near a few directions (a hand skeleton's 22 joints move
 // together; dtw_embedding.h) get an embedding stage before all of that, chosen at training and
 // load time from the templates: the top 7 principal directions of the differences within a
-// class and of the frames, plus the norm of the rest, 8 values per frame. The nearest group is
-// searched first; then every other group's LB_Keogh, and for the groups it leaves, their lane
-// blocks' LB_Keogh of the embedded series (screenKeoghLanes(), where a block's templates have one
-// length, as after resampling); then those blocks, lowest lane bound first (the nearest
-// templates first: a tight best early), each lane pruned by its LB_Keogh, then by the lane
-// screen of the embedded series; what is left goes on as above (projection bound, 66-D screen,
-// exact DP). Each embedded bound less the embedding's rounding margin is a bound of the exact
-// DP, so the results stay bit-identical.
+// class and of the frames, plus the norm of the rest, 8 values per frame. Their templates are
+// in embedded lane blocks by length (not by group), and every block's LB_Keogh of the embedded
+// series comes first (screenKeoghLanes(), one envelope per length in the block); the template
+// of the least bound is visited alone (a first best), then the blocks lowest lane bound first
+// (the nearest templates first: a tight best early), each lane pruned by its LB_Keogh, then
+// packed with the lanes of other blocks into full blocks for the lane screen of the embedded
+// series, which also bounds each row by LB_Keogh's terms of the columns still to come; what is
+// left goes on as above (projection bound, 66-D screen, exact DP). Each embedded bound less the
+// embedding's rounding margin is a bound of the exact DP, so the results stay bit-identical.
 #pragma once
 
 #include <array>
@@ -205,6 +206,11 @@ class DtwWorkspace {
   std::vector<double> block_keogh_;                     // per embedded block, its lanes' LB_Keogh
   // Embedded lanes packed for their screen (from several blocks; lane block layout).
   std::vector<float> pack_values_, pack_norms_;
+  std::vector<float> pack_suffix_;  // per slot, its suffix sums (screenDtwLanes())
+  // Per embedded block, its lanes' LB_Keogh column terms (embed_norms_'s layout), and the
+  // kernel's output for one length.
+  std::vector<float> block_terms_, keogh_terms_;
+  std::vector<float> block_suffix_;  // one block's suffix sums of its terms
   int pack_count_ = 0;
   std::array<int, kScreenLanes> pack_members_{};
   std::array<double, kScreenLanes> pack_scale_{}, pack_slack_{};
@@ -333,11 +339,13 @@ class DtwClassifier {
   std::vector<std::vector<int>> group_blocks_;
   std::vector<float> lane_values_, lane_norms_;
   // The embedding stage (dtw_embedding.h; large models whose frame differences lie near a few
-  // directions, else empty): per group, its members embedded in lane blocks (the same chains as
-  // above), screened before anything reads a template's 66 values; per template the bound of
-  // its embedding's rounding.
+  // directions, else empty): every template embedded, in lane blocks (the groups' chains as
+  // above, by length), screened before anything reads a template's 66 values; per template the
+  // bound of its embedding's rounding.
   DtwEmbedding embedding_;
   std::vector<LaneBlock> embed_blocks_;
+  // Per group, its embedded blocks (models of samples that are not centred, whose groups'
+  // means order and rule out groups); empty: the blocks are one list (predict()).
   std::vector<std::vector<int>> group_embed_blocks_;
   std::vector<float> embed_values_, embed_norms_;
   std::vector<double> embed_error_;
