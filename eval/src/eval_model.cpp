@@ -15,6 +15,7 @@
 #include "sign_hand/classify/libsvm_model.h"
 #include "sign_hand/dynamic/dhmm_classifier.h"
 #include "sign_hand/dynamic/dtw_classifier.h"
+#include "sign_hand/dynamic/dtw_model_selection.h"
 #include "sign_hand/eval/frr_calibration.h"
 #include "sign_hand/eval/text_cells.h"
 
@@ -224,11 +225,36 @@ class DtwModel : public EvalModel {
   }
   void train(const EvalData& data) override {
     requireKind(data, true, "dtw");
-    model_ = makeDtw(trainingParams(data));
-    // Subject-wise cross-validation of normalise=auto / resample=-1 where subjects are known.
-    model_.train(data.gestures, data.subjects.size() == data.gestures.size()
-                                    ? data.subjects
-                                    : std::vector<std::string>{});
+    // Subject-wise cross-validation of normalise=auto / resample=-1 / templates=auto /
+    // radius=-1 where subjects are known, once, on all of the training data; the rejection is
+    // then calibrated for the model chosen (its fold models would otherwise choose again, each
+    // on 4/5 of the data: five more selections, 5x the training time on the skeleton set).
+    const std::vector<std::string> subjects =
+        data.subjects.size() == data.gestures.size() ? data.subjects : std::vector<std::string>{};
+    const core::ClassifierParams asked = params_;
+    selection_ = {};
+    const core::DtwOptions open = makeDtw(params_).options();
+    if (open.choose_normalisation || open.choose_resampling || open.choose_templates ||
+        open.choose_radius) {
+      selection_ = core::selectDtwPreprocessing(data.gestures, subjects, open);
+      if (!selection_.empty()) {
+        const core::DtwSelectionScore& c = selection_.scores[selection_.chosen];
+        params_.set("normalise", std::string(core::seriesNormalisationName(c.normalisation)));
+        params_.set("resample", static_cast<double>(c.resample_length));
+        params_.set(
+            "templates",
+            std::string(c.templates == core::DtwTemplateSelection::kAllSamples ? "all" : "medoid"));
+        params_.set("radius", c.radius);
+      }
+    }
+    try {
+      model_ = makeDtw(trainingParams(data));
+    } catch (...) {
+      params_ = asked;
+      throw;
+    }
+    params_ = asked;
+    model_.train(data.gestures, subjects);
   }
   EvalOutcome predict(const EvalData& data, std::size_t i) override {
     const core::DtwPrediction p = model_.predict(data.gestures.samples[i], &ws_);
@@ -264,14 +290,14 @@ class DtwModel : public EvalModel {
            ",templates=" + core::dtwTemplateSelectionName(o.templates) +
            ",gamma=" + fmt("%g", o.rejection_gamma) +
            ",null_rejection=" + (o.null_rejection ? "1" : "0") + ")" +
-           (model_.selection().empty()
-                ? std::string()
-                : "; chosen by cross-validation: " + model_.selection().str());
+           (selection_.empty() ? std::string()
+                               : "; chosen by cross-validation: " + selection_.str());
   }
 
  private:
   core::DtwClassifier model_;
   core::DtwWorkspace ws_;
+  core::DtwSelection selection_;  // what train() chose by cross-validation
 };
 
 class DhmmModel : public EvalModel {

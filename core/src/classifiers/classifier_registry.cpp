@@ -114,7 +114,9 @@ ClassifierSpec dtwRow() {
   s.report_name = "ND-DTW";
   s.kind = ClassifierKind::kGesture;
   s.keys = {
-      {"radius", d.radius, nonNegative(), "Sakoe-Chiba band, fraction of the length"},
+      {"radius", -1.0, inRange(-1.0, 1.0),
+       "Sakoe-Chiba band, fraction of the length; -1: chosen by cross-validation (0.1, 0.15 or "
+       "0.25)"},
       {"smoothing", d.smoothing_factor, atLeast(1), "block averaging factor; 1: off"},
       {"normalise", std::string("auto"),
        oneOf({"auto", "none", "offset", "znorm", "centre_extent", "offset_first_frame",
@@ -215,7 +217,13 @@ void bind(ClassifierSpec& s) {
       const ClassifierSpec* row = &findClassifier(n);
       row->checkKeys(p);
       DtwOptions o;
-      o.radius = row->number(p, "radius");
+      const double radius = row->number(p, "radius");
+      o.choose_radius = radius < 0.0;
+      if (!o.choose_radius)
+        o.radius = radius;
+      else if (radius != -1.0)
+        throw std::invalid_argument("dtw: parameter 'radius' = " + std::to_string(radius) +
+                                    ": must be -1 (chosen) or within [0, 1]");
       o.smoothing_factor = row->integer(p, "smoothing");
       const std::string n = row->word(p, "normalise");
       o.choose_normalisation = n == "auto";

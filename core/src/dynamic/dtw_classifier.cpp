@@ -189,19 +189,28 @@ static std::string fmtScore(double v) {
   return buf;
 }
 
+static std::string fmtRadius(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 std::string DtwSelection::str() const {
   if (empty()) return "";
   const DtwSelectionScore& c = scores[chosen];
   std::string s = std::string("normalise=") + seriesNormalisationName(c.normalisation) +
                   " resample=" + std::to_string(c.resample_length) +
-                  " templates=" + dtwTemplateSelectionName(c.templates) + " (cv " + folds + ", " +
+                  " templates=" + dtwTemplateSelectionName(c.templates) +
+                  " radius=" + fmtRadius(c.radius) + " (cv " + folds + ", " +
                   std::to_string(samples) + " samples, within " + fmtScore(margin) +
                   " of the best:";
   char buf[32];
   for (const DtwSelectionScore& x : scores) {
     std::snprintf(buf, sizeof buf, " %.3f", x.accuracy);
     s += std::string(" ") + seriesNormalisationName(x.normalisation) + "/" +
-         std::to_string(x.resample_length) + "/" + dtwTemplateSelectionName(x.templates) + buf;
+         std::to_string(x.resample_length) + "/" + dtwTemplateSelectionName(x.templates) +
+         (x.radius != c.radius || &x == &c ? "/r" + fmtRadius(x.radius) : std::string()) + buf;
+    if (x.held_out != scores.front().held_out) s += " of " + std::to_string(x.held_out);
   }
   return s + ")";
 }
@@ -464,12 +473,14 @@ void DtwClassifier::train(const GestureDataset& data, const std::vector<std::str
     throw std::invalid_argument("DTW training: " + std::to_string(subjects.size()) +
                                 " subject names for " + std::to_string(data.size()) + " samples");
   selection_ = {};
-  if (options_.choose_normalisation || options_.choose_resampling || options_.choose_templates) {
+  if (options_.choose_normalisation || options_.choose_resampling || options_.choose_templates ||
+      options_.choose_radius) {
     selection_ = selectDtwPreprocessing(data, subjects, options_);
     if (!selection_.empty()) {
       options_.normalisation = selection_.scores[selection_.chosen].normalisation;
       options_.resample_length = selection_.scores[selection_.chosen].resample_length;
       options_.templates = selection_.scores[selection_.chosen].templates;
+      options_.radius = selection_.scores[selection_.chosen].radius;
     }
   }
   if (data.dimension > kMaxDimension)

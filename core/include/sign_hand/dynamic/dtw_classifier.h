@@ -100,7 +100,9 @@ struct DtwSelectionScore {
   SeriesNormalisation normalisation = SeriesNormalisation::kNone;
   int resample_length = 0;
   DtwTemplateSelection templates = DtwTemplateSelection::kClassMedoid;
+  double radius = 0.25;   // Sakoe-Chiba radius
   double accuracy = 0.0;  // fraction of held-out samples right (no rejection)
+  int held_out = 0;       // samples it was judged on
 };
 struct DtwSelection {
   std::string folds;  // "subject-wise, 5 folds" or "stratified 5-fold"; empty: no choice made
@@ -129,6 +131,7 @@ struct DtwOptions {
   bool choose_normalisation = false;
   bool choose_resampling = false;
   bool choose_templates = false;
+  bool choose_radius = false;  // radius chosen by cross-validation (dtw_model_selection.h)
   DtwCostScale cost_scale = DtwCostScale::kTotalOverLengths;
   bool null_rejection = true;
   double rejection_gamma = 0.25;  // thesis "rejection threshold" = GRT null-rejection coefficient

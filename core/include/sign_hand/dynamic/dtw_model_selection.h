@@ -39,10 +39,21 @@ namespace sign_hand::core {
 struct DtwSelectionOptions {
   int folds = 5;
   int max_per_class = 40;
+  // Stage 3 (every sample a template chosen): the every-sample candidates judged again on up to
+  // this many samples of each class, so that the fold models have about as many templates as
+  // the model will (0 or <= max_per_class: no stage 3).
+  int max_per_class_templates = 150;
   std::vector<SeriesNormalisation> normalisations = {
       SeriesNormalisation::kNone, SeriesNormalisation::kOffsetFirstFrame,
       SeriesNormalisation::kZNormalise, SeriesNormalisation::kCentreExtent};
-  std::vector<int> resample_lengths = {0, 40};  // 40: the mid-air reference of issue 10
+  // Resampling candidates in frames as matched, after the smoothing (resample_length =
+  // frames x smoothing_factor): 0 = off; 30, the length of the skeleton 1-NN reference of
+  // issue 10 (30 points, no smoothing) and of the thesis' gestures as recorded. With the
+  // thesis' smoothing 5 a skeleton sample of 27-111 frames is matched as 5-22 frames;
+  // resampled to 150 first, as 30, each the mean of 1-5 recorded frames.
+  std::vector<int> resample_frames = {0, 30};
+  // Sakoe-Chiba radii tried last (choose_radius), with the chosen pre-processing.
+  std::vector<double> radii = {0.1, 0.15, 0.25};
   // Medoids generalise when a class is one way of moving; every sample when people perform a
   // class in several ways (a letter written by five people: simulate air-writing).
   std::vector<DtwTemplateSelection> templates = {DtwTemplateSelection::kClassMedoid,
