@@ -178,10 +178,18 @@ DtwSelection selectDtwPreprocessing(const GestureDataset& data,
   // every-sample templates can when the folds are not subject-wise (a foreign file without
   // subject ids: the same person's other repetitions of the letter, at the same place, are in
   // the training part, and no normalisation at all scores best, then fails on new people).
-  const DtwTemplateSelection first =
-      base.choose_templates ? options.templates.front() : base.templates;
+  // With the templates open, stage 1 judges the normalisation alone, at the first length (as
+  // recorded): how fine a length pays depends on the templates (stage 3), and medoid scores
+  // misjudge it (on `simulate air-writing` centre_extent medoids resampled to 30 matched
+  // frames scored 0.991, above every sample's 0.988, and took the choice, 97.5 % against 99.4 %
+  // on the test writers); the lengths are judged with every sample a template.
+  const bool staged = base.choose_templates && options.templates.size() > 1;
+  const DtwTemplateSelection first = staged ? options.templates.front() : base.templates;
   for (SeriesNormalisation norm : norms)
-    for (int length : lengths) score(first_split, first, norm, length, base.radius);
+    for (int length : lengths) {
+      score(first_split, first, norm, length, base.radius);
+      if (staged) break;
+    }
   choose(indices(0));
   const Split* used = &first_split;
   // Stage 2, the templates: the kinds in order, simplest first, each with every pre-processing
@@ -191,7 +199,7 @@ DtwSelection selectDtwPreprocessing(const GestureDataset& data,
   // (0.571), which with every sample a template scored 0.682 against 0.79 (81.3 % against
   // 85.4 % on the test part); judged again with the templates, the better one wins.
   Split large;
-  if (base.choose_templates && options.templates.size() > 1) {
+  if (staged) {
     const int stage1 = out.chosen;
     const std::size_t from = out.scores.size();
     const int best1 = bestOf(indices(0));
