@@ -48,6 +48,25 @@ core::GestureDataset dataset(int classes, int per_class, std::uint32_t seed) {
   return sign_hand::sim::makeSyntheticGestures(o);
 }
 
+// Two classes performed in two ways each (from three synthetic ways of moving): a = way 0 or
+// way 1; b = way 1 moved by 0.6 in every dimension, or way 2. One medoid can stand for one way
+// only, so every sample a template is clearly better.
+core::GestureDataset twoWays(int per_way, std::uint32_t seed) {
+  const core::GestureDataset three = dataset(3, per_way, seed);
+  core::GestureDataset two_ways;
+  two_ways.feature_name = three.feature_name;
+  two_ways.dimension = three.dimension;
+  two_ways.class_names = {"a", "b"};
+  for (std::size_t i = 0; i < three.size(); ++i) {
+    const int way = three.labels[i];
+    if (way == 0) two_ways.add(three.samples[i], 0);
+    if (way == 2) two_ways.add(three.samples[i], 1);
+    if (way == 1 && i % 2 == 0) two_ways.add(three.samples[i], 0);
+    if (way == 1 && i % 2 == 1) two_ways.add(moved(three.samples[i], 1.0, {0.6, 0.6, 0.6}), 1);
+  }
+  return two_ways;
+}
+
 }  // namespace
 
 TEST(DtwPreprocessing, CentreExtentIsFreeOfPositionAndSize) {
@@ -230,7 +249,9 @@ TEST(DtwPreprocessing, CrossValidationChoosesWhatTheDataNeeds) {
   EXPECT_TRUE(made.options().choose_normalisation);
   EXPECT_TRUE(made.options().choose_resampling);
   EXPECT_TRUE(made.options().choose_templates);
+  EXPECT_TRUE(made.options().choose_radius);
   core::ClassifierParams p;
+  p.set("radius", 0.2);
   p.set("normalise", std::string("centre_extent"));
   p.set("resample", 30.0);
   p.set("templates", std::string("all"));
@@ -241,6 +262,10 @@ TEST(DtwPreprocessing, CrossValidationChoosesWhatTheDataNeeds) {
   EXPECT_EQ(made.options().templates, core::DtwTemplateSelection::kAllSamples);
   EXPECT_EQ(made.options().normalisation, core::SeriesNormalisation::kCentreExtent);
   EXPECT_EQ(made.options().resample_length, 30);
+  EXPECT_FALSE(made.options().choose_radius);
+  EXPECT_EQ(made.options().radius, 0.2);
+  p.set("radius", -0.5);
+  EXPECT_THROW(core::findClassifier("dtw").make(p), std::invalid_argument);
 
   // Too few samples to cross-validate: nothing chosen, the options stay.
   const core::DtwSelection none = core::selectDtwPreprocessing(dataset(2, 2, 1), {}, o);
@@ -294,26 +319,86 @@ TEST(DtwPreprocessing, TemplatesAreChosenAfterThePreprocessing) {
   const core::DtwSelection staged = core::selectDtwPreprocessing(two_ways, {}, both);
   ASSERT_GE(staged.scores.size(), 5u) << staged.str();
   ASSERT_LE(staged.scores.size(), 8u) << staged.str();
-  int stage1 = 0;  // the one-standard-error pick among the first four
   double best = 0.0;
   for (int i = 0; i < 4; ++i) best = std::max(best, staged.scores[i].accuracy);
-  const double n = staged.samples;  // every sample is held out once
-  const double se = std::max(std::sqrt(best * (1.0 - best) / n), 1.0 / n);
-  while (staged.scores[stage1].accuracy < best - se * (1.0 + 1e-9)) ++stage1;
   for (int i = 0; i < 4; ++i)
     EXPECT_EQ(staged.scores[i].templates, core::DtwTemplateSelection::kClassMedoid);
-  // Then every sample with each normalisation stage 1 could not tell from its pick, the pick
-  // first, each once.
-  EXPECT_EQ(staged.scores[4].normalisation, staged.scores[stage1].normalisation) << staged.str();
+  // Then every sample with the normalisation of stage 1's best and of each it could not tell
+  // from it (one standard error of the paired difference), each once, none far below.
   std::set<core::SeriesNormalisation> again;
   for (std::size_t i = 4; i < staged.scores.size(); ++i) {
     const core::DtwSelectionScore& s = staged.scores[i];
     EXPECT_EQ(s.templates, core::DtwTemplateSelection::kAllSamples);
     EXPECT_TRUE(again.insert(s.normalisation).second) << staged.str();
-    for (int k = 0; k < 4; ++k) {
-      if (staged.scores[k].normalisation == s.normalisation) {
-        EXPECT_GE(staged.scores[k].accuracy, best - se * (1.0 + 1e-9)) << staged.str();
-      }
-    }
+    for (int k = 0; k < 4; ++k)
+      if (staged.scores[k].normalisation == s.normalisation)
+        EXPECT_GE(staged.scores[k].accuracy, best - 0.25) << staged.str();
   }
+  for (int k = 0; k < 4; ++k)
+    if (staged.scores[k].accuracy == best)
+      EXPECT_EQ(again.count(staged.scores[k].normalisation), 1u) << staged.str();
+}
+
+// Everything open (the evaluate defaults): stage 1 the normalisation with medoids at the
+// recorded length; stage 2 every sample a template at each length in matched frames (0 and
+// 30 x the smoothing); stage 3 the every-sample candidates again on more samples per class,
+// fixed lengths first; stage 4 the warping radius, narrowest first. train() applies the radius.
+TEST(DtwPreprocessing, LengthsInMatchedFramesAndRadiusAreChosen) {
+  const core::GestureDataset data = twoWays(30, 5);  // 45 samples per class
+  core::DtwOptions o;
+  o.choose_normalisation = o.choose_resampling = o.choose_templates = o.choose_radius = true;
+  o.smoothing_factor = 2;
+  core::DtwSelectionOptions so;
+  so.max_per_class = 15;
+  so.max_per_class_templates = 45;
+  const core::DtwSelection sel = core::selectDtwPreprocessing(data, {}, o, so);
+  ASSERT_FALSE(sel.empty());
+  std::size_t i = 0;
+  for (;
+       i < sel.scores.size() && sel.scores[i].templates == core::DtwTemplateSelection::kClassMedoid;
+       ++i) {
+    EXPECT_EQ(sel.scores[i].resample_length, 0) << sel.str();  // stage 1: lengths as recorded
+    EXPECT_EQ(sel.scores[i].held_out, 30) << sel.str();
+  }
+  EXPECT_EQ(i, 4u) << sel.str();  // one per normalisation
+  const core::DtwSelectionScore& chosen = sel.scores[sel.chosen];
+  ASSERT_EQ(chosen.templates, core::DtwTemplateSelection::kAllSamples) << sel.str();
+  std::set<int> lengths;
+  for (; i < sel.scores.size() && sel.scores[i].held_out == 30; ++i) {
+    EXPECT_EQ(sel.scores[i].templates, core::DtwTemplateSelection::kAllSamples);
+    lengths.insert(sel.scores[i].resample_length);
+  }
+  EXPECT_EQ(lengths, (std::set<int>{0, 60})) << sel.str();  // 0 and 30 matched frames x 2
+  // Stage 3: on all 90 samples, the fixed length first.
+  ASSERT_LT(i, sel.scores.size()) << sel.str();
+  EXPECT_EQ(sel.scores[i].held_out, 90) << sel.str();
+  EXPECT_EQ(sel.scores[i].resample_length, 60) << sel.str();
+  EXPECT_EQ(sel.samples, 90);
+  EXPECT_EQ(chosen.held_out, 90);
+  // Stage 4: the radii other than 0.25, with the pick's pre-processing; the narrowest of those
+  // scoring as well as the best is chosen.
+  std::set<double> radii;
+  double best = 0.0;
+  for (const core::DtwSelectionScore& s : sel.scores)
+    if (s.held_out == 90) best = std::max(best, s.accuracy);
+  for (const core::DtwSelectionScore& s : sel.scores)
+    if (s.held_out == 90 && s.radius != 0.25) {
+      radii.insert(s.radius);
+      EXPECT_EQ(s.resample_length, chosen.resample_length);
+      EXPECT_EQ(s.normalisation, chosen.normalisation);
+      if (s.accuracy == best) EXPECT_LE(chosen.radius, s.radius) << sel.str();
+    }
+  EXPECT_EQ(radii, (std::set<double>{0.1, 0.15})) << sel.str();
+  EXPECT_NE(sel.str().find("radius="), std::string::npos) << sel.str();
+
+  core::DtwClassifier dtw(o);
+  dtw.train(data);
+  ASSERT_FALSE(dtw.selection().empty());
+  EXPECT_EQ(dtw.options().radius, dtw.selection().scores[dtw.selection().chosen].radius);
+  // Radius given: not chosen.
+  core::DtwOptions fixed = o;
+  fixed.choose_radius = false;
+  fixed.radius = 0.3;
+  const core::DtwSelection kept = core::selectDtwPreprocessing(data, {}, fixed, so);
+  for (const core::DtwSelectionScore& s : kept.scores) EXPECT_EQ(s.radius, 0.3);
 }
