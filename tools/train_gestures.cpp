@@ -109,7 +109,7 @@ void addOptions(CLI::App& app, Args& a) {
       ->group(dtw);
   app.add_option("--resample", a.resample,
                  "resample every sample to N frames first; 0: off; -1: chosen by "
-                 "cross-validation (0 or 40)")
+                 "cross-validation (0 or 30 x --smoothing)")
       ->check(CLI::Range(-1, 100000))
       ->capture_default_str()
       ->group(dtw);

@@ -125,7 +125,7 @@ ClassifierSpec dtwRow() {
        "extent), or auto: chosen by cross-validation on the training set"},
       {"resample", -1, inRange(-1, 100000),
        "resample every sample to this many frames first; 0: off; -1: chosen by "
-       "cross-validation (0 or 40)"},
+       "cross-validation (0 or 30 x smoothing: 30 frames as matched)"},
       {"templates", std::string("auto"), oneOf({"auto", "medoid", "all"}),
        "one medoid per class, every training sample, or auto: chosen by cross-validation on "
        "the training set"},

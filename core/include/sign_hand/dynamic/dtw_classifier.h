@@ -19,10 +19,11 @@
 // then, as GRT, z-normalisation (or centring and scaling by the extent), then smoothing, then
 // offsetting by the first (smoothed) frame.
 //
-// Pre-processing chosen from the data (choose_preprocessing): train() first picks the
-// normalisation and the resampling length by cross-validation on its own training data
-// (dtw_model_selection.h) among the candidates the options leave open, then trains with the
-// pick. The model file stores the pick; the choice and its scores are kept (selection()).
+// Pre-processing chosen from the data (choose_*): train() first picks the normalisation, the
+// resampling length, the templates and the warping radius by cross-validation on its own
+// training data (dtw_model_selection.h) among the candidates the options leave open, then
+// trains with the pick. The model file stores the pick; the choice and its scores are kept
+// (selection()).
 //
 // Rejection (thesis 5.6: "rejection threshold 0.25"). GRT computes, per class, the mean mu and
 // standard deviation sigma of the training distances to the class template and rejects a
@@ -111,8 +112,10 @@ struct DtwSelection {
   int chosen = -1;                        // index into scores
   double margin = 0.0;  // how far below the best score the choice may be (one standard error)
   bool empty() const { return scores.empty(); }
-  // "normalise=centre_extent resample=40 templates=all_samples (cv subject-wise, 5 folds:
-  // none/0/class_medoid 0.812 ...)"
+  // "normalise=centre_extent resample=150 templates=all_samples radius=0.15 (cv subject-wise,
+  // 5 folds: none/0/class_medoid/r0.25 0.163 ... centre_extent/150/all_samples/r0.25 0.845 of
+  // 1954 ...)": each score "normalisation/length/templates/radius accuracy", "of n" where it
+  // was judged on other held-out samples than the first.
   std::string str() const;
 };
 

@@ -1,32 +1,43 @@
 // Choosing the DTW's per-sample pre-processing from the training data (issue 10, item 5):
 // which normalisation (none, offset_first_frame, z_normalise, centre_extent), whether to
-// resample every sample to a fixed length, and whether a class keeps one medoid template or
-// every training sample, by cross-validated 1-NN accuracy on the training set itself, so that data
-// from elsewhere (other people, devices, units) gets what suits it without anyone tuning on its
-// test set.
+// resample every sample to a fixed length, whether a class keeps one medoid template or
+// every training sample, and the warping radius, by cross-validated 1-NN accuracy on the
+// training set itself, so that data from elsewhere (other people, devices, units) gets what
+// suits it without anyone tuning on its test set.
 //
 // Folds: subject-wise when the samples name at least two subjects (each subject's samples are
 // held out together; more subjects than folds share folds round-robin, in name order), else
 // stratified k-fold (each class's samples dealt to the folds in turn). A fold whose training
 // part leaves a class with fewer than 2 samples is skipped. At most max_per_class samples per
-// class take part (evenly spaced in dataset order), to bound the cost on large sets.
+// class take part (evenly spaced in dataset order), to bound the cost on large sets; stage 3
+// (below) takes up to max_per_class_templates.
 //
 // Score: the fraction of held-out samples whose nearest template is of their class, null
 // rejection off (rejection is calibrated separately; it must not decide the pre-processing).
-// Every candidate is trained with the base options otherwise (radius, smoothing).
+// Every candidate is trained with the base options otherwise (smoothing; radius until stage 4).
 // Choice: the one-standard-error rule. The first candidate whose score is within one standard
-// error (sqrt(p (1 - p) / n) of the best score p over n held-out samples, at least 1 / n) of
-// the best wins: candidates are tried in the order of the lists below, simplest first, so the
-// thesis' setting (none, no resampling, medoid) stays unless another is clearly better (on the
-// simulated gestures, resampling to 40 frames scored 1.000 against 0.990 for none: one sample,
-// and 2.5 points worse on the unseen test signers).
-// In two stages when the templates are open too: first the normalisation and length with
-// medoid templates (one per class cannot pass by a near-copy of the held-out sample, which
-// every-sample templates can when the folds are not subject-wise: on `simulate air-writing`
-// without subject ids, no normalisation with every sample scored 1.000 in 5 stratified folds
-// and rejected all 2080 samples of eight new writers), then medoid (with that pre-processing)
-// against every sample with each pre-processing stage 1 found within one standard error of its
-// best (a close call among medoids is decided again with the templates that will be used).
+// error of the best wins, the error being that of the two scores' difference on the same
+// held-out samples (paired: sqrt(b + c - (b - c)^2 / n) / n, b and c the samples only one of
+// the two gets right, at least 1 / n): candidates are tried in the order of the lists below,
+// simplest first, so the thesis' setting (none, no resampling, medoid, radius 0.25 but see
+// stage 4) stays unless another is clearly better (on the simulated gestures, resampling to 40
+// frames scored 1.000 against 0.990 for none: one sample, and 2.5 points worse on the unseen
+// test signers).
+// In stages when the templates are open too:
+// 1. the normalisation with medoid templates, at the recorded length (one per class cannot
+//    pass by a near-copy of the held-out sample, which every-sample templates can when the
+//    folds are not subject-wise: on `simulate air-writing` without subject ids, no
+//    normalisation with every sample scored 1.000 in 5 stratified folds and rejected all 2080
+//    samples of eight new writers);
+// 2. medoid (stage 1's pick) against every sample with each normalisation stage 1 could not
+//    tell from its best, at each length (a close call among medoids is decided again with the
+//    templates that will be used);
+// 3. when every sample won: those every-sample candidates judged again on up to
+//    max_per_class_templates samples of each class, fixed lengths first (fold models with
+//    about as many templates as the model; on the skeleton set the finer length pays only
+//    there);
+// 4. with choose_radius, the pick with each of the radii, narrowest first.
+// With the templates fixed, stage 1 judges every normalisation and length with them.
 #pragma once
 
 #include <string>
