@@ -75,6 +75,8 @@ core::ParamTable ClassifierNodeConfig::params() {
            nonNegative())
       .add("gesture_refractory_overlap", &s.refractory_overlap_s,
            "s a later gesture may overlap a reported one", nonNegative())
+      .add("gesture_repeat_gap", &s.repeat_gap_s,
+           "s after a report within which the same gesture again must fit better; < 0: off")
       .add("gesture_end_settle", &s.end_settle_s, "s a candidate's end must lie in the past",
            nonNegative())
       .add("gesture_end_still", &s.end_still_s, "s of stillness after it that ends it",

@@ -464,3 +464,72 @@ TEST(GestureSpotter, TheWindowObserverSeesEveryWindowGivenToTheDtw) {
   EXPECT_EQ(seen, spotter.counters().windows_classified);
   EXPECT_EQ(rejected, spotter.counters().windows_rejected);
 }
+
+namespace {
+
+// `p`'s gesture (from just before its first frame) moved in time to follow `after` at once.
+std::vector<HandFrame> followAtOnce(const std::vector<HandFrame>& after, const Performed& p) {
+  std::vector<HandFrame> out;
+  const double lead = 0.1;  // s of the hold before the gesture
+  const HandFrame& last = after.back();
+  double shift = 0.0;
+  std::int64_t id_shift = 0;
+  for (const HandFrame& f : p.frames) {
+    if (f.stamp < p.start_stamp - lead) continue;
+    if (out.empty()) {
+      shift = last.stamp + 1.0 / 120.0 - f.stamp;
+      id_shift = last.frame_id + 1 - f.frame_id;
+    }
+    HandFrame g = f;
+    g.stamp += shift;
+    g.frame_id += id_shift;
+    out.push_back(g);
+  }
+  return out;
+}
+
+double isolatedScore(const Performed& p) {
+  GestureSpotter spotter(model(), GestureSpotterOptions{});
+  const EndRun r = feed(&spotter, p.frames, stopThenMove(p.frames.back(), 1.0, 0.0, 0.0));
+  return r.reports.size() == 1 ? r.reports[0].score : -1.0;
+}
+
+}  // namespace
+
+TEST(GestureSpotterRepeat, TheSameGestureRightAfterItsReportMustFitBetter) {
+  // A gesture's tail, the transition and a held posture of its own handshape (4 after "four")
+  // can match the gesture again, starting right where its report ended. The same label starting
+  // within repeat_gap_s of a report counts only if it fits better (then the first report was
+  // the wrong part, e.g. a match of the transition into the gesture). Here: two signers' "grab"
+  // back to back, the better one first, then the worse one first.
+  const Performed a = perform("grab", 14, 51), b = perform("grab", 13, 57);
+  const double sa = isolatedScore(a), sb = isolatedScore(b);
+  ASSERT_GT(sa, 0.0);
+  ASSERT_GT(sb, 0.0);
+  ASSERT_GT(std::abs(sa - sb), 0.1) << "the test needs two clearly different fits";
+  const Performed& better = sa < sb ? a : b;
+  const Performed& worse = sa < sb ? b : a;
+  auto run = [](const Performed& first, const Performed& second, double gap) {
+    GestureSpotterOptions o;
+    o.repeat_gap_s = gap;
+    GestureSpotter spotter(model(), o);
+    std::vector<HandFrame> stream = first.frames;
+    const std::vector<HandFrame> next = followAtOnce(first.frames, second);
+    stream.insert(stream.end(), next.begin(), next.end());
+    const EndRun r = feed(&spotter, stream, stopThenMove(stream.back(), 1.0, 0.0, 0.0));
+    return r.reports;
+  };
+  // The trimmed matches of the two lie ~1.1 s apart here (still ends trimmed: the first ends
+  // ~0.45 s before its last frame, the second starts slowly); a gesture's tail matched again
+  // starts within 0.3 s of the report (simulated signers s20-s29, s70-s79, s140-s149).
+  const double gap = 1.5;
+  const auto suppressed = run(better, worse, gap);
+  ASSERT_EQ(suppressed.size(), 1u);
+  EXPECT_EQ(suppressed[0].label, "grab");
+  EXPECT_LT(suppressed[0].last_stamp, better.end_stamp + 0.5);  // the first one
+  EXPECT_EQ(run(better, worse, -1.0).size(), 2u);               // the rule off: both
+  const auto both = run(worse, better, gap);
+  ASSERT_EQ(both.size(), 2u);  // the better second one is reported too
+  EXPECT_EQ(both[1].label, "grab");
+  EXPECT_LT(both[1].score, both[0].score);
+}

@@ -156,6 +156,7 @@ void GestureSpotter::reset() {
   order_.reset();
   last_evaluation_ = -1e300;
   reported_until_ = -1e300;
+  reported_label_ = -1;
   pending_.reset();
   matching_from_ = std::numeric_limits<double>::infinity();
   still_since_ = std::numeric_limits<double>::infinity();
@@ -184,6 +185,7 @@ std::optional<SpottedGesture> GestureSpotter::process(const HandFrame& frame, St
       history_.clear();
       last_evaluation_ = -1e300;
       reported_until_ = -1e300;
+      reported_label_ = -1;
       matching_from_ = std::numeric_limits<double>::infinity();
       clearStops();
       break;
@@ -232,6 +234,8 @@ std::optional<SpottedGesture> GestureSpotter::flush() {
     out.reported_stamp = history_.back().stamp;
   }
   reported_until_ = out.last_stamp;
+  reported_label_ = out.label_index;
+  reported_score_ = out.score;
   ++counters_.gestures;
   return out;
 }
@@ -249,6 +253,11 @@ void GestureSpotter::evaluate(const Entry& newest) {
     ++counters_.candidates;
     // Windows reaching back into a reported gesture would report it (or its tail) again.
     if (c->first_stamp < reported_until_ - options_.refractory_overlap_s) continue;
+    // The same gesture again straight after its report: its tail, unless it fits better (then
+    // the report was the wrong part: a match of the transition into it, say).
+    if (options_.repeat_gap_s >= 0.0 && c->label_index == reported_label_ &&
+        c->first_stamp < reported_until_ + options_.repeat_gap_s && c->score >= reported_score_)
+      continue;
     if (pending_ && !overlaps(*pending_, *c, 0.0)) {
       // A separate gesture while another waits: the waiting one is complete (c lies after it).
       continue;  // confirm() reports pending_ first; c is found again at the next evaluation
@@ -437,6 +446,8 @@ SpottedGesture GestureSpotter::report(const Entry& newest, SpottedGesture::End e
   out.reported_frame_id = newest.frame_id;
   out.reported_stamp = newest.stamp;
   reported_until_ = out.last_stamp;
+  reported_label_ = out.label_index;
+  reported_score_ = out.score;
   ++counters_.gestures;
   if (end == SpottedGesture::End::kStop) ++counters_.ended_by_stop;
   return out;

@@ -35,7 +35,10 @@
 //                      end_palm_travel_m (a transition), or every window starting with it has
 //                      been tried.
 //                    Windows that start before the end of a reported gesture are ignored
-//                    afterwards: one report per gesture, wherever it began.
+//                    afterwards: one report per gesture, wherever it began. The same label
+//                    again, starting within repeat_gap_s of that end, must fit better than the
+//                    report (the gesture's tail, the transition and a held posture of its own
+//                    handshape otherwise come out as a second one).
 //
 // Idle hands (held postures, a lowered hand) never reach the classifier (not moving); movement
 // that means nothing (fidgeting, wandering) is rejected by the DTW's per-class thresholds.
@@ -102,6 +105,10 @@ struct GestureSpotterOptions {
   double end_palm_travel_away_m = 0.03;
   double max_gap_s = 0.1;             // a resampled instant with no frame this close is invalid
   double refractory_overlap_s = 0.4;  // a later window may overlap a reported one by this much
+  // A window of the label just reported that starts before this long (s) after that report's end
+  // must fit better (a lower score) than it: else it is the reported gesture's tail matched again
+  // (with the transition and a held posture of the gesture's own handshape). < 0: off.
+  double repeat_gap_s = 0.5;
   GesturePreprocessOptions preprocess;
 };
 
@@ -207,6 +214,8 @@ class GestureSpotter {
   std::deque<Entry> history_;
   double last_evaluation_ = -1e300;
   double reported_until_ = -1e300;  // stamp of the end of the last reported gesture
+  int reported_label_ = -1;         // the last reported gesture's class, and its score
+  double reported_score_ = 0.0;
   std::optional<SpottedGesture> pending_;
   double pending_since_ = 0.0;  // stamp at which pending_ was last improved
   double matching_from_ = std::numeric_limits<double>::infinity();
