@@ -96,7 +96,7 @@ gesture_end_quiet_stop: 0.15      #   its farthest from its first (it came back)
                                   #   hand moves on (a short transition picks up slowly); <= 0: off
 gesture_end_palm_travel_away: 0.03  # m (the palm moves 15-30 mm as the wrist rolls; a transition farther)
 gesture_refractory_overlap: 0.4   # s a later gesture may overlap a reported one
-gesture_repeat_gap: 0.5           # s: a window of the label just reported, starting before this long after its
+gesture_repeat_gap: 0.6           # s: a window of the label just reported, starting before this long after its
                                   #   end, must score better than that report (else it is its tail matched
                                   #   again, with a held posture of its own handshape); < 0: off
 

@@ -521,7 +521,7 @@ TEST(GestureSpotterRepeat, TheSameGestureRightAfterItsReportMustFitBetter) {
   };
   // The trimmed matches of the two lie ~1.1 s apart here (still ends trimmed: the first ends
   // ~0.45 s before its last frame, the second starts slowly); a gesture's tail matched again
-  // starts within 0.3 s of the report (simulated signers s20-s29, s70-s79, s140-s149).
+  // starts within 0.6 s of the report (simulated signers s20-s29, s70-s79, s140-s149).
   const double gap = 1.5;
   const auto suppressed = run(better, worse, gap);
   ASSERT_EQ(suppressed.size(), 1u);

@@ -107,8 +107,10 @@ struct GestureSpotterOptions {
   double refractory_overlap_s = 0.4;  // a later window may overlap a reported one by this much
   // A window of the label just reported that starts before this long (s) after that report's end
   // must fit better (a lower score) than it: else it is the reported gesture's tail matched again
-  // (with the transition and a held posture of the gesture's own handshape). < 0: off.
-  double repeat_gap_s = 0.5;
+  // (with the transition and a held posture of the gesture's own handshape; on simulated signers
+  // s20-29 ... s140-149 those started -0.4 to 0.54 s after the report's end; 0.5 -> 0.6 s took
+  // the last false alarm out of s70-s79). < 0: off.
+  double repeat_gap_s = 0.6;
   GesturePreprocessOptions preprocess;
 };
 
