@@ -152,6 +152,13 @@ core::ParamTable ClassifierNodeConfig::params() {
            inRange(0.0, 1.0))
       .add("rise_fit_speed", &arbiter.rise_fit_speed,
            "m/s the speed's newest frames reach at least", nonNegative())
+      .add("steady_frames", &arbiter.steady_frames,
+           "frames over which a fingertip's mean velocity against the palm is taken", atLeast(2))
+      .add("steady_speed", &arbiter.steady_speed,
+           "m/s that mean reaches when a cautious posture's fingertip moves one way (0: off)",
+           nonNegative())
+      .add("steady_wait", &arbiter.steady_wait_s,
+           "s more such a posture waits before it is dropped (else it goes out)", nonNegative())
       .add("motion_break", &arbiter.motion_break_s, "s still that ends a movement", nonNegative())
       .add("transition_shape_lead", &arbiter.transition_shape_lead_s,
            "s within which the palm joins a short shape change: a transition, not a gesture",

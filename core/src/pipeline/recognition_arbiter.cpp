@@ -30,6 +30,9 @@ RecognitionArbiter::RecognitionArbiter(const ArbiterOptions& options) : options_
     throw std::invalid_argument(
         "RecognitionArbiter: cautious_wait_s, rise_fit_slope and rise_fit_speed must be >= 0, "
         "rise_fit_r2 in 0..1, rise_fit_frames >= 3, rise_fit_max_slope >= rise_fit_slope");
+  if (!(o.steady_frames >= 2) || !(o.steady_speed >= 0.0) || !(o.steady_wait_s >= 0.0))
+    throw std::invalid_argument(
+        "RecognitionArbiter: steady_frames must be >= 2, steady_speed and steady_wait_s >= 0");
   std::size_t from = 0;
   while (from <= o.cautious_labels.size()) {
     const std::size_t comma = std::min(o.cautious_labels.find(',', from), o.cautious_labels.size());
@@ -82,6 +85,23 @@ bool RecognitionArbiter::risesSmoothly() const {
     if (!lineFit(part, &slope, &r2)) return false;
     if (slope >= options_.rise_fit_slope && slope <= options_.rise_fit_max_slope &&
         r2 >= options_.rise_fit_r2)
+      return true;
+  }
+  return false;
+}
+
+// Some fingertip (not one that blipped: a tracking fault's jump) has moved one way against the
+// palm over the newest steady_frames frames: the mean of its relative velocity reaches
+// steady_speed.
+bool RecognitionArbiter::movesSteadily() const {
+  if (!(options_.steady_speed > 0.0) ||
+      static_cast<int>(steady_velocities_.size()) < options_.steady_frames)
+    return false;
+  for (std::size_t part = 0; part < kFingerCount; ++part) {
+    if (blipped_[part]) continue;
+    Vec3 sum = Vec3::Zero();
+    for (const PartVelocities& v : steady_velocities_) sum += v[part];
+    if (sum.norm() / static_cast<double>(steady_velocities_.size()) >= options_.steady_speed)
       return true;
   }
   return false;
@@ -177,6 +197,7 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
     excursion_since_ = -1.0;
     run_speeds_.clear();
     fit_speeds_.clear();
+    steady_velocities_.clear();
     fit_stamps_.clear();
     updateEntries();
     return;
@@ -213,6 +234,7 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
     blip_part_ = -1;
     run_speeds_.clear();
     fit_speeds_.clear();
+    steady_velocities_.clear();
     fit_stamps_.clear();
     // Faster than drift for fast_break_s: the hand is moving on (a transition); answers that
     // had not completed their hold were transitional handshapes.
@@ -287,6 +309,13 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
   }
   run_speeds_.push_back(now);
   fit_speeds_.push_back(now);
+  // (As vectors too: a fingertip moving one way, which the jitter's swing is not.)
+  PartVelocities relative{};
+  for (std::size_t k = 0; k < frame.fingers.size() && k < relative.size(); ++k)
+    relative[k] = frame.fingers[k].tip_velocity - frame.palm_velocity;
+  steady_velocities_.push_back(relative);
+  while (static_cast<int>(steady_velocities_.size()) > options_.steady_frames)
+    steady_velocities_.pop_front();
   fit_stamps_.push_back(frame.stamp);
   while (static_cast<int>(fit_speeds_.size()) > options_.rise_fit_frames) {
     fit_speeds_.pop_front();
@@ -440,6 +469,18 @@ void RecognitionArbiter::updateEntries() {
       if (risesSmoothly()) {
         e.broken = true;
         e.why = "cautious: rising";
+        continue;
+      }
+      // Moving one way: wait the whole steady_wait_s (a jitter burst turns within it, a
+      // movement starting goes on), then decide by the motion at its end.
+      const bool steady = movesSteadily();
+      e.steady = e.steady || steady;
+      if (e.steady &&
+          held < options_.hold_s + options_.cautious_wait_s + options_.steady_wait_s - 1e-6)
+        continue;
+      if (steady) {
+        e.broken = true;
+        e.why = "cautious: steady motion";
         continue;
       }
       decide = true;

@@ -45,8 +45,12 @@
 //               use the whole look-ahead (posture_hold + cautious_wait_s, within the 0.3 s
 //               budget) and are decided then: dropped if a fingertip's speed relative to the
 //               palm rises on a line (the index of "click" leaves the open hand at a few mm/s,
-//               under what onset sees), else out. A hold that a movement starting kept waiting
-//               never starts over after it (a dropout, drift): that movement broke it.
+//               under what onset sees), else out. A fingertip moving one way against the
+//               palm then (its mean velocity over steady_frames at steady_speed: the index of
+//               "click" through a jitter burst that breaks the line fit) makes it wait
+//               steady_wait_s more: still moving one way, it is dropped; else it goes out. A hold
+//               that a movement starting kept waiting never starts over after it (a dropout,
+//               drift): that movement broke it.
 //   entry       A hold entered by a movement of one part alone (a tracking glitch: a finger
 //               jumps and stays) is no posture; postures are entered by transitions (or the
 //               glitch ends and the hand shows again the posture whose hold it broke, unless
@@ -114,6 +118,17 @@ struct ArbiterOptions {
   double rise_fit_max_slope = 0.2;  // steeper: a jitter burst or a tracking blip starting
   double rise_fit_r2 = 0.75;
   double rise_fit_speed = 0.004;
+  // ... and, then, if a fingertip has been moving steadily against the palm: the mean of its
+  // velocity (a vector, relative to the palm) over the newest steady_frames frames is
+  // steady_speed (m/s) or faster. A held hand's fingertips wander and jitter about a place (the
+  // 7 Hz jitter's velocity cancels over a period, the wander stays under ~6 mm/s); a gesture
+  // leaving the handshape moves one way (the index of "click" at 8-17 mm/s 0.3 s into its
+  // hold, often through a jitter burst that breaks the line fit). Such a hold waits up to
+  // steady_wait_s more: the motion still steady then is a movement starting (dropped), else
+  // the posture goes out (a jitter burst that started one way has turned). steady_speed 0: off.
+  int steady_frames = 18;
+  double steady_speed = 0.007;
+  double steady_wait_s = 0.1;
   double gesture_motion_s = 1.0;        // movement at least this long before the hold ...
   double gesture_palm_travel_m = 0.02;  // ... with the palm within this distance: a gesture
   // ... unless the shape change into the hold began with the palm moving (the palm over the gate
@@ -237,6 +252,7 @@ class RecognitionArbiter {
     bool after_glitch = false;   // the hold was entered by a one-part movement
     bool trend = false;          // a fingertip's speed was rising when the hold reached hold_s
     bool onset_held = false;     // a movement starting kept the hold from completing
+    bool steady = false;         // a fingertip moved one way at its cautious decision
     std::string why;             // why it broke (diagnostics)
   };
   struct Moving {
@@ -248,6 +264,7 @@ class RecognitionArbiter {
   bool reshapedBeforePalmMoved() const;
   bool cautious(const std::string& label) const;
   bool risesSmoothly() const;
+  bool movesSteadily() const;
   bool lineFit(std::size_t part, double* slope, double* r2) const;
   double palmTravel() const;
   void noteShapeAndPalm(const HandFrame& frame, double shape_speed);
@@ -301,7 +318,9 @@ class RecognitionArbiter {
   std::deque<PartSpeeds> run_speeds_;                   // the newest onset_frames frames of the run
   std::deque<PartSpeeds> fit_speeds_;                   // ... and its newest rise_fit_frames
   std::deque<double> fit_stamps_;                       // ... their stamps
-  std::vector<std::string> cautious_;                   // cautious_labels, parsed
+  using PartVelocities = std::array<Vec3, kFingerCount>;  // ... as vectors
+  std::deque<PartVelocities> steady_velocities_;          // ... the newest steady_frames
+  std::vector<std::string> cautious_;                     // cautious_labels, parsed
   PartSpeeds run_min_speeds_{};      // each fingertip's lowest relative speed in the run
   PartSpeeds run_peak_speeds_{};     // ... its highest since that lowest
   PartSpeeds run_falls_{};           // ... and its largest fall from a peak since then
