@@ -485,6 +485,18 @@ void RecognitionArbiter::updateEntries() {
       }
       decide = true;
     }
+    // Any other posture is checked for a fingertip moving one way as its hold completes (the
+    // roll of "ok" leaving the held 9 moves the fingertips against the palm), likewise.
+    if (!careful && (decide || ((!run_onset_ || e.trend) && (!run_trend_ || waited)))) {
+      const bool steady = movesSteadily();
+      e.steady = e.steady || steady;
+      if (e.steady && held < options_.hold_s + options_.steady_wait_s - 1e-6) continue;
+      if (steady) {
+        e.broken = true;
+        e.why = "transitional: steady motion";
+        continue;
+      }
+    }
     if (decide || ((!run_onset_ || e.trend) && (!run_trend_ || waited))) {
       e.outside_space = !in_space_;
       e.complete = true;
