@@ -712,3 +712,62 @@ TEST(RecognitionArbiter, APostureReachedStraightFromAGesturesEndCounts) {
   EXPECT_TRUE(in_place.out.empty());
   EXPECT_EQ(in_place.arbiter.counters().postures_in_gesture, 1u);
 }
+
+TEST(RecognitionArbiter, AFingertipMovingOneWayAgainstThePalmIsAMovementStarting) {
+  // The index moves at a steady 8.5 mm/s against the palm (under the gate, its speed flat: no
+  // onset, trend or rising line), one way for the whole hold (a gesture leaving the handshape)
+  // or one way and then back (a held hand's finger wandering out and back). `turn`: the frame of
+  // the still run at which it turns back (< 0: never).
+  auto run = [](const std::string& label, int turn) {
+    Timeline t;
+    t.transition(60);
+    const std::int64_t first_still = t.id;
+    for (int k = 0; k < 60; ++k) {
+      const double v = turn >= 0 && k >= turn ? -0.0085 : 0.0085;
+      heldFrame(t, 1, Vec3(0.0, v, 0.0), k == 17 ? label : "");
+    }
+    return std::make_pair(t, first_still);
+  };
+  {
+    // The open hand (it begins gestures) decided at 0.3 s: moving one way, it waits
+    // steady_wait (0.1 s), still does, and is dropped.
+    auto [t, first_still] = run("5", -1);
+    EXPECT_TRUE(t.out.empty());
+    EXPECT_EQ(t.arbiter.counters().postures_transitional, 1u);
+  }
+  {
+    // Turned back at 0.3 s: moving one way when first decided, not at the wait's end: out at
+    // 0.4 s.
+    auto [t, first_still] = run("5", 36);
+    ASSERT_EQ(t.out.size(), 1u);
+    EXPECT_EQ(t.out[0].posture.frame_id, first_still + 48);
+  }
+  {
+    // Any other posture is checked as its hold completes (0.25 s), likewise.
+    auto [t, first_still] = run("3", -1);
+    EXPECT_TRUE(t.out.empty());
+    EXPECT_EQ(t.arbiter.counters().postures_transitional, 1u);
+  }
+  {
+    auto [t, first_still] = run("3", 30);
+    ASSERT_EQ(t.out.size(), 1u);
+    EXPECT_EQ(t.out[0].posture.frame_id, first_still + 42);
+  }
+  {
+    // Off (steady_speed 0): the steady motion is not seen, the hold completes at posture_hold.
+    ArbiterOptions o;
+    o.steady_speed = 0.0;
+    Timeline t(o);
+    t.transition(60);
+    const std::int64_t first_still = t.id;
+    for (int k = 0; k < 60; ++k) heldFrame(t, 1, Vec3(0.0, 0.0085, 0.0), k == 17 ? "3" : "");
+    ASSERT_EQ(t.out.size(), 1u);
+    EXPECT_EQ(t.out[0].posture.frame_id, first_still + 30);
+  }
+  ArbiterOptions o;
+  o.steady_frames = 1;
+  EXPECT_THROW(RecognitionArbiter{o}, std::invalid_argument);
+  o = ArbiterOptions{};
+  o.steady_wait_s = -0.1;
+  EXPECT_THROW(RecognitionArbiter{o}, std::invalid_argument);
+}
