@@ -743,10 +743,19 @@ TEST(RecognitionArbiter, AFingertipMovingOneWayAgainstThePalmIsAMovementStarting
     EXPECT_EQ(t.out[0].posture.frame_id, first_still + 48);
   }
   {
-    // Any other posture is checked as its hold completes (0.25 s), likewise.
-    auto [t, first_still] = run("3", -1);
+    // Any other posture is checked as its hold completes (0.25 s), likewise; the drop observer
+    // hears the reason's name from the drop-reason table.
+    Timeline t;
+    std::vector<std::string> reasons;
+    t.arbiter.setDropObserver(
+        [&reasons](const ArbitratedPosture&, const std::string& why) { reasons.push_back(why); });
+    t.transition(60);
+    for (int k = 0; k < 60; ++k) heldFrame(t, 1, Vec3(0.0, 0.0085, 0.0), k == 17 ? "3" : "");
     EXPECT_TRUE(t.out.empty());
     EXPECT_EQ(t.arbiter.counters().postures_transitional, 1u);
+    ASSERT_EQ(reasons.size(), 1u);
+    EXPECT_EQ(reasons[0], dropReasonName(DropReason::kSteadyMotion));
+    EXPECT_STREQ(dropReasonName(DropReason::kSteadyMotion), "transitional: steady motion");
   }
   {
     auto [t, first_still] = run("3", 30);

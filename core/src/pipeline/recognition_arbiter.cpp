@@ -2,11 +2,60 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
 namespace sign_hand::core {
+namespace {
+
+// One row per DropReason, in its order: the observer's name and the counter it adds to.
+struct DropReasonRow {
+  DropReason reason;
+  const char* name;
+  std::uint64_t ArbiterCounters::*counter;
+};
+constexpr DropReasonRow kDropReasons[] = {
+    {DropReason::kMovedOn, "transitional: moved on", &ArbiterCounters::postures_transitional},
+    {DropReason::kHandGone, "transitional: hand gone", &ArbiterCounters::postures_transitional},
+    {DropReason::kNewStillRun, "transitional: new still run",
+     &ArbiterCounters::postures_transitional},
+    {DropReason::kMovementStarted, "transitional: a movement started",
+     &ArbiterCounters::postures_transitional},
+    {DropReason::kAnsweredOutside, "transitional: answered outside a still run",
+     &ArbiterCounters::postures_transitional},
+    {DropReason::kSmoothRise, "transitional: smooth rise", &ArbiterCounters::postures_transitional},
+    {DropReason::kSteadyMotion, "transitional: steady motion",
+     &ArbiterCounters::postures_transitional},
+    {DropReason::kCautiousRising, "cautious: rising", &ArbiterCounters::postures_transitional},
+    {DropReason::kCautiousSteady, "cautious: steady motion",
+     &ArbiterCounters::postures_transitional},
+    {DropReason::kStreamEnded, "transitional: stream ended",
+     &ArbiterCounters::postures_transitional},
+    {DropReason::kInGesture, "in gesture", &ArbiterCounters::postures_in_gesture},
+    {DropReason::kOutsideSpace, "outside space", &ArbiterCounters::postures_outside_space},
+    {DropReason::kAfterGlitch, "after glitch", &ArbiterCounters::postures_after_glitch},
+    {DropReason::kSuperseded, "superseded", &ArbiterCounters::postures_superseded},
+};
+
+constexpr bool rowsInOrder() {
+  int k = 0;
+  for (const DropReasonRow& row : kDropReasons)
+    if (static_cast<int>(row.reason) != k++) return false;
+  return true;
+}
+static_assert(rowsInOrder() &&
+                  std::size(kDropReasons) == static_cast<std::size_t>(DropReason::kSuperseded) + 1,
+              "kDropReasons: one row per DropReason, in its order");
+
+const DropReasonRow& rowOf(DropReason reason) {
+  return kDropReasons[static_cast<std::size_t>(reason)];
+}
+
+}  // namespace
+
+const char* dropReasonName(DropReason reason) { return rowOf(reason).name; }
 
 RecognitionArbiter::RecognitionArbiter(const ArbiterOptions& options) : options_(options) {
   const auto& o = options_;
@@ -192,7 +241,7 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
     movement_absent_ = true;
     if (frame.stamp - absent_since_ > options_.shape_dip_s) shape_since_ = -1.0;
     if (frame.stamp - absent_since_ >= options_.absence_break_s)
-      breakWaitingHolds("transitional: hand gone");
+      breakWaitingHolds(DropReason::kHandGone);
     still_ = false;
     excursion_since_ = -1.0;
     run_speeds_.clear();
@@ -241,7 +290,7 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
     if (speed >= options_.wobble_speed) {
       if (fast_since_ < 0.0) fast_since_ = frame.stamp;
       if (frame.stamp - fast_since_ >= options_.fast_break_s)
-        breakWaitingHolds("transitional: moved on");
+        breakWaitingHolds(DropReason::kMovedOn);
     } else {
       fast_since_ = -1.0;
     }
@@ -289,7 +338,7 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
         e.in_gesture = e.in_gesture || run_in_gesture_;
       } else if (!e.complete && !e.broken) {
         e.broken = true;
-        e.why = e.onset_held ? "transitional: a movement started" : "transitional: new still run";
+        e.why = e.onset_held ? DropReason::kMovementStarted : DropReason::kNewStillRun;
       }
   }
   // Onset: a fingertip whose speed relative to the palm has kept rising over the last
@@ -429,7 +478,7 @@ bool RecognitionArbiter::inSigningSpace(const HandFrame& frame) const {
          std::cos(options_.max_palm_angle_rad);  // +y: the device's axis, up
 }
 
-void RecognitionArbiter::breakWaitingHolds(const char* why) {
+void RecognitionArbiter::breakWaitingHolds(DropReason why) {
   for (Entry& e : queue_)
     if (!e.complete && !e.broken) {
       e.broken = true;
@@ -437,8 +486,17 @@ void RecognitionArbiter::breakWaitingHolds(const char* why) {
     }
 }
 
-void RecognitionArbiter::drop(const Entry& e, const std::string& why) const {
-  if (drop_observer_) drop_observer_(e.out, why);
+void RecognitionArbiter::drop(const Entry& e, DropReason why) {
+  const DropReasonRow& row = rowOf(why);
+  ++(counters_.*row.counter);
+  if (drop_observer_) drop_observer_(e.out, row.name);
+}
+
+std::optional<DropReason> RecognitionArbiter::refused(const Entry& e) const {
+  if (e.in_gesture) return DropReason::kInGesture;
+  if (e.outside_space) return DropReason::kOutsideSpace;
+  if (e.after_glitch) return DropReason::kAfterGlitch;
+  return std::nullopt;
 }
 
 void RecognitionArbiter::updateEntries() {
@@ -455,7 +513,7 @@ void RecognitionArbiter::updateEntries() {
       // The rise seen at hold_s went on smoothly: a gesture (or a transition) leaving the
       // handshape, not a posture.
       e.broken = true;
-      e.why = "transitional: smooth rise";
+      e.why = DropReason::kSmoothRise;
       continue;
     }
     if (run_trend_ && !waited) e.trend = true;
@@ -468,7 +526,7 @@ void RecognitionArbiter::updateEntries() {
       if (held < options_.hold_s + options_.cautious_wait_s - 1e-6) continue;
       if (risesSmoothly()) {
         e.broken = true;
-        e.why = "cautious: rising";
+        e.why = DropReason::kCautiousRising;
         continue;
       }
       // Moving one way: wait the whole steady_wait_s (a jitter burst turns within it, a
@@ -480,7 +538,7 @@ void RecognitionArbiter::updateEntries() {
         continue;
       if (steady) {
         e.broken = true;
-        e.why = "cautious: steady motion";
+        e.why = DropReason::kCautiousSteady;
         continue;
       }
       decide = true;
@@ -493,7 +551,7 @@ void RecognitionArbiter::updateEntries() {
       if (e.steady && held < options_.hold_s + options_.steady_wait_s - 1e-6) continue;
       if (steady) {
         e.broken = true;
-        e.why = "transitional: steady motion";
+        e.why = DropReason::kSteadyMotion;
         continue;
       }
     }
@@ -548,7 +606,7 @@ void RecognitionArbiter::addPosture(const RecognisedPosture& posture) {
     e.out.hold_first_stamp = posture.stamp;
     e.run_start = posture.stamp;
     e.broken = true;
-    e.why = "transitional: answered outside a still run";
+    e.why = DropReason::kAnsweredOutside;
   }
   queue_.push_back(e);
   // The movement into the next answered hold starts here.
@@ -567,16 +625,11 @@ std::vector<ArbitratedPosture> RecognitionArbiter::addGesture(const SpottedGestu
   std::vector<ArbitratedPosture> before;
   for (auto it = queue_.begin(); it != queue_.end();) {
     if (covers(gesture, it->out.hold_first_stamp)) {
-      ++counters_.postures_superseded;
-      drop(*it, "superseded");
+      drop(*it, DropReason::kSuperseded);
       it = queue_.erase(it);
     } else if (it->complete && it->out.hold_first_stamp < gesture.first_stamp) {
-      if (it->in_gesture)
-        ++counters_.postures_in_gesture, drop(*it, "in gesture");
-      else if (it->outside_space)
-        ++counters_.postures_outside_space, drop(*it, "outside space");
-      else if (it->after_glitch)
-        ++counters_.postures_after_glitch, drop(*it, "after glitch");
+      if (const auto why = refused(*it))
+        drop(*it, *why);
       else
         before.push_back(it->out);
       it = queue_.erase(it);
@@ -595,26 +648,12 @@ std::vector<ArbitratedPosture> RecognitionArbiter::release(
     Entry& e = queue_.front();
     if (!e.complete) {
       if (!e.broken) break;  // the hold is still building up (or drifting)
-      ++counters_.postures_transitional;
       drop(e, e.why);
       queue_.pop_front();
       continue;
     }
-    if (e.in_gesture) {
-      ++counters_.postures_in_gesture;
-      drop(e, "in gesture");
-      queue_.pop_front();
-      continue;
-    }
-    if (e.outside_space) {
-      ++counters_.postures_outside_space;
-      drop(e, "outside space");
-      queue_.pop_front();
-      continue;
-    }
-    if (e.after_glitch) {
-      ++counters_.postures_after_glitch;
-      drop(e, "after glitch");
+    if (const auto why = refused(e)) {
+      drop(e, *why);
       queue_.pop_front();
       continue;
     }
@@ -631,13 +670,9 @@ std::vector<ArbitratedPosture> RecognitionArbiter::flush() {
   std::vector<ArbitratedPosture> out;
   for (const Entry& e : queue_) {
     if (!e.complete)
-      ++counters_.postures_transitional, drop(e, "transitional: stream ended");
-    else if (e.in_gesture)
-      ++counters_.postures_in_gesture, drop(e, "in gesture");
-    else if (e.outside_space)
-      ++counters_.postures_outside_space, drop(e, "outside space");
-    else if (e.after_glitch)
-      ++counters_.postures_after_glitch, drop(e, "after glitch");
+      drop(e, DropReason::kStreamEnded);
+    else if (const auto why = refused(e))
+      drop(e, *why);
     else
       out.push_back(e.out);
   }

@@ -201,6 +201,26 @@ struct ArbiterCounters {
   std::uint64_t postures_after_glitch = 0;   // entered by a one-part movement: dropped
 };
 
+// Why the arbiter dropped an answer: each reason has one name (the drop observer's) and one
+// counter (ArbiterCounters), in one table (recognition_arbiter.cpp, kDropReasons).
+enum class DropReason {
+  kMovedOn,          // transitional: the hand moved on before the hold completed
+  kHandGone,         // transitional: the hand left before it completed
+  kNewStillRun,      // transitional: drift broke it, too long ago to restart
+  kMovementStarted,  // transitional: a movement starting kept it waiting, then broke it
+  kAnsweredOutside,  // transitional: answered outside a still run the arbiter saw
+  kSmoothRise,       // transitional: the rise seen at posture_hold went on smoothly
+  kSteadyMotion,     // transitional: a fingertip moving one way against the palm
+  kCautiousRising,   // a cautious label's fingertip speed rising on a line
+  kCautiousSteady,   // a cautious label's fingertip moving one way against the palm
+  kStreamEnded,      // transitional: the stream ended before it completed
+  kInGesture,        // a gesture's held handshape (by the motion before the hold)
+  kOutsideSpace,     // held outside the signing space
+  kAfterGlitch,      // entered by a one-part movement
+  kSuperseded,       // inside a reported gesture
+};
+const char* dropReasonName(DropReason reason);
+
 // A released posture with the timing of its hold (for latency figures).
 struct ArbitratedPosture {
   RecognisedPosture posture;  // frame_id / stamp: the frame that completed the hold
@@ -253,7 +273,7 @@ class RecognitionArbiter {
     bool trend = false;          // a fingertip's speed was rising when the hold reached hold_s
     bool onset_held = false;     // a movement starting kept the hold from completing
     bool steady = false;         // a fingertip moved one way at its cautious decision
-    std::string why;             // why it broke (diagnostics)
+    DropReason why = DropReason::kMovedOn;  // why it broke (when broken)
   };
   struct Moving {
     double stamp;
@@ -272,8 +292,10 @@ class RecognitionArbiter {
   bool ridesOut(const HandFrame& frame, double shape_speed);
   void noteExcursion(double stamp);
   void updateEntries();
-  void breakWaitingHolds(const char* why);
-  void drop(const Entry& e, const std::string& why) const;
+  void breakWaitingHolds(DropReason why);
+  // A completed hold that is no posture (a gesture's handshape, outside the space, a glitch).
+  std::optional<DropReason> refused(const Entry& e) const;
+  void drop(const Entry& e, DropReason why);
 
   ArbiterOptions options_;
   DropObserver drop_observer_;
