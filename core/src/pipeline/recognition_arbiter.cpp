@@ -2,11 +2,60 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
 namespace sign_hand::core {
+namespace {
+
+// One row per DropReason, in its order: the observer's name and the counter it adds to.
+struct DropReasonRow {
+  DropReason reason;
+  const char* name;
+  std::uint64_t ArbiterCounters::*counter;
+};
+constexpr DropReasonRow kDropReasons[] = {
+    {DropReason::kMovedOn, "transitional: moved on", &ArbiterCounters::postures_transitional},
+    {DropReason::kHandGone, "transitional: hand gone", &ArbiterCounters::postures_transitional},
+    {DropReason::kNewStillRun, "transitional: new still run",
+     &ArbiterCounters::postures_transitional},
+    {DropReason::kMovementStarted, "transitional: a movement started",
+     &ArbiterCounters::postures_transitional},
+    {DropReason::kAnsweredOutside, "transitional: answered outside a still run",
+     &ArbiterCounters::postures_transitional},
+    {DropReason::kSmoothRise, "transitional: smooth rise", &ArbiterCounters::postures_transitional},
+    {DropReason::kSteadyMotion, "transitional: steady motion",
+     &ArbiterCounters::postures_transitional},
+    {DropReason::kCautiousRising, "cautious: rising", &ArbiterCounters::postures_transitional},
+    {DropReason::kCautiousSteady, "cautious: steady motion",
+     &ArbiterCounters::postures_transitional},
+    {DropReason::kStreamEnded, "transitional: stream ended",
+     &ArbiterCounters::postures_transitional},
+    {DropReason::kInGesture, "in gesture", &ArbiterCounters::postures_in_gesture},
+    {DropReason::kOutsideSpace, "outside space", &ArbiterCounters::postures_outside_space},
+    {DropReason::kAfterGlitch, "after glitch", &ArbiterCounters::postures_after_glitch},
+    {DropReason::kSuperseded, "superseded", &ArbiterCounters::postures_superseded},
+};
+
+constexpr bool rowsInOrder() {
+  int k = 0;
+  for (const DropReasonRow& row : kDropReasons)
+    if (static_cast<int>(row.reason) != k++) return false;
+  return true;
+}
+static_assert(rowsInOrder() &&
+                  std::size(kDropReasons) == static_cast<std::size_t>(DropReason::kSuperseded) + 1,
+              "kDropReasons: one row per DropReason, in its order");
+
+const DropReasonRow& rowOf(DropReason reason) {
+  return kDropReasons[static_cast<std::size_t>(reason)];
+}
+
+}  // namespace
+
+const char* dropReasonName(DropReason reason) { return rowOf(reason).name; }
 
 RecognitionArbiter::RecognitionArbiter(const ArbiterOptions& options) : options_(options) {
   const auto& o = options_;
@@ -30,6 +79,9 @@ RecognitionArbiter::RecognitionArbiter(const ArbiterOptions& options) : options_
     throw std::invalid_argument(
         "RecognitionArbiter: cautious_wait_s, rise_fit_slope and rise_fit_speed must be >= 0, "
         "rise_fit_r2 in 0..1, rise_fit_frames >= 3, rise_fit_max_slope >= rise_fit_slope");
+  if (!(o.steady_frames >= 2) || !(o.steady_speed >= 0.0) || !(o.steady_wait_s >= 0.0))
+    throw std::invalid_argument(
+        "RecognitionArbiter: steady_frames must be >= 2, steady_speed and steady_wait_s >= 0");
   std::size_t from = 0;
   while (from <= o.cautious_labels.size()) {
     const std::size_t comma = std::min(o.cautious_labels.find(',', from), o.cautious_labels.size());
@@ -82,6 +134,23 @@ bool RecognitionArbiter::risesSmoothly() const {
     if (!lineFit(part, &slope, &r2)) return false;
     if (slope >= options_.rise_fit_slope && slope <= options_.rise_fit_max_slope &&
         r2 >= options_.rise_fit_r2)
+      return true;
+  }
+  return false;
+}
+
+// Some fingertip (not one that blipped: a tracking fault's jump) has moved one way against the
+// palm over the newest steady_frames frames: the mean of its relative velocity reaches
+// steady_speed.
+bool RecognitionArbiter::movesSteadily() const {
+  if (!(options_.steady_speed > 0.0) ||
+      static_cast<int>(steady_velocities_.size()) < options_.steady_frames)
+    return false;
+  for (std::size_t part = 0; part < kFingerCount; ++part) {
+    if (blipped_[part]) continue;
+    Vec3 sum = Vec3::Zero();
+    for (const PartVelocities& v : steady_velocities_) sum += v[part];
+    if (sum.norm() / static_cast<double>(steady_velocities_.size()) >= options_.steady_speed)
       return true;
   }
   return false;
@@ -172,11 +241,12 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
     movement_absent_ = true;
     if (frame.stamp - absent_since_ > options_.shape_dip_s) shape_since_ = -1.0;
     if (frame.stamp - absent_since_ >= options_.absence_break_s)
-      breakWaitingHolds("transitional: hand gone");
+      breakWaitingHolds(DropReason::kHandGone);
     still_ = false;
     excursion_since_ = -1.0;
     run_speeds_.clear();
     fit_speeds_.clear();
+    steady_velocities_.clear();
     fit_stamps_.clear();
     updateEntries();
     return;
@@ -213,13 +283,14 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
     blip_part_ = -1;
     run_speeds_.clear();
     fit_speeds_.clear();
+    steady_velocities_.clear();
     fit_stamps_.clear();
     // Faster than drift for fast_break_s: the hand is moving on (a transition); answers that
     // had not completed their hold were transitional handshapes.
     if (speed >= options_.wobble_speed) {
       if (fast_since_ < 0.0) fast_since_ = frame.stamp;
       if (frame.stamp - fast_since_ >= options_.fast_break_s)
-        breakWaitingHolds("transitional: moved on");
+        breakWaitingHolds(DropReason::kMovedOn);
     } else {
       fast_since_ = -1.0;
     }
@@ -267,7 +338,7 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
         e.in_gesture = e.in_gesture || run_in_gesture_;
       } else if (!e.complete && !e.broken) {
         e.broken = true;
-        e.why = e.onset_held ? "transitional: a movement started" : "transitional: new still run";
+        e.why = e.onset_held ? DropReason::kMovementStarted : DropReason::kNewStillRun;
       }
   }
   // Onset: a fingertip whose speed relative to the palm has kept rising over the last
@@ -287,6 +358,13 @@ void RecognitionArbiter::observe(const HandFrame& frame) {
   }
   run_speeds_.push_back(now);
   fit_speeds_.push_back(now);
+  // (As vectors too: a fingertip moving one way, which the jitter's swing is not.)
+  PartVelocities relative{};
+  for (std::size_t k = 0; k < frame.fingers.size() && k < relative.size(); ++k)
+    relative[k] = frame.fingers[k].tip_velocity - frame.palm_velocity;
+  steady_velocities_.push_back(relative);
+  while (static_cast<int>(steady_velocities_.size()) > options_.steady_frames)
+    steady_velocities_.pop_front();
   fit_stamps_.push_back(frame.stamp);
   while (static_cast<int>(fit_speeds_.size()) > options_.rise_fit_frames) {
     fit_speeds_.pop_front();
@@ -400,7 +478,7 @@ bool RecognitionArbiter::inSigningSpace(const HandFrame& frame) const {
          std::cos(options_.max_palm_angle_rad);  // +y: the device's axis, up
 }
 
-void RecognitionArbiter::breakWaitingHolds(const char* why) {
+void RecognitionArbiter::breakWaitingHolds(DropReason why) {
   for (Entry& e : queue_)
     if (!e.complete && !e.broken) {
       e.broken = true;
@@ -408,8 +486,17 @@ void RecognitionArbiter::breakWaitingHolds(const char* why) {
     }
 }
 
-void RecognitionArbiter::drop(const Entry& e, const std::string& why) const {
-  if (drop_observer_) drop_observer_(e.out, why);
+void RecognitionArbiter::drop(const Entry& e, DropReason why) {
+  const DropReasonRow& row = rowOf(why);
+  ++(counters_.*row.counter);
+  if (drop_observer_) drop_observer_(e.out, row.name);
+}
+
+std::optional<DropReason> RecognitionArbiter::refused(const Entry& e) const {
+  if (e.in_gesture) return DropReason::kInGesture;
+  if (e.outside_space) return DropReason::kOutsideSpace;
+  if (e.after_glitch) return DropReason::kAfterGlitch;
+  return std::nullopt;
 }
 
 void RecognitionArbiter::updateEntries() {
@@ -426,7 +513,7 @@ void RecognitionArbiter::updateEntries() {
       // The rise seen at hold_s went on smoothly: a gesture (or a transition) leaving the
       // handshape, not a posture.
       e.broken = true;
-      e.why = "transitional: smooth rise";
+      e.why = DropReason::kSmoothRise;
       continue;
     }
     if (run_trend_ && !waited) e.trend = true;
@@ -439,10 +526,34 @@ void RecognitionArbiter::updateEntries() {
       if (held < options_.hold_s + options_.cautious_wait_s - 1e-6) continue;
       if (risesSmoothly()) {
         e.broken = true;
-        e.why = "cautious: rising";
+        e.why = DropReason::kCautiousRising;
+        continue;
+      }
+      // Moving one way: wait the whole steady_wait_s (a jitter burst turns within it, a
+      // movement starting goes on), then decide by the motion at its end.
+      const bool steady = movesSteadily();
+      e.steady = e.steady || steady;
+      if (e.steady &&
+          held < options_.hold_s + options_.cautious_wait_s + options_.steady_wait_s - 1e-6)
+        continue;
+      if (steady) {
+        e.broken = true;
+        e.why = DropReason::kCautiousSteady;
         continue;
       }
       decide = true;
+    }
+    // Any other posture is checked for a fingertip moving one way as its hold completes (the
+    // roll of "ok" leaving the held 9 moves the fingertips against the palm), likewise.
+    if (!careful && (decide || ((!run_onset_ || e.trend) && (!run_trend_ || waited)))) {
+      const bool steady = movesSteadily();
+      e.steady = e.steady || steady;
+      if (e.steady && held < options_.hold_s + options_.steady_wait_s - 1e-6) continue;
+      if (steady) {
+        e.broken = true;
+        e.why = DropReason::kSteadyMotion;
+        continue;
+      }
     }
     if (decide || ((!run_onset_ || e.trend) && (!run_trend_ || waited))) {
       e.outside_space = !in_space_;
@@ -495,7 +606,7 @@ void RecognitionArbiter::addPosture(const RecognisedPosture& posture) {
     e.out.hold_first_stamp = posture.stamp;
     e.run_start = posture.stamp;
     e.broken = true;
-    e.why = "transitional: answered outside a still run";
+    e.why = DropReason::kAnsweredOutside;
   }
   queue_.push_back(e);
   // The movement into the next answered hold starts here.
@@ -514,16 +625,11 @@ std::vector<ArbitratedPosture> RecognitionArbiter::addGesture(const SpottedGestu
   std::vector<ArbitratedPosture> before;
   for (auto it = queue_.begin(); it != queue_.end();) {
     if (covers(gesture, it->out.hold_first_stamp)) {
-      ++counters_.postures_superseded;
-      drop(*it, "superseded");
+      drop(*it, DropReason::kSuperseded);
       it = queue_.erase(it);
     } else if (it->complete && it->out.hold_first_stamp < gesture.first_stamp) {
-      if (it->in_gesture)
-        ++counters_.postures_in_gesture, drop(*it, "in gesture");
-      else if (it->outside_space)
-        ++counters_.postures_outside_space, drop(*it, "outside space");
-      else if (it->after_glitch)
-        ++counters_.postures_after_glitch, drop(*it, "after glitch");
+      if (const auto why = refused(*it))
+        drop(*it, *why);
       else
         before.push_back(it->out);
       it = queue_.erase(it);
@@ -542,26 +648,12 @@ std::vector<ArbitratedPosture> RecognitionArbiter::release(
     Entry& e = queue_.front();
     if (!e.complete) {
       if (!e.broken) break;  // the hold is still building up (or drifting)
-      ++counters_.postures_transitional;
       drop(e, e.why);
       queue_.pop_front();
       continue;
     }
-    if (e.in_gesture) {
-      ++counters_.postures_in_gesture;
-      drop(e, "in gesture");
-      queue_.pop_front();
-      continue;
-    }
-    if (e.outside_space) {
-      ++counters_.postures_outside_space;
-      drop(e, "outside space");
-      queue_.pop_front();
-      continue;
-    }
-    if (e.after_glitch) {
-      ++counters_.postures_after_glitch;
-      drop(e, "after glitch");
+    if (const auto why = refused(e)) {
+      drop(e, *why);
       queue_.pop_front();
       continue;
     }
@@ -578,13 +670,9 @@ std::vector<ArbitratedPosture> RecognitionArbiter::flush() {
   std::vector<ArbitratedPosture> out;
   for (const Entry& e : queue_) {
     if (!e.complete)
-      ++counters_.postures_transitional, drop(e, "transitional: stream ended");
-    else if (e.in_gesture)
-      ++counters_.postures_in_gesture, drop(e, "in gesture");
-    else if (e.outside_space)
-      ++counters_.postures_outside_space, drop(e, "outside space");
-    else if (e.after_glitch)
-      ++counters_.postures_after_glitch, drop(e, "after glitch");
+      drop(e, DropReason::kStreamEnded);
+    else if (const auto why = refused(e))
+      drop(e, *why);
     else
       out.push_back(e.out);
   }

@@ -45,8 +45,12 @@
 //               use the whole look-ahead (posture_hold + cautious_wait_s, within the 0.3 s
 //               budget) and are decided then: dropped if a fingertip's speed relative to the
 //               palm rises on a line (the index of "click" leaves the open hand at a few mm/s,
-//               under what onset sees), else out. A hold that a movement starting kept waiting
-//               never starts over after it (a dropout, drift): that movement broke it.
+//               under what onset sees), else out. A fingertip moving one way against the
+//               palm then (its mean velocity over steady_frames at steady_speed: the index of
+//               "click" through a jitter burst that breaks the line fit) makes it wait
+//               steady_wait_s more: still moving one way, it is dropped; else it goes out. A hold
+//               that a movement starting kept waiting never starts over after it (a dropout,
+//               drift): that movement broke it.
 //   entry       A hold entered by a movement of one part alone (a tracking glitch: a finger
 //               jumps and stays) is no posture; postures are entered by transitions (or the
 //               glitch ends and the hand shows again the posture whose hold it broke, unless
@@ -114,6 +118,17 @@ struct ArbiterOptions {
   double rise_fit_max_slope = 0.2;  // steeper: a jitter burst or a tracking blip starting
   double rise_fit_r2 = 0.75;
   double rise_fit_speed = 0.004;
+  // ... and, then, if a fingertip has been moving steadily against the palm: the mean of its
+  // velocity (a vector, relative to the palm) over the newest steady_frames frames is
+  // steady_speed (m/s) or faster. A held hand's fingertips wander and jitter about a place (the
+  // 7 Hz jitter's velocity cancels over a period, the wander stays under ~6 mm/s); a gesture
+  // leaving the handshape moves one way (the index of "click" at 8-17 mm/s 0.3 s into its
+  // hold, often through a jitter burst that breaks the line fit). Such a hold waits up to
+  // steady_wait_s more: the motion still steady then is a movement starting (dropped), else
+  // the posture goes out (a jitter burst that started one way has turned). steady_speed 0: off.
+  int steady_frames = 18;
+  double steady_speed = 0.007;
+  double steady_wait_s = 0.1;
   double gesture_motion_s = 1.0;        // movement at least this long before the hold ...
   double gesture_palm_travel_m = 0.02;  // ... with the palm within this distance: a gesture
   // ... unless the shape change into the hold began with the palm moving (the palm over the gate
@@ -186,6 +201,26 @@ struct ArbiterCounters {
   std::uint64_t postures_after_glitch = 0;   // entered by a one-part movement: dropped
 };
 
+// Why the arbiter dropped an answer: each reason has one name (the drop observer's) and one
+// counter (ArbiterCounters), in one table (recognition_arbiter.cpp, kDropReasons).
+enum class DropReason {
+  kMovedOn,          // transitional: the hand moved on before the hold completed
+  kHandGone,         // transitional: the hand left before it completed
+  kNewStillRun,      // transitional: drift broke it, too long ago to restart
+  kMovementStarted,  // transitional: a movement starting kept it waiting, then broke it
+  kAnsweredOutside,  // transitional: answered outside a still run the arbiter saw
+  kSmoothRise,       // transitional: the rise seen at posture_hold went on smoothly
+  kSteadyMotion,     // transitional: a fingertip moving one way against the palm
+  kCautiousRising,   // a cautious label's fingertip speed rising on a line
+  kCautiousSteady,   // a cautious label's fingertip moving one way against the palm
+  kStreamEnded,      // transitional: the stream ended before it completed
+  kInGesture,        // a gesture's held handshape (by the motion before the hold)
+  kOutsideSpace,     // held outside the signing space
+  kAfterGlitch,      // entered by a one-part movement
+  kSuperseded,       // inside a reported gesture
+};
+const char* dropReasonName(DropReason reason);
+
 // A released posture with the timing of its hold (for latency figures).
 struct ArbitratedPosture {
   RecognisedPosture posture;  // frame_id / stamp: the frame that completed the hold
@@ -237,7 +272,8 @@ class RecognitionArbiter {
     bool after_glitch = false;   // the hold was entered by a one-part movement
     bool trend = false;          // a fingertip's speed was rising when the hold reached hold_s
     bool onset_held = false;     // a movement starting kept the hold from completing
-    std::string why;             // why it broke (diagnostics)
+    bool steady = false;         // a fingertip moved one way at its cautious decision
+    DropReason why = DropReason::kMovedOn;  // why it broke (when broken)
   };
   struct Moving {
     double stamp;
@@ -248,6 +284,7 @@ class RecognitionArbiter {
   bool reshapedBeforePalmMoved() const;
   bool cautious(const std::string& label) const;
   bool risesSmoothly() const;
+  bool movesSteadily() const;
   bool lineFit(std::size_t part, double* slope, double* r2) const;
   double palmTravel() const;
   void noteShapeAndPalm(const HandFrame& frame, double shape_speed);
@@ -255,8 +292,10 @@ class RecognitionArbiter {
   bool ridesOut(const HandFrame& frame, double shape_speed);
   void noteExcursion(double stamp);
   void updateEntries();
-  void breakWaitingHolds(const char* why);
-  void drop(const Entry& e, const std::string& why) const;
+  void breakWaitingHolds(DropReason why);
+  // A completed hold that is no posture (a gesture's handshape, outside the space, a glitch).
+  std::optional<DropReason> refused(const Entry& e) const;
+  void drop(const Entry& e, DropReason why);
 
   ArbiterOptions options_;
   DropObserver drop_observer_;
@@ -301,7 +340,9 @@ class RecognitionArbiter {
   std::deque<PartSpeeds> run_speeds_;                   // the newest onset_frames frames of the run
   std::deque<PartSpeeds> fit_speeds_;                   // ... and its newest rise_fit_frames
   std::deque<double> fit_stamps_;                       // ... their stamps
-  std::vector<std::string> cautious_;                   // cautious_labels, parsed
+  using PartVelocities = std::array<Vec3, kFingerCount>;  // ... as vectors
+  std::deque<PartVelocities> steady_velocities_;          // ... the newest steady_frames
+  std::vector<std::string> cautious_;                     // cautious_labels, parsed
   PartSpeeds run_min_speeds_{};      // each fingertip's lowest relative speed in the run
   PartSpeeds run_peak_speeds_{};     // ... its highest since that lowest
   PartSpeeds run_falls_{};           // ... and its largest fall from a peak since then
