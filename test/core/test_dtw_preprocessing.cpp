@@ -331,12 +331,14 @@ TEST(DtwPreprocessing, TemplatesAreChosenAfterThePreprocessing) {
     EXPECT_EQ(s.templates, core::DtwTemplateSelection::kAllSamples);
     EXPECT_TRUE(again.insert(s.normalisation).second) << staged.str();
     for (int k = 0; k < 4; ++k)
-      if (staged.scores[k].normalisation == s.normalisation)
+      if (staged.scores[k].normalisation == s.normalisation) {
         EXPECT_GE(staged.scores[k].accuracy, best - 0.25) << staged.str();
+      }
   }
   for (int k = 0; k < 4; ++k)
-    if (staged.scores[k].accuracy == best)
+    if (staged.scores[k].accuracy == best) {
       EXPECT_EQ(again.count(staged.scores[k].normalisation), 1u) << staged.str();
+    }
 }
 
 // Everything open (the evaluate defaults): stage 1 the normalisation with medoids at the
@@ -386,7 +388,9 @@ TEST(DtwPreprocessing, LengthsInMatchedFramesAndRadiusAreChosen) {
       radii.insert(s.radius);
       EXPECT_EQ(s.resample_length, chosen.resample_length);
       EXPECT_EQ(s.normalisation, chosen.normalisation);
-      if (s.accuracy == best) EXPECT_LE(chosen.radius, s.radius) << sel.str();
+      if (s.accuracy == best) {
+        EXPECT_LE(chosen.radius, s.radius) << sel.str();
+      }
     }
   EXPECT_EQ(radii, (std::set<double>{0.1, 0.15})) << sel.str();
   EXPECT_NE(sel.str().find("radius="), std::string::npos) << sel.str();
